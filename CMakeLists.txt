@@ -1,0 +1,67 @@
+# onlab: an OpenGL 3.3 laboratory for the Oren-Nayar rough-diffuse reflectance model.
+cmake_minimum_required(VERSION 3.25)
+project(onlab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(GLEW REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+# Debian 12's OpenImageIO config names /usr/include/opencv4 even without libopencv-dev; keep only
+# the include directories that exist.
+get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_oiio_existing)
+foreach(_dir IN LISTS _oiio_inc)
+  if(EXISTS "${_dir}")
+    list(APPEND _oiio_existing "${_dir}")
+  endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
+find_package(CLI11 REQUIRED)
+find_package(doctest REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Everything but main(): the tests link the same code the executable runs.
+add_library(onlab_core STATIC
+  app/brdf/models.cpp
+  app/cli/commands.cpp
+  app/cli/csv.cpp
+  app/cli/options.cpp
+  app/platform/glew_routing.cpp
+  app/platform/osmesa_context.cpp
+  app/render/eval_gl.cpp
+  app/render/gl_check.cpp
+  app/render/grid.cpp
+  app/render/image_io.cpp
+  app/render/renderer.cpp
+  app/render/shader_source.cpp
+  app/render/sphere_mesh.cpp
+  lut/sin_tan_lut.cpp
+)
+target_include_directories(onlab_core PUBLIC app ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
+  ONLAB_VERSION="${PROJECT_VERSION}"
+  ONLAB_SOURCE_GLSL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/glsl")
+# libOSMesa must come before libGL (pulled in by GLEW): the GL 1.1 entry points that GLEW
+# does not load (glClear, glReadPixels, ...) then bind to Mesa's shared glapi, which is the
+# dispatch both OSMesa and Mesa's GLX/EGL drivers make current. See platform/glew_routing.cpp.
+target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
+  OpenImageIO::OpenImageIO CLI11::CLI11 ${CMAKE_DL_LIBS})
+
+add_executable(onlab app/main.cpp)
+target_link_libraries(onlab PRIVATE onlab_core)
+# The glsl directory travels beside the binary: the default --glsl-dir.
+add_custom_command(TARGET onlab POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/glsl
+          $<TARGET_FILE_DIR:onlab>/glsl)
+
+enable_testing()
+add_subdirectory(tests)

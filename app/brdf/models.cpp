@@ -1,0 +1,113 @@
+// Model names, parsing and the clamped reference evaluation.
+#include "brdf/models.h"
+
+#include <cmath>
+
+#include "brdf/oren_nayar.h"
+#include "cli/errors.h"
+
+namespace onlab {
+
+namespace {
+
+const char* base_name(ModelId id)
+{
+    switch (id) {
+    case ModelId::lambert: return "lambert";
+    case ModelId::on_full: return "on-full";
+    case ModelId::on_full_l1: return "on-full-l1";
+    case ModelId::on_simple: return "on-simple";
+    case ModelId::on_simple_057: return "on-simple-057";
+    case ModelId::chapter_full: return "chapter-full";
+    case ModelId::chapter_simple: return "chapter-simple";
+    }
+    return "?";
+}
+
+template <typename T>
+T evaluate_t(Model m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf::Vec3<T>& v,
+             T sigma, T rho)
+{
+    using namespace brdf;
+    T f = T(0);
+    switch (m.id) {
+    case ModelId::lambert: f = lambert(n, l, rho); break;
+    case ModelId::on_full: f = on_full(n, l, v, sigma, rho); break;
+    case ModelId::on_full_l1: f = on_full_l1(n, l, v, sigma, rho); break;
+    case ModelId::on_simple: f = on_simple(n, l, v, sigma, rho, T(0.33)); break;
+    case ModelId::on_simple_057: f = on_simple(n, l, v, sigma, rho, T(0.57)); break;
+    case ModelId::chapter_full: f = chapter_full(n, l, v, sigma, rho); break;
+    case ModelId::chapter_simple: f = chapter_simple(n, l, v, sigma, rho); break;
+    }
+    // Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
+    return std::max(f, T(0));
+}
+
+} // namespace
+
+std::string Model::name() const { return std::string(base_name(id)) + (lut ? "+lut" : ""); }
+
+const std::vector<Model>& all_models()
+{
+    static const std::vector<Model> models = {
+        {ModelId::lambert},        {ModelId::on_full},
+        {ModelId::on_full_l1},     {ModelId::on_simple},
+        {ModelId::on_simple_057},  {ModelId::chapter_full},
+        {ModelId::chapter_simple}, {ModelId::on_simple, true},
+        {ModelId::on_simple_057, true}, {ModelId::chapter_simple, true},
+    };
+    return models;
+}
+
+Model parse_model(std::string_view name)
+{
+    for (const Model& m : all_models())
+        if (m.name() == name)
+            return m;
+    throw UsageError("unknown model '" + std::string(name) + "' (known: " +
+                     join_names(all_models()) + ")");
+}
+
+std::vector<Model> parse_model_list(std::string_view list)
+{
+    std::vector<Model> out;
+    size_t start = 0;
+    while (true) {
+        const size_t comma = list.find(',', start);
+        out.push_back(parse_model(list.substr(start, comma - start)));
+        if (comma == std::string_view::npos)
+            break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+std::string join_names(const std::vector<Model>& models)
+{
+    std::string s;
+    for (const Model& m : models)
+        s += (s.empty() ? "" : ",") + m.name();
+    return s;
+}
+
+double evaluate(Model m, const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v,
+                double sigma, double rho)
+{
+    return evaluate_t<double>(m, n, l, v, sigma, rho);
+}
+
+float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
+               float rho)
+{
+    return evaluate_t<float>(m, n, l, v, sigma, rho);
+}
+
+glm::dvec3 light_direction(double theta_i) { return {std::sin(theta_i), 0.0, std::cos(theta_i)}; }
+
+glm::dvec3 view_direction(double theta_r, double phi)
+{
+    return {std::sin(theta_r) * std::cos(phi), std::sin(theta_r) * std::sin(phi),
+            std::cos(theta_r)};
+}
+
+} // namespace onlab

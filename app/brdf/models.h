@@ -1,0 +1,55 @@
+// The models by name: the names are part of the command line (eval --models, render --models).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace onlab {
+
+// The values are shared with glsl/brdf/dispatch.glsl (MODEL_*); the GL-against-C++ tests would
+// show any mismatch as a wrong model.
+enum class ModelId : int {
+    lambert = 0,
+    on_full = 1,
+    on_full_l1 = 2,
+    on_simple = 3,
+    on_simple_057 = 4,
+    chapter_full = 5,
+    chapter_simple = 6,
+};
+
+// A model as a row of the grid or a column of eval: which function, and whether its sin*tan
+// factor comes from a lookup texture (the sphere shader's uniform switch).
+struct Model {
+    ModelId id;
+    bool lut = false;
+
+    std::string name() const;
+    bool operator==(const Model& o) const { return id == o.id && lut == o.lut; }
+    // The chapter's 512^2 [-1, 1] table (chapter-simple+lut) or onlab's own (the others).
+    bool uses_chapter_lut() const { return lut && id == ModelId::chapter_simple; }
+    bool uses_onlab_lut() const { return lut && id != ModelId::chapter_simple; }
+};
+
+// Every model name, in the order eval prints them by default.
+const std::vector<Model>& all_models();
+// Throws UsageError naming the bad name and listing the good ones.
+Model parse_model(std::string_view name);
+std::vector<Model> parse_model_list(std::string_view comma_separated);
+std::string join_names(const std::vector<Model>& models);
+
+// The double-precision reference, clamped at 0 like every model: Lr/E0 in 1/sr. A +lut model's
+// reference is the function its table approximates (the table's error shows in the GL backend).
+double evaluate(Model m, const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v,
+                double sigma, double rho);
+float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
+               float rho);
+
+// Directions of eval's input convention: n = +z, l in the xz-plane, v at azimuth phi from it.
+glm::dvec3 light_direction(double theta_i);
+glm::dvec3 view_direction(double theta_r, double phi);
+
+} // namespace onlab

@@ -1,0 +1,189 @@
+// The shading models in C++, function for function with glsl/brdf/oren_nayar.glsl and
+// glsl/brdf/chapter.glsl: same names, same argument order, written once over the scalar type
+// so that the double instantiation is the reference and the float one mirrors the GPU.
+//
+// Every function returns Lr/E0 = f_r * cos(theta_i) in 1/sr for albedo rho, facet-slope standard
+// deviation sigma (radians), surface normal n, unit direction to the light l and to the viewer v.
+// The models are NOT clamped here; onlab::evaluate() clamps the sum at 0 for every model.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+namespace onlab::brdf {
+
+template <typename T> using Vec3 = glm::vec<3, T, glm::defaultp>;
+
+template <typename T> constexpr T kPi = T(3.14159265358979323846);
+
+// sqrt of a quantity that is >= 0 in exact arithmetic but can round below it.
+template <typename T> T safe_sqrt(T x) { return std::sqrt(std::max(x, T(0))); }
+
+// sigma^2 / (sigma^2 + k): sigma^2 overflows float past 1.8e19, and inf/inf is NaN.
+template <typename T> T sigma2_ratio(T sigma, T k)
+{
+    const T s2 = std::min(sigma * sigma, T(1e30));
+    return s2 / (s2 + k);
+}
+
+// The angles of the 1994 paper, from vectors, robustly: theta_i and theta_r from the tangent-plane
+// projections (accurate near the normal, where acos(dot) loses half its digits), cos(phi_r - phi_i)
+// from the normalised projections.
+template <typename T> struct Geometry {
+    T cos_i, sin_i; // light: cos(theta_i) clamped to [0, 1] (below the horizon reads as grazing)
+    T cos_r, sin_r; // view: same
+    T s;            // L.V - (N.L)(N.V) = sin(theta_i) sin(theta_r) cos(phi), exactly
+    T cos_phi;      // cos(phi_r - phi_i); 0 where a projection vanishes (the model is continuous
+                    // there: every term that uses it is multiplied by beta = 0)
+};
+
+template <typename T> Geometry<T> on_geometry(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v)
+{
+    const T n_l = glm::dot(n, l);
+    const T n_v = glm::dot(n, v);
+    const Vec3<T> lp = l - n * n_l;
+    const Vec3<T> vp = v - n * n_v;
+    Geometry<T> g;
+    g.cos_i = std::clamp(n_l, T(0), T(1));
+    g.cos_r = std::clamp(n_v, T(0), T(1));
+    const T ll = glm::dot(lp, lp);
+    const T vv = glm::dot(vp, vp);
+    g.sin_i = std::min(std::sqrt(ll), T(1));
+    g.sin_r = std::min(std::sqrt(vv), T(1));
+    g.s = glm::dot(lp, vp);
+    // The floor keeps the quotient finite where a projection is (nearly) zero; |s| <= sqrt(ll*vv)
+    // so cos_phi only shrinks towards 0 there, where beta = 0 makes the model independent of it.
+    g.cos_phi = std::clamp(g.s / std::sqrt(std::max(ll * vv, T(1e-30))), T(-1), T(1));
+    return g;
+}
+
+// Lambert 1760: rho/pi * cos(theta_i).
+template <typename T> T lambert(const Vec3<T>& n, const Vec3<T>& l, T rho)
+{
+    return rho / kPi<T> * std::clamp(glm::dot(n, l), T(0), T(1));
+}
+
+// Oren & Nayar 1994, eq. 30 (L1: C1, C2 with both branches, C3) and eq. 39 (L2).
+// Trigonometry only for the two angles themselves; cos(theta_i) is folded into tan(beta) and
+// tan((alpha+beta)/2) so that grazing light (cos -> 0, tan -> inf) never forms 0 * inf.
+template <typename T>
+void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho, T& l1, T& l2)
+{
+    const Geometry<T> g = on_geometry(n, l, v);
+    if (!(g.cos_i > T(0))) {
+        l1 = l2 = T(0);
+        return;
+    }
+    const T theta_i = std::atan2(g.sin_i, g.cos_i);
+    const T theta_r = std::atan2(g.sin_r, g.cos_r);
+    const bool light_is_alpha = theta_i >= theta_r;
+    const T alpha = light_is_alpha ? theta_i : theta_r;
+    const T beta = light_is_alpha ? theta_r : theta_i;
+    const T sin_a = light_is_alpha ? g.sin_i : g.sin_r;
+    const T cos_a = light_is_alpha ? g.cos_i : g.cos_r;
+    const T sin_b = light_is_alpha ? g.sin_r : g.sin_i;
+    const T cos_b = light_is_alpha ? g.cos_r : g.cos_i; // >= cos_i > 0
+
+    const T r09 = sigma2_ratio(sigma, T(0.09));
+    const T c1 = T(1) - T(0.5) * sigma2_ratio(sigma, T(0.33));
+    const T two_b_pi = T(2) * beta / kPi<T>;
+    const T c2 = g.cos_phi >= T(0) ? T(0.45) * r09 * sin_a
+                                   : T(0.45) * r09 * (sin_a - two_b_pi * two_b_pi * two_b_pi);
+    const T four_ab = T(4) * alpha * beta / (kPi<T> * kPi<T>);
+    const T c3 = T(0.125) * r09 * four_ab * four_ab;
+    const T cos_i_tan_b = g.cos_i * sin_b / cos_b;
+    // tan((a+b)/2) = (sin a + sin b) / (cos a + cos b)
+    const T cos_i_tan_half = g.cos_i * (sin_a + sin_b) / (cos_a + cos_b);
+
+    l1 = rho / kPi<T> *
+         (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +
+          (T(1) - std::abs(g.cos_phi)) * c3 * cos_i_tan_half);
+    l2 = T(0.17) * rho * rho / kPi<T> * g.cos_i * sigma2_ratio(sigma, T(0.13)) *
+         (T(1) - g.cos_phi * two_b_pi * two_b_pi);
+}
+
+template <typename T> T on_full(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
+{
+    T l1, l2;
+    on_full_terms(n, l, v, sigma, rho, l1, l2);
+    return l1 + l2;
+}
+
+template <typename T>
+T on_full_l1(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
+{
+    T l1, l2;
+    on_full_terms(n, l, v, sigma, rho, l1, l2);
+    return l1;
+}
+
+// Oren & Nayar 1994, eq. 47, the qualitative model; a_constant is 0.33 (eq. 47) or 0.57 (the
+// footnote). max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r) exactly, since
+// sin(alpha) sin(beta) = sin_i sin_r and cos(beta) = max(cos_i, cos_r): no trigonometry at all.
+template <typename T>
+T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho, T a_constant)
+{
+    const Geometry<T> g = on_geometry(n, l, v);
+    if (!(g.cos_i > T(0)))
+        return T(0);
+    const T a = T(1) - T(0.5) * sigma2_ratio(sigma, a_constant);
+    const T b = T(0.45) * sigma2_ratio(sigma, T(0.09));
+    const T cos_b = std::max(g.cos_i, g.cos_r); // > 0 here
+    return rho / kPi<T> * (g.cos_i * a + b * std::max(g.s, T(0)) * (g.cos_i / cos_b));
+}
+
+// The value a sin*tan lookup texture stands for: sin(alpha) tan(beta) of the two cosines.
+// Unbounded as both cosines go to 0; callers multiply it by cos_i <= cos(beta).
+template <typename T> T sin_alpha_tan_beta(T cos_r, T cos_i)
+{
+    const T cos_b = std::max(cos_r, cos_i);
+    const T cos_a = std::min(cos_r, cos_i);
+    return safe_sqrt(T(1) - cos_a * cos_a) * safe_sqrt(T(1) - cos_b * cos_b) / cos_b;
+}
+
+// ---- The chapter's two HLSL shaders, ported literally (see docs/chapter-errata.md) ----------
+
+// psOrenNayarComplex. cDiffuse is the chapter's "rho/pi, diffuse colour"; PI is its 3.14159.
+template <typename T>
+T chapter_full(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
+{
+    const T PI = T(3.14159);
+    const T cDiffuse = rho / kPi<T>;
+    const T alpha = std::max(std::acos(glm::dot(v, n)), std::acos(glm::dot(l, n)));
+    const T beta = std::min(std::acos(glm::dot(v, n)), std::acos(glm::dot(l, n)));
+    const T gamma = glm::dot(v - n * glm::dot(v, n), l - n * glm::dot(l, n));
+    const T rough_sq = sigma * sigma;
+    const T C1 = T(1) - T(0.5) * (rough_sq / (rough_sq + T(0.33)));
+    T C2 = T(0.45) * (rough_sq / (rough_sq + T(0.09)));
+    if (gamma >= T(0))
+        C2 *= std::sin(alpha);
+    else
+        C2 *= (std::sin(alpha) - std::pow((T(2) * beta) / PI, T(3)));
+    T C3 = (T(1) / T(8));
+    C3 *= (rough_sq / (rough_sq + T(0.09)));
+    C3 *= std::pow((T(4) * alpha * beta) / (PI * PI), T(2));
+    const T A = gamma * C2 * std::tan(beta);
+    const T B = (T(1) - std::abs(gamma)) * C3 * std::tan((alpha + beta) / T(2));
+    return cDiffuse * std::max(T(0), glm::dot(n, l)) * (C1 + A + B);
+}
+
+// psOrenNayarSimple with UseLookUpTexture = false (the LUT branch is lut/sin_tan_lut.cpp).
+template <typename T>
+T chapter_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
+{
+    const T cDiffuse = rho / kPi<T>;
+    const T gamma = glm::dot(v - n * glm::dot(v, n), l - n * glm::dot(l, n));
+    const T rough_sq = sigma * sigma;
+    const T A = T(1) - T(0.5) * (rough_sq / (rough_sq + T(0.57)));
+    const T B = T(0.45) * (rough_sq / (rough_sq + T(0.09)));
+    const T alpha = std::max(std::acos(glm::dot(v, n)), std::acos(glm::dot(l, n)));
+    const T beta = std::min(std::acos(glm::dot(v, n)), std::acos(glm::dot(l, n)));
+    const T C = std::sin(alpha) * std::tan(beta);
+    const T final_ = (A + B * std::max(T(0), gamma) * C);
+    return cDiffuse * std::max(T(0), glm::dot(n, l)) * final_;
+}
+
+} // namespace onlab::brdf

@@ -1,0 +1,213 @@
+// Subcommands: argument parsing with CLI11, then the work.
+#include "cli/commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "brdf/models.h"
+#include "cli/csv.h"
+#include "cli/errors.h"
+#include "cli/options.h"
+#include "lut/sin_tan_lut.h"
+#include "platform/headless.h"
+#include "render/eval_gl.h"
+#include "render/image_io.h"
+#include "render/renderer.h"
+
+namespace fs = std::filesystem;
+
+namespace onlab {
+
+namespace {
+
+constexpr const char* kDefaultOut = "screenshots/render.png";
+
+struct RenderArgs {
+    std::string out = kDefaultOut, size = "1280x720", models, sigmas, light, rho, glsl_dir;
+    std::string lut_size = "512";
+};
+
+struct EvalArgs {
+    std::string backend = "cpu", models, glsl_dir, lut_size = "512";
+};
+
+struct LutArgs {
+    std::string out = "lut.exr", size = "512";
+    bool chapter = false;
+};
+
+fs::path glsl_dir_or_default(const std::string& given)
+{
+    return given.empty() ? default_glsl_dir() : fs::path(given);
+}
+
+int run_render(const RenderArgs& a)
+{
+    GridScene scene;
+    const Size size = parse_size("--size", a.size);
+    if (!a.models.empty())
+        scene.rows = parse_model_list(a.models);
+    if (!a.sigmas.empty())
+        scene.sigmas = parse_sigmas("--sigmas", a.sigmas);
+    if (!a.light.empty())
+        parse_light("--light", a.light, scene.light_theta_deg, scene.light_phi_deg);
+    if (!a.rho.empty())
+        scene.rho = parse_rho("--rho", a.rho);
+    scene.lut_size = parse_positive_int("--lut-size", a.lut_size, 8192);
+    if (scene.lut_size < 2)
+        throw UsageError("--lut-size '" + a.lut_size + "': a table needs at least 2 texels a side");
+    const fs::path out(a.out);
+    if (a.out == kDefaultOut)
+        fs::create_directories(out.parent_path());
+    check_writable(out); // before the work, not after it
+    const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+
+    platform::HeadlessContext context;
+    Renderer renderer(library, size.width, size.height);
+    RenderInfo info;
+    const Image image = renderer.render(scene, &info);
+    std::ostringstream rho;
+    rho << scene.rho;
+    write_image(image, out,
+                {{"models", info.models},
+                 {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
+                 {"light", info.light},
+                 {"rho", rho.str()},
+                 {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
+                 {"renderer", context.description()},
+                 {"sphere_segments", std::to_string(info.sphere_segments)}});
+    std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", out.string().c_str(), size.width,
+                 size.height, info.renderer.c_str());
+    return 0;
+}
+
+int run_eval(const EvalArgs& a)
+{
+    if (a.backend != "cpu" && a.backend != "gl")
+        throw UsageError("--backend '" + a.backend + "': expected cpu or gl");
+    const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
+    const int lut_size = parse_positive_int("--lut-size", a.lut_size, 8192);
+    const std::vector<EvalRow> rows = read_eval_csv(std::cin, "stdin");
+
+    std::vector<std::vector<double>> values(models.size(), std::vector<double>(rows.size()));
+    if (a.backend == "cpu") {
+        const glm::dvec3 n(0, 0, 1);
+        for (size_t m = 0; m < models.size(); ++m)
+            for (size_t k = 0; k < rows.size(); ++k)
+                values[m][k] = evaluate(models[m], n, light_direction(rows[k].theta_i),
+                                        view_direction(rows[k].theta_r, rows[k].phi),
+                                        rows[k].sigma, rows[k].rho);
+    } else {
+        const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+        platform::HeadlessContext context;
+        std::vector<EvalPoint> points;
+        for (const EvalRow& r : rows)
+            points.push_back({light_direction(r.theta_i), view_direction(r.theta_r, r.phi),
+                              r.sigma, r.rho});
+        const GlEvaluator evaluator(library, models, lut_size);
+        const std::vector<std::vector<float>> gl_values = evaluator.evaluate(points);
+        for (size_t m = 0; m < models.size(); ++m)
+            for (size_t k = 0; k < rows.size(); ++k)
+                values[m][k] = gl_values[m][k];
+    }
+
+    // Everything is formatted before anything is written: no partial output on error.
+    std::string out = kEvalHeader;
+    for (const Model& m : models)
+        out += "," + m.name();
+    out += '\n';
+    char buf[32];
+    for (size_t k = 0; k < rows.size(); ++k) {
+        out += rows[k].text;
+        for (size_t m = 0; m < models.size(); ++m) {
+            std::snprintf(buf, sizeof buf, ",%.9g", values[m][k]);
+            out += buf;
+        }
+        out += '\n';
+    }
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return std::fflush(stdout) == 0 ? 0 : 1;
+}
+
+int run_lut(const LutArgs& a)
+{
+    const int size = parse_positive_int("--size", a.size, 8192);
+    if (a.chapter && size != 512)
+        std::fprintf(stderr, "onlab: note: the chapter's table is 512^2; writing %d^2 as asked\n",
+                     size);
+    if (size < 2)
+        throw UsageError("--size '" + a.size + "': a table needs at least 2 texels a side");
+    const SinTanLut lut = a.chapter ? make_chapter_lut(size) : make_onlab_lut(size);
+    write_float_exr(lut.size, lut.size, lut.texels, a.out,
+                    {{"lut", lut.description},
+                     {"axes", "x = N.V, y = N.L (row 0 = first texel row)"}});
+    std::fprintf(stderr, "onlab: wrote %s (%s)\n", a.out.c_str(), lut.description.c_str());
+    return 0;
+}
+
+} // namespace
+
+int run_cli(int argc, char** argv)
+{
+    CLI::App app{"onlab: a laboratory for the Oren-Nayar rough-diffuse reflectance model"};
+    app.set_version_flag("--version", std::string("onlab ") + ONLAB_VERSION);
+    app.require_subcommand(1);
+    const std::string model_help = "comma-separated models: " + join_names(all_models());
+
+    RenderArgs r;
+    CLI::App* render = app.add_subcommand("render", "render the sphere grid headless (OSMesa)");
+    render->add_option("--out", r.out, "output image: .png (8-bit sRGB) or .exr (linear float)")
+        ->capture_default_str();
+    render->add_option("--size", r.size, "WIDTHxHEIGHT")->capture_default_str();
+    render->add_option("--models", r.models, "rows, " + model_help)
+        ->default_str("lambert,on-full,on-simple,on-simple+lut");
+    render->add_option("--sigmas", r.sigmas, "columns: roughness sigma in radians")
+        ->default_str("0,0.2,0.4,0.6,0.8,1");
+    render->add_option("--light", r.light,
+                       "THETA_DEG,PHI_DEG: light direction from the view axis, and about it "
+                       "counter-clockwise from screen right")
+        ->default_str("45,135");
+    render->add_option("--rho", r.rho, "albedo in [0, 1]")->default_str("0.8");
+    render->add_option("--lut-size", r.lut_size, "texels a side of onlab's sin*tan table")
+        ->capture_default_str();
+    render->add_option("--glsl-dir", r.glsl_dir, "shader directory (default: beside the binary)");
+
+    EvalArgs e;
+    CLI::App* eval = app.add_subcommand(
+        "eval", "evaluate models on CSV from stdin (theta_i,theta_r,phi,sigma,rho in radians)");
+    eval->add_option("--backend", e.backend, "cpu (double reference) or gl (the GLSL in OSMesa)")
+        ->capture_default_str();
+    eval->add_option("--models", e.models, model_help + " (default: all)");
+    eval->add_option("--lut-size", e.lut_size, "texels a side of onlab's sin*tan table")
+        ->capture_default_str();
+    eval->add_option("--glsl-dir", e.glsl_dir, "shader directory (default: beside the binary)");
+
+    LutArgs l;
+    CLI::App* lut = app.add_subcommand("lut", "write a sin*tan lookup table as EXR");
+    lut->add_option("--out", l.out, "output .exr")->capture_default_str();
+    lut->add_option("--size", l.size, "texels a side")->capture_default_str();
+    lut->add_flag("--chapter", l.chapter, "the chapter's table instead of onlab's");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& h) {
+        return app.exit(h);
+    } catch (const CLI::CallForAllHelp& h) {
+        return app.exit(h);
+    } catch (const CLI::CallForVersion& h) {
+        return app.exit(h);
+    } catch (const CLI::ParseError& p) {
+        throw UsageError(p.what());
+    }
+    if (render->parsed())
+        return run_render(r);
+    if (eval->parsed())
+        return run_eval(e);
+    return run_lut(l);
+}
+
+} // namespace onlab

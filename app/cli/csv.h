@@ -1,0 +1,20 @@
+// The CSV that `onlab eval` reads: theta_i,theta_r,phi,sigma,rho (radians), one row per line.
+#pragma once
+
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace onlab {
+
+constexpr const char* kEvalHeader = "theta_i,theta_r,phi,sigma,rho";
+
+struct EvalRow {
+    std::string text; // the row as given (without line ending), echoed to the output
+    double theta_i, theta_r, phi, sigma, rho;
+};
+
+// Throws UsageError naming the line, the column and the value of the first bad row.
+std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source_name);
+
+} // namespace onlab

@@ -1,0 +1,20 @@
+// Errors carried to main(), which prints one line and returns the exit code.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace onlab {
+
+// Bad input from the user (arguments, files, stdin, shaders in --glsl-dir): exit code 2.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// The machine cannot do what was asked (no GL 3.3 context, ...): also exit code 2, as the
+// user can only change what they ask for or where they run it.
+struct EnvironmentError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+} // namespace onlab

@@ -1,0 +1,94 @@
+// Command-line value parsing.
+#include "cli/options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "cli/errors.h"
+
+namespace onlab {
+
+namespace {
+
+std::vector<std::string> split(const std::string& text, char sep)
+{
+    std::vector<std::string> parts;
+    size_t start = 0;
+    while (true) {
+        const size_t at = text.find(sep, start);
+        parts.push_back(text.substr(start, at - start));
+        if (at == std::string::npos)
+            return parts;
+        start = at + 1;
+    }
+}
+
+[[noreturn]] void bad(const std::string& option, const std::string& text, const std::string& why)
+{
+    throw UsageError(option + " '" + text + "': " + why);
+}
+
+} // namespace
+
+bool parse_finite(const std::string& text, double& value)
+{
+    if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
+        return false;
+    char* end = nullptr;
+    errno = 0;
+    value = std::strtod(text.c_str(), &end);
+    return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value);
+}
+
+int parse_positive_int(const std::string& option, const std::string& text, int max)
+{
+    double v = 0;
+    if (!parse_finite(text, v) || v != std::floor(v) || v < 1 || v > max)
+        bad(option, text, "expected a whole number from 1 to " + std::to_string(max));
+    return static_cast<int>(v);
+}
+
+Size parse_size(const std::string& option, const std::string& text)
+{
+    const std::vector<std::string> parts = split(text, 'x');
+    if (parts.size() != 2)
+        bad(option, text, "expected WIDTHxHEIGHT, for example 1280x720");
+    const int limit = 1 << 20;
+    return {parse_positive_int(option, parts[0], limit), parse_positive_int(option, parts[1], limit)};
+}
+
+std::vector<double> parse_sigmas(const std::string& option, const std::string& text)
+{
+    std::vector<double> sigmas;
+    for (const std::string& part : split(text, ',')) {
+        double s = 0;
+        if (!parse_finite(part, s))
+            bad(option, text, "sigma '" + part + "' is not a finite number");
+        if (s < 0)
+            bad(option, text, "sigma " + part + " is negative (sigma is a standard deviation)");
+        sigmas.push_back(s);
+    }
+    return sigmas;
+}
+
+void parse_light(const std::string& option, const std::string& text, double& theta_deg,
+                 double& phi_deg)
+{
+    const std::vector<std::string> parts = split(text, ',');
+    if (parts.size() != 2 || !parse_finite(parts[0], theta_deg) || !parse_finite(parts[1], phi_deg))
+        bad(option, text, "expected THETA_DEG,PHI_DEG, for example 45,135");
+    if (theta_deg < 0 || theta_deg > 180)
+        bad(option, text, "theta " + parts[0] + " must be within [0, 180] degrees");
+}
+
+double parse_rho(const std::string& option, const std::string& text)
+{
+    double rho = 0;
+    if (!parse_finite(text, rho) || rho < 0 || rho > 1)
+        bad(option, text, "the albedo must be a number within [0, 1]");
+    return rho;
+}
+
+} // namespace onlab

@@ -1,0 +1,23 @@
+// Parsing and validating command-line values; every failure is a UsageError naming the value.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace onlab {
+
+struct Size {
+    int width, height;
+};
+
+Size parse_size(const std::string& option, const std::string& text);          // "1280x720"
+std::vector<double> parse_sigmas(const std::string& option, const std::string& text);
+void parse_light(const std::string& option, const std::string& text, double& theta_deg,
+                 double& phi_deg);                                             // "45,135"
+double parse_rho(const std::string& option, const std::string& text);
+int parse_positive_int(const std::string& option, const std::string& text, int max);
+
+// Strict number parsing: the whole text, finite. Returns false otherwise.
+bool parse_finite(const std::string& text, double& value);
+
+} // namespace onlab

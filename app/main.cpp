@@ -1,0 +1,22 @@
+// onlab's entry point: runs the command line and turns errors into one line and an exit code.
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.h"
+#include "cli/errors.h"
+
+int main(int argc, char** argv)
+{
+    try {
+        return onlab::run_cli(argc, argv);
+    } catch (const onlab::UsageError& e) {
+        std::fprintf(stderr, "onlab: %s\n", e.what());
+        return 2;
+    } catch (const onlab::EnvironmentError& e) {
+        std::fprintf(stderr, "onlab: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "onlab: internal error: %s\n", e.what());
+        return 1;
+    }
+}

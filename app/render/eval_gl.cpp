@@ -1,0 +1,103 @@
+// Float-framebuffer evaluation of the GLSL models.
+#include "render/eval_gl.h"
+
+#include <algorithm>
+
+#include "lut/sin_tan_lut.h"
+
+namespace onlab {
+
+namespace {
+
+constexpr int kBatchWidth = 1024;
+constexpr int kMaxBatchHeight = 1024;
+
+gl::Object float_texture(int width, int height, const std::vector<float>& rgba)
+{
+    gl::Object t = gl::make_texture();
+    glBindTexture(GL_TEXTURE_2D, t.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT,
+                 rgba.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return t;
+}
+
+} // namespace
+
+GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>& models,
+                         int lut_size)
+    : models_(models), program_(library, "fullscreen.vert", "eval.frag"),
+      vao_(gl::make_vertex_array())
+{
+    const auto any = [&](auto pred) { return std::any_of(models.begin(), models.end(), pred); };
+    if (any([](const Model& m) { return m.uses_onlab_lut(); }))
+        onlab_lut_ = upload_lut_texture(make_onlab_lut(lut_size));
+    if (any([](const Model& m) { return m.uses_chapter_lut(); }))
+        chapter_lut_ = upload_lut_texture(make_chapter_lut());
+}
+
+std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoint>& points) const
+{
+    std::vector<std::vector<float>> result(models_.size(), std::vector<float>(points.size()));
+    const size_t batch_size = static_cast<size_t>(kBatchWidth) * kMaxBatchHeight;
+
+    glUseProgram(program_.get());
+    glUniform1i(program_.uniform("u_light_sigma"), 0);
+    glUniform1i(program_.uniform("u_view_rho"), 1);
+    glUniform1i(program_.uniform("u_sin_tan_lut"), 2);
+    glUniform1i(program_.uniform("u_chapter_lut"), 3);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, onlab_lut_.get());
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, chapter_lut_.get());
+    glBindVertexArray(vao_.get());
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+
+    for (size_t first = 0; first < points.size(); first += batch_size) {
+        const size_t count = std::min(batch_size, points.size() - first);
+        const int width = static_cast<int>(std::min<size_t>(count, kBatchWidth));
+        const int height = static_cast<int>((count + width - 1) / width);
+        const size_t texels = static_cast<size_t>(width) * height;
+        std::vector<float> light_sigma(4 * texels, 0.0f), view_rho(4 * texels, 0.0f);
+        for (size_t k = 0; k < count; ++k) {
+            const EvalPoint& p = points[first + k];
+            float* a = &light_sigma[4 * k];
+            float* b = &view_rho[4 * k];
+            a[0] = float(p.l.x), a[1] = float(p.l.y), a[2] = float(p.l.z), a[3] = float(p.sigma);
+            b[0] = float(p.v.x), b[1] = float(p.v.y), b[2] = float(p.v.z), b[3] = float(p.rho);
+        }
+        // Created before the inputs are bound: creating binds to the active unit.
+        const gl::Object target = float_texture(width, height, std::vector<float>(4 * texels));
+        const gl::Object in_a = float_texture(width, height, light_sigma);
+        const gl::Object in_b = float_texture(width, height, view_rho);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, in_a.get());
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, in_b.get());
+
+        const gl::Object fbo = gl::make_framebuffer();
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.get(),
+                               0);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("the RGBA32F evaluation framebuffer is incomplete");
+        glViewport(0, 0, width, height);
+
+        std::vector<float> out(4 * texels);
+        for (size_t m = 0; m < models_.size(); ++m) {
+            glUniform1i(program_.uniform("u_model"), static_cast<int>(models_[m].id));
+            glUniform1i(program_.uniform("u_use_lut"), models_[m].lut ? 1 : 0);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data());
+            for (size_t k = 0; k < count; ++k)
+                result[m][first + k] = out[4 * k];
+        }
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        gl::check_error("evaluating the GLSL models");
+    }
+    return result;
+}
+
+} // namespace onlab

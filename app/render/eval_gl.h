@@ -1,0 +1,39 @@
+// The GL backend of `onlab eval`: the real GLSL models evaluated one fragment per input in an
+// RGBA32F framebuffer, so that the shaders can be checked against the C++ reference at any angles.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "brdf/models.h"
+#include "render/gl.h"
+#include "render/shader_source.h"
+
+namespace onlab {
+
+// One evaluation: n = +z, unit l and v (rounded to float on the way to the GPU).
+struct EvalPoint {
+    glm::dvec3 l;
+    glm::dvec3 v;
+    double sigma;
+    double rho;
+};
+
+class GlEvaluator {
+  public:
+    // Needs a current GL 3.3 context; creates a LUT texture only for the LUT models asked for.
+    GlEvaluator(const ShaderLibrary& library, const std::vector<Model>& models, int lut_size = 512);
+
+    // result[m][k]: model m at point k, clamped at 0 (Lr/E0, 1/sr).
+    std::vector<std::vector<float>> evaluate(const std::vector<EvalPoint>& points) const;
+
+  private:
+    std::vector<Model> models_;
+    gl::Program program_;
+    gl::Object vao_;
+    gl::Object onlab_lut_;
+    gl::Object chapter_lut_;
+};
+
+} // namespace onlab

@@ -1,0 +1,38 @@
+// The default scene: a grid of spheres, columns = roughness, rows = models, framed to the image.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "brdf/models.h"
+
+namespace onlab {
+
+struct GridScene {
+    std::vector<Model> rows{parse_model_list("lambert,on-full,on-simple,on-simple+lut")};
+    std::vector<double> sigmas{0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+    double light_theta_deg = 45.0; // from the view axis
+    double light_phi_deg = 135.0;  // about it, counter-clockwise from screen right: upper left
+    double rho = 0.8;
+    int lut_size = 512;
+};
+
+// Towards the light, in the camera frame (x right, y up, z towards the viewer).
+glm::dvec3 grid_light_direction(const GridScene& scene);
+
+struct SpherePlacement {
+    glm::dvec2 center_px; // from the bottom-left corner of the image
+    double radius_px;
+    int row, column;
+};
+
+// Equal cells that fill the image, spheres centred in them with a margin between.
+std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height);
+
+// Segments around a sphere of this radius so that the polygon's silhouette stays within a quarter
+// pixel of the circle (r (1 - cos(pi/n)) <= 0.25), and no finer.
+int sphere_segments_for_radius(double radius_px);
+
+} // namespace onlab

@@ -1,0 +1,109 @@
+// Image output through OpenImageIO.
+#include "render/image_io.h"
+
+#include <unistd.h>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "cli/errors.h"
+
+namespace fs = std::filesystem;
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace onlab {
+
+namespace {
+
+std::string lower_extension(const fs::path& path)
+{
+    std::string ext = path.extension().string();
+    for (char& c : ext)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+// Writes `buf` as `format` to a temporary sibling of `path`, then renames it into place.
+void write_atomically(const OIIO::ImageBuf& buf, const fs::path& path, OIIO::TypeDesc format)
+{
+    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    // The temporary keeps the extension: OpenImageIO picks the format from it.
+    const fs::path tmp =
+        dir / ("." + path.stem().string() + ".tmp" + std::to_string(getpid()) + path.extension().string());
+    if (!buf.write(tmp.string(), format)) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw UsageError("cannot write '" + path.string() + "': " + buf.geterror());
+    }
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw UsageError("cannot write '" + path.string() + "': " + ec.message());
+    }
+}
+
+void add_metadata(OIIO::ImageSpec& spec, const Metadata& metadata)
+{
+    std::string description;
+    for (const auto& [key, value] : metadata) {
+        spec.attribute("onlab:" + key, value);
+        description += (description.empty() ? "" : "; ") + key + "=" + value;
+    }
+    spec.attribute("ImageDescription", description);
+    spec.attribute("Software", "onlab " ONLAB_VERSION);
+}
+
+} // namespace
+
+void check_writable(const fs::path& path)
+{
+    const std::string ext = lower_extension(path);
+    if (ext != ".png" && ext != ".exr")
+        throw UsageError("--out '" + path.string() + "': the extension must be .png or .exr");
+    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    if (!fs::is_directory(dir))
+        throw UsageError("cannot write '" + path.string() + "': directory '" + dir.string() +
+                         "' does not exist");
+    if (access(dir.c_str(), W_OK) != 0)
+        throw UsageError("cannot write '" + path.string() + "': directory '" + dir.string() +
+                         "' is not writable");
+    if (fs::is_directory(path))
+        throw UsageError("cannot write '" + path.string() + "': it is a directory");
+}
+
+void write_image(const Image& image, const fs::path& path, const Metadata& metadata)
+{
+    check_writable(path);
+    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
+    add_metadata(spec, metadata);
+    OIIO::ImageBuf linear(spec, const_cast<float*>(image.rgb.data()));
+    if (lower_extension(path) == ".exr") {
+        OIIO::ImageBuf copy = linear.copy(OIIO::TypeDesc::FLOAT); // own the pixels; `image` stays untouched
+        copy.specmod().attribute("oiio:ColorSpace", "Linear");
+        write_atomically(copy, path, OIIO::TypeDesc::FLOAT);
+        return;
+    }
+    OIIO::ImageBuf srgb = OIIO::ImageBufAlgo::colorconvert(linear, "linear", "sRGB");
+    if (srgb.has_error())
+        throw std::runtime_error("linear -> sRGB conversion failed: " + srgb.geterror());
+    OIIO::ImageSpec& out_spec = srgb.specmod();
+    add_metadata(out_spec, metadata);
+    out_spec.attribute("oiio:ColorSpace", "sRGB");
+    write_atomically(srgb, path, OIIO::TypeDesc::UINT8);
+}
+
+void write_float_exr(int width, int height, const std::vector<float>& values, const fs::path& path,
+                     const Metadata& metadata)
+{
+    if (lower_extension(path) != ".exr")
+        throw UsageError("--out '" + path.string() + "': a lookup table is written as .exr");
+    check_writable(path);
+    OIIO::ImageSpec spec(width, height, 1, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"Y"};
+    add_metadata(spec, metadata);
+    OIIO::ImageBuf buf(spec, const_cast<float*>(values.data()));
+    write_atomically(buf.copy(OIIO::TypeDesc::FLOAT), path, OIIO::TypeDesc::FLOAT);
+}
+
+} // namespace onlab

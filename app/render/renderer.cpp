@@ -1,0 +1,153 @@
+// Forward rendering of the sphere grid.
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "cli/errors.h"
+#include "lut/sin_tan_lut.h"
+
+namespace onlab {
+
+namespace {
+
+void check_size(int width, int height)
+{
+    GLint max_rb = 0, max_tex = 0, dims[2] = {0, 0};
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_tex);
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+    const int limit = std::min({max_rb, max_tex, dims[0], dims[1]});
+    if (width < 1 || height < 1 || width > limit || height > limit)
+        throw UsageError("--size " + std::to_string(width) + "x" + std::to_string(height) +
+                         ": each side must be 1 to " + std::to_string(limit) +
+                         " (this GL's largest framebuffer)");
+}
+
+std::string join(const std::vector<double>& v)
+{
+    std::ostringstream s;
+    for (size_t i = 0; i < v.size(); ++i)
+        s << (i ? "," : "") << v[i];
+    return s.str();
+}
+
+} // namespace
+
+Renderer::Renderer(const ShaderLibrary& library, int width, int height)
+    : width_(width), height_(height), program_(library, "sphere.vert", "sphere.frag")
+{
+    check_size(width, height);
+    msaa_color_ = gl::make_renderbuffer();
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_.get());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA32F, width, height);
+    msaa_fbo_ = gl::make_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              msaa_color_.get());
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("the multisampled RGBA32F framebuffer is incomplete");
+
+    resolve_color_ = gl::make_renderbuffer();
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_.get());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+    resolve_fbo_ = gl::make_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              resolve_color_.get());
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("the RGBA32F resolve framebuffer is incomplete");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl::check_error("creating the framebuffers");
+}
+
+Image Renderer::render(const GridScene& scene, RenderInfo* info)
+{
+    const bool need_onlab_lut =
+        std::any_of(scene.rows.begin(), scene.rows.end(), [](auto& m) { return m.uses_onlab_lut(); });
+    const bool need_chapter_lut = std::any_of(scene.rows.begin(), scene.rows.end(),
+                                              [](auto& m) { return m.uses_chapter_lut(); });
+    if (need_onlab_lut && onlab_lut_size_ != scene.lut_size) {
+        onlab_lut_ = upload_lut_texture(make_onlab_lut(scene.lut_size));
+        onlab_lut_size_ = scene.lut_size;
+    }
+    if (need_chapter_lut && !chapter_lut_)
+        chapter_lut_ = upload_lut_texture(make_chapter_lut());
+
+    const std::vector<SpherePlacement> spheres = layout_grid(
+        static_cast<int>(scene.rows.size()), static_cast<int>(scene.sigmas.size()), width_, height_);
+    const int segments = sphere_segments_for_radius(spheres.front().radius_px);
+    auto& mesh = meshes_[segments];
+    if (!mesh)
+        mesh = std::make_unique<SphereMesh>(segments);
+
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
+    glViewport(0, 0, width_, height_);
+    glClearColor(kBackground, kBackground, kBackground, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE); // a convex sphere needs no depth buffer: culling hides its back
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+
+    const glm::dvec3 light = grid_light_direction(scene);
+    glUseProgram(program_.get());
+    glUniform2f(program_.uniform("u_viewport_px"), float(width_), float(height_));
+    glUniform3f(program_.uniform("u_light_dir"), float(light.x), float(light.y), float(light.z));
+    glUniform3f(program_.uniform("u_view_dir"), 0.0f, 0.0f, 1.0f);
+    glUniform3f(program_.uniform("u_rho"), float(scene.rho), float(scene.rho), float(scene.rho));
+    glUniform1f(program_.uniform("u_irradiance"), float(M_PI));
+    glUniform1i(program_.uniform("u_sin_tan_lut"), 0);
+    glUniform1i(program_.uniform("u_chapter_lut"), 1);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, need_onlab_lut ? onlab_lut_.get() : 0);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, need_chapter_lut ? chapter_lut_.get() : 0);
+
+    for (const SpherePlacement& s : spheres) {
+        const Model& model = scene.rows[s.row];
+        glUniform1i(program_.uniform("u_model"), static_cast<int>(model.id));
+        glUniform1i(program_.uniform("u_use_lut"), model.lut ? 1 : 0);
+        glUniform1f(program_.uniform("u_sigma"), float(scene.sigmas[s.column]));
+        glUniform2f(program_.uniform("u_center_px"), float(s.center_px.x), float(s.center_px.y));
+        glUniform1f(program_.uniform("u_radius_px"), float(s.radius_px));
+        mesh->draw();
+    }
+
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.get());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
+    std::vector<float> rgba(static_cast<size_t>(width_) * height_ * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl::check_error("rendering the sphere grid");
+
+    Image image;
+    image.width = width_;
+    image.height = height_;
+    image.rgb.resize(static_cast<size_t>(width_) * height_ * 3);
+    for (int y = 0; y < height_; ++y) { // GL's rows run bottom-up
+        const float* src = &rgba[static_cast<size_t>(height_ - 1 - y) * width_ * 4];
+        float* dst = &image.rgb[static_cast<size_t>(y) * width_ * 3];
+        for (int x = 0; x < width_; ++x)
+            for (int c = 0; c < 3; ++c)
+                dst[3 * x + c] = src[4 * x + c];
+    }
+    if (info) {
+        info->models = join_names(scene.rows);
+        info->sigmas = join(scene.sigmas);
+        std::ostringstream light_text;
+        light_text << "theta=" << scene.light_theta_deg << "deg phi=" << scene.light_phi_deg
+                   << "deg from the view axis";
+        info->light = light_text.str();
+        info->renderer = gl::renderer_string();
+        info->sphere_segments = segments;
+    }
+    return image;
+}
+
+} // namespace onlab

@@ -1,0 +1,41 @@
+// One entry point for every model, chosen at run time by uniforms: the chapter's design of one
+// program whose model and lookup-texture switch are uniforms. Clamps every model at 0.
+#include "oren_nayar.glsl"
+#include "chapter.glsl"
+
+// Shared with app/brdf/models.h (enum class ModelId).
+const int MODEL_LAMBERT = 0;
+const int MODEL_ON_FULL = 1;
+const int MODEL_ON_FULL_L1 = 2;
+const int MODEL_ON_SIMPLE = 3;
+const int MODEL_ON_SIMPLE_057 = 4;
+const int MODEL_CHAPTER_FULL = 5;
+const int MODEL_CHAPTER_SIMPLE = 6;
+
+uniform sampler2D u_sin_tan_lut; // onlab's table; bound only when a +lut model is drawn
+uniform sampler2D u_chapter_lut; // the chapter's table; likewise
+
+vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
+{
+    vec3 f;
+    switch (model) {
+    case MODEL_LAMBERT: f = lambert(n, l, rho); break;
+    case MODEL_ON_FULL: f = on_full(n, l, v, sigma, rho); break;
+    case MODEL_ON_FULL_L1: f = on_full_l1(n, l, v, sigma, rho); break;
+    case MODEL_ON_SIMPLE:
+        f = use_lut ? on_simple_lut(n, l, v, sigma, rho, 0.33, u_sin_tan_lut)
+                    : on_simple(n, l, v, sigma, rho, 0.33);
+        break;
+    case MODEL_ON_SIMPLE_057:
+        f = use_lut ? on_simple_lut(n, l, v, sigma, rho, 0.57, u_sin_tan_lut)
+                    : on_simple(n, l, v, sigma, rho, 0.57);
+        break;
+    case MODEL_CHAPTER_FULL: f = chapter_full(n, l, v, sigma, rho); break;
+    case MODEL_CHAPTER_SIMPLE:
+        f = chapter_simple_switch(n, l, v, sigma, rho, use_lut, u_chapter_lut);
+        break;
+    default: f = vec3(1.0, 0.0, 1.0); // an unknown id shows as magenta, never silently
+    }
+    // Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
+    return max(f, vec3(0.0));
+}

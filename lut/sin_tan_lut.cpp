@@ -1,0 +1,78 @@
+// Builds the sin*tan lookup tables.
+#include "lut/sin_tan_lut.h"
+
+#include <cmath>
+
+#include "brdf/oren_nayar.h"
+
+namespace onlab {
+
+SinTanLut make_onlab_lut(int size)
+{
+    SinTanLut lut;
+    lut.size = size;
+    lut.texels.resize(static_cast<size_t>(size) * size);
+    const double step = 1.0 / (size - 1);
+    const double corner_floor = 0.5 * step; // keeps the singular corner finite
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const double cos_r = x * step;
+            const double cos_i = y * step;
+            const double cos_b = std::max({cos_r, cos_i, corner_floor});
+            const double cos_a = std::min(cos_r, cos_i);
+            const double value = brdf::safe_sqrt(1.0 - cos_a * cos_a) *
+                                 brdf::safe_sqrt(1.0 - cos_b * cos_b) / cos_b;
+            lut.texels[static_cast<size_t>(y) * size + x] = static_cast<float>(value);
+        }
+    }
+    lut.description = "onlab sin(alpha)tan(beta), [0,1]^2, texel k at k/" +
+                      std::to_string(size - 1) + ", " + std::to_string(size) + "^2 R32F";
+    return lut;
+}
+
+SinTanLut make_chapter_lut(int size)
+{
+    SinTanLut lut;
+    lut.size = size;
+    lut.texels.resize(static_cast<size_t>(size) * size);
+    const unsigned LOOKUP_DIMENSION = static_cast<unsigned>(size);
+    float* fLookup = lut.texels.data();
+    // The chapter's loop, as printed (its comments are its own).
+    for (unsigned x = 0; x < LOOKUP_DIMENSION; ++x) {
+        for (unsigned y = 0; y < LOOKUP_DIMENSION; ++y) {
+            // This following fragment is a direct conversion of
+            // the code that appears in the HLSL shader
+            float VdotN = static_cast<float>(x) / static_cast<float>(LOOKUP_DIMENSION);
+            float LdotN = static_cast<float>(y) / static_cast<float>(LOOKUP_DIMENSION);
+            // Convert the 0.0..1.0 ranges to be -1.0..+1.0
+            VdotN *= 2.0f;
+            VdotN -= 1.0f;
+            LdotN *= 2.0f;
+            LdotN -= 1.0f;
+            float alpha = std::max(acosf(VdotN), acosf(LdotN));
+            float beta = std::min(acosf(VdotN), acosf(LdotN));
+            fLookup[x + y * LOOKUP_DIMENSION] = sinf(alpha) * tanf(beta);
+        }
+    }
+    lut.description = "chapter sin(alpha)tan(beta), [-1,1), texel x at 2x/" +
+                      std::to_string(size) + "-1, " + std::to_string(size) + "^2 R32F";
+    return lut;
+}
+
+gl::Object upload_lut_texture(const SinTanLut& lut)
+{
+    gl::Object texture = gl::make_texture();
+    glBindTexture(GL_TEXTURE_2D, texture.get());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, lut.size, lut.size, 0, GL_RED, GL_FLOAT,
+                 lut.texels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    gl::check_error("uploading the sin*tan lookup texture");
+    return texture;
+}
+
+} // namespace onlab

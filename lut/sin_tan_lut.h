@@ -1,0 +1,35 @@
+// The sin(alpha)*tan(beta) lookup tables of the simplified model's LUT mode: onlab's own and the
+// chapter's, and their upload as R32F textures. Sampled by glsl/brdf/oren_nayar.glsl
+// (on_simple_lut) and glsl/brdf/chapter.glsl (chapter_simple_switch).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/gl.h"
+
+namespace onlab {
+
+struct SinTanLut {
+    int size = 0;
+    std::vector<float> texels; // size*size, row y = cos_i (N.L) axis, column x = cos_r (N.V) axis
+    std::string description;   // for image metadata
+};
+
+// onlab's table: the visible domain [0, 1]^2 of (cos_r, cos_i), texel k holding the value at
+// cos = k / (size - 1), so both ends of the domain fall on texel centres and nothing outside
+// is ever interpolated (sampled at (cos * (size - 1) + 0.5) / size, clamped to the edge).
+// The corner cos_r = cos_i = 0 is singular (tan(pi/2)); cos(beta) is floored at half a texel
+// step there, which keeps it finite; callers multiply it by cos_i, which is 0 at that corner.
+SinTanLut make_onlab_lut(int size);
+
+// CreateSinTanLookupTexture of the chapter, reproduced: 512^2 by default, texel x holding
+// VdotN = 2x/512 - 1 (so [-1, 1) with no texel at +1), computed in float with acosf/sinf/tanf.
+// Sampled at (VdotN + 1)/2, which is half a texel off the values' positions.
+SinTanLut make_chapter_lut(int size = 512);
+
+// A GL_R32F texture, GL_LINEAR, GL_CLAMP_TO_EDGE (D3D10's default sampler state, which the
+// chapter's DefaultSampler is taken to be).
+gl::Object upload_lut_texture(const SinTanLut& lut);
+
+} // namespace onlab
