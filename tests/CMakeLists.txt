@@ -1,5 +1,22 @@
 add_executable(onlab_tests
   test_main.cpp
+  support.cpp
+  test_reference.cpp
+  test_shader_source.cpp
+  test_headless.cpp
+  test_glsl_vs_reference.cpp
+  test_render.cpp
+  test_cli.cpp
 )
 target_link_libraries(onlab_tests PRIVATE onlab_core doctest::doctest)
-add_test(NAME onlab_tests COMMAND onlab_tests)
+target_compile_definitions(onlab_tests PRIVATE
+  ONLAB_EXE="$<TARGET_FILE:onlab>"
+  ONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ONLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  ONLAB_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
+add_dependencies(onlab_tests onlab)
+
+# One CTest test per doctest test suite, so that ctest -j runs them side by side and reports each.
+foreach(suite reference shader_source headless glsl_vs_reference render cli)
+  add_test(NAME ${suite} COMMAND onlab_tests --test-suite=${suite})
+endforeach()

@@ -16,6 +16,17 @@ namespace {
 
 constexpr int kMaxIncludeDepth = 16;
 
+// Each file's lines are numbered from id * kLineStride in #line directives, and the id is also
+// given as the source-string number. Mesa 22 keeps the source number in syntax errors but drops
+// it (reports 0) in semantic ones, while the line survives both; so the line alone identifies the
+// file. Files are limited to kLineStride - 1 lines.
+constexpr size_t kLineStride = 100000;
+
+std::string line_directive(size_t line, size_t id)
+{
+    return "#line " + std::to_string(id * kLineStride + line) + " " + std::to_string(id) + "\n";
+}
+
 std::string display_path(const std::string& relative) { return "glsl/" + relative; }
 
 std::vector<std::string> read_lines(const fs::path& path)
@@ -93,9 +104,12 @@ struct Expander {
             out.files.push_back(child);
             out.lines.push_back(std::move(child_lines));
             const int child_id = static_cast<int>(out.files.size()) - 1;
-            out.text += "#line 1 " + std::to_string(child_id) + "\n";
+            if (out.lines.back().size() >= kLineStride)
+                throw UsageError(display_path(child) + ": longer than " +
+                                 std::to_string(kLineStride - 1) + " lines");
+            out.text += line_directive(1, child_id);
             expand(child, child_id, 0, depth + 1);
-            out.text += "#line " + std::to_string(i + 2) + " " + std::to_string(id) + "\n";
+            out.text += line_directive(i + 2, id);
         }
     }
 };
@@ -123,15 +137,16 @@ ExpandedSource ShaderLibrary::load(const std::string& relative_path,
     out.text = out.lines[0][0] + "\n";
     for (const std::string& d : defines)
         out.text += "#define " + d + "\n";
-    out.text += "#line 2 0\n";
+    out.text += line_directive(2, 0);
     Expander{root_, out}.expand(relative_path, 0, 1, 0);
     return out;
 }
 
 std::string ExpandedSource::translate_log(const std::string& driver_log) const
 {
-    // Mesa writes "SOURCE:LINE(COLUMN): error: ..."; others write "SOURCE:LINE: ...".
-    static const std::regex mesa_re(R"(^\s*(\d+):(\d+)(\(\d+\))?: (.*)$)");
+    // Mesa writes "SOURCE:LINE(COLUMN): error: ..."; others "SOURCE:LINE: ..." or
+    // "SOURCE(LINE) : ..." (NVIDIA).
+    static const std::regex mesa_re(R"(^\s*(\d+)(?::(\d+)(?:\(\d+\))?|\((\d+)\)) ?: (.*)$)");
     std::istringstream in(driver_log);
     std::string result;
     for (std::string line; std::getline(in, line);) {
@@ -142,8 +157,9 @@ std::string ExpandedSource::translate_log(const std::string& driver_log) const
             result += line + '\n';
             continue;
         }
-        const size_t id = std::stoul(m[1].str());
-        const size_t number = std::stoul(m[2].str());
+        const size_t encoded = std::stoul(m[2].matched ? m[2].str() : m[3].str());
+        const size_t id = encoded >= kLineStride ? encoded / kLineStride : std::stoul(m[1].str());
+        const size_t number = encoded % kLineStride;
         if (id >= files.size()) {
             result += line + '\n';
             continue;

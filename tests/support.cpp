@@ -1,0 +1,82 @@
+// Test helpers.
+#include "support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace onlab::test {
+
+namespace {
+
+std::string quote(const std::string& s)
+{
+    std::string q = "'";
+    for (char c : s)
+        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+} // namespace
+
+RunResult run_onlab(const std::vector<std::string>& args, const std::string& input,
+                    const std::vector<std::string>& env)
+{
+    static int counter = 0;
+    const TempDir dir("run" + std::to_string(getpid()) + "_" + std::to_string(counter++));
+    {
+        std::ofstream(dir / "stdin") << input;
+    }
+    std::string cmd = "cd " + quote(dir.path().string()) + " && env";
+    for (const std::string& e : env)
+        cmd += " " + quote(e);
+    cmd += " " + quote(ONLAB_EXE);
+    for (const std::string& a : args)
+        cmd += " " + quote(a);
+    cmd += " <stdin >stdout 2>stderr";
+    const int status = std::system(cmd.c_str());
+    RunResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = read_file(dir / "stdout");
+    r.err = read_file(dir / "stderr");
+    return r;
+}
+
+TempDir::TempDir(const std::string& name) : path_(fs::path(ONLAB_TEST_TMP) / name)
+{
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+}
+
+TempDir::~TempDir()
+{
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+}
+
+fs::path source_dir() { return ONLAB_SOURCE_DIR; }
+fs::path glsl_dir() { return source_dir() / "glsl"; }
+
+std::string read_file(const fs::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text)
+{
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(line);
+    return lines;
+}
+
+} // namespace onlab::test

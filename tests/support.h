@@ -1,0 +1,36 @@
+// Test helpers: run the onlab executable, temporary directories, the source tree's paths.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace onlab::test {
+
+struct RunResult {
+    int exit_code;
+    std::string out, err;
+};
+
+// Runs build/onlab with the arguments (each shell-quoted) and `input` on stdin.
+RunResult run_onlab(const std::vector<std::string>& args, const std::string& input = "",
+                    const std::vector<std::string>& env = {});
+
+// A fresh empty directory under the build tree, removed with its contents at scope exit.
+class TempDir {
+  public:
+    explicit TempDir(const std::string& name);
+    ~TempDir();
+    const std::filesystem::path& path() const { return path_; }
+    std::filesystem::path operator/(const std::string& leaf) const { return path_ / leaf; }
+
+  private:
+    std::filesystem::path path_;
+};
+
+std::filesystem::path source_dir(); // the repository root
+std::filesystem::path glsl_dir();   // <root>/glsl
+std::string read_file(const std::filesystem::path& path);
+std::vector<std::string> lines_of(const std::string& text);
+
+} // namespace onlab::test
