@@ -13,17 +13,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(GLEW REQUIRED)
 find_package(glm REQUIRED)
-find_package(OpenImageIO REQUIRED)
-# Debian 12's OpenImageIO config names /usr/include/opencv4 even without libopencv-dev; keep only
-# the include directories that exist.
-get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-set(_oiio_existing)
-foreach(_dir IN LISTS _oiio_inc)
-  if(EXISTS "${_dir}")
-    list(APPEND _oiio_existing "${_dir}")
-  endif()
-endforeach()
-set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
+# OpenImageIO through pkg-config: Debian 12's CMake config insists that every OIIO command-line
+# tool (openimageio-tools, which pulls in Qt) and /usr/include/opencv4 exist.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(CLI11 REQUIRED)
 find_package(doctest REQUIRED)
 
@@ -54,7 +46,7 @@ target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
 # does not load (glClear, glReadPixels, ...) then bind to Mesa's shared glapi, which is the
 # dispatch both OSMesa and Mesa's GLX/EGL drivers make current. See platform/glew_routing.cpp.
 target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
-  OpenImageIO::OpenImageIO CLI11::CLI11 ${CMAKE_DL_LIBS})
+  PkgConfig::OIIO CLI11::CLI11 ${CMAKE_DL_LIBS})
 
 add_executable(onlab app/main.cpp)
 target_link_libraries(onlab PRIVATE onlab_core)

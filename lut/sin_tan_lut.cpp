@@ -13,11 +13,13 @@ SinTanLut make_onlab_lut(int size)
     lut.size = size;
     lut.texels.resize(static_cast<size_t>(size) * size);
     const double step = 1.0 / (size - 1);
-    const double corner_floor = 0.5 * step; // keeps the singular corner finite
+    // cos at the texel next to the corner, halved: keeps the singular corner finite.
+    const double corner_floor = 0.5 * (1.0 - (1.0 - step) * (1.0 - step));
     for (int y = 0; y < size; ++y) {
         for (int x = 0; x < size; ++x) {
-            const double cos_r = x * step;
-            const double cos_i = y * step;
+            const double u_r = x * step, u_i = y * step; // u = sqrt(1 - cos)
+            const double cos_r = 1.0 - u_r * u_r;
+            const double cos_i = 1.0 - u_i * u_i;
             const double cos_b = std::max({cos_r, cos_i, corner_floor});
             const double cos_a = std::min(cos_r, cos_i);
             const double value = brdf::safe_sqrt(1.0 - cos_a * cos_a) *
@@ -25,7 +27,7 @@ SinTanLut make_onlab_lut(int size)
             lut.texels[static_cast<size_t>(y) * size + x] = static_cast<float>(value);
         }
     }
-    lut.description = "onlab sin(alpha)tan(beta), [0,1]^2, texel k at k/" +
+    lut.description = "onlab sin(alpha)tan(beta), u = sqrt(1 - cos) in [0,1]^2, texel k at u = k/" +
                       std::to_string(size - 1) + ", " + std::to_string(size) + "^2 R32F";
     return lut;
 }

@@ -47,10 +47,6 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
     glUniform1i(program_.uniform("u_view_rho"), 1);
     glUniform1i(program_.uniform("u_sin_tan_lut"), 2);
     glUniform1i(program_.uniform("u_chapter_lut"), 3);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, onlab_lut_.get());
-    glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_2D, chapter_lut_.get());
     glBindVertexArray(vao_.get());
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
@@ -68,14 +64,17 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
             a[0] = float(p.l.x), a[1] = float(p.l.y), a[2] = float(p.l.z), a[3] = float(p.sigma);
             b[0] = float(p.v.x), b[1] = float(p.v.y), b[2] = float(p.v.z), b[3] = float(p.rho);
         }
-        // Created before the inputs are bound: creating binds to the active unit.
         const gl::Object target = float_texture(width, height, std::vector<float>(4 * texels));
         const gl::Object in_a = float_texture(width, height, light_sigma);
         const gl::Object in_b = float_texture(width, height, view_rho);
+        // Every unit is bound after every texture is created: creating one binds it to the
+        // active unit, which would replace whatever that unit held.
+        const GLuint units[] = {in_a.get(), in_b.get(), onlab_lut_.get(), chapter_lut_.get()};
+        for (int u = 0; u < 4; ++u) {
+            glActiveTexture(GL_TEXTURE0 + u);
+            glBindTexture(GL_TEXTURE_2D, units[u]);
+        }
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, in_a.get());
-        glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D, in_b.get());
 
         const gl::Object fbo = gl::make_framebuffer();
         glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());

@@ -110,9 +110,9 @@ vec3 on_simple(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, float a_constant)
     return rho / PI * (g.cos_i * a + b * max(g.s, 0.0) * (g.cos_i / cos_b));
 }
 
-// The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.cpp):
-// [0, 1]^2 in (cos_r, cos_i), texel k holding cos = k / (size - 1), so both ends sit on texel
-// centres; the singular corner is finite there.
+// The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.h): indexed
+// by u = sqrt(1 - cos) of (cos_r, cos_i), texel k holding u = k / (size - 1), so both ends sit on
+// texel centres; the singular corner is finite there.
 vec3 on_simple_lut(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, float a_constant,
                    sampler2D sin_tan_lut)
 {
@@ -122,7 +122,8 @@ vec3 on_simple_lut(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, float a_consta
     float a = 1.0 - 0.5 * sigma2_ratio(sigma, a_constant);
     float b = 0.45 * sigma2_ratio(sigma, 0.09);
     float size = float(textureSize(sin_tan_lut, 0).x);
-    vec2 tc = (vec2(g.cos_r, g.cos_i) * (size - 1.0) + 0.5) / size;
+    vec2 u = sqrt(1.0 - vec2(g.cos_r, g.cos_i)); // cos is clamped to [0, 1]
+    vec2 tc = (u * (size - 1.0) + 0.5) / size;
     float c = texture(sin_tan_lut, tc).r;
     return rho / PI * g.cos_i * (a + b * max(g.cos_phi, 0.0) * c);
 }
