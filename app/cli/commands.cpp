@@ -72,6 +72,9 @@ int run_render(const RenderArgs& a)
     const Image image = renderer.render(scene, &info);
     std::ostringstream rho;
     rho << scene.rho;
+    std::string luts;
+    for (const std::string& lut : info.luts)
+        luts += (luts.empty() ? "" : " + ") + lut;
     write_image(image, out,
                 {{"models", info.models},
                  {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
@@ -79,7 +82,8 @@ int run_render(const RenderArgs& a)
                  {"rho", rho.str()},
                  {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
                  {"renderer", context.description()},
-                 {"sphere_segments", std::to_string(info.sphere_segments)}});
+                 {"sphere_segments", std::to_string(info.sphere_segments)},
+                 {"luts", luts.empty() ? "none" : luts}});
     std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", out.string().c_str(), size.width,
                  size.height, info.renderer.c_str());
     return 0;
@@ -156,6 +160,8 @@ int run_cli(int argc, char** argv)
     CLI::App app{"onlab: a laboratory for the Oren-Nayar rough-diffuse reflectance model"};
     app.set_version_flag("--version", std::string("onlab ") + ONLAB_VERSION);
     app.require_subcommand(1);
+    // A later --size (say) overrides an earlier one, as in most tools: scripts append overrides.
+    app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     const std::string model_help = "comma-separated models: " + join_names(all_models());
 
     RenderArgs r;

@@ -55,8 +55,12 @@ Size parse_size(const std::string& option, const std::string& text)
     const std::vector<std::string> parts = split(text, 'x');
     if (parts.size() != 2)
         bad(option, text, "expected WIDTHxHEIGHT, for example 1280x720");
-    const int limit = 1 << 20;
-    return {parse_positive_int(option, parts[0], limit), parse_positive_int(option, parts[1], limit)};
+    double w = 0, h = 0;
+    const double limit = 1 << 20;
+    if (!parse_finite(parts[0], w) || !parse_finite(parts[1], h) || w != std::floor(w) ||
+        h != std::floor(h) || w < 1 || h < 1 || w > limit || h > limit)
+        bad(option, text, "width and height must be whole numbers from 1 up");
+    return {static_cast<int>(w), static_cast<int>(h)};
 }
 
 std::vector<double> parse_sigmas(const std::string& option, const std::string& text)

@@ -52,6 +52,8 @@ void add_metadata(OIIO::ImageSpec& spec, const Metadata& metadata)
     }
     spec.attribute("ImageDescription", description);
     spec.attribute("Software", "onlab " ONLAB_VERSION);
+    // The same command must write the same bytes: OpenEXR output otherwise stamps the time.
+    spec.attribute("DateTime", "");
 }
 
 } // namespace

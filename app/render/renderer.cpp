@@ -68,12 +68,18 @@ Image Renderer::render(const GridScene& scene, RenderInfo* info)
         std::any_of(scene.rows.begin(), scene.rows.end(), [](auto& m) { return m.uses_onlab_lut(); });
     const bool need_chapter_lut = std::any_of(scene.rows.begin(), scene.rows.end(),
                                               [](auto& m) { return m.uses_chapter_lut(); });
+    // Tables are built only for the rows that use them, and kept for the next frame.
     if (need_onlab_lut && onlab_lut_size_ != scene.lut_size) {
-        onlab_lut_ = upload_lut_texture(make_onlab_lut(scene.lut_size));
+        const SinTanLut lut = make_onlab_lut(scene.lut_size);
+        onlab_lut_ = upload_lut_texture(lut);
         onlab_lut_size_ = scene.lut_size;
+        onlab_lut_description_ = lut.description;
     }
-    if (need_chapter_lut && !chapter_lut_)
-        chapter_lut_ = upload_lut_texture(make_chapter_lut());
+    if (need_chapter_lut && !chapter_lut_) {
+        const SinTanLut lut = make_chapter_lut();
+        chapter_lut_ = upload_lut_texture(lut);
+        chapter_lut_description_ = lut.description;
+    }
 
     const std::vector<SpherePlacement> spheres = layout_grid(
         static_cast<int>(scene.rows.size()), static_cast<int>(scene.sigmas.size()), width_, height_);
@@ -146,6 +152,11 @@ Image Renderer::render(const GridScene& scene, RenderInfo* info)
         info->light = light_text.str();
         info->renderer = gl::renderer_string();
         info->sphere_segments = segments;
+        info->luts.clear();
+        if (need_onlab_lut)
+            info->luts.push_back(onlab_lut_description_);
+        if (need_chapter_lut)
+            info->luts.push_back(chapter_lut_description_);
     }
     return image;
 }

@@ -24,6 +24,7 @@ struct Image {
 struct RenderInfo {
     std::string models, sigmas, light, renderer;
     int sphere_segments = 0;
+    std::vector<std::string> luts; // the lookup textures in use: none unless a +lut row is drawn
 };
 
 class Renderer {
@@ -43,6 +44,7 @@ class Renderer {
     std::map<int, std::unique_ptr<SphereMesh>> meshes_; // by segment count
     gl::Object onlab_lut_, chapter_lut_;
     int onlab_lut_size_ = 0;
+    std::string onlab_lut_description_, chapter_lut_description_;
 };
 
 } // namespace onlab
