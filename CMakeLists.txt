@@ -24,6 +24,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # Everything but main(): the tests link the same code the executable runs.
 add_library(onlab_core STATIC
   app/brdf/models.cpp
+  app/brdf/sampling.cpp
   app/cli/commands.cpp
   app/cli/csv.cpp
   app/cli/options.cpp

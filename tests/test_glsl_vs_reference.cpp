@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "brdf/models.h"
+#include "brdf/sampling.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
 #include "support.h"
@@ -15,36 +16,6 @@
 using namespace onlab;
 
 namespace {
-
-struct Angles {
-    double theta_i, theta_r, phi, sigma, rho;
-};
-
-std::vector<double> theta_samples()
-{
-    std::vector<double> t;
-    for (int d = 0; d <= 90; d += 5)
-        t.push_back(d * M_PI / 180);
-    for (double near : {1e-6, 1e-3, 0.02}) // near the normal
-        t.push_back(near);
-    for (double deg : {88.0, 89.0, 89.9, 89.99}) // near grazing
-        t.push_back(deg * M_PI / 180);
-    return t;
-}
-
-std::vector<Angles> dense_grid()
-{
-    const std::vector<double> thetas = theta_samples();
-    const double sigmas[] = {0.0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.2, M_PI / 2};
-    std::vector<Angles> grid;
-    for (double ti : thetas)
-        for (double tr : thetas)
-            for (int p = 0; p <= 24; ++p)
-                for (double s : sigmas)
-                    for (double rho : {1.0, 0.5})
-                        grid.push_back({ti, tr, p * M_PI / 12, s, rho});
-    return grid;
-}
 
 struct Worst {
     double error = 0;
@@ -67,14 +38,6 @@ struct Worst {
 Model own_reference(Model m) { return {m.id, false}; }
 
 
-
-// Directions at most this far from the normal are "away from grazing".
-constexpr double kGrazingDeg = 80.0;
-
-bool near_grazing(const Angles& a)
-{
-    return std::max(a.theta_i, a.theta_r) > kGrazingDeg * M_PI / 180 + 1e-9;
-}
 
 // Per model: [0] away from grazing, [1] near grazing (either direction beyond kGrazingDeg).
 std::vector<std::array<Worst, 2>> measure(const std::vector<Model>& models,
@@ -133,7 +96,7 @@ TEST_SUITE("glsl_vs_reference")
 {
     TEST_CASE("every model's GLSL matches its double reference over the dense grid")
     {
-        const std::vector<Angles> grid = dense_grid();
+        const std::vector<Angles> grid = dense_angle_grid();
         const auto worst = measure(all_models(), grid);
         for (size_t m = 0; m < all_models().size(); ++m) {
             const Model& model = all_models()[m];
@@ -156,7 +119,7 @@ TEST_SUITE("glsl_vs_reference")
 
     TEST_CASE("the C++ float path is finite, non-negative and close to the double reference")
     {
-        const std::vector<Angles> grid = dense_grid();
+        const std::vector<Angles> grid = dense_angle_grid();
         for (const Model& model : all_models()) {
             if (model.lut || is_chapter_port(model))
                 continue;

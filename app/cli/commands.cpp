@@ -1,6 +1,7 @@
 // Subcommands: argument parsing with CLI11, then the work.
 #include "cli/commands.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "brdf/models.h"
+#include "brdf/sampling.h"
 #include "cli/csv.h"
 #include "cli/errors.h"
 #include "cli/options.h"
@@ -33,6 +35,10 @@ struct RenderArgs {
 
 struct EvalArgs {
     std::string backend = "cpu", models, glsl_dir, lut_size = "512";
+};
+
+struct CompareArgs {
+    std::string models, reference = "on-full", backend = "cpu", glsl_dir;
 };
 
 struct LutArgs {
@@ -137,6 +143,80 @@ int run_eval(const EvalArgs& a)
     return std::fflush(stdout) == 0 ? 0 : 1;
 }
 
+// Max and RMS of |model - reference| in pi Lr/(rho E0), over a region of the grid.
+struct ErrorStats {
+    double max = 0, sum_sq = 0;
+    size_t count = 0, non_finite = 0;
+    const Angles* worst = nullptr;
+    void add(double model, double reference, const Angles& at)
+    {
+        if (!std::isfinite(model)) {
+            ++non_finite;
+            return;
+        }
+        const double e = std::abs(model - reference) * M_PI / at.rho;
+        sum_sq += e * e;
+        ++count;
+        if (e >= max) {
+            max = e;
+            worst = &at;
+        }
+    }
+    double rms() const { return count ? std::sqrt(sum_sq / count) : 0.0; }
+};
+
+int run_compare(const CompareArgs& a)
+{
+    if (a.backend != "cpu" && a.backend != "gl")
+        throw UsageError("--backend '" + a.backend + "': expected cpu or gl");
+    const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
+    const Model reference = parse_model(a.reference);
+    const std::vector<Angles> grid = dense_angle_grid();
+    std::vector<EvalPoint> points;
+    for (const Angles& g : grid)
+        points.push_back({light_direction(g.theta_i), view_direction(g.theta_r, g.phi), g.sigma,
+                          g.rho});
+
+    std::vector<std::vector<double>> values(models.size(), std::vector<double>(grid.size()));
+    if (a.backend == "cpu") {
+        for (size_t m = 0; m < models.size(); ++m)
+            for (size_t k = 0; k < grid.size(); ++k)
+                values[m][k] = evaluate(models[m], {0, 0, 1}, points[k].l, points[k].v,
+                                        grid[k].sigma, grid[k].rho);
+    } else {
+        const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+        platform::HeadlessContext context;
+        const auto gl_values = GlEvaluator(library, models).evaluate(points);
+        for (size_t m = 0; m < models.size(); ++m)
+            values[m].assign(gl_values[m].begin(), gl_values[m].end());
+    }
+
+    std::printf("Error against `%s` (C++ double) of each model (%s backend), in pi Lr/(rho E0), "
+                "over %zu points: theta_i, theta_r in [0, 90] deg, phi in [0, 360] deg, "
+                "sigma in [0, pi/2], rho 1 and 0.5. \"Away\" is both theta <= %.0f deg.\n\n",
+                reference.name().c_str(), a.backend.c_str(), grid.size(), kGrazingDeg);
+    std::printf("| model | max | at (theta_i, theta_r, phi deg; sigma) | RMS | max away | RMS away "
+                "| non-finite |\n|---|---|---|---|---|---|---|\n");
+    for (size_t m = 0; m < models.size(); ++m) {
+        ErrorStats all, away;
+        for (size_t k = 0; k < grid.size(); ++k) {
+            const double ref = evaluate(reference, {0, 0, 1}, points[k].l, points[k].v,
+                                        grid[k].sigma, grid[k].rho);
+            all.add(values[m][k], ref, grid[k]);
+            if (!near_grazing(grid[k]))
+                away.add(values[m][k], ref, grid[k]);
+        }
+        char at[96] = "-";
+        if (all.worst)
+            std::snprintf(at, sizeof at, "%.2f, %.2f, %.0f; %.3g", all.worst->theta_i * 180 / M_PI,
+                          all.worst->theta_r * 180 / M_PI, all.worst->phi * 180 / M_PI,
+                          all.worst->sigma);
+        std::printf("| %s | %.3g | %s | %.3g | %.3g | %.3g | %zu |\n", models[m].name().c_str(),
+                    all.max, at, all.rms(), away.max, away.rms(), all.non_finite);
+    }
+    return 0;
+}
+
 int run_lut(const LutArgs& a)
 {
     const int size = parse_positive_int("--size", a.size, 8192);
@@ -192,6 +272,16 @@ int run_cli(int argc, char** argv)
         ->capture_default_str();
     eval->add_option("--glsl-dir", e.glsl_dir, "shader directory (default: beside the binary)");
 
+    CompareArgs c;
+    CLI::App* compare = app.add_subcommand(
+        "compare", "tabulate each model's error against a reference over a dense angle grid");
+    compare->add_option("--models", c.models, model_help + " (default: all)");
+    compare->add_option("--reference", c.reference, "the model compared against, in double")
+        ->capture_default_str();
+    compare->add_option("--backend", c.backend, "cpu (C++ double) or gl (the GLSL in OSMesa)")
+        ->capture_default_str();
+    compare->add_option("--glsl-dir", c.glsl_dir, "shader directory (default: beside the binary)");
+
     LutArgs l;
     CLI::App* lut = app.add_subcommand("lut", "write a sin*tan lookup table as EXR");
     lut->add_option("--out", l.out, "output .exr")->capture_default_str();
@@ -213,6 +303,8 @@ int run_cli(int argc, char** argv)
         return run_render(r);
     if (eval->parsed())
         return run_eval(e);
+    if (compare->parsed())
+        return run_compare(c);
     return run_lut(l);
 }
 
