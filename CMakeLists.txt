@@ -18,15 +18,18 @@ find_package(glm REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(CLI11 REQUIRED)
 find_package(doctest REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # Everything but main(): the tests link the same code the executable runs.
 add_library(onlab_core STATIC
+  app/brdf/extremes.cpp
   app/brdf/models.cpp
   app/brdf/sampling.cpp
   app/cli/commands.cpp
   app/cli/csv.cpp
+  app/cli/files.cpp
   app/cli/options.cpp
   app/platform/glew_routing.cpp
   app/platform/osmesa_context.cpp
@@ -37,6 +40,7 @@ add_library(onlab_core STATIC
   app/render/renderer.cpp
   app/render/shader_source.cpp
   app/render/sphere_mesh.cpp
+  app/render/stability.cpp
   lut/sin_tan_lut.cpp
 )
 target_include_directories(onlab_core PUBLIC app ${CMAKE_CURRENT_SOURCE_DIR})
@@ -47,7 +51,7 @@ target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
 # does not load (glClear, glReadPixels, ...) then bind to Mesa's shared glapi, which is the
 # dispatch both OSMesa and Mesa's GLX/EGL drivers make current. See platform/glew_routing.cpp.
 target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
-  PkgConfig::OIIO CLI11::CLI11 ${CMAKE_DL_LIBS})
+  PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 add_executable(onlab app/main.cpp)
 target_link_libraries(onlab PRIVATE onlab_core)

@@ -1,7 +1,9 @@
 // Builds the sin*tan lookup tables.
 #include "lut/sin_tan_lut.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "brdf/oren_nayar.h"
 
@@ -59,6 +61,26 @@ SinTanLut make_chapter_lut(int size)
     lut.description = "chapter sin(alpha)tan(beta), [-1,1), texel x at 2x/" +
                       std::to_string(size) + "-1, " + std::to_string(size) + "^2 R32F";
     return lut;
+}
+
+float LutSampler::operator()(float s, float t) const
+{
+    const int n = lut_.size;
+    const auto texel = [&](int x, int y) {
+        x = std::clamp(x, 0, n - 1);
+        y = std::clamp(y, 0, n - 1);
+        return lut_.texels[static_cast<size_t>(y) * n + x];
+    };
+    // GL 3.3 core, 8.14.2: i0 = floor(u - 1/2), alpha = frac(u - 1/2), u = s * size.
+    if (!(std::isfinite(s) && std::isfinite(t)))
+        return std::numeric_limits<float>::quiet_NaN();
+    // Clamping first keeps the index conversion defined; CLAMP_TO_EDGE gives the same texels.
+    const float x = std::clamp(s * n - 0.5f, -1.0f, float(n)), y = std::clamp(t * n - 0.5f, -1.0f, float(n));
+    const float x0 = std::floor(x), y0 = std::floor(y);
+    const float ax = x - x0, ay = y - y0;
+    const int i = static_cast<int>(x0), j = static_cast<int>(y0);
+    return (1 - ax) * (1 - ay) * texel(i, j) + ax * (1 - ay) * texel(i + 1, j) +
+           (1 - ax) * ay * texel(i, j + 1) + ax * ay * texel(i + 1, j + 1);
 }
 
 gl::Object upload_lut_texture(const SinTanLut& lut)

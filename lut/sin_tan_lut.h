@@ -30,6 +30,18 @@ SinTanLut make_onlab_lut(int size);
 // Sampled at (VdotN + 1)/2, which is half a texel off the values' positions.
 SinTanLut make_chapter_lut(int size = 512);
 
+// What GL_LINEAR with GL_CLAMP_TO_EDGE returns at texture coordinates (s, t), in float: the
+// C++ float path's stand-in for texture(lut, vec2(s, t)).r.
+class LutSampler {
+  public:
+    explicit LutSampler(const SinTanLut& lut) : lut_(lut) {}
+    int size() const { return lut_.size; }
+    float operator()(float s, float t) const;
+
+  private:
+    const SinTanLut& lut_;
+};
+
 // A GL_R32F texture, GL_LINEAR, GL_CLAMP_TO_EDGE (D3D10's default sampler state, which the
 // chapter's DefaultSampler is taken to be).
 gl::Object upload_lut_texture(const SinTanLut& lut);

@@ -7,6 +7,7 @@ add_executable(onlab_tests
   test_glsl_vs_reference.cpp
   test_render.cpp
   test_cli.cpp
+  test_stability.cpp
 )
 target_link_libraries(onlab_tests PRIVATE onlab_core doctest::doctest)
 target_compile_definitions(onlab_tests PRIVATE
@@ -17,6 +18,6 @@ target_compile_definitions(onlab_tests PRIVATE
 add_dependencies(onlab_tests onlab)
 
 # One CTest test per doctest test suite, so that ctest -j runs them side by side and reports each.
-foreach(suite reference shader_source headless glsl_vs_reference render cli)
+foreach(suite reference shader_source headless glsl_vs_reference render cli stability)
   add_test(NAME ${suite} COMMAND onlab_tests --test-suite=${suite})
 endforeach()

@@ -5,6 +5,7 @@
 
 #include "brdf/oren_nayar.h"
 #include "cli/errors.h"
+#include "lut/sin_tan_lut.h"
 
 namespace onlab {
 
@@ -24,6 +25,10 @@ const char* base_name(ModelId id)
     return "?";
 }
 
+// Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
+// A NaN stays a NaN (std::max would pass it or not by argument order), as in the GLSL.
+template <typename T> T clamp_nonnegative(T f) { return f < T(0) ? T(0) : f; }
+
 template <typename T>
 T evaluate_t(Model m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf::Vec3<T>& v,
              T sigma, T rho)
@@ -39,8 +44,7 @@ T evaluate_t(Model m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf
     case ModelId::chapter_full: f = chapter_full(n, l, v, sigma, rho); break;
     case ModelId::chapter_simple: f = chapter_simple(n, l, v, sigma, rho); break;
     }
-    // Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
-    return std::max(f, T(0));
+    return clamp_nonnegative(f);
 }
 
 } // namespace
@@ -97,8 +101,16 @@ double evaluate(Model m, const glm::dvec3& n, const glm::dvec3& l, const glm::dv
 }
 
 float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
-               float rho)
+               float rho, const LutTables& luts)
 {
+    if (m.uses_onlab_lut() && luts.onlab) {
+        const float k = m.id == ModelId::on_simple ? 0.33f : 0.57f;
+        return clamp_nonnegative(
+            brdf::on_simple_lut(n, l, v, sigma, rho, k, LutSampler(*luts.onlab)));
+    }
+    if (m.uses_chapter_lut() && luts.chapter)
+        return clamp_nonnegative(
+            brdf::chapter_simple_lut(n, l, v, sigma, rho, LutSampler(*luts.chapter)));
     return evaluate_t<float>(m, n, l, v, sigma, rho);
 }
 

@@ -45,8 +45,18 @@ std::string join_names(const std::vector<Model>& models);
 // reference is the function its table approximates (the table's error shows in the GL backend).
 double evaluate(Model m, const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v,
                 double sigma, double rho);
+
+struct SinTanLut;
+// The lookup tables for the C++ float path of the +lut models.
+struct LutTables {
+    const SinTanLut* onlab = nullptr;
+    const SinTanLut* chapter = nullptr;
+};
+
+// The C++ float path, mirroring the GLSL: a +lut model samples its table from `luts` (bilinear,
+// clamped to the edge, as the GPU does) or, if that table is not given, is its reference function.
 float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
-               float rho);
+               float rho, const LutTables& luts = {});
 
 // Directions of eval's input convention: n = +z, l in the xz-plane, v at azimuth phi from it.
 glm::dvec3 light_direction(double theta_i);

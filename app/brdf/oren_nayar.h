@@ -135,13 +135,22 @@ T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho
     return rho / kPi<T> * (g.cos_i * a + b * std::max(g.s, T(0)) * (g.cos_i / cos_b));
 }
 
-// The value a sin*tan lookup texture stands for: sin(alpha) tan(beta) of the two cosines.
-// Unbounded as both cosines go to 0; callers multiply it by cos_i <= cos(beta).
-template <typename T> T sin_alpha_tan_beta(T cos_r, T cos_i)
+// The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.h) through
+// `lut`, a bilinear sampler of texture coordinates: lut(s, t) and lut.size(). Indexed by
+// u = sqrt(1 - cos) of (cos_r, cos_i), texel k holding u = k / (size - 1).
+template <typename T, typename Sampler>
+T on_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho,
+                T a_constant, const Sampler& lut)
 {
-    const T cos_b = std::max(cos_r, cos_i);
-    const T cos_a = std::min(cos_r, cos_i);
-    return safe_sqrt(T(1) - cos_a * cos_a) * safe_sqrt(T(1) - cos_b * cos_b) / cos_b;
+    const Geometry<T> g = on_geometry(n, l, v);
+    if (!(g.cos_i > T(0)))
+        return T(0);
+    const T a = T(1) - T(0.5) * sigma2_ratio(sigma, a_constant);
+    const T b = T(0.45) * sigma2_ratio(sigma, T(0.09));
+    const T size = T(lut.size());
+    const T u_r = std::sqrt(T(1) - g.cos_r), u_i = std::sqrt(T(1) - g.cos_i);
+    const T c = lut((u_r * (size - T(1)) + T(0.5)) / size, (u_i * (size - T(1)) + T(0.5)) / size);
+    return rho / kPi<T> * g.cos_i * (a + b * std::max(g.cos_phi, T(0)) * c);
 }
 
 // ---- The chapter's two HLSL shaders, ported literally (see docs/chapter-errata.md) ----------
@@ -170,7 +179,7 @@ T chapter_full(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T 
     return cDiffuse * std::max(T(0), glm::dot(n, l)) * (C1 + A + B);
 }
 
-// psOrenNayarSimple with UseLookUpTexture = false (the LUT branch is lut/sin_tan_lut.cpp).
+// psOrenNayarSimple with UseLookUpTexture = false.
 template <typename T>
 T chapter_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
 {
@@ -182,6 +191,28 @@ T chapter_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, 
     const T alpha = std::max(std::acos(glm::dot(v, n)), std::acos(glm::dot(l, n)));
     const T beta = std::min(std::acos(glm::dot(v, n)), std::acos(glm::dot(l, n)));
     const T C = std::sin(alpha) * std::tan(beta);
+    const T final_ = (A + B * std::max(T(0), gamma) * C);
+    return cDiffuse * std::max(T(0), glm::dot(n, l)) * final_;
+}
+
+} // namespace onlab::brdf
+
+namespace onlab::brdf {
+
+// psOrenNayarSimple with UseLookUpTexture = true: the chapter's table, sampled at
+// ((VdotN + 1)/2, (LdotN + 1)/2) through `texSinTanLookup` (see on_simple_lut).
+template <typename T, typename Sampler>
+T chapter_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T fRoughness, T rho,
+                     const Sampler& texSinTanLookup)
+{
+    const T cDiffuse = rho / kPi<T>;
+    const T gamma = glm::dot(v - n * glm::dot(v, n), l - n * glm::dot(l, n));
+    const T rough_sq = fRoughness * fRoughness;
+    const T A = T(1) - T(0.5) * (rough_sq / (rough_sq + T(0.57)));
+    const T B = T(0.45) * (rough_sq / (rough_sq + T(0.09)));
+    const T VdotN = glm::dot(v, n);
+    const T LdotN = glm::dot(l, n);
+    const T C = texSinTanLookup((VdotN + T(1)) / T(2), (LdotN + T(1)) / T(2));
     const T final_ = (A + B * std::max(T(0), gamma) * C);
     return cDiffuse * std::max(T(0), glm::dot(n, l)) * final_;
 }

@@ -1,12 +1,11 @@
 // Image output through OpenImageIO.
 #include "render/image_io.h"
 
-#include <unistd.h>
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "cli/errors.h"
+#include "cli/files.h"
 
 namespace fs = std::filesystem;
 namespace OIIO = OIIO_NAMESPACE;
@@ -26,21 +25,13 @@ std::string lower_extension(const fs::path& path)
 // Writes `buf` as `format` to a temporary sibling of `path`, then renames it into place.
 void write_atomically(const OIIO::ImageBuf& buf, const fs::path& path, OIIO::TypeDesc format)
 {
-    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    // The temporary keeps the extension: OpenImageIO picks the format from it.
-    const fs::path tmp =
-        dir / ("." + path.stem().string() + ".tmp" + std::to_string(getpid()) + path.extension().string());
+    const fs::path tmp = temporary_sibling(path);
     if (!buf.write(tmp.string(), format)) {
         std::error_code ec;
         fs::remove(tmp, ec);
         throw UsageError("cannot write '" + path.string() + "': " + buf.geterror());
     }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw UsageError("cannot write '" + path.string() + "': " + ec.message());
-    }
+    commit_temporary(tmp, path);
 }
 
 void add_metadata(OIIO::ImageSpec& spec, const Metadata& metadata)
@@ -63,15 +54,7 @@ void check_writable(const fs::path& path)
     const std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr")
         throw UsageError("--out '" + path.string() + "': the extension must be .png or .exr");
-    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    if (!fs::is_directory(dir))
-        throw UsageError("cannot write '" + path.string() + "': directory '" + dir.string() +
-                         "' does not exist");
-    if (access(dir.c_str(), W_OK) != 0)
-        throw UsageError("cannot write '" + path.string() + "': directory '" + dir.string() +
-                         "' is not writable");
-    if (fs::is_directory(path))
-        throw UsageError("cannot write '" + path.string() + "': it is a directory");
+    check_output_path(path);
 }
 
 void write_image(const Image& image, const fs::path& path, const Metadata& metadata)

@@ -37,5 +37,6 @@ vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, ve
     default: f = vec3(1.0, 0.0, 1.0); // an unknown id shows as magenta, never silently
     }
     // Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
-    return max(f, vec3(0.0));
+    // Not max(f, 0), which may turn a NaN into 0 and so hide where the chapter's code breaks.
+    return mix(f, vec3(0.0), lessThan(f, vec3(0.0)));
 }
