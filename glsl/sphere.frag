@@ -1,21 +1,35 @@
 #version 330 core
-// Forward shading of one sphere by one model, chosen by uniforms (model id and the LUT switch).
+// Forward shading of one sphere by one model. Two dispatch designs:
+// - ONLAB_MODEL defined (the default): the model is a compile-time constant, so only its code
+//   remains; the LUT switch stays a uniform, as in the chapter's shader.
+// - not defined: the chapter's design of one program for every model, the model and the LUT
+//   chosen by uniforms.
 #include "brdf/dispatch.glsl"
 
+#ifdef ONLAB_MODEL
+const int c_model = ONLAB_MODEL;
+#else
 uniform int u_model;
+#endif
 uniform bool u_use_lut;
 uniform float u_sigma;
 uniform vec3 u_rho;
-uniform vec3 u_light_dir;  // unit, towards the light
-uniform vec3 u_view_dir;   // unit, towards the viewer
+uniform vec3 u_light_dir;   // unit, towards the light
+uniform vec3 u_view_dir;    // unit, towards the viewer
 uniform float u_irradiance; // E0
 
 in vec3 v_normal;
-out vec4 o_color; // linear radiance
+layout(location = 0) out vec4 o_color;  // linear radiance
+layout(location = 1) out vec4 o_inputs; // the normal and sigma shaded with, for accuracy checks
 
 void main()
 {
     vec3 n = normalize(v_normal);
+#ifdef ONLAB_MODEL
+    vec3 f = onlab_brdf(c_model, u_use_lut, n, u_light_dir, u_view_dir, u_sigma, u_rho);
+#else
     vec3 f = onlab_brdf(u_model, u_use_lut, n, u_light_dir, u_view_dir, u_sigma, u_rho);
+#endif
     o_color = vec4(f * u_irradiance, 1.0);
+    o_inputs = vec4(n, u_sigma);
 }

@@ -21,6 +21,7 @@ const char* base_name(ModelId id)
     case ModelId::on_simple_057: return "on-simple-057";
     case ModelId::chapter_full: return "chapter-full";
     case ModelId::chapter_simple: return "chapter-simple";
+    case ModelId::unlit: return "unlit";
     }
     return "?";
 }
@@ -43,6 +44,7 @@ T evaluate_t(Model m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf
     case ModelId::on_simple_057: f = on_simple(n, l, v, sigma, rho, T(0.57)); break;
     case ModelId::chapter_full: f = chapter_full(n, l, v, sigma, rho); break;
     case ModelId::chapter_simple: f = chapter_simple(n, l, v, sigma, rho); break;
+    case ModelId::unlit: f = rho / brdf::kPi<T>; break;
     }
     return clamp_nonnegative(f);
 }
@@ -68,6 +70,8 @@ Model parse_model(std::string_view name)
     for (const Model& m : all_models())
         if (m.name() == name)
             return m;
+    if (name == "unlit")
+        return {ModelId::unlit};
     throw UsageError("unknown model '" + std::string(name) + "' (known: " +
                      join_names(all_models()) + ")");
 }

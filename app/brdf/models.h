@@ -19,6 +19,7 @@ enum class ModelId : int {
     on_simple_057 = 4,
     chapter_full = 5,
     chapter_simple = 6,
+    unlit = 7, // not a shading model: rho/pi everywhere, the benchmark's cost floor
 };
 
 // A model as a row of the grid or a column of eval: which function, and whether its sin*tan
@@ -34,7 +35,7 @@ struct Model {
     bool uses_onlab_lut() const { return lut && id != ModelId::chapter_simple; }
 };
 
-// Every model name, in the order eval prints them by default.
+// Every model name, in the order eval prints them by default (unlit is not among them).
 const std::vector<Model>& all_models();
 // Throws UsageError naming the bad name and listing the good ones.
 Model parse_model(std::string_view name);

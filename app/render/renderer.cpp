@@ -33,36 +33,71 @@ std::string join(const std::vector<double>& v)
     return s.str();
 }
 
+gl::Object float_renderbuffer(int samples, int width, int height)
+{
+    gl::Object rb = gl::make_renderbuffer();
+    glBindRenderbuffer(GL_RENDERBUFFER, rb.get());
+    if (samples > 1)
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA32F, width, height);
+    else
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+    return rb;
+}
+
+gl::Object framebuffer(std::initializer_list<GLuint> colors, const char* what)
+{
+    gl::Object fbo = gl::make_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+    std::vector<GLenum> buffers;
+    for (GLuint c : colors) {
+        const GLenum attachment = GL_COLOR_ATTACHMENT0 + GLenum(buffers.size());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, c);
+        buffers.push_back(attachment);
+    }
+    glDrawBuffers(GLsizei(buffers.size()), buffers.data());
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error(std::string("the ") + what + " framebuffer is incomplete");
+    return fbo;
+}
+
 } // namespace
 
-Renderer::Renderer(const ShaderLibrary& library, int width, int height)
-    : width_(width), height_(height), program_(library, "sphere.vert", "sphere.frag")
+Renderer::Renderer(const ShaderLibrary& library, int width, int height, RenderOptions options)
+    : library_(library), width_(width), height_(height), options_(options)
 {
     check_size(width, height);
-    msaa_color_ = gl::make_renderbuffer();
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_.get());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA32F, width, height);
-    msaa_fbo_ = gl::make_framebuffer();
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              msaa_color_.get());
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("the multisampled RGBA32F framebuffer is incomplete");
-
-    resolve_color_ = gl::make_renderbuffer();
-    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_.get());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
-    resolve_fbo_ = gl::make_framebuffer();
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              resolve_color_.get());
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("the RGBA32F resolve framebuffer is incomplete");
+    if (options.with_inputs && options.samples != 1)
+        throw std::logic_error("Renderer: with_inputs needs samples = 1");
+    draw_color_ = float_renderbuffer(options.samples, width, height);
+    if (options.with_inputs) {
+        inputs_color_ = float_renderbuffer(1, width, height);
+        draw_fbo_ = framebuffer({draw_color_.get(), inputs_color_.get()}, "RGBA32F colour + inputs");
+    } else {
+        draw_fbo_ = framebuffer({draw_color_.get()}, "RGBA32F colour");
+    }
+    if (options.samples > 1) {
+        resolve_color_ = float_renderbuffer(1, width, height);
+        resolve_fbo_ = framebuffer({resolve_color_.get()}, "RGBA32F resolve");
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     gl::check_error("creating the framebuffers");
 }
 
-Image Renderer::render(const GridScene& scene, RenderInfo* info)
+const gl::Program& Renderer::program_for(const Model& model)
+{
+    const int key = options_.dispatch == Dispatch::per_model ? static_cast<int>(model.id) : -1;
+    auto it = programs_.find(key);
+    if (it == programs_.end()) {
+        std::vector<std::string> defines;
+        if (key >= 0)
+            defines.push_back("ONLAB_MODEL " + std::to_string(key));
+        it = programs_.emplace(key, gl::Program(library_, "sphere.vert", "sphere.frag", defines))
+                 .first;
+    }
+    return it->second;
+}
+
+void Renderer::draw(const GridScene& scene, RenderInfo* info)
 {
     const bool need_onlab_lut =
         std::any_of(scene.rows.begin(), scene.rows.end(), [](auto& m) { return m.uses_onlab_lut(); });
@@ -88,49 +123,93 @@ Image Renderer::render(const GridScene& scene, RenderInfo* info)
     if (!mesh)
         mesh = std::make_unique<SphereMesh>(segments);
 
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.get());
     glViewport(0, 0, width_, height_);
-    glClearColor(kBackground, kBackground, kBackground, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    const float background[4] = {kBackground, kBackground, kBackground, 1.0f};
+    const float no_inputs[4] = {0, 0, 0, 0};
+    glClearBufferfv(GL_COLOR, 0, background);
+    if (options_.with_inputs)
+        glClearBufferfv(GL_COLOR, 1, no_inputs);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE); // a convex sphere needs no depth buffer: culling hides its back
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-
-    const glm::dvec3 light = grid_light_direction(scene);
-    glUseProgram(program_.get());
-    glUniform2f(program_.uniform("u_viewport_px"), float(width_), float(height_));
-    glUniform3f(program_.uniform("u_light_dir"), float(light.x), float(light.y), float(light.z));
-    glUniform3f(program_.uniform("u_view_dir"), 0.0f, 0.0f, 1.0f);
-    glUniform3f(program_.uniform("u_rho"), float(scene.rho), float(scene.rho), float(scene.rho));
-    glUniform1f(program_.uniform("u_irradiance"), float(M_PI));
-    glUniform1i(program_.uniform("u_sin_tan_lut"), 0);
-    glUniform1i(program_.uniform("u_chapter_lut"), 1);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, need_onlab_lut ? onlab_lut_.get() : 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, need_chapter_lut ? chapter_lut_.get() : 0);
 
+    const glm::dvec3 light = grid_light_direction(scene);
+    std::vector<std::string> programs_used;
+    GLuint current = 0;
     for (const SpherePlacement& s : spheres) {
         const Model& model = scene.rows[s.row];
-        glUniform1i(program_.uniform("u_model"), static_cast<int>(model.id));
-        glUniform1i(program_.uniform("u_use_lut"), model.lut ? 1 : 0);
-        glUniform1f(program_.uniform("u_sigma"), float(scene.sigmas[s.column]));
-        glUniform2f(program_.uniform("u_center_px"), float(s.center_px.x), float(s.center_px.y));
-        glUniform1f(program_.uniform("u_radius_px"), float(s.radius_px));
+        const gl::Program& program = program_for(model);
+        if (program.get() != current) { // per-frame uniforms, once per program switch
+            current = program.get();
+            glUseProgram(current);
+            glUniform2f(program.uniform("u_viewport_px"), float(width_), float(height_));
+            glUniform3f(program.uniform("u_light_dir"), float(light.x), float(light.y),
+                        float(light.z));
+            glUniform3f(program.uniform("u_view_dir"), 0.0f, 0.0f, 1.0f);
+            glUniform3f(program.uniform("u_rho"), float(scene.rho), float(scene.rho),
+                        float(scene.rho));
+            glUniform1f(program.uniform("u_irradiance"), float(M_PI));
+            glUniform1i(program.uniform("u_sin_tan_lut"), 0);
+            glUniform1i(program.uniform("u_chapter_lut"), 1);
+        }
+        const std::string name = options_.dispatch == Dispatch::per_model
+                                     ? "ONLAB_MODEL " + std::to_string(int(model.id)) + " (" +
+                                           Model{model.id}.name() + ")"
+                                     : "uniform switch";
+        if (std::find(programs_used.begin(), programs_used.end(), name) == programs_used.end())
+            programs_used.push_back(name);
+        if (options_.dispatch == Dispatch::uniform_switch)
+            glUniform1i(program.uniform("u_model"), static_cast<int>(model.id));
+        glUniform1i(program.uniform("u_use_lut"), model.lut ? 1 : 0);
+        glUniform1f(program.uniform("u_sigma"), float(scene.sigmas[s.column]));
+        glUniform2f(program.uniform("u_center_px"), float(s.center_px.x), float(s.center_px.y));
+        glUniform1f(program.uniform("u_radius_px"), float(s.radius_px));
         mesh->draw();
     }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl::check_error("drawing the sphere grid");
 
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.get());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
+    if (info) {
+        info->models = join_names(scene.rows);
+        info->sigmas = join(scene.sigmas);
+        std::ostringstream light_text;
+        light_text << "theta=" << scene.light_theta_deg << "deg phi=" << scene.light_phi_deg
+                   << "deg from the view axis";
+        info->light = light_text.str();
+        info->renderer = gl::renderer_string();
+        info->sphere_segments = segments;
+        info->programs = programs_used;
+        info->luts.clear();
+        if (need_onlab_lut)
+            info->luts.push_back(onlab_lut_description_);
+        if (need_chapter_lut)
+            info->luts.push_back(chapter_lut_description_);
+    }
+}
+
+Image Renderer::read_color()
+{
+    if (options_.samples > 1) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
+        glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
+    } else {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
+    }
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
     std::vector<float> rgba(static_cast<size_t>(width_) * height_ * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    gl::check_error("rendering the sphere grid");
+    gl::check_error("reading the image back");
 
     Image image;
     image.width = width_;
@@ -143,22 +222,21 @@ Image Renderer::render(const GridScene& scene, RenderInfo* info)
             for (int c = 0; c < 3; ++c)
                 dst[3 * x + c] = src[4 * x + c];
     }
-    if (info) {
-        info->models = join_names(scene.rows);
-        info->sigmas = join(scene.sigmas);
-        std::ostringstream light_text;
-        light_text << "theta=" << scene.light_theta_deg << "deg phi=" << scene.light_phi_deg
-                   << "deg from the view axis";
-        info->light = light_text.str();
-        info->renderer = gl::renderer_string();
-        info->sphere_segments = segments;
-        info->luts.clear();
-        if (need_onlab_lut)
-            info->luts.push_back(onlab_lut_description_);
-        if (need_chapter_lut)
-            info->luts.push_back(chapter_lut_description_);
-    }
     return image;
+}
+
+std::vector<float> Renderer::read_inputs()
+{
+    if (!options_.with_inputs)
+        throw std::logic_error("Renderer: read_inputs without with_inputs");
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    std::vector<float> rgba(static_cast<size_t>(width_) * height_ * 4);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data()); // bottom-up rows
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl::check_error("reading the shading inputs back");
+    return rgba;
 }
 
 } // namespace onlab

@@ -25,23 +25,53 @@ struct RenderInfo {
     std::string models, sigmas, light, renderer;
     int sphere_segments = 0;
     std::vector<std::string> luts; // the lookup textures in use: none unless a +lut row is drawn
+    std::vector<std::string> programs; // the sphere programs in use, by their defines
+};
+
+// How the sphere shader picks its model: one program per model with the model a compile-time
+// constant (only its code is compiled), or the chapter's one program with the model a uniform.
+// Either way the LUT switch is a uniform.
+enum class Dispatch { per_model, uniform_switch };
+
+struct RenderOptions {
+    Dispatch dispatch = Dispatch::per_model;
+    int samples = 4;          // MSAA for smooth silhouettes; 1 draws straight into float targets
+    bool with_inputs = false; // a second float target with the normal and sigma each pixel was
+                              // shaded with (needs samples = 1)
 };
 
 class Renderer {
   public:
-    static constexpr int kSamples = 4;     // MSAA for smooth silhouettes
     static constexpr float kBackground = 0.04f; // grey: an unlit limb (black) stays visible against it
 
     // Throws UsageError if the size is 0 or beyond what this GL allows.
-    Renderer(const ShaderLibrary& library, int width, int height);
+    Renderer(const ShaderLibrary& library, int width, int height, RenderOptions options = {});
 
-    Image render(const GridScene& scene, RenderInfo* info = nullptr);
+    // Draws into the framebuffer, reads nothing back (the benchmark times this with glFinish).
+    void draw(const GridScene& scene, RenderInfo* info = nullptr);
+    Image read_color();
+    // RGBA per pixel: the unit normal shaded with and sigma; alpha 0 where no sphere was drawn.
+    std::vector<float> read_inputs();
+
+    Image render(const GridScene& scene, RenderInfo* info = nullptr)
+    {
+        draw(scene, info);
+        return read_color();
+    }
+
+    int width() const { return width_; }
+    int height() const { return height_; }
 
   private:
+    const gl::Program& program_for(const Model& model);
+
+    ShaderLibrary library_;
     int width_, height_;
-    gl::Program program_;
-    gl::Object msaa_fbo_, msaa_color_, resolve_fbo_, resolve_color_;
+    RenderOptions options_;
+    std::map<int, gl::Program> programs_; // by model id; -1 is the uniform-switch program
+    gl::Object draw_fbo_, draw_color_, inputs_color_, resolve_fbo_, resolve_color_;
     std::map<int, std::unique_ptr<SphereMesh>> meshes_; // by segment count
+    std::vector<std::string> programs_in_use_;
     gl::Object onlab_lut_, chapter_lut_;
     int onlab_lut_size_ = 0;
     std::string onlab_lut_description_, chapter_lut_description_;

@@ -11,6 +11,7 @@ const int MODEL_ON_SIMPLE = 3;
 const int MODEL_ON_SIMPLE_057 = 4;
 const int MODEL_CHAPTER_FULL = 5;
 const int MODEL_CHAPTER_SIMPLE = 6;
+const int MODEL_UNLIT = 7; // a constant colour: the cost floor of the benchmark
 
 uniform sampler2D u_sin_tan_lut; // onlab's table; bound only when a +lut model is drawn
 uniform sampler2D u_chapter_lut; // the chapter's table; likewise
@@ -34,6 +35,7 @@ vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, ve
     case MODEL_CHAPTER_SIMPLE:
         f = chapter_simple_switch(n, l, v, sigma, rho, use_lut, u_chapter_lut);
         break;
+    case MODEL_UNLIT: f = rho / PI; break;
     default: f = vec3(1.0, 0.0, 1.0); // an unknown id shows as magenta, never silently
     }
     // Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
