@@ -33,6 +33,7 @@ add_library(onlab_core STATIC
   app/cli/options.cpp
   app/platform/glew_routing.cpp
   app/platform/osmesa_context.cpp
+  app/render/bench.cpp
   app/render/eval_gl.cpp
   app/render/gl_check.cpp
   app/render/grid.cpp

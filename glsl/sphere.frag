@@ -4,6 +4,7 @@
 //   remains; the LUT switch stays a uniform, as in the chapter's shader.
 // - not defined: the chapter's design of one program for every model, the model and the LUT
 //   chosen by uniforms.
+// ONLAB_USE_LUT 0 or 1 makes the LUT switch a constant as well (SPIR-V has no bool uniforms).
 #include "brdf/dispatch.glsl"
 
 #ifdef ONLAB_MODEL
@@ -11,7 +12,11 @@ const int c_model = ONLAB_MODEL;
 #else
 uniform int u_model;
 #endif
+#ifdef ONLAB_USE_LUT // the LUT switch as a constant too: for instruction counts (see bench)
+const bool u_use_lut = ONLAB_USE_LUT != 0;
+#else
 uniform bool u_use_lut;
+#endif
 uniform float u_sigma;
 uniform vec3 u_rho;
 uniform vec3 u_light_dir;   // unit, towards the light

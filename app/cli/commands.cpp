@@ -17,6 +17,7 @@
 #include "cli/options.h"
 #include "lut/sin_tan_lut.h"
 #include "platform/headless.h"
+#include "render/bench.h"
 #include "render/eval_gl.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
@@ -41,6 +42,11 @@ struct EvalArgs {
 
 struct CompareArgs {
     std::string models, reference = "on-full", backend = "cpu", glsl_dir;
+};
+
+struct BenchArgs {
+    std::string size = "1280x720", frames = "30", models, json, markdown, dispatch = "per-model",
+                glsl_dir;
 };
 
 struct StabilityArgs {
@@ -223,6 +229,32 @@ int run_compare(const CompareArgs& a)
     return 0;
 }
 
+int run_bench_command(const BenchArgs& a)
+{
+    BenchOptions o;
+    const Size size = parse_size("--size", a.size);
+    o.width = size.width;
+    o.height = size.height;
+    o.frames = parse_positive_int("--frames", a.frames, 100000);
+    o.models = a.models.empty() ? all_models() : parse_model_list(a.models);
+    if (a.dispatch == "uniform")
+        o.dispatch = Dispatch::uniform_switch;
+    else if (a.dispatch != "per-model")
+        throw UsageError("--dispatch '" + a.dispatch + "': expected per-model or uniform");
+    for (const std::string& path : {a.json, a.markdown})
+        if (!path.empty())
+            check_output_path(path);
+    const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+    const BenchReport report = run_bench(library, o);
+    const std::string markdown = bench_markdown(report);
+    if (!a.json.empty())
+        write_text_file(a.json, bench_json(report));
+    if (!a.markdown.empty())
+        write_text_file(a.markdown, markdown);
+    std::fwrite(markdown.data(), 1, markdown.size(), stdout);
+    return 0;
+}
+
 int run_stability(const StabilityArgs& a)
 {
     const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
@@ -308,6 +340,20 @@ int run_cli(int argc, char** argv)
         ->capture_default_str();
     compare->add_option("--glsl-dir", c.glsl_dir, "shader directory (default: beside the binary)");
 
+    BenchArgs b;
+    CLI::App* bench = app.add_subcommand(
+        "bench", "time and measure the error of every model, side by side, in one run");
+    bench->add_option("--size", b.size, "WIDTHxHEIGHT of the benchmark frame")->capture_default_str();
+    bench->add_option("--frames", b.frames, "timed frames per model, after a warm-up")
+        ->capture_default_str();
+    bench->add_option("--models", b.models, model_help + " (default: all; lambert and unlit always)");
+    bench->add_option("--dispatch", b.dispatch,
+                      "per-model (one program per model) or uniform (the chapter's one program)")
+        ->capture_default_str();
+    bench->add_option("--json", b.json, "write every figure as JSON");
+    bench->add_option("--markdown", b.markdown, "write the table as Markdown");
+    bench->add_option("--glsl-dir", b.glsl_dir, "shader directory (default: beside the binary)");
+
     StabilityArgs st;
     CLI::App* stability = app.add_subcommand(
         "stability", "report each model's error, NaN and negative counts in the extreme regions");
@@ -341,6 +387,8 @@ int run_cli(int argc, char** argv)
         return run_compare(c);
     if (stability->parsed())
         return run_stability(st);
+    if (bench->parsed())
+        return run_bench_command(b);
     return run_lut(l);
 }
 

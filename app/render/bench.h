@@ -1,0 +1,57 @@
+// `onlab bench`: the speed/accuracy trade of every model, measured side by side in one run.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "brdf/models.h"
+#include "render/renderer.h"
+#include "render/shader_source.h"
+
+namespace onlab {
+
+struct BenchOptions {
+    int width = 1280, height = 720;
+    int frames = 30, warmup = 3;
+    std::vector<Model> models; // timed and measured; lambert and unlit are added if missing
+    Dispatch dispatch = Dispatch::per_model;
+};
+
+struct ErrorFigures {
+    double max = 0, rms = 0;
+    std::string worst; // the inputs of the worst case
+};
+
+struct BenchRow {
+    Model model;
+    std::vector<double> ms; // every timed frame, in run order
+    double ms_median = 0, ms_min = 0, ms_max = 0, ratio_to_lambert = 0;
+    // In pi Lr/(rho E0). "grid": the dense angle grid (onlab compare's), through the GLSL;
+    // "frame": every pixel of the benchmark frame, read back as float, against the reference at
+    // the normal and sigma that pixel was shaded with.
+    ErrorFigures grid_vs_on_full, grid_vs_own, frame_vs_on_full, frame_vs_own;
+    std::optional<int> instructions; // SPIR-V after spirv-opt -O, if glslang and spirv-tools exist
+};
+
+struct BenchReport {
+    std::string renderer;
+    int cpus = 0;
+    std::string lp_num_threads; // as set in the environment, or "" (llvmpipe's default)
+    int width = 0, height = 0, frames = 0;
+    std::string dispatch;
+    std::vector<BenchRow> rows;
+};
+
+// Progress goes to stderr, one line per model per phase.
+BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& options);
+
+std::string bench_markdown(const BenchReport& report);
+std::string bench_json(const BenchReport& report);
+
+// The SPIR-V instruction count of the sphere shader specialised for `model`, or nothing if
+// glslangValidator or spirv-opt is missing. Counts the instructions of the optimised module's
+// function bodies (labels excluded).
+std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model);
+
+} // namespace onlab
