@@ -46,7 +46,8 @@ struct CompareArgs {
 
 struct BenchArgs {
     std::string size = "1280x720", frames = "30", models, json, markdown, dispatch = "per-model",
-                glsl_dir;
+                glsl_dir, samples = "4";
+    bool scaling = false;
 };
 
 struct StabilityArgs {
@@ -236,6 +237,7 @@ int run_bench_command(const BenchArgs& a)
     o.width = size.width;
     o.height = size.height;
     o.frames = parse_positive_int("--frames", a.frames, 100000);
+    o.samples = parse_positive_int("--samples", a.samples, 16);
     o.models = a.models.empty() ? all_models() : parse_model_list(a.models);
     if (a.dispatch == "uniform")
         o.dispatch = Dispatch::uniform_switch;
@@ -245,6 +247,15 @@ int run_bench_command(const BenchArgs& a)
         if (!path.empty())
             check_output_path(path);
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+    if (a.scaling) {
+        const auto [markdown, json] = run_scaling(library, o.frames, o.samples);
+        if (!a.json.empty())
+            write_text_file(a.json, json);
+        if (!a.markdown.empty())
+            write_text_file(a.markdown, markdown);
+        std::fwrite(markdown.data(), 1, markdown.size(), stdout);
+        return 0;
+    }
     const BenchReport report = run_bench(library, o);
     const std::string markdown = bench_markdown(report);
     if (!a.json.empty())
@@ -350,6 +361,11 @@ int run_cli(int argc, char** argv)
     bench->add_option("--dispatch", b.dispatch,
                       "per-model (one program per model) or uniform (the chapter's one program)")
         ->capture_default_str();
+    bench->add_option("--samples", b.samples, "MSAA samples of the benchmark framebuffer")
+        ->capture_default_str();
+    bench->add_flag("--scaling", b.scaling,
+                    "instead: frame time against resolution and sphere count (lambert, on-simple, "
+                    "on-full)");
     bench->add_option("--json", b.json, "write every figure as JSON");
     bench->add_option("--markdown", b.markdown, "write the table as Markdown");
     bench->add_option("--glsl-dir", b.glsl_dir, "shader directory (default: beside the binary)");

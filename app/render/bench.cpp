@@ -131,13 +131,14 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
     report.width = o.width;
     report.height = o.height;
     report.frames = o.frames;
+    report.samples = o.samples;
     report.dispatch = o.dispatch == Dispatch::per_model ? "per-model programs" : "uniform switch";
     for (const Model& m : models)
         report.rows.push_back({m});
 
     // Timing: the production path (4x MSAA, RGBA32F), models interleaved within every
     // repetition so that a drifting machine hits them all alike.
-    Renderer renderer(library, o.width, o.height, {o.dispatch, 4, false});
+    Renderer renderer(library, o.width, o.height, {o.dispatch, o.samples, false});
     std::vector<GridScene> scenes;
     for (const Model& m : models)
         scenes.push_back(bench_scene(m));
@@ -159,16 +160,17 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
             std::fprintf(stderr, "bench: timing, %d of %d repetitions of %zu models done\n", f + 1,
                          o.frames, models.size());
     }
-    double lambert_ms = 0;
     for (BenchRow& row : report.rows) {
         row.ms_median = median(row.ms);
         row.ms_min = *std::min_element(row.ms.begin(), row.ms.end());
         row.ms_max = *std::max_element(row.ms.begin(), row.ms.end());
-        if (row.model.id == ModelId::lambert)
-            lambert_ms = row.ms_median;
     }
-    for (BenchRow& row : report.rows)
+    const double unlit_ms = report.rows[0].ms_median, lambert_ms = report.rows[1].ms_median;
+    for (BenchRow& row : report.rows) {
         row.ratio_to_lambert = row.ms_median / lambert_ms;
+        row.shading_ms = row.ms_median - unlit_ms;
+        row.shading_ratio_to_lambert = row.shading_ms / (lambert_ms - unlit_ms);
+    }
 
     // Accuracy over the dense grid, through the GLSL.
     const std::vector<Angles> grid = dense_angle_grid();
@@ -239,6 +241,82 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
     return report;
 }
 
+std::pair<std::string, std::string> run_scaling(const ShaderLibrary& library, int frames,
+                                                int samples)
+{
+    using json = nlohmann::ordered_json;
+    using clock = std::chrono::steady_clock;
+    const std::vector<Model> models = parse_model_list("lambert,on-simple,on-full");
+    platform::HeadlessContext context;
+
+    // Times `frames` interleaved repetitions of each model's scene; returns the medians.
+    const auto time_models = [&](Renderer& renderer, int rows, int columns) {
+        std::vector<GridScene> scenes;
+        for (const Model& m : models) {
+            GridScene scene;
+            scene.rows.assign(rows, m);
+            scene.sigmas.clear();
+            for (int c = 0; c < columns; ++c)
+                scene.sigmas.push_back(0.1 + 1.0 * c / std::max(1, columns - 1));
+            scenes.push_back(scene);
+        }
+        for (const GridScene& scene : scenes)
+            renderer.draw(scene);
+        glFinish();
+        std::vector<std::vector<double>> ms(models.size());
+        for (int f = 0; f < frames; ++f)
+            for (size_t m = 0; m < models.size(); ++m) {
+                const auto start = clock::now();
+                renderer.draw(scenes[m]);
+                glFinish();
+                ms[m].push_back(std::chrono::duration<double, std::milli>(clock::now() - start).count());
+            }
+        std::vector<double> medians;
+        for (auto& v : ms)
+            medians.push_back(median(v));
+        return medians;
+    };
+
+    json resolution = json::array(), count = json::array();
+    std::ostringstream md;
+    md << "Frame time (ms, median of " << frames << ", models interleaved; RGBA32F, " << samples
+       << "x MSAA; " << context.description() << ").\n\n### Against resolution (24 spheres)\n\n"
+       << "| size | pixels | lambert | on-simple | on-full | lambert ns/pixel |\n|---|---|---|---|---|---|\n";
+    const int sizes[][2] = {{320, 180}, {640, 360}, {960, 540}, {1280, 720},
+                            {1920, 1080}, {2560, 1440}, {3840, 2160}};
+    for (const auto& size : sizes) {
+        Renderer renderer(library, size[0], size[1], {Dispatch::per_model, samples, false});
+        const std::vector<double> t = time_models(renderer, 4, 6);
+        const double pixels = double(size[0]) * size[1];
+        resolution.push_back({{"width", size[0]}, {"height", size[1]}, {"pixels", pixels},
+                              {"lambert", t[0]}, {"on-simple", t[1]}, {"on-full", t[2]}});
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "| %dx%d | %.0f | %.2f | %.2f | %.2f | %.2f |\n", size[0],
+                      size[1], pixels, t[0], t[1], t[2], t[0] * 1e6 / pixels);
+        md << buf;
+        std::fprintf(stderr, "bench --scaling: %dx%d done\n", size[0], size[1]);
+    }
+    md << "\n### Against sphere count (1280x720, the same screen coverage)\n\n"
+       << "| spheres | segments each | lambert | on-simple | on-full |\n|---|---|---|---|---|\n";
+    Renderer renderer(library, 1280, 720, {Dispatch::per_model, samples, false});
+    const int grids[][2] = {{4, 6}, {8, 12}, {16, 24}, {32, 48}, {64, 96}};
+    for (const auto& g : grids) {
+        const std::vector<double> t = time_models(renderer, g[0], g[1]);
+        const int segments =
+            sphere_segments_for_radius(layout_grid(g[0], g[1], 1280, 720).front().radius_px);
+        count.push_back({{"spheres", g[0] * g[1]}, {"segments", segments}, {"lambert", t[0]},
+                         {"on-simple", t[1]}, {"on-full", t[2]}});
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "| %d | %d | %.2f | %.2f | %.2f |\n", g[0] * g[1], segments,
+                      t[0], t[1], t[2]);
+        md << buf;
+        std::fprintf(stderr, "bench --scaling: %d spheres done\n", g[0] * g[1]);
+    }
+    const json out{{"renderer", context.description()}, {"frames", frames}, {"samples", samples},
+                   {"resolution", resolution}, {"sphere_count", count}};
+    return {md.str(), out.dump(2) + "\n"};
+}
+
 std::string bench_markdown(const BenchReport& r)
 {
     std::ostringstream s;
@@ -249,16 +327,20 @@ std::string bench_markdown(const BenchReport& r)
       << "Errors in pi Lr/(rho E0): against the double `on-full` and against the model's own "
          "double reference (isolates float and table error), over the dense angle grid (371 800 "
          "points, grazing included) and over the benchmark frame's pixels.\n\n"
-      << "| model | ms median | min | max | x lambert | grid vs on-full max | RMS | grid vs own "
-         "max | RMS | frame vs on-full max | RMS | frame vs own max | SPIR-V instructions |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      << "\"shading ms\" is the median above the `unlit` floor (a constant colour through the same "
+         "geometry and framebuffer): the model's own cost.\n\n"
+      << "| model | ms median | min | max | x lambert | shading ms | shading x lambert | grid vs "
+         "on-full max | RMS | grid vs own max | RMS | frame vs on-full max | RMS | frame vs own "
+         "max | SPIR-V instructions |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     char buf[512];
     for (const BenchRow& row : r.rows) {
         std::snprintf(buf, sizeof buf,
-                      "| %s | %.2f | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | %.3g | %.3g "
-                      "| %.3g | %s |\n",
+                      "| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | "
+                      "%.3g | %.3g | %.3g | %s |\n",
                       row.model.name().c_str(), row.ms_median, row.ms_min, row.ms_max,
-                      row.ratio_to_lambert, row.grid_vs_on_full.max, row.grid_vs_on_full.rms,
+                      row.ratio_to_lambert, row.shading_ms, row.shading_ratio_to_lambert,
+                      row.grid_vs_on_full.max, row.grid_vs_on_full.rms,
                       row.grid_vs_own.max, row.grid_vs_own.rms, row.frame_vs_on_full.max,
                       row.frame_vs_on_full.rms, row.frame_vs_own.max,
                       row.instructions ? std::to_string(*row.instructions).c_str() : "-");
@@ -283,6 +365,8 @@ std::string bench_json(const BenchReport& r)
                           {"ms_min", row.ms_min},
                           {"ms_max", row.ms_max},
                           {"ratio_to_lambert", row.ratio_to_lambert},
+                          {"shading_ms", row.shading_ms},
+                          {"shading_ratio_to_lambert", row.shading_ratio_to_lambert},
                           {"err_vs_on_full_max", row.grid_vs_on_full.max},
                           {"err_vs_on_full_rms", row.grid_vs_on_full.rms},
                           {"err_vs_own_max", row.grid_vs_own.max},
@@ -299,6 +383,7 @@ std::string bench_json(const BenchReport& r)
                 {"lp_num_threads", r.lp_num_threads.empty() ? json() : json(r.lp_num_threads)},
                 {"size", {r.width, r.height}},
                 {"frames", r.frames},
+                {"samples", r.samples},
                 {"dispatch", r.dispatch},
                 {"units", "pi Lr/(rho E0)"},
                 {"models", models}}

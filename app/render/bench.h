@@ -16,6 +16,7 @@ struct BenchOptions {
     int frames = 30, warmup = 3;
     std::vector<Model> models; // timed and measured; lambert and unlit are added if missing
     Dispatch dispatch = Dispatch::per_model;
+    int samples = 4; // the renderer's MSAA; 1 leaves less fixed cost around the shading
 };
 
 struct ErrorFigures {
@@ -27,6 +28,8 @@ struct BenchRow {
     Model model;
     std::vector<double> ms; // every timed frame, in run order
     double ms_median = 0, ms_min = 0, ms_max = 0, ratio_to_lambert = 0;
+    // The shading's own cost: the median above the unlit floor, and its ratio to lambert's.
+    double shading_ms = 0, shading_ratio_to_lambert = 0;
     // In pi Lr/(rho E0). "grid": the dense angle grid (onlab compare's), through the GLSL;
     // "frame": every pixel of the benchmark frame, read back as float, against the reference at
     // the normal and sigma that pixel was shaded with.
@@ -38,7 +41,7 @@ struct BenchReport {
     std::string renderer;
     int cpus = 0;
     std::string lp_num_threads; // as set in the environment, or "" (llvmpipe's default)
-    int width = 0, height = 0, frames = 0;
+    int width = 0, height = 0, frames = 0, samples = 0;
     std::string dispatch;
     std::vector<BenchRow> rows;
 };
@@ -47,6 +50,12 @@ struct BenchReport {
 BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& options);
 
 std::string bench_markdown(const BenchReport& report);
+
+// Frame time against resolution (320x180 to 3840x2160, 24 spheres) and against sphere count
+// (24 to 6144 at the same screen coverage, 1280x720) for lambert, on-simple and on-full, models
+// interleaved. Returns {"markdown", "json"}.
+std::pair<std::string, std::string> run_scaling(const ShaderLibrary& library, int frames,
+                                                int samples);
 std::string bench_json(const BenchReport& report);
 
 // The SPIR-V instruction count of the sphere shader specialised for `model`, or nothing if
