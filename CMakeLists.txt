@@ -38,6 +38,7 @@ add_library(onlab_core STATIC
   app/render/gl_check.cpp
   app/render/grid.cpp
   app/render/image_io.cpp
+  app/render/lut_study.cpp
   app/render/renderer.cpp
   app/render/shader_source.cpp
   app/render/sphere_mesh.cpp

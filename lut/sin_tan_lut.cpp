@@ -9,6 +9,54 @@
 
 namespace onlab {
 
+namespace {
+
+// sin(alpha) tan(beta) of two cosines clamped to [0, 1], cos(beta) floored at `floor`.
+double sin_tan(double cos_r, double cos_i, double floor)
+{
+    cos_r = std::clamp(cos_r, 0.0, 1.0);
+    cos_i = std::clamp(cos_i, 0.0, 1.0);
+    const double cos_b = std::max({cos_r, cos_i, floor});
+    const double cos_a = std::min(cos_r, cos_i);
+    return brdf::safe_sqrt(1.0 - cos_a * cos_a) * brdf::safe_sqrt(1.0 - cos_b * cos_b) / cos_b;
+}
+
+} // namespace
+
+const char* mapping_name(LutMapping m)
+{
+    switch (m) {
+    case LutMapping::sqrt_centred: return "sqrt(1-cos) on [0,1], ends centred (onlab)";
+    case LutMapping::cos_centred: return "cos on [0,1], ends centred";
+    case LutMapping::chapter_offset: return "cos on [-1,1), texel at its edge (chapter)";
+    case LutMapping::chapter_centred: return "cos on [-1,1], texel at its centre";
+    }
+    return "?";
+}
+
+SinTanLut make_lut(LutMapping mapping, int size)
+{
+    if (mapping == LutMapping::sqrt_centred)
+        return make_onlab_lut(size);
+    if (mapping == LutMapping::chapter_offset)
+        return make_chapter_lut(size);
+    SinTanLut lut;
+    lut.size = size;
+    lut.texels.resize(static_cast<size_t>(size) * size);
+    // cos at texel k, and half the smallest positive cos a texel holds (the corner's floor)
+    const auto cos_at = [&](int k) {
+        return mapping == LutMapping::cos_centred ? double(k) / (size - 1)
+                                                  : 2.0 * (k + 0.5) / size - 1.0;
+    };
+    const double floor = mapping == LutMapping::cos_centred ? 0.5 / (size - 1) : 0.5 / size;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            lut.texels[static_cast<size_t>(y) * size + x] =
+                static_cast<float>(sin_tan(cos_at(x), cos_at(y), floor));
+    lut.description = std::string(mapping_name(mapping)) + ", " + std::to_string(size) + "^2";
+    return lut;
+}
+
 SinTanLut make_onlab_lut(int size)
 {
     SinTanLut lut;
@@ -20,13 +68,8 @@ SinTanLut make_onlab_lut(int size)
     for (int y = 0; y < size; ++y) {
         for (int x = 0; x < size; ++x) {
             const double u_r = x * step, u_i = y * step; // u = sqrt(1 - cos)
-            const double cos_r = 1.0 - u_r * u_r;
-            const double cos_i = 1.0 - u_i * u_i;
-            const double cos_b = std::max({cos_r, cos_i, corner_floor});
-            const double cos_a = std::min(cos_r, cos_i);
-            const double value = brdf::safe_sqrt(1.0 - cos_a * cos_a) *
-                                 brdf::safe_sqrt(1.0 - cos_b * cos_b) / cos_b;
-            lut.texels[static_cast<size_t>(y) * size + x] = static_cast<float>(value);
+            lut.texels[static_cast<size_t>(y) * size + x] = static_cast<float>(
+                sin_tan(1.0 - u_r * u_r, 1.0 - u_i * u_i, corner_floor));
         }
     }
     lut.description = "onlab sin(alpha)tan(beta), u = sqrt(1 - cos) in [0,1]^2, texel k at u = k/" +
@@ -83,15 +126,15 @@ float LutSampler::operator()(float s, float t) const
            (1 - ax) * ay * texel(i, j + 1) + ax * ay * texel(i + 1, j + 1);
 }
 
-gl::Object upload_lut_texture(const SinTanLut& lut)
+gl::Object upload_lut_texture(const SinTanLut& lut, GLenum internal_format, GLenum filter)
 {
     gl::Object texture = gl::make_texture();
     glBindTexture(GL_TEXTURE_2D, texture.get());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, lut.size, lut.size, 0, GL_RED, GL_FLOAT,
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), lut.size, lut.size, 0, GL_RED, GL_FLOAT,
                  lut.texels.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glBindTexture(GL_TEXTURE_2D, 0);

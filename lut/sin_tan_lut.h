@@ -25,6 +25,17 @@ struct SinTanLut {
 // cosine of the texel next to it, which keeps it finite; callers multiply it by cos_i, 0 there.
 SinTanLut make_onlab_lut(int size);
 
+// The layouts of onlab's LUT study (onlab bench --lut-study). The GLSL samples layout k when
+// compiled with ONLAB_LUT_MAPPING k (glsl/brdf/oren_nayar.glsl, on_simple_lut); 0 is the default.
+enum class LutMapping {
+    sqrt_centred = 0,    // onlab's: u = sqrt(1 - cos) on [0, 1], ends on texel centres
+    cos_centred = 1,     // cos on [0, 1], ends on texel centres
+    chapter_offset = 2,  // the chapter's: cos on [-1, 1), texel x at 2x/size - 1 (half a texel off)
+    chapter_centred = 3, // cos on [-1, 1], texel x at its centre, 2(x + 0.5)/size - 1
+};
+const char* mapping_name(LutMapping m);
+SinTanLut make_lut(LutMapping mapping, int size);
+
 // CreateSinTanLookupTexture of the chapter, reproduced: 512^2 by default, texel x holding
 // VdotN = 2x/512 - 1 (so [-1, 1) with no texel at +1), computed in float with acosf/sinf/tanf.
 // Sampled at (VdotN + 1)/2, which is half a texel off the values' positions.
@@ -42,8 +53,9 @@ class LutSampler {
     const SinTanLut& lut_;
 };
 
-// A GL_R32F texture, GL_LINEAR, GL_CLAMP_TO_EDGE (D3D10's default sampler state, which the
-// chapter's DefaultSampler is taken to be).
-gl::Object upload_lut_texture(const SinTanLut& lut);
+// A single-channel float texture, GL_CLAMP_TO_EDGE; by default GL_R32F and GL_LINEAR (D3D10's
+// default sampler state, which the chapter's DefaultSampler is taken to be).
+gl::Object upload_lut_texture(const SinTanLut& lut, GLenum internal_format = GL_R32F,
+                              GLenum filter = GL_LINEAR);
 
 } // namespace onlab

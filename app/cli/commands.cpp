@@ -20,6 +20,7 @@
 #include "render/bench.h"
 #include "render/eval_gl.h"
 #include "render/image_io.h"
+#include "render/lut_study.h"
 #include "render/renderer.h"
 #include "render/stability.h"
 
@@ -47,7 +48,7 @@ struct CompareArgs {
 struct BenchArgs {
     std::string size = "1280x720", frames = "30", models, json, markdown, dispatch = "per-model",
                 glsl_dir, samples = "4";
-    bool scaling = false;
+    bool scaling = false, lut_study = false;
 };
 
 struct StabilityArgs {
@@ -131,7 +132,9 @@ int run_eval(const EvalArgs& a)
         for (const EvalRow& r : rows)
             points.push_back({light_direction(r.theta_i), view_direction(r.theta_r, r.phi),
                               r.sigma, r.rho});
-        const GlEvaluator evaluator(library, models, lut_size);
+        EvalOptions options;
+        options.lut_size = lut_size;
+        const GlEvaluator evaluator(library, models, options);
         const std::vector<std::vector<float>> gl_values = evaluator.evaluate(points);
         for (size_t m = 0; m < models.size(); ++m)
             for (size_t k = 0; k < rows.size(); ++k)
@@ -247,8 +250,11 @@ int run_bench_command(const BenchArgs& a)
         if (!path.empty())
             check_output_path(path);
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
-    if (a.scaling) {
-        const auto [markdown, json] = run_scaling(library, o.frames, o.samples);
+    if (a.scaling && a.lut_study)
+        throw UsageError("--scaling and --lut-study: one study a run");
+    if (a.scaling || a.lut_study) {
+        const auto [markdown, json] = a.scaling ? run_scaling(library, o.frames, o.samples)
+                                                : run_lut_study(library, o.frames);
         if (!a.json.empty())
             write_text_file(a.json, json);
         if (!a.markdown.empty())
@@ -366,6 +372,9 @@ int run_cli(int argc, char** argv)
     bench->add_flag("--scaling", b.scaling,
                     "instead: frame time against resolution and sphere count (lambert, on-simple, "
                     "on-full)");
+    bench->add_flag("--lut-study", b.lut_study,
+                    "instead: on-simple+lut with tables of every size, format, domain, centring "
+                    "and filter: error, memory, time");
     bench->add_option("--json", b.json, "write every figure as JSON");
     bench->add_option("--markdown", b.markdown, "write the table as Markdown");
     bench->add_option("--glsl-dir", b.glsl_dir, "shader directory (default: beside the binary)");

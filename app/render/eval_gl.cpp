@@ -26,13 +26,15 @@ gl::Object float_texture(int width, int height, const std::vector<float>& rgba)
 } // namespace
 
 GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>& models,
-                         int lut_size)
-    : models_(models), program_(library, "fullscreen.vert", "eval.frag"),
+                         const EvalOptions& options)
+    : models_(models), program_(library, "fullscreen.vert", "eval.frag", options.defines),
       vao_(gl::make_vertex_array())
 {
     const auto any = [&](auto pred) { return std::any_of(models.begin(), models.end(), pred); };
     if (any([](const Model& m) { return m.uses_onlab_lut(); }))
-        onlab_lut_ = upload_lut_texture(make_onlab_lut(lut_size));
+        onlab_lut_ = upload_lut_texture(options.onlab_lut ? *options.onlab_lut
+                                                          : make_onlab_lut(options.lut_size),
+                                        options.lut_format, options.lut_filter);
     if (any([](const Model& m) { return m.uses_chapter_lut(); }))
         chapter_lut_ = upload_lut_texture(make_chapter_lut());
 }

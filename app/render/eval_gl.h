@@ -20,10 +20,20 @@ struct EvalPoint {
     double rho;
 };
 
+struct SinTanLut;
+
+struct EvalOptions {
+    int lut_size = 512;                   // onlab's table, built if a model needs it...
+    const SinTanLut* onlab_lut = nullptr; // ...unless this one is given (the LUT study's)
+    GLenum lut_format = GL_R32F, lut_filter = GL_LINEAR;
+    std::vector<std::string> defines;     // variant defines for eval.frag
+};
+
 class GlEvaluator {
   public:
     // Needs a current GL 3.3 context; creates a LUT texture only for the LUT models asked for.
-    GlEvaluator(const ShaderLibrary& library, const std::vector<Model>& models, int lut_size = 512);
+    GlEvaluator(const ShaderLibrary& library, const std::vector<Model>& models,
+                const EvalOptions& options = {});
 
     // result[m][k]: model m at point k, clamped at 0 (Lr/E0, 1/sr).
     std::vector<std::vector<float>> evaluate(const std::vector<EvalPoint>& points) const;

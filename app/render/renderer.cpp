@@ -88,7 +88,7 @@ const gl::Program& Renderer::program_for(const Model& model)
     const int key = options_.dispatch == Dispatch::per_model ? static_cast<int>(model.id) : -1;
     auto it = programs_.find(key);
     if (it == programs_.end()) {
-        std::vector<std::string> defines;
+        std::vector<std::string> defines = options_.defines;
         if (key >= 0)
             defines.push_back("ONLAB_MODEL " + std::to_string(key));
         it = programs_.emplace(key, gl::Program(library_, "sphere.vert", "sphere.frag", defines))
@@ -104,7 +104,11 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     const bool need_chapter_lut = std::any_of(scene.rows.begin(), scene.rows.end(),
                                               [](auto& m) { return m.uses_chapter_lut(); });
     // Tables are built only for the rows that use them, and kept for the next frame.
-    if (need_onlab_lut && onlab_lut_size_ != scene.lut_size) {
+    if (need_onlab_lut && options_.onlab_lut && !onlab_lut_) {
+        onlab_lut_ = upload_lut_texture(*options_.onlab_lut, options_.lut_format,
+                                        options_.lut_filter);
+        onlab_lut_description_ = options_.onlab_lut->description;
+    } else if (need_onlab_lut && !options_.onlab_lut && onlab_lut_size_ != scene.lut_size) {
         const SinTanLut lut = make_onlab_lut(scene.lut_size);
         onlab_lut_ = upload_lut_texture(lut);
         onlab_lut_size_ = scene.lut_size;

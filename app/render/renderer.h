@@ -28,6 +28,8 @@ struct RenderInfo {
     std::vector<std::string> programs; // the sphere programs in use, by their defines
 };
 
+struct SinTanLut;
+
 // How the sphere shader picks its model: one program per model with the model a compile-time
 // constant (only its code is compiled), or the chapter's one program with the model a uniform.
 // Either way the LUT switch is a uniform.
@@ -38,6 +40,9 @@ struct RenderOptions {
     int samples = 4;          // MSAA for smooth silhouettes; 1 draws straight into float targets
     bool with_inputs = false; // a second float target with the normal and sigma each pixel was
                               // shaded with (needs samples = 1)
+    std::vector<std::string> defines;     // added to every sphere program (the LUT study's)
+    const SinTanLut* onlab_lut = nullptr; // replaces onlab's table (the LUT study's)
+    GLenum lut_format = GL_R32F, lut_filter = GL_LINEAR;
 };
 
 class Renderer {

@@ -122,8 +122,14 @@ vec3 on_simple_lut(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, float a_consta
     float a = 1.0 - 0.5 * sigma2_ratio(sigma, a_constant);
     float b = 0.45 * sigma2_ratio(sigma, 0.09);
     float size = float(textureSize(sin_tan_lut, 0).x);
+#if defined(ONLAB_LUT_MAPPING) && ONLAB_LUT_MAPPING == 1 // LUT study: cos on [0, 1], ends centred
+    vec2 tc = (vec2(g.cos_r, g.cos_i) * (size - 1.0) + 0.5) / size;
+#elif defined(ONLAB_LUT_MAPPING) && ONLAB_LUT_MAPPING >= 2 // LUT study: cos on [-1, 1]
+    vec2 tc = (vec2(g.cos_r, g.cos_i) + 1.0) / 2.0;
+#else
     vec2 u = sqrt(1.0 - vec2(g.cos_r, g.cos_i)); // cos is clamped to [0, 1]
     vec2 tc = (u * (size - 1.0) + 0.5) / size;
+#endif
     float c = texture(sin_tan_lut, tc).r;
     return rho / PI * g.cos_i * (a + b * max(g.cos_phi, 0.0) * c);
 }
