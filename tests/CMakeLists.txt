@@ -8,6 +8,7 @@ add_executable(onlab_tests
   test_render.cpp
   test_cli.cpp
   test_stability.cpp
+  test_bench.cpp
 )
 target_link_libraries(onlab_tests PRIVATE onlab_core doctest::doctest)
 target_compile_definitions(onlab_tests PRIVATE
@@ -18,6 +19,6 @@ target_compile_definitions(onlab_tests PRIVATE
 add_dependencies(onlab_tests onlab)
 
 # One CTest test per doctest test suite, so that ctest -j runs them side by side and reports each.
-foreach(suite reference shader_source headless glsl_vs_reference render cli stability)
+foreach(suite reference shader_source headless glsl_vs_reference render cli stability bench)
   add_test(NAME ${suite} COMMAND onlab_tests --test-suite=${suite})
 endforeach()
