@@ -111,6 +111,20 @@ def targets(report):
     return "\n".join(out)
 
 
+def robustness(report):
+    m = by_name(report)
+    return (
+        "The guarded forms (docs/stability.md) against the chapter's unguarded literal code for "
+        "the same terms, shading ms above the unlit floor in the production run: L1, `on-full-l1` "
+        "%.2f ms against `chapter-full` %.2f ms; the simplified model with 0.57, `on-simple-057` "
+        "%.2f ms against `chapter-simple` %.2f ms. The guards cost nothing measurable: the "
+        "trig-free and tangent-folded forms they live in are cheaper than the acos/tan/pow they "
+        "replace. The chapter's code also skips normalising gamma (errata M1), which would "
+        "otherwise cost it a division and two square roots." % (
+            m["on-full-l1"]["shading_ms"], m["chapter-full"]["shading_ms"],
+            m["on-simple-057"]["shading_ms"], m["chapter-simple"]["shading_ms"]))
+
+
 def bench_table(report):
     out = ["| model | ms median (min-max) | x lambert | shading ms | shading x lambert | max vs on-full "
            "| RMS vs on-full | max vs own | RMS vs own | frame max vs own | SPIR-V |",
@@ -239,6 +253,10 @@ md = [
     bench_table(bench1),
     "",
     targets(bench1),
+    "",
+    "## The cost of robustness",
+    "",
+    robustness(bench),
     "",
     "## Where counts and time disagree",
     "",
