@@ -6,6 +6,7 @@
 //   chosen by uniforms.
 // ONLAB_USE_LUT 0 or 1 makes the LUT switch a constant as well (SPIR-V has no bool uniforms).
 #include "brdf/dispatch.glsl"
+#include "heat.glsl"
 
 #ifdef ONLAB_MODEL
 const int c_model = ONLAB_MODEL;
@@ -22,6 +23,9 @@ uniform vec3 u_rho;
 uniform vec3 u_light_dir;   // unit, towards the light
 uniform vec3 u_view_dir;    // unit, towards the viewer
 uniform float u_irradiance; // E0
+#ifdef ONLAB_REFERENCE_MODEL // the difference view: |model - reference| as a heat map
+uniform float u_difference_scale; // the heat map's top, in pi Lr/(rho E0)
+#endif
 
 in vec3 v_normal;
 layout(location = 0) out vec4 o_color;  // linear radiance
@@ -35,6 +39,12 @@ void main()
 #else
     vec3 f = onlab_brdf(u_model, u_use_lut, n, u_light_dir, u_view_dir, u_sigma, u_rho);
 #endif
+#ifdef ONLAB_REFERENCE_MODEL
+    vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, u_light_dir, u_view_dir, u_sigma, u_rho);
+    float e = abs(f.g - r.g) * PI / max(u_rho.g, 1e-3); // the green channel: luminance's largest share
+    o_color = vec4(heat(e / u_difference_scale), 1.0);
+#else
     o_color = vec4(f * u_irradiance, 1.0);
+#endif
     o_inputs = vec4(n, u_sigma);
 }

@@ -57,7 +57,7 @@ TEST_SUITE("render")
         scene.sigmas = {0.0, 0.5, 1.0, 1.5};
         scene.light_theta_deg = 30;
         scene.light_phi_deg = 200;
-        scene.rho = 0.7;
+        scene.rho = glm::dvec3(0.7);
         platform::HeadlessContext context;
         Renderer renderer(ShaderLibrary(test::glsl_dir()), width, height);
         const Image image = renderer.render(scene);
@@ -86,7 +86,7 @@ TEST_SUITE("render")
                     const auto shade = [&](double sx, double sy) {
                         const glm::dvec3 n(sx, sy, std::sqrt(std::max(0.0, 1 - sx * sx - sy * sy)));
                         return M_PI * evaluate(scene.rows[s.row], n, light, {0, 0, 1},
-                                               scene.sigmas[s.column], scene.rho);
+                                               scene.sigmas[s.column], scene.rho.y);
                     };
                     const double expected = shade(nx, ny);
                     double tolerance = 0; // the largest change over scalings in [1, 1/inset]

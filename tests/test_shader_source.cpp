@@ -69,6 +69,10 @@ TEST_SUITE("shader_source")
         CHECK_THROWS_WITH_AS(library.load("deep.frag"), doctest::Contains("nested deeper than 16"),
                              UsageError);
         CHECK_THROWS_AS(ShaderLibrary(dir / "no-such-dir"), UsageError);
+        write(dir / "cond.frag", "#version 330 core\n#ifdef X\n#include \"a.glsl\"\n#endif\n");
+        write(dir / "a.glsl", "float a;\n");
+        CHECK_THROWS_WITH_AS(library.load("cond.frag"),
+                             doctest::Contains("glsl/cond.frag:3: #include inside #if"), UsageError);
     }
 
     TEST_CASE("a compile error in an included file is reported as glsl/<file>:<line> with the line")

@@ -76,7 +76,7 @@ int run_render(const RenderArgs& a)
     if (!a.light.empty())
         parse_light("--light", a.light, scene.light_theta_deg, scene.light_phi_deg);
     if (!a.rho.empty())
-        scene.rho = parse_rho("--rho", a.rho);
+        scene.rho = glm::dvec3(parse_rho("--rho", a.rho));
     scene.lut_size = parse_positive_int("--lut-size", a.lut_size, 8192);
     if (scene.lut_size < 2)
         throw UsageError("--lut-size '" + a.lut_size + "': a table needs at least 2 texels a side");
@@ -91,7 +91,7 @@ int run_render(const RenderArgs& a)
     RenderInfo info;
     const Image image = renderer.render(scene, &info);
     std::ostringstream rho;
-    rho << scene.rho;
+    rho << scene.rho.y;
     std::string luts;
     for (const std::string& lut : info.luts)
         luts += (luts.empty() ? "" : " + ") + lut;

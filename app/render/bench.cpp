@@ -206,7 +206,7 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
         probe.draw(scenes[m]);
         const Image color = probe.read_color();
         const std::vector<float> inputs = probe.read_inputs();
-        const double rho = scenes[m].rho;
+        const double rho = scenes[m].rho.y;
         Accumulator vs_full, vs_own;
         const Model own{models[m].id, false};
         for (int y = 0; y < o.height; ++y) {

@@ -6,18 +6,42 @@
 
 namespace onlab {
 
+bool GridScene::shows_difference(int row) const
+{
+    return std::find(difference_rows.begin(), difference_rows.end(), row) != difference_rows.end();
+}
+
 glm::dvec3 grid_light_direction(const GridScene& scene)
 {
     const double t = scene.light_theta_deg * M_PI / 180.0;
     const double p = scene.light_phi_deg * M_PI / 180.0;
-    return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
+    const glm::dvec3 world(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
+    // The camera orbits by yaw (about the up axis) then pitch; view space is its inverse.
+    const double yaw = scene.camera_yaw_deg * M_PI / 180, pitch = scene.camera_pitch_deg * M_PI / 180;
+    const glm::dvec3 a(std::cos(yaw) * world.x - std::sin(yaw) * world.z, world.y,
+                       std::sin(yaw) * world.x + std::cos(yaw) * world.z);
+    return {a.x, std::cos(pitch) * a.y - std::sin(pitch) * a.z,
+            std::sin(pitch) * a.y + std::cos(pitch) * a.z};
 }
 
-std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height)
+glm::dvec2 label_bands(int width, int height)
 {
-    const double cell = std::min(double(width) / columns, double(height) / rows);
-    const double x0 = 0.5 * (width - cell * columns);
-    const double y0 = 0.5 * (height - cell * rows);
+    return {std::clamp(0.14 * width, 60.0, 200.0), std::clamp(0.06 * height, 18.0, 48.0)};
+}
+
+std::vector<SpherePlacement> layout_grid(const GridScene& scene, int width, int height)
+{
+    return layout_grid(static_cast<int>(scene.rows.size()), static_cast<int>(scene.sigmas.size()),
+                       width, height, scene.labels);
+}
+
+std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height, bool labels)
+{
+    const glm::dvec2 band = labels ? label_bands(width, height) : glm::dvec2(0, 0);
+    const double w = width - band.x, h = height - band.y;
+    const double cell = std::min(w / columns, h / rows);
+    const double x0 = band.x + 0.5 * (w - cell * columns);
+    const double y0 = 0.5 * (h - cell * rows);
     std::vector<SpherePlacement> out;
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < columns; ++c)

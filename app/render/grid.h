@@ -15,8 +15,18 @@ struct GridScene {
     std::vector<double> sigmas{0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
     double light_theta_deg = 45.0; // from the view axis
     double light_phi_deg = 135.0;  // about it, counter-clockwise from screen right: upper left
-    double rho = 0.8;
+    glm::dvec3 rho{0.8, 0.8, 0.8}; // albedo per channel
     int lut_size = 512;
+    bool labels = false; // leave room for the row and column labels
+    // The difference view: rows listed here show |model - reference| as a heat map instead.
+    std::vector<int> difference_rows;
+    Model difference_reference{ModelId::on_full};
+    double difference_scale = 0.1; // the heat map's top, in pi Lr/(rho E0)
+    // An orbit camera: the light's direction is given in the world, and the camera turned by
+    // these angles about the grid; every sphere is round, so only the light moves in view space.
+    double camera_yaw_deg = 0, camera_pitch_deg = 0;
+
+    bool shows_difference(int row) const;
 };
 
 // Towards the light, in the camera frame (x right, y up, z towards the viewer).
@@ -28,8 +38,14 @@ struct SpherePlacement {
     int row, column;
 };
 
-// Equal cells that fill the image, spheres centred in them with a margin between.
-std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height);
+// Equal cells that fill the image, spheres centred in them with a margin between; with labels,
+// a band on the left (model names) and at the top (sigma) is kept free.
+std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height,
+                                         bool labels = false);
+std::vector<SpherePlacement> layout_grid(const GridScene& scene, int width, int height);
+
+// The label bands: left band width and top band height in pixels.
+glm::dvec2 label_bands(int width, int height);
 
 // Segments around a sphere of this radius so that the polygon's silhouette stays within a quarter
 // pixel of the circle (r (1 - cos(pi/n)) <= 0.25), and no finer.

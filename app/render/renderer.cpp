@@ -76,25 +76,79 @@ Renderer::Renderer(const ShaderLibrary& library, int width, int height, RenderOp
         draw_fbo_ = framebuffer({draw_color_.get()}, "RGBA32F colour");
     }
     if (options.samples > 1) {
-        resolve_color_ = float_renderbuffer(1, width, height);
-        resolve_fbo_ = framebuffer({resolve_color_.get()}, "RGBA32F resolve");
+        // A texture, not a renderbuffer: the window's present pass samples it.
+        resolve_texture_ = gl::make_texture();
+        glBindTexture(GL_TEXTURE_2D, resolve_texture_.get());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        resolve_fbo_ = gl::make_framebuffer();
+        glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.get());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                               resolve_texture_.get(), 0);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("the RGBA32F resolve framebuffer is incomplete");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     gl::check_error("creating the framebuffers");
 }
 
-const gl::Program& Renderer::program_for(const Model& model)
+gl::Program Renderer::build_program(int key) const
 {
-    const int key = options_.dispatch == Dispatch::per_model ? static_cast<int>(model.id) : -1;
+    std::vector<std::string> defines = options_.defines;
+    const int model = key % 100, reference = key / 100 - 1;
+    if (model >= 0 && options_.dispatch == Dispatch::per_model)
+        defines.push_back("ONLAB_MODEL " + std::to_string(model));
+    if (reference >= 0)
+        defines.push_back("ONLAB_REFERENCE_MODEL " + std::to_string(reference));
+    return gl::Program(library_, "sphere.vert", "sphere.frag", defines);
+}
+
+const gl::Program& Renderer::program_for(const Model& model, const Model* reference)
+{
+    int key = options_.dispatch == Dispatch::per_model ? static_cast<int>(model.id) : 99;
+    if (reference)
+        key += 100 * (static_cast<int>(reference->id) + 1);
     auto it = programs_.find(key);
-    if (it == programs_.end()) {
-        std::vector<std::string> defines = options_.defines;
-        if (key >= 0)
-            defines.push_back("ONLAB_MODEL " + std::to_string(key));
-        it = programs_.emplace(key, gl::Program(library_, "sphere.vert", "sphere.frag", defines))
-                 .first;
-    }
+    if (it == programs_.end())
+        it = programs_.emplace(key, build_program(key)).first;
     return it->second;
+}
+
+void Renderer::reload_programs()
+{
+    std::map<int, gl::Program> fresh;
+    for (const auto& entry : programs_)
+        fresh.emplace(entry.first, build_program(entry.first)); // throws: keep the old ones
+    if (present_program_)
+        present_program_ = std::make_unique<gl::Program>(library_, "fullscreen.vert", "present.frag");
+    programs_ = std::move(fresh);
+}
+
+void Renderer::present()
+{
+    if (!present_program_) {
+        present_program_ = std::make_unique<gl::Program>(library_, "fullscreen.vert", "present.frag");
+        present_vao_ = gl::make_vertex_array();
+    }
+    if (options_.samples > 1) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
+        glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width_, height_);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(present_program_->get());
+    glUniform1i(present_program_->uniform("u_image"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, resolve_texture_.get());
+    glBindVertexArray(present_vao_.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    gl::check_error("presenting the image");
 }
 
 void Renderer::draw(const GridScene& scene, RenderInfo* info)
@@ -120,8 +174,7 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
         chapter_lut_description_ = lut.description;
     }
 
-    const std::vector<SpherePlacement> spheres = layout_grid(
-        static_cast<int>(scene.rows.size()), static_cast<int>(scene.sigmas.size()), width_, height_);
+    const std::vector<SpherePlacement> spheres = layout_grid(scene, width_, height_);
     const int segments = sphere_segments_for_radius(spheres.front().radius_px);
     auto& mesh = meshes_[segments];
     if (!mesh)
@@ -148,7 +201,9 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     GLuint current = 0;
     for (const SpherePlacement& s : spheres) {
         const Model& model = scene.rows[s.row];
-        const gl::Program& program = program_for(model);
+        const bool difference = scene.shows_difference(s.row);
+        const gl::Program& program =
+            program_for(model, difference ? &scene.difference_reference : nullptr);
         if (program.get() != current) { // per-frame uniforms, once per program switch
             current = program.get();
             glUseProgram(current);
@@ -156,16 +211,19 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
             glUniform3f(program.uniform("u_light_dir"), float(light.x), float(light.y),
                         float(light.z));
             glUniform3f(program.uniform("u_view_dir"), 0.0f, 0.0f, 1.0f);
-            glUniform3f(program.uniform("u_rho"), float(scene.rho), float(scene.rho),
-                        float(scene.rho));
+            glUniform3f(program.uniform("u_rho"), float(scene.rho.x), float(scene.rho.y),
+                        float(scene.rho.z));
+            glUniform1f(program.uniform("u_difference_scale"), float(scene.difference_scale));
             glUniform1f(program.uniform("u_irradiance"), float(M_PI));
             glUniform1i(program.uniform("u_sin_tan_lut"), 0);
             glUniform1i(program.uniform("u_chapter_lut"), 1);
         }
-        const std::string name = options_.dispatch == Dispatch::per_model
-                                     ? "ONLAB_MODEL " + std::to_string(int(model.id)) + " (" +
-                                           Model{model.id}.name() + ")"
-                                     : "uniform switch";
+        std::string name = options_.dispatch == Dispatch::per_model
+                               ? "ONLAB_MODEL " + std::to_string(int(model.id)) + " (" +
+                                     Model{model.id}.name() + ")"
+                               : "uniform switch";
+        if (difference)
+            name += " - " + scene.difference_reference.name();
         if (std::find(programs_used.begin(), programs_used.end(), name) == programs_used.end())
             programs_used.push_back(name);
         if (options_.dispatch == Dispatch::uniform_switch)

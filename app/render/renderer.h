@@ -64,17 +64,30 @@ class Renderer {
         return read_color();
     }
 
+    // Draws the last image, sRGB-encoded, into the framebuffer bound now (a window's), at the
+    // lower-left corner: how the window shows what the renderer drew.
+    void present();
+
+    // Compiles every program in use anew from the glsl directory; on a compile error throws
+    // UsageError (glsl/<file>:<line>: ...) and keeps the programs it had.
+    void reload_programs();
+
     int width() const { return width_; }
     int height() const { return height_; }
 
   private:
-    const gl::Program& program_for(const Model& model);
+    const gl::Program& program_for(const Model& model, const Model* reference);
+    gl::Program build_program(int key) const;
 
     ShaderLibrary library_;
     int width_, height_;
     RenderOptions options_;
-    std::map<int, gl::Program> programs_; // by model id; -1 is the uniform-switch program
-    gl::Object draw_fbo_, draw_color_, inputs_color_, resolve_fbo_, resolve_color_;
+    // By key: model id (or -1, the uniform-switch program), plus 100 * (reference id + 1) for the
+    // difference view's programs.
+    std::map<int, gl::Program> programs_;
+    gl::Object draw_fbo_, draw_color_, inputs_color_, resolve_fbo_, resolve_texture_;
+    std::unique_ptr<gl::Program> present_program_;
+    gl::Object present_vao_;
     std::map<int, std::unique_ptr<SphereMesh>> meshes_; // by segment count
     std::vector<std::string> programs_in_use_;
     gl::Object onlab_lut_, chapter_lut_;

@@ -79,8 +79,15 @@ struct Expander {
     {
         const std::vector<std::string> lines = out.lines[id]; // a copy: out.lines grows below
         bool in_comment = false;
+        int conditional_depth = 0;
+        static const std::regex if_re(R"(^\s*#\s*if(n?def)?\b.*)"), endif_re(R"(^\s*#\s*endif\b.*)");
         for (size_t i = 0; i < lines.size(); ++i) {
+            const bool was_in_comment = in_comment;
             const std::string target = include_target(lines[i], in_comment);
+            if (!was_in_comment && std::regex_match(lines[i], if_re))
+                ++conditional_depth;
+            if (!was_in_comment && std::regex_match(lines[i], endif_re))
+                --conditional_depth;
             if (i < first_line)
                 continue;
             if (target.empty()) {
@@ -88,6 +95,11 @@ struct Expander {
                 continue;
             }
             const std::string where = display_path(relative) + ":" + std::to_string(i + 1);
+            // The preprocessor skips #line in an inactive block, which would shift every line
+            // after it; includes are expanded unconditionally, so they must stand outside #if.
+            if (conditional_depth > 0)
+                throw UsageError(where + ": #include inside #if/#ifdef is not supported (includes "
+                                         "expand unconditionally)");
             if (depth + 1 > kMaxIncludeDepth)
                 throw UsageError(where + ": #include nested deeper than " +
                                  std::to_string(kMaxIncludeDepth) + " (a cycle?)");
