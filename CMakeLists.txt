@@ -16,6 +16,9 @@ find_package(glm REQUIRED)
 # OpenImageIO through pkg-config: Debian 12's CMake config insists that every OIIO command-line
 # tool (openimageio-tools, which pulls in Qt) and /usr/include/opencv4 exist.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+# Dear ImGui from Debian: libimgui.a with its GLFW and OpenGL3 backends.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(CLI11 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -32,17 +35,20 @@ add_library(onlab_core STATIC
   app/cli/files.cpp
   app/cli/options.cpp
   app/platform/glew_routing.cpp
+  app/platform/glfw_window.cpp
   app/platform/osmesa_context.cpp
   app/render/bench.cpp
   app/render/eval_gl.cpp
   app/render/gl_check.cpp
   app/render/grid.cpp
   app/render/image_io.cpp
+  app/render/labels.cpp
   app/render/lut_study.cpp
   app/render/renderer.cpp
   app/render/shader_source.cpp
   app/render/sphere_mesh.cpp
   app/render/stability.cpp
+  app/ui/demo.cpp
   lut/sin_tan_lut.cpp
 )
 target_include_directories(onlab_core PUBLIC app ${CMAKE_CURRENT_SOURCE_DIR})
@@ -53,7 +59,8 @@ target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
 # does not load (glClear, glReadPixels, ...) then bind to Mesa's shared glapi, which is the
 # dispatch both OSMesa and Mesa's GLX/EGL drivers make current. See platform/glew_routing.cpp.
 target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
-  PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json
+  PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 add_executable(onlab app/main.cpp)
 target_link_libraries(onlab PRIVATE onlab_core)

@@ -9,6 +9,7 @@ add_executable(onlab_tests
   test_cli.cpp
   test_stability.cpp
   test_bench.cpp
+  test_window.cpp
 )
 target_link_libraries(onlab_tests PRIVATE onlab_core doctest::doctest)
 target_compile_definitions(onlab_tests PRIVATE
@@ -22,3 +23,6 @@ add_dependencies(onlab_tests onlab)
 foreach(suite reference shader_source headless glsl_vs_reference render cli stability bench)
   add_test(NAME ${suite} COMMAND onlab_tests --test-suite=${suite})
 endforeach()
+# A real window on a virtual X server (Debian's xvfb; scripts/setup installs it).
+add_test(NAME window COMMAND xvfb-run -a -s "-screen 0 1600x1200x24"
+         $<TARGET_FILE:onlab_tests> --test-suite=window)

@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <fstream>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,6 +60,29 @@ TempDir::~TempDir()
 {
     std::error_code ec;
     fs::remove_all(path_, ec);
+}
+
+Comparison compare_images(const fs::path& actual, const fs::path& golden, const fs::path& diff_path)
+{
+    namespace OIIO = OIIO_NAMESPACE;
+    const OIIO::ImageBuf a(actual.string()), g(golden.string());
+    const auto cmp = OIIO::ImageBufAlgo::compare(a, g, 0.004f, 0.004f);
+    const size_t pixels = size_t(a.spec().width) * a.spec().height;
+    const bool same_size = a.spec().width == g.spec().width && a.spec().height == g.spec().height;
+    const bool ok = same_size && !cmp.error && cmp.maxerror <= 0.012 && cmp.nfail <= pixels * 0.0002;
+    std::ostringstream m;
+    m << "max error " << cmp.maxerror << " at pixel (" << cmp.maxx << ", " << cmp.maxy << "), "
+      << cmp.nfail << " of " << pixels << " pixels over 0.004";
+    if (!same_size)
+        m << "; sizes differ: " << a.spec().width << "x" << a.spec().height << " against "
+          << g.spec().width << "x" << g.spec().height;
+    if (!ok && same_size) {
+        OIIO::ImageBuf d = OIIO::ImageBufAlgo::absdiff(a, g);
+        d = OIIO::ImageBufAlgo::mul(d, 10.0f);
+        d.write(diff_path.string());
+        m << "; actual " << actual << ", |diff| x10 " << diff_path;
+    }
+    return {ok, m.str()};
 }
 
 fs::path source_dir() { return ONLAB_SOURCE_DIR; }

@@ -28,6 +28,16 @@ class TempDir {
     std::filesystem::path path_;
 };
 
+// OpenImageIO's ImageBufAlgo::compare at its testsuite's thresholds: fail 0.004, at most 0.02%
+// of the pixels failing, hard fail 0.012. On failure writes a x10 |difference| image to
+// `diff_path` and says where the worst pixel is.
+struct Comparison {
+    bool ok;
+    std::string message;
+};
+Comparison compare_images(const std::filesystem::path& actual, const std::filesystem::path& golden,
+                          const std::filesystem::path& diff_path);
+
 std::filesystem::path source_dir(); // the repository root
 std::filesystem::path glsl_dir();   // <root>/glsl
 std::string read_file(const std::filesystem::path& path);

@@ -127,22 +127,11 @@ TEST_SUITE("render")
             const test::RunResult r = test::run_onlab(args);
             REQUIRE_MESSAGE(r.exit_code == 0, r.err);
 
-            const OIIO::ImageBuf golden((test::source_dir() / "screenshots" / shot.name).string());
-            const OIIO::ImageBuf fresh(actual.string());
-            // OpenImageIO's testsuite defaults: fail 0.004, at most 0.02% failing, hard 0.012.
-            const auto cmp = OIIO::ImageBufAlgo::compare(fresh, golden, 0.004f, 0.004f);
-            const size_t pixels = size_t(fresh.spec().width) * fresh.spec().height;
-            const bool ok = !cmp.error && cmp.maxerror <= 0.012 && cmp.nfail <= pixels * 0.0002;
-            if (!ok) {
-                const fs::path diff = out_dir / ("diff-" + shot.name);
-                OIIO::ImageBuf d = OIIO::ImageBufAlgo::absdiff(fresh, golden);
-                d = OIIO::ImageBufAlgo::mul(d, 10.0f);
-                d.write(diff.string());
-                MESSAGE("max error " << cmp.maxerror << " at pixel (" << cmp.maxx << ", "
-                                     << cmp.maxy << "), " << cmp.nfail << " of " << pixels
-                                     << " pixels over 0.004; actual " << actual << ", |diff| x10 "
-                                     << diff);
-            }
+            const test::Comparison c = test::compare_images(
+                actual, test::source_dir() / "screenshots" / shot.name, out_dir / ("diff-" + shot.name));
+            const bool ok = c.ok;
+            if (!ok)
+                MESSAGE(c.message);
             CHECK(ok);
         }
     }

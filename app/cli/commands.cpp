@@ -20,9 +20,11 @@
 #include "render/bench.h"
 #include "render/eval_gl.h"
 #include "render/image_io.h"
+#include "render/labels.h"
 #include "render/lut_study.h"
 #include "render/renderer.h"
 #include "render/stability.h"
+#include "ui/demo.h"
 
 namespace fs = std::filesystem;
 
@@ -34,7 +36,14 @@ constexpr const char* kDefaultOut = "screenshots/render.png";
 
 struct RenderArgs {
     std::string out = kDefaultOut, size = "1280x720", models, sigmas, light, rho, glsl_dir;
-    std::string lut_size = "512";
+    std::string lut_size = "512", difference, reference = "on-full", difference_scale = "0.1";
+    bool labels = false;
+};
+
+struct WindowCliArgs {
+    RenderArgs grid;
+    std::string frames = "0", screenshot, resize, exit_after_reload;
+    bool no_ui = false;
 };
 
 struct EvalArgs {
@@ -65,10 +74,10 @@ fs::path glsl_dir_or_default(const std::string& given)
     return given.empty() ? default_glsl_dir() : fs::path(given);
 }
 
-int run_render(const RenderArgs& a)
+// The grid options shared by render and window.
+GridScene scene_from(const RenderArgs& a)
 {
     GridScene scene;
-    const Size size = parse_size("--size", a.size);
     if (!a.models.empty())
         scene.rows = parse_model_list(a.models);
     if (!a.sigmas.empty())
@@ -80,6 +89,27 @@ int run_render(const RenderArgs& a)
     scene.lut_size = parse_positive_int("--lut-size", a.lut_size, 8192);
     if (scene.lut_size < 2)
         throw UsageError("--lut-size '" + a.lut_size + "': a table needs at least 2 texels a side");
+    scene.labels = a.labels;
+    if (!a.difference.empty()) {
+        for (const double row : parse_sigmas("--difference", a.difference)) {
+            if (row != std::floor(row) || row >= double(scene.rows.size()))
+                throw UsageError("--difference '" + a.difference + "': row numbers from 0 to " +
+                                 std::to_string(scene.rows.size() - 1) + " expected");
+            scene.difference_rows.push_back(static_cast<int>(row));
+        }
+    }
+    scene.difference_reference = parse_model(a.reference);
+    double scale = 0;
+    if (!parse_finite(a.difference_scale, scale) || scale <= 0)
+        throw UsageError("--difference-scale '" + a.difference_scale + "': a positive number expected");
+    scene.difference_scale = scale;
+    return scene;
+}
+
+int run_render(const RenderArgs& a)
+{
+    const Size size = parse_size("--size", a.size);
+    const GridScene scene = scene_from(a);
     const fs::path out(a.out);
     if (a.out == kDefaultOut)
         fs::create_directories(out.parent_path());
@@ -89,7 +119,9 @@ int run_render(const RenderArgs& a)
     platform::HeadlessContext context;
     Renderer renderer(library, size.width, size.height);
     RenderInfo info;
-    const Image image = renderer.render(scene, &info);
+    Image image = renderer.render(scene, &info);
+    if (scene.labels)
+        draw_labels(image, scene);
     std::ostringstream rho;
     rho << scene.rho.y;
     std::string luts;
@@ -107,6 +139,31 @@ int run_render(const RenderArgs& a)
     std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", out.string().c_str(), size.width,
                  size.height, info.renderer.c_str());
     return 0;
+}
+
+int run_window_command(const WindowCliArgs& a)
+{
+    WindowArgs w;
+    w.scene = scene_from(a.grid);
+    const Size size = parse_size("--size", a.grid.size);
+    w.width = size.width;
+    w.height = size.height;
+    w.glsl_dir = a.grid.glsl_dir;
+    w.frames = a.frames == "0" ? 0 : parse_positive_int("--frames", a.frames, 10000000);
+    w.screenshot = a.screenshot;
+    if (!w.screenshot.empty() && w.frames == 0 && a.exit_after_reload.empty())
+        throw UsageError("--screenshot needs --frames N (the frame to capture)");
+    w.no_ui = a.no_ui;
+    if (!a.resize.empty()) {
+        const Size r = parse_size("--resize", a.resize);
+        w.resize_width = r.width;
+        w.resize_height = r.height;
+    }
+    if (!a.exit_after_reload.empty())
+        w.exit_after_reload = a.exit_after_reload == "0"
+                                  ? 0
+                                  : parse_positive_int("--exit-after-reload", a.exit_after_reload, 100000);
+    return run_window(w);
 }
 
 int run_eval(const EvalArgs& a)
@@ -319,23 +376,48 @@ int run_cli(int argc, char** argv)
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     const std::string model_help = "comma-separated models: " + join_names(all_models());
 
+    const auto grid_options = [&](CLI::App* sub, RenderArgs& r) {
+        sub->add_option("--size", r.size, "WIDTHxHEIGHT")->capture_default_str();
+        sub->add_option("--models", r.models, "rows, " + model_help)
+            ->default_str("lambert,on-full,on-simple,on-simple+lut");
+        sub->add_option("--sigmas", r.sigmas, "columns: roughness sigma in radians")
+            ->default_str("0,0.2,0.4,0.6,0.8,1");
+        sub->add_option("--light", r.light,
+                        "THETA_DEG,PHI_DEG: light direction from the view axis, and about it "
+                        "counter-clockwise from screen right")
+            ->default_str("45,135");
+        sub->add_option("--rho", r.rho, "albedo in [0, 1]")->default_str("0.8");
+        sub->add_option("--lut-size", r.lut_size, "texels a side of onlab's sin*tan table")
+            ->capture_default_str();
+        sub->add_option("--glsl-dir", r.glsl_dir, "shader directory (default: beside the binary)");
+        sub->add_option("--difference", r.difference,
+                        "rows (0-based, comma-separated) shown as |model - reference| heat maps");
+        sub->add_option("--reference", r.reference, "the difference view's reference model")
+            ->capture_default_str();
+        sub->add_option("--difference-scale", r.difference_scale,
+                        "the heat map's top, in pi Lr/(rho E0)")
+            ->capture_default_str();
+    };
     RenderArgs r;
     CLI::App* render = app.add_subcommand("render", "render the sphere grid headless (OSMesa)");
     render->add_option("--out", r.out, "output image: .png (8-bit sRGB) or .exr (linear float)")
         ->capture_default_str();
-    render->add_option("--size", r.size, "WIDTHxHEIGHT")->capture_default_str();
-    render->add_option("--models", r.models, "rows, " + model_help)
-        ->default_str("lambert,on-full,on-simple,on-simple+lut");
-    render->add_option("--sigmas", r.sigmas, "columns: roughness sigma in radians")
-        ->default_str("0,0.2,0.4,0.6,0.8,1");
-    render->add_option("--light", r.light,
-                       "THETA_DEG,PHI_DEG: light direction from the view axis, and about it "
-                       "counter-clockwise from screen right")
-        ->default_str("45,135");
-    render->add_option("--rho", r.rho, "albedo in [0, 1]")->default_str("0.8");
-    render->add_option("--lut-size", r.lut_size, "texels a side of onlab's sin*tan table")
+    grid_options(render, r);
+    render->add_flag("--labels", r.labels, "sigma above each column, the model beside each row");
+
+    WindowCliArgs wa;
+    CLI::App* window = app.add_subcommand(
+        "window", "the live demo: the same grid in a GLFW window with controls (needs a display)");
+    grid_options(window, wa.grid);
+    window->add_option("--frames", wa.frames, "draw N frames, then exit (0: until closed)")
         ->capture_default_str();
-    render->add_option("--glsl-dir", r.glsl_dir, "shader directory (default: beside the binary)");
+    window->add_option("--screenshot", wa.screenshot,
+                       "with --frames: write the window's framebuffer as PNG after the last frame");
+    window->add_flag("--no-ui", wa.no_ui, "draw the grid only, no controls (what render draws)");
+    window->add_option("--resize", wa.resize, "with --frames: resize to WxH half way (tests)");
+    window->add_option("--exit-after-reload", wa.exit_after_reload,
+                       "exit N frames after the first shader reload (tests)");
+    window->footer(std::string("Keyboard and mouse:\n") + window_shortcuts());
 
     EvalArgs e;
     CLI::App* eval = app.add_subcommand(
@@ -406,6 +488,8 @@ int run_cli(int argc, char** argv)
     }
     if (render->parsed())
         return run_render(r);
+    if (window->parsed())
+        return run_window_command(wa);
     if (eval->parsed())
         return run_eval(e);
     if (compare->parsed())

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace onlab {
 
@@ -31,8 +32,13 @@ glm::dvec2 label_bands(int width, int height)
 
 std::vector<SpherePlacement> layout_grid(const GridScene& scene, int width, int height)
 {
-    return layout_grid(static_cast<int>(scene.rows.size()), static_cast<int>(scene.sigmas.size()),
-                       width, height, scene.labels);
+    const int inset = static_cast<int>(std::min(scene.left_inset_px, 0.6 * width));
+    std::vector<SpherePlacement> spheres =
+        layout_grid(static_cast<int>(scene.rows.size()), static_cast<int>(scene.sigmas.size()),
+                    width - inset, height, scene.labels);
+    for (SpherePlacement& s : spheres)
+        s.center_px.x += inset;
+    return spheres;
 }
 
 std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height, bool labels)
@@ -48,6 +54,28 @@ std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int h
             out.push_back({{x0 + (c + 0.5) * cell, y0 + (rows - r - 0.5) * cell},
                            0.44 * cell, r, c});
     return out;
+}
+
+std::vector<Label> grid_labels(const GridScene& scene, int width, int height)
+{
+    std::vector<Label> labels;
+    const std::vector<SpherePlacement> spheres = layout_grid(scene, width, height);
+    const glm::dvec2 band = label_bands(width, height);
+    for (const SpherePlacement& s : spheres) {
+        const double top = height - s.center_px.y; // from the top
+        if (s.row == 0) {
+            char text[48];
+            std::snprintf(text, sizeof text, "sigma = %.2f rad", scene.sigmas[s.column]);
+            labels.push_back({text, s.center_px.x, 0.5 * band.y, true});
+        }
+        if (s.column == 0) {
+            std::string name = scene.rows[s.row].name();
+            if (scene.shows_difference(s.row))
+                name = "|" + name + " - " + scene.difference_reference.name() + "|";
+            labels.push_back({name, std::min(scene.left_inset_px, 0.6 * width) + 6.0, top, false});
+        }
+    }
+    return labels;
 }
 
 int sphere_segments_for_radius(double radius_px)

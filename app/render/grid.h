@@ -1,6 +1,7 @@
 // The default scene: a grid of spheres, columns = roughness, rows = models, framed to the image.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -18,6 +19,7 @@ struct GridScene {
     glm::dvec3 rho{0.8, 0.8, 0.8}; // albedo per channel
     int lut_size = 512;
     bool labels = false; // leave room for the row and column labels
+    double left_inset_px = 0; // keep this band free on the left (the window's control panels)
     // The difference view: rows listed here show |model - reference| as a heat map instead.
     std::vector<int> difference_rows;
     Model difference_reference{ModelId::on_full};
@@ -46,6 +48,16 @@ std::vector<SpherePlacement> layout_grid(const GridScene& scene, int width, int 
 
 // The label bands: left band width and top band height in pixels.
 glm::dvec2 label_bands(int width, int height);
+
+// The grid's labels: sigma (with its unit) above each column, the model's name beside each row
+// (a difference row's names its reference too). Positions in pixels from the top-left corner;
+// `x` is the text's left edge for row labels and its centre for column labels.
+struct Label {
+    std::string text;
+    double x, y;
+    bool centred;
+};
+std::vector<Label> grid_labels(const GridScene& scene, int width, int height);
 
 // Segments around a sphere of this radius so that the polygon's silhouette stays within a quarter
 // pixel of the circle (r (1 - cos(pi/n)) <= 0.25), and no finer.

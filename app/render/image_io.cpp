@@ -78,6 +78,21 @@ void write_image(const Image& image, const fs::path& path, const Metadata& metad
     write_atomically(srgb, path, OIIO::TypeDesc::UINT8);
 }
 
+void write_srgb8_png(int width, int height, const std::vector<unsigned char>& rgb, const fs::path& path,
+                     const Metadata& metadata)
+{
+    check_writable(path);
+    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+    add_metadata(spec, metadata);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    OIIO::ImageBuf buf(spec);
+    const size_t row = size_t(width) * 3;
+    for (int y = 0; y < height; ++y) // GL's rows run bottom-up
+        buf.set_pixels(OIIO::ROI(0, width, y, y + 1), OIIO::TypeDesc::UINT8,
+                       &rgb[size_t(height - 1 - y) * row]);
+    write_atomically(buf, path, OIIO::TypeDesc::UINT8);
+}
+
 void write_float_exr(int width, int height, const std::vector<float>& values, const fs::path& path,
                      const Metadata& metadata)
 {

@@ -17,6 +17,11 @@ using Metadata = std::vector<std::pair<std::string, std::string>>;
 // Throws UsageError naming the path if it cannot be written or the extension is neither.
 void write_image(const Image& image, const std::filesystem::path& path, const Metadata& metadata);
 
+// 8-bit RGB that is already sRGB-encoded (a window's framebuffer, bottom-up as GL reads it), as
+// PNG, top row first.
+void write_srgb8_png(int width, int height, const std::vector<unsigned char>& rgb_bottom_up,
+                     const std::filesystem::path& path, const Metadata& metadata);
+
 // A single-channel float image (the lookup tables), as EXR.
 void write_float_exr(int width, int height, const std::vector<float>& values,
                      const std::filesystem::path& path, const Metadata& metadata);

@@ -65,9 +65,23 @@ gl::Object framebuffer(std::initializer_list<GLuint> colors, const char* what)
 Renderer::Renderer(const ShaderLibrary& library, int width, int height, RenderOptions options)
     : library_(library), width_(width), height_(height), options_(options)
 {
-    check_size(width, height);
     if (options.with_inputs && options.samples != 1)
         throw std::logic_error("Renderer: with_inputs needs samples = 1");
+    allocate();
+}
+
+void Renderer::resize(int width, int height)
+{
+    width_ = width;
+    height_ = height;
+    allocate();
+}
+
+void Renderer::allocate()
+{
+    const int width = width_, height = height_;
+    const RenderOptions& options = options_;
+    check_size(width, height);
     draw_color_ = float_renderbuffer(options.samples, width, height);
     if (options.with_inputs) {
         inputs_color_ = float_renderbuffer(1, width, height);

@@ -72,12 +72,16 @@ class Renderer {
     // UsageError (glsl/<file>:<line>: ...) and keeps the programs it had.
     void reload_programs();
 
+    // Reallocates the framebuffers; keeps the programs and tables (a window's resize).
+    void resize(int width, int height);
+
     int width() const { return width_; }
     int height() const { return height_; }
 
   private:
     const gl::Program& program_for(const Model& model, const Model* reference);
     gl::Program build_program(int key) const;
+    void allocate();
 
     ShaderLibrary library_;
     int width_, height_;

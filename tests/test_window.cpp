@@ -1,0 +1,131 @@
+// The windowed demo in a real window (CTest runs this suite under xvfb-run): the same image as the
+// headless renderer, hot reload of a broken shader without a crash, resizing, and bad input.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <functional>
+#include <fstream>
+#include <thread>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include "support.h"
+
+using namespace onlab;
+namespace fs = std::filesystem;
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace {
+
+bool wait_for(const std::function<bool()>& done, int seconds)
+{
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+        if (done())
+            return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+}
+
+} // namespace
+
+TEST_SUITE("window")
+{
+    TEST_CASE("the window's --no-ui screenshot matches the headless render of the same settings")
+    {
+        REQUIRE_MESSAGE(std::getenv("DISPLAY"), "run under xvfb-run (ctest does)");
+        const test::TempDir dir("window_match");
+        const std::vector<std::string> grid = {"--size", "640x360", "--models",
+                                               "lambert,on-full,on-simple+lut,chapter-full"};
+        std::vector<std::string> w = {"window", "--frames", "3", "--no-ui", "--screenshot",
+                                      (dir / "window.png").string()};
+        std::vector<std::string> r = {"render", "--out", (dir / "render.png").string()};
+        w.insert(w.end(), grid.begin(), grid.end());
+        r.insert(r.end(), grid.begin(), grid.end());
+        const test::RunResult wr = test::run_onlab(w), rr = test::run_onlab(r);
+        REQUIRE_MESSAGE(wr.exit_code == 0, wr.err);
+        REQUIRE_MESSAGE(rr.exit_code == 0, rr.err);
+        const test::Comparison c =
+            test::compare_images(dir / "window.png", dir / "render.png", dir / "diff.png");
+        MESSAGE(c.message);
+        CHECK(c.ok);
+    }
+
+    TEST_CASE("with controls the window draws and captures its whole framebuffer")
+    {
+        const test::TempDir dir("window_ui");
+        const test::RunResult r = test::run_onlab(
+            {"window", "--frames", "4", "--size", "800x500", "--screenshot", (dir / "ui.png").string()});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        OIIO::ImageBuf img((dir / "ui.png").string());
+        REQUIRE(img.read());
+        CHECK(img.spec().width == 800);
+        CHECK(img.spec().height == 500);
+    }
+
+    TEST_CASE("a broken shader saved while the window runs is reported; the window keeps drawing")
+    {
+        const test::TempDir dir("window_reload");
+        fs::copy(test::glsl_dir(), dir / "glsl", fs::copy_options::recursive);
+        const std::string cmd = "cd '" + dir.path().string() + "' && (timeout 120 '" ONLAB_EXE
+                                "' window --size 800x450 --glsl-dir glsl --exit-after-reload 10 "
+                                "--screenshot shot.png >out 2>err; echo $? > rc) &";
+        REQUIRE(std::system(cmd.c_str()) == 0);
+        REQUIRE_MESSAGE(wait_for([&] { return test::read_file(dir / "err").find("watching") !=
+                                              std::string::npos; },
+                                 60),
+                        test::read_file(dir / "err"));
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        const fs::path brdf = dir / "glsl/brdf/oren_nayar.glsl";
+        const size_t broken_line = test::lines_of(test::read_file(brdf)).size() + 1;
+        std::ofstream(brdf, std::ios::app) << "this is not glsl\n";
+        REQUIRE(wait_for([&] { return fs::exists(dir / "rc"); }, 90));
+        const std::string err = test::read_file(dir / "err");
+        CAPTURE(err);
+        CHECK(test::read_file(dir / "rc") == "0\n");
+        CHECK(err.find("onlab window: glsl/brdf/oren_nayar.glsl:" + std::to_string(broken_line) + ":") !=
+              std::string::npos);
+        // The last good programs kept drawing: the screenshot after the failed reload shows lit
+        // spheres in the right half of the window, which the controls do not cover.
+        OIIO::ImageBuf shot((dir / "shot.png").string());
+        REQUIRE(shot.read());
+        float brightest = 0, px[3];
+        for (int y = 0; y < 450; y += 3)
+            for (int x = 420; x < 800; x += 3) {
+                shot.getpixel(x, y, px);
+                brightest = std::max(brightest, px[0]);
+            }
+        CHECK(brightest > 0.7f);
+    }
+
+    TEST_CASE("resizing changes the framebuffer size without errors")
+    {
+        const test::TempDir dir("window_resize");
+        const test::RunResult r = test::run_onlab({"window", "--size", "640x360", "--frames", "12",
+                                                   "--resize", "400x300", "--no-ui", "--screenshot",
+                                                   (dir / "r.png").string()});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        OIIO::ImageBuf img((dir / "r.png").string());
+        REQUIRE(img.read());
+        CHECK(img.spec().width == 400);
+        CHECK(img.spec().height == 300);
+    }
+
+    TEST_CASE("no display, or a context below 3.3, gets one line and exit code 2")
+    {
+        for (const auto& env : std::vector<std::vector<std::string>>{
+                 {"-u", "DISPLAY"}, {"MESA_GL_VERSION_OVERRIDE=3.0"}}) {
+            const test::RunResult r = test::run_onlab({"window", "--frames", "2"}, "", env);
+            CAPTURE(r.err);
+            CHECK(r.exit_code == 2);
+            CHECK(test::lines_of(r.err).size() == 1);
+            CHECK(r.err.rfind("onlab: cannot", 0) == 0);
+        }
+        const test::RunResult r = test::run_onlab({"window", "--screenshot", "x.png"});
+        CHECK(r.exit_code == 2);
+        CHECK(r.err.find("--screenshot needs --frames") != std::string::npos);
+    }
+}
