@@ -68,8 +68,8 @@ SinTanLut make_onlab_lut(int size)
     for (int y = 0; y < size; ++y) {
         for (int x = 0; x < size; ++x) {
             const double u_r = x * step, u_i = y * step; // u = sqrt(1 - cos)
-            lut.texels[static_cast<size_t>(y) * size + x] = static_cast<float>(
-                sin_tan(1.0 - u_r * u_r, 1.0 - u_i * u_i, corner_floor));
+            lut.texels[static_cast<size_t>(y) * size + x] =
+                static_cast<float>(sin_tan(1.0 - u_r * u_r, 1.0 - u_i * u_i, corner_floor));
         }
     }
     lut.description = "onlab sin(alpha)tan(beta), u = sqrt(1 - cos) in [0,1]^2, texel k at u = k/" +
@@ -101,8 +101,8 @@ SinTanLut make_chapter_lut(int size)
             fLookup[x + y * LOOKUP_DIMENSION] = sinf(alpha) * tanf(beta);
         }
     }
-    lut.description = "chapter sin(alpha)tan(beta), [-1,1), texel x at 2x/" +
-                      std::to_string(size) + "-1, " + std::to_string(size) + "^2 R32F";
+    lut.description = "chapter sin(alpha)tan(beta), [-1,1), texel x at 2x/" + std::to_string(size) +
+                      "-1, " + std::to_string(size) + "^2 R32F";
     return lut;
 }
 
@@ -118,7 +118,8 @@ float LutSampler::operator()(float s, float t) const
     if (!(std::isfinite(s) && std::isfinite(t)))
         return std::numeric_limits<float>::quiet_NaN();
     // Clamping first keeps the index conversion defined; CLAMP_TO_EDGE gives the same texels.
-    const float x = std::clamp(s * n - 0.5f, -1.0f, float(n)), y = std::clamp(t * n - 0.5f, -1.0f, float(n));
+    const float x = std::clamp(s * n - 0.5f, -1.0f, float(n)),
+                y = std::clamp(t * n - 0.5f, -1.0f, float(n));
     const float x0 = std::floor(x), y0 = std::floor(y);
     const float ax = x - x0, ay = y - y0;
     const int i = static_cast<int>(x0), j = static_cast<int>(y0);

@@ -17,12 +17,12 @@ struct SinTanLut {
 };
 
 // onlab's table: the visible domain cos in [0, 1] for both directions, indexed by
-// u = sqrt(1 - cos) rather than by cos: sin = u sqrt(2 - u^2) is smooth in u, whereas sqrt(1 - cos^2)
-// has an infinite slope at cos = 1 that bilinear filtering in cos gets badly wrong near the normal.
-// Texel k holds the value at u = k / (size - 1), so both ends of the domain fall on texel centres
-// and nothing outside is ever interpolated (sampled at (u (size - 1) + 0.5) / size, clamped to the
-// edge). The corner cos_r = cos_i = 0 is singular (tan(pi/2)); cos(beta) is floored at half the
-// cosine of the texel next to it, which keeps it finite; callers multiply it by cos_i, 0 there.
+// u = sqrt(1 - cos) rather than by cos: sin = u sqrt(2 - u^2) is smooth in u, whereas sqrt(1 -
+// cos^2) has an infinite slope at cos = 1 that bilinear filtering in cos gets badly wrong near the
+// normal. Texel k holds the value at u = k / (size - 1), so both ends of the domain fall on texel
+// centres and nothing outside is ever interpolated (sampled at (u (size - 1) + 0.5) / size, clamped
+// to the edge). The corner cos_r = cos_i = 0 is singular (tan(pi/2)); cos(beta) is floored at half
+// the cosine of the texel next to it, which keeps it finite; callers multiply it by cos_i, 0 there.
 SinTanLut make_onlab_lut(int size);
 
 // The layouts of onlab's LUT study (onlab bench --lut-study). The GLSL samples layout k when

@@ -69,7 +69,8 @@ Comparison compare_images(const fs::path& actual, const fs::path& golden, const 
     const auto cmp = OIIO::ImageBufAlgo::compare(a, g, 0.004f, 0.004f);
     const size_t pixels = size_t(a.spec().width) * a.spec().height;
     const bool same_size = a.spec().width == g.spec().width && a.spec().height == g.spec().height;
-    const bool ok = same_size && !cmp.error && cmp.maxerror <= 0.012 && cmp.nfail <= pixels * 0.0002;
+    const bool ok =
+        same_size && !cmp.error && cmp.maxerror <= 0.012 && cmp.nfail <= pixels * 0.0002;
     std::ostringstream m;
     m << "max error " << cmp.maxerror << " at pixel (" << cmp.maxx << ", " << cmp.maxy << "), "
       << cmp.nfail << " of " << pixels << " pixels over 0.004";

@@ -15,10 +15,10 @@ TEST_SUITE("bench")
     TEST_CASE("bench --json has every field, lambert's ratio is 1, on-full keeps its bound")
     {
         const test::TempDir dir("bench");
-        const test::RunResult r = test::run_onlab(
-            {"bench", "--size", "320x180", "--frames", "3", "--models",
-             "lambert,on-full,on-simple+lut,chapter-full", "--json", (dir / "b.json").string(),
-             "--markdown", (dir / "b.md").string()});
+        const test::RunResult r =
+            test::run_onlab({"bench", "--size", "320x180", "--frames", "3", "--models",
+                             "lambert,on-full,on-simple+lut,chapter-full", "--json",
+                             (dir / "b.json").string(), "--markdown", (dir / "b.md").string()});
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         CHECK(r.err.find("bench: timing") != std::string::npos); // progress on stderr
         const json j = json::parse(test::read_file(dir / "b.json"));
@@ -28,9 +28,9 @@ TEST_SUITE("bench")
         REQUIRE(j["models"].size() == 5); // unlit, lambert, and the three asked for
         for (const json& m : j["models"]) {
             CAPTURE(m["name"]);
-            for (const char* key : {"name", "ms_median", "ms_min", "ms_max", "ratio_to_lambert",
-                                    "err_vs_on_full_max", "err_vs_on_full_rms", "err_vs_own_max",
-                                    "err_vs_own_rms", "instructions"})
+            for (const char* key :
+                 {"name", "ms_median", "ms_min", "ms_max", "ratio_to_lambert", "err_vs_on_full_max",
+                  "err_vs_on_full_rms", "err_vs_own_max", "err_vs_own_rms", "instructions"})
                 CHECK_MESSAGE(m.contains(key), key);
             CHECK(m["ms"].size() == 3);
             CHECK(m["ms_min"].get<double>() <= m["ms_median"].get<double>());
@@ -97,11 +97,11 @@ TEST_SUITE("bench")
 
     TEST_CASE("bench refuses bad arguments")
     {
-        for (const auto& args : std::vector<std::vector<std::string>>{
-                 {"bench", "--frames", "0"},
-                 {"bench", "--dispatch", "magic"},
-                 {"bench", "--scaling", "--lut-study"},
-                 {"bench", "--models", "nope"}}) {
+        for (const auto& args :
+             std::vector<std::vector<std::string>>{{"bench", "--frames", "0"},
+                                                   {"bench", "--dispatch", "magic"},
+                                                   {"bench", "--scaling", "--lut-study"},
+                                                   {"bench", "--models", "nope"}}) {
             const test::RunResult r = test::run_onlab(args);
             CHECK(r.exit_code == 2);
             CHECK(test::lines_of(r.err).size() == 1);

@@ -20,7 +20,8 @@ namespace {
 const char* kInput = "theta_i,theta_r,phi,sigma,rho\n"
                      "0.52359877559829882,1.0471975511965976,0,0.5,1\n"
                      "1.2217304763960306,0.3490658503988659,3.1415926535897931,1,1\n"
-                     "0.3490658503988659,1.2217304763960306,0.78539816339744828,0.69999999999999996,0.80000000000000004\n";
+                     "0.3490658503988659,1.2217304763960306,0.78539816339744828,0."
+                     "69999999999999996,0.80000000000000004\n";
 const double kExpected[3][5] = {
     {0.27566444771089604, 0.28926549442602473, 0.26186025693429821, 0.26186025693429821,
      0.27924867878317722},
@@ -61,15 +62,16 @@ TEST_SUITE("cli")
     {
         for (const char* backend : {"cpu", "gl"}) {
             CAPTURE(backend);
-            const test::RunResult r = test::run_onlab(
-                {"eval", "--backend", backend, "--models",
-                 "lambert,on-full,on-full-l1,on-simple,on-simple-057"},
-                kInput);
+            const test::RunResult r =
+                test::run_onlab({"eval", "--backend", backend, "--models",
+                                 "lambert,on-full,on-full-l1,on-simple,on-simple-057"},
+                                kInput);
             REQUIRE_MESSAGE(r.exit_code == 0, r.err);
             const std::vector<std::string> lines = test::lines_of(r.out);
             REQUIRE(lines.size() == 4);
-            CHECK(lines[0] ==
-                  "theta_i,theta_r,phi,sigma,rho,lambert,on-full,on-full-l1,on-simple,on-simple-057");
+            CHECK(
+                lines[0] ==
+                "theta_i,theta_r,phi,sigma,rho,lambert,on-full,on-full-l1,on-simple,on-simple-057");
             const std::vector<std::string> in_lines = test::lines_of(kInput);
             for (int row = 0; row < 3; ++row) {
                 const std::vector<std::string> cols = split(lines[row + 1]);
@@ -107,10 +109,12 @@ TEST_SUITE("cli")
         check_refused(test::run_onlab({"eval"}, h + "0,0,0,0.5,1,7\n"), "line 2: expected 5");
         check_refused(test::run_onlab({"eval"}, h + "0,abc,0,0.5,1\n"),
                       "line 2: theta_r 'abc' is not a finite number");
-        check_refused(test::run_onlab({"eval"}, h + "0,0,nan,0.5,1\n"), "phi 'nan' is not a finite");
+        check_refused(test::run_onlab({"eval"}, h + "0,0,nan,0.5,1\n"),
+                      "phi 'nan' is not a finite");
         check_refused(test::run_onlab({"eval"}, h + "inf,0,0,0.5,1\n"), "theta_i 'inf'");
         check_refused(test::run_onlab({"eval"}, h + "0,0,0,-0.1,1\n"), "sigma -0.1 is negative");
-        check_refused(test::run_onlab({"eval"}, h + "0,0,0,0.1,1.5\n"), "rho 1.5 is outside [0, 1]");
+        check_refused(test::run_onlab({"eval"}, h + "0,0,0,0.1,1.5\n"),
+                      "rho 1.5 is outside [0, 1]");
         check_refused(test::run_onlab({"eval", "--models", "lambert,oren"}, h),
                       "unknown model 'oren'");
         check_refused(test::run_onlab({"eval", "--backend", "vulkan"}, h), "--backend 'vulkan'");
@@ -123,8 +127,8 @@ TEST_SUITE("cli")
         const test::TempDir dir("render_formats");
         for (const char* name : {"a.png", "a.exr"}) {
             CAPTURE(name);
-            const test::RunResult r = test::run_onlab(
-                {"render", "--out", (dir / name).string(), "--size", "320x180"});
+            const test::RunResult r =
+                test::run_onlab({"render", "--out", (dir / name).string(), "--size", "320x180"});
             REQUIRE_MESSAGE(r.exit_code == 0, r.err);
             OIIO::ImageBuf img((dir / name).string());
             REQUIRE(img.read());
@@ -196,7 +200,8 @@ TEST_SUITE("cli")
         const fs::path out = dir / "x.png";
         std::ofstream(out) << "old";
         // A failing render (bad model, found after the file check) keeps the old file.
-        CHECK(test::run_onlab({"render", "--out", out.string(), "--models", "nope"}).exit_code == 2);
+        CHECK(test::run_onlab({"render", "--out", out.string(), "--models", "nope"}).exit_code ==
+              2);
         CHECK(test::read_file(out) == "old");
         CHECK(test::run_onlab({"render", "--out", out.string(), "--size", "64x36"}).exit_code == 0);
         CHECK(test::read_file(out).substr(1, 3) == "PNG");
@@ -206,8 +211,12 @@ TEST_SUITE("cli")
     TEST_CASE("lut writes the tables as EXR; the chapter's keeps its singular texel")
     {
         const test::TempDir dir("lut");
-        REQUIRE(test::run_onlab({"lut", "--chapter", "--out", (dir / "c.exr").string()}).exit_code == 0);
-        REQUIRE(test::run_onlab({"lut", "--size", "64", "--out", (dir / "o.exr").string()}).exit_code == 0);
+        REQUIRE(
+            test::run_onlab({"lut", "--chapter", "--out", (dir / "c.exr").string()}).exit_code ==
+            0);
+        REQUIRE(
+            test::run_onlab({"lut", "--size", "64", "--out", (dir / "o.exr").string()}).exit_code ==
+            0);
         OIIO::ImageBuf chapter((dir / "c.exr").string());
         REQUIRE(chapter.read());
         CHECK(chapter.spec().width == 512);
@@ -221,7 +230,8 @@ TEST_SUITE("cli")
         OIIO::ImageBuf onlab((dir / "o.exr").string());
         REQUIRE(onlab.read());
         CHECK(onlab.spec().width == 64);
-        // Texel k holds u = sqrt(1 - cos) = k/63: at k = 0 (cos 1) the value is 0; everywhere finite.
+        // Texel k holds u = sqrt(1 - cos) = k/63: at k = 0 (cos 1) the value is 0; everywhere
+        // finite.
         onlab.getpixel(0, 0, &v, 1);
         CHECK(v == 0.0f);
         for (int y = 0; y < 64; ++y)

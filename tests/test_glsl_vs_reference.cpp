@@ -27,8 +27,8 @@ struct Worst {
         std::ostringstream s;
         s << "max |gl - ref| = " << error << " at theta_i=" << at.theta_i
           << " theta_r=" << at.theta_r << " phi=" << at.phi << " sigma=" << at.sigma
-          << " rho=" << at.rho << " (gl " << gl << ", ref " << ref << "); non-finite "
-          << non_finite << ", negative " << negative;
+          << " rho=" << at.rho << " (gl " << gl << ", ref " << ref << "); non-finite " << non_finite
+          << ", negative " << negative;
         return s.str();
     }
 };
@@ -36,8 +36,6 @@ struct Worst {
 // The function a model's GL output is compared with: itself, or for a +lut model the model it
 // tabulates (so that the table's error is what is measured).
 Model own_reference(Model m) { return {m.id, false}; }
-
-
 
 // Per model: [0] away from grazing, [1] near grazing (either direction beyond kGrazingDeg).
 std::vector<std::array<Worst, 2>> measure(const std::vector<Model>& models,
@@ -48,8 +46,8 @@ std::vector<std::array<Worst, 2>> measure(const std::vector<Model>& models,
     const GlEvaluator evaluator(library, models);
     std::vector<EvalPoint> points;
     for (const Angles& a : grid)
-        points.push_back({light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma,
-                          a.rho});
+        points.push_back(
+            {light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma, a.rho});
     const auto values = evaluator.evaluate(points);
     std::vector<std::array<Worst, 2>> worst(models.size());
     for (size_t m = 0; m < models.size(); ++m) {
@@ -101,7 +99,8 @@ TEST_SUITE("glsl_vs_reference")
         for (size_t m = 0; m < all_models().size(); ++m) {
             const Model& model = all_models()[m];
             CAPTURE(model.name());
-            MESSAGE(model.name() << " (theta <= " << kGrazingDeg << "): " << worst[m][0].describe());
+            MESSAGE(model.name() << " (theta <= " << kGrazingDeg
+                                 << "): " << worst[m][0].describe());
             MESSAGE(model.name() << " (grazing): " << worst[m][1].describe());
             CHECK(worst[m][0].error <= bound_away_from_grazing(model));
             if (!model.lut && !is_chapter_port(model)) {
@@ -127,7 +126,8 @@ TEST_SUITE("glsl_vs_reference")
             double worst = 0;
             int bad = 0;
             for (const Angles& a : grid) {
-                const glm::dvec3 l = light_direction(a.theta_i), v = view_direction(a.theta_r, a.phi);
+                const glm::dvec3 l = light_direction(a.theta_i),
+                                 v = view_direction(a.theta_r, a.phi);
                 const float f = evaluate(model, glm::vec3(0, 0, 1), glm::vec3(l), glm::vec3(v),
                                          float(a.sigma), float(a.rho));
                 const double d = evaluate(model, {0, 0, 1}, l, v, a.sigma, a.rho);

@@ -92,8 +92,8 @@ TEST_SUITE("render")
                     double tolerance = 0; // the largest change over scalings in [1, 1/inset]
                     for (int k = 1; k <= 8; ++k) {
                         const double scale = 1 + (1 / inset - 1) * k / 8;
-                        tolerance = std::max(tolerance,
-                                             std::abs(shade(nx * scale, ny * scale) - expected));
+                        tolerance =
+                            std::max(tolerance, std::abs(shade(nx * scale, ny * scale) - expected));
                     }
                     tolerance += 1e-5; // float shading
                     const size_t i = (static_cast<size_t>(y) * width + x) * 3;
@@ -107,8 +107,8 @@ TEST_SUITE("render")
             }
         }
         MESSAGE("max |pixel - pi * reference| = " << worst << " over " << checked
-                                                   << " pixels; max excess over the facet bound "
-                                                   << worst_excess);
+                                                  << " pixels; max excess over the facet bound "
+                                                  << worst_excess);
         CHECK(checked > 20000);
         CHECK(worst_excess <= 0);
     }
@@ -127,8 +127,9 @@ TEST_SUITE("render")
             const test::RunResult r = test::run_onlab(args);
             REQUIRE_MESSAGE(r.exit_code == 0, r.err);
 
-            const test::Comparison c = test::compare_images(
-                actual, test::source_dir() / "screenshots" / shot.name, out_dir / ("diff-" + shot.name));
+            const test::Comparison c =
+                test::compare_images(actual, test::source_dir() / "screenshots" / shot.name,
+                                     out_dir / ("diff-" + shot.name));
             const bool ok = c.ok;
             if (!ok)
                 MESSAGE(c.message);
@@ -180,10 +181,10 @@ TEST_SUITE("render")
     TEST_CASE("the literal chapter ports render without crashing, even at grazing light")
     {
         const test::TempDir dir("chapter_render");
-        const test::RunResult r = test::run_onlab(
-            {"render", "--out", (dir / "c.exr").string(), "--size", "320x180", "--models",
-             "chapter-full,chapter-simple,chapter-simple+lut", "--sigmas", "0,1,1.5707963",
-             "--light", "89.9,0"});
+        const test::RunResult r =
+            test::run_onlab({"render", "--out", (dir / "c.exr").string(), "--size", "320x180",
+                             "--models", "chapter-full,chapter-simple,chapter-simple+lut",
+                             "--sigmas", "0,1,1.5707963", "--light", "89.9,0"});
         CHECK_MESSAGE(r.exit_code == 0, r.err);
         CHECK(fs::file_size(dir / "c.exr") > 0);
     }

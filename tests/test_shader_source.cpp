@@ -29,24 +29,25 @@ TEST_SUITE("shader_source")
     TEST_CASE("includes expand in place with #line, defines go right after #version")
     {
         const test::TempDir dir("glsl_expand");
-        write(dir / "top.frag", "#version 330 core\n// a comment\n#include \"lib/a.glsl\"\nvoid main() {}\n");
+        write(dir / "top.frag",
+              "#version 330 core\n// a comment\n#include \"lib/a.glsl\"\nvoid main() {}\n");
         write(dir / "lib/a.glsl", "float a() { return 1.0; }\n#include \"b.glsl\"\n");
         write(dir / "lib/b.glsl", "float b() { return 2.0; }\n");
         const ShaderLibrary library(dir.path());
         const ExpandedSource s = library.load("top.frag", {"ONLAB_TEST 1"});
-        CHECK(s.text ==
-              "#version 330 core\n#define ONLAB_TEST 1\n#line 2 0\n// a comment\n"
-              "#line 100001 1\nfloat a() { return 1.0; }\n"
-              "#line 200001 2\nfloat b() { return 2.0; }\n#line 100003 1\n"
-              "#line 4 0\nvoid main() {}\n");
+        CHECK(s.text == "#version 330 core\n#define ONLAB_TEST 1\n#line 2 0\n// a comment\n"
+                        "#line 100001 1\nfloat a() { return 1.0; }\n"
+                        "#line 200001 2\nfloat b() { return 2.0; }\n#line 100003 1\n"
+                        "#line 4 0\nvoid main() {}\n");
         CHECK(s.files == std::vector<std::string>{"top.frag", "lib/a.glsl", "lib/b.glsl"});
     }
 
     TEST_CASE("an #include inside a comment is left alone; a second #include of a file is skipped")
     {
         const test::TempDir dir("glsl_comments");
-        write(dir / "top.frag", "#version 330 core\n/* #include \"missing.glsl\"\n#include \"missing.glsl\"\n*/\n"
-                                "// #include \"missing.glsl\"\n#include \"a.glsl\"\n#include \"a.glsl\"\n");
+        write(dir / "top.frag",
+              "#version 330 core\n/* #include \"missing.glsl\"\n#include \"missing.glsl\"\n*/\n"
+              "// #include \"missing.glsl\"\n#include \"a.glsl\"\n#include \"a.glsl\"\n");
         write(dir / "a.glsl", "float a;\n");
         const ExpandedSource s = ShaderLibrary(dir.path()).load("top.frag");
         CHECK(s.files.size() == 2);
@@ -58,9 +59,10 @@ TEST_SUITE("shader_source")
         const test::TempDir dir("glsl_bad_include");
         write(dir / "missing.frag", "#version 330 core\n\n#include \"nope.glsl\"\n");
         const ShaderLibrary library(dir.path());
-        CHECK_THROWS_WITH_AS(library.load("missing.frag"),
-                             doctest::Contains("glsl/missing.frag:3: cannot open #include \"nope.glsl\""),
-                             UsageError);
+        CHECK_THROWS_WITH_AS(
+            library.load("missing.frag"),
+            doctest::Contains("glsl/missing.frag:3: cannot open #include \"nope.glsl\""),
+            UsageError);
         // Include-once by path stops a plain cycle; a path that keeps growing (here through a
         // directory link to itself) is caught by the depth limit.
         write(dir / "deep.frag", "#version 330 core\n#include \"d/x.glsl\"\n");
@@ -72,7 +74,8 @@ TEST_SUITE("shader_source")
         write(dir / "cond.frag", "#version 330 core\n#ifdef X\n#include \"a.glsl\"\n#endif\n");
         write(dir / "a.glsl", "float a;\n");
         CHECK_THROWS_WITH_AS(library.load("cond.frag"),
-                             doctest::Contains("glsl/cond.frag:3: #include inside #if"), UsageError);
+                             doctest::Contains("glsl/cond.frag:3: #include inside #if"),
+                             UsageError);
     }
 
     TEST_CASE("a compile error in an included file is reported as glsl/<file>:<line> with the line")
@@ -102,7 +105,8 @@ TEST_SUITE("shader_source")
         } catch (const UsageError& e) {
             const std::string message = e.what();
             MESSAGE(message);
-            CHECK(message.rfind("glsl/brdf/oren_nayar.glsl:" + std::to_string(target) + ": ", 0) == 0);
+            CHECK(message.rfind("glsl/brdf/oren_nayar.glsl:" + std::to_string(target) + ": ", 0) ==
+                  0);
             CHECK(message.find("undeclared_thing") != std::string::npos);
             CHECK(message.find("    float broken = undeclared_thing;") != std::string::npos);
         }

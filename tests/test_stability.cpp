@@ -53,7 +53,8 @@ TEST_SUITE("stability")
                     CAPTURE(models[m].name());
                     CAPTURE(r.regions[g].name);
                     CAPTURE(z);
-                    for (const StabilityCell* c : {&r.cpu_float[m][g].zone[z], &r.gl[m][g].zone[z]}) {
+                    for (const StabilityCell* c :
+                         {&r.cpu_float[m][g].zone[z], &r.gl[m][g].zone[z]}) {
                         CHECK(c->non_finite == 0);
                         CHECK(c->negative == 0);
                         CHECK(c->max_abs <= bound(models[m], z));
@@ -67,8 +68,8 @@ TEST_SUITE("stability")
     {
         // acos of a dot product a few ULP above 1 is NaN in C++ float (glibc acosf); llvmpipe's
         // acos returns 0 there instead, so the GLSL shows it as a wrong value, not a NaN.
-        const StabilityReport r = measure_stability(ShaderLibrary(test::glsl_dir()),
-                                                    {parse_model("chapter-full")});
+        const StabilityReport r =
+            measure_stability(ShaderLibrary(test::glsl_dir()), {parse_model("chapter-full")});
         size_t ulp = 0;
         while (r.regions[ulp].name.find("ULP") == std::string::npos)
             ++ulp;
@@ -81,8 +82,8 @@ TEST_SUITE("stability")
         std::vector<EvalPoint> points;
         for (const Angles& a : dense_angle_grid())
             if (a.sigma == 0)
-                points.push_back({light_direction(a.theta_i), view_direction(a.theta_r, a.phi),
-                                  0.0, a.rho});
+                points.push_back(
+                    {light_direction(a.theta_i), view_direction(a.theta_r, a.phi), 0.0, a.rho});
         std::vector<Model> models;
         for (const Model& m : all_models())
             if (!is_chapter_port(m) && !m.uses_chapter_lut())
@@ -109,8 +110,8 @@ TEST_SUITE("stability")
     {
         std::vector<EvalPoint> points;
         for (const Angles& a : dense_angle_grid())
-            points.push_back({light_direction(a.theta_i), view_direction(a.theta_r, a.phi),
-                              a.sigma, a.rho});
+            points.push_back(
+                {light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma, a.rho});
         const std::vector<Model> models = parse_model_list("on-simple+lut,chapter-simple+lut");
         platform::HeadlessContext context;
         const auto gl = GlEvaluator(ShaderLibrary(test::glsl_dir()), models).evaluate(points);
@@ -159,9 +160,9 @@ TEST_SUITE("stability")
         for (int i = 0; i < 16; ++i)
             sigmas += std::string(i ? "," : "") + (i % 2 ? "1.5707963" : "0");
         const auto count_bad = [&](const std::string& models, const std::string& name) {
-            const test::RunResult r = test::run_onlab(
-                {"render", "--out", (dir / name).string(), "--size", "640x360", "--models",
-                 models, "--sigmas", sigmas, "--light", "89.9,30"});
+            const test::RunResult r =
+                test::run_onlab({"render", "--out", (dir / name).string(), "--size", "640x360",
+                                 "--models", models, "--sigmas", sigmas, "--light", "89.9,30"});
             REQUIRE_MESSAGE(r.exit_code == 0, r.err);
             OIIO::ImageBuf img((dir / name).string());
             REQUIRE(img.read(0, 0, true, OIIO::TypeDesc::FLOAT));
@@ -179,7 +180,8 @@ TEST_SUITE("stability")
             "onlab.exr");
         CHECK(onlab_models.first == 0);
         CHECK(onlab_models.second == 0);
-        const auto chapter = count_bad("chapter-full,chapter-simple,chapter-simple+lut", "chapter.exr");
+        const auto chapter =
+            count_bad("chapter-full,chapter-simple,chapter-simple+lut", "chapter.exr");
         MESSAGE("chapter ports at the extremes: " << chapter.first << " non-finite, "
                                                   << chapter.second << " negative pixels");
     }

@@ -5,8 +5,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include <OpenImageIO/imagebuf.h>
@@ -40,8 +40,8 @@ TEST_SUITE("window")
         const test::TempDir dir("window_match");
         const std::vector<std::string> grid = {"--size", "640x360", "--models",
                                                "lambert,on-full,on-simple+lut,chapter-full"};
-        std::vector<std::string> w = {"window", "--frames", "3", "--no-ui", "--screenshot",
-                                      (dir / "window.png").string()};
+        std::vector<std::string> w = {"window",  "--frames",     "3",
+                                      "--no-ui", "--screenshot", (dir / "window.png").string()};
         std::vector<std::string> r = {"render", "--out", (dir / "render.png").string()};
         w.insert(w.end(), grid.begin(), grid.end());
         r.insert(r.end(), grid.begin(), grid.end());
@@ -57,8 +57,8 @@ TEST_SUITE("window")
     TEST_CASE("with controls the window draws and captures its whole framebuffer")
     {
         const test::TempDir dir("window_ui");
-        const test::RunResult r = test::run_onlab(
-            {"window", "--frames", "4", "--size", "800x500", "--screenshot", (dir / "ui.png").string()});
+        const test::RunResult r = test::run_onlab({"window", "--frames", "4", "--size", "800x500",
+                                                   "--screenshot", (dir / "ui.png").string()});
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         OIIO::ImageBuf img((dir / "ui.png").string());
         REQUIRE(img.read());
@@ -70,14 +70,16 @@ TEST_SUITE("window")
     {
         const test::TempDir dir("window_reload");
         fs::copy(test::glsl_dir(), dir / "glsl", fs::copy_options::recursive);
-        const std::string cmd = "cd '" + dir.path().string() + "' && (timeout 120 '" ONLAB_EXE
+        const std::string cmd = "cd '" + dir.path().string() +
+                                "' && (timeout 120 '" ONLAB_EXE
                                 "' window --size 800x450 --glsl-dir glsl --exit-after-reload 10 "
                                 "--screenshot shot.png >out 2>err; echo $? > rc) &";
         REQUIRE(std::system(cmd.c_str()) == 0);
-        REQUIRE_MESSAGE(wait_for([&] { return test::read_file(dir / "err").find("watching") !=
-                                              std::string::npos; },
-                                 60),
-                        test::read_file(dir / "err"));
+        REQUIRE_MESSAGE(
+            wait_for(
+                [&] { return test::read_file(dir / "err").find("watching") != std::string::npos; },
+                60),
+            test::read_file(dir / "err"));
         std::this_thread::sleep_for(std::chrono::milliseconds(300));
         const fs::path brdf = dir / "glsl/brdf/oren_nayar.glsl";
         const size_t broken_line = test::lines_of(test::read_file(brdf)).size() + 1;
@@ -86,8 +88,8 @@ TEST_SUITE("window")
         const std::string err = test::read_file(dir / "err");
         CAPTURE(err);
         CHECK(test::read_file(dir / "rc") == "0\n");
-        CHECK(err.find("onlab window: glsl/brdf/oren_nayar.glsl:" + std::to_string(broken_line) + ":") !=
-              std::string::npos);
+        CHECK(err.find("onlab window: glsl/brdf/oren_nayar.glsl:" + std::to_string(broken_line) +
+                       ":") != std::string::npos);
         // The last good programs kept drawing: the screenshot after the failed reload shows lit
         // spheres in the right half of the window, which the controls do not cover.
         OIIO::ImageBuf shot((dir / "shot.png").string());
@@ -104,9 +106,9 @@ TEST_SUITE("window")
     TEST_CASE("resizing changes the framebuffer size without errors")
     {
         const test::TempDir dir("window_resize");
-        const test::RunResult r = test::run_onlab({"window", "--size", "640x360", "--frames", "12",
-                                                   "--resize", "400x300", "--no-ui", "--screenshot",
-                                                   (dir / "r.png").string()});
+        const test::RunResult r =
+            test::run_onlab({"window", "--size", "640x360", "--frames", "12", "--resize", "400x300",
+                             "--no-ui", "--screenshot", (dir / "r.png").string()});
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         OIIO::ImageBuf img((dir / "r.png").string());
         REQUIRE(img.read());

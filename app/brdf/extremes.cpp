@@ -46,9 +46,11 @@ std::vector<Region> extreme_regions()
     const std::vector<double> thetas = coarse_thetas();
 
     Region view{"view along the normal",
-                "theta_r = 0 and 1e-7..1e-2: the view's tangent projection vanishes (cos phi undefined, beta = 0)",
+                "theta_r = 0 and 1e-7..1e-2: the view's tangent projection vanishes (cos phi "
+                "undefined, beta = 0)",
                 {}};
-    Region light{"light along the normal", "theta_i = 0 and 1e-7..1e-2: the light's projection vanishes",
+    Region light{"light along the normal",
+                 "theta_i = 0 and 1e-7..1e-2: the light's projection vanishes",
                  {}};
     for (double d : kNear)
         for (double t : thetas)
@@ -69,7 +71,8 @@ std::vector<Region> extreme_regions()
     regions.push_back(both);
 
     Region ulp{"N.L, N.V a few ULP above 1",
-               "unit vectors that rounding left 1 to 8 float ULP long, as normalised interpolated normals are: acos and sqrt(1 - x^2) see x > 1",
+               "unit vectors that rounding left 1 to 8 float ULP long, as normalised interpolated "
+               "normals are: acos and sqrt(1 - x^2) see x > 1",
                {}};
     for (int k : {1, 2, 4, 8}) {
         const double z = 1.0 + k * std::ldexp(1.0, -23); // float-exact
@@ -88,9 +91,10 @@ std::vector<Region> extreme_regions()
     }
     regions.push_back(ulp);
 
-    Region grazing{"both grazing (beta -> pi/2)",
-                   "theta_i, theta_r at 90 deg minus 1e-7..1e-2 rad: tan(beta) -> inf, cos(theta_i) -> 0",
-                   {}};
+    Region grazing{
+        "both grazing (beta -> pi/2)",
+        "theta_i, theta_r at 90 deg minus 1e-7..1e-2 rad: tan(beta) -> inf, cos(theta_i) -> 0",
+        {}};
     for (double a : kNear)
         for (double b : kNear)
             for (double phi : kPhis)
@@ -101,16 +105,21 @@ std::vector<Region> extreme_regions()
                 }
     regions.push_back(grazing);
 
-    Region horizon{"theta = 90 deg exactly, and below the horizon",
-                   "N.L = 0 exactly (0 * inf), N.L < 0 and N.V < 0 (interpolated normals at silhouettes)",
-                   {}};
+    Region horizon{
+        "theta = 90 deg exactly, and below the horizon",
+        "N.L = 0 exactly (0 * inf), N.L < 0 and N.V < 0 (interpolated normals at silhouettes)",
+        {}};
     const glm::dvec3 l_horizon(1, 0, 0);
     for (double t : thetas)
         for (double phi : kPhis)
             for (double s : kSigmas) {
                 const glm::dvec3 v = view_direction(t, phi);
                 horizon.probes.push_back({l_horizon, v, s, 0.8, l_horizon, v});
-                horizon.probes.push_back({v, {std::cos(phi), std::sin(phi), 0}, s, 0.8, v,
+                horizon.probes.push_back({v,
+                                          {std::cos(phi), std::sin(phi), 0},
+                                          s,
+                                          0.8,
+                                          v,
                                           {std::cos(phi), std::sin(phi), 0}});
                 for (double below : {1e-6, 1e-3, 0.1, 0.5}) {
                     horizon.probes.push_back(angles(M_PI / 2 + below, t, phi, s, 0.8));
@@ -120,8 +129,8 @@ std::vector<Region> extreme_regions()
     horizon.probes.push_back({l_horizon, l_horizon, 1.0, 0.8, l_horizon, l_horizon});
     regions.push_back(horizon);
 
-    Region sigma{"sigma extremes", "sigma = 0, 1e-8, pi/2, 10, 1e6 and 1e20 (sigma^2 overflows float)",
-                 {}};
+    Region sigma{
+        "sigma extremes", "sigma = 0, 1e-8, pi/2, 10, 1e6 and 1e20 (sigma^2 overflows float)", {}};
     for (double s : {0.0, 1e-8, M_PI / 2, 10.0, 1e6, 1e20})
         for (double ti : thetas)
             for (double tr : thetas)
@@ -129,7 +138,8 @@ std::vector<Region> extreme_regions()
                     sigma.probes.push_back(angles(ti, tr, phi, s, 0.8));
     regions.push_back(sigma);
 
-    Region phi{"phi = 0, pi and outside [0, 2 pi]", "phi in {0, pi, -pi, 2 pi, 3 pi, -100, 100}", {}};
+    Region phi{
+        "phi = 0, pi and outside [0, 2 pi]", "phi in {0, pi, -pi, 2 pi, 3 pi, -100, 100}", {}};
     for (double p : {0.0, M_PI, -M_PI, 2 * M_PI, 3 * M_PI, -100.0, 100.0})
         for (double ti : thetas)
             for (double tr : thetas)
@@ -146,9 +156,10 @@ std::vector<Region> extreme_regions()
                         rho.probes.push_back(angles(ti, tr, p, s, r));
     regions.push_back(rho);
 
-    Region negative{"L1 negative (sigma > 0.66, grazing back-scatter)",
-                    "theta_i, theta_r in [80, 90) deg, phi = pi: L1 < 0 there, and the sum is clamped",
-                    {}};
+    Region negative{
+        "L1 negative (sigma > 0.66, grazing back-scatter)",
+        "theta_i, theta_r in [80, 90) deg, phi = pi: L1 < 0 there, and the sum is clamped",
+        {}};
     for (double ti = 80; ti < 90; ti += 0.5)
         for (double tr = 80; tr < 90; tr += 0.5)
             for (double s : {0.67, 0.8, 1.0, 1.2, M_PI / 2})
@@ -156,7 +167,8 @@ std::vector<Region> extreme_regions()
     regions.push_back(negative);
 
     Region lut{"lookup-table edges, corner, diagonal",
-               "cos at the table's ends (0 and 1), both near 0 (the singular corner), theta_i = theta_r +- 1e-4 (the alpha/beta kink), the chapter's texel positions 2x/512 - 1",
+               "cos at the table's ends (0 and 1), both near 0 (the singular corner), theta_i = "
+               "theta_r +- 1e-4 (the alpha/beta kink), the chapter's texel positions 2x/512 - 1",
                {}};
     for (double ti : thetas)
         for (double s : {0.3, 1.0, M_PI / 2})
@@ -175,14 +187,14 @@ std::vector<Region> extreme_regions()
             }
     regions.push_back(lut);
 
-    Region tiny{"denormal inputs", "float-subnormal direction components, sigma and rho (1e-40)",
-                {}};
+    Region tiny{
+        "denormal inputs", "float-subnormal direction components, sigma and rho (1e-40)", {}};
     for (double t : thetas)
         for (double s : {1e-40, 0.5}) {
             const glm::dvec3 v = view_direction(t, 0.5);
             tiny.probes.push_back({{1e-40, 0, 1}, v, s, 0.8, {0, 0, 1}, v});
-            tiny.probes.push_back({light_direction(t), {1e-40, 1e-40, 1}, s, 0.8,
-                                   light_direction(t), {0, 0, 1}});
+            tiny.probes.push_back(
+                {light_direction(t), {1e-40, 1e-40, 1}, s, 0.8, light_direction(t), {0, 0, 1}});
             tiny.probes.push_back({light_direction(t), v, s, 1e-40, light_direction(t), v});
         }
     regions.push_back(tiny);

@@ -11,7 +11,7 @@
 namespace onlab {
 
 struct Probe {
-    glm::dvec3 l, v;         // as given to the model (n = +z); float-exact where it matters
+    glm::dvec3 l, v; // as given to the model (n = +z); float-exact where it matters
     double sigma, rho;
     glm::dvec3 l_ref, v_ref; // the unit directions they stand for, for the double reference
 };

@@ -56,11 +56,16 @@ std::string Model::name() const { return std::string(base_name(id)) + (lut ? "+l
 const std::vector<Model>& all_models()
 {
     static const std::vector<Model> models = {
-        {ModelId::lambert},        {ModelId::on_full},
-        {ModelId::on_full_l1},     {ModelId::on_simple},
-        {ModelId::on_simple_057},  {ModelId::chapter_full},
-        {ModelId::chapter_simple}, {ModelId::on_simple, true},
-        {ModelId::on_simple_057, true}, {ModelId::chapter_simple, true},
+        {ModelId::lambert},
+        {ModelId::on_full},
+        {ModelId::on_full_l1},
+        {ModelId::on_simple},
+        {ModelId::on_simple_057},
+        {ModelId::chapter_full},
+        {ModelId::chapter_simple},
+        {ModelId::on_simple, true},
+        {ModelId::on_simple_057, true},
+        {ModelId::chapter_simple, true},
     };
     return models;
 }
@@ -72,8 +77,8 @@ Model parse_model(std::string_view name)
             return m;
     if (name == "unlit")
         return {ModelId::unlit};
-    throw UsageError("unknown model '" + std::string(name) + "' (known: " +
-                     join_names(all_models()) + ")");
+    throw UsageError("unknown model '" + std::string(name) +
+                     "' (known: " + join_names(all_models()) + ")");
 }
 
 std::vector<Model> parse_model_list(std::string_view list)

@@ -70,7 +70,8 @@ template <typename T> T lambert(const Vec3<T>& n, const Vec3<T>& l, T rho)
 // Trigonometry only for the two angles themselves; cos(theta_i) is folded into tan(beta) and
 // tan((alpha+beta)/2) so that grazing light (cos -> 0, tan -> inf) never forms 0 * inf.
 template <typename T>
-void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho, T& l1, T& l2)
+void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho, T& l1,
+                   T& l2)
 {
     const Geometry<T> g = on_geometry(n, l, v);
     if (!(g.cos_i > T(0))) {
@@ -105,7 +106,8 @@ void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma
          (T(1) - g.cos_phi * two_b_pi * two_b_pi);
 }
 
-template <typename T> T on_full(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
+template <typename T>
+T on_full(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
 {
     T l1, l2;
     on_full_terms(n, l, v, sigma, rho, l1, l2);
@@ -139,8 +141,8 @@ T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho
 // `lut`, a bilinear sampler of texture coordinates: lut(s, t) and lut.size(). Indexed by
 // u = sqrt(1 - cos) of (cos_r, cos_i), texel k holding u = k / (size - 1).
 template <typename T, typename Sampler>
-T on_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho,
-                T a_constant, const Sampler& lut)
+T on_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho, T a_constant,
+                const Sampler& lut)
 {
     const Geometry<T> g = on_geometry(n, l, v);
     if (!(g.cos_i > T(0)))

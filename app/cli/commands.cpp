@@ -101,7 +101,8 @@ GridScene scene_from(const RenderArgs& a)
     scene.difference_reference = parse_model(a.reference);
     double scale = 0;
     if (!parse_finite(a.difference_scale, scale) || scale <= 0)
-        throw UsageError("--difference-scale '" + a.difference_scale + "': a positive number expected");
+        throw UsageError("--difference-scale '" + a.difference_scale +
+                         "': a positive number expected");
     scene.difference_scale = scale;
     return scene;
 }
@@ -160,9 +161,10 @@ int run_window_command(const WindowCliArgs& a)
         w.resize_height = r.height;
     }
     if (!a.exit_after_reload.empty())
-        w.exit_after_reload = a.exit_after_reload == "0"
-                                  ? 0
-                                  : parse_positive_int("--exit-after-reload", a.exit_after_reload, 100000);
+        w.exit_after_reload =
+            a.exit_after_reload == "0"
+                ? 0
+                : parse_positive_int("--exit-after-reload", a.exit_after_reload, 100000);
     return run_window(w);
 }
 
@@ -180,15 +182,15 @@ int run_eval(const EvalArgs& a)
         for (size_t m = 0; m < models.size(); ++m)
             for (size_t k = 0; k < rows.size(); ++k)
                 values[m][k] = evaluate(models[m], n, light_direction(rows[k].theta_i),
-                                        view_direction(rows[k].theta_r, rows[k].phi),
-                                        rows[k].sigma, rows[k].rho);
+                                        view_direction(rows[k].theta_r, rows[k].phi), rows[k].sigma,
+                                        rows[k].rho);
     } else {
         const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
         platform::HeadlessContext context;
         std::vector<EvalPoint> points;
         for (const EvalRow& r : rows)
-            points.push_back({light_direction(r.theta_i), view_direction(r.theta_r, r.phi),
-                              r.sigma, r.rho});
+            points.push_back(
+                {light_direction(r.theta_i), view_direction(r.theta_r, r.phi), r.sigma, r.rho});
         EvalOptions options;
         options.lut_size = lut_size;
         const GlEvaluator evaluator(library, models, options);
@@ -247,8 +249,8 @@ int run_compare(const CompareArgs& a)
     const std::vector<Angles> grid = dense_angle_grid();
     std::vector<EvalPoint> points;
     for (const Angles& g : grid)
-        points.push_back({light_direction(g.theta_i), view_direction(g.theta_r, g.phi), g.sigma,
-                          g.rho});
+        points.push_back(
+            {light_direction(g.theta_i), view_direction(g.theta_r, g.phi), g.sigma, g.rho});
 
     std::vector<std::vector<double>> values(models.size(), std::vector<double>(grid.size()));
     if (a.backend == "cpu") {
@@ -358,9 +360,9 @@ int run_lut(const LutArgs& a)
     if (size < 2)
         throw UsageError("--size '" + a.size + "': a table needs at least 2 texels a side");
     const SinTanLut lut = a.chapter ? make_chapter_lut(size) : make_onlab_lut(size);
-    write_float_exr(lut.size, lut.size, lut.texels, a.out,
-                    {{"lut", lut.description},
-                     {"axes", "x = N.V, y = N.L (row 0 = first texel row)"}});
+    write_float_exr(
+        lut.size, lut.size, lut.texels, a.out,
+        {{"lut", lut.description}, {"axes", "x = N.V, y = N.L (row 0 = first texel row)"}});
     std::fprintf(stderr, "onlab: wrote %s (%s)\n", a.out.c_str(), lut.description.c_str());
     return 0;
 }
@@ -442,12 +444,15 @@ int run_cli(int argc, char** argv)
     BenchArgs b;
     CLI::App* bench = app.add_subcommand(
         "bench", "time and measure the error of every model, side by side, in one run");
-    bench->add_option("--size", b.size, "WIDTHxHEIGHT of the benchmark frame")->capture_default_str();
+    bench->add_option("--size", b.size, "WIDTHxHEIGHT of the benchmark frame")
+        ->capture_default_str();
     bench->add_option("--frames", b.frames, "timed frames per model, after a warm-up")
         ->capture_default_str();
-    bench->add_option("--models", b.models, model_help + " (default: all; lambert and unlit always)");
-    bench->add_option("--dispatch", b.dispatch,
-                      "per-model (one program per model) or uniform (the chapter's one program)")
+    bench->add_option("--models", b.models,
+                      model_help + " (default: all; lambert and unlit always)");
+    bench
+        ->add_option("--dispatch", b.dispatch,
+                     "per-model (one program per model) or uniform (the chapter's one program)")
         ->capture_default_str();
     bench->add_option("--samples", b.samples, "MSAA samples of the benchmark framebuffer")
         ->capture_default_str();
@@ -467,7 +472,8 @@ int run_cli(int argc, char** argv)
     stability->add_option("--models", st.models, model_help + " (default: all)");
     stability->add_option("--json", st.json, "write every figure as JSON");
     stability->add_option("--markdown", st.markdown, "write the report as Markdown");
-    stability->add_option("--glsl-dir", st.glsl_dir, "shader directory (default: beside the binary)");
+    stability->add_option("--glsl-dir", st.glsl_dir,
+                          "shader directory (default: beside the binary)");
 
     LutArgs l;
     CLI::App* lut = app.add_subcommand("lut", "write a sin*tan lookup table as EXR");

@@ -51,7 +51,8 @@ std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source)
         rows.push_back({line, v[0], v[1], v[2], v[3], v[4]});
     }
     if (!have_header)
-        throw UsageError(source + ": empty; expected the header '" + std::string(kEvalHeader) + "'");
+        throw UsageError(source + ": empty; expected the header '" + std::string(kEvalHeader) +
+                         "'");
     return rows;
 }
 

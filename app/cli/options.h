@@ -10,10 +10,10 @@ struct Size {
     int width, height;
 };
 
-Size parse_size(const std::string& option, const std::string& text);          // "1280x720"
+Size parse_size(const std::string& option, const std::string& text); // "1280x720"
 std::vector<double> parse_sigmas(const std::string& option, const std::string& text);
 void parse_light(const std::string& option, const std::string& text, double& theta_deg,
-                 double& phi_deg);                                             // "45,135"
+                 double& phi_deg); // "45,135"
 double parse_rho(const std::string& option, const std::string& text);
 int parse_positive_int(const std::string& option, const std::string& text, int max);
 

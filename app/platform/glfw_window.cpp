@@ -1,8 +1,8 @@
 // GLFW backend: the only file that includes GLFW.
 #include <GL/glew.h>
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
 
 #include <string>
 
@@ -11,9 +11,12 @@
 #include "platform/window.h"
 #include "render/gl.h"
 
-static_assert(onlab::platform::kKeyEscape == GLFW_KEY_ESCAPE && onlab::platform::kKeyF1 == GLFW_KEY_F1 &&
-                  onlab::platform::kKeyF12 == GLFW_KEY_F12 && onlab::platform::kKeyH == GLFW_KEY_H &&
-                  onlab::platform::kKeyLeft == GLFW_KEY_LEFT && onlab::platform::kKeyDown == GLFW_KEY_DOWN,
+static_assert(onlab::platform::kKeyEscape == GLFW_KEY_ESCAPE &&
+                  onlab::platform::kKeyF1 == GLFW_KEY_F1 &&
+                  onlab::platform::kKeyF12 == GLFW_KEY_F12 &&
+                  onlab::platform::kKeyH == GLFW_KEY_H &&
+                  onlab::platform::kKeyLeft == GLFW_KEY_LEFT &&
+                  onlab::platform::kKeyDown == GLFW_KEY_DOWN,
               "platform::Key must hold GLFW's key codes");
 
 namespace onlab::platform {

@@ -78,8 +78,8 @@ double median(std::vector<double> v)
 
 std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model)
 {
-    static const bool tools = have_tool("glslangValidator") && have_tool("spirv-opt") &&
-                              have_tool("spirv-dis");
+    static const bool tools =
+        have_tool("glslangValidator") && have_tool("spirv-opt") && have_tool("spirv-dis");
     if (!tools)
         return std::nullopt;
     const ExpandedSource source =
@@ -90,10 +90,10 @@ std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const M
     fs::create_directories(dir);
     std::ofstream(dir / "s.frag") << source.text;
     const std::string d = "'" + dir.string() + "'";
-    const std::string cmd = "glslangValidator -G -S frag --auto-map-locations --auto-map-bindings -o " +
-                            d + "/s.spv " + d + "/s.frag >/dev/null 2>&1 && spirv-opt -O " + d +
-                            "/s.spv -o " + d + "/o.spv && spirv-dis " + d + "/o.spv -o " + d +
-                            "/o.txt";
+    const std::string cmd =
+        "glslangValidator -G -S frag --auto-map-locations --auto-map-bindings -o " + d + "/s.spv " +
+        d + "/s.frag >/dev/null 2>&1 && spirv-opt -O " + d + "/s.spv -o " + d +
+        "/o.spv && spirv-dis " + d + "/o.spv -o " + d + "/o.txt";
     std::optional<int> count;
     if (std::system(cmd.c_str()) == 0) {
         std::ifstream in(dir / "o.txt");
@@ -176,8 +176,8 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
     const std::vector<Angles> grid = dense_angle_grid();
     std::vector<EvalPoint> points;
     for (const Angles& a : grid)
-        points.push_back({light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma,
-                          a.rho});
+        points.push_back(
+            {light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma, a.rho});
     const auto values = GlEvaluator(library, models).evaluate(points);
     const Model on_full{ModelId::on_full};
     const glm::dvec3 n(0, 0, 1);
@@ -185,8 +185,10 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
         Accumulator vs_full, vs_own;
         const Model own{models[m].id, false};
         for (size_t k = 0; k < grid.size(); ++k) {
-            const double full = evaluate(on_full, n, points[k].l, points[k].v, grid[k].sigma, grid[k].rho);
-            const double self = evaluate(own, n, points[k].l, points[k].v, grid[k].sigma, grid[k].rho);
+            const double full =
+                evaluate(on_full, n, points[k].l, points[k].v, grid[k].sigma, grid[k].rho);
+            const double self =
+                evaluate(own, n, points[k].l, points[k].v, grid[k].sigma, grid[k].rho);
             const double v = values[m][k];
             vs_full.add(std::isfinite(v) ? error_units(v, full, grid[k].rho) : INFINITY, k);
             vs_own.add(std::isfinite(v) ? error_units(v, self, grid[k].rho) : INFINITY, k);
@@ -211,7 +213,8 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
         const Model own{models[m].id, false};
         for (int y = 0; y < o.height; ++y) {
             for (int x = 0; x < o.width; ++x) {
-                const float* in = &inputs[(static_cast<size_t>(o.height - 1 - y) * o.width + x) * 4];
+                const float* in =
+                    &inputs[(static_cast<size_t>(o.height - 1 - y) * o.width + x) * 4];
                 if (in[0] == 0 && in[1] == 0 && in[2] == 0)
                     continue; // background
                 const glm::dvec3 normal(in[0], in[1], in[2]);
@@ -269,7 +272,8 @@ std::pair<std::string, std::string> run_scaling(const ShaderLibrary& library, in
                 const auto start = clock::now();
                 renderer.draw(scenes[m]);
                 glFinish();
-                ms[m].push_back(std::chrono::duration<double, std::milli>(clock::now() - start).count());
+                ms[m].push_back(
+                    std::chrono::duration<double, std::milli>(clock::now() - start).count());
             }
         std::vector<double> medians;
         for (auto& v : ms)
@@ -281,15 +285,20 @@ std::pair<std::string, std::string> run_scaling(const ShaderLibrary& library, in
     std::ostringstream md;
     md << "Frame time (ms, median of " << frames << ", models interleaved; RGBA32F, " << samples
        << "x MSAA; " << context.description() << ").\n\n### Against resolution (24 spheres)\n\n"
-       << "| size | pixels | lambert | on-simple | on-full | lambert ns/pixel |\n|---|---|---|---|---|---|\n";
-    const int sizes[][2] = {{320, 180}, {640, 360}, {960, 540}, {1280, 720},
+       << "| size | pixels | lambert | on-simple | on-full | lambert ns/pixel "
+          "|\n|---|---|---|---|---|---|\n";
+    const int sizes[][2] = {{320, 180},   {640, 360},   {960, 540},  {1280, 720},
                             {1920, 1080}, {2560, 1440}, {3840, 2160}};
     for (const auto& size : sizes) {
         Renderer renderer(library, size[0], size[1], {Dispatch::per_model, samples, false});
         const std::vector<double> t = time_models(renderer, 4, 6);
         const double pixels = double(size[0]) * size[1];
-        resolution.push_back({{"width", size[0]}, {"height", size[1]}, {"pixels", pixels},
-                              {"lambert", t[0]}, {"on-simple", t[1]}, {"on-full", t[2]}});
+        resolution.push_back({{"width", size[0]},
+                              {"height", size[1]},
+                              {"pixels", pixels},
+                              {"lambert", t[0]},
+                              {"on-simple", t[1]},
+                              {"on-full", t[2]}});
         char buf[160];
         std::snprintf(buf, sizeof buf, "| %dx%d | %.0f | %.2f | %.2f | %.2f | %.2f |\n", size[0],
                       size[1], pixels, t[0], t[1], t[2], t[0] * 1e6 / pixels);
@@ -304,26 +313,32 @@ std::pair<std::string, std::string> run_scaling(const ShaderLibrary& library, in
         const std::vector<double> t = time_models(renderer, g[0], g[1]);
         const int segments =
             sphere_segments_for_radius(layout_grid(g[0], g[1], 1280, 720).front().radius_px);
-        count.push_back({{"spheres", g[0] * g[1]}, {"segments", segments}, {"lambert", t[0]},
-                         {"on-simple", t[1]}, {"on-full", t[2]}});
+        count.push_back({{"spheres", g[0] * g[1]},
+                         {"segments", segments},
+                         {"lambert", t[0]},
+                         {"on-simple", t[1]},
+                         {"on-full", t[2]}});
         char buf[160];
         std::snprintf(buf, sizeof buf, "| %d | %d | %.2f | %.2f | %.2f |\n", g[0] * g[1], segments,
                       t[0], t[1], t[2]);
         md << buf;
         std::fprintf(stderr, "bench --scaling: %d spheres done\n", g[0] * g[1]);
     }
-    const json out{{"renderer", context.description()}, {"frames", frames}, {"samples", samples},
-                   {"resolution", resolution}, {"sphere_count", count}};
+    const json out{{"renderer", context.description()},
+                   {"frames", frames},
+                   {"samples", samples},
+                   {"resolution", resolution},
+                   {"sphere_count", count}};
     return {md.str(), out.dump(2) + "\n"};
 }
 
 std::string bench_markdown(const BenchReport& r)
 {
     std::ostringstream s;
-    s << "Renderer: " << r.renderer << "; " << r.cpus << " CPUs; LP_NUM_THREADS="
-      << (r.lp_num_threads.empty() ? "(default)" : r.lp_num_threads) << "; " << r.width << "x"
-      << r.height << ", 24 spheres of one model, 4x MSAA RGBA32F; " << r.frames
-      << " timed frames per model, interleaved; " << r.dispatch << ".\n\n"
+    s << "Renderer: " << r.renderer << "; " << r.cpus
+      << " CPUs; LP_NUM_THREADS=" << (r.lp_num_threads.empty() ? "(default)" : r.lp_num_threads)
+      << "; " << r.width << "x" << r.height << ", 24 spheres of one model, 4x MSAA RGBA32F; "
+      << r.frames << " timed frames per model, interleaved; " << r.dispatch << ".\n\n"
       << "Errors in pi Lr/(rho E0): against the double `on-full` and against the model's own "
          "double reference (isolates float and table error), over the dense angle grid (371 800 "
          "points, grazing included) and over the benchmark frame's pixels.\n\n"
@@ -335,15 +350,15 @@ std::string bench_markdown(const BenchReport& r)
       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     char buf[512];
     for (const BenchRow& row : r.rows) {
-        std::snprintf(buf, sizeof buf,
-                      "| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | "
-                      "%.3g | %.3g | %.3g | %s |\n",
-                      row.model.name().c_str(), row.ms_median, row.ms_min, row.ms_max,
-                      row.ratio_to_lambert, row.shading_ms, row.shading_ratio_to_lambert,
-                      row.grid_vs_on_full.max, row.grid_vs_on_full.rms,
-                      row.grid_vs_own.max, row.grid_vs_own.rms, row.frame_vs_on_full.max,
-                      row.frame_vs_on_full.rms, row.frame_vs_own.max,
-                      row.instructions ? std::to_string(*row.instructions).c_str() : "-");
+        std::snprintf(
+            buf, sizeof buf,
+            "| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | "
+            "%.3g | %.3g | %.3g | %s |\n",
+            row.model.name().c_str(), row.ms_median, row.ms_min, row.ms_max, row.ratio_to_lambert,
+            row.shading_ms, row.shading_ratio_to_lambert, row.grid_vs_on_full.max,
+            row.grid_vs_on_full.rms, row.grid_vs_own.max, row.grid_vs_own.rms,
+            row.frame_vs_on_full.max, row.frame_vs_on_full.rms, row.frame_vs_own.max,
+            row.instructions ? std::to_string(*row.instructions).c_str() : "-");
         s << buf;
     }
     s << "\nWorst inputs (grid, against on-full):\n\n";

@@ -26,7 +26,7 @@ struct EvalOptions {
     int lut_size = 512;                   // onlab's table, built if a model needs it...
     const SinTanLut* onlab_lut = nullptr; // ...unless this one is given (the LUT study's)
     GLenum lut_format = GL_R32F, lut_filter = GL_LINEAR;
-    std::vector<std::string> defines;     // variant defines for eval.frag
+    std::vector<std::string> defines; // variant defines for eval.frag
 };
 
 class GlEvaluator {

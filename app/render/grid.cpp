@@ -18,7 +18,8 @@ glm::dvec3 grid_light_direction(const GridScene& scene)
     const double p = scene.light_phi_deg * M_PI / 180.0;
     const glm::dvec3 world(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
     // The camera orbits by yaw (about the up axis) then pitch; view space is its inverse.
-    const double yaw = scene.camera_yaw_deg * M_PI / 180, pitch = scene.camera_pitch_deg * M_PI / 180;
+    const double yaw = scene.camera_yaw_deg * M_PI / 180,
+                 pitch = scene.camera_pitch_deg * M_PI / 180;
     const glm::dvec3 a(std::cos(yaw) * world.x - std::sin(yaw) * world.z, world.y,
                        std::sin(yaw) * world.x + std::cos(yaw) * world.z);
     return {a.x, std::cos(pitch) * a.y - std::sin(pitch) * a.z,
@@ -51,8 +52,8 @@ std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int h
     std::vector<SpherePlacement> out;
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < columns; ++c)
-            out.push_back({{x0 + (c + 0.5) * cell, y0 + (rows - r - 0.5) * cell},
-                           0.44 * cell, r, c});
+            out.push_back(
+                {{x0 + (c + 0.5) * cell, y0 + (rows - r - 0.5) * cell}, 0.44 * cell, r, c});
     return out;
 }
 

@@ -18,7 +18,7 @@ struct GridScene {
     double light_phi_deg = 135.0;  // about it, counter-clockwise from screen right: upper left
     glm::dvec3 rho{0.8, 0.8, 0.8}; // albedo per channel
     int lut_size = 512;
-    bool labels = false; // leave room for the row and column labels
+    bool labels = false;      // leave room for the row and column labels
     double left_inset_px = 0; // keep this band free on the left (the window's control panels)
     // The difference view: rows listed here show |model - reference| as a heat map instead.
     std::vector<int> difference_rows;

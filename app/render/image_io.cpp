@@ -64,7 +64,8 @@ void write_image(const Image& image, const fs::path& path, const Metadata& metad
     add_metadata(spec, metadata);
     OIIO::ImageBuf linear(spec, const_cast<float*>(image.rgb.data()));
     if (lower_extension(path) == ".exr") {
-        OIIO::ImageBuf copy = linear.copy(OIIO::TypeDesc::FLOAT); // own the pixels; `image` stays untouched
+        OIIO::ImageBuf copy =
+            linear.copy(OIIO::TypeDesc::FLOAT); // own the pixels; `image` stays untouched
         copy.specmod().attribute("oiio:ColorSpace", "Linear");
         write_atomically(copy, path, OIIO::TypeDesc::FLOAT);
         return;
@@ -78,8 +79,8 @@ void write_image(const Image& image, const fs::path& path, const Metadata& metad
     write_atomically(srgb, path, OIIO::TypeDesc::UINT8);
 }
 
-void write_srgb8_png(int width, int height, const std::vector<unsigned char>& rgb, const fs::path& path,
-                     const Metadata& metadata)
+void write_srgb8_png(int width, int height, const std::vector<unsigned char>& rgb,
+                     const fs::path& path, const Metadata& metadata)
 {
     check_writable(path);
     OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);

@@ -67,8 +67,8 @@ std::pair<std::string, std::string> run_lut_study(const ShaderLibrary& library, 
     std::vector<EvalPoint> points;
     std::vector<double> reference;
     for (const Angles& a : grid) {
-        points.push_back({light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma,
-                          a.rho});
+        points.push_back(
+            {light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma, a.rho});
         reference.push_back(evaluate(Model{ModelId::on_simple}, {0, 0, 1}, points.back().l,
                                      points.back().v, a.sigma, a.rho));
     }
@@ -131,7 +131,8 @@ std::pair<std::string, std::string> run_lut_study(const ShaderLibrary& library, 
         lambert_ms.push_back(timed(exact_renderer, lambert));
         for (Variant& v : variants)
             v.ms.push_back(timed(*v.renderer, scene));
-        std::fprintf(stderr, "bench --lut-study: timing, %d of %d repetitions done\n", f + 1, frames);
+        std::fprintf(stderr, "bench --lut-study: timing, %d of %d repetitions done\n", f + 1,
+                     frames);
     }
     const double exact_median = median(exact_ms), lambert_median = median(lambert_ms);
 
@@ -150,7 +151,8 @@ std::pair<std::string, std::string> run_lut_study(const ShaderLibrary& library, 
         v.renderer.reset();
         const double ms = median(v.ms);
         const double rms = std::sqrt(v.away_sum_sq / std::max<size_t>(1, v.away_count));
-        std::snprintf(buf, sizeof buf, "| %s | %d | %s | %s | %zu | %.3g | %.3g | %.3g | %.2f | %.2f |\n",
+        std::snprintf(buf, sizeof buf,
+                      "| %s | %d | %s | %s | %zu | %.3g | %.3g | %.3g | %.2f | %.2f |\n",
                       mapping_name(v.mapping), v.size, v.format == GL_R16F ? "R16F" : "R32F",
                       v.filter == GL_LINEAR ? "linear" : "nearest", v.bytes(), v.away_max, rms,
                       v.grazing_max, ms, ms / exact_median);

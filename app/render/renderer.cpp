@@ -85,7 +85,8 @@ void Renderer::allocate()
     draw_color_ = float_renderbuffer(options.samples, width, height);
     if (options.with_inputs) {
         inputs_color_ = float_renderbuffer(1, width, height);
-        draw_fbo_ = framebuffer({draw_color_.get(), inputs_color_.get()}, "RGBA32F colour + inputs");
+        draw_fbo_ =
+            framebuffer({draw_color_.get(), inputs_color_.get()}, "RGBA32F colour + inputs");
     } else {
         draw_fbo_ = framebuffer({draw_color_.get()}, "RGBA32F colour");
     }
@@ -136,14 +137,16 @@ void Renderer::reload_programs()
     for (const auto& entry : programs_)
         fresh.emplace(entry.first, build_program(entry.first)); // throws: keep the old ones
     if (present_program_)
-        present_program_ = std::make_unique<gl::Program>(library_, "fullscreen.vert", "present.frag");
+        present_program_ =
+            std::make_unique<gl::Program>(library_, "fullscreen.vert", "present.frag");
     programs_ = std::move(fresh);
 }
 
 void Renderer::present()
 {
     if (!present_program_) {
-        present_program_ = std::make_unique<gl::Program>(library_, "fullscreen.vert", "present.frag");
+        present_program_ =
+            std::make_unique<gl::Program>(library_, "fullscreen.vert", "present.frag");
         present_vao_ = gl::make_vertex_array();
     }
     if (options_.samples > 1) {
@@ -167,14 +170,14 @@ void Renderer::present()
 
 void Renderer::draw(const GridScene& scene, RenderInfo* info)
 {
-    const bool need_onlab_lut =
-        std::any_of(scene.rows.begin(), scene.rows.end(), [](auto& m) { return m.uses_onlab_lut(); });
+    const bool need_onlab_lut = std::any_of(scene.rows.begin(), scene.rows.end(),
+                                            [](auto& m) { return m.uses_onlab_lut(); });
     const bool need_chapter_lut = std::any_of(scene.rows.begin(), scene.rows.end(),
                                               [](auto& m) { return m.uses_chapter_lut(); });
     // Tables are built only for the rows that use them, and kept for the next frame.
     if (need_onlab_lut && options_.onlab_lut && !onlab_lut_) {
-        onlab_lut_ = upload_lut_texture(*options_.onlab_lut, options_.lut_format,
-                                        options_.lut_filter);
+        onlab_lut_ =
+            upload_lut_texture(*options_.onlab_lut, options_.lut_format, options_.lut_filter);
         onlab_lut_description_ = options_.onlab_lut->description;
     } else if (need_onlab_lut && !options_.onlab_lut && onlab_lut_size_ != scene.lut_size) {
         const SinTanLut lut = make_onlab_lut(scene.lut_size);

@@ -47,7 +47,8 @@ struct RenderOptions {
 
 class Renderer {
   public:
-    static constexpr float kBackground = 0.04f; // grey: an unlit limb (black) stays visible against it
+    static constexpr float kBackground =
+        0.04f; // grey: an unlit limb (black) stays visible against it
 
     // Throws UsageError if the size is 0 or beyond what this GL allows.
     Renderer(const ShaderLibrary& library, int width, int height, RenderOptions options = {});

@@ -80,7 +80,8 @@ struct Expander {
         const std::vector<std::string> lines = out.lines[id]; // a copy: out.lines grows below
         bool in_comment = false;
         int conditional_depth = 0;
-        static const std::regex if_re(R"(^\s*#\s*if(n?def)?\b.*)"), endif_re(R"(^\s*#\s*endif\b.*)");
+        static const std::regex if_re(R"(^\s*#\s*if(n?def)?\b.*)"),
+            endif_re(R"(^\s*#\s*endif\b.*)");
         for (size_t i = 0; i < lines.size(); ++i) {
             const bool was_in_comment = in_comment;
             const std::string target = include_target(lines[i], in_comment);

@@ -38,8 +38,8 @@ SphereMesh::SphereMesh(int segments)
     index_count_ = static_cast<GLsizei>(mesh.indices.size());
     glBindVertexArray(vao_.get());
     glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
-    glBufferData(GL_ARRAY_BUFFER, mesh.positions.size() * sizeof(glm::vec3),
-                 mesh.positions.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, mesh.positions.size() * sizeof(glm::vec3), mesh.positions.data(),
+                 GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_.get());
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(uint32_t),
                  mesh.indices.data(), GL_STATIC_DRAW);

@@ -95,7 +95,9 @@ std::string stability_markdown(const StabilityReport& r)
            "(for a `+lut` model, the function its table approximates), in pi Lr/(rho E0) "
            "(pi Lr/E0 where rho < 1e-3); relative error where the reference is at least 1e-4. "
            "C++ float path (the same template as the double reference, instantiated for float; "
-           "tables sampled as GL_LINEAR does) and GLSL (" + r.renderer + "). Each region's probes "
+           "tables sampled as GL_LINEAR does) and GLSL (" +
+           r.renderer +
+           "). Each region's probes "
            "are split into \"away\" (both directions within 80 deg of the normal) and "
            "\"grazing\" (either beyond).\n\n"
            "Bounds held by tests/test_stability.cpp, for every model except the chapter's literal "
@@ -118,20 +120,22 @@ std::string stability_markdown(const StabilityReport& r)
         std::snprintf(buf, sizeof buf, "\n## %s\n\n%s; %zu probes.\n\n", region.name.c_str(),
                       region.what.c_str(), region.probes.size());
         out += buf;
-        out += "| model | zone | probes | float max abs | float max rel | GLSL max abs | GLSL max rel "
-               "| non-finite (float/GLSL) | negative (float/GLSL) | GLSL worst at |\n"
-               "|---|---|---|---|---|---|---|---|---|---|\n";
+        out +=
+            "| model | zone | probes | float max abs | float max rel | GLSL max abs | GLSL max rel "
+            "| non-finite (float/GLSL) | negative (float/GLSL) | GLSL worst at |\n"
+            "|---|---|---|---|---|---|---|---|---|---|\n";
         for (size_t m = 0; m < r.models.size(); ++m) {
             for (int z : {kAway, kGrazing}) {
                 const StabilityCell& c = r.cpu_float[m][g].zone[z];
                 const StabilityCell& q = r.gl[m][g].zone[z];
                 if (q.count == 0)
                     continue;
-                std::snprintf(buf, sizeof buf,
-                              "| %s | %s | %zu | %.3g | %.3g | %.3g | %.3g | %zu / %zu | %zu / %zu | %s |\n",
-                              r.models[m].name().c_str(), z == kAway ? "away" : "grazing", q.count,
-                              c.max_abs, c.max_rel, q.max_abs, q.max_rel, c.non_finite,
-                              q.non_finite, c.negative, q.negative, where(q.worst).c_str());
+                std::snprintf(
+                    buf, sizeof buf,
+                    "| %s | %s | %zu | %.3g | %.3g | %.3g | %.3g | %zu / %zu | %zu / %zu | %s |\n",
+                    r.models[m].name().c_str(), z == kAway ? "away" : "grazing", q.count, c.max_abs,
+                    c.max_rel, q.max_abs, q.max_rel, c.non_finite, q.non_finite, c.negative,
+                    q.negative, where(q.worst).c_str());
                 out += buf;
             }
         }
@@ -148,12 +152,13 @@ std::string stability_json(const StabilityReport& r)
                     {"negative", c.negative},
                     {"max_abs", c.max_abs},
                     {"max_rel", c.max_rel},
-                    {"worst", {{"l", {c.worst.l.x, c.worst.l.y, c.worst.l.z}},
-                               {"v", {c.worst.v.x, c.worst.v.y, c.worst.v.z}},
-                               {"sigma", c.worst.sigma},
-                               {"rho", c.worst.rho},
-                               {"value", c.worst_value},
-                               {"reference", c.worst_reference}}}};
+                    {"worst",
+                     {{"l", {c.worst.l.x, c.worst.l.y, c.worst.l.z}},
+                      {"v", {c.worst.v.x, c.worst.v.y, c.worst.v.z}},
+                      {"sigma", c.worst.sigma},
+                      {"rho", c.worst.rho},
+                      {"value", c.worst_value},
+                      {"reference", c.worst_reference}}}};
     };
     json regions = json::array();
     for (size_t g = 0; g < r.regions.size(); ++g) {
@@ -169,7 +174,8 @@ std::string stability_json(const StabilityReport& r)
                            {"probes", r.regions[g].probes.size()},
                            {"models", models}});
     }
-    return json{{"renderer", r.renderer}, {"units", "pi Lr/(rho E0)"}, {"regions", regions}}.dump(2) +
+    return json{{"renderer", r.renderer}, {"units", "pi Lr/(rho E0)"}, {"regions", regions}}.dump(
+               2) +
            "\n";
 }
 

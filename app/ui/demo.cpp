@@ -2,8 +2,8 @@
 #include "ui/demo.h"
 
 #include <GL/glew.h>
-#include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
@@ -129,7 +129,8 @@ DifferenceStats difference_stats(const GridScene& scene, int row)
                     continue;
                 const glm::dvec3 normal(x, y, std::sqrt(1 - x * x - y * y));
                 const double a = evaluate(scene.rows[row], normal, light, view, sigma, rho);
-                const double b = evaluate(scene.difference_reference, normal, light, view, sigma, rho);
+                const double b =
+                    evaluate(scene.difference_reference, normal, light, view, sigma, rho);
                 const double e = std::abs(a - b) * M_PI / std::max(rho, 1e-3);
                 max = std::max(max, e);
                 sum += e * e;
@@ -166,7 +167,8 @@ void brdf_plot(const GridScene& scene, float& sigma)
                       std::max(80.0f, ImGui::GetContentRegionAvail().y - 4));
     ImGui::InvisibleButton("plot", size);
     ImDrawList* draw = ImGui::GetWindowDrawList();
-    draw->AddRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(120, 120, 120, 255));
+    draw->AddRect(origin, ImVec2(origin.x + size.x, origin.y + size.y),
+                  IM_COL32(120, 120, 120, 255));
     const double ti = scene.light_theta_deg * M_PI / 180;
     std::vector<Model> models;
     for (const Model& m : scene.rows)
@@ -180,14 +182,15 @@ void brdf_plot(const GridScene& scene, float& sigma)
         for (int k = 0; k < samples; ++k) {
             const double tr = (-89.0 + k) * M_PI / 180;
             const glm::dvec3 v(std::sin(tr), 0, std::cos(tr));
-            c.push_back(M_PI * evaluate(m, glm::dvec3(0, 0, 1), light_direction(ti), v, double(sigma), 1.0));
+            c.push_back(M_PI * evaluate(m, glm::dvec3(0, 0, 1), light_direction(ti), v,
+                                        double(sigma), 1.0));
             top = std::max(top, c.back());
         }
         curves.push_back(c);
     }
     const ImU32 palette[] = {IM_COL32(230, 230, 230, 255), IM_COL32(255, 140, 40, 255),
-                             IM_COL32(80, 170, 255, 255), IM_COL32(120, 220, 100, 255),
-                             IM_COL32(240, 90, 160, 255), IM_COL32(250, 220, 60, 255)};
+                             IM_COL32(80, 170, 255, 255),  IM_COL32(120, 220, 100, 255),
+                             IM_COL32(240, 90, 160, 255),  IM_COL32(250, 220, 60, 255)};
     for (size_t m = 0; m < curves.size(); ++m) {
         std::vector<ImVec2> pts;
         for (int k = 0; k < samples; ++k)
@@ -195,16 +198,20 @@ void brdf_plot(const GridScene& scene, float& sigma)
                                  origin.y + size.y * float(1 - curves[m][k] / (1.1 * top))));
         const ImU32 c = palette[m % 6];
         draw->AddPolyline(pts.data(), int(pts.size()), c, 0, 2.0f);
-        draw->AddText(ImVec2(origin.x + 6, origin.y + 4 + 14 * float(m)), c, models[m].name().c_str());
+        draw->AddText(ImVec2(origin.x + 6, origin.y + 4 + 14 * float(m)), c,
+                      models[m].name().c_str());
     }
     const float zero = origin.x + size.x * 0.5f;
-    draw->AddLine(ImVec2(zero, origin.y), ImVec2(zero, origin.y + size.y), IM_COL32(90, 90, 90, 255));
+    draw->AddLine(ImVec2(zero, origin.y), ImVec2(zero, origin.y + size.y),
+                  IM_COL32(90, 90, 90, 255));
     char top_text[32];
     std::snprintf(top_text, sizeof top_text, "%.2f", 1.1 * top);
-    draw->AddText(ImVec2(origin.x + size.x - 40, origin.y + 4), IM_COL32(160, 160, 160, 255), top_text);
-    draw->AddText(ImVec2(origin.x + 4, origin.y + size.y - 16), IM_COL32(160, 160, 160, 255), "-90");
-    draw->AddText(ImVec2(origin.x + size.x - 24, origin.y + size.y - 16), IM_COL32(160, 160, 160, 255),
-                  "90");
+    draw->AddText(ImVec2(origin.x + size.x - 40, origin.y + 4), IM_COL32(160, 160, 160, 255),
+                  top_text);
+    draw->AddText(ImVec2(origin.x + 4, origin.y + size.y - 16), IM_COL32(160, 160, 160, 255),
+                  "-90");
+    draw->AddText(ImVec2(origin.x + size.x - 24, origin.y + size.y - 16),
+                  IM_COL32(160, 160, 160, 255), "90");
     ImGui::End();
 }
 
@@ -221,7 +228,8 @@ bool light_disc(GridScene& scene)
     const double t = scene.light_theta_deg * M_PI / 180, p = scene.light_phi_deg * M_PI / 180;
     const float lx = float(std::sin(t) * std::cos(p)), ly = float(std::sin(t) * std::sin(p));
     draw->AddCircleFilled(ImVec2(centre.x + r * lx, centre.y - r * ly), 5,
-                          std::cos(t) >= 0 ? IM_COL32(255, 220, 80, 255) : IM_COL32(120, 100, 40, 255));
+                          std::cos(t) >= 0 ? IM_COL32(255, 220, 80, 255)
+                                           : IM_COL32(120, 100, 40, 255));
     if (ImGui::IsItemActive()) {
         const ImVec2 m = ImGui::GetIO().MousePos;
         const double x = (m.x - centre.x) / r, y = -(m.y - centre.y) / r;
@@ -276,14 +284,15 @@ void control_panel(GridScene& scene, Controls& c, const std::string& shader_erro
                 if (all[k] == scene.rows[r])
                     current = int(k);
             ImGui::SetNextItemWidth(170);
-            if (ImGui::Combo("##model", &current,
-                             [](void* data, int i, const char** out) {
-                                 static std::string name;
-                                 name = static_cast<const std::vector<Model>*>(data)->at(i).name();
-                                 *out = name.c_str();
-                                 return true;
-                             },
-                             const_cast<std::vector<Model>*>(&all), int(all.size())))
+            if (ImGui::Combo(
+                    "##model", &current,
+                    [](void* data, int i, const char** out) {
+                        static std::string name;
+                        name = static_cast<const std::vector<Model>*>(data)->at(i).name();
+                        *out = name.c_str();
+                        return true;
+                    },
+                    const_cast<std::vector<Model>*>(&all), int(all.size())))
                 scene.rows[r] = all[current];
             ImGui::SameLine();
             bool diff = scene.shows_difference(int(r));
@@ -331,7 +340,8 @@ void control_panel(GridScene& scene, Controls& c, const std::string& shader_erro
         ImGui::EndGroup();
     }
     if (ImGui::CollapsingHeader("lookup table", ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (ImGui::Checkbox("LUT switch: the simplified rows read sin*tan from the texture", &c.lut))
+        if (ImGui::Checkbox("LUT switch: the simplified rows read sin*tan from the texture",
+                            &c.lut))
             for (Model& m : scene.rows)
                 m = with_lut(m, c.lut);
         int size_index = int(std::log2(scene.lut_size)) - 6;
@@ -355,7 +365,8 @@ void control_panel(GridScene& scene, Controls& c, const std::string& shader_erro
             ImGui::EndCombo();
         }
         float scale = float(scene.difference_scale);
-        if (ImGui::SliderFloat("heat map top", &scale, 1e-4f, 1.0f, "%.4f", ImGuiSliderFlags_Logarithmic))
+        if (ImGui::SliderFloat("heat map top", &scale, 1e-4f, 1.0f, "%.4f",
+                               ImGuiSliderFlags_Logarithmic))
             scene.difference_scale = scale;
     }
     if (ImGui::Checkbox("vsync", &c.vsync))
@@ -412,7 +423,8 @@ void help_window(bool& open)
 }
 
 // The window's framebuffer as an 8-bit sRGB PNG (what the screen shows, controls included).
-void write_window_framebuffer(int width, int height, const std::string& path, const std::string& who)
+void write_window_framebuffer(int width, int height, const std::string& path,
+                              const std::string& who)
 {
     std::vector<unsigned char> rgb(size_t(width) * height * 3);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
@@ -428,7 +440,8 @@ int run_window(const WindowArgs& args)
 {
     if (!args.screenshot.empty())
         check_writable(args.screenshot);
-    const ShaderLibrary library(args.glsl_dir.empty() ? default_glsl_dir() : fs::path(args.glsl_dir));
+    const ShaderLibrary library(args.glsl_dir.empty() ? default_glsl_dir()
+                                                      : fs::path(args.glsl_dir));
     platform::Window window(args.width, args.height, "onlab: Oren-Nayar laboratory");
     GridScene scene = args.scene;
     GridScene last_good = scene;
@@ -584,7 +597,9 @@ int run_window(const WindowArgs& args)
             RenderInfo info;
             renderer->draw(scene, &info);
             write_image(renderer->read_color(), name,
-                        {{"models", info.models}, {"sigmas", info.sigmas}, {"light", info.light},
+                        {{"models", info.models},
+                         {"sigmas", info.sigmas},
+                         {"light", info.light},
                          {"renderer", description}});
             std::fprintf(stderr, "onlab window: wrote %s\n", name);
         }
@@ -593,18 +608,21 @@ int run_window(const WindowArgs& args)
             ++frames_since_reload;
         if (args.frames > 0 && args.resize_width > 0 && frame == args.frames / 2)
             window.set_size(args.resize_width, args.resize_height);
-        const bool last = (args.frames > 0 && frame >= args.frames) ||
-                          (args.exit_after_reload >= 0 && frames_since_reload > args.exit_after_reload);
+        const bool last =
+            (args.frames > 0 && frame >= args.frames) ||
+            (args.exit_after_reload >= 0 && frames_since_reload > args.exit_after_reload);
         if (last && !args.screenshot.empty()) {
             write_window_framebuffer(fb_w, fb_h, args.screenshot, description);
-            std::fprintf(stderr, "onlab window: wrote %s (%dx%d)\n", args.screenshot.c_str(), fb_w, fb_h);
+            std::fprintf(stderr, "onlab window: wrote %s (%dx%d)\n", args.screenshot.c_str(), fb_w,
+                         fb_h);
         }
         gl::check_error("the window's frame");
         window.swap_buffers();
         if (last)
             break;
         const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
         frame_ms = frame == 1 ? ms : 0.9 * frame_ms + 0.1 * ms;
     }
     if (ui) {

@@ -12,9 +12,9 @@ struct WindowArgs {
     GridScene scene;
     int width = 1280, height = 720;
     std::string glsl_dir;
-    int frames = 0;          // 0: run until closed
-    std::string screenshot;  // with frames: the window's framebuffer after the last frame
-    bool no_ui = false;      // draw the grid only (what `render` draws)
+    int frames = 0;         // 0: run until closed
+    std::string screenshot; // with frames: the window's framebuffer after the last frame
+    bool no_ui = false;     // draw the grid only (what `render` draws)
     int resize_width = 0, resize_height = 0; // with frames: resize half way (for the tests)
     int exit_after_reload = -1; // >= 0: exit this many frames after the first shader reload
 };
