@@ -31,6 +31,34 @@ glm::dvec2 label_bands(int width, int height)
     return {std::clamp(0.14 * width, 60.0, 200.0), std::clamp(0.06 * height, 18.0, 48.0)};
 }
 
+std::vector<SphereDraw> scene_draws(const GridScene& scene, int width, int height)
+{
+    std::vector<SphereDraw> draws;
+    if (scene.grid && !scene.rows.empty() && !scene.sigmas.empty()) {
+        for (const SpherePlacement& s : layout_grid(scene, width, height)) {
+            Model model = scene.rows[s.row];
+            std::string why = scene.row_source + " row " + std::to_string(s.row) + ", sigma column " +
+                              std::to_string(s.column);
+            const auto cell = scene.cell_models.find({s.row, s.column});
+            if (cell != scene.cell_models.end()) {
+                model = cell->second.first;
+                why = cell->second.second;
+            }
+            draws.push_back({s.center_px, s.radius_px, model, scene.sigmas[s.column], scene.rho,
+                             scene.shows_difference(s.row), why});
+        }
+    }
+    for (const FreeSphere& f : scene.spheres)
+        draws.push_back({{f.center.x * width, (1.0 - f.center.y) * height},
+                         f.radius * height,
+                         f.model,
+                         f.sigma,
+                         f.rho,
+                         false,
+                         f.why});
+    return draws;
+}
+
 std::vector<SpherePlacement> layout_grid(const GridScene& scene, int width, int height)
 {
     const int inset = static_cast<int>(std::min(scene.left_inset_px, 0.6 * width));
@@ -60,6 +88,8 @@ std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int h
 std::vector<Label> grid_labels(const GridScene& scene, int width, int height)
 {
     std::vector<Label> labels;
+    if (!scene.grid)
+        return labels;
     const std::vector<SpherePlacement> spheres = layout_grid(scene, width, height);
     const glm::dvec2 band = label_bands(width, height);
     for (const SpherePlacement& s : spheres) {

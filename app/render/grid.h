@@ -1,7 +1,9 @@
 // The default scene: a grid of spheres, columns = roughness, rows = models, framed to the image.
 #pragma once
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -10,6 +12,17 @@
 #include "brdf/models.h"
 
 namespace onlab {
+
+// A sphere placed freely by a scene file: centre in [0, 1]^2 of the image (x right, y down),
+// radius as a fraction of the image height.
+struct FreeSphere {
+    glm::dvec2 center;
+    double radius;
+    Model model;
+    double sigma;
+    glm::dvec3 rho;
+    std::string why; // where its material came from, for --report
+};
 
 struct GridScene {
     std::vector<Model> rows{parse_model_list("lambert,on-full,on-simple,on-simple+lut")};
@@ -27,9 +40,28 @@ struct GridScene {
     // An orbit camera: the light's direction is given in the world, and the camera turned by
     // these angles about the grid; every sphere is round, so only the light moves in view space.
     double camera_yaw_deg = 0, camera_pitch_deg = 0;
+    bool grid = true;                // a scene file may have free spheres only
+    std::vector<FreeSphere> spheres; // drawn after the grid
+    std::string row_source = "--models"; // for --report: where the rows came from
+    // The error budget's choice per grid cell (row, column), replacing the row's model there.
+    std::map<std::pair<int, int>, std::pair<Model, std::string>> cell_models;
 
     bool shows_difference(int row) const;
 };
+
+// One sphere to draw, with its material resolved.
+struct SphereDraw {
+    glm::dvec2 center_px; // from the bottom-left corner
+    double radius_px;
+    Model model;
+    double sigma;
+    glm::dvec3 rho;
+    bool difference;
+    std::string why;
+};
+
+// The grid's cells, then the free spheres.
+std::vector<SphereDraw> scene_draws(const GridScene& scene, int width, int height);
 
 // Towards the light, in the camera frame (x right, y up, z towards the viewer).
 glm::dvec3 grid_light_direction(const GridScene& scene);

@@ -111,20 +111,20 @@ void Renderer::allocate()
 
 gl::Program Renderer::build_program(int key) const
 {
-    std::vector<std::string> defines = options_.defines;
-    const int model = key % 100, reference = key / 100 - 1;
-    if (model >= 0 && options_.dispatch == Dispatch::per_model)
-        defines.push_back("ONLAB_MODEL " + std::to_string(model));
-    if (reference >= 0)
-        defines.push_back("ONLAB_REFERENCE_MODEL " + std::to_string(reference));
-    return gl::Program(library_, "sphere.vert", "sphere.frag", defines);
+    return gl::Program(library_, "sphere.vert", "sphere.frag", defines_for(key));
 }
 
-const gl::Program& Renderer::program_for(const Model& model, const Model* reference)
+int Renderer::program_key(const Model& model, const Model* reference) const
 {
     int key = options_.dispatch == Dispatch::per_model ? static_cast<int>(model.id) : 99;
     if (reference)
         key += 100 * (static_cast<int>(reference->id) + 1);
+    return key;
+}
+
+const gl::Program& Renderer::program_for(const Model& model, const Model* reference)
+{
+    const int key = program_key(model, reference);
     auto it = programs_.find(key);
     if (it == programs_.end())
         it = programs_.emplace(key, build_program(key)).first;
@@ -168,17 +168,30 @@ void Renderer::present()
     gl::check_error("presenting the image");
 }
 
+std::vector<std::string> Renderer::defines_for(int key) const
+{
+    std::vector<std::string> defines = options_.defines;
+    const int model = key % 100, reference = key / 100 - 1;
+    if (model != 99 && options_.dispatch == Dispatch::per_model)
+        defines.push_back("ONLAB_MODEL " + std::to_string(model));
+    if (reference >= 0)
+        defines.push_back("ONLAB_REFERENCE_MODEL " + std::to_string(reference));
+    return defines;
+}
+
 void Renderer::draw(const GridScene& scene, RenderInfo* info)
 {
-    const bool need_onlab_lut = std::any_of(scene.rows.begin(), scene.rows.end(),
-                                            [](auto& m) { return m.uses_onlab_lut(); });
-    const bool need_chapter_lut = std::any_of(scene.rows.begin(), scene.rows.end(),
-                                              [](auto& m) { return m.uses_chapter_lut(); });
-    // Tables are built only for the rows that use them, and kept for the next frame.
+    const std::vector<SphereDraw> draws = scene_draws(scene, width_, height_);
+    const auto any = [&](auto pred) { return std::any_of(draws.begin(), draws.end(), pred); };
+    const bool need_onlab_lut = any([](const SphereDraw& d) { return d.model.uses_onlab_lut(); });
+    const bool need_chapter_lut =
+        any([](const SphereDraw& d) { return d.model.uses_chapter_lut(); });
+    // Tables are built only for the spheres that use them, and kept for the next frame.
     if (need_onlab_lut && options_.onlab_lut && !onlab_lut_) {
         onlab_lut_ =
             upload_lut_texture(*options_.onlab_lut, options_.lut_format, options_.lut_filter);
         onlab_lut_description_ = options_.onlab_lut->description;
+        onlab_lut_size_ = options_.onlab_lut->size;
     } else if (need_onlab_lut && !options_.onlab_lut && onlab_lut_size_ != scene.lut_size) {
         const SinTanLut lut = make_onlab_lut(scene.lut_size);
         onlab_lut_ = upload_lut_texture(lut);
@@ -190,12 +203,6 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
         chapter_lut_ = upload_lut_texture(lut);
         chapter_lut_description_ = lut.description;
     }
-
-    const std::vector<SpherePlacement> spheres = layout_grid(scene, width_, height_);
-    const int segments = sphere_segments_for_radius(spheres.front().radius_px);
-    auto& mesh = meshes_[segments];
-    if (!mesh)
-        mesh = std::make_unique<SphereMesh>(segments);
 
     glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.get());
     glViewport(0, 0, width_, height_);
@@ -214,13 +221,16 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     glBindTexture(GL_TEXTURE_2D, need_chapter_lut ? chapter_lut_.get() : 0);
 
     const glm::dvec3 light = grid_light_direction(scene);
-    std::vector<std::string> programs_used;
+    std::vector<int> keys_used;
+    std::map<int, std::pair<int, int>> mesh_use; // segments -> (vertices, spheres)
+    size_t vertices_drawn = 0;
     GLuint current = 0;
-    for (const SpherePlacement& s : spheres) {
-        const Model& model = scene.rows[s.row];
-        const bool difference = scene.shows_difference(s.row);
+    for (const SphereDraw& d : draws) {
         const gl::Program& program =
-            program_for(model, difference ? &scene.difference_reference : nullptr);
+            program_for(d.model, d.difference ? &scene.difference_reference : nullptr);
+        const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
+        if (std::find(keys_used.begin(), keys_used.end(), key) == keys_used.end())
+            keys_used.push_back(key);
         if (program.get() != current) { // per-frame uniforms, once per program switch
             current = program.get();
             glUseProgram(current);
@@ -228,28 +238,28 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
             glUniform3f(program.uniform("u_light_dir"), float(light.x), float(light.y),
                         float(light.z));
             glUniform3f(program.uniform("u_view_dir"), 0.0f, 0.0f, 1.0f);
-            glUniform3f(program.uniform("u_rho"), float(scene.rho.x), float(scene.rho.y),
-                        float(scene.rho.z));
             glUniform1f(program.uniform("u_difference_scale"), float(scene.difference_scale));
             glUniform1f(program.uniform("u_irradiance"), float(M_PI));
             glUniform1i(program.uniform("u_sin_tan_lut"), 0);
             glUniform1i(program.uniform("u_chapter_lut"), 1);
         }
-        std::string name = options_.dispatch == Dispatch::per_model
-                               ? "ONLAB_MODEL " + std::to_string(int(model.id)) + " (" +
-                                     Model{model.id}.name() + ")"
-                               : "uniform switch";
-        if (difference)
-            name += " - " + scene.difference_reference.name();
-        if (std::find(programs_used.begin(), programs_used.end(), name) == programs_used.end())
-            programs_used.push_back(name);
         if (options_.dispatch == Dispatch::uniform_switch)
-            glUniform1i(program.uniform("u_model"), static_cast<int>(model.id));
-        glUniform1i(program.uniform("u_use_lut"), model.lut ? 1 : 0);
-        glUniform1f(program.uniform("u_sigma"), float(scene.sigmas[s.column]));
-        glUniform2f(program.uniform("u_center_px"), float(s.center_px.x), float(s.center_px.y));
-        glUniform1f(program.uniform("u_radius_px"), float(s.radius_px));
+            glUniform1i(program.uniform("u_model"), static_cast<int>(d.model.id));
+        glUniform1i(program.uniform("u_use_lut"), d.model.lut ? 1 : 0);
+        glUniform1f(program.uniform("u_sigma"), float(d.sigma));
+        glUniform3f(program.uniform("u_rho"), float(d.rho.x), float(d.rho.y), float(d.rho.z));
+        glUniform2f(program.uniform("u_center_px"), float(d.center_px.x), float(d.center_px.y));
+        glUniform1f(program.uniform("u_radius_px"), float(d.radius_px));
+        // Tessellation per sphere, from its size on screen.
+        const int segments = sphere_segments_for_radius(d.radius_px);
+        auto& mesh = meshes_[segments];
+        if (!mesh)
+            mesh = std::make_unique<SphereMesh>(segments);
         mesh->draw();
+        auto& use = mesh_use[segments];
+        use.first = mesh->vertex_count();
+        ++use.second;
+        vertices_drawn += size_t(mesh->vertex_count());
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     gl::check_error("drawing the sphere grid");
@@ -262,13 +272,32 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
                    << "deg from the view axis";
         info->light = light_text.str();
         info->renderer = gl::renderer_string();
-        info->sphere_segments = segments;
-        info->programs = programs_used;
+        info->sphere_segments =
+            draws.empty() ? 0 : sphere_segments_for_radius(draws.front().radius_px);
         info->luts.clear();
-        if (need_onlab_lut)
+        info->textures.clear();
+        if (need_onlab_lut) {
             info->luts.push_back(onlab_lut_description_);
-        if (need_chapter_lut)
+            info->textures.push_back({onlab_lut_description_, onlab_lut_size_,
+                                      size_t(onlab_lut_size_) * onlab_lut_size_ * 4});
+        }
+        if (need_chapter_lut) {
             info->luts.push_back(chapter_lut_description_);
+            info->textures.push_back({chapter_lut_description_, 512, size_t(512) * 512 * 4});
+        }
+        info->programs.clear();
+        for (int key : keys_used) {
+            const int model = key % 100, reference = key / 100 - 1;
+            std::string name = model == 99 ? "uniform switch" : Model{ModelId(model)}.name();
+            if (reference >= 0)
+                name += " - " + Model{ModelId(reference)}.name();
+            info->programs.push_back({name, defines_for(key)});
+        }
+        info->meshes.clear();
+        for (const auto& [segments, use] : mesh_use)
+            info->meshes.push_back({segments, use.first, use.second});
+        info->vertices_drawn = vertices_drawn;
+        info->materials = draws;
     }
 }
 

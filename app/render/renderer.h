@@ -20,12 +20,28 @@ struct Image {
     std::vector<float> rgb; // width * height * 3
 };
 
-// What was drawn, for image metadata.
+// What was drawn and what it took, for image metadata and --report.
 struct RenderInfo {
     std::string models, sigmas, light, renderer;
-    int sphere_segments = 0;
+    int sphere_segments = 0; // of the first sphere
     std::vector<std::string> luts; // the lookup textures in use: none unless a +lut row is drawn
-    std::vector<std::string> programs; // the sphere programs in use, by their defines
+    struct Texture {
+        std::string description;
+        int size;
+        size_t bytes;
+    };
+    std::vector<Texture> textures;
+    struct ProgramUse {
+        std::string name;
+        std::vector<std::string> defines;
+    };
+    std::vector<ProgramUse> programs; // the sphere programs in use, with their variant defines
+    struct MeshUse {
+        int segments, vertices, spheres;
+    };
+    std::vector<MeshUse> meshes;
+    size_t vertices_drawn = 0;
+    std::vector<SphereDraw> materials; // every sphere's resolved material, and why
 };
 
 struct SinTanLut;
@@ -82,6 +98,8 @@ class Renderer {
   private:
     const gl::Program& program_for(const Model& model, const Model* reference);
     gl::Program build_program(int key) const;
+    int program_key(const Model& model, const Model* reference) const;
+    std::vector<std::string> defines_for(int key) const;
     void allocate();
 
     ShaderLibrary library_;
@@ -94,7 +112,6 @@ class Renderer {
     std::unique_ptr<gl::Program> present_program_;
     gl::Object present_vao_;
     std::map<int, std::unique_ptr<SphereMesh>> meshes_; // by segment count
-    std::vector<std::string> programs_in_use_;
     gl::Object onlab_lut_, chapter_lut_;
     int onlab_lut_size_ = 0;
     std::string onlab_lut_description_, chapter_lut_description_;
