@@ -34,6 +34,7 @@ add_library(onlab_core STATIC
   app/cli/csv.cpp
   app/cli/files.cpp
   app/cli/options.cpp
+  app/cli/scene_file.cpp
   app/platform/glew_routing.cpp
   app/platform/glfw_window.cpp
   app/platform/osmesa_context.cpp
@@ -45,6 +46,7 @@ add_library(onlab_core STATIC
   app/render/labels.cpp
   app/render/lut_study.cpp
   app/render/renderer.cpp
+  app/render/report.cpp
   app/render/shader_source.cpp
   app/render/sphere_mesh.cpp
   app/render/stability.cpp
@@ -54,7 +56,8 @@ add_library(onlab_core STATIC
 target_include_directories(onlab_core PUBLIC app ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
   ONLAB_VERSION="${PROJECT_VERSION}"
-  ONLAB_SOURCE_GLSL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/glsl")
+  ONLAB_SOURCE_GLSL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/glsl"
+  ONLAB_SOURCE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 # libOSMesa must come before libGL (pulled in by GLEW): the GL 1.1 entry points that GLEW
 # does not load (glClear, glReadPixels, ...) then bind to Mesa's shared glapi, which is the
 # dispatch both OSMesa and Mesa's GLX/EGL drivers make current. See platform/glew_routing.cpp.
@@ -64,10 +67,12 @@ target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
 
 add_executable(onlab app/main.cpp)
 target_link_libraries(onlab PRIVATE onlab_core)
-# The glsl directory travels beside the binary: the default --glsl-dir.
+# The glsl and scenes directories travel beside the binary: the defaults it finds.
 add_custom_command(TARGET onlab POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/glsl
-          $<TARGET_FILE_DIR:onlab>/glsl)
+          $<TARGET_FILE_DIR:onlab>/glsl
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/scenes
+          $<TARGET_FILE_DIR:onlab>/scenes)
 
 enable_testing()
 add_subdirectory(tests)

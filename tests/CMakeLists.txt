@@ -10,6 +10,7 @@ add_executable(onlab_tests
   test_stability.cpp
   test_bench.cpp
   test_window.cpp
+  test_scene.cpp
 )
 target_link_libraries(onlab_tests PRIVATE onlab_core doctest::doctest)
 target_compile_definitions(onlab_tests PRIVATE
@@ -20,7 +21,7 @@ target_compile_definitions(onlab_tests PRIVATE
 add_dependencies(onlab_tests onlab)
 
 # One CTest test per doctest test suite, so that ctest -j runs them side by side and reports each.
-foreach(suite reference shader_source headless glsl_vs_reference render cli stability bench)
+foreach(suite reference shader_source headless glsl_vs_reference render cli stability bench scene)
   add_test(NAME ${suite} COMMAND onlab_tests --test-suite=${suite})
 endforeach()
 # A real window on a virtual X server (Debian's xvfb; scripts/setup installs it).

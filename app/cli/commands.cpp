@@ -15,6 +15,7 @@
 #include "cli/errors.h"
 #include "cli/files.h"
 #include "cli/options.h"
+#include "cli/scene_file.h"
 #include "lut/sin_tan_lut.h"
 #include "platform/headless.h"
 #include "render/bench.h"
@@ -23,6 +24,7 @@
 #include "render/labels.h"
 #include "render/lut_study.h"
 #include "render/renderer.h"
+#include "render/report.h"
 #include "render/stability.h"
 #include "ui/demo.h"
 
@@ -37,6 +39,7 @@ constexpr const char* kDefaultOut = "screenshots/render.png";
 struct RenderArgs {
     std::string out = kDefaultOut, size = "1280x720", models, sigmas, light, rho, glsl_dir;
     std::string lut_size = "512", difference, reference = "on-full", difference_scale = "0.1";
+    std::string scene, report;
     bool labels = false;
 };
 
@@ -78,6 +81,17 @@ fs::path glsl_dir_or_default(const std::string& given)
 GridScene scene_from(const RenderArgs& a)
 {
     GridScene scene;
+    if (!a.scene.empty()) {
+        for (const auto& [name, value] : {std::pair<const char*, const std::string*>{"--models", &a.models},
+                                          {"--sigmas", &a.sigmas},
+                                          {"--light", &a.light},
+                                          {"--rho", &a.rho}})
+            if (!value->empty())
+                throw UsageError(std::string(name) + " with --scene: the scene file sets it");
+        scene = load_scene(a.scene);
+    }
+    if (a.scene.empty())
+        scene.row_source = a.models.empty() ? "the default rows" : "--models";
     if (!a.models.empty())
         scene.rows = parse_model_list(a.models);
     if (!a.sigmas.empty())
@@ -115,6 +129,8 @@ int run_render(const RenderArgs& a)
     if (a.out == kDefaultOut)
         fs::create_directories(out.parent_path());
     check_writable(out); // before the work, not after it
+    if (!a.report.empty())
+        check_output_path(a.report);
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
 
     platform::HeadlessContext context;
@@ -123,6 +139,8 @@ int run_render(const RenderArgs& a)
     Image image = renderer.render(scene, &info);
     if (scene.labels)
         draw_labels(image, scene);
+    if (!a.report.empty())
+        write_text_file(a.report, render_report_json(info));
     std::ostringstream rho;
     rho << scene.rho.y;
     std::string luts;
@@ -150,6 +168,9 @@ int run_window_command(const WindowCliArgs& a)
     w.width = size.width;
     w.height = size.height;
     w.glsl_dir = a.grid.glsl_dir;
+    w.report = a.grid.report;
+    if (!w.report.empty())
+        check_output_path(w.report);
     w.frames = a.frames == "0" ? 0 : parse_positive_int("--frames", a.frames, 10000000);
     w.screenshot = a.screenshot;
     if (!w.screenshot.empty() && w.frames == 0 && a.exit_after_reload.empty())
@@ -392,6 +413,9 @@ int run_cli(int argc, char** argv)
         sub->add_option("--lut-size", r.lut_size, "texels a side of onlab's sin*tan table")
             ->capture_default_str();
         sub->add_option("--glsl-dir", r.glsl_dir, "shader directory (default: beside the binary)");
+        sub->add_option("--scene", r.scene, "a scene file (JSON; see scenes/): instead of the grid options");
+        sub->add_option("--report", r.report,
+                        "write what was created (programs, textures, vertices, materials) as JSON");
         sub->add_option("--difference", r.difference,
                         "rows (0-based, comma-separated) shown as |model - reference| heat maps");
         sub->add_option("--reference", r.reference, "the difference view's reference model")

@@ -15,9 +15,12 @@
 
 #include "brdf/models.h"
 #include "cli/errors.h"
+#include "cli/files.h"
+#include "cli/scene_file.h"
 #include "platform/window.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
+#include "render/report.h"
 #include "ui/heat.h"
 
 namespace fs = std::filesystem;
@@ -63,32 +66,19 @@ class GlslWatch {
     std::map<std::string, fs::file_time_type> times_;
 };
 
-void preset_default(GridScene& s)
+// The presets are the scene files scenes/default.json, moon.json (the chapter's opening example:
+// light behind the viewer, Lambert beside a rough sphere) and grazing.json (light at 80 deg).
+// A preset that does not load leaves the scene as it was and says why.
+void load_preset(GridScene& s, const char* name, std::string& error)
 {
-    const GridScene d;
-    s.rows = d.rows;
-    s.sigmas = d.sigmas;
-    s.light_theta_deg = d.light_theta_deg;
-    s.light_phi_deg = d.light_phi_deg;
-    s.difference_rows.clear();
-    s.camera_yaw_deg = s.camera_pitch_deg = 0;
-}
-
-// The chapter's opening example: light behind the viewer; sigma = 0 is Lambert, beside a rough
-// sphere, which does not darken at its rim.
-void preset_moon(GridScene& s)
-{
-    preset_default(s);
-    s.rows = {parse_model("on-full")};
-    s.sigmas = {0.0, 1.0};
-    s.light_theta_deg = 0;
-}
-
-void preset_grazing(GridScene& s)
-{
-    preset_default(s);
-    s.light_theta_deg = 80;
-    s.light_phi_deg = 180;
+    try {
+        GridScene loaded = load_scene(default_scenes_dir() / (std::string(name) + ".json"));
+        loaded.labels = s.labels;
+        loaded.left_inset_px = s.left_inset_px;
+        s = loaded;
+    } catch (const UsageError& e) {
+        error = e.what();
+    }
 }
 
 std::vector<double> even_sigmas(double lo, double hi, int n)
@@ -252,7 +242,8 @@ struct Controls {
 };
 
 void control_panel(GridScene& scene, Controls& c, const std::string& shader_error, double frame_ms,
-                   const std::string& description, bool& vsync_changed, bool& screenshot)
+                   const std::string& description, bool& vsync_changed, bool& screenshot,
+                   std::string& preset_error)
 {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(380, 420), ImGuiCond_FirstUseEver);
@@ -264,13 +255,13 @@ void control_panel(GridScene& scene, Controls& c, const std::string& shader_erro
         mix += (mix.empty() ? "" : ", ") + m.name();
     ImGui::TextWrapped("models: %s", mix.c_str());
     if (ImGui::Button("default"))
-        preset_default(scene);
+        load_preset(scene, "default", preset_error);
     ImGui::SameLine();
     if (ImGui::Button("moon"))
-        preset_moon(scene);
+        load_preset(scene, "moon", preset_error);
     ImGui::SameLine();
     if (ImGui::Button("grazing"))
-        preset_grazing(scene);
+        load_preset(scene, "grazing", preset_error);
     ImGui::SameLine();
     if (ImGui::Button("help"))
         c.help = !c.help;
@@ -374,6 +365,8 @@ void control_panel(GridScene& scene, Controls& c, const std::string& shader_erro
     ImGui::SameLine();
     screenshot |= ImGui::Button("screenshot");
     ImGui::TextDisabled("%s", description.c_str());
+    if (!preset_error.empty())
+        ImGui::TextWrapped("preset: %s", preset_error.c_str());
     if (!shader_error.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 90, 90, 255));
         ImGui::TextWrapped("shader error (the last good program stays in use):\n%s",
@@ -470,7 +463,7 @@ int run_window(const WindowArgs& args)
 
     GlslWatch watch(library.root());
     auto last_check = std::chrono::steady_clock::now();
-    std::string shader_error;
+    std::string shader_error, preset_error;
     double frame_ms = 0;
     int frame = 0, screenshots = 0, frames_since_reload = -1;
     while (!window.should_close()) {
@@ -515,11 +508,11 @@ int run_window(const WindowArgs& args)
                 if (ImGui::IsKeyPressed(kKeyU))
                     controls.hidden = !controls.hidden;
                 if (ImGui::IsKeyPressed(kKey1))
-                    preset_default(scene);
+                    load_preset(scene, "default", preset_error);
                 if (ImGui::IsKeyPressed(kKey2))
-                    preset_moon(scene);
+                    load_preset(scene, "moon", preset_error);
                 if (ImGui::IsKeyPressed(kKey3))
-                    preset_grazing(scene);
+                    load_preset(scene, "grazing", preset_error);
                 if (ImGui::IsKeyPressed(kKeyL)) {
                     controls.lut = !controls.lut;
                     for (Model& m : scene.rows)
@@ -567,7 +560,7 @@ int run_window(const WindowArgs& args)
             scene.left_inset_px = controls.hidden ? 0 : 400; // the panels' column
             if (!controls.hidden) {
                 control_panel(scene, controls, shader_error, frame_ms, description, vsync_changed,
-                              screenshot);
+                              screenshot, preset_error);
                 brdf_plot(scene, controls.plot_sigma);
             }
             if (controls.help)
@@ -624,6 +617,11 @@ int run_window(const WindowArgs& args)
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
         frame_ms = frame == 1 ? ms : 0.9 * frame_ms + 0.1 * ms;
+    }
+    if (!args.report.empty()) {
+        RenderInfo info;
+        renderer->draw(last_good, &info);
+        write_text_file(args.report, render_report_json(info));
     }
     if (ui) {
         ImGui_ImplOpenGL3_Shutdown();

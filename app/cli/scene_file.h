@@ -1,0 +1,18 @@
+// Scene files (JSON): the camera, one directional light, and objects (one grid and any number of
+// free spheres), each with its material. See scenes/README.md for the format.
+#pragma once
+
+#include <filesystem>
+
+#include "render/grid.h"
+
+namespace onlab {
+
+// Throws UsageError "FILE: PATH: what (value)" for bad JSON, an unknown key, a wrong type, an
+// unknown model or a value out of range; nothing is drawn or written then.
+GridScene load_scene(const std::filesystem::path& file);
+
+// The scenes directory beside the running executable (where the build copies it).
+std::filesystem::path default_scenes_dir();
+
+} // namespace onlab

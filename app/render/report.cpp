@@ -1,0 +1,40 @@
+// The resource report.
+#include "render/report.h"
+
+#include <nlohmann/json.hpp>
+
+namespace onlab {
+
+std::string render_report_json(const RenderInfo& info)
+{
+    using json = nlohmann::ordered_json;
+    json programs = json::array(), textures = json::array(), meshes = json::array(),
+         materials = json::array();
+    for (const auto& p : info.programs)
+        programs.push_back({{"name", p.name}, {"defines", p.defines}});
+    for (const auto& t : info.textures)
+        textures.push_back({{"description", t.description},
+                            {"size", {t.size, t.size}},
+                            {"format", "R32F"},
+                            {"bytes", t.bytes}});
+    for (const auto& m : info.meshes)
+        meshes.push_back(
+            {{"segments", m.segments}, {"vertices", m.vertices}, {"spheres", m.spheres}});
+    for (const SphereDraw& d : info.materials)
+        materials.push_back({{"model", d.model.name()},
+                             {"sigma", d.sigma},
+                             {"rho", {d.rho.x, d.rho.y, d.rho.z}},
+                             {"radius_px", d.radius_px},
+                             {"why", d.why}});
+    return json{{"renderer", info.renderer},
+                {"programs", programs},
+                {"textures", textures},
+                {"meshes", meshes},
+                {"vertices_drawn", info.vertices_drawn},
+                {"spheres", info.materials.size()},
+                {"materials", materials}}
+               .dump(2) +
+           "\n";
+}
+
+} // namespace onlab

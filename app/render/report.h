@@ -1,0 +1,14 @@
+// `--report PATH` of render and window: what a frame created and why, as JSON.
+#pragma once
+
+#include <string>
+
+#include "render/renderer.h"
+
+namespace onlab {
+
+// {"programs": [{name, defines}], "textures": [{description, size, bytes}], "meshes": [...],
+//  "vertices_drawn", "spheres", "materials": [{model, sigma, rho, why}]}
+std::string render_report_json(const RenderInfo& info);
+
+} // namespace onlab
