@@ -39,6 +39,7 @@ add_library(onlab_core STATIC
   app/platform/glfw_window.cpp
   app/platform/osmesa_context.cpp
   app/render/bench.cpp
+  app/render/error_budget.cpp
   app/render/eval_gl.cpp
   app/render/gl_check.cpp
   app/render/grid.cpp
@@ -57,7 +58,8 @@ target_include_directories(onlab_core PUBLIC app ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
   ONLAB_VERSION="${PROJECT_VERSION}"
   ONLAB_SOURCE_GLSL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/glsl"
-  ONLAB_SOURCE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+  ONLAB_SOURCE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+  ONLAB_SOURCE_ERROR_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/docs/data/error-budget.json")
 # libOSMesa must come before libGL (pulled in by GLEW): the GL 1.1 entry points that GLEW
 # does not load (glClear, glReadPixels, ...) then bind to Mesa's shared glapi, which is the
 # dispatch both OSMesa and Mesa's GLX/EGL drivers make current. See platform/glew_routing.cpp.
@@ -67,12 +69,16 @@ target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
 
 add_executable(onlab app/main.cpp)
 target_link_libraries(onlab PRIVATE onlab_core)
-# The glsl and scenes directories travel beside the binary: the defaults it finds.
-add_custom_command(TARGET onlab POST_BUILD
+# The glsl and scenes directories and the error table travel beside the binary: the defaults it
+# finds. Copied on every build (cheap), so that an edited shader or scene is never stale there.
+add_custom_target(onlab_runtime_files ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/glsl
-          $<TARGET_FILE_DIR:onlab>/glsl
+          ${CMAKE_CURRENT_BINARY_DIR}/glsl
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/scenes
-          $<TARGET_FILE_DIR:onlab>/scenes)
+          ${CMAKE_CURRENT_BINARY_DIR}/scenes
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/docs/data/error-budget.json
+          ${CMAKE_CURRENT_BINARY_DIR}/data/error-budget.json)
+add_dependencies(onlab onlab_runtime_files)
 
 enable_testing()
 add_subdirectory(tests)

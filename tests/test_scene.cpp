@@ -1,12 +1,14 @@
 // Scene files, and what a frame creates: only the programs and tables its materials need.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/errors.h"
+#include "brdf/models.h"
 #include "cli/scene_file.h"
 #include "support.h"
 
@@ -123,5 +125,73 @@ TEST_SUITE("scene")
         CHECK(r.exit_code == 2);
         CHECK(r.err.find("--models with --scene") != std::string::npos);
         CHECK(test::run_onlab({"render", "--scene", (dir / "missing.json").string()}).exit_code == 2);
+    }
+}
+
+TEST_SUITE("scene")
+{
+    TEST_CASE("the error budget: on-full at E = 0, lambert at a large E, and every choice within E")
+    {
+        const test::TempDir dir("budget");
+        const auto models_at = [&](const std::string& e) {
+            const json r = report_of({"--models", "on-full", "--sigmas", "0,0.1,0.3,0.6,1.0",
+                                      "--max-error", e},
+                                     dir);
+            std::vector<std::string> out;
+            for (const json& m : r["materials"])
+                out.push_back(m["model"]);
+            return std::make_pair(out, r);
+        };
+        for (const std::string& m : models_at("0").first)
+            CHECK(m == "on-full");
+        const auto large = models_at("10").first;
+        CHECK(large[0] == "lambert");
+        CHECK(large[1] == "lambert");
+
+        // Each choice checked against an independent measure: its error against on-full in
+        // double over a 64 x 64 sampling of the sphere's visible disc, at its sigma and the
+        // default light (45 deg). The table sampled 24 x 24 through the GLSL, so its maximum may
+        // sit a little below this denser one: 10% slack.
+        for (const double budget : {0.02, 0.05, 0.1}) {
+            const auto [models, report] = models_at(std::to_string(budget));
+            const double t = 45 * M_PI / 180;
+            const glm::dvec3 light(std::sin(t), 0, std::cos(t)), view(0, 0, 1);
+            for (size_t k = 0; k < models.size(); ++k) {
+                const Model chosen = parse_model(models[k]);
+                const double sigma = report["materials"][k]["sigma"];
+                double worst = 0;
+                for (int i = 0; i < 64; ++i)
+                    for (int j = 0; j < 64; ++j) {
+                        const double x = (i + 0.5) / 32 - 1, y = (j + 0.5) / 32 - 1;
+                        if (x * x + y * y >= 1)
+                            continue;
+                        const glm::dvec3 n(x, y, std::sqrt(1 - x * x - y * y));
+                        worst = std::max(worst, M_PI * std::abs(evaluate(chosen, n, light, view, sigma, 1.0) -
+                                                               evaluate(parse_model("on-full"), n, light, view, sigma, 1.0)));
+                    }
+                CAPTURE(budget);
+                CAPTURE(models[k]);
+                CAPTURE(sigma);
+                CHECK(worst <= budget * 1.1 + 1e-6);
+                CHECK(report["materials"][k]["why"].get<std::string>().find("error budget") == 0);
+            }
+        }
+    }
+
+    TEST_CASE("a missing or malformed error table, or a negative budget, is refused")
+    {
+        const test::TempDir dir("budget_bad");
+        std::ofstream(dir / "t.json") << R"({"sigmas": [0]})";
+        for (const auto& extra : std::vector<std::vector<std::string>>{
+                 {"--max-error", "-1"},
+                 {"--max-error", "0.1", "--error-table", (dir / "t.json").string()},
+                 {"--max-error", "0.1", "--error-table", (dir / "none.json").string()}}) {
+            std::vector<std::string> args = {"render", "--out", (dir / "x.png").string()};
+            args.insert(args.end(), extra.begin(), extra.end());
+            const test::RunResult r = test::run_onlab(args);
+            CHECK(r.exit_code == 2);
+            CHECK(test::lines_of(r.err).size() == 1);
+            CHECK_FALSE(fs::exists(dir / "x.png"));
+        }
     }
 }

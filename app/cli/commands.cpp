@@ -19,6 +19,7 @@
 #include "lut/sin_tan_lut.h"
 #include "platform/headless.h"
 #include "render/bench.h"
+#include "render/error_budget.h"
 #include "render/eval_gl.h"
 #include "render/image_io.h"
 #include "render/labels.h"
@@ -39,7 +40,7 @@ constexpr const char* kDefaultOut = "screenshots/render.png";
 struct RenderArgs {
     std::string out = kDefaultOut, size = "1280x720", models, sigmas, light, rho, glsl_dir;
     std::string lut_size = "512", difference, reference = "on-full", difference_scale = "0.1";
-    std::string scene, report;
+    std::string scene, report, max_error, error_table;
     bool labels = false;
 };
 
@@ -61,6 +62,7 @@ struct BenchArgs {
     std::string size = "1280x720", frames = "30", models, json, markdown, dispatch = "per-model",
                 glsl_dir, samples = "4";
     bool scaling = false, lut_study = false;
+    std::string error_table;
 };
 
 struct StabilityArgs {
@@ -118,6 +120,13 @@ GridScene scene_from(const RenderArgs& a)
         throw UsageError("--difference-scale '" + a.difference_scale +
                          "': a positive number expected");
     scene.difference_scale = scale;
+    if (!a.max_error.empty()) {
+        double e = 0;
+        if (!parse_finite(a.max_error, e) || e < 0)
+            throw UsageError("--max-error '" + a.max_error + "': a number >= 0 expected, in pi Lr/(rho E0)");
+        const fs::path table = a.error_table.empty() ? default_error_table() : fs::path(a.error_table);
+        apply_error_budget(scene, load_error_table(table), e, table.filename().string());
+    }
     return scene;
 }
 
@@ -332,6 +341,12 @@ int run_bench_command(const BenchArgs& a)
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
     if (a.scaling && a.lut_study)
         throw UsageError("--scaling and --lut-study: one study a run");
+    if (!a.error_table.empty()) {
+        check_output_path(a.error_table);
+        write_text_file(a.error_table, error_table_json(measure_error_table(library, o.frames)));
+        std::fprintf(stderr, "onlab: wrote %s\n", a.error_table.c_str());
+        return 0;
+    }
     if (a.scaling || a.lut_study) {
         const auto [markdown, json] = a.scaling ? run_scaling(library, o.frames, o.samples)
                                                 : run_lut_study(library, o.frames);
@@ -416,6 +431,11 @@ int run_cli(int argc, char** argv)
         sub->add_option("--scene", r.scene, "a scene file (JSON; see scenes/): instead of the grid options");
         sub->add_option("--report", r.report,
                         "write what was created (programs, textures, vertices, materials) as JSON");
+        sub->add_option("--max-error", r.max_error,
+                        "error budget in pi Lr/(rho E0): each material gets the cheapest model "
+                        "whose measured error against on-full stays within it");
+        sub->add_option("--error-table", r.error_table,
+                        "the measured table for --max-error (default: docs/data/error-budget.json)");
         sub->add_option("--difference", r.difference,
                         "rows (0-based, comma-separated) shown as |model - reference| heat maps");
         sub->add_option("--reference", r.reference, "the difference view's reference model")
@@ -486,6 +506,8 @@ int run_cli(int argc, char** argv)
     bench->add_flag("--lut-study", b.lut_study,
                     "instead: on-simple+lut with tables of every size, format, domain, centring "
                     "and filter: error, memory, time");
+    bench->add_option("--error-table", b.error_table,
+                      "instead: measure the table that --max-error reads, and write it here");
     bench->add_option("--json", b.json, "write every figure as JSON");
     bench->add_option("--markdown", b.markdown, "write the table as Markdown");
     bench->add_option("--glsl-dir", b.glsl_dir, "shader directory (default: beside the binary)");
