@@ -19,6 +19,7 @@ const bool u_use_lut = ONLAB_USE_LUT != 0;
 uniform bool u_use_lut;
 #endif
 uniform float u_sigma;
+uniform Roughness u_roughness; // on_roughness(u_sigma), computed once per material on the CPU
 uniform vec3 u_rho;
 uniform vec3 u_light_dir;   // unit, towards the light
 uniform vec3 u_view_dir;    // unit, towards the viewer
@@ -35,12 +36,13 @@ void main()
 {
     vec3 n = normalize(v_normal);
 #ifdef ONLAB_MODEL
-    vec3 f = onlab_brdf(c_model, u_use_lut, n, u_light_dir, u_view_dir, u_sigma, u_rho);
+    vec3 f = onlab_brdf(c_model, u_use_lut, n, u_light_dir, u_view_dir, u_sigma, u_roughness, u_rho);
 #else
-    vec3 f = onlab_brdf(u_model, u_use_lut, n, u_light_dir, u_view_dir, u_sigma, u_rho);
+    vec3 f = onlab_brdf(u_model, u_use_lut, n, u_light_dir, u_view_dir, u_sigma, u_roughness, u_rho);
 #endif
 #ifdef ONLAB_REFERENCE_MODEL
-    vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, u_light_dir, u_view_dir, u_sigma, u_rho);
+    vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, u_light_dir, u_view_dir, u_sigma,
+                        u_roughness, u_rho);
     float e = abs(f.g - r.g) * PI / max(u_rho.g, 1e-3); // the green channel: luminance's largest share
     o_color = vec4(heat(e / u_difference_scale), 1.0);
 #else

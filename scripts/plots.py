@@ -12,8 +12,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 docs = Path(sys.argv[1])
 data = docs / "data"
-bench = json.loads((data / "bench.json").read_text())
-bench1 = json.loads((data / "bench-1x.json").read_text())
+def split_dispatch(report):
+    """The per-model rows stay in report["models"]; the uniform-switch rows move to "uniform"."""
+    rows = report["models"]
+    report["models"] = [m for m in rows if m.get("dispatch", "per-model program") != "uniform switch"]
+    report["uniform"] = [m for m in rows if m.get("dispatch") == "uniform switch"]
+    return report
+
+
+bench = split_dispatch(json.loads((data / "bench.json").read_text()))
+bench1 = split_dispatch(json.loads((data / "bench-1x.json").read_text()))
 scaling = json.loads((data / "scaling.json").read_text())
 machine = (data / "machine.txt").read_text().strip()
 
@@ -123,6 +131,23 @@ def robustness(report):
         "otherwise cost it a division and two square roots." % (
             m["on-full-l1"]["shading_ms"], m["chapter-full"]["shading_ms"],
             m["on-simple-057"]["shading_ms"], m["chapter-simple"]["shading_ms"]))
+
+
+def uniform_table(report):
+    per = by_name(report)
+    out = ["The same frames through the uniform-switch program (every model's code in one shader, "
+           "the model chosen by a uniform), interleaved with the rows above in the same run:", "",
+           "| model | ms median, uniform switch | ms median, its own program | uniform / own | SPIR-V (uniform) |",
+           "|---|---|---|---|---|"]
+    for m in report["uniform"]:
+        own = per[m["name"]]["ms_median"]
+        out.append("| %s | %.2f | %.2f | %.2f | %s |" % (m["name"], m["ms_median"], own, m["ms_median"] / own,
+                                                      m["instructions"] if m["instructions"] is not None else "-"))
+    out.append("")
+    out.append("llvmpipe runs a switch on a uniform as masked SIMD code, so every model pays for "
+               "all of them: the uniform-switch program costs about the same for every model, and "
+               "more than any model's own program.")
+    return "\n".join(out)
 
 
 def bench_table(report):
@@ -247,6 +272,10 @@ md = [
     "### Targets",
     "",
     targets(bench),
+    "",
+    "## The chapter's design: one program, the model a uniform",
+    "",
+    uniform_table(bench),
     "",
     "## Single-sampled (less fixed cost around the shading)",
     "",

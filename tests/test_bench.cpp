@@ -25,7 +25,12 @@ TEST_SUITE("bench")
         for (const char* key : {"renderer", "cpus", "lp_num_threads", "size", "frames", "models"})
             CHECK_MESSAGE(j.contains(key), key);
         CHECK(j["frames"] == 3);
-        REQUIRE(j["models"].size() == 5); // unlit, lambert, and the three asked for
+        // unlit, lambert and the three asked for, through per-model programs and then through
+        // the chapter's uniform switch (the default --dispatch both)
+        REQUIRE(j["models"].size() == 10);
+        CHECK(j["models"][0]["dispatch"] == "per-model program");
+        CHECK(j["models"][9]["dispatch"] == "uniform switch");
+        CHECK(j["models"][9]["name"] == "chapter-full");
         for (const json& m : j["models"]) {
             CAPTURE(m["name"]);
             for (const char* key :
@@ -35,12 +40,13 @@ TEST_SUITE("bench")
             CHECK(m["ms"].size() == 3);
             CHECK(m["ms_min"].get<double>() <= m["ms_median"].get<double>());
             CHECK(m["ms_median"].get<double>() <= m["ms_max"].get<double>());
-            if (m["name"] == "lambert")
+            if (m["name"] == "lambert" && m["dispatch"] == "per-model program")
                 CHECK(m["ratio_to_lambert"].get<double>() == doctest::Approx(1.0));
             if (m["name"] == "on-full") {
                 CHECK(m["err_vs_own_max"].get<double>() <= 1e-5);
                 CHECK(m["err_vs_on_full_max"].get<double>() <= 1e-5);
-                CHECK(m["frame_vs_own"]["max"].get<double>() <= 1e-5);
+                if (m["dispatch"] == "per-model program")
+                    CHECK(m["frame_vs_own"]["max"].get<double>() <= 1e-5);
             }
             if (!m["instructions"].is_null())
                 CHECK(m["instructions"].get<int>() > 10);

@@ -35,13 +35,14 @@ T evaluate_t(Model m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf
              T sigma, T rho)
 {
     using namespace brdf;
+    const Roughness<T> r = on_roughness(sigma);
     T f = T(0);
     switch (m.id) {
     case ModelId::lambert: f = lambert(n, l, rho); break;
-    case ModelId::on_full: f = on_full(n, l, v, sigma, rho); break;
-    case ModelId::on_full_l1: f = on_full_l1(n, l, v, sigma, rho); break;
-    case ModelId::on_simple: f = on_simple(n, l, v, sigma, rho, T(0.33)); break;
-    case ModelId::on_simple_057: f = on_simple(n, l, v, sigma, rho, T(0.57)); break;
+    case ModelId::on_full: f = on_full(n, l, v, r, rho); break;
+    case ModelId::on_full_l1: f = on_full_l1(n, l, v, r, rho); break;
+    case ModelId::on_simple: f = on_simple(n, l, v, r, rho, false); break;
+    case ModelId::on_simple_057: f = on_simple(n, l, v, r, rho, true); break;
     case ModelId::chapter_full: f = chapter_full(n, l, v, sigma, rho); break;
     case ModelId::chapter_simple: f = chapter_simple(n, l, v, sigma, rho); break;
     case ModelId::unlit: f = rho / brdf::kPi<T>; break;
@@ -113,9 +114,9 @@ float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3&
                float rho, const LutTables& luts)
 {
     if (m.uses_onlab_lut() && luts.onlab) {
-        const float k = m.id == ModelId::on_simple ? 0.33f : 0.57f;
-        return clamp_nonnegative(
-            brdf::on_simple_lut(n, l, v, sigma, rho, k, LutSampler(*luts.onlab)));
+        return clamp_nonnegative(brdf::on_simple_lut(n, l, v, brdf::on_roughness(sigma), rho,
+                                                     m.id == ModelId::on_simple_057,
+                                                     LutSampler(*luts.onlab)));
     }
     if (m.uses_chapter_lut() && luts.chapter)
         return clamp_nonnegative(

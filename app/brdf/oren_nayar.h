@@ -29,6 +29,18 @@ template <typename T> T sigma2_ratio(T sigma, T k)
     return s2 / (s2 + k);
 }
 
+// The sigma-dependent constants, sigma^2 / (sigma^2 + k) for the paper's four k, computed once per
+// material (on the CPU for the sphere shader, per fragment only where sigma varies, as in eval).
+template <typename T> struct Roughness {
+    T r09, r13, r33, r57;
+};
+
+template <typename T> Roughness<T> on_roughness(T sigma)
+{
+    return {sigma2_ratio(sigma, T(0.09)), sigma2_ratio(sigma, T(0.13)), sigma2_ratio(sigma, T(0.33)),
+            sigma2_ratio(sigma, T(0.57))};
+}
+
 // The angles of the 1994 paper, from vectors, robustly: theta_i and theta_r from the tangent-plane
 // projections (accurate near the normal, where acos(dot) loses half its digits), cos(phi_r - phi_i)
 // from the normalised projections.
@@ -70,7 +82,7 @@ template <typename T> T lambert(const Vec3<T>& n, const Vec3<T>& l, T rho)
 // Trigonometry only for the two angles themselves; cos(theta_i) is folded into tan(beta) and
 // tan((alpha+beta)/2) so that grazing light (cos -> 0, tan -> inf) never forms 0 * inf.
 template <typename T>
-void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho, T& l1,
+void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho, T& l1,
                    T& l2)
 {
     const Geometry<T> g = on_geometry(n, l, v);
@@ -88,8 +100,8 @@ void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma
     const T sin_b = light_is_alpha ? g.sin_r : g.sin_i;
     const T cos_b = light_is_alpha ? g.cos_r : g.cos_i; // >= cos_i > 0
 
-    const T r09 = sigma2_ratio(sigma, T(0.09));
-    const T c1 = T(1) - T(0.5) * sigma2_ratio(sigma, T(0.33));
+    const T r09 = r.r09;
+    const T c1 = T(1) - T(0.5) * r.r33;
     const T two_b_pi = T(2) * beta / kPi<T>;
     const T c2 = g.cos_phi >= T(0) ? T(0.45) * r09 * sin_a
                                    : T(0.45) * r09 * (sin_a - two_b_pi * two_b_pi * two_b_pi);
@@ -102,37 +114,38 @@ void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma
     l1 = rho / kPi<T> *
          (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +
           (T(1) - std::abs(g.cos_phi)) * c3 * cos_i_tan_half);
-    l2 = T(0.17) * rho * rho / kPi<T> * g.cos_i * sigma2_ratio(sigma, T(0.13)) *
+    l2 = T(0.17) * rho * rho / kPi<T> * g.cos_i * r.r13 *
          (T(1) - g.cos_phi * two_b_pi * two_b_pi);
 }
 
 template <typename T>
-T on_full(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
+T on_full(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho)
 {
     T l1, l2;
-    on_full_terms(n, l, v, sigma, rho, l1, l2);
+    on_full_terms(n, l, v, r, rho, l1, l2);
     return l1 + l2;
 }
 
 template <typename T>
-T on_full_l1(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
+T on_full_l1(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho)
 {
     T l1, l2;
-    on_full_terms(n, l, v, sigma, rho, l1, l2);
+    on_full_terms(n, l, v, r, rho, l1, l2);
     return l1;
 }
 
-// Oren & Nayar 1994, eq. 47, the qualitative model; a_constant is 0.33 (eq. 47) or 0.57 (the
-// footnote). max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r) exactly, since
+// Oren & Nayar 1994, eq. 47, the qualitative model: A with 0.33 (eq. 47), or with the footnote's
+// 0.57 where `footnote`. max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r) exactly, since
 // sin(alpha) sin(beta) = sin_i sin_r and cos(beta) = max(cos_i, cos_r): no trigonometry at all.
 template <typename T>
-T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho, T a_constant)
+T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho,
+            bool footnote)
 {
     const Geometry<T> g = on_geometry(n, l, v);
     if (!(g.cos_i > T(0)))
         return T(0);
-    const T a = T(1) - T(0.5) * sigma2_ratio(sigma, a_constant);
-    const T b = T(0.45) * sigma2_ratio(sigma, T(0.09));
+    const T a = T(1) - T(0.5) * (footnote ? r.r57 : r.r33);
+    const T b = T(0.45) * r.r09;
     const T cos_b = std::max(g.cos_i, g.cos_r); // > 0 here
     return rho / kPi<T> * (g.cos_i * a + b * std::max(g.s, T(0)) * (g.cos_i / cos_b));
 }
@@ -141,14 +154,15 @@ T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho
 // `lut`, a bilinear sampler of texture coordinates: lut(s, t) and lut.size(). Indexed by
 // u = sqrt(1 - cos) of (cos_r, cos_i), texel k holding u = k / (size - 1).
 template <typename T, typename Sampler>
-T on_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho, T a_constant,
+T on_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho,
+                bool footnote,
                 const Sampler& lut)
 {
     const Geometry<T> g = on_geometry(n, l, v);
     if (!(g.cos_i > T(0)))
         return T(0);
-    const T a = T(1) - T(0.5) * sigma2_ratio(sigma, a_constant);
-    const T b = T(0.45) * sigma2_ratio(sigma, T(0.09));
+    const T a = T(1) - T(0.5) * (footnote ? r.r57 : r.r33);
+    const T b = T(0.45) * r.r09;
     const T size = T(lut.size());
     const T u_r = std::sqrt(T(1) - g.cos_r), u_i = std::sqrt(T(1) - g.cos_i);
     const T c = lut((u_r * (size - T(1)) + T(0.5)) / size, (u_i * (size - T(1)) + T(0.5)) / size);

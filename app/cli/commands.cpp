@@ -59,7 +59,7 @@ struct CompareArgs {
 };
 
 struct BenchArgs {
-    std::string size = "1280x720", frames = "30", models, json, markdown, dispatch = "per-model",
+    std::string size = "1280x720", frames = "30", models, json, markdown, dispatch = "both",
                 glsl_dir, samples = "4";
     bool scaling = false, lut_study = false;
     std::string error_table;
@@ -333,8 +333,10 @@ int run_bench_command(const BenchArgs& a)
     o.models = a.models.empty() ? all_models() : parse_model_list(a.models);
     if (a.dispatch == "uniform")
         o.dispatch = Dispatch::uniform_switch;
+    else if (a.dispatch == "both")
+        o.also_uniform_switch = true;
     else if (a.dispatch != "per-model")
-        throw UsageError("--dispatch '" + a.dispatch + "': expected per-model or uniform");
+        throw UsageError("--dispatch '" + a.dispatch + "': expected per-model, uniform or both");
     for (const std::string& path : {a.json, a.markdown})
         if (!path.empty())
             check_output_path(path);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -76,17 +77,20 @@ double median(std::vector<double> v)
 
 } // namespace
 
-std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model)
+std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model,
+                                           bool uniform_switch)
 {
     static const bool tools =
         have_tool("glslangValidator") && have_tool("spirv-opt") && have_tool("spirv-dis");
     if (!tools)
         return std::nullopt;
-    const ExpandedSource source =
-        library.load("sphere.frag", {"ONLAB_MODEL " + std::to_string(int(model.id)),
-                                     std::string("ONLAB_USE_LUT ") + (model.lut ? "1" : "0")});
+    std::vector<std::string> defines = {std::string("ONLAB_USE_LUT ") + (model.lut ? "1" : "0")};
+    if (!uniform_switch)
+        defines.push_back("ONLAB_MODEL " + std::to_string(int(model.id)));
+    const ExpandedSource source = library.load("sphere.frag", defines);
     const fs::path dir = fs::temp_directory_path() /
-                         ("onlab-spirv-" + std::to_string(getpid()) + "-" + model.name());
+                         ("onlab-spirv-" + std::to_string(getpid()) + "-" + model.name() +
+                          (uniform_switch ? "-uniform" : ""));
     fs::create_directories(dir);
     std::ofstream(dir / "s.frag") << source.text;
     const std::string d = "'" + dir.string() + "'";
@@ -133,33 +137,48 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
     report.frames = o.frames;
     report.samples = o.samples;
     report.dispatch = o.dispatch == Dispatch::per_model ? "per-model programs" : "uniform switch";
+    if (o.also_uniform_switch)
+        report.dispatch += ", and every model again through the uniform switch";
     for (const Model& m : models)
-        report.rows.push_back({m});
+        report.rows.push_back({m, o.dispatch == Dispatch::uniform_switch});
+    const size_t timed_rows = models.size() * (o.also_uniform_switch ? 2 : 1);
 
     // Timing: the production path (4x MSAA, RGBA32F), models interleaved within every
     // repetition so that a drifting machine hits them all alike.
     Renderer renderer(library, o.width, o.height, {o.dispatch, o.samples, false});
+    std::unique_ptr<Renderer> uniform;
+    if (o.also_uniform_switch)
+        uniform = std::make_unique<Renderer>(
+            library, o.width, o.height, RenderOptions{Dispatch::uniform_switch, o.samples, false});
     std::vector<GridScene> scenes;
     for (const Model& m : models)
         scenes.push_back(bench_scene(m));
-    for (size_t m = 0; m < models.size(); ++m) { // compiles programs, builds tables
+    std::vector<BenchRow> uniform_rows;
+    for (const Model& m : models)
+        uniform_rows.push_back({m, true});
+    // Row k < models.size(): the main design; then the uniform switch, interleaved alike.
+    const auto row_renderer = [&](size_t k) -> Renderer& { return k < models.size() ? renderer : *uniform; };
+    for (size_t k = 0; k < timed_rows; ++k) { // compiles programs, builds tables
         for (int w = 0; w < o.warmup; ++w)
-            renderer.draw(scenes[m]);
+            row_renderer(k).draw(scenes[k % models.size()]);
         glFinish();
     }
     using clock = std::chrono::steady_clock;
     for (int f = 0; f < o.frames; ++f) {
-        for (size_t m = 0; m < models.size(); ++m) {
+        for (size_t k = 0; k < timed_rows; ++k) {
             const auto start = clock::now();
-            renderer.draw(scenes[m]);
+            row_renderer(k).draw(scenes[k % models.size()]);
             glFinish();
-            report.rows[m].ms.push_back(
-                std::chrono::duration<double, std::milli>(clock::now() - start).count());
+            const double ms = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+            (k < models.size() ? report.rows[k] : uniform_rows[k - models.size()]).ms.push_back(ms);
         }
         if ((f + 1) % std::max(1, o.frames / 5) == 0 || f + 1 == o.frames)
             std::fprintf(stderr, "bench: timing, %d of %d repetitions of %zu models done\n", f + 1,
                          o.frames, models.size());
     }
+    const size_t main_rows = report.rows.size();
+    if (o.also_uniform_switch)
+        report.rows.insert(report.rows.end(), uniform_rows.begin(), uniform_rows.end());
     for (BenchRow& row : report.rows) {
         row.ms_median = median(row.ms);
         row.ms_min = *std::min_element(row.ms.begin(), row.ms.end());
@@ -200,6 +219,13 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
                      models[m].name().c_str(), m + 1, models.size());
     }
 
+    // The grid figures come from eval.frag, which dispatches by uniform: they hold for both
+    // designs. The frame figures are measured for the main design only.
+    for (size_t k = main_rows; k < report.rows.size(); ++k) {
+        report.rows[k].grid_vs_on_full = report.rows[k - main_rows].grid_vs_on_full;
+        report.rows[k].grid_vs_own = report.rows[k - main_rows].grid_vs_own;
+    }
+
     // Accuracy over the benchmark frame's pixels, single-sampled so that each pixel is one
     // shading, against the reference at the very normal and sigma it was shaded with.
     Renderer probe(library, o.width, o.height, {o.dispatch, 1, true});
@@ -238,6 +264,9 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
         report.rows[m].frame_vs_on_full = vs_full.figures(describe);
         report.rows[m].frame_vs_own = vs_own.figures(describe);
         report.rows[m].instructions = spirv_instruction_count(library, models[m]);
+        if (o.also_uniform_switch)
+            report.rows[main_rows + m].instructions =
+                spirv_instruction_count(library, models[m], /*uniform_switch=*/true);
         std::fprintf(stderr, "bench: accuracy over the frame and SPIR-V size, %s (%zu of %zu)\n",
                      models[m].name().c_str(), m + 1, models.size());
     }
@@ -354,7 +383,7 @@ std::string bench_markdown(const BenchReport& r)
             buf, sizeof buf,
             "| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | "
             "%.3g | %.3g | %.3g | %s |\n",
-            row.model.name().c_str(), row.ms_median, row.ms_min, row.ms_max, row.ratio_to_lambert,
+            (row.model.name() + (row.uniform_switch ? " [uniform switch]" : "")).c_str(), row.ms_median, row.ms_min, row.ms_max, row.ratio_to_lambert,
             row.shading_ms, row.shading_ratio_to_lambert, row.grid_vs_on_full.max,
             row.grid_vs_on_full.rms, row.grid_vs_own.max, row.grid_vs_own.rms,
             row.frame_vs_on_full.max, row.frame_vs_on_full.rms, row.frame_vs_own.max,
@@ -363,7 +392,8 @@ std::string bench_markdown(const BenchReport& r)
     }
     s << "\nWorst inputs (grid, against on-full):\n\n";
     for (const BenchRow& row : r.rows)
-        s << "- " << row.model.name() << ": " << row.grid_vs_on_full.worst << "\n";
+        if (!row.uniform_switch)
+            s << "- " << row.model.name() << ": " << row.grid_vs_on_full.worst << "\n";
     return s.str();
 }
 
@@ -376,6 +406,7 @@ std::string bench_json(const BenchReport& r)
     json models = json::array();
     for (const BenchRow& row : r.rows) {
         models.push_back({{"name", row.model.name()},
+                          {"dispatch", row.uniform_switch ? "uniform switch" : "per-model program"},
                           {"ms_median", row.ms_median},
                           {"ms_min", row.ms_min},
                           {"ms_max", row.ms_max},

@@ -16,6 +16,7 @@ struct BenchOptions {
     int frames = 30, warmup = 3;
     std::vector<Model> models; // timed and measured; lambert and unlit are added if missing
     Dispatch dispatch = Dispatch::per_model;
+    bool also_uniform_switch = false; // time every model through the chapter's design as well
     int samples = 4; // the renderer's MSAA; 1 leaves less fixed cost around the shading
 };
 
@@ -26,8 +27,9 @@ struct ErrorFigures {
 
 struct BenchRow {
     Model model;
+    bool uniform_switch = false; // timed through the chapter's one-program design
     std::vector<double> ms; // every timed frame, in run order
-    double ms_median = 0, ms_min = 0, ms_max = 0, ratio_to_lambert = 0;
+    double ms_median = 0, ms_min = 0, ms_max = 0, ratio_to_lambert = 0; // lambert: per-model
     // The shading's own cost: the median above the unlit floor, and its ratio to lambert's.
     double shading_ms = 0, shading_ratio_to_lambert = 0;
     // In pi Lr/(rho E0). "grid": the dense angle grid (onlab compare's), through the GLSL;
@@ -61,6 +63,8 @@ std::string bench_json(const BenchReport& report);
 // The SPIR-V instruction count of the sphere shader specialised for `model`, or nothing if
 // glslangValidator or spirv-opt is missing. Counts the instructions of the optimised module's
 // function bodies (labels excluded).
-std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model);
+// With uniform_switch, the chapter's one program (every model, the LUT switch a constant).
+std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model,
+                                           bool uniform_switch = false);
 
 } // namespace onlab

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "brdf/oren_nayar.h"
 #include "cli/errors.h"
 #include "lut/sin_tan_lut.h"
 
@@ -247,6 +248,12 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
             glUniform1i(program.uniform("u_model"), static_cast<int>(d.model.id));
         glUniform1i(program.uniform("u_use_lut"), d.model.lut ? 1 : 0);
         glUniform1f(program.uniform("u_sigma"), float(d.sigma));
+        // The sigma-dependent constants, once per material here rather than per fragment.
+        const brdf::Roughness<double> r = brdf::on_roughness(d.sigma);
+        glUniform1f(program.uniform("u_roughness.r09"), float(r.r09));
+        glUniform1f(program.uniform("u_roughness.r13"), float(r.r13));
+        glUniform1f(program.uniform("u_roughness.r33"), float(r.r33));
+        glUniform1f(program.uniform("u_roughness.r57"), float(r.r57));
         glUniform3f(program.uniform("u_rho"), float(d.rho.x), float(d.rho.y), float(d.rho.z));
         glUniform2f(program.uniform("u_center_px"), float(d.center_px.x), float(d.center_px.y));
         glUniform1f(program.uniform("u_radius_px"), float(d.radius_px));

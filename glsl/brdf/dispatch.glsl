@@ -16,20 +16,22 @@ const int MODEL_UNLIT = 7; // a constant colour: the cost floor of the benchmark
 uniform sampler2D u_sin_tan_lut; // onlab's table; bound only when a +lut model is drawn
 uniform sampler2D u_chapter_lut; // the chapter's table; likewise
 
-vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
+// r: the material's on_roughness(sigma), computed once per material where it can be (the sphere
+// shader's uniform); the chapter's literal ports take sigma itself.
+vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, Roughness r, vec3 rho)
 {
     vec3 f;
     switch (model) {
     case MODEL_LAMBERT: f = lambert(n, l, rho); break;
-    case MODEL_ON_FULL: f = on_full(n, l, v, sigma, rho); break;
-    case MODEL_ON_FULL_L1: f = on_full_l1(n, l, v, sigma, rho); break;
+    case MODEL_ON_FULL: f = on_full(n, l, v, r, rho); break;
+    case MODEL_ON_FULL_L1: f = on_full_l1(n, l, v, r, rho); break;
     case MODEL_ON_SIMPLE:
-        f = use_lut ? on_simple_lut(n, l, v, sigma, rho, 0.33, u_sin_tan_lut)
-                    : on_simple(n, l, v, sigma, rho, 0.33);
+        f = use_lut ? on_simple_lut(n, l, v, r, rho, false, u_sin_tan_lut)
+                    : on_simple(n, l, v, r, rho, false);
         break;
     case MODEL_ON_SIMPLE_057:
-        f = use_lut ? on_simple_lut(n, l, v, sigma, rho, 0.57, u_sin_tan_lut)
-                    : on_simple(n, l, v, sigma, rho, 0.57);
+        f = use_lut ? on_simple_lut(n, l, v, r, rho, true, u_sin_tan_lut)
+                    : on_simple(n, l, v, r, rho, true);
         break;
     case MODEL_CHAPTER_FULL: f = chapter_full(n, l, v, sigma, rho); break;
     case MODEL_CHAPTER_SIMPLE:
@@ -41,4 +43,10 @@ vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, ve
     // Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
     // Not max(f, 0), which may turn a NaN into 0 and so hide where the chapter's code breaks.
     return mix(f, vec3(0.0), lessThan(f, vec3(0.0)));
+}
+
+// The same with the constants computed here, per fragment (eval, where sigma varies per row).
+vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
+{
+    return onlab_brdf(model, use_lut, n, l, v, sigma, on_roughness(sigma), rho);
 }

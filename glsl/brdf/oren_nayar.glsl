@@ -14,6 +14,18 @@ float sigma2_ratio(float sigma, float k)
     return s2 / (s2 + k);
 }
 
+// The sigma-dependent constants, sigma^2 / (sigma^2 + k) for the paper's four k: computed once
+// per material on the CPU for the sphere shader (a uniform), per fragment in eval.
+struct Roughness {
+    float r09, r13, r33, r57;
+};
+
+Roughness on_roughness(float sigma)
+{
+    return Roughness(sigma2_ratio(sigma, 0.09), sigma2_ratio(sigma, 0.13), sigma2_ratio(sigma, 0.33),
+                     sigma2_ratio(sigma, 0.57));
+}
+
 // The angles of the 1994 paper, from vectors (see app/brdf/oren_nayar.h).
 struct Geometry {
     float cos_i, sin_i;
@@ -48,7 +60,7 @@ vec3 lambert(vec3 n, vec3 l, vec3 rho)
 }
 
 // Oren & Nayar 1994, eq. 30 (L1) and eq. 39 (L2); cos(theta_i) folded into the tangents.
-void on_full_terms(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, out vec3 l1, out vec3 l2)
+void on_full_terms(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, out vec3 l1, out vec3 l2)
 {
     Geometry g = on_geometry(n, l, v);
     if (!(g.cos_i > 0.0)) {
@@ -65,8 +77,8 @@ void on_full_terms(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, out vec3 l1, o
     float sin_b = light_is_alpha ? g.sin_r : g.sin_i;
     float cos_b = light_is_alpha ? g.cos_r : g.cos_i; // >= cos_i > 0
 
-    float r09 = sigma2_ratio(sigma, 0.09);
-    float c1 = 1.0 - 0.5 * sigma2_ratio(sigma, 0.33);
+    float r09 = r.r09;
+    float c1 = 1.0 - 0.5 * r.r33;
     float two_b_pi = 2.0 * beta / PI;
     float c2 = g.cos_phi >= 0.0 ? 0.45 * r09 * sin_a
                                 : 0.45 * r09 * (sin_a - two_b_pi * two_b_pi * two_b_pi);
@@ -79,33 +91,33 @@ void on_full_terms(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, out vec3 l1, o
     l1 = rho / PI *
          (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +
           (1.0 - abs(g.cos_phi)) * c3 * cos_i_tan_half);
-    l2 = 0.17 * rho * rho / PI * g.cos_i * sigma2_ratio(sigma, 0.13) *
+    l2 = 0.17 * rho * rho / PI * g.cos_i * r.r13 *
          (1.0 - g.cos_phi * two_b_pi * two_b_pi);
 }
 
-vec3 on_full(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
+vec3 on_full(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho)
 {
     vec3 l1, l2;
-    on_full_terms(n, l, v, sigma, rho, l1, l2);
+    on_full_terms(n, l, v, r, rho, l1, l2);
     return l1 + l2;
 }
 
-vec3 on_full_l1(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
+vec3 on_full_l1(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho)
 {
     vec3 l1, l2;
-    on_full_terms(n, l, v, sigma, rho, l1, l2);
+    on_full_terms(n, l, v, r, rho, l1, l2);
     return l1;
 }
 
-// Oren & Nayar 1994, eq. 47 (a_constant 0.33, or the footnote's 0.57), without trigonometry:
+// Oren & Nayar 1994, eq. 47 (A with 0.33, or the footnote's 0.57), without trigonometry:
 // max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r).
-vec3 on_simple(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, float a_constant)
+vec3 on_simple(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote)
 {
     Geometry g = on_geometry(n, l, v);
     if (!(g.cos_i > 0.0))
         return vec3(0.0);
-    float a = 1.0 - 0.5 * sigma2_ratio(sigma, a_constant);
-    float b = 0.45 * sigma2_ratio(sigma, 0.09);
+    float a = 1.0 - 0.5 * (footnote ? r.r57 : r.r33);
+    float b = 0.45 * r.r09;
     float cos_b = max(g.cos_i, g.cos_r);
     return rho / PI * (g.cos_i * a + b * max(g.s, 0.0) * (g.cos_i / cos_b));
 }
@@ -113,14 +125,14 @@ vec3 on_simple(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, float a_constant)
 // The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.h): indexed
 // by u = sqrt(1 - cos) of (cos_r, cos_i), texel k holding u = k / (size - 1), so both ends sit on
 // texel centres; the singular corner is finite there.
-vec3 on_simple_lut(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho, float a_constant,
+vec3 on_simple_lut(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote,
                    sampler2D sin_tan_lut)
 {
     Geometry g = on_geometry(n, l, v);
     if (!(g.cos_i > 0.0))
         return vec3(0.0);
-    float a = 1.0 - 0.5 * sigma2_ratio(sigma, a_constant);
-    float b = 0.45 * sigma2_ratio(sigma, 0.09);
+    float a = 1.0 - 0.5 * (footnote ? r.r57 : r.r33);
+    float b = 0.45 * r.r09;
     float size = float(textureSize(sin_tan_lut, 0).x);
 #if defined(ONLAB_LUT_MAPPING) && ONLAB_LUT_MAPPING == 1 // LUT study: cos on [0, 1], ends centred
     vec2 tc = (vec2(g.cos_r, g.cos_i) * (size - 1.0) + 0.5) / size;
