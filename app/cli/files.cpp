@@ -41,6 +41,15 @@ void check_output_path(const fs::path& path)
         throw UsageError("cannot write '" + path.string() + "': it is a directory");
 }
 
+fs::path beside_executable(const std::string& relative, const fs::path& fallback)
+{
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec && fs::exists(exe.parent_path() / relative))
+        return exe.parent_path() / relative;
+    return fallback;
+}
+
 void write_text_file(const fs::path& path, const std::string& text)
 {
     check_output_path(path);

@@ -17,6 +17,11 @@ void commit_temporary(const std::filesystem::path& tmp, const std::filesystem::p
 // directory itself: checked before long work, not after it.
 void check_output_path(const std::filesystem::path& path);
 
+// `relative` beside the running executable if it exists there (where the build copies glsl/,
+// scenes/ and data/), otherwise `fallback` (the source tree, for binaries elsewhere in the build).
+std::filesystem::path beside_executable(const std::string& relative,
+                                        const std::filesystem::path& fallback);
+
 // Writes `text` to `path` atomically; throws UsageError naming the path on failure.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/errors.h"
+#include "cli/files.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -206,13 +207,6 @@ GridScene load_scene(const fs::path& file)
     return scene;
 }
 
-fs::path default_scenes_dir()
-{
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec && fs::is_directory(exe.parent_path() / "scenes"))
-        return exe.parent_path() / "scenes";
-    return ONLAB_SOURCE_SCENES_DIR;
-}
+fs::path default_scenes_dir() { return beside_executable("scenes", ONLAB_SOURCE_SCENES_DIR); }
 
 } // namespace onlab

@@ -68,14 +68,14 @@ bool have_tool(const char* name)
     return std::system((std::string("command -v ") + name + " >/dev/null 2>&1").c_str()) == 0;
 }
 
+} // namespace
+
 double median(std::vector<double> v)
 {
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
-
-} // namespace
 
 std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model,
                                            bool uniform_switch)

@@ -48,6 +48,9 @@ struct BenchReport {
     std::vector<BenchRow> rows;
 };
 
+// The median of a sample (the benchmark's statistic: robust to a noisy machine's outliers).
+double median(std::vector<double> values);
+
 // Progress goes to stderr, one line per model per phase.
 BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& options);
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/errors.h"
+#include "cli/files.h"
 #include "platform/headless.h"
 #include "render/bench.h"
 #include "render/eval_gl.h"
@@ -163,14 +164,7 @@ ErrorTable load_error_table(const fs::path& file)
     }
 }
 
-fs::path default_error_table()
-{
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec && fs::exists(exe.parent_path() / "data/error-budget.json"))
-        return exe.parent_path() / "data/error-budget.json";
-    return ONLAB_SOURCE_ERROR_TABLE;
-}
+fs::path default_error_table() { return beside_executable("data/error-budget.json", ONLAB_SOURCE_ERROR_TABLE); }
 
 void apply_error_budget(GridScene& scene, const ErrorTable& table, double max_error,
                         const std::string& table_name)

@@ -15,6 +15,7 @@
 #include "brdf/sampling.h"
 #include "lut/sin_tan_lut.h"
 #include "platform/headless.h"
+#include "render/bench.h"
 #include "render/eval_gl.h"
 #include "render/renderer.h"
 
@@ -39,12 +40,6 @@ struct Variant {
     }
     size_t bytes() const { return size_t(size) * size * (format == GL_R16F ? 2 : 4); }
 };
-
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 } // namespace
 

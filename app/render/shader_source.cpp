@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli/errors.h"
+#include "cli/files.h"
 
 namespace fs = std::filesystem;
 
@@ -186,13 +187,6 @@ std::string ExpandedSource::translate_log(const std::string& driver_log) const
     return result;
 }
 
-fs::path default_glsl_dir()
-{
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec && fs::is_directory(exe.parent_path() / "glsl"))
-        return exe.parent_path() / "glsl";
-    return ONLAB_SOURCE_GLSL_DIR; // a test binary elsewhere in the build tree
-}
+fs::path default_glsl_dir() { return beside_executable("glsl", ONLAB_SOURCE_GLSL_DIR); }
 
 } // namespace onlab
