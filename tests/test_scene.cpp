@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/errors.h"
 #include "brdf/models.h"
+#include "cli/errors.h"
 #include "cli/scene_file.h"
 #include "support.h"
 
@@ -20,8 +20,13 @@ namespace {
 
 json report_of(const std::vector<std::string>& args, const test::TempDir& dir)
 {
-    std::vector<std::string> a = {"render", "--size", "320x180", "--out",
-                                  (dir / "x.png").string(), "--report", (dir / "r.json").string()};
+    std::vector<std::string> a = {"render",
+                                  "--size",
+                                  "320x180",
+                                  "--out",
+                                  (dir / "x.png").string(),
+                                  "--report",
+                                  (dir / "r.json").string()};
     a.insert(a.end(), args.begin(), args.end());
     const test::RunResult r = test::run_onlab(a);
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);
@@ -84,7 +89,8 @@ TEST_SUITE("scene")
         REQUIRE(test::run_onlab({"render", "--size", "480x270", "--out", (dir / "b.png").string(),
                                  "--scene", scene("default.json").string()})
                     .exit_code == 0);
-        const test::Comparison c = test::compare_images(dir / "a.png", dir / "b.png", dir / "d.png");
+        const test::Comparison c =
+            test::compare_images(dir / "a.png", dir / "b.png", dir / "d.png");
         CHECK(c.message.rfind("max error 0 ", 0) == 0);
     }
 
@@ -93,9 +99,8 @@ TEST_SUITE("scene")
         const test::TempDir dir("scene_bad");
         const auto refused = [&](const std::string& text, const std::string& expected) {
             std::ofstream(dir / "bad.json") << text;
-            const test::RunResult r =
-                test::run_onlab({"render", "--out", (dir / "x.png").string(), "--scene",
-                                 (dir / "bad.json").string()});
+            const test::RunResult r = test::run_onlab({"render", "--out", (dir / "x.png").string(),
+                                                       "--scene", (dir / "bad.json").string()});
             CAPTURE(r.err);
             CHECK(r.exit_code == 2);
             CHECK(test::lines_of(r.err).size() == 1);
@@ -115,16 +120,20 @@ TEST_SUITE("scene")
                 "$.objects[0].material.lut: on-full has no lookup-table mode (true)");
         refused(R"({"objects": [{"type": "grid", "rows": ["lambert"], "sigmas": ["a"]}]})",
                 "$.objects[0].sigmas[0]: expected a number (\"a\")");
-        refused(R"({"objects": [{"type": "cube"}]})", "$.objects[0].type: expected \"grid\" or \"sphere\"");
-        refused(R"({"light": {"theta_deg": 200}, "objects": [{"type": "grid", "rows": ["lambert"], "sigmas": [0]}]})",
-                "$.light.theta_deg: must be within [0, 180] (200)");
-        refused(R"({"objects": [)" + sphere + R"("material": {"model": "lambert", "rho": [1, 2, 0]}}]})",
+        refused(R"({"objects": [{"type": "cube"}]})",
+                "$.objects[0].type: expected \"grid\" or \"sphere\"");
+        refused(
+            R"({"light": {"theta_deg": 200}, "objects": [{"type": "grid", "rows": ["lambert"], "sigmas": [0]}]})",
+            "$.light.theta_deg: must be within [0, 180] (200)");
+        refused(R"({"objects": [)" + sphere +
+                    R"("material": {"model": "lambert", "rho": [1, 2, 0]}}]})",
                 "$.objects[0].material.rho[1]: must be within [0, 1] (2)");
         const test::RunResult r = test::run_onlab(
             {"render", "--scene", scene("moon.json").string(), "--models", "lambert"});
         CHECK(r.exit_code == 2);
         CHECK(r.err.find("--models with --scene") != std::string::npos);
-        CHECK(test::run_onlab({"render", "--scene", (dir / "missing.json").string()}).exit_code == 2);
+        CHECK(test::run_onlab({"render", "--scene", (dir / "missing.json").string()}).exit_code ==
+              2);
     }
 }
 
@@ -134,9 +143,8 @@ TEST_SUITE("scene")
     {
         const test::TempDir dir("budget");
         const auto models_at = [&](const std::string& e) {
-            const json r = report_of({"--models", "on-full", "--sigmas", "0,0.1,0.3,0.6,1.0",
-                                      "--max-error", e},
-                                     dir);
+            const json r = report_of(
+                {"--models", "on-full", "--sigmas", "0,0.1,0.3,0.6,1.0", "--max-error", e}, dir);
             std::vector<std::string> out;
             for (const json& m : r["materials"])
                 out.push_back(m["model"]);
@@ -166,8 +174,10 @@ TEST_SUITE("scene")
                         if (x * x + y * y >= 1)
                             continue;
                         const glm::dvec3 n(x, y, std::sqrt(1 - x * x - y * y));
-                        worst = std::max(worst, M_PI * std::abs(evaluate(chosen, n, light, view, sigma, 1.0) -
-                                                               evaluate(parse_model("on-full"), n, light, view, sigma, 1.0)));
+                        worst = std::max(
+                            worst, M_PI * std::abs(evaluate(chosen, n, light, view, sigma, 1.0) -
+                                                   evaluate(parse_model("on-full"), n, light, view,
+                                                            sigma, 1.0)));
                     }
                 CAPTURE(budget);
                 CAPTURE(models[k]);

@@ -119,10 +119,10 @@ TEST_SUITE("window")
     TEST_CASE("window --scene and --report: the moon preset needs one program and no texture")
     {
         const test::TempDir dir("window_scene");
-        const test::RunResult r = test::run_onlab(
-            {"window", "--frames", "2", "--no-ui", "--size", "320x180", "--scene",
-             (test::source_dir() / "scenes/moon.json").string(), "--report",
-             (dir / "r.json").string()});
+        const test::RunResult r =
+            test::run_onlab({"window", "--frames", "2", "--no-ui", "--size", "320x180", "--scene",
+                             (test::source_dir() / "scenes/moon.json").string(), "--report",
+                             (dir / "r.json").string()});
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         const std::string report = test::read_file(dir / "r.json");
         CHECK(report.find("\"ONLAB_MODEL 1\"") != std::string::npos);

@@ -84,10 +84,11 @@ GridScene scene_from(const RenderArgs& a)
 {
     GridScene scene;
     if (!a.scene.empty()) {
-        for (const auto& [name, value] : {std::pair<const char*, const std::string*>{"--models", &a.models},
-                                          {"--sigmas", &a.sigmas},
-                                          {"--light", &a.light},
-                                          {"--rho", &a.rho}})
+        for (const auto& [name, value] :
+             {std::pair<const char*, const std::string*>{"--models", &a.models},
+              {"--sigmas", &a.sigmas},
+              {"--light", &a.light},
+              {"--rho", &a.rho}})
             if (!value->empty())
                 throw UsageError(std::string(name) + " with --scene: the scene file sets it");
         scene = load_scene(a.scene);
@@ -102,15 +103,20 @@ GridScene scene_from(const RenderArgs& a)
         parse_light("--light", a.light, scene.light_theta_deg, scene.light_phi_deg);
     if (!a.rho.empty())
         scene.rho = glm::dvec3(parse_rho("--rho", a.rho));
-    scene.lut_size = parse_positive_int("--lut-size", a.lut_size, 8192);
+    if (a.scene.empty() || a.lut_size != "512") // a scene file may set its own
+        scene.lut_size = parse_positive_int("--lut-size", a.lut_size, 8192);
     if (scene.lut_size < 2)
         throw UsageError("--lut-size '" + a.lut_size + "': a table needs at least 2 texels a side");
-    scene.labels = a.labels;
+    scene.labels = scene.labels || a.labels;
     if (!a.difference.empty()) {
-        for (const double row : parse_sigmas("--difference", a.difference)) {
-            if (row != std::floor(row) || row >= double(scene.rows.size()))
-                throw UsageError("--difference '" + a.difference + "': row numbers from 0 to " +
-                                 std::to_string(scene.rows.size() - 1) + " expected");
+        std::istringstream rows(a.difference);
+        for (std::string item; std::getline(rows, item, ',');) {
+            double row = -1;
+            if (!parse_finite(item, row) || row < 0 || row != std::floor(row) ||
+                row >= double(scene.rows.size()))
+                throw UsageError("--difference '" + a.difference + "': row '" + item +
+                                 "' is not a row number from 0 to " +
+                                 std::to_string(scene.rows.size() - 1));
             scene.difference_rows.push_back(static_cast<int>(row));
         }
     }
@@ -123,8 +129,10 @@ GridScene scene_from(const RenderArgs& a)
     if (!a.max_error.empty()) {
         double e = 0;
         if (!parse_finite(a.max_error, e) || e < 0)
-            throw UsageError("--max-error '" + a.max_error + "': a number >= 0 expected, in pi Lr/(rho E0)");
-        const fs::path table = a.error_table.empty() ? default_error_table() : fs::path(a.error_table);
+            throw UsageError("--max-error '" + a.max_error +
+                             "': a number >= 0 expected, in pi Lr/(rho E0)");
+        const fs::path table =
+            a.error_table.empty() ? default_error_table() : fs::path(a.error_table);
         apply_error_budget(scene, load_error_table(table), e, table.filename().string());
     }
     return scene;
@@ -148,8 +156,6 @@ int run_render(const RenderArgs& a)
     Image image = renderer.render(scene, &info);
     if (scene.labels)
         draw_labels(image, scene);
-    if (!a.report.empty())
-        write_text_file(a.report, render_report_json(info));
     std::ostringstream rho;
     rho << scene.rho.y;
     std::string luts;
@@ -164,6 +170,8 @@ int run_render(const RenderArgs& a)
                  {"renderer", context.description()},
                  {"sphere_segments", std::to_string(info.sphere_segments)},
                  {"luts", luts.empty() ? "none" : luts}});
+    if (!a.report.empty()) // after the image: a report never describes an image that failed
+        write_text_file(a.report, render_report_json(info));
     std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", out.string().c_str(), size.width,
                  size.height, info.renderer.c_str());
     return 0;
@@ -430,14 +438,16 @@ int run_cli(int argc, char** argv)
         sub->add_option("--lut-size", r.lut_size, "texels a side of onlab's sin*tan table")
             ->capture_default_str();
         sub->add_option("--glsl-dir", r.glsl_dir, "shader directory (default: beside the binary)");
-        sub->add_option("--scene", r.scene, "a scene file (JSON; see scenes/): instead of the grid options");
+        sub->add_option("--scene", r.scene,
+                        "a scene file (JSON; see scenes/): instead of the grid options");
         sub->add_option("--report", r.report,
                         "write what was created (programs, textures, vertices, materials) as JSON");
         sub->add_option("--max-error", r.max_error,
                         "error budget in pi Lr/(rho E0): each material gets the cheapest model "
                         "whose measured error against on-full stays within it");
-        sub->add_option("--error-table", r.error_table,
-                        "the measured table for --max-error (default: docs/data/error-budget.json)");
+        sub->add_option(
+            "--error-table", r.error_table,
+            "the measured table for --max-error (default: docs/data/error-budget.json)");
         sub->add_option("--difference", r.difference,
                         "rows (0-based, comma-separated) shown as |model - reference| heat maps");
         sub->add_option("--reference", r.reference, "the difference view's reference model")

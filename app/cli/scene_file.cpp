@@ -22,7 +22,8 @@ class Reader {
   public:
     explicit Reader(std::string file) : file_(std::move(file)) {}
 
-    [[noreturn]] void fail(const std::string& path, const std::string& what, const json* value = nullptr) const
+    [[noreturn]] void fail(const std::string& path, const std::string& what,
+                           const json* value = nullptr) const
     {
         std::string text = file_ + ": " + path + ": " + what;
         if (value)
@@ -30,7 +31,8 @@ class Reader {
         throw UsageError(text);
     }
 
-    void keys(const json& object, const std::string& path, std::set<std::string> allowed) const
+    void keys(const json& object, const std::string& path,
+              const std::set<std::string>& allowed) const
     {
         if (!object.is_object())
             fail(path, "expected an object", &object);
@@ -71,7 +73,8 @@ class Reader {
                 number(v[2], path + "[2]", 0, 1)};
     }
 
-    Model model(const json& v, const std::string& path, const json* lut, const std::string& lut_path) const
+    Model model(const json& v, const std::string& path, const json* lut,
+                const std::string& lut_path) const
     {
         if (!v.is_string())
             fail(path, "expected a model name", &v);
@@ -172,8 +175,8 @@ GridScene load_scene(const fs::path& file)
                 r.fail(path + ".sigmas", "expected a non-empty list of sigma (radians)",
                        o.contains("sigmas") ? &o["sigmas"] : nullptr);
             for (size_t k = 0; k < o["sigmas"].size(); ++k)
-                scene.sigmas.push_back(r.number(o["sigmas"][k],
-                                                path + ".sigmas[" + std::to_string(k) + "]", 0, 1e6));
+                scene.sigmas.push_back(
+                    r.number(o["sigmas"][k], path + ".sigmas[" + std::to_string(k) + "]", 0, 1e6));
             if (o.contains("rho"))
                 scene.rho = r.albedo(o["rho"], path + ".rho");
         } else if (type == "sphere") {

@@ -88,9 +88,9 @@ std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const M
     if (!uniform_switch)
         defines.push_back("ONLAB_MODEL " + std::to_string(int(model.id)));
     const ExpandedSource source = library.load("sphere.frag", defines);
-    const fs::path dir = fs::temp_directory_path() /
-                         ("onlab-spirv-" + std::to_string(getpid()) + "-" + model.name() +
-                          (uniform_switch ? "-uniform" : ""));
+    const fs::path dir =
+        fs::temp_directory_path() / ("onlab-spirv-" + std::to_string(getpid()) + "-" +
+                                     model.name() + (uniform_switch ? "-uniform" : ""));
     fs::create_directories(dir);
     std::ofstream(dir / "s.frag") << source.text;
     const std::string d = "'" + dir.string() + "'";
@@ -157,7 +157,9 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
     for (const Model& m : models)
         uniform_rows.push_back({m, true});
     // Row k < models.size(): the main design; then the uniform switch, interleaved alike.
-    const auto row_renderer = [&](size_t k) -> Renderer& { return k < models.size() ? renderer : *uniform; };
+    const auto row_renderer = [&](size_t k) -> Renderer& {
+        return k < models.size() ? renderer : *uniform;
+    };
     for (size_t k = 0; k < timed_rows; ++k) { // compiles programs, builds tables
         for (int w = 0; w < o.warmup; ++w)
             row_renderer(k).draw(scenes[k % models.size()]);
@@ -169,7 +171,8 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
             const auto start = clock::now();
             row_renderer(k).draw(scenes[k % models.size()]);
             glFinish();
-            const double ms = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+            const double ms =
+                std::chrono::duration<double, std::milli>(clock::now() - start).count();
             (k < models.size() ? report.rows[k] : uniform_rows[k - models.size()]).ms.push_back(ms);
         }
         if ((f + 1) % std::max(1, o.frames / 5) == 0 || f + 1 == o.frames)
@@ -383,10 +386,11 @@ std::string bench_markdown(const BenchReport& r)
             buf, sizeof buf,
             "| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | "
             "%.3g | %.3g | %.3g | %s |\n",
-            (row.model.name() + (row.uniform_switch ? " [uniform switch]" : "")).c_str(), row.ms_median, row.ms_min, row.ms_max, row.ratio_to_lambert,
-            row.shading_ms, row.shading_ratio_to_lambert, row.grid_vs_on_full.max,
-            row.grid_vs_on_full.rms, row.grid_vs_own.max, row.grid_vs_own.rms,
-            row.frame_vs_on_full.max, row.frame_vs_on_full.rms, row.frame_vs_own.max,
+            (row.model.name() + (row.uniform_switch ? " [uniform switch]" : "")).c_str(),
+            row.ms_median, row.ms_min, row.ms_max, row.ratio_to_lambert, row.shading_ms,
+            row.shading_ratio_to_lambert, row.grid_vs_on_full.max, row.grid_vs_on_full.rms,
+            row.grid_vs_own.max, row.grid_vs_own.rms, row.frame_vs_on_full.max,
+            row.frame_vs_on_full.rms, row.frame_vs_own.max,
             row.instructions ? std::to_string(*row.instructions).c_str() : "-");
         s << buf;
     }

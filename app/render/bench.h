@@ -28,7 +28,7 @@ struct ErrorFigures {
 struct BenchRow {
     Model model;
     bool uniform_switch = false; // timed through the chapter's one-program design
-    std::vector<double> ms; // every timed frame, in run order
+    std::vector<double> ms;      // every timed frame, in run order
     double ms_median = 0, ms_min = 0, ms_max = 0, ratio_to_lambert = 0; // lambert: per-model
     // The shading's own cost: the median above the unlit floor, and its ratio to lambert's.
     double shading_ms = 0, shading_ratio_to_lambert = 0;

@@ -54,10 +54,11 @@ size_t bracket(const std::vector<double>& grid, double x)
 double ErrorTable::error_at(const Entry& e, double sigma, double theta) const
 {
     const size_t s0 = bracket(sigmas, sigma), t0 = bracket(light_thetas, theta);
-    const size_t s1 = std::min(s0 + 1, sigmas.size() - 1), t1 = std::min(t0 + 1, light_thetas.size() - 1);
+    const size_t s1 = std::min(s0 + 1, sigmas.size() - 1),
+                 t1 = std::min(t0 + 1, light_thetas.size() - 1);
     const size_t n = light_thetas.size();
-    return std::max({e.error[s0 * n + t0], e.error[s0 * n + t1], e.error[s1 * n + t0],
-                     e.error[s1 * n + t1]});
+    return std::max(
+        {e.error[s0 * n + t0], e.error[s0 * n + t1], e.error[s1 * n + t0], e.error[s1 * n + t1]});
 }
 
 ErrorTable measure_error_table(const ShaderLibrary& library, int frames)
@@ -164,16 +165,21 @@ ErrorTable load_error_table(const fs::path& file)
     }
 }
 
-fs::path default_error_table() { return beside_executable("data/error-budget.json", ONLAB_SOURCE_ERROR_TABLE); }
+fs::path default_error_table()
+{
+    return beside_executable("data/error-budget.json", ONLAB_SOURCE_ERROR_TABLE);
+}
 
 void apply_error_budget(GridScene& scene, const ErrorTable& table, double max_error,
                         const std::string& table_name)
 {
     // The angle between light and view, in view space (an orbiting camera changes it).
-    const double theta = std::acos(std::clamp(grid_light_direction(scene).z, -1.0, 1.0)) * 180 / M_PI;
+    const double theta =
+        std::acos(std::clamp(grid_light_direction(scene).z, -1.0, 1.0)) * 180 / M_PI;
     const auto choose = [&](double sigma, std::string& why) {
         for (const ErrorTable::Entry& e : table.models) {
-            const double err = e.model == Model{ModelId::on_full} ? 0.0 : table.error_at(e, sigma, theta);
+            const double err =
+                e.model == Model{ModelId::on_full} ? 0.0 : table.error_at(e, sigma, theta);
             if (err <= max_error) {
                 char text[256];
                 std::snprintf(text, sizeof text,

@@ -37,8 +37,8 @@ std::vector<SphereDraw> scene_draws(const GridScene& scene, int width, int heigh
     if (scene.grid && !scene.rows.empty() && !scene.sigmas.empty()) {
         for (const SpherePlacement& s : layout_grid(scene, width, height)) {
             Model model = scene.rows[s.row];
-            std::string why = scene.row_source + " row " + std::to_string(s.row) + ", sigma column " +
-                              std::to_string(s.column);
+            std::string why = scene.row_source + " row " + std::to_string(s.row) +
+                              ", sigma column " + std::to_string(s.column);
             const auto cell = scene.cell_models.find({s.row, s.column});
             if (cell != scene.cell_models.end()) {
                 model = cell->second.first;

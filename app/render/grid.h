@@ -40,8 +40,8 @@ struct GridScene {
     // An orbit camera: the light's direction is given in the world, and the camera turned by
     // these angles about the grid; every sphere is round, so only the light moves in view space.
     double camera_yaw_deg = 0, camera_pitch_deg = 0;
-    bool grid = true;                // a scene file may have free spheres only
-    std::vector<FreeSphere> spheres; // drawn after the grid
+    bool grid = true;                    // a scene file may have free spheres only
+    std::vector<FreeSphere> spheres;     // drawn after the grid
     std::string row_source = "--models"; // for --report: where the rows came from
     // The error budget's choice per grid cell (row, column), replacing the row's model there.
     std::map<std::pair<int, int>, std::pair<Model, std::string>> cell_models;

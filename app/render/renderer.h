@@ -23,7 +23,7 @@ struct Image {
 // What was drawn and what it took, for image metadata and --report.
 struct RenderInfo {
     std::string models, sigmas, light, renderer;
-    int sphere_segments = 0; // of the first sphere
+    int sphere_segments = 0;       // of the first sphere
     std::vector<std::string> luts; // the lookup textures in use: none unless a +lut row is drawn
     struct Texture {
         std::string description;

@@ -284,7 +284,8 @@ void control_panel(GridScene& scene, Controls& c, const std::string& shader_erro
                         return true;
                     },
                     const_cast<std::vector<Model>*>(&all), int(all.size())))
-                scene.rows[r] = all[current];
+                scene.rows[r] = all[current],
+                scene.cell_models.clear(); // an edit ends the budget's choice
             ImGui::SameLine();
             bool diff = scene.shows_difference(int(r));
             if (ImGui::Checkbox("difference", &diff)) {
@@ -298,20 +299,25 @@ void control_panel(GridScene& scene, Controls& c, const std::string& shader_erro
             if (ImGui::SmallButton("x") && scene.rows.size() > 1) {
                 scene.rows.erase(scene.rows.begin() + long(r));
                 scene.difference_rows.clear();
+                scene.cell_models.clear();
                 ImGui::PopID();
                 break;
             }
             ImGui::PopID();
         }
-        if (ImGui::Button("add row") && scene.rows.size() < 10)
+        if (ImGui::Button("add row") && scene.rows.size() < 10) {
             scene.rows.push_back(parse_model("on-full"));
+            scene.cell_models.clear();
+        }
     }
     if (ImGui::CollapsingHeader("roughness and albedo", ImGuiTreeNodeFlags_DefaultOpen)) {
         bool changed = ImGui::DragFloatRange2("sigma (rad)", &c.sigma_lo, &c.sigma_hi, 0.01f, 0.0f,
                                               3.0f, "%.2f", "%.2f");
         changed |= ImGui::SliderInt("columns", &c.columns, 1, 12);
-        if (changed)
+        if (changed) {
             scene.sigmas = even_sigmas(c.sigma_lo, c.sigma_hi, c.columns);
+            scene.cell_models.clear(); // the error budget chose per sigma: an edit ends its choice
+        }
         float rho[3] = {float(scene.rho.x), float(scene.rho.y), float(scene.rho.z)};
         if (ImGui::ColorEdit3("albedo (linear)", rho, ImGuiColorEditFlags_Float))
             scene.rho = glm::dvec3(rho[0], rho[1], rho[2]);
