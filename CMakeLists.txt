@@ -41,6 +41,7 @@ add_library(onlab_core STATIC
   app/render/bench.cpp
   app/render/error_budget.cpp
   app/render/eval_gl.cpp
+  app/render/gl11.cpp
   app/render/gl_check.cpp
   app/render/grid.cpp
   app/render/image_io.cpp
@@ -60,9 +61,8 @@ target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
   ONLAB_SOURCE_GLSL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/glsl"
   ONLAB_SOURCE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   ONLAB_SOURCE_ERROR_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/docs/data/error-budget.json")
-# libOSMesa must come before libGL (pulled in by GLEW): the GL 1.1 entry points that GLEW
-# does not load (glClear, glReadPixels, ...) then bind to Mesa's shared glapi, which is the
-# dispatch both OSMesa and Mesa's GLX/EGL drivers make current. See platform/glew_routing.cpp.
+# Every GL call goes through a pointer loaded from the current platform (GLEW's, and
+# render/gl11.h for the GL 1.1 ones), so the order of these libraries does not matter.
 target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
   PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json
   PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS})

@@ -3,6 +3,8 @@
 
 #include <GL/glew.h>
 
+#include "render/gl11.h"
+
 #include <string>
 #include <utility>
 

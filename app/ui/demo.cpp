@@ -1,7 +1,7 @@
 // The windowed demo: controls, labels, difference view, BRDF plot, hot reload, screenshots.
 #include "ui/demo.h"
 
-#include <GL/glew.h>
+#include "render/gl.h"
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
