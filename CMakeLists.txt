@@ -11,6 +11,8 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# EGL is optional: without it the build goes on, and --platform egl says what is missing.
+pkg_check_modules(EGL IMPORTED_TARGET egl)
 find_package(GLEW REQUIRED)
 find_package(glm REQUIRED)
 # OpenImageIO through pkg-config: Debian 12's CMake config insists that every OIIO command-line
@@ -35,7 +37,9 @@ add_library(onlab_core STATIC
   app/cli/files.cpp
   app/cli/options.cpp
   app/cli/scene_file.cpp
+  app/platform/egl_context.cpp
   app/platform/glew_routing.cpp
+  app/platform/headless.cpp
   app/platform/glfw_window.cpp
   app/platform/osmesa_context.cpp
   app/render/bench.cpp
@@ -66,6 +70,13 @@ target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
 target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
   PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json
   PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+
+if(EGL_FOUND)
+  target_link_libraries(onlab_core PUBLIC PkgConfig::EGL)
+  target_compile_definitions(onlab_core PUBLIC ONLAB_HAVE_EGL)
+else()
+  message(STATUS "EGL not found: onlab is built without --platform egl")
+endif()
 
 add_executable(onlab app/main.cpp)
 target_link_libraries(onlab PRIVATE onlab_core)

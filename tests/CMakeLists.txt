@@ -24,6 +24,11 @@ add_dependencies(onlab_tests onlab)
 foreach(suite reference shader_source headless glsl_vs_reference render cli stability bench scene)
   add_test(NAME ${suite} COMMAND onlab_tests --test-suite=${suite})
 endforeach()
+# The GL suites again on the EGL surfaceless platform: the same shaders, the same goldens.
+foreach(suite headless glsl_vs_reference render cli stability scene)
+  add_test(NAME ${suite}_egl COMMAND onlab_tests --test-suite=${suite})
+  set_tests_properties(${suite}_egl PROPERTIES ENVIRONMENT ONLAB_PLATFORM=egl)
+endforeach()
 # A real window on a virtual X server (Debian's xvfb; scripts/setup installs it).
 add_test(NAME window COMMAND xvfb-run -a -s "-screen 0 1600x1200x24"
          $<TARGET_FILE:onlab_tests> --test-suite=window)

@@ -1,6 +1,8 @@
 // The OSMesa backend and the GLEW routing that makes it work.
 #include <doctest/doctest.h>
 
+#include <stdexcept>
+
 #include <GL/glew.h>
 
 #include "platform/glew_routing.h"
@@ -35,12 +37,31 @@ TEST_SUITE("headless")
     {
         // This is the premise of platform/glew_routing.cpp: if it ever stops holding (a GLEW
         // built for OSMesa or EGL), the routing can go.
-        platform::HeadlessContext context;
+        platform::HeadlessContext context(platform::HeadlessPlatform::osmesa);
         using GetString = const GLubyte* (*)(GLenum);
         const auto glx_get_string =
             reinterpret_cast<GetString>(platform::glx_get_proc_address("glGetString"));
         const bool unusable = glx_get_string == nullptr || glx_get_string(GL_VERSION) == nullptr;
         CHECK(unusable);
+    }
+
+    TEST_CASE("both headless platforms give a 3.3 core context, and name themselves")
+    {
+        for (platform::HeadlessPlatform p :
+             {platform::HeadlessPlatform::osmesa, platform::HeadlessPlatform::egl}) {
+            platform::HeadlessContext context(p);
+            CAPTURE(context.description());
+            CHECK(GLEW_VERSION_3_3);
+            CHECK(context.description().rfind(platform::platform_name(p), 0) == 0);
+            // A GL 1.1 entry point and a GLEW one, both from this platform, both working.
+            GLint max_size = 0;
+            glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+            CHECK(max_size >= 1024);
+            const gl::Object texture = gl::make_texture();
+            CHECK(texture.get() != 0);
+            CHECK(glGetError() == GL_NO_ERROR);
+        }
+        CHECK_THROWS_AS(platform::parse_platform("vulkan"), std::runtime_error);
     }
 
     TEST_CASE("contexts can be created and destroyed one after another")

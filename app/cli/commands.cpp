@@ -54,6 +54,17 @@ struct EvalArgs {
     std::string backend = "cpu", models, glsl_dir, lut_size = "512";
 };
 
+// --platform osmesa|egl: the headless GL platform of this run. It is set as ONLAB_PLATFORM, the
+// variable every headless context reads (platform::default_platform), so that it reaches the
+// contexts that the measurements create themselves.
+void use_platform(const std::string& name)
+{
+    if (name.empty())
+        return;
+    platform::parse_platform(name); // refuses anything else, naming it
+    setenv("ONLAB_PLATFORM", name.c_str(), 1);
+}
+
 struct CompareArgs {
     std::string models, reference = "on-full", backend = "cpu", glsl_dir;
 };
@@ -138,8 +149,9 @@ GridScene scene_from(const RenderArgs& a)
     return scene;
 }
 
-int run_render(const RenderArgs& a)
+int run_render(const RenderArgs& a, const std::string& platform_name)
 {
+    use_platform(platform_name);
     const Size size = parse_size("--size", a.size);
     const GridScene scene = scene_from(a);
     const fs::path out(a.out);
@@ -206,8 +218,9 @@ int run_window_command(const WindowCliArgs& a)
     return run_window(w);
 }
 
-int run_eval(const EvalArgs& a)
+int run_eval(const EvalArgs& a, const std::string& platform_name)
 {
+    use_platform(platform_name);
     if (a.backend != "cpu" && a.backend != "gl")
         throw UsageError("--backend '" + a.backend + "': expected cpu or gl");
     const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
@@ -278,8 +291,9 @@ struct ErrorStats {
     double rms() const { return count ? std::sqrt(sum_sq / count) : 0.0; }
 };
 
-int run_compare(const CompareArgs& a)
+int run_compare(const CompareArgs& a, const std::string& platform_name)
 {
+    use_platform(platform_name);
     if (a.backend != "cpu" && a.backend != "gl")
         throw UsageError("--backend '" + a.backend + "': expected cpu or gl");
     const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
@@ -330,8 +344,9 @@ int run_compare(const CompareArgs& a)
     return 0;
 }
 
-int run_bench_command(const BenchArgs& a)
+int run_bench_command(const BenchArgs& a, const std::string& platform_name)
 {
+    use_platform(platform_name);
     BenchOptions o;
     const Size size = parse_size("--size", a.size);
     o.width = size.width;
@@ -377,8 +392,9 @@ int run_bench_command(const BenchArgs& a)
     return 0;
 }
 
-int run_stability(const StabilityArgs& a)
+int run_stability(const StabilityArgs& a, const std::string& platform_name)
 {
+    use_platform(platform_name);
     const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
     for (const std::string& path : {a.json, a.markdown})
         if (!path.empty())
@@ -418,7 +434,21 @@ int run_lut(const LutArgs& a)
 int run_cli(int argc, char** argv)
 {
     CLI::App app{"onlab: a laboratory for the Oren-Nayar rough-diffuse reflectance model"};
-    app.set_version_flag("--version", std::string("onlab ") + ONLAB_VERSION);
+    if (argc == 2 && std::string(argv[1]) == "--version") {
+        // The version, and each headless backend with its renderer (or why it is unavailable).
+        std::printf("onlab %s\n", ONLAB_VERSION);
+        for (platform::HeadlessPlatform p :
+             {platform::HeadlessPlatform::osmesa, platform::HeadlessPlatform::egl}) {
+            try {
+                platform::HeadlessContext context(p);
+                std::printf("  %s\n", context.description().c_str());
+            } catch (const std::exception& e) {
+                std::printf("  %s: unavailable: %s\n", platform::platform_name(p), e.what());
+            }
+        }
+        return 0;
+    }
+    app.add_flag("--version", "the version and the headless backends with their renderers");
     app.require_subcommand(1);
     // A later --size (say) overrides an earlier one, as in most tools: scripts append overrides.
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
@@ -539,6 +569,10 @@ int run_cli(int argc, char** argv)
     lut->add_option("--size", l.size, "texels a side")->capture_default_str();
     lut->add_flag("--chapter", l.chapter, "the chapter's table instead of onlab's");
 
+    std::string platform_choice;
+    for (CLI::App* sub : {render, eval, compare, stability, bench})
+        sub->add_option("--platform", platform_choice,
+                        "headless GL: osmesa (default, or $ONLAB_PLATFORM) or egl (surfaceless)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& h) {
@@ -551,17 +585,17 @@ int run_cli(int argc, char** argv)
         throw UsageError(p.what());
     }
     if (render->parsed())
-        return run_render(r);
+        return run_render(r, platform_choice);
     if (window->parsed())
         return run_window_command(wa);
     if (eval->parsed())
-        return run_eval(e);
+        return run_eval(e, platform_choice);
     if (compare->parsed())
-        return run_compare(c);
+        return run_compare(c, platform_choice);
     if (stability->parsed())
-        return run_stability(st);
+        return run_stability(st, platform_choice);
     if (bench->parsed())
-        return run_bench_command(b);
+        return run_bench_command(b, platform_choice);
     return run_lut(l);
 }
 

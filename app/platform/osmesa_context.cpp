@@ -15,52 +15,57 @@
 
 namespace onlab::platform {
 
-struct HeadlessContext::Impl {
-    OSMesaContext context = nullptr;
+namespace {
+
+class OsmesaBackend : public HeadlessContext::Backend {
+  public:
+    OsmesaBackend()
+    {
+        const int attribs[] = {OSMESA_FORMAT,
+                               OSMESA_RGBA,
+                               OSMESA_DEPTH_BITS,
+                               0,
+                               OSMESA_PROFILE,
+                               OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION,
+                               3,
+                               OSMESA_CONTEXT_MINOR_VERSION,
+                               3,
+                               0};
+        context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+        if (context_ == nullptr)
+            throw EnvironmentError("OSMesa could not create an OpenGL 3.3 core context");
+        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 4, 4)) {
+            OSMesaDestroyContext(context_);
+            throw EnvironmentError("OSMesaMakeCurrent failed");
+        }
+        try {
+            init_glew(reinterpret_cast<ProcLoader>(&OSMesaGetProcAddress));
+            if (!GLEW_VERSION_3_3)
+                throw EnvironmentError("OSMesa gave OpenGL " + gl::version_string() +
+                                       "; onlab needs 3.3 core");
+        } catch (...) {
+            OSMesaDestroyContext(context_);
+            throw;
+        }
+    }
+    ~OsmesaBackend() override
+    {
+        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+        OSMesaDestroyContext(context_);
+    }
+
+  private:
+    OSMesaContext context_ = nullptr;
     // OSMesa needs a colour buffer to make a context current; nothing is drawn into it.
-    std::vector<unsigned char> buffer = std::vector<unsigned char>(4 * 4 * 4);
+    std::vector<unsigned char> buffer_ = std::vector<unsigned char>(4 * 4 * 4);
 };
 
-HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>())
-{
-    const int attribs[] = {OSMESA_FORMAT,
-                           OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,
-                           0,
-                           OSMESA_PROFILE,
-                           OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION,
-                           3,
-                           OSMESA_CONTEXT_MINOR_VERSION,
-                           3,
-                           0};
-    impl_->context = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (impl_->context == nullptr)
-        throw EnvironmentError("OSMesa could not create an OpenGL 3.3 core context");
-    if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, 4, 4)) {
-        OSMesaDestroyContext(impl_->context);
-        throw EnvironmentError("OSMesaMakeCurrent failed");
-    }
-    try {
-        init_glew(reinterpret_cast<ProcLoader>(&OSMesaGetProcAddress));
-        if (!GLEW_VERSION_3_3)
-            throw EnvironmentError("OSMesa gave OpenGL " + gl::version_string() +
-                                   "; onlab needs 3.3 core");
-    } catch (...) {
-        OSMesaDestroyContext(impl_->context);
-        throw;
-    }
-}
+} // namespace
 
-HeadlessContext::~HeadlessContext()
+std::unique_ptr<HeadlessContext::Backend> make_osmesa_backend()
 {
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(impl_->context);
-}
-
-std::string HeadlessContext::description() const
-{
-    return "OSMesa: " + gl::renderer_string() + ", OpenGL " + gl::version_string();
+    return std::make_unique<OsmesaBackend>();
 }
 
 } // namespace onlab::platform
