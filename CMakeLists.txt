@@ -91,5 +91,10 @@ add_custom_target(onlab_runtime_files ALL
           ${CMAKE_CURRENT_BINARY_DIR}/data/error-budget.json)
 add_dependencies(onlab onlab_runtime_files)
 
+include(GNUInstallDirs)
+install(TARGETS onlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY glsl scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/onlab)
+install(FILES docs/data/error-budget.json DESTINATION ${CMAKE_INSTALL_DATADIR}/onlab/data)
+
 enable_testing()
 add_subdirectory(tests)

@@ -17,7 +17,8 @@ target_compile_definitions(onlab_tests PRIVATE
   ONLAB_EXE="$<TARGET_FILE:onlab>"
   ONLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ONLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-  ONLAB_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
+  ONLAB_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
+  ONLAB_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(onlab_tests onlab)
 
 # One CTest test per doctest test suite, so that ctest -j runs them side by side and reports each.

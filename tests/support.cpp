@@ -50,7 +50,9 @@ RunResult run_onlab(const std::vector<std::string>& args, const std::string& inp
     return r;
 }
 
-TempDir::TempDir(const std::string& name) : path_(fs::path(ONLAB_TEST_TMP) / name)
+// The process id keeps suites that CTest runs side by side (the _egl ones) out of each other's way.
+TempDir::TempDir(const std::string& name)
+    : path_(fs::path(ONLAB_TEST_TMP) / (name + "." + std::to_string(getpid())))
 {
     fs::remove_all(path_);
     fs::create_directories(path_);

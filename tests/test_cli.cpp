@@ -168,6 +168,8 @@ TEST_SUITE("cli")
         check_refused(render({"--size", "0x10"}), "--size '0x10'");
         check_refused(render({"--size", "64by64"}), "--size '64by64'");
         check_refused(render({"--size", "100000x64"}), "--size 100000x64");
+        // Within GL's limit but beyond this machine's memory: refused with the figure.
+        check_refused(render({"--size", "16384x16384"}), "GiB available");
         check_refused(render({"--glsl-dir", "/nonexistent"}), "glsl directory '/nonexistent'");
         check_refused(render({"--bogus"}), "--bogus");
         CHECK_FALSE(fs::exists(out));
@@ -253,5 +255,33 @@ TEST_SUITE("cli")
         CHECK(version.exit_code == 0);
         CHECK(version.out.rfind("onlab ", 0) == 0);
         check_refused(test::run_onlab({}), "A subcommand is required");
+    }
+}
+
+TEST_SUITE("cli")
+{
+    TEST_CASE("cmake --install: the installed onlab finds its shaders, scenes and table anywhere")
+    {
+        const test::TempDir dir("install");
+        const std::string prefix = (dir / "prefix").string();
+        const std::string cmd = "cmake --install '" ONLAB_BUILD_DIR "' --prefix '" + prefix +
+                                "' > '" + (dir / "log").string() + "' 2>&1";
+        REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, test::read_file(dir / "log"));
+        const fs::path exe = fs::path(prefix) / "bin/onlab";
+        REQUIRE(fs::exists(exe));
+        // From another working directory: the paths it reports are the installed ones.
+        const std::string run = "cd / && '" + exe.string() + "' --version > '" +
+                                (dir / "version").string() + "' && cd / && '" + exe.string() +
+                                "' render --size 160x90 --max-error 0.05 --scene '" + prefix +
+                                "/share/onlab/scenes/moon.json' --out '" +
+                                (dir / "x.png").string() + "' 2> '" + (dir / "err").string() + "'";
+        REQUIRE_MESSAGE(std::system(run.c_str()) == 0, test::read_file(dir / "err"));
+        const std::string version = test::read_file(dir / "version");
+        CAPTURE(version);
+        CHECK(version.find("glsl: " + prefix + "/share/onlab/glsl") != std::string::npos);
+        CHECK(version.find("scenes: " + prefix + "/share/onlab/scenes") != std::string::npos);
+        CHECK(version.find("error table: " + prefix + "/share/onlab/data/error-budget.json") !=
+              std::string::npos);
+        CHECK(fs::file_size(dir / "x.png") > 0);
     }
 }

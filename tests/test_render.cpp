@@ -115,7 +115,9 @@ TEST_SUITE("render")
 
     TEST_CASE("the committed screenshots match a fresh render at OpenImageIO's thresholds")
     {
-        const fs::path out_dir = fs::path(ONLAB_TEST_OUTPUT) / "screenshots";
+        const fs::path out_dir =
+            fs::path(ONLAB_TEST_OUTPUT) /
+            ("screenshots-" + std::string(platform::platform_name(platform::default_platform())));
         fs::create_directories(out_dir);
         const std::vector<Shot> shots = manifest();
         REQUIRE(shots.size() >= 3);

@@ -436,7 +436,9 @@ int run_cli(int argc, char** argv)
     CLI::App app{"onlab: a laboratory for the Oren-Nayar rough-diffuse reflectance model"};
     if (argc == 2 && std::string(argv[1]) == "--version") {
         // The version, and each headless backend with its renderer (or why it is unavailable).
-        std::printf("onlab %s\n", ONLAB_VERSION);
+        std::printf("onlab %s\n  glsl: %s\n  scenes: %s\n  error table: %s\n", ONLAB_VERSION,
+                    default_glsl_dir().c_str(), default_scenes_dir().c_str(),
+                    default_error_table().c_str());
         for (platform::HeadlessPlatform p :
              {platform::HeadlessPlatform::osmesa, platform::HeadlessPlatform::egl}) {
             try {

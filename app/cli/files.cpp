@@ -45,8 +45,10 @@ fs::path beside_executable(const std::string& relative, const fs::path& fallback
 {
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec && fs::exists(exe.parent_path() / relative))
+    if (!ec && fs::exists(exe.parent_path() / relative)) // the build tree
         return exe.parent_path() / relative;
+    if (!ec && fs::exists(exe.parent_path() / "../share/onlab" / relative)) // cmake --install
+        return (exe.parent_path() / "../share/onlab" / relative).lexically_normal();
     return fallback;
 }
 

@@ -18,7 +18,8 @@ void commit_temporary(const std::filesystem::path& tmp, const std::filesystem::p
 void check_output_path(const std::filesystem::path& path);
 
 // `relative` beside the running executable if it exists there (where the build copies glsl/,
-// scenes/ and data/), otherwise `fallback` (the source tree, for binaries elsewhere in the build).
+// scenes/ and data/), else in ../share/onlab/ from it (where cmake --install puts them), else
+// `fallback` (the source tree, for binaries elsewhere in the build).
 std::filesystem::path beside_executable(const std::string& relative,
                                         const std::filesystem::path& fallback);
 

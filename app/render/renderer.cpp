@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <sstream>
 
 #include "brdf/oren_nayar.h"
@@ -26,6 +28,38 @@ void check_size(int width, int height)
                          " (this GL's largest framebuffer)");
 }
 
+// MemAvailable from /proc/meminfo, in bytes (0 if unknown).
+double available_memory_bytes()
+{
+    std::ifstream in("/proc/meminfo");
+    std::string key;
+    double kib = 0;
+    std::string unit;
+    while (in >> key >> kib >> unit)
+        if (key == "MemAvailable:")
+            return kib * 1024;
+    return 0;
+}
+
+// Refuses up front a size whose framebuffers and read-back would need more memory than the
+// machine has, with the figure, rather than failing inside the driver.
+void check_memory(int width, int height, int samples, bool with_inputs)
+{
+    const double pixels = double(width) * height;
+    // RGBA32F: the drawn samples, the resolve, the inputs target, the read-back and the RGB image
+    const double bytes =
+        pixels * (16.0 * samples + (samples > 1 ? 16 : 0) + (with_inputs ? 16 : 0) + 16 + 12);
+    const double available = available_memory_bytes();
+    if (available > 0 && bytes > 0.9 * available) {
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "--size %dx%d: needs %.1f GiB for its framebuffers and read-back; this "
+                      "machine has %.1f GiB available",
+                      width, height, bytes / (1 << 30), available / (1 << 30));
+        throw UsageError(text);
+    }
+}
+
 std::string join(const std::vector<double>& v)
 {
     std::ostringstream s;
@@ -45,7 +79,8 @@ gl::Object float_renderbuffer(int samples, int width, int height)
     return rb;
 }
 
-gl::Object framebuffer(std::initializer_list<GLuint> colors, const char* what)
+gl::Object framebuffer(std::initializer_list<GLuint> colors, const char* what, int width,
+                       int height)
 {
     gl::Object fbo = gl::make_framebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
@@ -57,7 +92,11 @@ gl::Object framebuffer(std::initializer_list<GLuint> colors, const char* what)
     }
     glDrawBuffers(GLsizei(buffers.size()), buffers.data());
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error(std::string("the ") + what + " framebuffer is incomplete");
+        // Within GL's stated limits, but more than this driver allocates (llvmpipe caps one
+        // resource's size): a property of the size asked for.
+        throw UsageError("--size " + std::to_string(width) + "x" + std::to_string(height) +
+                         ": this GL could not allocate the " + what +
+                         " framebuffer that large; try a smaller size");
     return fbo;
 }
 
@@ -83,13 +122,14 @@ void Renderer::allocate()
     const int width = width_, height = height_;
     const RenderOptions& options = options_;
     check_size(width, height);
+    check_memory(width, height, options.samples, options.with_inputs);
     draw_color_ = float_renderbuffer(options.samples, width, height);
     if (options.with_inputs) {
         inputs_color_ = float_renderbuffer(1, width, height);
-        draw_fbo_ =
-            framebuffer({draw_color_.get(), inputs_color_.get()}, "RGBA32F colour + inputs");
+        draw_fbo_ = framebuffer({draw_color_.get(), inputs_color_.get()}, "RGBA32F colour + inputs",
+                                width, height);
     } else {
-        draw_fbo_ = framebuffer({draw_color_.get()}, "RGBA32F colour");
+        draw_fbo_ = framebuffer({draw_color_.get()}, "RGBA32F colour", width, height);
     }
     if (options.samples > 1) {
         // A texture, not a renderbuffer: the window's present pass samples it.
@@ -104,7 +144,8 @@ void Renderer::allocate()
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
                                resolve_texture_.get(), 0);
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            throw std::runtime_error("the RGBA32F resolve framebuffer is incomplete");
+            throw UsageError("--size " + std::to_string(width) + "x" + std::to_string(height) +
+                             ": this GL could not allocate the RGBA32F resolve texture that large");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     gl::check_error("creating the framebuffers");
