@@ -586,6 +586,13 @@ int run_cli(int argc, char** argv)
     } catch (const CLI::ParseError& p) {
         throw UsageError(p.what());
     }
+    // An option given with an empty value is bad input, not "use the default".
+    for (CLI::App* sub : app.get_subcommands())
+        for (const CLI::Option* option : sub->get_options())
+            if (option->count() > 0 && option->get_expected_min() > 0)
+                for (const std::string& value : option->results())
+                    if (value.empty())
+                        throw UsageError(option->get_name() + " '': an empty value");
     if (render->parsed())
         return run_render(r, platform_choice);
     if (window->parsed())

@@ -1,7 +1,7 @@
 // Command-line value parsing.
 #include "cli/options.h"
 
-#include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -34,12 +34,14 @@ std::vector<std::string> split(const std::string& text, char sep)
 
 bool parse_finite(const std::string& text, double& value)
 {
-    if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
-        return false;
-    char* end = nullptr;
-    errno = 0;
-    value = std::strtod(text.c_str(), &end);
-    return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value);
+    // Decimal or scientific notation only: std::from_chars takes no hex floats, signs other than
+    // a leading minus, or spaces, and says when a value is out of range.
+    const char* first = text.data();
+    const char* last = first + text.size();
+    if (first != last && *first == '+')
+        ++first;
+    const auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
+    return first != last && error == std::errc() && end == last && std::isfinite(value);
 }
 
 int parse_positive_int(const std::string& option, const std::string& text, int max)

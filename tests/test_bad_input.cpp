@@ -1,0 +1,121 @@
+// Bad input, tried systematically: every subcommand fed a table of bad arguments and stdin gets
+// exit code 2, one line naming the problem, no crash, and no file left behind.
+#include <doctest/doctest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include "support.h"
+
+using namespace onlab;
+namespace fs = std::filesystem;
+
+TEST_SUITE("bad_input")
+{
+    TEST_CASE("a table of bad arguments and stdin: exit 2, one line, no crash, no file")
+    {
+        const test::TempDir dir("bad_table");
+        const std::string out = (dir / "out").string();
+        std::string binary(4096, '\0');
+        for (size_t i = 0; i < binary.size(); ++i)
+            binary[i] = char((i * 7919 + 13) % 256);
+        const std::string header = "theta_i,theta_r,phi,sigma,rho\n";
+        struct Case {
+            std::vector<std::string> args;
+            std::string input;
+        };
+        const std::vector<Case> cases = {
+            {{"render", "--size"}, ""},
+            {{"render", "--size", "abc", "--out", out + ".png"}, ""},
+            {{"render", "--size", "-5x5", "--out", out + ".png"}, ""},
+            {{"render", "--size", "1e9x1", "--out", out + ".png"}, ""},
+            {{"render", "--rho", "nan", "--out", out + ".png"}, ""},
+            {{"render", "--rho", "inf", "--out", out + ".png"}, ""},
+            {{"render", "--sigmas", "0,-1", "--out", out + ".png"}, ""},
+            {{"render", "--sigmas", "", "--out", out + ".png"}, ""},
+            {{"render", "--light", "45,nan", "--out", out + ".png"}, ""},
+            {{"render", "--models", "", "--out", out + ".png"}, ""},
+            {{"render", "--models", "lambert,,on-full", "--out", out + ".png"}, ""},
+            {{"render", "--lut-size", "1", "--out", out + ".png"}, ""},
+            {{"render", "--out", "/nonexistent/dir/x.png"}, ""},
+            {{"render", "--out", out + ".tiff"}, ""},
+            {{"render", "--platform", "vulkan", "--out", out + ".png"}, ""},
+            {{"render", "--scene", out + ".missing.json", "--out", out + ".png"}, ""},
+            {{"eval"}, ""},
+            {{"eval"}, binary},
+            {{"eval"}, header + std::string(1 << 20, '1') + "\n"},
+            {{"eval"}, header + "0,0,0\n"},
+            {{"eval"}, header + "0,0,0,0.5,1,2\n"},
+            {{"eval"}, header + "0,0,0,0.5,\n"},
+            {{"eval"}, header + "0x10,0,0,0.5,1\n"},
+            {{"eval", "--backend"}, header},
+            {{"eval", "--lut-size", "-3"}, header},
+            {{"compare", "--reference", "nope"}, ""},
+            {{"compare", "--backend", "cuda"}, ""},
+            {{"stability", "--json", "/nonexistent/x.json"}, ""},
+            {{"bench", "--size", "0x0"}, ""},
+            {{"bench", "--frames", "abc"}, ""},
+            {{"bench", "--samples", "1000"}, ""},
+            {{"lut", "--size", "9000", "--out", out + ".exr"}, ""},
+            {{"lut", "--size", "-1", "--out", out + ".exr"}, ""},
+            {{"lut", "--out", "/nonexistent/x.exr"}, ""},
+            {{"window", "--frames", "abc"}, ""},
+            {{"window", "--resize", "0x0", "--frames", "2"}, ""},
+            {{"nosuchcommand"}, ""},
+        };
+        for (const Case& c : cases) {
+            std::string joined;
+            for (const auto& a : c.args)
+                joined += a + " ";
+            CAPTURE(joined);
+            const test::RunResult r = test::run_onlab(c.args, c.input);
+            CAPTURE(r.err);
+            CHECK(r.exit_code == 2);
+            CHECK(r.exit_code < 128); // no crash
+            CHECK(test::lines_of(r.err).size() == 1);
+            CHECK(r.out.empty());
+        }
+        CHECK(fs::is_empty(dir.path())); // nothing left behind, temporaries included
+    }
+
+    TEST_CASE("a render killed mid-write leaves the old file whole, or the new one whole")
+    {
+        const test::TempDir dir("kill");
+        const fs::path out = dir / "x.exr";
+        std::ofstream(out) << "the old file";
+        const std::string cmd = "cd '" + dir.path().string() +
+                                "' && exec '" ONLAB_EXE
+                                "' render --size 3840x2160 --out x.exr 2>/dev/null";
+        const pid_t pid = fork();
+        REQUIRE(pid >= 0);
+        if (pid == 0) {
+            execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        // Kill it as soon as its temporary file appears: mid-write.
+        bool saw_temporary = false;
+        for (int i = 0; i < 6000 && !saw_temporary; ++i) {
+            for (const auto& e : fs::directory_iterator(dir.path()))
+                if (e.path().filename().string().rfind(".x.tmp", 0) == 0)
+                    saw_temporary = true;
+            if (!saw_temporary)
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        kill(pid, SIGKILL);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        MESSAGE("temporary seen before the kill: " << saw_temporary);
+        const std::string now = test::read_file(out);
+        if (now != "the old file") { // it finished first: then the new file is whole
+            OIIO::ImageBuf img(out.string());
+            CHECK(img.read());
+            CHECK(img.spec().width == 3840);
+        }
+    }
+}
