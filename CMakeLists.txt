@@ -25,7 +25,8 @@ find_package(CLI11 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# Aggregates are initialised by their leading members on purpose (the rest keep their defaults).
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 # Everything but main(): the tests link the same code the executable runs.
 add_library(onlab_core STATIC
