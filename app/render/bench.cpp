@@ -194,6 +194,9 @@ BenchReport run_bench(const ShaderLibrary& library, const BenchOptions& o)
         row.shading_ratio_to_lambert = row.shading_ms / (lambert_ms - unlit_ms);
     }
 
+    if (o.timing_only)
+        return report;
+
     // Accuracy over the dense grid, through the GLSL.
     const std::vector<Angles> grid = dense_angle_grid();
     std::vector<EvalPoint> points;

@@ -17,7 +17,8 @@ struct BenchOptions {
     std::vector<Model> models; // timed and measured; lambert and unlit are added if missing
     Dispatch dispatch = Dispatch::per_model;
     bool also_uniform_switch = false; // time every model through the chapter's design as well
-    int samples = 4; // the renderer's MSAA; 1 leaves less fixed cost around the shading
+    bool timing_only = false; // skip the accuracy and SPIR-V passes (the error table's costs)
+    int samples = 4;          // the renderer's MSAA; 1 leaves less fixed cost around the shading
 };
 
 struct ErrorFigures {

@@ -76,6 +76,7 @@ ErrorTable measure_error_table(const ShaderLibrary& library, int frames)
     o.height = 360;
     o.frames = frames;
     o.models = all_models();
+    o.timing_only = true; // the errors are measured below, per sigma and light
     const BenchReport costs = run_bench(library, o);
     table.renderer = costs.renderer;
 

@@ -164,9 +164,8 @@ int Renderer::program_key(const Model& model, const Model* reference) const
     return key;
 }
 
-const gl::Program& Renderer::program_for(const Model& model, const Model* reference)
+const gl::Program& Renderer::program_for(int key)
 {
-    const int key = program_key(model, reference);
     auto it = programs_.find(key);
     if (it == programs_.end())
         it = programs_.emplace(key, build_program(key)).first;
@@ -268,9 +267,8 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     size_t vertices_drawn = 0;
     GLuint current = 0;
     for (const SphereDraw& d : draws) {
-        const gl::Program& program =
-            program_for(d.model, d.difference ? &scene.difference_reference : nullptr);
         const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
+        const gl::Program& program = program_for(key);
         if (std::find(keys_used.begin(), keys_used.end(), key) == keys_used.end())
             keys_used.push_back(key);
         if (program.get() != current) { // per-frame uniforms, once per program switch

@@ -96,7 +96,7 @@ class Renderer {
     int height() const { return height_; }
 
   private:
-    const gl::Program& program_for(const Model& model, const Model* reference);
+    const gl::Program& program_for(int key); // compiled on first use
     gl::Program build_program(int key) const;
     int program_key(const Model& model, const Model* reference) const;
     std::vector<std::string> defines_for(int key) const;

@@ -382,8 +382,33 @@ void control_panel(GridScene& scene, Controls& c, const std::string& shader_erro
     ImGui::End();
 }
 
+// The difference rows' figures, recomputed only when what they depend on changes (not every
+// frame: each is thousands of double-precision evaluations).
+struct DifferenceCache {
+    std::vector<double> key;
+    std::map<int, DifferenceStats> stats;
+
+    const DifferenceStats& get(const GridScene& scene, int row)
+    {
+        std::vector<double> now = scene.sigmas;
+        const glm::dvec3 l = grid_light_direction(scene);
+        now.insert(now.end(), {l.x, l.y, l.z, scene.rho.y, double(scene.difference_reference.id),
+                               double(scene.difference_reference.lut)});
+        for (const Model& m : scene.rows)
+            now.insert(now.end(), {double(m.id), double(m.lut)});
+        if (now != key) {
+            key = now;
+            stats.clear();
+        }
+        auto it = stats.find(row);
+        if (it == stats.end())
+            it = stats.emplace(row, difference_stats(scene, row)).first;
+        return it->second;
+    }
+};
+
 // Labels, and the difference rows' colour bars with their figures, over the grid.
-void overlay(const GridScene& scene, int width, int height)
+void overlay(const GridScene& scene, int width, int height, DifferenceCache& cache)
 {
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     for (const Label& label : grid_labels(scene, width, height)) {
@@ -396,7 +421,7 @@ void overlay(const GridScene& scene, int width, int height)
     for (int row : scene.difference_rows) {
         if (row >= int(scene.rows.size()))
             continue;
-        const DifferenceStats stats = difference_stats(scene, row);
+        const DifferenceStats& stats = cache.get(scene, row);
         double top = 0;
         for (const SpherePlacement& s : spheres)
             if (s.row == row)
@@ -470,6 +495,7 @@ int run_window(const WindowArgs& args)
     GlslWatch watch(library.root());
     auto last_check = std::chrono::steady_clock::now();
     std::string shader_error, preset_error;
+    DifferenceCache difference_cache;
     double frame_ms = 0;
     int frame = 0, screenshots = 0, frames_since_reload = -1;
     while (!window.should_close()) {
@@ -586,7 +612,7 @@ int run_window(const WindowArgs& args)
         renderer->present();
         if (ui) {
             if (!controls.hidden)
-                overlay(scene, fb_w, fb_h);
+                overlay(scene, fb_w, fb_h, difference_cache);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
