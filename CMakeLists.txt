@@ -30,11 +30,13 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 # Everything but main(): the tests link the same code the executable runs.
 add_library(onlab_core STATIC
+  app/brdf/albedo.cpp
   app/brdf/extremes.cpp
   app/brdf/models.cpp
   app/brdf/sampling.cpp
   app/cli/commands.cpp
   app/cli/csv.cpp
+  app/cli/energy.cpp
   app/cli/files.cpp
   app/cli/options.cpp
   app/cli/scene_file.cpp

@@ -205,7 +205,7 @@ TEST_SUITE("reference")
     {
         for (const Model& m : all_models())
             CHECK(parse_model(m.name()) == m);
-        CHECK(all_models().size() == 10);
+        CHECK(all_models().size() == 13);
         CHECK_THROWS_WITH_AS(parse_model("on-ful"), doctest::Contains("unknown model 'on-ful'"),
                              std::runtime_error);
     }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "brdf/eon.h"
 #include "brdf/oren_nayar.h"
 #include "cli/errors.h"
 #include "lut/sin_tan_lut.h"
@@ -22,6 +23,9 @@ const char* base_name(ModelId id)
     case ModelId::chapter_full: return "chapter-full";
     case ModelId::chapter_simple: return "chapter-simple";
     case ModelId::unlit: return "unlit";
+    case ModelId::fujii: return "fujii";
+    case ModelId::eon: return "eon";
+    case ModelId::eon_approx: return "eon-approx";
     }
     return "?";
 }
@@ -46,6 +50,9 @@ T evaluate_t(Model m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf
     case ModelId::chapter_full: f = chapter_full(n, l, v, sigma, rho); break;
     case ModelId::chapter_simple: f = chapter_simple(n, l, v, sigma, rho); break;
     case ModelId::unlit: f = rho / brdf::kPi<T>; break;
+    case ModelId::fujii: f = fujii(n, l, v, r, rho); break;
+    case ModelId::eon: f = eon(n, l, v, r, rho, true); break;
+    case ModelId::eon_approx: f = eon(n, l, v, r, rho, false); break;
     }
     return clamp_nonnegative(f);
 }
@@ -64,6 +71,9 @@ const std::vector<Model>& all_models()
         {ModelId::on_simple_057},
         {ModelId::chapter_full},
         {ModelId::chapter_simple},
+        {ModelId::fujii},
+        {ModelId::eon},
+        {ModelId::eon_approx},
         {ModelId::on_simple, true},
         {ModelId::on_simple_057, true},
         {ModelId::chapter_simple, true},

@@ -20,6 +20,9 @@ enum class ModelId : int {
     chapter_full = 5,
     chapter_simple = 6,
     unlit = 7, // not a shading model: rho/pi everywhere, the benchmark's cost floor
+    fujii = 8,
+    eon = 9,
+    eon_approx = 10,
 };
 
 // A model as a row of the grid or a column of eval: which function, and whether its sin*tan

@@ -29,16 +29,45 @@ template <typename T> T sigma2_ratio(T sigma, T k)
     return s2 / (s2 + k);
 }
 
-// The sigma-dependent constants, sigma^2 / (sigma^2 + k) for the paper's four k, computed once per
-// material (on the CPU for the sphere shader, per fragment only where sigma varies, as in eval).
+// The sigma-dependent constants, computed once per material (on the CPU for the sphere shader,
+// per fragment only where sigma varies, as in eval): sigma^2 / (sigma^2 + k) for the paper's four
+// k, and the roughness r in [0, 1] of Fujii's and the EON models with their A (app/brdf/eon.h).
 template <typename T> struct Roughness {
     T r09, r13, r33, r57;
+    T fon_r, fon_a;
 };
+
+// Fujii's r from the 1994 sigma (docs/roughness.md): r = B/A of eq. 47, the ratio at which the
+// two models' lobes have the same shape where s > 0. It runs from 0 (sigma = 0) towards 0.9
+// (sigma -> inf); the min only guards rounding.
+template <typename T> T fon_r_from_sigma(T r09, T r33)
+{
+    return std::min(T(0.45) * r09 / (T(1) - T(0.5) * r33), T(1));
+}
+
+// Fujii 2013 / Portsmouth et al. 2025: A = 1 / (1 + (1/2 - 2/(3 pi)) r), the pi taken out.
+template <typename T> constexpr T kFonC1 = T(0.5) - T(2) / (T(3) * kPi<T>);
+template <typename T> T fon_a(T fon_r) { return T(1) / (T(1) + kFonC1<T> * fon_r); }
 
 template <typename T> Roughness<T> on_roughness(T sigma)
 {
-    return {sigma2_ratio(sigma, T(0.09)), sigma2_ratio(sigma, T(0.13)), sigma2_ratio(sigma, T(0.33)),
-            sigma2_ratio(sigma, T(0.57))};
+    Roughness<T> r;
+    r.r09 = sigma2_ratio(sigma, T(0.09));
+    r.r13 = sigma2_ratio(sigma, T(0.13));
+    r.r33 = sigma2_ratio(sigma, T(0.33));
+    r.r57 = sigma2_ratio(sigma, T(0.57));
+    r.fon_r = fon_r_from_sigma(r.r09, r.r33);
+    r.fon_a = fon_a(r.fon_r);
+    return r;
+}
+
+// The same for a model given Fujii's r directly (the EON tests sweep r over [0, 1]).
+template <typename T> Roughness<T> fon_roughness(T fon_r)
+{
+    Roughness<T> r{};
+    r.fon_r = fon_r;
+    r.fon_a = fon_a(fon_r);
+    return r;
 }
 
 // The angles of the 1994 paper, from vectors, robustly: theta_i and theta_r from the tangent-plane

@@ -12,6 +12,7 @@
 #include "brdf/models.h"
 #include "brdf/sampling.h"
 #include "cli/csv.h"
+#include "cli/energy.h"
 #include "cli/errors.h"
 #include "cli/files.h"
 #include "cli/options.h"
@@ -571,6 +572,24 @@ int run_cli(int argc, char** argv)
     lut->add_option("--size", l.size, "texels a side")->capture_default_str();
     lut->add_flag("--chapter", l.chapter, "the chapter's table instead of onlab's");
 
+    AlbedoArgs al;
+    CLI::App* albedo = app.add_subcommand(
+        "albedo", "each model's directional albedo E(theta_i) as CSV, and the white furnace");
+    albedo->add_option("--models", al.models, model_help)->default_str(default_albedo_models());
+    albedo->add_option("--sigmas", al.sigmas, "roughness sigma in radians")->capture_default_str();
+    albedo->add_option("--rho", al.rho, "albedo in [0, 1]")->capture_default_str();
+    albedo->add_option("--angles", al.angles, "theta_i in radians, within [0, pi/2)")
+        ->default_str("0 to 85 deg by 5, and 89 deg");
+    albedo->add_option("--markdown", al.markdown, "write the white-furnace table as Markdown");
+
+    TruthArgs tr;
+    CLI::App* truth = app.add_subcommand(
+        "truth", "simulate the paper's V-cavity surface (Monte Carlo) on eval's CSV from stdin");
+    truth->add_option("--samples", tr.samples, "samples per row")->capture_default_str();
+    truth->add_option("--seed", tr.seed, "random seed: the same seed gives the same bytes")
+        ->capture_default_str();
+    truth->add_option("--threads", tr.threads, "worker threads (default: every CPU)");
+
     std::string platform_choice;
     for (CLI::App* sub : {render, eval, compare, stability, bench})
         sub->add_option("--platform", platform_choice,
@@ -605,6 +624,10 @@ int run_cli(int argc, char** argv)
         return run_stability(st, platform_choice);
     if (bench->parsed())
         return run_bench_command(b, platform_choice);
+    if (albedo->parsed())
+        return run_albedo(al);
+    if (truth->parsed())
+        return run_truth(tr);
     return run_lut(l);
 }
 

@@ -79,6 +79,21 @@ std::vector<double> parse_sigmas(const std::string& option, const std::string& t
     return sigmas;
 }
 
+std::vector<double> parse_incidence_angles(const std::string& option, const std::string& text)
+{
+    std::vector<double> angles;
+    for (const std::string& part : split(text, ',')) {
+        double a = 0;
+        if (!parse_finite(part, a))
+            bad(option, text, "angle '" + part + "' is not a finite number");
+        if (a < 0 || a >= M_PI / 2)
+            bad(option, text,
+                "angle " + part + " must be within [0, pi/2) radians (at pi/2 no light arrives)");
+        angles.push_back(a);
+    }
+    return angles;
+}
+
 void parse_light(const std::string& option, const std::string& text, double& theta_deg,
                  double& phi_deg)
 {

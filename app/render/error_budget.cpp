@@ -75,7 +75,11 @@ ErrorTable measure_error_table(const ShaderLibrary& library, int frames)
     o.width = 640;
     o.height = 360;
     o.frames = frames;
-    o.models = all_models();
+    // The 1994 models and their ports: the budget is the error against on-full, which Fujii's
+    // and the EON models do not approximate (they differ from it by design, see docs/truth.md).
+    for (const Model& m : all_models())
+        if (m.id != ModelId::fujii && m.id != ModelId::eon && m.id != ModelId::eon_approx)
+            o.models.push_back(m);
     o.timing_only = true; // the errors are measured below, per sigma and light
     const BenchReport costs = run_bench(library, o);
     table.renderer = costs.renderer;

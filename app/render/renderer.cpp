@@ -293,6 +293,8 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
         glUniform1f(program.uniform("u_roughness.r13"), float(r.r13));
         glUniform1f(program.uniform("u_roughness.r33"), float(r.r33));
         glUniform1f(program.uniform("u_roughness.r57"), float(r.r57));
+        glUniform1f(program.uniform("u_roughness.fon_r"), float(r.fon_r));
+        glUniform1f(program.uniform("u_roughness.fon_a"), float(r.fon_a));
         glUniform3f(program.uniform("u_rho"), float(d.rho.x), float(d.rho.y), float(d.rho.z));
         glUniform2f(program.uniform("u_center_px"), float(d.center_px.x), float(d.center_px.y));
         glUniform1f(program.uniform("u_radius_px"), float(d.radius_px));

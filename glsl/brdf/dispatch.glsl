@@ -2,6 +2,7 @@
 // program whose model and lookup-texture switch are uniforms. Clamps every model at 0.
 #include "oren_nayar.glsl"
 #include "chapter.glsl"
+#include "eon.glsl"
 
 // Shared with app/brdf/models.h (enum class ModelId).
 const int MODEL_LAMBERT = 0;
@@ -12,6 +13,9 @@ const int MODEL_ON_SIMPLE_057 = 4;
 const int MODEL_CHAPTER_FULL = 5;
 const int MODEL_CHAPTER_SIMPLE = 6;
 const int MODEL_UNLIT = 7; // a constant colour: the cost floor of the benchmark
+const int MODEL_FUJII = 8;
+const int MODEL_EON = 9;
+const int MODEL_EON_APPROX = 10;
 
 uniform sampler2D u_sin_tan_lut; // onlab's table; bound only when a +lut model is drawn
 uniform sampler2D u_chapter_lut; // the chapter's table; likewise
@@ -38,6 +42,9 @@ vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, Ro
         f = chapter_simple_switch(n, l, v, sigma, rho, use_lut, u_chapter_lut);
         break;
     case MODEL_UNLIT: f = rho / PI; break;
+    case MODEL_FUJII: f = fujii(n, l, v, r, rho); break;
+    case MODEL_EON: f = eon(n, l, v, r, rho, true); break;
+    case MODEL_EON_APPROX: f = eon(n, l, v, r, rho, false); break;
     default: f = vec3(1.0, 0.0, 1.0); // an unknown id shows as magenta, never silently
     }
     // Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.

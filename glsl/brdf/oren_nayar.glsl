@@ -14,16 +14,31 @@ float sigma2_ratio(float sigma, float k)
     return s2 / (s2 + k);
 }
 
-// The sigma-dependent constants, sigma^2 / (sigma^2 + k) for the paper's four k: computed once
-// per material on the CPU for the sphere shader (a uniform), per fragment in eval.
+// The sigma-dependent constants: sigma^2 / (sigma^2 + k) for the paper's four k, and Fujii's r
+// with its A (glsl/brdf/eon.glsl): computed once per material on the CPU for the sphere shader
+// (a uniform), per fragment in eval.
 struct Roughness {
     float r09, r13, r33, r57;
+    float fon_r, fon_a;
 };
+
+// Fujii's r from the 1994 sigma: B/A of eq. 47 (docs/roughness.md).
+float fon_r_from_sigma(float r09, float r33) { return min(0.45 * r09 / (1.0 - 0.5 * r33), 1.0); }
+
+// Fujii 2013 / Portsmouth et al. 2025: A = 1 / (1 + (1/2 - 2/(3 pi)) r), the pi taken out.
+const float FON_C1 = 0.5 - 2.0 / (3.0 * PI);
+float fon_a(float fon_r) { return 1.0 / (1.0 + FON_C1 * fon_r); }
 
 Roughness on_roughness(float sigma)
 {
-    return Roughness(sigma2_ratio(sigma, 0.09), sigma2_ratio(sigma, 0.13), sigma2_ratio(sigma, 0.33),
-                     sigma2_ratio(sigma, 0.57));
+    Roughness r;
+    r.r09 = sigma2_ratio(sigma, 0.09);
+    r.r13 = sigma2_ratio(sigma, 0.13);
+    r.r33 = sigma2_ratio(sigma, 0.33);
+    r.r57 = sigma2_ratio(sigma, 0.57);
+    r.fon_r = fon_r_from_sigma(r.r09, r.r33);
+    r.fon_a = fon_a(r.fon_r);
+    return r;
 }
 
 // The angles of the 1994 paper, from vectors (see app/brdf/oren_nayar.h).

@@ -1,0 +1,111 @@
+// onlab albedo and onlab truth.
+#include "cli/energy.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "brdf/albedo.h"
+#include "brdf/models.h"
+#include "cli/errors.h"
+#include "cli/files.h"
+#include "cli/options.h"
+
+namespace onlab {
+
+std::string default_albedo_models()
+{
+    std::vector<Model> models;
+    for (const Model& m : all_models())
+        if (!m.lut)
+            models.push_back(m);
+    return join_names(models);
+}
+
+namespace {
+
+std::string format_g(double x)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", x);
+    return buf;
+}
+
+// 0, 5, ..., 85 and 89 degrees: grazing light without the limit itself.
+std::vector<double> default_angles()
+{
+    std::vector<double> a;
+    for (int d = 0; d <= 85; d += 5)
+        a.push_back(d * M_PI / 180);
+    a.push_back(89 * M_PI / 180);
+    return a;
+}
+
+struct Furnace {
+    double min = INFINITY, max = -INFINITY;
+};
+
+} // namespace
+
+int run_albedo(const AlbedoArgs& a)
+{
+    const std::vector<Model> models =
+        parse_model_list(a.models.empty() ? default_albedo_models() : a.models);
+    const std::vector<double> sigmas = parse_sigmas("--sigmas", a.sigmas);
+    const double rho = parse_rho("--rho", a.rho);
+    const std::vector<double> angles =
+        a.angles.empty() ? default_angles() : parse_incidence_angles("--angles", a.angles);
+    if (!a.markdown.empty())
+        check_output_path(a.markdown);
+
+    std::string csv = "model,sigma,rho,theta_i,albedo\n";
+    double worst_error = 0;
+    std::string worst_at = "-";
+    std::vector<std::vector<Furnace>> furnace(models.size(), std::vector<Furnace>(sigmas.size()));
+    for (size_t m = 0; m < models.size(); ++m)
+        for (size_t s = 0; s < sigmas.size(); ++s)
+            for (double theta : angles) {
+                const Albedo e = directional_albedo(models[m], theta, sigmas[s], rho);
+                csv += models[m].name() + "," + format_g(sigmas[s]) + "," + format_g(rho) + "," +
+                       format_g(theta) + "," + format_g(e.value) + "\n";
+                if (!(e.error <= worst_error)) { // a NaN error is the worst
+                    worst_error = e.error;
+                    worst_at = models[m].name() + " at sigma " + format_g(sigmas[s]) +
+                               ", theta_i " + format_g(theta);
+                }
+                const double white =
+                    rho == 1 ? e.value : directional_albedo(models[m], theta, sigmas[s], 1.0).value;
+                Furnace& f = furnace[m][s];
+                f.min = std::isnan(white) ? NAN : std::min(f.min, white);
+                f.max = std::isnan(white) ? NAN : std::max(f.max, white);
+            }
+
+    // The white furnace: rho = 1, E(theta_i) over the angles; a model that loses no energy
+    // gives 1 at every angle, and none may give more.
+    std::string md = "White furnace (rho = 1): the directional albedo E(theta_i) over theta_i = " +
+                     std::to_string(angles.size()) +
+                     " angles; 1 is a surface that loses nothing. Quadrature error at most " +
+                     format_g(worst_error) + ".\n\n| model | sigma (rad) | min E | max E | " +
+                     "max abs(1 - E) |\n|---|---|---|---|---|\n";
+    for (size_t m = 0; m < models.size(); ++m)
+        for (size_t s = 0; s < sigmas.size(); ++s) {
+            const Furnace& f = furnace[m][s];
+            char row[200];
+            std::snprintf(row, sizeof row, "| %s | %g | %.6f | %.6f | %.2e |\n",
+                          models[m].name().c_str(), sigmas[s], f.min, f.max,
+                          std::max(std::abs(1 - f.min), std::abs(1 - f.max)));
+            md += row;
+        }
+    if (!a.markdown.empty())
+        write_text_file(a.markdown, md);
+    std::fputs(csv.c_str(), stdout);
+    std::fprintf(stderr,
+                 "albedo: product Gauss-Legendre, 2 x 48^2 points on 4 smooth pieces; the largest "
+                 "difference from 2 x 24^2 points is %.2g (%s)\n%s",
+                 worst_error, worst_at.c_str(), md.c_str());
+    return 0;
+}
+
+int run_truth(const TruthArgs&) { throw UsageError("truth: not yet"); }
+
+} // namespace onlab
