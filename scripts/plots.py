@@ -150,16 +150,31 @@ def uniform_table(report):
     return "\n".join(out)
 
 
+# The closed forms against the V-cavity simulation (scripts/energy), where it has been run.
+truth_path = data / "truth-errors.json"
+truth = json.loads(truth_path.read_text()) if truth_path.exists() else None
+
+
+def truth_cell(name):
+    """max / RMS against the simulation: 1 bounce for the single-scattering forms, all for the rest."""
+    e = truth["models"].get(name.replace("+lut", "")) if truth else None
+    if e is None:
+        return "-"
+    k = e["compared_with"]
+    return "%.3g / %.3g (%s)" % (e[k]["max"], e[k]["rms"], "1 bounce" if k == "1bounce" else "all")
+
+
 def bench_table(report):
     out = ["| model | ms median (min-max) | x lambert | shading ms | shading x lambert | max vs on-full "
-           "| RMS vs on-full | max vs own | RMS vs own | frame max vs own | SPIR-V |",
-           "|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| RMS vs on-full | max vs own | RMS vs own | frame max vs own | SPIR-V | max / RMS vs V-cavity simulation |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for m in report["models"]:
-        out.append("| %s | %.2f (%.2f-%.2f) | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | %.3g | %s |" % (
+        out.append("| %s | %.2f (%.2f-%.2f) | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %s |" % (
             m["name"], m["ms_median"], m["ms_min"], m["ms_max"], m["ratio_to_lambert"],
             m["shading_ms"], m["shading_ratio_to_lambert"], m["err_vs_on_full_max"],
             m["err_vs_on_full_rms"], m["err_vs_own_max"], m["err_vs_own_rms"],
-            m["frame_vs_own"]["max"], m["instructions"] if m["instructions"] is not None else "-"))
+            m["frame_vs_own"]["max"], m["instructions"] if m["instructions"] is not None else "-",
+            truth_cell(m["name"])))
     return "\n".join(out)
 
 
@@ -260,7 +275,11 @@ md = [
     "reference, which isolates float and table error; \"frame\" is every pixel of the benchmark "
     "frame read back as float, against the reference at the normal and sigma it was shaded with. "
     "SPIR-V: instructions of the sphere shader specialised for the model, after "
-    "`glslangValidator -G` and `spirv-opt -O` (function bodies, labels excluded)."
+    "`glslangValidator -G` and `spirv-opt -O` (function bodies, labels excluded). The last column "
+    "is each closed form against the V-cavity simulation of the paper's own surface (`onlab truth`, "
+    "`./scripts/energy`; [truth.md](truth.md)): single-scattering forms against its 1-bounce "
+    "value, the others against all bounces, in pi Lr/(rho E0); a `+lut` model is the function its "
+    "table approximates plus the table's own error (\"max vs own\")."
     % (bench["size"][0], bench["size"][1], bench["frames"]),
     "",
     "![cost against error](tradeoff.png)",

@@ -589,6 +589,13 @@ int run_cli(int argc, char** argv)
     truth->add_option("--seed", tr.seed, "random seed: the same seed gives the same bytes")
         ->capture_default_str();
     truth->add_option("--threads", tr.threads, "worker threads (default: every CPU)");
+    truth->add_option("--slope-density", tr.density,
+                      "solid-angle (the paper's integral: exp(-t^2/2s^2) sin t) or angle "
+                      "(exp(-t^2/2s^2))")
+        ->capture_default_str();
+    truth->add_flag("--two-bounce", tr.two_bounce,
+                    "also truth_2bounce,stderr_2bounce: at most one inter-reflection (the paper's "
+                    "L1 + L2)");
 
     std::string platform_choice;
     for (CLI::App* sub : {render, eval, compare, stability, bench})

@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 
 #include "brdf/albedo.h"
 #include "brdf/models.h"
 #include "cli/errors.h"
 #include "cli/files.h"
+#include "cli/csv.h"
 #include "cli/options.h"
+#include "truth/vcavity.h"
 
 namespace onlab {
 
@@ -106,6 +109,60 @@ int run_albedo(const AlbedoArgs& a)
     return 0;
 }
 
-int run_truth(const TruthArgs&) { throw UsageError("truth: not yet"); }
+int run_truth(const TruthArgs& a)
+{
+    truth::Options options;
+    options.samples = std::uint64_t(parse_positive_int("--samples", a.samples, 1'000'000'000));
+    if (options.samples < 2)
+        throw UsageError("--samples '" + a.samples + "': at least 2 (a standard error needs two)");
+    double seed = 0;
+    if (!parse_finite(a.seed, seed) || seed != std::floor(seed) || seed < 0 || seed > 0x1p53)
+        throw UsageError("--seed '" + a.seed + "': expected a whole number from 0 to 2^53");
+    options.seed = std::uint64_t(seed);
+    if (!a.threads.empty())
+        options.threads = unsigned(parse_positive_int("--threads", a.threads, 1024));
+    if (a.density == "angle")
+        options.density = truth::SlopeDensity::angle;
+    else if (a.density != "solid-angle")
+        throw UsageError("--slope-density '" + a.density + "': expected solid-angle or angle");
+
+    const std::vector<EvalRow> rows = read_eval_csv(std::cin, "stdin");
+    std::vector<truth::Query> queries;
+    for (size_t k = 0; k < rows.size(); ++k) {
+        const EvalRow& r = rows[k];
+        for (const auto& [name, value] : {std::pair{"theta_i", r.theta_i}, {"theta_r", r.theta_r}})
+            if (!(value >= 0 && value <= M_PI / 2))
+                throw UsageError("stdin: row " + std::to_string(k + 1) + ": " + name + " " +
+                                 format_g(value) +
+                                 " is outside [0, pi/2] (light and viewer above the surface)");
+        queries.push_back({r.theta_i, r.theta_r, r.phi, r.sigma, r.rho});
+    }
+    std::mutex progress_lock;
+    int last_percent = -1;
+    options.progress = [&](std::size_t done, std::size_t all) {
+        const std::lock_guard<std::mutex> lock(progress_lock);
+        const int percent = int(100 * done / std::max<std::size_t>(all, 1));
+        if (percent / 10 != last_percent / 10) {
+            std::fprintf(stderr, "truth: %d%% of %zu rows x %llu samples\n", percent, rows.size(),
+                         static_cast<unsigned long long>(options.samples));
+            last_percent = percent;
+        }
+    };
+    const std::vector<truth::Result> results = truth::simulate(queries, options);
+
+    // Formatted in full before anything is written: no partial output on error.
+    std::string out = std::string(kEvalHeader) + ",truth_1bounce,stderr_1bounce,truth_all,stderr_all" +
+                      (a.two_bounce ? ",truth_2bounce,stderr_2bounce" : "") + "\n";
+    for (size_t k = 0; k < rows.size(); ++k) {
+        const truth::Result& t = results[k];
+        out += rows[k].text + "," + format_g(t.truth_1bounce) + "," + format_g(t.stderr_1bounce) +
+               "," + format_g(t.truth_all) + "," + format_g(t.stderr_all);
+        if (a.two_bounce)
+            out += "," + format_g(t.truth_2bounce) + "," + format_g(t.stderr_2bounce);
+        out += "\n";
+    }
+    std::fputs(out.c_str(), stdout);
+    return 0;
+}
 
 } // namespace onlab

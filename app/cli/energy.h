@@ -11,7 +11,8 @@ struct AlbedoArgs {
 };
 
 struct TruthArgs {
-    std::string samples = "1000000", seed = "1", threads;
+    std::string samples = "1000000", seed = "1", threads, density = "solid-angle";
+    bool two_bounce = false;
 };
 
 int run_albedo(const AlbedoArgs& a);
