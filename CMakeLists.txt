@@ -57,6 +57,7 @@ add_library(onlab_core STATIC
   app/render/shader_source.cpp
   app/render/sphere_mesh.cpp
   app/render/stability.cpp
+  app/truth/vcavity.cpp
   app/ui/demo.cpp
   lut/sin_tan_lut.cpp
 )

@@ -12,6 +12,7 @@ add_executable(onlab_tests
   test_window.cpp
   test_scene.cpp
   test_bad_input.cpp
+  test_truth.cpp
 )
 target_link_libraries(onlab_tests PRIVATE onlab_core doctest::doctest)
 target_compile_definitions(onlab_tests PRIVATE
@@ -23,7 +24,7 @@ target_compile_definitions(onlab_tests PRIVATE
 add_dependencies(onlab_tests onlab)
 
 # One CTest test per doctest test suite, so that ctest -j runs them side by side and reports each.
-foreach(suite reference shader_source headless glsl_vs_reference render cli stability bench scene bad_input)
+foreach(suite reference shader_source headless glsl_vs_reference render cli stability bench scene bad_input truth)
   add_test(NAME ${suite} COMMAND onlab_tests --test-suite=${suite})
 endforeach()
 # The GL suites again on the EGL surfaceless platform: the same shaders, the same goldens.
