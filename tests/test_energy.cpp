@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "brdf/albedo.h"
@@ -248,6 +249,83 @@ TEST_SUITE("energy")
             CHECK(b.exit_code == 2);
             CHECK(test::lines_of(b.err).size() == 1);
             CHECK(b.out.empty());
+        }
+    }
+
+    TEST_CASE("onlab truth: the columns, Lambert at sigma = 0, the same bytes on any thread count")
+    {
+        const std::string input = "theta_i,theta_r,phi,sigma,rho\n"
+                                  "0.5,0.7,2,0,0.9\n"
+                                  "1.0471975511965976,1.0471975511965976,0,0.5,1\n"
+                                  "1.2,0.1,3.14159,1,0.5\n";
+        const test::RunResult one =
+            test::run_onlab({"truth", "--samples", "20000", "--threads", "1"}, input);
+        REQUIRE_MESSAGE(one.exit_code == 0, one.err);
+        const test::RunResult two =
+            test::run_onlab({"truth", "--samples", "20000", "--threads", "2"}, input);
+        REQUIRE(two.exit_code == 0);
+        CHECK(one.out == two.out);
+        const test::RunResult seeded =
+            test::run_onlab({"truth", "--samples", "20000", "--seed", "7"}, input);
+        CHECK(seeded.out != one.out);
+        const std::vector<std::string> lines = test::lines_of(one.out);
+        REQUIRE(lines.size() == 4);
+        CHECK(lines[0] == "theta_i,theta_r,phi,sigma,rho,truth_1bounce,stderr_1bounce,truth_all,"
+                          "stderr_all");
+        // sigma = 0 is a flat Lambertian surface: exactly eval's lambert, with no noise
+        const test::RunResult lam =
+            test::run_onlab({"eval", "--models", "lambert"}, "theta_i,theta_r,phi,sigma,rho\n"
+                                                             "0.5,0.7,2,0,0.9\n");
+        REQUIRE(lam.exit_code == 0);
+        const std::string value = test::lines_of(lam.out)[1].substr(std::string("0.5,0.7,2,0,0.9,").size());
+        CHECK(lines[1] == "0.5,0.7,2,0,0.9," + value + ",0," + value + ",0");
+        // backscatter at sigma = 0.5 is brighter than Lambert (the paper's retro-reflection)
+        const double t1 = std::stod(lines[2].substr(lines[2].find(",0.5,1,") + 7));
+        CHECK(t1 > 1 / pi * 0.5);
+        const test::RunResult with2 =
+            test::run_onlab({"truth", "--samples", "2000", "--two-bounce"}, input);
+        CHECK(test::lines_of(with2.out)[0].find(",truth_2bounce,stderr_2bounce") != std::string::npos);
+    }
+
+    TEST_CASE("the stored V-cavity table is reproduced by the simulation, within its errors")
+    {
+        // docs/data/truth.csv (scripts/energy) against a fresh, smaller run of a few of its rows:
+        // the stored data is what the code computes, not a file that drifted from it.
+        const std::vector<std::string> stored =
+            test::lines_of(test::read_file(test::source_dir() / "docs/data/truth.csv"));
+        REQUIRE(stored.size() > 300);
+        CHECK(stored[0].rfind("theta_i,theta_r,phi,sigma,rho,truth_1bounce,stderr_1bounce,truth_all,stderr_all", 0) == 0);
+        std::string input = "theta_i,theta_r,phi,sigma,rho\n";
+        std::vector<std::vector<double>> expected;
+        for (size_t k = 1; k < stored.size(); k += 97) {
+            std::vector<double> cols;
+            std::string field;
+            std::stringstream ss(stored[k]);
+            while (std::getline(ss, field, ','))
+                cols.push_back(std::stod(field));
+            expected.push_back(cols);
+            input += stored[k].substr(0, [&] {
+                size_t p = 0;
+                for (int c = 0; c < 5; ++c)
+                    p = stored[k].find(',', p) + 1;
+                return p - 1;
+            }()) + "\n";
+        }
+        const test::RunResult fresh = test::run_onlab({"truth", "--samples", "100000", "--seed", "99"}, input);
+        REQUIRE_MESSAGE(fresh.exit_code == 0, fresh.err);
+        const std::vector<std::string> lines = test::lines_of(fresh.out);
+        REQUIRE(lines.size() == expected.size() + 1);
+        for (size_t i = 0; i < expected.size(); ++i) {
+            std::vector<double> cols;
+            std::string field;
+            std::stringstream ss(lines[i + 1]);
+            while (std::getline(ss, field, ','))
+                cols.push_back(std::stod(field));
+            CAPTURE(lines[i + 1]);
+            for (int v : {5, 7}) { // truth_1bounce, truth_all with their standard errors
+                const double se = std::hypot(cols[v + 1], expected[i][v + 1]);
+                CHECK(std::abs(cols[v] - expected[i][v]) <= 5 * se + 1e-12);
+            }
         }
     }
 }

@@ -162,6 +162,15 @@ int run_truth(const TruthArgs& a)
         out += "\n";
     }
     std::fputs(out.c_str(), stdout);
+    // A path stopped by the bounce cap leaves its remaining energy out: only at rho = 1, in
+    // nearly closed slots, and most with light and view both near the normal (docs/truth.md).
+    for (size_t k = 0; k < rows.size(); ++k)
+        if (results[k].capped > 0)
+            std::fprintf(stderr,
+                         "truth: row %zu: %llu of %llu paths reached the bounce cap (%u): "
+                         "truth_all may be low by more than its standard error\n",
+                         k + 1, static_cast<unsigned long long>(results[k].capped),
+                         static_cast<unsigned long long>(results[k].samples), options.max_bounces);
     return 0;
 }
 
