@@ -4,6 +4,7 @@
 // retro-reflection.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -340,5 +341,42 @@ TEST_SUITE("truth")
         CHECK_THROWS_AS(truth::simulate_cavity(pi / 2, 0, Query{0, 0, 0, 0, 1}, o),
                         std::invalid_argument);
         CHECK_THROWS_AS(truth::albedo({{0, 0.3, -0.5}}, o), std::invalid_argument);
+    }
+
+    TEST_CASE("the slope samplers draw the densities they claim (Kolmogorov-Smirnov)")
+    {
+        // Each sampler's draws against the CDF of its density, integrated here by Simpson's rule:
+        // a wrong density is still a valid surface and would pass reciprocity and energy.
+        for (const truth::SlopeDensity d : {truth::SlopeDensity::solid_angle, truth::SlopeDensity::angle})
+            for (double sigma : {0.1, 0.3, 1.0, 1.2, 1.3, 3.0, 1e6}) {
+                const auto density = [&](double t) {
+                    const double e = std::exp(-0.5 * (t / sigma) * (t / sigma));
+                    return d == truth::SlopeDensity::solid_angle ? e * std::sin(t) : e;
+                };
+                const int steps = 4000; // even
+                std::vector<double> cdf(steps + 1, 0.0);
+                const double h = (pi / 2) / steps;
+                for (int k = 2; k <= steps; k += 2) {
+                    const double a = (k - 2) * h;
+                    cdf[k] = cdf[k - 2] + h / 3 * (density(a) + 4 * density(a + h) + density(a + 2 * h));
+                    cdf[k - 1] = cdf[k - 2] + h / 2 * (density(a) + density(a + h)); // trapezoid, between
+                }
+                const double total = cdf[steps];
+                const std::size_t n = 20000;
+                std::vector<double> t = truth::sample_slope_angles(d, sigma, n, 5);
+                std::sort(t.begin(), t.end());
+                double worst = 0;
+                for (std::size_t i = 0; i < n; ++i) {
+                    REQUIRE(t[i] >= 0);
+                    REQUIRE(t[i] < pi / 2);
+                    const double x = t[i] / h;
+                    const int k = std::min(int(x), steps - 1);
+                    const double f = (cdf[k] + (x - k) * (cdf[k + 1] - cdf[k])) / total;
+                    worst = std::max({worst, std::abs(f - double(i) / n), std::abs(f - double(i + 1) / n)});
+                }
+                CAPTURE(sigma);
+                CAPTURE(int(d));
+                CHECK(worst < 1.95 / std::sqrt(double(n))); // the 0.1% critical value
+            }
     }
 }

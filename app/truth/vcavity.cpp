@@ -584,4 +584,19 @@ std::vector<AlbedoResult> albedo(const std::vector<AlbedoQuery>& queries, const 
     return out;
 }
 
+std::vector<double> sample_slope_angles(SlopeDensity density, double sigma, std::size_t n,
+                                        std::uint64_t seed)
+{
+    if (!(sigma >= 0) || !std::isfinite(sigma))
+        throw std::invalid_argument("sample_slope_angles: sigma must be finite and >= 0");
+    const SlopeSampler slope(density, sigma);
+    std::vector<double> angles(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Rng rng(seed, 0, i);
+        const Slope sl = slope(rng);
+        angles[i] = std::atan2(sl.s, sl.c);
+    }
+    return angles;
+}
+
 } // namespace onlab::truth

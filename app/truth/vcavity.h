@@ -122,4 +122,9 @@ struct AlbedoResult {
 std::vector<AlbedoResult> albedo(const std::vector<AlbedoQuery>& queries, const Options& opt,
                                  AlbedoEstimator estimator = AlbedoEstimator::view_sampling);
 
+// The slope angles theta_a the simulation draws for sigma, n of them (seeded like the samples of
+// row 0): for checking the samplers against their densities.
+std::vector<double> sample_slope_angles(SlopeDensity density, double sigma, std::size_t n,
+                                        std::uint64_t seed = 1);
+
 } // namespace onlab::truth
