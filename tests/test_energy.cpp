@@ -189,9 +189,7 @@ TEST_SUITE("energy")
                         return brdf::fujii(glm::dvec3(0, 0, 1), l, v, brdf::fon_roughness(r), 1.0);
                     },
                     ti);
-                const double closed = ti == 0 ? brdf::fon_albedo(1.0, brdf::fon_roughness(r), true)
-                                              : listing::E_FON_exact(std::cos(ti), r);
-                CHECK(f.value == doctest::Approx(closed).epsilon(1e-11));
+                CHECK(f.value == doctest::Approx(listing::E_FON_exact(std::cos(ti), r)).epsilon(1e-11));
             }
         }
         CHECK_THROWS(directional_albedo(parse_model("lambert"), pi / 2, 0.0, 1.0));
