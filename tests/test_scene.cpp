@@ -120,6 +120,9 @@ TEST_SUITE("scene")
                 "$.objects[0].material.lut: on-full has no lookup-table mode (true)");
         refused(R"({"objects": [{"type": "grid", "rows": ["lambert"], "sigmas": ["a"]}]})",
                 "$.objects[0].sigmas[0]: expected a number (\"a\")");
+        refused(R"({"objects": [{"type": "grid", "rows": ["lambert"], "sigmas": [1e400]}]})",
+                "a number out of range");
+        refused(R"({"objects": [], "co\nlour": 1})", R"($.co\nlour: unknown key (1))");
         refused(R"({"objects": [{"type": "cube"}]})",
                 "$.objects[0].type: expected \"grid\" or \"sphere\"");
         refused(

@@ -18,6 +18,23 @@ namespace onlab {
 
 namespace {
 
+// Keys and model names come from the file, where JSON's escapes can put a newline or any control
+// character in them; the error stays one line with those written as JSON writes them (found by
+// tests/fuzz/fuzz_scene).
+std::string printable(const std::string& text)
+{
+    std::string out;
+    for (const char c : text) {
+        if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) {
+            out += c;
+        } else {
+            const std::string escaped = json(std::string(1, c)).dump(); // "\n", "\u001b"
+            out += escaped.substr(1, escaped.size() - 2);
+        }
+    }
+    return out;
+}
+
 class Reader {
   public:
     explicit Reader(std::string file) : file_(std::move(file)) {}
@@ -25,10 +42,10 @@ class Reader {
     [[noreturn]] void fail(const std::string& path, const std::string& what,
                            const json* value = nullptr) const
     {
-        std::string text = file_ + ": " + path + ": " + what;
+        std::string text = path + ": " + what;
         if (value)
             text += " (" + value->dump().substr(0, 60) + ")";
-        throw UsageError(text);
+        throw UsageError(file_ + ": " + printable(text));
     }
 
     void keys(const json& object, const std::string& path,
@@ -104,12 +121,21 @@ GridScene load_scene(const fs::path& file)
     std::ifstream in(file);
     if (!in)
         throw UsageError("cannot read scene '" + file.string() + "'");
+    return parse_scene(in, file);
+}
+
+GridScene parse_scene(std::istream& in, const fs::path& file)
+{
     const Reader r(file.string());
     json doc;
     try {
         doc = json::parse(in);
     } catch (const json::parse_error& e) {
         throw UsageError(file.string() + ": not valid JSON: " + e.what());
+    } catch (const json::out_of_range& e) {
+        // A number beyond double's range (1e400) is valid JSON that nlohmann refuses to hold:
+        // the user's input all the same (found by tests/fuzz/fuzz_scene).
+        throw UsageError(file.string() + ": a number out of range: " + e.what());
     }
     r.keys(doc, "$", {"description", "camera", "light", "objects", "labels", "lut_size"});
 

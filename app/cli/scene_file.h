@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <istream>
 
 #include "render/grid.h"
 
@@ -11,6 +12,8 @@ namespace onlab {
 // Throws UsageError "FILE: PATH: what (value)" for bad JSON, an unknown key, a wrong type, an
 // unknown model or a value out of range; nothing is drawn or written then.
 GridScene load_scene(const std::filesystem::path& file);
+// The same from a stream (the fuzz target's way in); `file` only names it in errors and reports.
+GridScene parse_scene(std::istream& in, const std::filesystem::path& file);
 
 // The scenes directory beside the running executable (where the build copies it).
 std::filesystem::path default_scenes_dir();
