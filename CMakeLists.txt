@@ -9,6 +9,21 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# A configuration of its own for the parsers' fuzz targets (scripts/fuzz): clang's libFuzzer, and
+# none of the GL, image or window libraries.
+option(ONLAB_FUZZ "Build only the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(ONLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ONLAB_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++): libFuzzer is "
+                        "clang's; got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  find_package(glm REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # EGL is optional: without it the build goes on, and --platform egl says what is missing.
@@ -28,6 +43,17 @@ find_package(nlohmann_json REQUIRED)
 # Aggregates are initialised by their leading members on purpose (the rest keep their defaults).
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
+# The CI's sanitizer stage (scripts/test): everything built with ASan and UBSan, any UB fatal.
+# tests/CMakeLists.txt gives every test the runtime options and Mesa's leak suppressions.
+option(ONLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(ONLAB_SANITIZE)
+  # -O1 -g1 (after the build type's flags, so they win): half the compile time of -O2 -g, and
+  # still file:line in every report.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -O1 -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Everything but main(): the tests link the same code the executable runs.
 add_library(onlab_core STATIC
   app/brdf/extremes.cpp
@@ -41,6 +67,7 @@ add_library(onlab_core STATIC
   app/platform/egl_context.cpp
   app/platform/glew_routing.cpp
   app/platform/headless.cpp
+  app/platform/keep_loaded.cpp
   app/platform/glfw_window.cpp
   app/platform/osmesa_context.cpp
   app/render/bench.cpp
@@ -58,6 +85,7 @@ add_library(onlab_core STATIC
   app/render/sphere_mesh.cpp
   app/render/stability.cpp
   app/ui/demo.cpp
+  lut/lut_texture.cpp
   lut/sin_tan_lut.cpp
 )
 target_include_directories(onlab_core PUBLIC app ${CMAKE_CURRENT_SOURCE_DIR})
@@ -71,6 +99,11 @@ target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
 target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
   PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json
   PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+
+if(ONLAB_SANITIZE)
+  set_source_files_properties(app/platform/keep_loaded.cpp PROPERTIES
+                              COMPILE_DEFINITIONS ONLAB_SANITIZE)
+endif()
 
 if(EGL_FOUND)
   target_link_libraries(onlab_core PUBLIC PkgConfig::EGL)

@@ -34,3 +34,14 @@ endforeach()
 # A real window on a virtual X server (Debian's xvfb; scripts/setup installs it).
 add_test(NAME window COMMAND xvfb-run -a -s "-screen 0 1600x1200x24"
          $<TARGET_FILE:onlab_tests> --test-suite=window)
+
+# The sanitizer build (ONLAB_SANITIZE): every test, and every onlab it runs (tests/support.cpp's
+# subprocesses inherit the environment), stops at the first error; leaks are checked at exit,
+# with only Mesa's own suppressed (sanitizers/lsan.supp says which, and why).
+if(ONLAB_SANITIZE)
+  get_property(onlab_tests_all DIRECTORY PROPERTY TESTS)
+  set_property(TEST ${onlab_tests_all} APPEND PROPERTY ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "platform/glew_routing.h"
+#include "platform/keep_loaded.h"
 #include "render/gl.h"
 
 namespace onlab::platform {
@@ -56,6 +57,7 @@ class EglBackend : public HeadlessContext::Backend {
         EGLint major = 0, minor = 0;
         if (!eglInitialize(display_, &major, &minor))
             throw EnvironmentError("eglInitialize failed (" + egl_error() + ")");
+        keep_loaded_libraries(); // the driver eglTerminate unloads, in sanitizer builds only
         try {
             if (!eglBindAPI(EGL_OPENGL_API))
                 throw EnvironmentError("EGL cannot bind the OpenGL API (" + egl_error() + ")");

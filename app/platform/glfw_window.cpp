@@ -8,6 +8,7 @@
 
 #include "cli/errors.h"
 #include "platform/glew_routing.h"
+#include "platform/keep_loaded.h"
 #include "platform/window.h"
 #include "render/gl.h"
 
@@ -54,6 +55,7 @@ Window::Window(int width, int height, const std::string& title) : impl_(std::mak
         throw EnvironmentError("cannot create an OpenGL 3.3 core window: " + why);
     }
     glfwMakeContextCurrent(impl_->window);
+    keep_loaded_libraries(); // the driver glfwTerminate unloads, in sanitizer builds only
     try {
         // No loader: GLX's own glXGetProcAddressARB answers GLEW here (see glew_routing.cpp).
         init_glew(nullptr);
