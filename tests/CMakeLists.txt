@@ -35,6 +35,24 @@ endforeach()
 add_test(NAME window COMMAND xvfb-run -a -s "-screen 0 1600x1200x24"
          $<TARGET_FILE:onlab_tests> --test-suite=window)
 
+# valgrind memcheck of one render and one GL eval (about 20 s each): any error, or a definite leak
+# that is not Mesa's own (valgrind/mesa.supp), fails. Not in the sanitizer build, whose ASan
+# runtime valgrind cannot run under.
+find_program(VALGRIND valgrind)
+if(VALGRIND AND NOT ONLAB_SANITIZE)
+  # See valgrind/hwy_timer_shim.cpp: loaded only where the CPU lacks RDTSCP.
+  add_library(onlab_hwy_timer_shim SHARED valgrind/hwy_timer_shim.cpp)
+  set(valgrind_run ${CMAKE_CURRENT_SOURCE_DIR}/valgrind/run $<TARGET_FILE:onlab_hwy_timer_shim>)
+  add_test(NAME valgrind_render COMMAND ${valgrind_run} /dev/null $<TARGET_FILE:onlab>
+           render --size 64x64 --out valgrind_render.png)
+  add_test(NAME valgrind_eval COMMAND ${valgrind_run} ${CMAKE_CURRENT_SOURCE_DIR}/valgrind/eval.csv
+           $<TARGET_FILE:onlab> eval --backend gl)
+  set_tests_properties(valgrind_render valgrind_eval PROPERTIES LABELS valgrind)
+  add_dependencies(onlab_tests onlab_hwy_timer_shim)
+elseif(NOT ONLAB_SANITIZE)
+  message(STATUS "valgrind not found: the valgrind_* tests are left out")
+endif()
+
 # The sanitizer build (ONLAB_SANITIZE): every test, and every onlab it runs (tests/support.cpp's
 # subprocesses inherit the environment), stops at the first error; leaks are checked at exit,
 # with only Mesa's own suppressed (sanitizers/lsan.supp says which, and why).
