@@ -48,9 +48,10 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 option(ONLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(ONLAB_SANITIZE)
   # -O1 -g1 (after the build type's flags, so they win): half the compile time of -O2 -g, and
-  # still file:line in every report.
+  # still file:line in every report. GCC 12 with -fsanitize=address warns falsely that
+  # std::function may be used uninitialised inside <regex> (shader_source.cpp, stability.cpp).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -O1 -g1)
+                      -fno-sanitize-recover=undefined -O1 -g1 -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
