@@ -1,4 +1,4 @@
-// Sanitizer builds only: keeps the GL drivers loaded until exit, so that leak reports can name them.
+// Sanitizer builds only: keeps the GL drivers loaded until exit, so leak reports can name them.
 #pragma once
 
 namespace onlab::platform {

@@ -1,5 +1,5 @@
 // libFuzzer target for eval's CSV reader: a documented UsageError is the answer to bad input;
-// a crash, a sanitizer report, any other exception or a row that breaks the format's rules is a bug.
+// a crash, a sanitizer report, any other exception or a row breaking the format's rules is a bug.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
