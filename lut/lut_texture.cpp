@@ -1,6 +1,5 @@
-// The tables' upload as textures: kept apart from sin_tan_lut.cpp, so that code without a GL
-// context (the scene parser's fuzz target) can link the tables without GL.
-#include "lut/sin_tan_lut.h"
+// The tables' upload as textures.
+#include "lut/lut_texture.h"
 
 namespace onlab {
 

@@ -1,12 +1,10 @@
 // The sin(alpha)*tan(beta) lookup tables of the simplified model's LUT mode: onlab's own and the
-// chapter's, and their upload as R32F textures. Sampled by glsl/brdf/oren_nayar.glsl
+// chapter's (their upload as textures: lut/lut_texture.h). Sampled by glsl/brdf/oren_nayar.glsl
 // (on_simple_lut) and glsl/brdf/chapter.glsl (chapter_simple_switch).
 #pragma once
 
 #include <string>
 #include <vector>
-
-#include "render/gl.h"
 
 namespace onlab {
 
@@ -52,10 +50,5 @@ class LutSampler {
   private:
     const SinTanLut& lut_;
 };
-
-// A single-channel float texture, GL_CLAMP_TO_EDGE; by default GL_R32F and GL_LINEAR (D3D10's
-// default sampler state, which the chapter's DefaultSampler is taken to be).
-gl::Object upload_lut_texture(const SinTanLut& lut, GLenum internal_format = GL_R32F,
-                              GLenum filter = GL_LINEAR);
 
 } // namespace onlab

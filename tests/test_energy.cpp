@@ -3,7 +3,6 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "brdf/albedo.h"
@@ -29,7 +28,8 @@ double E_FON_exact(double mu, double r)
     double AF = 1.0 / (1.0 + constant1_FON * r);
     double BF = r * AF;
     double Si = std::sqrt(1.0 - mu * mu);
-    double G = Si * (std::acos(mu) - Si * mu) + (2.0 / 3.0) * ((Si / mu) * (1.0 - Si * Si * Si) - Si);
+    double G =
+        Si * (std::acos(mu) - Si * mu) + (2.0 / 3.0) * ((Si / mu) * (1.0 - Si * Si * Si) - Si);
     return AF + (BF / pi) * G;
 }
 
@@ -81,10 +81,11 @@ TEST_SUITE("energy")
                 for (int p = 0; p <= 8; ++p)
                     for (double r : {0.0, 0.3, 0.7, 1.0}) {
                         const double ti = i * 5 * pi / 180, tr = j * 5 * pi / 180, phi = p * pi / 8;
-                        const double ours = brdf::fujii(glm::dvec3(0, 0, 1), light_direction(ti),
-                                                        view_direction(tr, phi),
-                                                        brdf::fon_roughness(r), 0.8);
-                        worst = std::max(worst, std::abs(ours - fujii_in_angles(ti, tr, phi, r, 0.8)));
+                        const double ours =
+                            brdf::fujii(glm::dvec3(0, 0, 1), light_direction(ti),
+                                        view_direction(tr, phi), brdf::fon_roughness(r), 0.8);
+                        worst =
+                            std::max(worst, std::abs(ours - fujii_in_angles(ti, tr, phi, r, 0.8)));
                     }
         CHECK(worst < 1e-14);
     }
@@ -99,9 +100,11 @@ TEST_SUITE("energy")
             CHECK(r.fon_r < 0.9);
             for (double tr : {0.0, 0.3, 0.9, 1.4})
                 for (double phi : {0.0, 0.5, 1.2}) {
-                    const glm::dvec3 n(0, 0, 1), l = light_direction(0.7), v = view_direction(tr, phi);
+                    const glm::dvec3 n(0, 0, 1), l = light_direction(0.7),
+                                                 v = view_direction(tr, phi);
                     CHECK(brdf::fujii(n, l, v, r, 1.0) / r.fon_a ==
-                          doctest::Approx(brdf::on_simple(n, l, v, r, 1.0, false) / a_qon).epsilon(1e-13));
+                          doctest::Approx(brdf::on_simple(n, l, v, r, 1.0, false) / a_qon)
+                              .epsilon(1e-13));
                 }
         }
         CHECK(brdf::on_roughness(0.0).fon_r == 0);
@@ -117,14 +120,19 @@ TEST_SUITE("energy")
                     for (double r : {0.05, 0.3, 0.7, 1.0})
                         for (double rho : {0.2, 1.0}) {
                             const double ti = (2 + i * 5) * pi / 180, tr = (2 + j * 5) * pi / 180;
-                            const glm::dvec3 l = light_direction(ti), v = view_direction(tr, p * pi / 8);
+                            const glm::dvec3 l = light_direction(ti),
+                                             v = view_direction(tr, p * pi / 8);
                             const brdf::Roughness<double> rr = brdf::fon_roughness(r);
                             const glm::dvec3 n(0, 0, 1);
                             const double e = brdf::eon(n, l, v, rr, rho, true);
                             const double ea = brdf::eon(n, l, v, rr, rho, false);
                             const double cos_i = std::cos(ti);
-                            worst_exact = std::max(worst_exact, std::abs(e - listing::f_EON(rho, r, l, v, true) * cos_i));
-                            worst_approx = std::max(worst_approx, std::abs(ea - listing::f_EON(rho, r, l, v, false) * cos_i));
+                            worst_exact =
+                                std::max(worst_exact,
+                                         std::abs(e - listing::f_EON(rho, r, l, v, true) * cos_i));
+                            worst_approx = std::max(
+                                worst_approx,
+                                std::abs(ea - listing::f_EON(rho, r, l, v, false) * cos_i));
                         }
         MESSAGE("eon vs listing " << worst_exact << ", eon-approx vs listing " << worst_approx);
         CHECK(worst_exact < 1e-12);
@@ -135,14 +143,16 @@ TEST_SUITE("energy")
     {
         CHECK(std::isnan(listing::E_FON_exact(0.0, 0.5))); // the listing's own form at mu = 0
         const brdf::Roughness<double> r = brdf::fon_roughness(0.5);
-        CHECK(brdf::fon_albedo(0.0, r, true) == doctest::Approx(1.0).epsilon(1e-15)); // E_FON(0) = 1
+        CHECK(brdf::fon_albedo(0.0, r, true) ==
+              doctest::Approx(1.0).epsilon(1e-15)); // E_FON(0) = 1
         CHECK(brdf::fon_albedo(1e-300, r, true) == doctest::Approx(1.0).epsilon(1e-15));
         CHECK(brdf::fon_albedo(1.0 + 1e-7, r, true) == brdf::fon_albedo(1.0, r, true));
         CHECK(std::isfinite(brdf::fon_albedo(1.0f + 1e-6f, brdf::fon_roughness(1.0f), true)));
         // grazing light and view in float, where t -> 0
         const glm::vec3 n(0, 0, 1), l(1, 0, 1e-30f), v(1, 0, 1e-30f);
         for (bool exact : {true, false}) {
-            const float f = brdf::eon(n, glm::normalize(l), glm::normalize(v), brdf::fon_roughness(1.0f), 1.0f, exact);
+            const float f = brdf::eon(n, glm::normalize(l), glm::normalize(v),
+                                      brdf::fon_roughness(1.0f), 1.0f, exact);
             CHECK(std::isfinite(f));
             CHECK(f >= 0);
         }
@@ -189,7 +199,8 @@ TEST_SUITE("energy")
                         return brdf::fujii(glm::dvec3(0, 0, 1), l, v, brdf::fon_roughness(r), 1.0);
                     },
                     ti);
-                CHECK(f.value == doctest::Approx(listing::E_FON_exact(std::cos(ti), r)).epsilon(1e-11));
+                CHECK(f.value ==
+                      doctest::Approx(listing::E_FON_exact(std::cos(ti), r)).epsilon(1e-11));
             }
         }
         CHECK_THROWS(directional_albedo(parse_model("lambert"), pi / 2, 0.0, 1.0));
@@ -211,13 +222,22 @@ TEST_SUITE("energy")
                         .value;
                 };
                 using V = const glm::dvec3&;
-                worst_eon = std::max(worst_eon, std::abs(1 - albedo([&](V n, V l, V v) { return brdf::eon(n, l, v, r, 1.0, true); })));
-                worst_approx = std::max(worst_approx, std::abs(1 - albedo([&](V n, V l, V v) { return brdf::eon(n, l, v, r, 1.0, false); })));
-                worst_fujii = std::max(worst_fujii, std::abs(1 - albedo([&](V n, V l, V v) { return brdf::fujii(n, l, v, r, 1.0); })));
+                worst_eon =
+                    std::max(worst_eon, std::abs(1 - albedo([&](V n, V l, V v) {
+                                                     return brdf::eon(n, l, v, r, 1.0, true);
+                                                 })));
+                worst_approx =
+                    std::max(worst_approx, std::abs(1 - albedo([&](V n, V l, V v) {
+                                                        return brdf::eon(n, l, v, r, 1.0, false);
+                                                    })));
+                worst_fujii =
+                    std::max(worst_fujii, std::abs(1 - albedo([&](V n, V l, V v) {
+                                                       return brdf::fujii(n, l, v, r, 1.0);
+                                                   })));
             }
         }
         MESSAGE("white furnace, worst |1 - E|: eon " << worst_eon << ", eon-approx " << worst_approx
-                                                    << ", fujii " << worst_fujii);
+                                                     << ", fujii " << worst_fujii);
         CHECK(worst_eon < 1e-3);
         CHECK(worst_approx < 1e-3);
         CHECK(worst_fujii > 0.1); // FON loses energy: the reason EON exists
@@ -247,83 +267,6 @@ TEST_SUITE("energy")
             CHECK(b.exit_code == 2);
             CHECK(test::lines_of(b.err).size() == 1);
             CHECK(b.out.empty());
-        }
-    }
-
-    TEST_CASE("onlab truth: the columns, Lambert at sigma = 0, the same bytes on any thread count")
-    {
-        const std::string input = "theta_i,theta_r,phi,sigma,rho\n"
-                                  "0.5,0.7,2,0,0.9\n"
-                                  "1.0471975511965976,1.0471975511965976,0,0.5,1\n"
-                                  "1.2,0.1,3.14159,1,0.5\n";
-        const test::RunResult one =
-            test::run_onlab({"truth", "--samples", "20000", "--threads", "1"}, input);
-        REQUIRE_MESSAGE(one.exit_code == 0, one.err);
-        const test::RunResult two =
-            test::run_onlab({"truth", "--samples", "20000", "--threads", "2"}, input);
-        REQUIRE(two.exit_code == 0);
-        CHECK(one.out == two.out);
-        const test::RunResult seeded =
-            test::run_onlab({"truth", "--samples", "20000", "--seed", "7"}, input);
-        CHECK(seeded.out != one.out);
-        const std::vector<std::string> lines = test::lines_of(one.out);
-        REQUIRE(lines.size() == 4);
-        CHECK(lines[0] == "theta_i,theta_r,phi,sigma,rho,truth_1bounce,stderr_1bounce,truth_all,"
-                          "stderr_all");
-        // sigma = 0 is a flat Lambertian surface: exactly eval's lambert, with no noise
-        const test::RunResult lam =
-            test::run_onlab({"eval", "--models", "lambert"}, "theta_i,theta_r,phi,sigma,rho\n"
-                                                             "0.5,0.7,2,0,0.9\n");
-        REQUIRE(lam.exit_code == 0);
-        const std::string value = test::lines_of(lam.out)[1].substr(std::string("0.5,0.7,2,0,0.9,").size());
-        CHECK(lines[1] == "0.5,0.7,2,0,0.9," + value + ",0," + value + ",0");
-        // backscatter at sigma = 0.5 is brighter than Lambert (the paper's retro-reflection)
-        const double t1 = std::stod(lines[2].substr(lines[2].find(",0.5,1,") + 7));
-        CHECK(t1 > 1 / pi * 0.5);
-        const test::RunResult with2 =
-            test::run_onlab({"truth", "--samples", "2000", "--two-bounce"}, input);
-        CHECK(test::lines_of(with2.out)[0].find(",truth_2bounce,stderr_2bounce") != std::string::npos);
-    }
-
-    TEST_CASE("the stored V-cavity table is reproduced by the simulation, within its errors")
-    {
-        // docs/data/truth.csv (scripts/energy) against a fresh, smaller run of a few of its rows:
-        // the stored data is what the code computes, not a file that drifted from it.
-        const std::vector<std::string> stored =
-            test::lines_of(test::read_file(test::source_dir() / "docs/data/truth.csv"));
-        REQUIRE(stored.size() > 300);
-        CHECK(stored[0].rfind("theta_i,theta_r,phi,sigma,rho,truth_1bounce,stderr_1bounce,truth_all,stderr_all", 0) == 0);
-        std::string input = "theta_i,theta_r,phi,sigma,rho\n";
-        std::vector<std::vector<double>> expected;
-        for (size_t k = 1; k < stored.size(); k += 97) {
-            std::vector<double> cols;
-            std::string field;
-            std::stringstream ss(stored[k]);
-            while (std::getline(ss, field, ','))
-                cols.push_back(std::stod(field));
-            expected.push_back(cols);
-            input += stored[k].substr(0, [&] {
-                size_t p = 0;
-                for (int c = 0; c < 5; ++c)
-                    p = stored[k].find(',', p) + 1;
-                return p - 1;
-            }()) + "\n";
-        }
-        const test::RunResult fresh = test::run_onlab({"truth", "--samples", "100000", "--seed", "99"}, input);
-        REQUIRE_MESSAGE(fresh.exit_code == 0, fresh.err);
-        const std::vector<std::string> lines = test::lines_of(fresh.out);
-        REQUIRE(lines.size() == expected.size() + 1);
-        for (size_t i = 0; i < expected.size(); ++i) {
-            std::vector<double> cols;
-            std::string field;
-            std::stringstream ss(lines[i + 1]);
-            while (std::getline(ss, field, ','))
-                cols.push_back(std::stod(field));
-            CAPTURE(lines[i + 1]);
-            for (int v : {5, 7}) { // truth_1bounce, truth_all with their standard errors
-                const double se = std::hypot(cols[v + 1], expected[i][v + 1]);
-                CHECK(std::abs(cols[v] - expected[i][v]) <= 5 * se + 1e-12);
-            }
         }
     }
 }

@@ -77,15 +77,10 @@ double bound_away_from_grazing(const Model& m)
                        // (the diagonal kink) at 80 degrees, where 1/cos(beta) is steep
     if (m.uses_chapter_lut())
         return 5e-3; // the same, plus the chapter's half-texel offset and its [-1, 1) domain
-    if (m.id == ModelId::chapter_full || m.id == ModelId::chapter_simple)
+    if (m.is_chapter_port())
         return 1e-3; // literal acos(dot) in float: ~3e-4 rad of angle error near the normal,
                      // amplified by tan(beta) at 80 degrees
     return 1e-5;
-}
-
-bool is_chapter_port(const Model& m)
-{
-    return m.id == ModelId::chapter_full || m.id == ModelId::chapter_simple;
 }
 
 } // namespace
@@ -103,11 +98,11 @@ TEST_SUITE("glsl_vs_reference")
                                  << "): " << worst[m][0].describe());
             MESSAGE(model.name() << " (grazing): " << worst[m][1].describe());
             CHECK(worst[m][0].error <= bound_away_from_grazing(model));
-            if (!model.lut && !is_chapter_port(model)) {
+            if (!model.lut && !model.is_chapter_port()) {
                 // The exact models keep the bound at grazing too, 90 degrees included.
                 CHECK(worst[m][1].error <= 1e-5);
             }
-            if (!is_chapter_port(model)) { // the literal ports may break (measured elsewhere)
+            if (!model.is_chapter_port()) { // the literal ports may break (measured elsewhere)
                 for (const Worst& w : worst[m]) {
                     CHECK(w.non_finite == 0);
                     CHECK(w.negative == 0);
@@ -120,7 +115,7 @@ TEST_SUITE("glsl_vs_reference")
     {
         const std::vector<Angles> grid = dense_angle_grid();
         for (const Model& model : all_models()) {
-            if (model.lut || is_chapter_port(model))
+            if (model.lut || model.is_chapter_port())
                 continue;
             CAPTURE(model.name());
             double worst = 0;

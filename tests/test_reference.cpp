@@ -167,7 +167,7 @@ TEST_SUITE("reference")
                         const double lam = evaluate(parse_model("lambert"), n, l, v, 0.0, 0.6);
                         const float lam_f = evaluate(parse_model("lambert"), glm::vec3(n),
                                                      glm::vec3(l), glm::vec3(v), 0.0f, 0.6f);
-                        if (m.id == ModelId::chapter_full || m.id == ModelId::chapter_simple) {
+                        if (m.is_chapter_port()) {
                             // The literal ports take acos(dot) and tan(beta): close, not exact.
                             CHECK(evaluate(m, n, l, v, 0.0, 0.6) ==
                                   doctest::Approx(lam).epsilon(1e-12));

@@ -20,11 +20,6 @@ namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
 
-bool is_chapter_port(const Model& m)
-{
-    return m.id == ModelId::chapter_full || m.id == ModelId::chapter_simple;
-}
-
 // The stated bound on max |model - reference| in pi Lr/(rho E0), per zone.
 double bound(const Model& m, Zone zone)
 {
@@ -46,7 +41,7 @@ TEST_SUITE("stability")
         const std::vector<Model> models = all_models();
         const StabilityReport r = measure_stability(ShaderLibrary(test::glsl_dir()), models);
         for (size_t m = 0; m < models.size(); ++m) {
-            if (is_chapter_port(models[m]) || models[m].uses_chapter_lut())
+            if (models[m].is_chapter_port())
                 continue; // measured, not bounded: their breakdowns are the report's lesson
             for (size_t g = 0; g < r.regions.size(); ++g) {
                 for (Zone z : {kAway, kGrazing}) {
@@ -86,13 +81,14 @@ TEST_SUITE("stability")
                     {light_direction(a.theta_i), view_direction(a.theta_r, a.phi), 0.0, a.rho});
         std::vector<Model> models;
         for (const Model& m : all_models())
-            if (!is_chapter_port(m) && !m.uses_chapter_lut())
+            if (!m.is_chapter_port())
                 models.push_back(m);
         platform::HeadlessContext context;
         const auto gl = GlEvaluator(ShaderLibrary(test::glsl_dir()), models).evaluate(points);
         const SinTanLut lut = make_onlab_lut(512);
         for (size_t m = 0; m < models.size(); ++m) {
             CAPTURE(models[m].name());
+            REQUIRE(models[0].id == ModelId::lambert); // gl[0] is the Lambert every model must equal
             size_t cpu_diff = 0, gl_diff = 0;
             for (size_t k = 0; k < points.size(); ++k) {
                 const glm::vec3 n(0, 0, 1), l(points[k].l), v(points[k].v);
@@ -175,13 +171,13 @@ TEST_SUITE("stability")
             }
             return std::make_pair(non_finite, negative);
         };
-        const auto onlab_models = count_bad(
-            "lambert,on-full,on-full-l1,on-simple,on-simple-057,on-simple+lut,on-simple-057+lut",
-            "onlab.exr");
+        std::vector<Model> guarded, ports;
+        for (const Model& m : all_models())
+            (m.is_chapter_port() ? ports : guarded).push_back(m);
+        const auto onlab_models = count_bad(join_names(guarded), "onlab.exr");
         CHECK(onlab_models.first == 0);
         CHECK(onlab_models.second == 0);
-        const auto chapter =
-            count_bad("chapter-full,chapter-simple,chapter-simple+lut", "chapter.exr");
+        const auto chapter = count_bad(join_names(ports), "chapter.exr");
         MESSAGE("chapter ports at the extremes: " << chapter.first << " non-finite, "
                                                   << chapter.second << " negative pixels");
     }

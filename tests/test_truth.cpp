@@ -6,13 +6,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
 #include "brdf/models.h"
+#include "support.h"
 #include "truth/vcavity.h"
 
 using namespace onlab;
@@ -24,6 +28,16 @@ using truth::SlopeDensity;
 namespace {
 
 const double pi = M_PI;
+
+// The numbers of one CSV line of onlab's output.
+std::vector<double> csv_values(const std::string& line)
+{
+    std::vector<double> values;
+    std::stringstream in(line);
+    for (std::string field; std::getline(in, field, ',');)
+        values.push_back(std::stod(field));
+    return values;
+}
 double deg(double d) { return d * pi / 180; }
 
 Options options(std::uint64_t samples, std::uint64_t seed = 7)
@@ -347,7 +361,8 @@ TEST_SUITE("truth")
     {
         // Each sampler's draws against the CDF of its density, integrated here by Simpson's rule:
         // a wrong density is still a valid surface and would pass reciprocity and energy.
-        for (const truth::SlopeDensity d : {truth::SlopeDensity::solid_angle, truth::SlopeDensity::angle})
+        for (const truth::SlopeDensity d :
+             {truth::SlopeDensity::solid_angle, truth::SlopeDensity::angle})
             for (double sigma : {0.1, 0.3, 1.0, 1.2, 1.3, 3.0, 1e6}) {
                 const auto density = [&](double t) {
                     const double e = std::exp(-0.5 * (t / sigma) * (t / sigma));
@@ -358,8 +373,10 @@ TEST_SUITE("truth")
                 const double h = (pi / 2) / steps;
                 for (int k = 2; k <= steps; k += 2) {
                     const double a = (k - 2) * h;
-                    cdf[k] = cdf[k - 2] + h / 3 * (density(a) + 4 * density(a + h) + density(a + 2 * h));
-                    cdf[k - 1] = cdf[k - 2] + h / 2 * (density(a) + density(a + h)); // trapezoid, between
+                    cdf[k] =
+                        cdf[k - 2] + h / 3 * (density(a) + 4 * density(a + h) + density(a + 2 * h));
+                    cdf[k - 1] =
+                        cdf[k - 2] + h / 2 * (density(a) + density(a + h)); // trapezoid, between
                 }
                 const double total = cdf[steps];
                 const std::size_t n = 20000;
@@ -372,11 +389,83 @@ TEST_SUITE("truth")
                     const double x = t[i] / h;
                     const int k = std::min(int(x), steps - 1);
                     const double f = (cdf[k] + (x - k) * (cdf[k + 1] - cdf[k])) / total;
-                    worst = std::max({worst, std::abs(f - double(i) / n), std::abs(f - double(i + 1) / n)});
+                    worst = std::max(
+                        {worst, std::abs(f - double(i) / n), std::abs(f - double(i + 1) / n)});
                 }
                 CAPTURE(sigma);
                 CAPTURE(int(d));
                 CHECK(worst < 1.95 / std::sqrt(double(n))); // the 0.1% critical value
             }
+    }
+
+    TEST_CASE("onlab truth: the columns, Lambert at sigma = 0, the same bytes on any thread count")
+    {
+        const std::string input = "theta_i,theta_r,phi,sigma,rho\n"
+                                  "0.5,0.7,2,0,0.9\n"
+                                  "1.0471975511965976,1.0471975511965976,0,0.5,1\n"
+                                  "1.2,0.1,3.14159,1,0.5\n";
+        const test::RunResult one =
+            test::run_onlab({"truth", "--samples", "20000", "--threads", "1"}, input);
+        REQUIRE_MESSAGE(one.exit_code == 0, one.err);
+        const test::RunResult two =
+            test::run_onlab({"truth", "--samples", "20000", "--threads", "2"}, input);
+        REQUIRE(two.exit_code == 0);
+        CHECK(one.out == two.out);
+        const test::RunResult seeded =
+            test::run_onlab({"truth", "--samples", "20000", "--seed", "7"}, input);
+        CHECK(seeded.out != one.out);
+        const std::vector<std::string> lines = test::lines_of(one.out);
+        REQUIRE(lines.size() == 4);
+        CHECK(lines[0] == "theta_i,theta_r,phi,sigma,rho,truth_1bounce,stderr_1bounce,truth_all,"
+                          "stderr_all");
+        // sigma = 0 is a flat Lambertian surface: exactly eval's lambert, with no noise
+        const test::RunResult lam =
+            test::run_onlab({"eval", "--models", "lambert"}, "theta_i,theta_r,phi,sigma,rho\n"
+                                                             "0.5,0.7,2,0,0.9\n");
+        REQUIRE(lam.exit_code == 0);
+        const std::string value =
+            test::lines_of(lam.out)[1].substr(std::string("0.5,0.7,2,0,0.9,").size());
+        CHECK(lines[1] == "0.5,0.7,2,0,0.9," + value + ",0," + value + ",0");
+        // backscatter at sigma = 0.5 is brighter than Lambert (the paper's retro-reflection)
+        CHECK(csv_values(lines[2])[5] > 1 / pi * 0.5);
+        const test::RunResult with2 =
+            test::run_onlab({"truth", "--samples", "2000", "--two-bounce"}, input);
+        CHECK(test::lines_of(with2.out)[0].find(",truth_2bounce,stderr_2bounce") !=
+              std::string::npos);
+    }
+
+    TEST_CASE("the stored V-cavity table is reproduced by the simulation, within its errors")
+    {
+        // docs/data/truth.csv (scripts/energy) against a fresh, smaller run of a few of its rows:
+        // the stored data is what the code computes, not a file that drifted from it.
+        const std::vector<std::string> stored =
+            test::lines_of(test::read_file(test::source_dir() / "docs/data/truth.csv"));
+        REQUIRE(stored.size() > 300);
+        CHECK(stored[0].rfind(
+                  "theta_i,theta_r,phi,sigma,rho,truth_1bounce,stderr_1bounce,truth_all,stderr_all",
+                  0) == 0);
+        std::string input = "theta_i,theta_r,phi,sigma,rho\n";
+        std::vector<std::vector<double>> expected;
+        for (size_t k = 1; k < stored.size(); k += 97) {
+            expected.push_back(csv_values(stored[k]));
+            char row[160];
+            std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g,%.17g\n", expected.back()[0],
+                          expected.back()[1], expected.back()[2], expected.back()[3],
+                          expected.back()[4]);
+            input += row;
+        }
+        const test::RunResult fresh =
+            test::run_onlab({"truth", "--samples", "100000", "--seed", "99"}, input);
+        REQUIRE_MESSAGE(fresh.exit_code == 0, fresh.err);
+        const std::vector<std::string> lines = test::lines_of(fresh.out);
+        REQUIRE(lines.size() == expected.size() + 1);
+        for (size_t i = 0; i < expected.size(); ++i) {
+            const std::vector<double> cols = csv_values(lines[i + 1]);
+            CAPTURE(lines[i + 1]);
+            for (int v : {5, 7}) { // truth_1bounce, truth_all with their standard errors
+                const double se = std::hypot(cols[v + 1], expected[i][v + 1]);
+                CHECK(std::abs(cols[v] - expected[i][v]) <= 5 * se + 1e-12);
+            }
+        }
     }
 }

@@ -53,7 +53,8 @@ double hemisphere_integral(const Radiance& radiance, double theta_i, const Gauss
             const double p0 = phi_edges[b], p1 = phi_edges[b + 1];
             for (size_t i = 0; i < rule.x.size(); ++i) {
                 const double theta_r = 0.5 * (t0 + t1) + 0.5 * (t1 - t0) * rule.x[i];
-                const double wt = 0.5 * (t1 - t0) * rule.w[i] * std::cos(theta_r) * std::sin(theta_r);
+                const double wt =
+                    0.5 * (t1 - t0) * rule.w[i] * std::cos(theta_r) * std::sin(theta_r);
                 for (size_t j = 0; j < rule.x.size(); ++j) {
                     const double phi = 0.5 * (p0 + p1) + 0.5 * (p1 - p0) * rule.x[j];
                     const double wp = 0.5 * (p1 - p0) * rule.w[j];
@@ -72,13 +73,8 @@ Albedo directional_albedo(const Radiance& radiance, double theta_i, int n)
     if (!(theta_i >= 0 && theta_i < M_PI / 2))
         throw std::invalid_argument("directional_albedo: theta_i " + std::to_string(theta_i) +
                                     " outside [0, pi/2)");
-    static thread_local int cached_n = 0;
-    static thread_local GaussLegendre coarse, fine;
-    if (cached_n != n) {
-        coarse = gauss_legendre(n);
-        fine = gauss_legendre(2 * n);
-        cached_n = n;
-    }
+    // Building the rules costs about 25 us, a small share of the call's 11 500 evaluations.
+    const GaussLegendre coarse = gauss_legendre(n), fine = gauss_legendre(2 * n);
     const double cos_i = std::cos(theta_i);
     const double e_fine = hemisphere_integral(radiance, theta_i, fine) / cos_i;
     const double e_coarse = hemisphere_integral(radiance, theta_i, coarse) / cos_i;

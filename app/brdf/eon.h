@@ -22,15 +22,20 @@ template <typename T> T fon_cos_s_over_t(const Geometry<T>& g)
 
 // Fujii 2013, "A tiny improvement of Oren-Nayar reflectance model" (FON), as normalised by
 // Portsmouth, Kutz and Hill 2025: f_r = rho/pi * A (1 + r s/t), A = 1 / (1 + (1/2 - 2/(3 pi)) r).
-// No trigonometry; never negative for r <= 1, since s >= -1 where t = 1.
+// No trigonometry; never negative for r <= 1, since s >= -1 where t = 1. Of a lit point
+// (g.cos_i > 0); at r = 0 this is rho/pi * 1 * cos_i, bit for bit Lambert.
+template <typename T> T fon_single(const Geometry<T>& g, const Roughness<T>& r, T rho)
+{
+    return rho / kPi<T> * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));
+}
+
 template <typename T>
 T fujii(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho)
 {
     const Geometry<T> g = on_geometry(n, l, v);
     if (!(g.cos_i > T(0)))
         return T(0);
-    // At r = 0 this is rho/pi * 1 * cos_i: bit for bit Lambert.
-    return rho / kPi<T> * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));
+    return fon_single(g, r, rho);
 }
 
 // FON's directional albedo is E(mu) = 1 - A r D(mu), with the deficit D(mu) = c1 - G(mu)/pi
@@ -57,10 +62,16 @@ template <typename T> T fon_albedo_deficit_approx(T mu)
     return kFonC1<T> - g_over_pi;
 }
 
+// The deficit of eon (exact) or eon-approx, never below 0: the fit overshoots c1 by 4.6e-4 at
+// mu = 0, which would make E exceed 1 there (and the exact form can round below 0 at mu = 0).
+template <typename T> T fon_albedo_deficit(T mu, bool exact)
+{
+    return std::max(exact ? fon_albedo_deficit_exact(mu) : fon_albedo_deficit_approx(mu), T(0));
+}
+
 template <typename T> T fon_albedo(T mu, const Roughness<T>& r, bool exact)
 {
-    const T d = exact ? fon_albedo_deficit_exact(mu) : fon_albedo_deficit_approx(mu);
-    return T(1) - r.fon_a * r.fon_r * d;
+    return T(1) - r.fon_a * r.fon_r * fon_albedo_deficit(mu, exact);
 }
 
 // Portsmouth, Kutz and Hill 2025, "EON: A practical energy-preserving rough diffuse BRDF",
@@ -78,13 +89,12 @@ T eon(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& 
     if (!(g.cos_i > T(0)))
         return T(0);
     const T ar = r.fon_a * r.fon_r;
-    const T d_i = std::max(exact ? fon_albedo_deficit_exact(g.cos_i) : fon_albedo_deficit_approx(g.cos_i), T(0));
-    const T d_o = std::max(exact ? fon_albedo_deficit_exact(g.cos_r) : fon_albedo_deficit_approx(g.cos_r), T(0));
+    const T d_i = fon_albedo_deficit(g.cos_i, exact);
+    const T d_o = fon_albedo_deficit(g.cos_r, exact);
     const T one_minus_avg = ar * (kFonC1<T> - kFonC2<T>);
     const T rho_ms = rho * rho * (T(1) - one_minus_avg) / (T(1) - rho * one_minus_avg);
-    const T ss = rho / kPi<T> * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));
-    const T ms = rho_ms / kPi<T> * ar * d_o * d_i / (kFonC1<T> - kFonC2<T>) * g.cos_i;
-    return ss + ms;
+    const T ms = rho_ms / kPi<T> * ar * d_o * d_i / (kFonC1<T> - kFonC2<T>)*g.cos_i;
+    return fon_single(g, r, rho) + ms;
 }
 
 } // namespace onlab::brdf

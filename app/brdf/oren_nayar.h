@@ -240,11 +240,8 @@ T chapter_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, 
     return cDiffuse * std::max(T(0), glm::dot(n, l)) * final_;
 }
 
-} // namespace onlab::brdf
-
-namespace onlab::brdf {
-
-// psOrenNayarSimple with UseLookUpTexture = true: the chapter's table, sampled at
+// psOrenNayarSimple with UseLookUpTexture = true (chapter_simple and this are the GLSL's
+// chapter_simple_switch with use_lut false and true): the chapter's table, sampled at
 // ((VdotN + 1)/2, (LdotN + 1)/2) through `texSinTanLookup` (see on_simple_lut).
 template <typename T, typename Sampler>
 T chapter_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T fRoughness, T rho,

@@ -257,17 +257,13 @@ int run_eval(const EvalArgs& a, const std::string& platform_name)
     for (const Model& m : models)
         out += "," + m.name();
     out += '\n';
-    char buf[32];
     for (size_t k = 0; k < rows.size(); ++k) {
         out += rows[k].text;
-        for (size_t m = 0; m < models.size(); ++m) {
-            std::snprintf(buf, sizeof buf, ",%.9g", values[m][k]);
-            out += buf;
-        }
+        for (size_t m = 0; m < models.size(); ++m)
+            out += "," + csv_number(values[m][k]);
         out += '\n';
     }
-    std::fwrite(out.data(), 1, out.size(), stdout);
-    return std::fflush(stdout) == 0 ? 0 : 1;
+    return write_stdout(out);
 }
 
 // Max and RMS of |model - reference| in pi Lr/(rho E0), over a region of the grid.

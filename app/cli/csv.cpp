@@ -2,6 +2,7 @@
 #include "cli/csv.h"
 
 #include <array>
+#include <cstdio>
 
 #include "cli/errors.h"
 #include "cli/options.h"
@@ -54,6 +55,19 @@ std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source)
         throw UsageError(source + ": empty; expected the header '" + std::string(kEvalHeader) +
                          "'");
     return rows;
+}
+
+std::string csv_number(double x)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", x);
+    return buf;
+}
+
+int write_stdout(const std::string& text)
+{
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return std::fflush(stdout) == 0 ? 0 : 1;
 }
 
 } // namespace onlab

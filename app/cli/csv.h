@@ -17,4 +17,12 @@ struct EvalRow {
 // Throws UsageError naming the line, the column and the value of the first bad row.
 std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source_name);
 
+// A number in the CSV onlab writes (eval, albedo, truth): 9 significant digits, which round-trip
+// a float and are far below any model's error in double.
+std::string csv_number(double x);
+
+// Writes a whole, already formatted output to stdout; the exit code: 0, or 1 if it could not be
+// written (a closed pipe, a full disk).
+int write_stdout(const std::string& text);
+
 } // namespace onlab

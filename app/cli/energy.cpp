@@ -8,9 +8,9 @@
 
 #include "brdf/albedo.h"
 #include "brdf/models.h"
+#include "cli/csv.h"
 #include "cli/errors.h"
 #include "cli/files.h"
-#include "cli/csv.h"
 #include "cli/options.h"
 #include "truth/vcavity.h"
 
@@ -26,13 +26,6 @@ std::string default_albedo_models()
 }
 
 namespace {
-
-std::string format_g(double x)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", x);
-    return buf;
-}
 
 // 0, 5, ..., 85 and 89 degrees: grazing light without the limit itself.
 std::vector<double> default_angles()
@@ -69,12 +62,12 @@ int run_albedo(const AlbedoArgs& a)
         for (size_t s = 0; s < sigmas.size(); ++s)
             for (double theta : angles) {
                 const Albedo e = directional_albedo(models[m], theta, sigmas[s], rho);
-                csv += models[m].name() + "," + format_g(sigmas[s]) + "," + format_g(rho) + "," +
-                       format_g(theta) + "," + format_g(e.value) + "\n";
+                csv += models[m].name() + "," + csv_number(sigmas[s]) + "," + csv_number(rho) +
+                       "," + csv_number(theta) + "," + csv_number(e.value) + "\n";
                 if (!(e.error <= worst_error)) { // a NaN error is the worst
                     worst_error = e.error;
-                    worst_at = models[m].name() + " at sigma " + format_g(sigmas[s]) +
-                               ", theta_i " + format_g(theta);
+                    worst_at = models[m].name() + " at sigma " + csv_number(sigmas[s]) +
+                               ", theta_i " + csv_number(theta);
                 }
                 const double white =
                     rho == 1 ? e.value : directional_albedo(models[m], theta, sigmas[s], 1.0).value;
@@ -88,7 +81,7 @@ int run_albedo(const AlbedoArgs& a)
     std::string md = "White furnace (rho = 1): the directional albedo E(theta_i) over theta_i = " +
                      std::to_string(angles.size()) +
                      " angles; 1 is a surface that loses nothing. Quadrature error at most " +
-                     format_g(worst_error) + ".\n\n| model | sigma (rad) | min E | max E | " +
+                     csv_number(worst_error) + ".\n\n| model | sigma (rad) | min E | max E | " +
                      "max abs(1 - E) |\n|---|---|---|---|---|\n";
     for (size_t m = 0; m < models.size(); ++m)
         for (size_t s = 0; s < sigmas.size(); ++s) {
@@ -101,12 +94,11 @@ int run_albedo(const AlbedoArgs& a)
         }
     if (!a.markdown.empty())
         write_text_file(a.markdown, md);
-    std::fputs(csv.c_str(), stdout);
     std::fprintf(stderr,
-                 "albedo: product Gauss-Legendre, 2 x 48^2 points on 4 smooth pieces; the largest "
-                 "difference from 2 x 24^2 points is %.2g (%s)\n%s",
+                 "albedo: product Gauss-Legendre, 48^2 points on each of 4 smooth pieces; the "
+                 "largest difference from 24^2 points is %.2g (%s)\n%s",
                  worst_error, worst_at.c_str(), md.c_str());
-    return 0;
+    return write_stdout(csv);
 }
 
 int run_truth(const TruthArgs& a)
@@ -133,7 +125,7 @@ int run_truth(const TruthArgs& a)
         for (const auto& [name, value] : {std::pair{"theta_i", r.theta_i}, {"theta_r", r.theta_r}})
             if (!(value >= 0 && value <= M_PI / 2))
                 throw UsageError("stdin: row " + std::to_string(k + 1) + ": " + name + " " +
-                                 format_g(value) +
+                                 csv_number(value) +
                                  " is outside [0, pi/2] (light and viewer above the surface)");
         queries.push_back({r.theta_i, r.theta_r, r.phi, r.sigma, r.rho});
     }
@@ -151,17 +143,19 @@ int run_truth(const TruthArgs& a)
     const std::vector<truth::Result> results = truth::simulate(queries, options);
 
     // Formatted in full before anything is written: no partial output on error.
-    std::string out = std::string(kEvalHeader) + ",truth_1bounce,stderr_1bounce,truth_all,stderr_all" +
+    std::string out = std::string(kEvalHeader) +
+                      ",truth_1bounce,stderr_1bounce,truth_all,stderr_all" +
                       (a.two_bounce ? ",truth_2bounce,stderr_2bounce" : "") + "\n";
     for (size_t k = 0; k < rows.size(); ++k) {
         const truth::Result& t = results[k];
-        out += rows[k].text + "," + format_g(t.truth_1bounce) + "," + format_g(t.stderr_1bounce) +
-               "," + format_g(t.truth_all) + "," + format_g(t.stderr_all);
+        out += rows[k].text + "," + csv_number(t.truth_1bounce) + "," +
+               csv_number(t.stderr_1bounce) + "," + csv_number(t.truth_all) + "," +
+               csv_number(t.stderr_all);
         if (a.two_bounce)
-            out += "," + format_g(t.truth_2bounce) + "," + format_g(t.stderr_2bounce);
+            out += "," + csv_number(t.truth_2bounce) + "," + csv_number(t.stderr_2bounce);
         out += "\n";
     }
-    std::fputs(out.c_str(), stdout);
+    const int written = write_stdout(out);
     // A path stopped by the bounce cap leaves its remaining energy out: only at rho = 1, in
     // nearly closed slots, and most with light and view both near the normal (docs/truth.md).
     for (size_t k = 0; k < rows.size(); ++k)
@@ -171,7 +165,7 @@ int run_truth(const TruthArgs& a)
                          "truth_all may be low by more than its standard error\n",
                          k + 1, static_cast<unsigned long long>(results[k].capped),
                          static_cast<unsigned long long>(results[k].samples), options.max_bounces);
-    return 0;
+    return written;
 }
 
 } // namespace onlab

@@ -65,33 +65,43 @@ Size parse_size(const std::string& option, const std::string& text)
     return {static_cast<int>(w), static_cast<int>(h)};
 }
 
+namespace {
+
+// A comma-separated list of finite numbers called `what`; `out_of_range` says why a value is
+// refused (empty when it is fine).
+template <typename Check>
+std::vector<double> parse_number_list(const std::string& option, const std::string& text,
+                                      const char* what, Check out_of_range)
+{
+    std::vector<double> values;
+    for (const std::string& part : split(text, ',')) {
+        double v = 0;
+        if (!parse_finite(part, v))
+            bad(option, text, std::string(what) + " '" + part + "' is not a finite number");
+        const std::string why = out_of_range(v);
+        if (!why.empty())
+            bad(option, text, std::string(what) + " " + part + " " + why);
+        values.push_back(v);
+    }
+    return values;
+}
+
+} // namespace
+
 std::vector<double> parse_sigmas(const std::string& option, const std::string& text)
 {
-    std::vector<double> sigmas;
-    for (const std::string& part : split(text, ',')) {
-        double s = 0;
-        if (!parse_finite(part, s))
-            bad(option, text, "sigma '" + part + "' is not a finite number");
-        if (s < 0)
-            bad(option, text, "sigma " + part + " is negative (sigma is a standard deviation)");
-        sigmas.push_back(s);
-    }
-    return sigmas;
+    return parse_number_list(option, text, "sigma", [](double s) {
+        return s < 0 ? "is negative (sigma is a standard deviation)" : "";
+    });
 }
 
 std::vector<double> parse_incidence_angles(const std::string& option, const std::string& text)
 {
-    std::vector<double> angles;
-    for (const std::string& part : split(text, ',')) {
-        double a = 0;
-        if (!parse_finite(part, a))
-            bad(option, text, "angle '" + part + "' is not a finite number");
-        if (a < 0 || a >= M_PI / 2)
-            bad(option, text,
-                "angle " + part + " must be within [0, pi/2) radians (at pi/2 no light arrives)");
-        angles.push_back(a);
-    }
-    return angles;
+    return parse_number_list(option, text, "angle", [](double a) {
+        return a < 0 || a >= M_PI / 2
+                   ? "must be within [0, pi/2) radians (at pi/2 no light arrives)"
+                   : "";
+    });
 }
 
 void parse_light(const std::string& option, const std::string& text, double& theta_deg,

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "lut/sin_tan_lut.h"
+#include "lut/lut_texture.h"
 
 namespace onlab {
 

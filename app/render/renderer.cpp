@@ -9,7 +9,7 @@
 
 #include "brdf/oren_nayar.h"
 #include "cli/errors.h"
-#include "lut/sin_tan_lut.h"
+#include "lut/lut_texture.h"
 
 namespace onlab {
 

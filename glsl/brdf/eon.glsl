@@ -11,13 +11,18 @@ float fon_cos_s_over_t(Geometry g)
     return g.s > 0.0 ? g.s * (g.cos_i / max(g.cos_i, g.cos_r)) : g.s * g.cos_i;
 }
 
-// Fujii 2013 (FON): f_r = rho/pi * A (1 + r s/t).
+// Fujii 2013 (FON): f_r = rho/pi * A (1 + r s/t), of a lit point.
+vec3 fon_single(Geometry g, Roughness r, vec3 rho)
+{
+    return rho / PI * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));
+}
+
 vec3 fujii(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho)
 {
     Geometry g = on_geometry(n, l, v);
     if (!(g.cos_i > 0.0))
         return vec3(0.0);
-    return rho / PI * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));
+    return fon_single(g, r, rho);
 }
 
 // FON's albedo deficit D(mu) = c1 - G(mu)/pi, E(mu) = 1 - A r D(mu); mu clamped to [0, 1].
@@ -40,6 +45,12 @@ float fon_albedo_deficit_approx(float mu)
     return FON_C1 - g_over_pi;
 }
 
+// Never below 0: the fit overshoots c1 by 4.6e-4 at mu = 0.
+float fon_albedo_deficit(float mu, bool exact)
+{
+    return max(exact ? fon_albedo_deficit_exact(mu) : fon_albedo_deficit_approx(mu), 0.0);
+}
+
 // Portsmouth, Kutz and Hill 2025 (EON): FON plus the multiple-scattering lobe, in deficits.
 vec3 eon(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool exact)
 {
@@ -47,11 +58,10 @@ vec3 eon(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool exact)
     if (!(g.cos_i > 0.0))
         return vec3(0.0);
     float ar = r.fon_a * r.fon_r;
-    float d_i = max(exact ? fon_albedo_deficit_exact(g.cos_i) : fon_albedo_deficit_approx(g.cos_i), 0.0);
-    float d_o = max(exact ? fon_albedo_deficit_exact(g.cos_r) : fon_albedo_deficit_approx(g.cos_r), 0.0);
+    float d_i = fon_albedo_deficit(g.cos_i, exact);
+    float d_o = fon_albedo_deficit(g.cos_r, exact);
     float one_minus_avg = ar * (FON_C1 - FON_C2);
     vec3 rho_ms = rho * rho * (1.0 - one_minus_avg) / (1.0 - rho * one_minus_avg);
-    vec3 ss = rho / PI * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));
     vec3 ms = rho_ms / PI * ar * d_o * d_i / (FON_C1 - FON_C2) * g.cos_i;
-    return ss + ms;
+    return fon_single(g, r, rho) + ms;
 }

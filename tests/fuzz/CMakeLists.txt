@@ -11,8 +11,8 @@ add_library(onlab_fuzz_scene_parser STATIC
   ${PROJECT_SOURCE_DIR}/lut/sin_tan_lut.cpp)
 foreach(lib onlab_fuzz_csv_parser onlab_fuzz_scene_parser)
   target_include_directories(${lib} PUBLIC ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR})
-  # The parsers instrumented for coverage; the headers they include (GLEW's among them, for the
-  # GL types in lut/sin_tan_lut.h) need no library.
+  # The parsers instrumented for coverage; the headers they include need no library (grid.h
+  # still reaches GLEW's header for GL types, but calls nothing in it).
   target_compile_options(${lib} PUBLIC -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_compile_definitions(${lib} PUBLIC GLM_FORCE_XYZW_ONLY
