@@ -54,6 +54,9 @@ TEST_SUITE("bad_input")
             {{"eval"}, header + "0,0,0,0.5,1,2\n"},
             {{"eval"}, header + "0,0,0,0.5,\n"},
             {{"eval"}, header + "0x10,0,0,0.5,1\n"},
+            {{"eval"}, header + "+-0.5,0,0,0.5,1\n"},
+            {{"eval"}, header + "0,0,0,0.5,\x1b[31m1\n"},
+            {{"eval", "--lut-size", "1"}, header},
             {{"eval", "--backend"}, header},
             {{"eval", "--lut-size", "-3"}, header},
             {{"compare", "--reference", "nope"}, ""},
@@ -99,6 +102,14 @@ TEST_SUITE("bad_input")
             CHECK(r.exit_code < 128); // no crash
             CHECK(test::lines_of(r.err).size() == 1);
             CHECK(r.out.empty());
+            // The line names the problem: an option or value given, or where stdin went wrong.
+            const bool reads_stdin = c.args[0] == "eval" || c.args[0] == "truth";
+            bool named = reads_stdin && r.err.find("stdin") != std::string::npos;
+            for (size_t a = c.args.size() > 1 ? 1 : 0; a < c.args.size(); ++a)
+                named = named || (!c.args[a].empty() && r.err.find(c.args[a]) != std::string::npos);
+            CHECK_MESSAGE(named, "the message names none of the arguments");
+            for (const char ch : r.err) // control characters from the input come escaped
+                CHECK((static_cast<unsigned char>(ch) >= 0x20 || ch == '\n'));
         }
         CHECK(fs::is_empty(dir.path())); // nothing left behind, temporaries included
     }

@@ -45,8 +45,12 @@ TEST_SUITE("bench")
             if (m["name"] == "on-full") {
                 CHECK(m["err_vs_own_max"].get<double>() <= 1e-5);
                 CHECK(m["err_vs_on_full_max"].get<double>() <= 1e-5);
-                if (m["dispatch"] == "per-model program")
+                if (m["dispatch"] == "per-model program") {
                     CHECK(m["frame_vs_own"]["max"].get<double>() <= 1e-5);
+                    // ... over the spheres' pixels: 24 discs of radius 0.44 of a 320x180 frame's
+                    // cells cover about 51% of it (an empty inputs target would measure none).
+                    CHECK(m["frame_vs_own"]["count"].get<double>() > 0.4 * 320 * 180);
+                }
             }
             if (!m["instructions"].is_null())
                 CHECK(m["instructions"].get<int>() > 10);

@@ -56,6 +56,14 @@ TEST_SUITE("scene")
         CHECK(b["meshes"].size() == 3);
         CHECK(b["materials"][2]["model"] == "on-simple+lut");
         CHECK(b["materials"][2]["why"] == "lambert-and-lut.json objects[2]");
+        // The scene's table size, and --lut-size over it, even when given as the default value.
+        const std::string sized = (dir / "sized.json").string();
+        std::ofstream(sized) << "{\"lut_size\": 64, \"objects\": [{\"type\": \"sphere\", "
+                                "\"center\": [0.5, 0.5], \"radius\": 0.3, \"material\": "
+                                "{\"model\": \"on-simple\", \"lut\": true}}]}";
+        CHECK(report_of({"--scene", sized}, dir)["textures"][0]["bytes"] == 64 * 64 * 4);
+        CHECK(report_of({"--scene", sized, "--lut-size", "512"}, dir)["textures"][0]["bytes"] ==
+              512 * 512 * 4);
     }
 
     TEST_CASE("the report of every preset lists one program per model and one table per LUT kind")

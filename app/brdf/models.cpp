@@ -98,7 +98,11 @@ std::vector<Model> parse_model_list(std::string_view list)
     size_t start = 0;
     while (true) {
         const size_t comma = list.find(',', start);
-        out.push_back(parse_model(list.substr(start, comma - start)));
+        try {
+            out.push_back(parse_model(list.substr(start, comma - start)));
+        } catch (const UsageError& e) {
+            throw UsageError("'" + std::string(list) + "': " + e.what()); // which list it was
+        }
         if (comma == std::string_view::npos)
             break;
         start = comma + 1;

@@ -40,7 +40,7 @@ constexpr const char* kDefaultOut = "screenshots/render.png";
 
 struct RenderArgs {
     std::string out = kDefaultOut, size = "1280x720", models, sigmas, light, rho, glsl_dir;
-    std::string lut_size = "512", difference, reference = "on-full", difference_scale = "0.1";
+    std::string lut_size, difference, reference = "on-full", difference_scale = "0.1";
     std::string scene, report, max_error, error_table;
     bool labels = false;
 };
@@ -115,10 +115,8 @@ GridScene scene_from(const RenderArgs& a)
         parse_light("--light", a.light, scene.light_theta_deg, scene.light_phi_deg);
     if (!a.rho.empty())
         scene.rho = glm::dvec3(parse_rho("--rho", a.rho));
-    if (a.scene.empty() || a.lut_size != "512") // a scene file may set its own
-        scene.lut_size = parse_positive_int("--lut-size", a.lut_size, 8192);
-    if (scene.lut_size < 2)
-        throw UsageError("--lut-size '" + a.lut_size + "': a table needs at least 2 texels a side");
+    if (!a.lut_size.empty()) // else the scene file's, or the default
+        scene.lut_size = parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize);
     scene.labels = scene.labels || a.labels;
     if (!a.difference.empty()) {
         std::istringstream rows(a.difference);
@@ -225,7 +223,7 @@ int run_eval(const EvalArgs& a, const std::string& platform_name)
     if (a.backend != "cpu" && a.backend != "gl")
         throw UsageError("--backend '" + a.backend + "': expected cpu or gl");
     const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
-    const int lut_size = parse_positive_int("--lut-size", a.lut_size, 8192);
+    const int lut_size = parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize);
     const std::vector<EvalRow> rows = read_eval_csv(std::cin, "stdin");
 
     std::vector<std::vector<double>> values(models.size(), std::vector<double>(rows.size()));
@@ -412,12 +410,10 @@ int run_stability(const StabilityArgs& a, const std::string& platform_name)
 
 int run_lut(const LutArgs& a)
 {
-    const int size = parse_positive_int("--size", a.size, 8192);
+    const int size = parse_whole("--size", a.size, kMinLutSize, kMaxLutSize);
     if (a.chapter && size != 512)
         std::fprintf(stderr, "onlab: note: the chapter's table is 512^2; writing %d^2 as asked\n",
                      size);
-    if (size < 2)
-        throw UsageError("--size '" + a.size + "': a table needs at least 2 texels a side");
     const SinTanLut lut = a.chapter ? make_chapter_lut(size) : make_onlab_lut(size);
     write_float_exr(
         lut.size, lut.size, lut.texels, a.out,
@@ -465,7 +461,7 @@ int run_cli(int argc, char** argv)
             ->default_str("45,135");
         sub->add_option("--rho", r.rho, "albedo in [0, 1]")->default_str("0.8");
         sub->add_option("--lut-size", r.lut_size, "texels a side of onlab's sin*tan table")
-            ->capture_default_str();
+            ->default_str("512, or the scene's");
         sub->add_option("--glsl-dir", r.glsl_dir, "shader directory (default: beside the binary)");
         sub->add_option("--scene", r.scene,
                         "a scene file (JSON; see scenes/): instead of the grid options");
@@ -597,6 +593,17 @@ int run_cli(int argc, char** argv)
     for (CLI::App* sub : {render, eval, compare, stability, bench})
         sub->add_option("--platform", platform_choice,
                         "headless GL: osmesa (default, or $ONLAB_PLATFORM) or egl (surfaceless)");
+    // CLI11 answers an unknown first word with "A subcommand is required": name it instead.
+    if (argc > 1 && argv[1][0] != '-') {
+        std::string known;
+        bool found = false;
+        for (const CLI::App* sub : {render, window, eval, compare, bench, stability, lut, albedo, truth}) {
+            found = found || sub->get_name() == argv[1];
+            known += (known.empty() ? "" : ", ") + sub->get_name();
+        }
+        if (!found)
+            throw UsageError("unknown subcommand '" + printable(argv[1]) + "' (known: " + known + ")");
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& h) {

@@ -24,7 +24,7 @@ std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source)
         if (!have_header) {
             if (line != kEvalHeader)
                 throw UsageError(where + "expected the header '" + kEvalHeader + "', got '" +
-                                 line.substr(0, 80) + "'");
+                                 printable(line.substr(0, 80)) + "'");
             have_header = true;
             continue;
         }
@@ -38,10 +38,10 @@ std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source)
             const bool last = c + 1 == names.size();
             if ((comma == std::string::npos) != last)
                 throw UsageError(where + "expected 5 comma-separated values (" + kEvalHeader +
-                                 "), got '" + line.substr(0, 80) + "'");
+                                 "), got '" + printable(line.substr(0, 80)) + "'");
             const std::string& field = fields[c] = line.substr(start, comma - start);
             if (!parse_finite(field, v[c]))
-                throw UsageError(where + names[c] + " '" + field.substr(0, 40) +
+                throw UsageError(where + names[c] + " '" + printable(field.substr(0, 40)) +
                                  "' is not a finite number");
             start = comma + 1;
         }
@@ -49,7 +49,7 @@ std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source)
             throw UsageError(where + "sigma " + fields[3] + " is negative");
         if (v[4] < 0 || v[4] > 1)
             throw UsageError(where + "rho " + fields[4] + " is outside [0, 1]");
-        rows.push_back({line, v[0], v[1], v[2], v[3], v[4]});
+        rows.push_back({line, number, v[0], v[1], v[2], v[3], v[4]});
     }
     if (!have_header)
         throw UsageError(source + ": empty; expected the header '" + std::string(kEvalHeader) +

@@ -11,6 +11,7 @@ constexpr const char* kEvalHeader = "theta_i,theta_r,phi,sigma,rho";
 
 struct EvalRow {
     std::string text; // the row as given (without line ending), echoed to the output
+    size_t line;      // its line in the input, for messages
     double theta_i, theta_r, phi, sigma, rho;
 };
 

@@ -104,9 +104,8 @@ int run_albedo(const AlbedoArgs& a)
 int run_truth(const TruthArgs& a)
 {
     truth::Options options;
-    options.samples = std::uint64_t(parse_positive_int("--samples", a.samples, 1'000'000'000));
-    if (options.samples < 2)
-        throw UsageError("--samples '" + a.samples + "': at least 2 (a standard error needs two)");
+    // At least 2: a standard error needs two.
+    options.samples = std::uint64_t(parse_whole("--samples", a.samples, 2, 1'000'000'000));
     double seed = 0;
     if (!parse_finite(a.seed, seed) || seed != std::floor(seed) || seed < 0 || seed > 0x1p53)
         throw UsageError("--seed '" + a.seed + "': expected a whole number from 0 to 2^53");
@@ -124,7 +123,7 @@ int run_truth(const TruthArgs& a)
         const EvalRow& r = rows[k];
         for (const auto& [name, value] : {std::pair{"theta_i", r.theta_i}, {"theta_r", r.theta_r}})
             if (!(value >= 0 && value <= M_PI / 2))
-                throw UsageError("stdin: row " + std::to_string(k + 1) + ": " + name + " " +
+                throw UsageError("stdin line " + std::to_string(r.line) + ": " + name + " " +
                                  csv_number(value) +
                                  " is outside [0, pi/2] (light and viewer above the surface)");
         queries.push_back({r.theta_i, r.theta_r, r.phi, r.sigma, r.rho});
@@ -161,9 +160,9 @@ int run_truth(const TruthArgs& a)
     for (size_t k = 0; k < rows.size(); ++k)
         if (results[k].capped > 0)
             std::fprintf(stderr,
-                         "truth: row %zu: %llu of %llu paths reached the bounce cap (%u): "
+                         "truth: stdin line %zu: %llu of %llu paths reached the bounce cap (%u): "
                          "truth_all may be low by more than its standard error\n",
-                         k + 1, static_cast<unsigned long long>(results[k].capped),
+                         rows[k].line, static_cast<unsigned long long>(results[k].capped),
                          static_cast<unsigned long long>(results[k].samples), options.max_bounces);
     return written;
 }

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 
@@ -32,24 +33,48 @@ std::vector<std::string> split(const std::string& text, char sep)
 
 } // namespace
 
+std::string printable(const std::string& text)
+{
+    std::string out;
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u >= 0x20 && u != 0x7f) {
+            out += c;
+        } else if (c == '\n' || c == '\r' || c == '\t') {
+            out += c == '\n' ? "\\n" : c == '\r' ? "\\r" : "\\t";
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", u);
+            out += buf;
+        }
+    }
+    return out;
+}
+
 bool parse_finite(const std::string& text, double& value)
 {
     // Decimal or scientific notation only: std::from_chars takes no hex floats, signs other than
     // a leading minus, or spaces, and says when a value is out of range.
     const char* first = text.data();
     const char* last = first + text.size();
-    if (first != last && *first == '+')
-        ++first;
+    if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
+        ++first; // from_chars takes no '+', and "+-1" is not a number
     const auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
     return first != last && error == std::errc() && end == last && std::isfinite(value);
 }
 
-int parse_positive_int(const std::string& option, const std::string& text, int max)
+int parse_whole(const std::string& option, const std::string& text, int min, int max)
 {
     double v = 0;
-    if (!parse_finite(text, v) || v != std::floor(v) || v < 1 || v > max)
-        bad(option, text, "expected a whole number from 1 to " + std::to_string(max));
+    if (!parse_finite(text, v) || v != std::floor(v) || v < min || v > max)
+        bad(option, text,
+            "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max));
     return static_cast<int>(v);
+}
+
+int parse_positive_int(const std::string& option, const std::string& text, int max)
+{
+    return parse_whole(option, text, 1, max);
 }
 
 Size parse_size(const std::string& option, const std::string& text)

@@ -17,7 +17,15 @@ std::vector<double> parse_incidence_angles(const std::string& option, const std:
 void parse_light(const std::string& option, const std::string& text, double& theta_deg,
                  double& phi_deg); // "45,135"
 double parse_rho(const std::string& option, const std::string& text);
-int parse_positive_int(const std::string& option, const std::string& text, int max);
+int parse_whole(const std::string& option, const std::string& text, int min, int max);
+int parse_positive_int(const std::string& option, const std::string& text, int max); // min 1
+// A lookup table's texels a side: a table needs 2 to interpolate.
+constexpr int kMinLutSize = 2, kMaxLutSize = 8192;
+
+// Text from the user's input made safe for a one-line message: control characters written as
+// JSON writes them ("\n", "\u001b"), so that a newline or an escape in a file never splits or
+// garbles the error line.
+std::string printable(const std::string& text);
 
 // Strict number parsing: the whole text, finite. Returns false otherwise.
 bool parse_finite(const std::string& text, double& value);

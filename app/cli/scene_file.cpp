@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/errors.h"
+#include "cli/options.h"
 #include "cli/files.h"
 
 namespace fs = std::filesystem;
@@ -17,23 +18,6 @@ using json = nlohmann::json;
 namespace onlab {
 
 namespace {
-
-// Keys and model names come from the file, where JSON's escapes can put a newline or any control
-// character in them; the error stays one line with those written as JSON writes them (found by
-// tests/fuzz/fuzz_scene).
-std::string printable(const std::string& text)
-{
-    std::string out;
-    for (const char c : text) {
-        if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) {
-            out += c;
-        } else {
-            const std::string escaped = json(std::string(1, c)).dump(); // "\n", "\u001b"
-            out += escaped.substr(1, escaped.size() - 2);
-        }
-    }
-    return out;
-}
 
 class Reader {
   public:
@@ -69,6 +53,14 @@ class Reader {
             fail(path, range.str(), &v);
         }
         return d;
+    }
+
+    int whole(const json& v, const std::string& path, int lo, int hi) const
+    {
+        const double d = number(v, path, lo, hi);
+        if (d != std::floor(d))
+            fail(path, "expected a whole number", &v);
+        return int(d);
     }
 
     bool boolean(const json& v, const std::string& path) const
@@ -131,11 +123,11 @@ GridScene parse_scene(std::istream& in, const fs::path& file)
     try {
         doc = json::parse(in);
     } catch (const json::parse_error& e) {
-        throw UsageError(file.string() + ": not valid JSON: " + e.what());
+        throw UsageError(file.string() + ": not valid JSON: " + printable(e.what()));
     } catch (const json::out_of_range& e) {
         // A number beyond double's range (1e400) is valid JSON that nlohmann refuses to hold:
         // the user's input all the same (found by tests/fuzz/fuzz_scene).
-        throw UsageError(file.string() + ": a number out of range: " + e.what());
+        throw UsageError(file.string() + ": a number out of range: " + printable(e.what()));
     }
     r.keys(doc, "$", {"description", "camera", "light", "objects", "labels", "lut_size"});
 
@@ -163,7 +155,7 @@ GridScene parse_scene(std::istream& in, const fs::path& file)
     if (doc.contains("labels"))
         scene.labels = r.boolean(doc["labels"], "$.labels");
     if (doc.contains("lut_size"))
-        scene.lut_size = int(r.number(doc["lut_size"], "$.lut_size", 2, 8192));
+        scene.lut_size = r.whole(doc["lut_size"], "$.lut_size", kMinLutSize, kMaxLutSize);
     if (!doc.contains("objects") || !doc["objects"].is_array() || doc["objects"].empty())
         r.fail("$.objects", "expected a non-empty list of objects",
                doc.contains("objects") ? &doc["objects"] : nullptr);

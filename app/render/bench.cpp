@@ -51,7 +51,7 @@ struct Accumulator {
     template <typename Describe> ErrorFigures figures(Describe describe) const
     {
         return {std::max(max, 0.0), count ? std::sqrt(sum_sq / count) : 0.0,
-                count ? describe(worst) : std::string()};
+                count ? describe(worst) : std::string(), count};
     }
 };
 
@@ -372,7 +372,8 @@ std::string bench_markdown(const BenchReport& r)
     std::ostringstream s;
     s << "Renderer: " << r.renderer << "; " << r.cpus
       << " CPUs; LP_NUM_THREADS=" << (r.lp_num_threads.empty() ? "(default)" : r.lp_num_threads)
-      << "; " << r.width << "x" << r.height << ", 24 spheres of one model, 4x MSAA RGBA32F; "
+      << "; " << r.width << "x" << r.height << ", 24 spheres of one model, " << r.samples
+      << "x MSAA RGBA32F; "
       << r.frames << " timed frames per model, interleaved; " << r.dispatch << ".\n\n"
       << "Errors in pi Lr/(rho E0): against the double `on-full` and against the model's own "
          "double reference (isolates float and table error), over the dense angle grid (371 800 "
@@ -408,7 +409,7 @@ std::string bench_json(const BenchReport& r)
 {
     using json = nlohmann::ordered_json;
     const auto figures = [](const ErrorFigures& e) {
-        return json{{"max", e.max}, {"rms", e.rms}, {"worst", e.worst}};
+        return json{{"max", e.max}, {"rms", e.rms}, {"worst", e.worst}, {"count", e.count}};
     };
     json models = json::array();
     for (const BenchRow& row : r.rows) {

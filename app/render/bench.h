@@ -24,6 +24,7 @@ struct BenchOptions {
 struct ErrorFigures {
     double max = 0, rms = 0;
     std::string worst; // the inputs of the worst case
+    size_t count = 0;  // the points (or pixels) measured
 };
 
 struct BenchRow {

@@ -31,18 +31,21 @@ glm::dvec2 label_bands(int width, int height)
     return {std::clamp(0.14 * width, 60.0, 200.0), std::clamp(0.06 * height, 18.0, 48.0)};
 }
 
-std::vector<SphereDraw> scene_draws(const GridScene& scene, int width, int height)
+std::vector<SphereDraw> scene_draws(const GridScene& scene, int width, int height, bool with_why)
 {
     std::vector<SphereDraw> draws;
     if (scene.grid && !scene.rows.empty() && !scene.sigmas.empty()) {
         for (const SpherePlacement& s : layout_grid(scene, width, height)) {
             Model model = scene.rows[s.row];
-            std::string why = scene.row_source + " row " + std::to_string(s.row) +
-                              ", sigma column " + std::to_string(s.column);
+            std::string why;
             const auto cell = scene.cell_models.find({s.row, s.column});
             if (cell != scene.cell_models.end()) {
                 model = cell->second.first;
-                why = cell->second.second;
+                if (with_why)
+                    why = cell->second.second;
+            } else if (with_why) {
+                why = scene.row_source + " row " + std::to_string(s.row) + ", sigma column " +
+                      std::to_string(s.column);
             }
             draws.push_back({s.center_px, s.radius_px, model, scene.sigmas[s.column], scene.rho,
                              scene.shows_difference(s.row), why});
@@ -55,7 +58,7 @@ std::vector<SphereDraw> scene_draws(const GridScene& scene, int width, int heigh
                          f.sigma,
                          f.rho,
                          false,
-                         f.why});
+                         with_why ? f.why : std::string()});
     return draws;
 }
 

@@ -57,11 +57,13 @@ struct SphereDraw {
     double sigma;
     glm::dvec3 rho;
     bool difference;
-    std::string why;
+    std::string why; // empty unless asked for
 };
 
-// The grid's cells, then the free spheres.
-std::vector<SphereDraw> scene_draws(const GridScene& scene, int width, int height);
+// The grid's cells, then the free spheres; `why` filled only `with_why` (reports: it is text built
+// per sphere, which the per-frame path does not need).
+std::vector<SphereDraw> scene_draws(const GridScene& scene, int width, int height,
+                                    bool with_why = false);
 
 // Towards the light, in the camera frame (x right, y up, z towards the viewer).
 glm::dvec3 grid_light_direction(const GridScene& scene);

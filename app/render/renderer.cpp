@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "brdf/oren_nayar.h"
 #include "cli/errors.h"
@@ -151,9 +152,33 @@ void Renderer::allocate()
     gl::check_error("creating the framebuffers");
 }
 
-gl::Program Renderer::build_program(int key) const
+Renderer::SphereProgram Renderer::build_program(int key) const
 {
-    return gl::Program(library_, "sphere.vert", "sphere.frag", defines_for(key));
+    SphereProgram s{gl::Program(library_, "sphere.vert", "sphere.frag", defines_for(key))};
+    const auto at = [&](const char* name) { return s.program.uniform(name); };
+    s.viewport_px = at("u_viewport_px");
+    s.light_dir = at("u_light_dir");
+    s.view_dir = at("u_view_dir");
+    s.difference_scale = at("u_difference_scale");
+    s.irradiance = at("u_irradiance");
+    s.model = at("u_model");
+    s.use_lut = at("u_use_lut");
+    s.sigma = at("u_sigma");
+    s.r09 = at("u_roughness.r09");
+    s.r13 = at("u_roughness.r13");
+    s.r33 = at("u_roughness.r33");
+    s.r57 = at("u_roughness.r57");
+    s.fon_r = at("u_roughness.fon_r");
+    s.fon_a = at("u_roughness.fon_a");
+    s.rho = at("u_rho");
+    s.center_px = at("u_center_px");
+    s.radius_px = at("u_radius_px");
+    // The samplers' texture units never change: set once.
+    glUseProgram(s.program.get());
+    glUniform1i(at("u_sin_tan_lut"), 0);
+    glUniform1i(at("u_chapter_lut"), 1);
+    glUseProgram(0);
+    return s;
 }
 
 int Renderer::program_key(const Model& model, const Model* reference) const
@@ -164,7 +189,7 @@ int Renderer::program_key(const Model& model, const Model* reference) const
     return key;
 }
 
-const gl::Program& Renderer::program_for(int key)
+const Renderer::SphereProgram& Renderer::program_for(int key)
 {
     auto it = programs_.find(key);
     if (it == programs_.end())
@@ -174,7 +199,7 @@ const gl::Program& Renderer::program_for(int key)
 
 void Renderer::reload_programs()
 {
-    std::map<int, gl::Program> fresh;
+    std::map<int, SphereProgram> fresh;
     for (const auto& entry : programs_)
         fresh.emplace(entry.first, build_program(entry.first)); // throws: keep the old ones
     if (present_program_)
@@ -185,6 +210,10 @@ void Renderer::reload_programs()
 
 void Renderer::present()
 {
+    // The image is shown from the resolve texture, which only a multisampled renderer has (the
+    // window always asks for 4 samples).
+    if (!resolve_texture_)
+        throw std::logic_error("Renderer::present needs samples > 1");
     if (!present_program_) {
         present_program_ =
             std::make_unique<gl::Program>(library_, "fullscreen.vert", "present.frag");
@@ -222,7 +251,7 @@ std::vector<std::string> Renderer::defines_for(int key) const
 
 void Renderer::draw(const GridScene& scene, RenderInfo* info)
 {
-    const std::vector<SphereDraw> draws = scene_draws(scene, width_, height_);
+    const std::vector<SphereDraw> draws = scene_draws(scene, width_, height_, info != nullptr);
     const auto any = [&](auto pred) { return std::any_of(draws.begin(), draws.end(), pred); };
     const bool need_onlab_lut = any([](const SphereDraw& d) { return d.model.uses_onlab_lut(); });
     const bool need_chapter_lut =
@@ -233,6 +262,7 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
             upload_lut_texture(*options_.onlab_lut, options_.lut_format, options_.lut_filter);
         onlab_lut_description_ = options_.onlab_lut->description;
         onlab_lut_size_ = options_.onlab_lut->size;
+        onlab_lut_format_ = options_.lut_format;
     } else if (need_onlab_lut && !options_.onlab_lut && onlab_lut_size_ != scene.lut_size) {
         const SinTanLut lut = make_onlab_lut(scene.lut_size);
         onlab_lut_ = upload_lut_texture(lut);
@@ -243,6 +273,7 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
         const SinTanLut lut = make_chapter_lut();
         chapter_lut_ = upload_lut_texture(lut);
         chapter_lut_description_ = lut.description;
+        chapter_lut_size_ = lut.size;
     }
 
     glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.get());
@@ -268,36 +299,33 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     GLuint current = 0;
     for (const SphereDraw& d : draws) {
         const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
-        const gl::Program& program = program_for(key);
+        const SphereProgram& p = program_for(key);
         if (std::find(keys_used.begin(), keys_used.end(), key) == keys_used.end())
             keys_used.push_back(key);
-        if (program.get() != current) { // per-frame uniforms, once per program switch
-            current = program.get();
+        if (p.program.get() != current) { // per-frame uniforms, once per program switch
+            current = p.program.get();
             glUseProgram(current);
-            glUniform2f(program.uniform("u_viewport_px"), float(width_), float(height_));
-            glUniform3f(program.uniform("u_light_dir"), float(light.x), float(light.y),
-                        float(light.z));
-            glUniform3f(program.uniform("u_view_dir"), 0.0f, 0.0f, 1.0f);
-            glUniform1f(program.uniform("u_difference_scale"), float(scene.difference_scale));
-            glUniform1f(program.uniform("u_irradiance"), float(M_PI));
-            glUniform1i(program.uniform("u_sin_tan_lut"), 0);
-            glUniform1i(program.uniform("u_chapter_lut"), 1);
+            glUniform2f(p.viewport_px, float(width_), float(height_));
+            glUniform3f(p.light_dir, float(light.x), float(light.y), float(light.z));
+            glUniform3f(p.view_dir, 0.0f, 0.0f, 1.0f);
+            glUniform1f(p.difference_scale, float(scene.difference_scale));
+            glUniform1f(p.irradiance, float(M_PI));
         }
         if (options_.dispatch == Dispatch::uniform_switch)
-            glUniform1i(program.uniform("u_model"), static_cast<int>(d.model.id));
-        glUniform1i(program.uniform("u_use_lut"), d.model.lut ? 1 : 0);
-        glUniform1f(program.uniform("u_sigma"), float(d.sigma));
+            glUniform1i(p.model, static_cast<int>(d.model.id));
+        glUniform1i(p.use_lut, d.model.lut ? 1 : 0);
+        glUniform1f(p.sigma, float(d.sigma));
         // The sigma-dependent constants, once per material here rather than per fragment.
         const brdf::Roughness<double> r = brdf::on_roughness(d.sigma);
-        glUniform1f(program.uniform("u_roughness.r09"), float(r.r09));
-        glUniform1f(program.uniform("u_roughness.r13"), float(r.r13));
-        glUniform1f(program.uniform("u_roughness.r33"), float(r.r33));
-        glUniform1f(program.uniform("u_roughness.r57"), float(r.r57));
-        glUniform1f(program.uniform("u_roughness.fon_r"), float(r.fon_r));
-        glUniform1f(program.uniform("u_roughness.fon_a"), float(r.fon_a));
-        glUniform3f(program.uniform("u_rho"), float(d.rho.x), float(d.rho.y), float(d.rho.z));
-        glUniform2f(program.uniform("u_center_px"), float(d.center_px.x), float(d.center_px.y));
-        glUniform1f(program.uniform("u_radius_px"), float(d.radius_px));
+        glUniform1f(p.r09, float(r.r09));
+        glUniform1f(p.r13, float(r.r13));
+        glUniform1f(p.r33, float(r.r33));
+        glUniform1f(p.r57, float(r.r57));
+        glUniform1f(p.fon_r, float(r.fon_r));
+        glUniform1f(p.fon_a, float(r.fon_a));
+        glUniform3f(p.rho, float(d.rho.x), float(d.rho.y), float(d.rho.z));
+        glUniform2f(p.center_px, float(d.center_px.x), float(d.center_px.y));
+        glUniform1f(p.radius_px, float(d.radius_px));
         // Tessellation per sphere, from its size on screen.
         const int segments = sphere_segments_for_radius(d.radius_px);
         auto& mesh = meshes_[segments];
@@ -324,14 +352,20 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
             draws.empty() ? 0 : sphere_segments_for_radius(draws.front().radius_px);
         info->luts.clear();
         info->textures.clear();
+        const auto texture = [](const std::string& description, int size, GLenum format) {
+            const bool half = format == GL_R16F;
+            return RenderInfo::Texture{description, size, half ? "R16F" : "R32F",
+                                       size_t(size) * size * (half ? 2 : 4)};
+        };
         if (need_onlab_lut) {
             info->luts.push_back(onlab_lut_description_);
-            info->textures.push_back({onlab_lut_description_, onlab_lut_size_,
-                                      size_t(onlab_lut_size_) * onlab_lut_size_ * 4});
+            info->textures.push_back(
+                texture(onlab_lut_description_, onlab_lut_size_, onlab_lut_format_));
         }
         if (need_chapter_lut) {
             info->luts.push_back(chapter_lut_description_);
-            info->textures.push_back({chapter_lut_description_, 512, size_t(512) * 512 * 4});
+            info->textures.push_back(
+                texture(chapter_lut_description_, chapter_lut_size_, GL_R32F));
         }
         info->programs.clear();
         for (int key : keys_used) {

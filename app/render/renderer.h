@@ -28,6 +28,7 @@ struct RenderInfo {
     struct Texture {
         std::string description;
         int size;
+        const char* format; // "R32F" or "R16F"
         size_t bytes;
     };
     std::vector<Texture> textures;
@@ -96,8 +97,14 @@ class Renderer {
     int height() const { return height_; }
 
   private:
-    const gl::Program& program_for(int key); // compiled on first use
-    gl::Program build_program(int key) const;
+    // A sphere program with its uniforms' locations, looked up once at link time (not per draw).
+    struct SphereProgram {
+        gl::Program program;
+        GLint viewport_px, light_dir, view_dir, difference_scale, irradiance, model, use_lut,
+            sigma, r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px;
+    };
+    const SphereProgram& program_for(int key); // compiled on first use
+    SphereProgram build_program(int key) const;
     int program_key(const Model& model, const Model* reference) const;
     std::vector<std::string> defines_for(int key) const;
     void allocate();
@@ -105,15 +112,16 @@ class Renderer {
     ShaderLibrary library_;
     int width_, height_;
     RenderOptions options_;
-    // By key: model id (or -1, the uniform-switch program), plus 100 * (reference id + 1) for the
+    // By key: model id (or 99, the uniform-switch program), plus 100 * (reference id + 1) for the
     // difference view's programs.
-    std::map<int, gl::Program> programs_;
+    std::map<int, SphereProgram> programs_;
     gl::Object draw_fbo_, draw_color_, inputs_color_, resolve_fbo_, resolve_texture_;
     std::unique_ptr<gl::Program> present_program_;
     gl::Object present_vao_;
     std::map<int, std::unique_ptr<SphereMesh>> meshes_; // by segment count
     gl::Object onlab_lut_, chapter_lut_;
-    int onlab_lut_size_ = 0;
+    int onlab_lut_size_ = 0, chapter_lut_size_ = 0;
+    GLenum onlab_lut_format_ = GL_R32F;
     std::string onlab_lut_description_, chapter_lut_description_;
 };
 

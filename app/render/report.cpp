@@ -15,7 +15,7 @@ std::string render_report_json(const RenderInfo& info)
     for (const auto& t : info.textures)
         textures.push_back({{"description", t.description},
                             {"size", {t.size, t.size}},
-                            {"format", "R32F"},
+                            {"format", t.format},
                             {"bytes", t.bytes}});
     for (const auto& m : info.meshes)
         meshes.push_back(

@@ -5,6 +5,7 @@ add_library(onlab_fuzz_csv_parser STATIC
   ${PROJECT_SOURCE_DIR}/app/cli/options.cpp)
 add_library(onlab_fuzz_scene_parser STATIC
   ${PROJECT_SOURCE_DIR}/app/cli/scene_file.cpp
+  ${PROJECT_SOURCE_DIR}/app/cli/options.cpp
   ${PROJECT_SOURCE_DIR}/app/cli/files.cpp
   ${PROJECT_SOURCE_DIR}/app/render/grid.cpp
   ${PROJECT_SOURCE_DIR}/app/brdf/models.cpp

@@ -9,14 +9,11 @@
 
 #include "cli/csv.h"
 #include "cli/errors.h"
+#include "oracle.h"
 
 namespace {
 
-[[noreturn]] void bug(const std::string& what)
-{
-    std::fprintf(stderr, "fuzz_csv: %s\n", what.c_str());
-    std::abort();
-}
+[[noreturn]] void bug(const std::string& what) { onlab::fuzz::bug("fuzz_csv", what); }
 
 } // namespace
 
@@ -29,8 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         rows = onlab::read_eval_csv(in, "<fuzz>");
     } catch (const onlab::UsageError& e) {
         // Documented: one line, naming where the input went wrong.
-        if (std::string(e.what()).find('\n') != std::string::npos)
-            bug("the error message spans lines");
+        onlab::fuzz::check_message("fuzz_csv", e.what());
         return 0;
     }
     for (const onlab::EvalRow& r : rows) {

@@ -8,15 +8,12 @@
 #include <string>
 
 #include "cli/errors.h"
+#include "oracle.h"
 #include "cli/scene_file.h"
 
 namespace {
 
-[[noreturn]] void bug(const std::string& what)
-{
-    std::fprintf(stderr, "fuzz_scene: %s\n", what.c_str());
-    std::abort();
-}
+[[noreturn]] void bug(const std::string& what) { onlab::fuzz::bug("fuzz_scene", what); }
 
 void check_range(double v, double lo, double hi, const char* what)
 {
@@ -40,8 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         s = onlab::parse_scene(in, "fuzz.json");
     } catch (const onlab::UsageError& e) {
         // Documented: bad JSON, an unknown key, a wrong type, a value out of range; one line.
-        if (std::string(e.what()).find('\n') != std::string::npos)
-            bug("the error message spans lines");
+        onlab::fuzz::check_message("fuzz_scene", e.what());
         return 0;
     }
     // The ranges scenes/README.md documents, and what the renderer relies on.
