@@ -43,7 +43,9 @@ void main()
 #ifdef ONLAB_REFERENCE_MODEL
     vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, u_light_dir, u_view_dir, u_sigma,
                         u_roughness, u_rho);
-    float e = abs(f.g - r.g) * PI / max(u_rho.g, 1e-3); // the green channel: luminance's largest share
+    // The green channel (luminance's largest share), in the units of app/brdf/extremes.h's
+    // error_units: pi Lr/(rho E0), or pi Lr/E0 below rho = 1e-3.
+    float e = abs(f.g - r.g) * PI / (u_rho.g >= 1e-3 ? u_rho.g : 1.0);
     o_color = vec4(heat(e / u_difference_scale), 1.0);
 #else
     o_color = vec4(f * u_irradiance, 1.0);

@@ -11,6 +11,8 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include <nlohmann/json.hpp>
+
 #include "support.h"
 
 using namespace onlab;
@@ -114,6 +116,13 @@ TEST_SUITE("window")
         REQUIRE(img.read());
         CHECK(img.spec().width == 400);
         CHECK(img.spec().height == 300);
+        // ... and the renderer drew at the new size: the grid laid out for 400x300, as render does
+        const test::RunResult rr =
+            test::run_onlab({"render", "--size", "400x300", "--out", (dir / "h.png").string()});
+        REQUIRE_MESSAGE(rr.exit_code == 0, rr.err);
+        const test::Comparison c = test::compare_images(dir / "r.png", dir / "h.png", dir / "d.png");
+        MESSAGE(c.message);
+        CHECK(c.ok);
     }
 
     TEST_CASE("window --scene and --report: the moon preset needs one program and no texture")
@@ -124,9 +133,10 @@ TEST_SUITE("window")
                              (test::source_dir() / "scenes/moon.json").string(), "--report",
                              (dir / "r.json").string()});
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-        const std::string report = test::read_file(dir / "r.json");
-        CHECK(report.find("\"ONLAB_MODEL 1\"") != std::string::npos);
-        CHECK(report.find("\"textures\": []") != std::string::npos);
+        const nlohmann::json report = nlohmann::json::parse(test::read_file(dir / "r.json"));
+        REQUIRE(report["programs"].size() == 1); // the moon scene is on-full only
+        CHECK(report["programs"][0]["defines"] == nlohmann::json::array({"ONLAB_MODEL 1"}));
+        CHECK(report["textures"].empty());
     }
 
     TEST_CASE("no display, or a context below 3.3, gets one line and exit code 2")

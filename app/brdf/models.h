@@ -33,6 +33,12 @@ struct Model {
 
     std::string name() const;
     bool operator==(const Model& o) const { return id == o.id && lut == o.lut; }
+    // The simplified models, whose sin*tan factor can come from a table (the +lut variants).
+    bool has_lut_mode() const
+    {
+        return id == ModelId::on_simple || id == ModelId::on_simple_057 ||
+               id == ModelId::chapter_simple;
+    }
     // The chapter's shaders ported literally (chapter-full, chapter-simple and its +lut): their
     // mistakes kept, so they are exempt from the bounds the other models keep.
     bool is_chapter_port() const { return id == ModelId::chapter_full || id == ModelId::chapter_simple; }

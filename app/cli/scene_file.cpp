@@ -94,8 +94,7 @@ class Reader {
             fail(path, e.what());
         }
         if (lut && boolean(*lut, lut_path)) {
-            if (m.id != ModelId::on_simple && m.id != ModelId::on_simple_057 &&
-                m.id != ModelId::chapter_simple)
+            if (!m.has_lut_mode())
                 fail(lut_path, m.name() + " has no lookup-table mode", lut);
             m.lut = true;
         }

@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 
+#include "brdf/extremes.h"
 #include "brdf/models.h"
 #include "cli/errors.h"
 #include "cli/files.h"
@@ -92,9 +93,7 @@ std::vector<double> even_sigmas(double lo, double hi, int n)
 // The model a row shows once the LUT switch is applied.
 Model with_lut(Model m, bool lut)
 {
-    const bool can = m.id == ModelId::on_simple || m.id == ModelId::on_simple_057 ||
-                     m.id == ModelId::chapter_simple;
-    m.lut = can && lut;
+    m.lut = m.has_lut_mode() && lut;
     return m;
 }
 
@@ -121,7 +120,7 @@ DifferenceStats difference_stats(const GridScene& scene, int row)
                 const double a = evaluate(scene.rows[row], normal, light, view, sigma, rho);
                 const double b =
                     evaluate(scene.difference_reference, normal, light, view, sigma, rho);
-                const double e = std::abs(a - b) * M_PI / std::max(rho, 1e-3);
+                const double e = error_units(a, b, rho);
                 max = std::max(max, e);
                 sum += e * e;
                 ++n;
