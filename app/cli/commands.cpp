@@ -118,18 +118,9 @@ GridScene scene_from(const RenderArgs& a)
     if (!a.lut_size.empty()) // else the scene file's, or the default
         scene.lut_size = parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize);
     scene.labels = scene.labels || a.labels;
-    if (!a.difference.empty()) {
-        std::istringstream rows(a.difference);
-        for (std::string item; std::getline(rows, item, ',');) {
-            double row = -1;
-            if (!parse_finite(item, row) || row < 0 || row != std::floor(row) ||
-                row >= double(scene.rows.size()))
-                throw UsageError("--difference '" + a.difference + "': row '" + item +
-                                 "' is not a row number from 0 to " +
-                                 std::to_string(scene.rows.size() - 1));
-            scene.difference_rows.push_back(static_cast<int>(row));
-        }
-    }
+    if (!a.difference.empty())
+        scene.difference_rows =
+            parse_indices("--difference", a.difference, int(scene.rows.size()), "row");
     scene.difference_reference = parse_model(a.reference);
     double scale = 0;
     if (!parse_finite(a.difference_scale, scale) || scale <= 0)

@@ -120,6 +120,21 @@ std::vector<double> parse_sigmas(const std::string& option, const std::string& t
     });
 }
 
+std::vector<int> parse_indices(const std::string& option, const std::string& text, int count,
+                               const char* what)
+{
+    if (count == 0)
+        bad(option, text, std::string("there is no ") + what + " to choose");
+    const std::string range = "is not a " + std::string(what) + " number from 0 to " +
+                              std::to_string(count - 1);
+    std::vector<int> indices;
+    for (double v : parse_number_list(option, text, what, [&](double i) {
+             return i < 0 || i >= count || i != std::floor(i) ? range : std::string();
+         }))
+        indices.push_back(static_cast<int>(v));
+    return indices;
+}
+
 std::vector<double> parse_incidence_angles(const std::string& option, const std::string& text)
 {
     return parse_number_list(option, text, "angle", [](double a) {

@@ -12,6 +12,9 @@ struct Size {
 
 Size parse_size(const std::string& option, const std::string& text); // "1280x720"
 std::vector<double> parse_sigmas(const std::string& option, const std::string& text);
+// Indices into a list of `count` things called `what` ("row"): "0,2".
+std::vector<int> parse_indices(const std::string& option, const std::string& text, int count,
+                               const char* what);
 // theta_i in radians within [0, pi/2): "0,0.5,1.2".
 std::vector<double> parse_incidence_angles(const std::string& option, const std::string& text);
 void parse_light(const std::string& option, const std::string& text, double& theta_deg,

@@ -8,13 +8,13 @@
 
 namespace onlab::platform {
 
-HeadlessPlatform parse_platform(const std::string& name)
+HeadlessPlatform parse_platform(const std::string& name, const char* source)
 {
     if (name == "osmesa")
         return HeadlessPlatform::osmesa;
     if (name == "egl")
         return HeadlessPlatform::egl;
-    throw UsageError("--platform '" + name + "': expected osmesa or egl");
+    throw UsageError(std::string(source) + " '" + name + "': expected osmesa or egl");
 }
 
 const char* platform_name(HeadlessPlatform p)
@@ -25,7 +25,7 @@ const char* platform_name(HeadlessPlatform p)
 HeadlessPlatform default_platform()
 {
     const char* env = std::getenv("ONLAB_PLATFORM");
-    return env && *env ? parse_platform(env) : HeadlessPlatform::osmesa;
+    return env && *env ? parse_platform(env, "ONLAB_PLATFORM") : HeadlessPlatform::osmesa;
 }
 
 HeadlessContext::HeadlessContext(HeadlessPlatform platform) : platform_(platform)
