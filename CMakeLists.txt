@@ -55,69 +55,35 @@ if(ONLAB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Everything but main(): the tests link the same code the executable runs.
-add_library(onlab_core STATIC
-  app/brdf/albedo.cpp
-  app/brdf/extremes.cpp
-  app/brdf/models.cpp
-  app/brdf/sampling.cpp
-  app/cli/commands.cpp
-  app/cli/csv.cpp
-  app/cli/energy.cpp
-  app/cli/files.cpp
-  app/cli/options.cpp
-  app/cli/scene_file.cpp
-  app/platform/egl_context.cpp
-  app/platform/glew_routing.cpp
-  app/platform/headless.cpp
-  app/platform/keep_loaded.cpp
-  app/platform/glfw_window.cpp
-  app/platform/osmesa_context.cpp
-  app/render/bench.cpp
-  app/render/error_budget.cpp
-  app/render/eval_gl.cpp
-  app/render/gl11.cpp
-  app/render/gl_check.cpp
-  app/render/grid.cpp
-  app/render/image_io.cpp
-  app/render/labels.cpp
-  app/render/lut_study.cpp
-  app/render/renderer.cpp
-  app/render/report.cpp
-  app/render/shader_source.cpp
-  app/render/sphere_mesh.cpp
-  app/render/stability.cpp
-  app/truth/vcavity.cpp
-  app/ui/demo.cpp
-  lut/lut_texture.cpp
-  lut/sin_tan_lut.cpp
-)
-target_include_directories(onlab_core PUBLIC app ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(onlab_core PUBLIC GLM_FORCE_XYZW_ONLY
-  ONLAB_VERSION="${PROJECT_VERSION}"
-  ONLAB_SOURCE_GLSL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/glsl"
-  ONLAB_SOURCE_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
-  ONLAB_SOURCE_ERROR_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/docs/data/error-budget.json")
-# Every GL call goes through a pointer loaded from the current platform (GLEW's, and
-# render/gl11.h for the GL 1.1 ones), so the order of these libraries does not matter.
-target_link_libraries(onlab_core PUBLIC PkgConfig::OSMESA GLEW::GLEW glm::glm
-  PkgConfig::OIIO CLI11::CLI11 nlohmann_json::nlohmann_json
-  PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+# GLM's types are shared across every layer's interface: one configuration for all of them.
+add_compile_definitions(GLM_FORCE_XYZW_ONLY)
 
-if(ONLAB_SANITIZE)
-  set_source_files_properties(app/platform/keep_loaded.cpp PROPERTIES
-                              COMPILE_DEFINITIONS ONLAB_SANITIZE)
-endif()
+# onlab_layer(TARGET FOLDER): TARGET's headers are included as "FOLDER/x.h", through an include
+# root of their own (a link to the folder), so that only code linking TARGET finds them: a file
+# that includes a header of a layer its library does not link fails to compile.
+function(onlab_layer target folder)
+  set(root ${PROJECT_BINARY_DIR}/include/${target})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/${folder} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
 
-if(EGL_FOUND)
-  target_link_libraries(onlab_core PUBLIC PkgConfig::EGL)
-  target_compile_definitions(onlab_core PUBLIC ONLAB_HAVE_EGL)
-else()
-  message(STATUS "EGL not found: onlab is built without --platform egl")
-endif()
+# One library per folder, bottom to top; each one's link line is what it may use (README, "How
+# it is built").
+add_subdirectory(app/base)
+add_subdirectory(app/brdf)
+add_subdirectory(lut)
+add_subdirectory(app/gl)
+add_subdirectory(app/platform)
+add_subdirectory(app/scene)
+add_subdirectory(app/render)
+add_subdirectory(app/truth)
+add_subdirectory(app/studies)
+add_subdirectory(app/ui)
+add_subdirectory(app/cli)
 
 add_executable(onlab app/main.cpp)
-target_link_libraries(onlab PRIVATE onlab_core)
+target_link_libraries(onlab PRIVATE onlab_cli)
 # The glsl and scenes directories and the error table travel beside the binary: the defaults it
 # finds. Copied on every build (cheap), so that an edited shader or scene is never stale there.
 add_custom_target(onlab_runtime_files ALL

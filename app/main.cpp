@@ -3,7 +3,7 @@
 #include <exception>
 
 #include "cli/commands.h"
-#include "cli/errors.h"
+#include "base/errors.h"
 
 int main(int argc, char** argv)
 {

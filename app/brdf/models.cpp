@@ -5,8 +5,7 @@
 
 #include "brdf/eon.h"
 #include "brdf/oren_nayar.h"
-#include "cli/errors.h"
-#include "lut/sin_tan_lut.h"
+#include "base/errors.h"
 
 namespace onlab {
 
@@ -29,10 +28,6 @@ const char* base_name(ModelId id)
     }
     return "?";
 }
-
-// Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
-// A NaN stays a NaN (std::max would pass it or not by argument order), as in the GLSL.
-template <typename T> T clamp_nonnegative(T f) { return f < T(0) ? T(0) : f; }
 
 template <typename T>
 T evaluate_t(Model m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf::Vec3<T>& v,
@@ -125,16 +120,8 @@ double evaluate(Model m, const glm::dvec3& n, const glm::dvec3& l, const glm::dv
 }
 
 float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
-               float rho, const LutTables& luts)
+               float rho)
 {
-    if (m.uses_onlab_lut() && luts.onlab) {
-        return clamp_nonnegative(brdf::on_simple_lut(n, l, v, brdf::on_roughness(sigma), rho,
-                                                     m.id == ModelId::on_simple_057,
-                                                     LutSampler(*luts.onlab)));
-    }
-    if (m.uses_chapter_lut() && luts.chapter)
-        return clamp_nonnegative(
-            brdf::chapter_simple_lut(n, l, v, sigma, rho, LutSampler(*luts.chapter)));
     return evaluate_t<float>(m, n, l, v, sigma, rho);
 }
 

@@ -59,17 +59,13 @@ std::string join_names(const std::vector<Model>& models);
 double evaluate(Model m, const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v,
                 double sigma, double rho);
 
-struct SinTanLut;
-// The lookup tables for the C++ float path of the +lut models.
-struct LutTables {
-    const SinTanLut* onlab = nullptr;
-    const SinTanLut* chapter = nullptr;
-};
-
-// The C++ float path, mirroring the GLSL: a +lut model samples its table from `luts` (bilinear,
-// clamped to the edge, as the GPU does) or, if that table is not given, is its reference function.
+// The C++ float path, mirroring the GLSL. A +lut model is its reference function here; its table
+// is sampled by the overload in lut/lut_models.h.
 float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
-               float rho, const LutTables& luts = {});
+               float rho);
+// Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
+// A NaN stays a NaN (std::max would pass it or not by argument order), as in the GLSL.
+template <typename T> T clamp_nonnegative(T f) { return f < T(0) ? T(0) : f; }
 
 // Directions of eval's input convention: n = +z, l in the xz-plane, v at azimuth phi from it.
 glm::dvec3 light_direction(double theta_i);

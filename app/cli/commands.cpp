@@ -10,24 +10,24 @@
 #include <CLI/CLI.hpp>
 
 #include "brdf/models.h"
-#include "brdf/sampling.h"
+#include "brdf/angle_grid.h"
 #include "cli/csv.h"
 #include "cli/energy.h"
-#include "cli/errors.h"
-#include "cli/files.h"
-#include "cli/options.h"
-#include "cli/scene_file.h"
+#include "base/errors.h"
+#include "base/files.h"
+#include "base/parse.h"
+#include "scene/scene_file.h"
 #include "lut/sin_tan_lut.h"
 #include "platform/headless.h"
-#include "render/bench.h"
-#include "render/error_budget.h"
+#include "studies/bench.h"
+#include "studies/error_budget.h"
 #include "render/eval_gl.h"
 #include "render/image_io.h"
 #include "render/labels.h"
-#include "render/lut_study.h"
+#include "studies/lut_study.h"
 #include "render/renderer.h"
 #include "render/report.h"
-#include "render/stability.h"
+#include "studies/stability.h"
 #include "ui/demo.h"
 
 namespace fs = std::filesystem;
@@ -55,15 +55,11 @@ struct EvalArgs {
     std::string backend = "cpu", models, glsl_dir, lut_size = "512";
 };
 
-// --platform osmesa|egl: the headless GL platform of this run. It is set as ONLAB_PLATFORM, the
-// variable every headless context reads (platform::default_platform), so that it reaches the
-// contexts that the measurements create themselves.
-void use_platform(const std::string& name)
+// --platform osmesa|egl: the headless GL platform of this run; ONLAB_PLATFORM's, or OSMesa, when
+// not given. Every context of the run is made on it and handed to what draws or measures.
+platform::HeadlessPlatform headless_platform(const std::string& name)
 {
-    if (name.empty())
-        return;
-    platform::parse_platform(name); // refuses anything else, naming it
-    setenv("ONLAB_PLATFORM", name.c_str(), 1);
+    return name.empty() ? platform::default_platform() : platform::parse_platform(name);
 }
 
 struct CompareArgs {
@@ -141,7 +137,7 @@ GridScene scene_from(const RenderArgs& a)
 
 int run_render(const RenderArgs& a, const std::string& platform_name)
 {
-    use_platform(platform_name);
+    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
     const Size size = parse_size("--size", a.size);
     const GridScene scene = scene_from(a);
     const fs::path out(a.out);
@@ -152,7 +148,7 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
         check_output_path(a.report);
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
 
-    platform::HeadlessContext context;
+    platform::HeadlessContext context(platform_kind);
     Renderer renderer(library, size.width, size.height);
     RenderInfo info;
     Image image = renderer.render(scene, &info);
@@ -210,7 +206,7 @@ int run_window_command(const WindowCliArgs& a)
 
 int run_eval(const EvalArgs& a, const std::string& platform_name)
 {
-    use_platform(platform_name);
+    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
     if (a.backend != "cpu" && a.backend != "gl")
         throw UsageError("--backend '" + a.backend + "': expected cpu or gl");
     const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
@@ -227,7 +223,7 @@ int run_eval(const EvalArgs& a, const std::string& platform_name)
                                         rows[k].rho);
     } else {
         const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
-        platform::HeadlessContext context;
+        platform::HeadlessContext context(platform_kind);
         std::vector<EvalPoint> points;
         for (const EvalRow& r : rows)
             points.push_back(
@@ -279,7 +275,7 @@ struct ErrorStats {
 
 int run_compare(const CompareArgs& a, const std::string& platform_name)
 {
-    use_platform(platform_name);
+    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
     if (a.backend != "cpu" && a.backend != "gl")
         throw UsageError("--backend '" + a.backend + "': expected cpu or gl");
     const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
@@ -298,7 +294,7 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
                                         grid[k].sigma, grid[k].rho);
     } else {
         const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
-        platform::HeadlessContext context;
+        platform::HeadlessContext context(platform_kind);
         const auto gl_values = GlEvaluator(library, models).evaluate(points);
         for (size_t m = 0; m < models.size(); ++m)
             values[m].assign(gl_values[m].begin(), gl_values[m].end());
@@ -332,7 +328,7 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
 
 int run_bench_command(const BenchArgs& a, const std::string& platform_name)
 {
-    use_platform(platform_name);
+    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
     BenchOptions o;
     const Size size = parse_size("--size", a.size);
     o.width = size.width;
@@ -354,13 +350,17 @@ int run_bench_command(const BenchArgs& a, const std::string& platform_name)
         throw UsageError("--scaling and --lut-study: one study a run");
     if (!a.error_table.empty()) {
         check_output_path(a.error_table);
-        write_text_file(a.error_table, error_table_json(measure_error_table(library, o.frames)));
+        const platform::HeadlessContext context(platform_kind);
+        write_text_file(a.error_table,
+                        error_table_json(measure_error_table(context, library, o.frames)));
         std::fprintf(stderr, "onlab: wrote %s\n", a.error_table.c_str());
         return 0;
     }
     if (a.scaling || a.lut_study) {
-        const auto [markdown, json] = a.scaling ? run_scaling(library, o.frames, o.samples)
-                                                : run_lut_study(library, o.frames);
+        const platform::HeadlessContext context(platform_kind);
+        const auto [markdown, json] = a.scaling
+                                          ? run_scaling(context, library, o.frames, o.samples)
+                                          : run_lut_study(context, library, o.frames);
         if (!a.json.empty())
             write_text_file(a.json, json);
         if (!a.markdown.empty())
@@ -368,7 +368,8 @@ int run_bench_command(const BenchArgs& a, const std::string& platform_name)
         std::fwrite(markdown.data(), 1, markdown.size(), stdout);
         return 0;
     }
-    const BenchReport report = run_bench(library, o);
+    const platform::HeadlessContext context(platform_kind);
+    const BenchReport report = run_bench(context, library, o);
     const std::string markdown = bench_markdown(report);
     if (!a.json.empty())
         write_text_file(a.json, bench_json(report));
@@ -380,13 +381,14 @@ int run_bench_command(const BenchArgs& a, const std::string& platform_name)
 
 int run_stability(const StabilityArgs& a, const std::string& platform_name)
 {
-    use_platform(platform_name);
+    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
     const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
     for (const std::string& path : {a.json, a.markdown})
         if (!path.empty())
             check_output_path(path);
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
-    const StabilityReport report = measure_stability(library, models);
+    const platform::HeadlessContext context(platform_kind);
+    const StabilityReport report = measure_stability(context, library, models);
     const std::string markdown = stability_markdown(report);
     if (!a.json.empty())
         write_text_file(a.json, stability_json(report));

@@ -4,8 +4,8 @@
 #include <array>
 #include <cstdio>
 
-#include "cli/errors.h"
-#include "cli/options.h"
+#include "base/errors.h"
+#include "base/parse.h"
 
 namespace onlab {
 

@@ -9,9 +9,9 @@
 #include "brdf/albedo.h"
 #include "brdf/models.h"
 #include "cli/csv.h"
-#include "cli/errors.h"
-#include "cli/files.h"
-#include "cli/options.h"
+#include "base/errors.h"
+#include "base/files.h"
+#include "base/parse.h"
 #include "truth/vcavity.h"
 
 namespace onlab {

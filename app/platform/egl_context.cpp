@@ -3,7 +3,7 @@
 // driver); GLEW routed to eglGetProcAddress as it is to OSMesa's.
 #include "platform/headless.h"
 
-#include "cli/errors.h"
+#include "base/errors.h"
 
 #ifdef ONLAB_HAVE_EGL
 
@@ -12,9 +12,9 @@
 
 #include <string>
 
-#include "platform/glew_routing.h"
+#include "gl/glew_routing.h"
 #include "platform/keep_loaded.h"
-#include "render/gl.h"
+#include "gl/gl.h"
 
 namespace onlab::platform {
 
@@ -84,7 +84,7 @@ class EglBackend : public HeadlessContext::Backend {
             if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
                 throw EnvironmentError("eglMakeCurrent without a surface failed (" + egl_error() +
                                        ")");
-            init_glew(reinterpret_cast<ProcLoader>(&eglGetProcAddress));
+            gl::init_glew(reinterpret_cast<gl::ProcLoader>(&eglGetProcAddress));
             if (!GLEW_VERSION_3_3)
                 throw EnvironmentError("EGL gave OpenGL " + gl::version_string() +
                                        "; onlab needs 3.3 core");

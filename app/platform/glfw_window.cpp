@@ -6,11 +6,11 @@
 
 #include <string>
 
-#include "cli/errors.h"
-#include "platform/glew_routing.h"
+#include "base/errors.h"
+#include "gl/glew_routing.h"
 #include "platform/keep_loaded.h"
 #include "platform/window.h"
-#include "render/gl.h"
+#include "gl/gl.h"
 
 static_assert(onlab::platform::kKeyEscape == GLFW_KEY_ESCAPE &&
                   onlab::platform::kKeyF1 == GLFW_KEY_F1 &&
@@ -58,7 +58,7 @@ Window::Window(int width, int height, const std::string& title) : impl_(std::mak
     keep_loaded_libraries(); // the driver glfwTerminate unloads, in sanitizer builds only
     try {
         // No loader: GLX's own glXGetProcAddressARB answers GLEW here (see glew_routing.cpp).
-        init_glew(nullptr);
+        gl::init_glew(nullptr);
         if (!GLEW_VERSION_3_3)
             throw EnvironmentError("the window's context is OpenGL " + gl::version_string() +
                                    "; onlab needs 3.3 core");

@@ -3,8 +3,8 @@
 
 #include <cstdlib>
 
-#include "cli/errors.h"
-#include "render/gl.h"
+#include "base/errors.h"
+#include "gl/gl.h"
 
 namespace onlab::platform {
 

@@ -8,10 +8,10 @@
 
 #include <vector>
 
-#include "cli/errors.h"
-#include "platform/glew_routing.h"
+#include "base/errors.h"
+#include "gl/glew_routing.h"
 #include "platform/headless.h"
-#include "render/gl.h"
+#include "gl/gl.h"
 
 namespace onlab::platform {
 
@@ -40,7 +40,7 @@ class OsmesaBackend : public HeadlessContext::Backend {
             throw EnvironmentError("OSMesaMakeCurrent failed");
         }
         try {
-            init_glew(reinterpret_cast<ProcLoader>(&OSMesaGetProcAddress));
+            gl::init_glew(reinterpret_cast<gl::ProcLoader>(&OSMesaGetProcAddress));
             if (!GLEW_VERSION_3_3)
                 throw EnvironmentError("OSMesa gave OpenGL " + gl::version_string() +
                                        "; onlab needs 3.3 core");

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "lut/lut_texture.h"
+#include "gl/lut_texture.h"
 
 namespace onlab {
 

@@ -7,8 +7,8 @@
 #include <glm/vec3.hpp>
 
 #include "brdf/models.h"
-#include "render/gl.h"
-#include "render/shader_source.h"
+#include "gl/gl.h"
+#include "gl/shader_source.h"
 
 namespace onlab {
 

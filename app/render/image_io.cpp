@@ -4,8 +4,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include "cli/errors.h"
-#include "cli/files.h"
+#include "base/errors.h"
+#include "base/files.h"
 
 namespace fs = std::filesystem;
 namespace OIIO = OIIO_NAMESPACE;

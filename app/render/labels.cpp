@@ -6,7 +6,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include "cli/errors.h"
+#include "base/errors.h"
 
 namespace OIIO = OIIO_NAMESPACE;
 

@@ -2,7 +2,7 @@
 // text rendering and Debian's DejaVu Sans. The window draws the same labels with Dear ImGui.
 #pragma once
 
-#include "render/grid.h"
+#include "scene/scene.h"
 #include "render/renderer.h"
 
 namespace onlab {

@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "brdf/oren_nayar.h"
-#include "cli/errors.h"
-#include "lut/lut_texture.h"
+#include "base/errors.h"
+#include "gl/lut_texture.h"
 
 namespace onlab {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "render/gl.h"
-#include "render/grid.h"
-#include "render/shader_source.h"
+#include "gl/gl.h"
+#include "scene/scene.h"
+#include "gl/shader_source.h"
 #include "render/sphere_mesh.h"
 
 namespace onlab {

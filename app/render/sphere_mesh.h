@@ -6,7 +6,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "render/gl.h"
+#include "gl/gl.h"
 
 namespace onlab {
 

@@ -1,7 +1,7 @@
 // The windowed demo: controls, labels, difference view, BRDF plot, hot reload, screenshots.
 #include "ui/demo.h"
 
-#include "render/gl.h"
+#include "gl/gl.h"
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
@@ -13,11 +13,11 @@
 #include <map>
 #include <memory>
 
-#include "brdf/extremes.h"
+#include "brdf/probes.h"
 #include "brdf/models.h"
-#include "cli/errors.h"
-#include "cli/files.h"
-#include "cli/scene_file.h"
+#include "base/errors.h"
+#include "base/files.h"
+#include "scene/scene_file.h"
 #include "platform/window.h"
 #include "render/image_io.h"
 #include "render/renderer.h"

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "render/grid.h"
+#include "scene/scene.h"
 
 namespace onlab {
 

@@ -2,18 +2,16 @@
 # parser's sources, no GL. scripts/fuzz runs them for a bounded time on a copy of corpus/.
 add_library(onlab_fuzz_csv_parser STATIC
   ${PROJECT_SOURCE_DIR}/app/cli/csv.cpp
-  ${PROJECT_SOURCE_DIR}/app/cli/options.cpp)
+  ${PROJECT_SOURCE_DIR}/app/base/parse.cpp)
 add_library(onlab_fuzz_scene_parser STATIC
-  ${PROJECT_SOURCE_DIR}/app/cli/scene_file.cpp
-  ${PROJECT_SOURCE_DIR}/app/cli/options.cpp
-  ${PROJECT_SOURCE_DIR}/app/cli/files.cpp
-  ${PROJECT_SOURCE_DIR}/app/render/grid.cpp
-  ${PROJECT_SOURCE_DIR}/app/brdf/models.cpp
-  ${PROJECT_SOURCE_DIR}/lut/sin_tan_lut.cpp)
+  ${PROJECT_SOURCE_DIR}/app/scene/scene_file.cpp
+  ${PROJECT_SOURCE_DIR}/app/base/parse.cpp
+  ${PROJECT_SOURCE_DIR}/app/base/files.cpp
+  ${PROJECT_SOURCE_DIR}/app/scene/scene.cpp
+  ${PROJECT_SOURCE_DIR}/app/brdf/models.cpp)
 foreach(lib onlab_fuzz_csv_parser onlab_fuzz_scene_parser)
   target_include_directories(${lib} PUBLIC ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR})
-  # The parsers instrumented for coverage; the headers they include need no library (grid.h
-  # still reaches GLEW's header for GL types, but calls nothing in it).
+  # The parsers instrumented for coverage; the headers they include need no library.
   target_compile_options(${lib} PUBLIC -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_compile_definitions(${lib} PUBLIC GLM_FORCE_XYZW_ONLY

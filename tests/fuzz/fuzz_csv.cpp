@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cli/csv.h"
-#include "cli/errors.h"
+#include "base/errors.h"
 #include "oracle.h"
 
 namespace {

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <string>
 
-#include "cli/errors.h"
+#include "base/errors.h"
 #include "oracle.h"
-#include "cli/scene_file.h"
+#include "scene/scene_file.h"
 
 namespace {
 

@@ -1,0 +1,165 @@
+// Command-line value parsing.
+#include "base/parse.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+#include "base/errors.h"
+
+namespace onlab {
+
+namespace {
+
+std::vector<std::string> split(const std::string& text, char sep)
+{
+    std::vector<std::string> parts;
+    size_t start = 0;
+    while (true) {
+        const size_t at = text.find(sep, start);
+        parts.push_back(text.substr(start, at - start));
+        if (at == std::string::npos)
+            return parts;
+        start = at + 1;
+    }
+}
+
+[[noreturn]] void bad(const std::string& option, const std::string& text, const std::string& why)
+{
+    throw UsageError(option + " '" + text + "': " + why);
+}
+
+} // namespace
+
+std::string printable(const std::string& text)
+{
+    std::string out;
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u >= 0x20 && u != 0x7f) {
+            out += c;
+        } else if (c == '\n' || c == '\r' || c == '\t') {
+            out += c == '\n' ? "\\n" : c == '\r' ? "\\r" : "\\t";
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", u);
+            out += buf;
+        }
+    }
+    return out;
+}
+
+bool parse_finite(const std::string& text, double& value)
+{
+    // Decimal or scientific notation only: std::from_chars takes no hex floats, signs other than
+    // a leading minus, or spaces, and says when a value is out of range.
+    const char* first = text.data();
+    const char* last = first + text.size();
+    if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
+        ++first; // from_chars takes no '+', and "+-1" is not a number
+    const auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
+    return first != last && error == std::errc() && end == last && std::isfinite(value);
+}
+
+int parse_whole(const std::string& option, const std::string& text, int min, int max)
+{
+    double v = 0;
+    if (!parse_finite(text, v) || v != std::floor(v) || v < min || v > max)
+        bad(option, text,
+            "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max));
+    return static_cast<int>(v);
+}
+
+int parse_positive_int(const std::string& option, const std::string& text, int max)
+{
+    return parse_whole(option, text, 1, max);
+}
+
+Size parse_size(const std::string& option, const std::string& text)
+{
+    const std::vector<std::string> parts = split(text, 'x');
+    if (parts.size() != 2)
+        bad(option, text, "expected WIDTHxHEIGHT, for example 1280x720");
+    double w = 0, h = 0;
+    const double limit = 1 << 20;
+    if (!parse_finite(parts[0], w) || !parse_finite(parts[1], h) || w != std::floor(w) ||
+        h != std::floor(h) || w < 1 || h < 1 || w > limit || h > limit)
+        bad(option, text, "width and height must be whole numbers from 1 up");
+    return {static_cast<int>(w), static_cast<int>(h)};
+}
+
+namespace {
+
+// A comma-separated list of finite numbers called `what`; `out_of_range` says why a value is
+// refused (empty when it is fine).
+template <typename Check>
+std::vector<double> parse_number_list(const std::string& option, const std::string& text,
+                                      const char* what, Check out_of_range)
+{
+    std::vector<double> values;
+    for (const std::string& part : split(text, ',')) {
+        double v = 0;
+        if (!parse_finite(part, v))
+            bad(option, text, std::string(what) + " '" + part + "' is not a finite number");
+        const std::string why = out_of_range(v);
+        if (!why.empty())
+            bad(option, text, std::string(what) + " " + part + " " + why);
+        values.push_back(v);
+    }
+    return values;
+}
+
+} // namespace
+
+std::vector<double> parse_sigmas(const std::string& option, const std::string& text)
+{
+    return parse_number_list(option, text, "sigma", [](double s) {
+        return s < 0 ? "is negative (sigma is a standard deviation)" : "";
+    });
+}
+
+std::vector<int> parse_indices(const std::string& option, const std::string& text, int count,
+                               const char* what)
+{
+    if (count == 0)
+        bad(option, text, std::string("there is no ") + what + " to choose");
+    const std::string range = "is not a " + std::string(what) + " number from 0 to " +
+                              std::to_string(count - 1);
+    std::vector<int> indices;
+    for (double v : parse_number_list(option, text, what, [&](double i) {
+             return i < 0 || i >= count || i != std::floor(i) ? range : std::string();
+         }))
+        indices.push_back(static_cast<int>(v));
+    return indices;
+}
+
+std::vector<double> parse_incidence_angles(const std::string& option, const std::string& text)
+{
+    return parse_number_list(option, text, "angle", [](double a) {
+        return a < 0 || a >= M_PI / 2
+                   ? "must be within [0, pi/2) radians (at pi/2 no light arrives)"
+                   : "";
+    });
+}
+
+void parse_light(const std::string& option, const std::string& text, double& theta_deg,
+                 double& phi_deg)
+{
+    const std::vector<std::string> parts = split(text, ',');
+    if (parts.size() != 2 || !parse_finite(parts[0], theta_deg) || !parse_finite(parts[1], phi_deg))
+        bad(option, text, "expected THETA_DEG,PHI_DEG, for example 45,135");
+    if (theta_deg < 0 || theta_deg > 180)
+        bad(option, text, "theta " + parts[0] + " must be within [0, 180] degrees");
+}
+
+double parse_rho(const std::string& option, const std::string& text)
+{
+    double rho = 0;
+    if (!parse_finite(text, rho) || rho < 0 || rho > 1)
+        bad(option, text, "the albedo must be a number within [0, 1]");
+    return rho;
+}
+
+} // namespace onlab

@@ -1,0 +1,192 @@
+// #include expansion and message mapping, after Filament's filamat Includes.cpp.
+#include "gl/shader_source.h"
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <unistd.h>
+
+#include "base/errors.h"
+#include "base/files.h"
+
+namespace fs = std::filesystem;
+
+namespace onlab {
+
+namespace {
+
+constexpr int kMaxIncludeDepth = 16;
+
+// Each file's lines are numbered from id * kLineStride in #line directives, and the id is also
+// given as the source-string number. Mesa 22 keeps the source number in syntax errors but drops
+// it (reports 0) in semantic ones, while the line survives both; so the line alone identifies the
+// file. Files are limited to kLineStride - 1 lines.
+constexpr size_t kLineStride = 100000;
+
+std::string line_directive(size_t line, size_t id)
+{
+    return "#line " + std::to_string(id * kLineStride + line) + " " + std::to_string(id) + "\n";
+}
+
+std::string display_path(const std::string& relative) { return "glsl/" + relative; }
+
+std::vector<std::string> read_lines(const fs::path& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        return {};
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(line);
+    return lines;
+}
+
+// `#include "x"` at the start of a line that is not inside a block comment; returns x or "".
+std::string include_target(const std::string& line, bool& in_block_comment)
+{
+    const bool starts_in_comment = in_block_comment;
+    for (size_t i = 0; i + 1 < line.size(); ++i) {
+        if (!in_block_comment && line[i] == '/' && line[i + 1] == '/')
+            break;
+        if (!in_block_comment && line[i] == '/' && line[i + 1] == '*') {
+            in_block_comment = true;
+            ++i;
+        } else if (in_block_comment && line[i] == '*' && line[i + 1] == '/') {
+            in_block_comment = false;
+            ++i;
+        }
+    }
+    if (starts_in_comment)
+        return "";
+    static const std::regex include_re(R"(^\s*#\s*include\s+\"([^\"]+)\"\s*(//.*)?$)");
+    std::smatch m;
+    return std::regex_match(line, m, include_re) ? m[1].str() : "";
+}
+
+struct Expander {
+    const fs::path& root;
+    ExpandedSource& out;
+
+    int file_id(const std::string& relative)
+    {
+        for (size_t i = 0; i < out.files.size(); ++i)
+            if (out.files[i] == relative)
+                return static_cast<int>(i);
+        return -1;
+    }
+
+    // Appends the file's lines from first_line on (0-based), expanding includes.
+    void expand(const std::string& relative, int id, size_t first_line, int depth)
+    {
+        const std::vector<std::string> lines = out.lines[id]; // a copy: out.lines grows below
+        bool in_comment = false;
+        int conditional_depth = 0;
+        static const std::regex if_re(R"(^\s*#\s*if(n?def)?\b.*)"),
+            endif_re(R"(^\s*#\s*endif\b.*)");
+        for (size_t i = 0; i < lines.size(); ++i) {
+            const bool was_in_comment = in_comment;
+            const std::string target = include_target(lines[i], in_comment);
+            if (!was_in_comment && std::regex_match(lines[i], if_re))
+                ++conditional_depth;
+            if (!was_in_comment && std::regex_match(lines[i], endif_re))
+                --conditional_depth;
+            if (i < first_line)
+                continue;
+            if (target.empty()) {
+                out.text += lines[i] + '\n';
+                continue;
+            }
+            const std::string where = display_path(relative) + ":" + std::to_string(i + 1);
+            // The preprocessor skips #line in an inactive block, which would shift every line
+            // after it; includes are expanded unconditionally, so they must stand outside #if.
+            if (conditional_depth > 0)
+                throw UsageError(where + ": #include inside #if/#ifdef is not supported (includes "
+                                         "expand unconditionally)");
+            if (depth + 1 > kMaxIncludeDepth)
+                throw UsageError(where + ": #include nested deeper than " +
+                                 std::to_string(kMaxIncludeDepth) + " (a cycle?)");
+            const std::string child =
+                (fs::path(relative).parent_path() / target).lexically_normal().generic_string();
+            if (file_id(child) >= 0) { // included once per program, like #pragma once
+                out.text += "\n";
+                continue;
+            }
+            std::vector<std::string> child_lines = read_lines(root / child);
+            if (child_lines.empty() && !fs::is_regular_file(root / child))
+                throw UsageError(where + ": cannot open #include \"" + target + "\" (" +
+                                 (root / child).string() + ")");
+            out.files.push_back(child);
+            out.lines.push_back(std::move(child_lines));
+            const int child_id = static_cast<int>(out.files.size()) - 1;
+            if (out.lines.back().size() >= kLineStride)
+                throw UsageError(display_path(child) + ": longer than " +
+                                 std::to_string(kLineStride - 1) + " lines");
+            out.text += line_directive(1, child_id);
+            expand(child, child_id, 0, depth + 1);
+            out.text += line_directive(i + 2, id);
+        }
+    }
+};
+
+} // namespace
+
+ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root))
+{
+    if (!fs::is_directory(root_))
+        throw UsageError("glsl directory '" + root_.string() + "' does not exist");
+}
+
+ExpandedSource ShaderLibrary::load(const std::string& relative_path,
+                                   const std::vector<std::string>& defines) const
+{
+    ExpandedSource out;
+    std::vector<std::string> lines = read_lines(root_ / relative_path);
+    if (lines.empty())
+        throw UsageError("cannot read shader '" + (root_ / relative_path).string() + "'");
+    if (lines[0].rfind("#version", 0) != 0)
+        throw UsageError(display_path(relative_path) + ":1: the first line must be #version");
+    out.files.push_back(relative_path);
+    out.lines.push_back(std::move(lines));
+    // Variant defines go right after #version, the only line that must precede them.
+    out.text = out.lines[0][0] + "\n";
+    for (const std::string& d : defines)
+        out.text += "#define " + d + "\n";
+    out.text += line_directive(2, 0);
+    Expander{root_, out}.expand(relative_path, 0, 1, 0);
+    return out;
+}
+
+std::string ExpandedSource::translate_log(const std::string& driver_log) const
+{
+    // Mesa writes "SOURCE:LINE(COLUMN): error: ..."; others "SOURCE:LINE: ..." or
+    // "SOURCE(LINE) : ..." (NVIDIA).
+    static const std::regex mesa_re(R"(^\s*(\d+)(?::(\d+)(?:\(\d+\))?|\((\d+)\)) ?: (.*)$)");
+    std::istringstream in(driver_log);
+    std::string result;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty())
+            continue;
+        std::smatch m;
+        if (!std::regex_match(line, m, mesa_re)) {
+            result += line + '\n';
+            continue;
+        }
+        const size_t encoded = std::stoul(m[2].matched ? m[2].str() : m[3].str());
+        const size_t id = encoded >= kLineStride ? encoded / kLineStride : std::stoul(m[1].str());
+        const size_t number = encoded % kLineStride;
+        if (id >= files.size()) {
+            result += line + '\n';
+            continue;
+        }
+        result += display_path(files[id]) + ":" + std::to_string(number) + ": " + m[4].str() + '\n';
+        if (number >= 1 && number <= lines[id].size())
+            result += "    " + lines[id][number - 1] + '\n';
+    }
+    if (!result.empty() && result.back() == '\n')
+        result.pop_back();
+    return result;
+}
+
+fs::path default_glsl_dir() { return beside_executable("glsl", ONLAB_SOURCE_GLSL_DIR); }
+
+} // namespace onlab

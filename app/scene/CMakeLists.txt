@@ -1,0 +1,7 @@
+# scene: the scene model (grid rows, sigma columns, light, free spheres), its layout in pixels,
+# and the scene-file parser that the command line and the window both use.
+add_library(onlab_scene STATIC scene.cpp scene_file.cpp)
+onlab_layer(onlab_scene scene)
+target_compile_definitions(onlab_scene PRIVATE
+  ONLAB_SOURCE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(onlab_scene PUBLIC onlab_brdf onlab_base PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,232 @@
+// Strict reading of scene files with nlohmann::json, every error naming the field's path.
+#include "scene/scene_file.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "base/errors.h"
+#include "base/parse.h"
+#include "base/files.h"
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace onlab {
+
+namespace {
+
+class Reader {
+  public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& what,
+                           const json* value = nullptr) const
+    {
+        std::string text = path + ": " + what;
+        if (value)
+            text += " (" + value->dump().substr(0, 60) + ")";
+        throw UsageError(file_ + ": " + printable(text));
+    }
+
+    void keys(const json& object, const std::string& path,
+              const std::set<std::string>& allowed) const
+    {
+        if (!object.is_object())
+            fail(path, "expected an object", &object);
+        for (const auto& item : object.items())
+            if (!allowed.count(item.key()))
+                fail(path + "." + item.key(), "unknown key", &item.value());
+    }
+
+    double number(const json& v, const std::string& path, double lo, double hi) const
+    {
+        if (!v.is_number())
+            fail(path, "expected a number", &v);
+        const double d = v.get<double>();
+        if (!std::isfinite(d) || d < lo || d > hi) {
+            std::ostringstream range;
+            range << "must be within [" << lo << ", " << hi << "]";
+            fail(path, range.str(), &v);
+        }
+        return d;
+    }
+
+    int whole(const json& v, const std::string& path, int lo, int hi) const
+    {
+        const double d = number(v, path, lo, hi);
+        if (d != std::floor(d))
+            fail(path, "expected a whole number", &v);
+        return int(d);
+    }
+
+    bool boolean(const json& v, const std::string& path) const
+    {
+        if (!v.is_boolean())
+            fail(path, "expected true or false", &v);
+        return v.get<bool>();
+    }
+
+    glm::dvec3 albedo(const json& v, const std::string& path) const
+    {
+        if (v.is_number()) {
+            const double r = number(v, path, 0, 1);
+            return {r, r, r};
+        }
+        if (!v.is_array() || v.size() != 3)
+            fail(path, "expected an albedo in [0, 1] or [r, g, b]", &v);
+        return {number(v[0], path + "[0]", 0, 1), number(v[1], path + "[1]", 0, 1),
+                number(v[2], path + "[2]", 0, 1)};
+    }
+
+    Model model(const json& v, const std::string& path, const json* lut,
+                const std::string& lut_path) const
+    {
+        if (!v.is_string())
+            fail(path, "expected a model name", &v);
+        Model m;
+        try {
+            m = parse_model(v.get<std::string>());
+        } catch (const UsageError& e) {
+            fail(path, e.what());
+        }
+        if (lut && boolean(*lut, lut_path)) {
+            if (!m.has_lut_mode())
+                fail(lut_path, m.name() + " has no lookup-table mode", lut);
+            m.lut = true;
+        }
+        return m;
+    }
+
+  private:
+    std::string file_;
+};
+
+} // namespace
+
+GridScene load_scene(const fs::path& file)
+{
+    std::ifstream in(file);
+    if (!in)
+        throw UsageError("cannot read scene '" + file.string() + "'");
+    return parse_scene(in, file);
+}
+
+GridScene parse_scene(std::istream& in, const fs::path& file)
+{
+    const Reader r(file.string());
+    json doc;
+    try {
+        doc = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw UsageError(file.string() + ": not valid JSON: " + printable(e.what()));
+    } catch (const json::out_of_range& e) {
+        // A number beyond double's range (1e400) is valid JSON that nlohmann refuses to hold:
+        // the user's input all the same (found by tests/fuzz/fuzz_scene).
+        throw UsageError(file.string() + ": a number out of range: " + printable(e.what()));
+    }
+    r.keys(doc, "$", {"description", "camera", "light", "objects", "labels", "lut_size"});
+
+    GridScene scene;
+    scene.grid = false;
+    scene.rows.clear();
+    scene.sigmas.clear();
+    scene.row_source = file.filename().string();
+    if (doc.contains("light")) {
+        const json& l = doc["light"];
+        r.keys(l, "$.light", {"theta_deg", "phi_deg"});
+        if (l.contains("theta_deg"))
+            scene.light_theta_deg = r.number(l["theta_deg"], "$.light.theta_deg", 0, 180);
+        if (l.contains("phi_deg"))
+            scene.light_phi_deg = r.number(l["phi_deg"], "$.light.phi_deg", -360, 360);
+    }
+    if (doc.contains("camera")) {
+        const json& c = doc["camera"];
+        r.keys(c, "$.camera", {"yaw_deg", "pitch_deg"});
+        if (c.contains("yaw_deg"))
+            scene.camera_yaw_deg = r.number(c["yaw_deg"], "$.camera.yaw_deg", -360, 360);
+        if (c.contains("pitch_deg"))
+            scene.camera_pitch_deg = r.number(c["pitch_deg"], "$.camera.pitch_deg", -89, 89);
+    }
+    if (doc.contains("labels"))
+        scene.labels = r.boolean(doc["labels"], "$.labels");
+    if (doc.contains("lut_size"))
+        scene.lut_size = r.whole(doc["lut_size"], "$.lut_size", kMinLutSize, kMaxLutSize);
+    if (!doc.contains("objects") || !doc["objects"].is_array() || doc["objects"].empty())
+        r.fail("$.objects", "expected a non-empty list of objects",
+               doc.contains("objects") ? &doc["objects"] : nullptr);
+
+    const json& objects = doc["objects"];
+    for (size_t i = 0; i < objects.size(); ++i) {
+        const std::string path = "$.objects[" + std::to_string(i) + "]";
+        const json& o = objects[i];
+        if (!o.is_object() || !o.contains("type") || !o["type"].is_string())
+            r.fail(path, "expected an object with a \"type\" of \"grid\" or \"sphere\"", &o);
+        const std::string type = o["type"];
+        if (type == "grid") {
+            r.keys(o, path, {"type", "rows", "sigmas", "rho"});
+            if (scene.grid)
+                r.fail(path, "a scene has at most one grid");
+            scene.grid = true;
+            if (!o.contains("rows") || !o["rows"].is_array() || o["rows"].empty())
+                r.fail(path + ".rows", "expected a non-empty list of models",
+                       o.contains("rows") ? &o["rows"] : nullptr);
+            for (size_t k = 0; k < o["rows"].size(); ++k) {
+                const std::string rp = path + ".rows[" + std::to_string(k) + "]";
+                const json& row = o["rows"][k];
+                if (row.is_object()) {
+                    r.keys(row, rp, {"model", "lut"});
+                    if (!row.contains("model"))
+                        r.fail(rp + ".model", "missing");
+                    scene.rows.push_back(r.model(row["model"], rp + ".model",
+                                                 row.contains("lut") ? &row["lut"] : nullptr,
+                                                 rp + ".lut"));
+                } else {
+                    scene.rows.push_back(r.model(row, rp, nullptr, ""));
+                }
+            }
+            if (!o.contains("sigmas") || !o["sigmas"].is_array() || o["sigmas"].empty())
+                r.fail(path + ".sigmas", "expected a non-empty list of sigma (radians)",
+                       o.contains("sigmas") ? &o["sigmas"] : nullptr);
+            for (size_t k = 0; k < o["sigmas"].size(); ++k)
+                scene.sigmas.push_back(
+                    r.number(o["sigmas"][k], path + ".sigmas[" + std::to_string(k) + "]", 0, 1e6));
+            if (o.contains("rho"))
+                scene.rho = r.albedo(o["rho"], path + ".rho");
+        } else if (type == "sphere") {
+            r.keys(o, path, {"type", "center", "radius", "material"});
+            FreeSphere s;
+            if (!o.contains("center") || !o["center"].is_array() || o["center"].size() != 2)
+                r.fail(path + ".center", "expected [x, y] in [0, 1] of the image, y down",
+                       o.contains("center") ? &o["center"] : nullptr);
+            s.center = {r.number(o["center"][0], path + ".center[0]", 0, 1),
+                        r.number(o["center"][1], path + ".center[1]", 0, 1)};
+            if (!o.contains("radius"))
+                r.fail(path + ".radius", "missing (a fraction of the image height)");
+            s.radius = r.number(o["radius"], path + ".radius", 1e-4, 1);
+            if (!o.contains("material"))
+                r.fail(path + ".material", "missing");
+            const json& m = o["material"];
+            const std::string mp = path + ".material";
+            r.keys(m, mp, {"model", "sigma", "rho", "lut"});
+            if (!m.contains("model"))
+                r.fail(mp + ".model", "missing");
+            s.model = r.model(m["model"], mp + ".model", m.contains("lut") ? &m["lut"] : nullptr,
+                              mp + ".lut");
+            s.sigma = m.contains("sigma") ? r.number(m["sigma"], mp + ".sigma", 0, 1e6) : 0.0;
+            s.rho = m.contains("rho") ? r.albedo(m["rho"], mp + ".rho") : glm::dvec3(0.8);
+            s.why = file.filename().string() + " " + path.substr(2);
+            scene.spheres.push_back(s);
+        } else {
+            r.fail(path + ".type", "expected \"grid\" or \"sphere\"", &o["type"]);
+        }
+    }
+    return scene;
+}
+
+fs::path default_scenes_dir() { return beside_executable("scenes", ONLAB_SOURCE_SCENES_DIR); }
+
+} // namespace onlab

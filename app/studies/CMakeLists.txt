@@ -1,0 +1,8 @@
+# studies: measurements over the renderer, run in the context they are handed: bench, scaling,
+# the LUT study, stability, the error table.
+add_library(onlab_studies STATIC bench.cpp error_budget.cpp lut_study.cpp stability.cpp)
+onlab_layer(onlab_studies studies)
+target_compile_definitions(onlab_studies PRIVATE
+  ONLAB_SOURCE_ERROR_TABLE="${PROJECT_SOURCE_DIR}/docs/data/error-budget.json")
+target_link_libraries(onlab_studies PUBLIC onlab_render onlab_platform onlab_scene onlab_gl
+  onlab_lut onlab_brdf onlab_base PRIVATE nlohmann_json::nlohmann_json)

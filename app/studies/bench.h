@@ -1,0 +1,76 @@
+// `onlab bench`: the speed/accuracy trade of every model, measured side by side in one run.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "brdf/models.h"
+#include "platform/headless.h"
+#include "render/renderer.h"
+#include "gl/shader_source.h"
+
+namespace onlab {
+
+struct BenchOptions {
+    int width = 1280, height = 720;
+    int frames = 30, warmup = 3;
+    std::vector<Model> models; // timed and measured; lambert and unlit are added if missing
+    Dispatch dispatch = Dispatch::per_model;
+    bool also_uniform_switch = false; // time every model through the chapter's design as well
+    bool timing_only = false; // skip the accuracy and SPIR-V passes (the error table's costs)
+    int samples = 4;          // the renderer's MSAA; 1 leaves less fixed cost around the shading
+};
+
+struct ErrorFigures {
+    double max = 0, rms = 0;
+    std::string worst; // the inputs of the worst case
+    size_t count = 0;  // the points (or pixels) measured
+};
+
+struct BenchRow {
+    Model model;
+    bool uniform_switch = false; // timed through the chapter's one-program design
+    std::vector<double> ms;      // every timed frame, in run order
+    double ms_median = 0, ms_min = 0, ms_max = 0, ratio_to_lambert = 0; // lambert: per-model
+    // The shading's own cost: the median above the unlit floor, and its ratio to lambert's.
+    double shading_ms = 0, shading_ratio_to_lambert = 0;
+    // In pi Lr/(rho E0). "grid": the dense angle grid (onlab compare's), through the GLSL;
+    // "frame": every pixel of the benchmark frame, read back as float, against the reference at
+    // the normal and sigma that pixel was shaded with.
+    ErrorFigures grid_vs_on_full, grid_vs_own, frame_vs_on_full, frame_vs_own;
+    std::optional<int> instructions; // SPIR-V after spirv-opt -O, if glslang and spirv-tools exist
+};
+
+struct BenchReport {
+    std::string renderer;
+    int cpus = 0;
+    std::string lp_num_threads; // as set in the environment, or "" (llvmpipe's default)
+    int width = 0, height = 0, frames = 0, samples = 0;
+    std::string dispatch;
+    std::vector<BenchRow> rows;
+};
+
+// The median of a sample (the benchmark's statistic: robust to a noisy machine's outliers).
+double median(std::vector<double> values);
+
+// Progress goes to stderr, one line per model per phase.
+BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibrary& library, const BenchOptions& options);
+
+std::string bench_markdown(const BenchReport& report);
+
+// Frame time against resolution (320x180 to 3840x2160, 24 spheres) and against sphere count
+// (24 to 6144 at the same screen coverage, 1280x720) for lambert, on-simple and on-full, models
+// interleaved. Returns {"markdown", "json"}.
+std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext& context, const ShaderLibrary& library, int frames,
+                                                int samples);
+std::string bench_json(const BenchReport& report);
+
+// The SPIR-V instruction count of the sphere shader specialised for `model`, or nothing if
+// glslangValidator or spirv-opt is missing. Counts the instructions of the optimised module's
+// function bodies (labels excluded).
+// With uniform_switch, the chapter's one program (every model, the LUT switch a constant).
+std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model,
+                                           bool uniform_switch = false);
+
+} // namespace onlab

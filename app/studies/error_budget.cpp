@@ -1,0 +1,211 @@
+// Measuring and applying the error budget.
+#include "studies/error_budget.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <glm/geometric.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "base/errors.h"
+#include "base/files.h"
+#include "platform/headless.h"
+#include "studies/bench.h"
+#include "render/eval_gl.h"
+
+namespace fs = std::filesystem;
+
+namespace onlab {
+
+namespace {
+
+// Visible points of a sphere under an orthographic camera: normals on a k x k grid of the disc.
+std::vector<glm::dvec3> disc_normals(int k)
+{
+    std::vector<glm::dvec3> normals;
+    for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j) {
+            const double x = (i + 0.5) / k * 2 - 1, y = (j + 0.5) / k * 2 - 1;
+            if (x * x + y * y < 1)
+                normals.push_back({x, y, std::sqrt(1 - x * x - y * y)});
+        }
+    return normals;
+}
+
+// The direction d in a frame whose z axis is n (the models are isotropic: any tangent will do).
+glm::dvec3 local(const glm::dvec3& n, const glm::dvec3& d)
+{
+    const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 t = glm::normalize(glm::cross(helper, n)), b = glm::cross(n, t);
+    return {glm::dot(d, t), glm::dot(d, b), glm::dot(d, n)};
+}
+
+size_t bracket(const std::vector<double>& grid, double x)
+{
+    const auto it = std::upper_bound(grid.begin(), grid.end(), x);
+    return it == grid.begin() ? 0 : size_t(it - grid.begin()) - 1;
+}
+
+} // namespace
+
+double ErrorTable::error_at(const Entry& e, double sigma, double theta) const
+{
+    const size_t s0 = bracket(sigmas, sigma), t0 = bracket(light_thetas, theta);
+    const size_t s1 = std::min(s0 + 1, sigmas.size() - 1),
+                 t1 = std::min(t0 + 1, light_thetas.size() - 1);
+    const size_t n = light_thetas.size();
+    return std::max(
+        {e.error[s0 * n + t0], e.error[s0 * n + t1], e.error[s1 * n + t0], e.error[s1 * n + t1]});
+}
+
+ErrorTable measure_error_table(const platform::HeadlessContext& context, const ShaderLibrary& library, int frames)
+{
+    ErrorTable table;
+    for (int s = 0; s <= 32; ++s)
+        table.sigmas.push_back(0.05 * s);
+    for (double s : {2.0, 3.0, 10.0})
+        table.sigmas.push_back(s);
+    for (int t = 0; t <= 180; t += 10)
+        table.light_thetas.push_back(t);
+
+    BenchOptions o;
+    o.width = 640;
+    o.height = 360;
+    o.frames = frames;
+    // The 1994 models and their ports: the budget is the error against on-full, which Fujii's
+    // and the EON models do not approximate (they differ from it by design, see docs/truth.md).
+    for (const Model& m : all_models())
+        if (m.id != ModelId::fujii && m.id != ModelId::eon && m.id != ModelId::eon_approx)
+            o.models.push_back(m);
+    o.timing_only = true; // the errors are measured below, per sigma and light
+    const BenchReport costs = run_bench(context, library, o);
+    table.renderer = costs.renderer;
+
+    std::vector<Model> models;
+    for (const BenchRow& row : costs.rows)
+        if (row.model.id != ModelId::unlit)
+            models.push_back(row.model);
+    const std::vector<glm::dvec3> normals = disc_normals(24);
+    std::vector<EvalPoint> points;
+    std::vector<double> reference;
+    for (double sigma : table.sigmas)
+        for (double theta : table.light_thetas) {
+            const double t = theta * M_PI / 180;
+            const glm::dvec3 light(std::sin(t), 0, std::cos(t)), view(0, 0, 1);
+            for (const glm::dvec3& n : normals) {
+                points.push_back({local(n, light), local(n, view), sigma, 1.0});
+                reference.push_back(evaluate(Model{ModelId::on_full}, {0, 0, 1}, points.back().l,
+                                             points.back().v, sigma, 1.0));
+            }
+        }
+    const auto values = GlEvaluator(library, models).evaluate(points);
+    const size_t cells = table.sigmas.size() * table.light_thetas.size();
+    for (size_t m = 0; m < models.size(); ++m) {
+        ErrorTable::Entry entry{models[m], 0, std::vector<double>(cells, 0.0)};
+        for (const BenchRow& row : costs.rows)
+            if (row.model == models[m])
+                entry.cost_ms = row.ms_median;
+        for (size_t c = 0; c < cells; ++c)
+            for (size_t k = 0; k < normals.size(); ++k) {
+                const size_t i = c * normals.size() + k;
+                const double v = values[m][i];
+                const double e = std::isfinite(v) ? std::abs(v - reference[i]) * M_PI : INFINITY;
+                entry.error[c] = std::max(entry.error[c], e);
+            }
+        if (models[m].id == ModelId::on_full && !models[m].lut)
+            std::fill(entry.error.begin(), entry.error.end(), 0.0); // the reference itself
+        table.models.push_back(entry);
+    }
+    std::sort(table.models.begin(), table.models.end(),
+              [](const auto& a, const auto& b) { return a.cost_ms < b.cost_ms; });
+    return table;
+}
+
+std::string error_table_json(const ErrorTable& t)
+{
+    using json = nlohmann::ordered_json;
+    json models = json::array();
+    for (const auto& e : t.models)
+        models.push_back({{"name", e.model.name()}, {"cost_ms", e.cost_ms}, {"error", e.error}});
+    return json{{"what", "max over a sphere's visible surface of |model - on-full| in pi Lr/(rho "
+                         "E0), rho = 1, through the GLSL; error[s * len(light_thetas) + t]; "
+                         "regenerated by onlab bench --error-table"},
+                {"renderer", t.renderer},
+                {"sigmas", t.sigmas},
+                {"light_thetas", t.light_thetas},
+                {"models", models}}
+               .dump(1) +
+           "\n";
+}
+
+ErrorTable load_error_table(const fs::path& file)
+{
+    std::ifstream in(file);
+    if (!in)
+        throw UsageError("cannot read the error table '" + file.string() +
+                         "' (make it with onlab bench --error-table)");
+    try {
+        const nlohmann::json j = nlohmann::json::parse(in);
+        ErrorTable t;
+        t.renderer = j.at("renderer").get<std::string>();
+        t.sigmas = j.at("sigmas").get<std::vector<double>>();
+        t.light_thetas = j.at("light_thetas").get<std::vector<double>>();
+        for (const auto& m : j.at("models")) {
+            ErrorTable::Entry e{parse_model(m.at("name").get<std::string>()),
+                                m.at("cost_ms").get<double>(),
+                                m.at("error").get<std::vector<double>>()};
+            if (e.error.size() != t.sigmas.size() * t.light_thetas.size())
+                throw UsageError("the error list of " + e.model.name() + " has the wrong size");
+            t.models.push_back(e);
+        }
+        if (t.sigmas.empty() || t.light_thetas.empty() || t.models.empty())
+            throw UsageError("empty");
+        return t;
+    } catch (const std::exception& e) {
+        throw UsageError(file.string() + ": not an error table: " + e.what());
+    }
+}
+
+fs::path default_error_table()
+{
+    return beside_executable("data/error-budget.json", ONLAB_SOURCE_ERROR_TABLE);
+}
+
+void apply_error_budget(GridScene& scene, const ErrorTable& table, double max_error,
+                        const std::string& table_name)
+{
+    // The angle between light and view, in view space (an orbiting camera changes it).
+    const double theta =
+        std::acos(std::clamp(grid_light_direction(scene).z, -1.0, 1.0)) * 180 / M_PI;
+    const auto choose = [&](double sigma, std::string& why) {
+        for (const ErrorTable::Entry& e : table.models) {
+            const double err =
+                e.model == Model{ModelId::on_full} ? 0.0 : table.error_at(e, sigma, theta);
+            if (err <= max_error) {
+                char text[256];
+                std::snprintf(text, sizeof text,
+                              "error budget %.3g: the cheapest model within it (measured max "
+                              "error %.3g at sigma %.3g, light %.0f deg; %.2f ms; %s)",
+                              max_error, err, sigma, theta, e.cost_ms, table_name.c_str());
+                why = text;
+                return e.model;
+            }
+        }
+        why = "error budget " + std::to_string(max_error) + ": nothing cheaper qualifies";
+        return Model{ModelId::on_full};
+    };
+    if (scene.grid)
+        for (int r = 0; r < int(scene.rows.size()); ++r)
+            for (int c = 0; c < int(scene.sigmas.size()); ++c) {
+                std::string why;
+                const Model m = choose(scene.sigmas[c], why);
+                scene.cell_models[{r, c}] = {m, why};
+            }
+    for (FreeSphere& s : scene.spheres)
+        s.model = choose(s.sigma, s.why);
+}
+
+} // namespace onlab

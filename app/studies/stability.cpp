@@ -1,0 +1,181 @@
+// The stability measurement and its reports.
+#include "studies/stability.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "brdf/angle_grid.h"
+#include "lut/lut_models.h"
+#include "platform/headless.h"
+#include "render/eval_gl.h"
+
+namespace onlab {
+
+namespace {
+
+void add(StabilityCell& cell, double value, double reference, const Probe& p)
+{
+    ++cell.count;
+    if (!std::isfinite(value)) {
+        ++cell.non_finite;
+        return;
+    }
+    cell.negative += value < 0;
+    const double e = error_units(value, reference, p.rho);
+    if (e > cell.max_abs || cell.count == 1) {
+        cell.max_abs = e;
+        cell.worst = p;
+        cell.worst_value = value;
+        cell.worst_reference = reference;
+    }
+    if (error_units(reference, 0, p.rho) >= 1e-4)
+        cell.max_rel = std::max(cell.max_rel, std::abs(value - reference) / std::abs(reference));
+}
+
+std::string where(const Probe& p)
+{
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "l=(%.3g,%.3g,%.9g) v=(%.3g,%.3g,%.9g) sigma=%.3g rho=%.3g",
+                  p.l.x, p.l.y, p.l.z, p.v.x, p.v.y, p.v.z, p.sigma, p.rho);
+    return buf;
+}
+
+} // namespace
+
+Zone zone_of(const Probe& p)
+{
+    const double cos_limit = std::cos(kGrazingDeg * M_PI / 180) - 1e-12;
+    return std::min(p.l_ref.z, p.v_ref.z) < cos_limit ? kGrazing : kAway;
+}
+
+StabilityReport measure_stability(const platform::HeadlessContext& context, const ShaderLibrary& library, const std::vector<Model>& models)
+{
+    StabilityReport r;
+    r.models = models;
+    r.regions = extreme_regions();
+    r.cpu_float.assign(models.size(), std::vector<StabilityCells>(r.regions.size()));
+    r.gl = r.cpu_float;
+
+    const SinTanLut onlab_lut = make_onlab_lut(512), chapter_lut = make_chapter_lut();
+    const LutTables tables{&onlab_lut, &chapter_lut};
+
+    std::vector<EvalPoint> points;
+    for (const Region& region : r.regions)
+        for (const Probe& p : region.probes)
+            points.push_back({p.l, p.v, p.sigma, p.rho});
+    r.renderer = context.description();
+    const auto gl_values = GlEvaluator(library, models).evaluate(points);
+
+    const glm::dvec3 n(0, 0, 1);
+    for (size_t m = 0; m < models.size(); ++m) {
+        const Model reference_model{models[m].id, false};
+        size_t k = 0;
+        for (size_t g = 0; g < r.regions.size(); ++g) {
+            for (const Probe& p : r.regions[g].probes) {
+                const double ref = evaluate(reference_model, n, p.l_ref, p.v_ref, p.sigma, p.rho);
+                const float f = evaluate(models[m], glm::vec3(n), glm::vec3(p.l), glm::vec3(p.v),
+                                         float(p.sigma), float(p.rho), tables);
+                add(r.cpu_float[m][g].zone[zone_of(p)], f, ref, p);
+                add(r.gl[m][g].zone[zone_of(p)], gl_values[m][k], ref, p);
+                ++k;
+            }
+        }
+    }
+    return r;
+}
+
+std::string stability_markdown(const StabilityReport& r)
+{
+    std::string out;
+    char buf[512];
+    out += "Worst error of each model against the double reference of the function it implements "
+           "(for a `+lut` model, the function its table approximates), in pi Lr/(rho E0) "
+           "(pi Lr/E0 where rho < 1e-3); relative error where the reference is at least 1e-4. "
+           "C++ float path (the same template as the double reference, instantiated for float; "
+           "tables sampled as GL_LINEAR does) and GLSL (" +
+           r.renderer +
+           "). Each region's probes "
+           "are split into \"away\" (both directions within 80 deg of the normal) and "
+           "\"grazing\" (either beyond).\n\n"
+           "Bounds held by tests/test_stability.cpp, for every model except the chapter's literal "
+           "ports: no non-finite and no negative result anywhere; exact models within 1e-5 "
+           "everywhere; onlab's 512^2 table within 2.5e-3 away from grazing and 0.5 at grazing "
+           "(the singular corner, where the table holds ~1/cos). The chapter's ports are measured, "
+           "not bounded: where they break is the lesson (docs/chapter-errata.md).\n\n"
+           "The guards, each with its reason, are in glsl/brdf/oren_nayar.glsl and "
+           "app/brdf/oren_nayar.h: cosines clamped to [0, 1] (rounding, and light or view below "
+           "the horizon at silhouettes); theta from atan2 of the tangent projection, not acos "
+           "(no NaN above 1, full precision near the normal); cos(phi) from the projections with "
+           "a 1e-30 floor on their squared lengths (the model does not depend on phi where one "
+           "vanishes, since beta = 0 there); cos(theta_i) folded into tan(beta) and "
+           "tan((alpha+beta)/2), whose denominators are at least cos(theta_i) (no 0 * inf); "
+           "sigma^2 capped at 1e30 (sigma^2 overflows float past 1.8e19, and inf/inf is NaN); a "
+           "result of exactly 0 where N.L <= 0; and the sum clamped at 0 without turning a NaN "
+           "into 0.\n";
+    for (size_t g = 0; g < r.regions.size(); ++g) {
+        const Region& region = r.regions[g];
+        std::snprintf(buf, sizeof buf, "\n## %s\n\n%s; %zu probes.\n\n", region.name.c_str(),
+                      region.what.c_str(), region.probes.size());
+        out += buf;
+        out +=
+            "| model | zone | probes | float max abs | float max rel | GLSL max abs | GLSL max rel "
+            "| non-finite (float/GLSL) | negative (float/GLSL) | GLSL worst at |\n"
+            "|---|---|---|---|---|---|---|---|---|---|\n";
+        for (size_t m = 0; m < r.models.size(); ++m) {
+            for (int z : {kAway, kGrazing}) {
+                const StabilityCell& c = r.cpu_float[m][g].zone[z];
+                const StabilityCell& q = r.gl[m][g].zone[z];
+                if (q.count == 0)
+                    continue;
+                std::snprintf(
+                    buf, sizeof buf,
+                    "| %s | %s | %zu | %.3g | %.3g | %.3g | %.3g | %zu / %zu | %zu / %zu | %s |\n",
+                    r.models[m].name().c_str(), z == kAway ? "away" : "grazing", q.count, c.max_abs,
+                    c.max_rel, q.max_abs, q.max_rel, c.non_finite, q.non_finite, c.negative,
+                    q.negative, where(q.worst).c_str());
+                out += buf;
+            }
+        }
+    }
+    return out;
+}
+
+std::string stability_json(const StabilityReport& r)
+{
+    using json = nlohmann::ordered_json;
+    const auto cell = [](const StabilityCell& c) {
+        return json{{"count", c.count},
+                    {"non_finite", c.non_finite},
+                    {"negative", c.negative},
+                    {"max_abs", c.max_abs},
+                    {"max_rel", c.max_rel},
+                    {"worst",
+                     {{"l", {c.worst.l.x, c.worst.l.y, c.worst.l.z}},
+                      {"v", {c.worst.v.x, c.worst.v.y, c.worst.v.z}},
+                      {"sigma", c.worst.sigma},
+                      {"rho", c.worst.rho},
+                      {"value", c.worst_value},
+                      {"reference", c.worst_reference}}}};
+    };
+    json regions = json::array();
+    for (size_t g = 0; g < r.regions.size(); ++g) {
+        json models = json::array();
+        for (size_t m = 0; m < r.models.size(); ++m)
+            for (int z : {kAway, kGrazing})
+                models.push_back({{"model", r.models[m].name()},
+                                  {"zone", z == kAway ? "away" : "grazing"},
+                                  {"cpu_float", cell(r.cpu_float[m][g].zone[z])},
+                                  {"gl", cell(r.gl[m][g].zone[z])}});
+        regions.push_back({{"region", r.regions[g].name},
+                           {"what", r.regions[g].what},
+                           {"probes", r.regions[g].probes.size()},
+                           {"models", models}});
+    }
+    return json{{"renderer", r.renderer}, {"units", "pi Lr/(rho E0)"}, {"regions", regions}}.dump(
+               2) +
+           "\n";
+}
+
+} // namespace onlab

@@ -1,0 +1,122 @@
+// glsl/ loading: #include expansion, #line mapping, and compile errors named by file and line.
+#include <doctest/doctest.h>
+
+#include <fstream>
+
+#include "base/errors.h"
+#include "platform/headless.h"
+#include "gl/gl.h"
+#include "gl/shader_source.h"
+#include "support.h"
+
+using namespace onlab;
+namespace fs = std::filesystem;
+
+namespace {
+
+void write(const fs::path& path, const std::string& text)
+{
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << text;
+}
+
+void copy_glsl(const fs::path& to) { fs::copy(test::glsl_dir(), to, fs::copy_options::recursive); }
+
+} // namespace
+
+TEST_SUITE("shader_source")
+{
+    TEST_CASE("includes expand in place with #line, defines go right after #version")
+    {
+        const test::TempDir dir("glsl_expand");
+        write(dir / "top.frag",
+              "#version 330 core\n// a comment\n#include \"lib/a.glsl\"\nvoid main() {}\n");
+        write(dir / "lib/a.glsl", "float a() { return 1.0; }\n#include \"b.glsl\"\n");
+        write(dir / "lib/b.glsl", "float b() { return 2.0; }\n");
+        const ShaderLibrary library(dir.path());
+        const ExpandedSource s = library.load("top.frag", {"ONLAB_TEST 1"});
+        CHECK(s.text == "#version 330 core\n#define ONLAB_TEST 1\n#line 2 0\n// a comment\n"
+                        "#line 100001 1\nfloat a() { return 1.0; }\n"
+                        "#line 200001 2\nfloat b() { return 2.0; }\n#line 100003 1\n"
+                        "#line 4 0\nvoid main() {}\n");
+        CHECK(s.files == std::vector<std::string>{"top.frag", "lib/a.glsl", "lib/b.glsl"});
+    }
+
+    TEST_CASE("an #include inside a comment is left alone; a second #include of a file is skipped")
+    {
+        const test::TempDir dir("glsl_comments");
+        write(dir / "top.frag",
+              "#version 330 core\n/* #include \"missing.glsl\"\n#include \"missing.glsl\"\n*/\n"
+              "// #include \"missing.glsl\"\n#include \"a.glsl\"\n#include \"a.glsl\"\n");
+        write(dir / "a.glsl", "float a;\n");
+        const ExpandedSource s = ShaderLibrary(dir.path()).load("top.frag");
+        CHECK(s.files.size() == 2);
+        CHECK(s.text.find("float a;") == s.text.rfind("float a;"));
+    }
+
+    TEST_CASE("a missing include and a cycle name the file and line")
+    {
+        const test::TempDir dir("glsl_bad_include");
+        write(dir / "missing.frag", "#version 330 core\n\n#include \"nope.glsl\"\n");
+        const ShaderLibrary library(dir.path());
+        CHECK_THROWS_WITH_AS(
+            library.load("missing.frag"),
+            doctest::Contains("glsl/missing.frag:3: cannot open #include \"nope.glsl\""),
+            UsageError);
+        // Include-once by path stops a plain cycle; a path that keeps growing (here through a
+        // directory link to itself) is caught by the depth limit.
+        write(dir / "deep.frag", "#version 330 core\n#include \"d/x.glsl\"\n");
+        write(dir / "d/x.glsl", "#include \"d/x.glsl\"\n");
+        fs::create_directory_symlink(".", dir / "d/d");
+        CHECK_THROWS_WITH_AS(library.load("deep.frag"), doctest::Contains("nested deeper than 16"),
+                             UsageError);
+        CHECK_THROWS_AS(ShaderLibrary(dir / "no-such-dir"), UsageError);
+        write(dir / "cond.frag", "#version 330 core\n#ifdef X\n#include \"a.glsl\"\n#endif\n");
+        write(dir / "a.glsl", "float a;\n");
+        CHECK_THROWS_WITH_AS(library.load("cond.frag"),
+                             doctest::Contains("glsl/cond.frag:3: #include inside #if"),
+                             UsageError);
+    }
+
+    TEST_CASE("a compile error in an included file is reported as glsl/<file>:<line> with the line")
+    {
+        const test::TempDir dir("glsl_broken");
+        copy_glsl(dir / "glsl");
+        const fs::path brdf = dir / "glsl/brdf/oren_nayar.glsl";
+        std::vector<std::string> lines = test::lines_of(test::read_file(brdf));
+        // Break a statement inside a function of the included file. (Mesa reports an error in a
+        // global initializer at the next global declaration of the top file instead.)
+        size_t target = 0; // 1-based line of the inserted statement
+        for (size_t i = 0; i < lines.size() && target == 0; ++i)
+            if (lines[i].find("float s2 = min(sigma * sigma") != std::string::npos)
+                target = i + 2;
+        REQUIRE(target > 1);
+        lines.insert(lines.begin() + (target - 1), "    float broken = undeclared_thing;");
+        std::string text;
+        for (const auto& l : lines)
+            text += l + "\n";
+        write(brdf, text);
+
+        platform::HeadlessContext context;
+        const ShaderLibrary library(dir / "glsl");
+        try {
+            gl::Program program(library, "sphere.vert", "sphere.frag");
+            FAIL("a broken shader compiled");
+        } catch (const UsageError& e) {
+            const std::string message = e.what();
+            MESSAGE(message);
+            CHECK(message.rfind("glsl/brdf/oren_nayar.glsl:" + std::to_string(target) + ": ", 0) ==
+                  0);
+            CHECK(message.find("undeclared_thing") != std::string::npos);
+            CHECK(message.find("    float broken = undeclared_thing;") != std::string::npos);
+        }
+    }
+
+    TEST_CASE("the shipped shaders compile and link")
+    {
+        platform::HeadlessContext context;
+        const ShaderLibrary library(test::glsl_dir());
+        CHECK_NOTHROW(gl::Program(library, "sphere.vert", "sphere.frag"));
+        CHECK_NOTHROW(gl::Program(library, "fullscreen.vert", "eval.frag"));
+    }
+}

@@ -1,0 +1,203 @@
+// The renderer end to end: radiometry against the C++ reference, the committed screenshots at
+// OpenImageIO's test thresholds, determinism, and the LUT built only when a row needs it.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "brdf/models.h"
+#include "platform/headless.h"
+#include "scene/scene.h"
+#include "render/renderer.h"
+#include "support.h"
+
+using namespace onlab;
+namespace fs = std::filesystem;
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace {
+
+struct Shot {
+    std::string name;
+    std::vector<std::string> args;
+};
+
+std::vector<Shot> manifest()
+{
+    std::vector<Shot> shots;
+    for (const std::string& line :
+         test::lines_of(test::read_file(test::source_dir() / "screenshots/manifest.txt"))) {
+        if (line.empty() || line[0] == '#')
+            continue;
+        std::istringstream words(line);
+        Shot s;
+        words >> s.name;
+        for (std::string w; words >> w;)
+            s.args.push_back(w);
+        shots.push_back(s);
+    }
+    return shots;
+}
+
+} // namespace
+
+TEST_SUITE("render")
+{
+    TEST_CASE("every pixel of every sphere shows pi * the reference at its exact normal")
+    {
+        // An independent check of the whole pipeline: light direction convention, E0 = pi,
+        // albedo, the model of each row, the sigma of each column, linear output.
+        const int width = 600, height = 400;
+        GridScene scene;
+        scene.rows = parse_model_list("lambert,on-full,on-full-l1,on-simple,on-simple-057");
+        scene.sigmas = {0.0, 0.5, 1.0, 1.5};
+        scene.light_theta_deg = 30;
+        scene.light_phi_deg = 200;
+        scene.rho = glm::dvec3(0.7);
+        platform::HeadlessContext context;
+        Renderer renderer(ShaderLibrary(test::glsl_dir()), width, height);
+        const Image image = renderer.render(scene);
+        REQUIRE(image.width == width);
+        REQUIRE(image.height == height);
+
+        const glm::dvec3 light = grid_light_direction(scene);
+        const std::vector<SpherePlacement> spheres = layout_grid(5, 4, width, height);
+        // The mesh is a polygon: a pixel sees a facet point p, shaded with p/|p|, whose xy is the
+        // true normal's scaled by 1/|p|. Every triangle's vertices lie within one grid step of
+        // angle, 2 pi/segments, of each other, so |p| >= cos(2 pi/segments). The tolerance is the
+        // largest change of the reference under such scalings.
+        const int segments = sphere_segments_for_radius(spheres.front().radius_px);
+        const double inset = std::cos(2 * M_PI / segments);
+        double worst = 0, worst_excess = -1;
+        int checked = 0;
+        for (const SpherePlacement& s : spheres) {
+            for (int y = 0; y < height; ++y) {
+                for (int x = 0; x < width; ++x) {
+                    // pixel centre, in the layout's bottom-up coordinates
+                    const double px = x + 0.5, py = height - 1 - y + 0.5;
+                    const double nx = (px - s.center_px.x) / s.radius_px;
+                    const double ny = (py - s.center_px.y) / s.radius_px;
+                    if (nx * nx + ny * ny > 0.8 * 0.8) // well inside the silhouette: no MSAA blend
+                        continue;
+                    const auto shade = [&](double sx, double sy) {
+                        const glm::dvec3 n(sx, sy, std::sqrt(std::max(0.0, 1 - sx * sx - sy * sy)));
+                        return M_PI * evaluate(scene.rows[s.row], n, light, {0, 0, 1},
+                                               scene.sigmas[s.column], scene.rho.y);
+                    };
+                    const double expected = shade(nx, ny);
+                    double tolerance = 0; // the largest change over scalings in [1, 1/inset]
+                    for (int k = 1; k <= 8; ++k) {
+                        const double scale = 1 + (1 / inset - 1) * k / 8;
+                        tolerance =
+                            std::max(tolerance, std::abs(shade(nx * scale, ny * scale) - expected));
+                    }
+                    tolerance += 1e-5; // float shading
+                    const size_t i = (static_cast<size_t>(y) * width + x) * 3;
+                    for (int c = 0; c < 3; ++c) {
+                        const double e = std::abs(image.rgb[i + c] - expected);
+                        worst = std::max(worst, e);
+                        worst_excess = std::max(worst_excess, e - tolerance);
+                    }
+                    ++checked;
+                }
+            }
+        }
+        MESSAGE("max |pixel - pi * reference| = " << worst << " over " << checked
+                                                  << " pixels; max excess over the facet bound "
+                                                  << worst_excess);
+        CHECK(checked > 20000);
+        CHECK(worst_excess <= 0);
+    }
+
+    TEST_CASE("the committed screenshots match a fresh render at OpenImageIO's thresholds")
+    {
+        const fs::path out_dir =
+            fs::path(ONLAB_TEST_OUTPUT) /
+            ("screenshots-" + std::string(platform::platform_name(platform::default_platform())));
+        fs::create_directories(out_dir);
+        const std::vector<Shot> shots = manifest();
+        REQUIRE(shots.size() >= 3);
+        for (const Shot& shot : shots) {
+            CAPTURE(shot.name);
+            const fs::path actual = out_dir / shot.name;
+            std::vector<std::string> args = {"render", "--out", actual.string()};
+            args.insert(args.end(), shot.args.begin(), shot.args.end());
+            const test::RunResult r = test::run_onlab(args);
+            REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+
+            const test::Comparison c =
+                test::compare_images(actual, test::source_dir() / "screenshots" / shot.name,
+                                     out_dir / ("diff-" + shot.name));
+            const bool ok = c.ok;
+            if (!ok)
+                MESSAGE(c.message);
+            CHECK(ok);
+        }
+    }
+
+    TEST_CASE("the same command renders the same bytes, with one llvmpipe thread or many")
+    {
+        const test::TempDir dir("determinism");
+        const std::vector<std::string> common = {"render", "--size", "480x270", "--models",
+                                                 "on-full,on-simple+lut,chapter-simple+lut"};
+        auto render = [&](const std::string& name, const std::vector<std::string>& env) {
+            std::vector<std::string> args = common;
+            args.insert(args.end(), {"--out", (dir / name).string()});
+            const test::RunResult r = test::run_onlab(args, "", env);
+            REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+            return test::read_file(dir / name);
+        };
+        for (const char* ext : {".png", ".exr"}) {
+            const std::string a = render(std::string("a") + ext, {});
+            const std::string b = render(std::string("b") + ext, {});
+            const std::string one = render(std::string("one") + ext, {"LP_NUM_THREADS=1"});
+            CHECK(a.size() > 1000);
+            CHECK(a == b);
+            CHECK(a == one);
+        }
+    }
+
+    TEST_CASE("a lookup texture is built only when a row uses one, and the right one")
+    {
+        platform::HeadlessContext context;
+        Renderer renderer(ShaderLibrary(test::glsl_dir()), 160, 90);
+        GridScene scene;
+        RenderInfo info;
+        scene.rows = parse_model_list("lambert,on-full,on-simple,chapter-simple");
+        renderer.render(scene, &info);
+        CHECK(info.luts.empty());
+        scene.rows = parse_model_list("lambert,on-simple+lut");
+        renderer.render(scene, &info);
+        REQUIRE(info.luts.size() == 1);
+        CHECK(info.luts[0].rfind("onlab", 0) == 0);
+        scene.rows = parse_model_list("chapter-simple+lut");
+        renderer.render(scene, &info);
+        REQUIRE(info.luts.size() == 1);
+        CHECK(info.luts[0].rfind("chapter", 0) == 0);
+    }
+
+    TEST_CASE("the literal chapter ports render without crashing, even at grazing light")
+    {
+        const test::TempDir dir("chapter_render");
+        const test::RunResult r =
+            test::run_onlab({"render", "--out", (dir / "c.exr").string(), "--size", "320x180",
+                             "--models", "chapter-full,chapter-simple,chapter-simple+lut",
+                             "--sigmas", "0,1,1.5707963", "--light", "89.9,0"});
+        CHECK_MESSAGE(r.exit_code == 0, r.err);
+        CHECK(fs::file_size(dir / "c.exr") > 0);
+    }
+
+    TEST_CASE("tessellation: a quarter-pixel silhouette, no finer")
+    {
+        for (double r : {10.0, 75.0, 200.0, 1000.0}) {
+            const int n = sphere_segments_for_radius(r);
+            CAPTURE(r);
+            CHECK(r * (1 - std::cos(M_PI / n)) <= 0.25);
+            CHECK(r * (1 - std::cos(M_PI / (n - 2))) > 0.25); // two fewer would be too coarse
+        }
+    }
+}
