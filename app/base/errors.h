@@ -17,4 +17,16 @@ struct EnvironmentError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// Runs f(), naming `option` in any UsageError it raises: the layers below say what is wrong with a
+// value ("'x.jpg': the extension must be .png or .exr"), the command line says which option it
+// came from ("--screenshot 'x.jpg': ..."), so the same check serves --out and --screenshot.
+template <typename F> decltype(auto) for_option(const std::string& option, F&& f)
+{
+    try {
+        return f();
+    } catch (const UsageError& e) {
+        throw UsageError(option + " " + e.what());
+    }
+}
+
 } // namespace onlab

@@ -102,7 +102,7 @@ GridScene scene_from(const RenderArgs& a)
         scene = load_scene(a.scene);
     }
     if (a.scene.empty())
-        scene.row_source = a.models.empty() ? "the default rows" : "--models";
+        scene.rows_origin = a.models.empty() ? "the default rows" : "--models";
     if (!a.models.empty())
         scene.rows = parse_model_list(a.models);
     if (!a.sigmas.empty())

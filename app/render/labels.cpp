@@ -20,7 +20,7 @@ void draw_labels(Image& image, const GridScene& scene)
                                " (Debian package fonts-dejavu-core)");
     OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT),
                        image.rgb.data());
-    const std::vector<Label> labels = grid_labels(scene, image.width, image.height);
+    const std::vector<Label> labels = grid_labels(scene, {image.width, image.height});
     int size = std::max(11, static_cast<int>(label_bands(image.width, image.height).y * 0.45));
     // Narrow columns: shrink the text until every column label fits its column (neighbouring
     // centres are a column apart), down to 8 px, below which it stops being legible.

@@ -251,7 +251,7 @@ std::vector<std::string> Renderer::defines_for(int key) const
 
 void Renderer::draw(const GridScene& scene, RenderInfo* info)
 {
-    const std::vector<SphereDraw> draws = scene_draws(scene, width_, height_, info != nullptr);
+    const std::vector<SphereDraw> draws = scene_draws(scene, {width_, height_, left_inset_px_}, info != nullptr);
     const auto any = [&](auto pred) { return std::any_of(draws.begin(), draws.end(), pred); };
     const bool need_onlab_lut = any([](const SphereDraw& d) { return d.model.uses_onlab_lut(); });
     const bool need_chapter_lut =

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gl/gl.h"
+#include "scene/layout.h"
 #include "scene/scene.h"
 #include "gl/shader_source.h"
 #include "render/sphere_mesh.h"
@@ -92,6 +93,9 @@ class Renderer {
 
     // Reallocates the framebuffers; keeps the programs and tables (a window's resize).
     void resize(int width, int height);
+    // Keep a band of this many pixels free on the left (the window's control panels).
+    void set_left_inset(double px) { left_inset_px_ = px; }
+    double left_inset() const { return left_inset_px_; }
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -111,6 +115,7 @@ class Renderer {
 
     ShaderLibrary library_;
     int width_, height_;
+    double left_inset_px_ = 0;
     RenderOptions options_;
     // By key: model id (or 99, the uniform-switch program), plus 100 * (reference id + 1) for the
     // difference view's programs.

@@ -1,6 +1,7 @@
 // UV sphere tessellation and its GL buffers.
 #include "render/sphere_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace onlab {
@@ -53,6 +54,15 @@ void SphereMesh::draw() const
 {
     glBindVertexArray(vao_.get());
     glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+}
+
+int sphere_segments_for_radius(double radius_px)
+{
+    const double max_sag_px = 0.25;
+    if (radius_px <= max_sag_px)
+        return 8;
+    const int n = static_cast<int>(std::ceil(M_PI / std::acos(1.0 - max_sag_px / radius_px)));
+    return std::clamp(n + (n & 1), 8, 1024);
 }
 
 } // namespace onlab

@@ -134,7 +134,7 @@ GridScene parse_scene(std::istream& in, const fs::path& file)
     scene.grid = false;
     scene.rows.clear();
     scene.sigmas.clear();
-    scene.row_source = file.filename().string();
+    scene.rows_origin = file.filename().string();
     if (doc.contains("light")) {
         const json& l = doc["light"];
         r.keys(l, "$.light", {"theta_deg", "phi_deg"});

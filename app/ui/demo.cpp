@@ -17,6 +17,7 @@
 #include "brdf/models.h"
 #include "base/errors.h"
 #include "base/files.h"
+#include "scene/layout.h"
 #include "scene/scene_file.h"
 #include "platform/window.h"
 #include "render/image_io.h"
@@ -75,7 +76,6 @@ void load_preset(GridScene& s, const char* name, std::string& error)
     try {
         GridScene loaded = load_scene(default_scenes_dir() / (std::string(name) + ".json"));
         loaded.labels = s.labels;
-        loaded.left_inset_px = s.left_inset_px;
         s = loaded;
     } catch (const UsageError& e) {
         error = e.what();
@@ -407,16 +407,17 @@ struct DifferenceCache {
 };
 
 // Labels, and the difference rows' colour bars with their figures, over the grid.
-void overlay(const GridScene& scene, int width, int height, DifferenceCache& cache)
+void overlay(const GridScene& scene, const Frame& frame, DifferenceCache& cache)
 {
+    const int width = frame.width, height = frame.height;
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
-    for (const Label& label : grid_labels(scene, width, height)) {
+    for (const Label& label : grid_labels(scene, frame)) {
         const ImVec2 size = ImGui::CalcTextSize(label.text.c_str());
         const float x = float(label.centred ? label.x - size.x / 2 : label.x);
         draw->AddText(ImVec2(x, float(label.y) - size.y / 2), IM_COL32(235, 235, 235, 255),
                       label.text.c_str());
     }
-    const std::vector<SpherePlacement> spheres = layout_grid(scene, width, height);
+    const std::vector<SpherePlacement> spheres = layout_grid(scene, frame);
     for (int row : scene.difference_rows) {
         if (row >= int(scene.rows.size()))
             continue;
@@ -425,7 +426,7 @@ void overlay(const GridScene& scene, int width, int height, DifferenceCache& cac
         for (const SpherePlacement& s : spheres)
             if (s.row == row)
                 top = height - s.center_px.y + 10; // under the row's label
-        const float x0 = float(std::min(scene.left_inset_px, 0.6 * width)) + 6, y0 = float(top),
+        const float x0 = float(std::min(frame.left_inset_px, 0.6 * width)) + 6, y0 = float(top),
                     w = 110, h = 8;
         for (int i = 0; i < 22; ++i)
             draw->AddRectFilled(ImVec2(x0 + w * i / 22, y0), ImVec2(x0 + w * (i + 1) / 22, y0 + h),
@@ -588,7 +589,7 @@ int run_window(const WindowArgs& args)
                 }
             }
             scene.labels = !controls.hidden;
-            scene.left_inset_px = controls.hidden ? 0 : 400; // the panels' column
+            renderer->set_left_inset(controls.hidden ? 0 : 400); // the panels' column
             if (!controls.hidden) {
                 control_panel(scene, controls, shader_error, frame_ms, description, vsync_changed,
                               screenshot, preset_error);
@@ -611,7 +612,7 @@ int run_window(const WindowArgs& args)
         renderer->present();
         if (ui) {
             if (!controls.hidden)
-                overlay(scene, fb_w, fb_h, difference_cache);
+                overlay(scene, {fb_w, fb_h, renderer->left_inset()}, difference_cache);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }

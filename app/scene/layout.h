@@ -1,0 +1,62 @@
+// The scene laid out in pixels: where each sphere goes, with which material, and the labels.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "scene/scene.h"
+
+namespace onlab {
+
+// The image the scene is laid out in. The grid keeps clear of a band of left_inset_px on the left
+// (the window's control panels; at most 60% of the width).
+struct Frame {
+    int width, height;
+    double left_inset_px = 0;
+};
+
+// One sphere to draw, with its material resolved.
+struct SphereDraw {
+    glm::dvec2 center_px; // from the bottom-left corner
+    double radius_px;
+    Model model;
+    double sigma;
+    glm::dvec3 rho;
+    bool difference;
+    std::string why; // empty unless asked for
+};
+
+// The grid's cells, then the free spheres; `why` filled only `with_why` (reports: it is text built
+// per sphere, which the per-frame path does not need).
+std::vector<SphereDraw> scene_draws(const GridScene& scene, const Frame& frame,
+                                    bool with_why = false);
+
+struct SpherePlacement {
+    glm::dvec2 center_px; // from the bottom-left corner of the image
+    double radius_px;
+    int row, column;
+};
+
+// Equal cells that fill the image, spheres centred in them with a margin between; with labels,
+// a band on the left (model names) and at the top (sigma) is kept free.
+std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height,
+                                         bool labels = false);
+std::vector<SpherePlacement> layout_grid(const GridScene& scene, const Frame& frame);
+
+// The label bands: left band width and top band height in pixels.
+glm::dvec2 label_bands(int width, int height);
+
+// The grid's labels: sigma (with its unit) above each column, the model's name beside each row
+// (a difference row's names its reference too). Positions in pixels from the top-left corner;
+// `x` is the text's left edge for row labels and its centre for column labels.
+struct Label {
+    std::string text;
+    double x, y;
+    bool centred;
+};
+std::vector<Label> grid_labels(const GridScene& scene, const Frame& frame);
+
+} // namespace onlab
