@@ -1,4 +1,4 @@
-// The comparison grid.
+// The comparison grids.
 #include "brdf/angle_grid.h"
 
 #include <algorithm>
@@ -29,6 +29,18 @@ std::vector<Angles> dense_angle_grid()
 bool near_grazing(const Angles& a)
 {
     return std::max(a.theta_i, a.theta_r) > kGrazingDeg * M_PI / 180 + 1e-9;
+}
+
+std::vector<glm::dvec3> disc_normals(int k)
+{
+    std::vector<glm::dvec3> normals;
+    for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j) {
+            const double x = (i + 0.5) / k * 2 - 1, y = (j + 0.5) / k * 2 - 1;
+            if (x * x + y * y < 1)
+                normals.push_back({x, y, std::sqrt(1 - x * x - y * y)});
+        }
+    return normals;
 }
 
 } // namespace onlab

@@ -1,6 +1,8 @@
 // Subcommands: argument parsing with CLI11, then the work.
 #include "cli/commands.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -143,13 +145,14 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
     const fs::path out(a.out);
     if (a.out == kDefaultOut)
         fs::create_directories(out.parent_path());
+    for_option("--out", [&] { check_image_extension(out); });
     check_writable(out); // before the work, not after it
     if (!a.report.empty())
         check_output_path(a.report);
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
 
     platform::HeadlessContext context(platform_kind);
-    Renderer renderer(library, size.width, size.height);
+    Renderer renderer = for_option("--size", [&] { return Renderer(library, size.width, size.height); });
     RenderInfo info;
     Image image = renderer.render(scene, &info);
     if (scene.labels)
@@ -190,6 +193,8 @@ int run_window_command(const WindowCliArgs& a)
     w.screenshot = a.screenshot;
     if (!w.screenshot.empty() && w.frames == 0 && a.exit_after_reload.empty())
         throw UsageError("--screenshot needs --frames N (the frame to capture)");
+    if (!w.screenshot.empty())
+        for_option("--screenshot", [&] { check_image_extension(w.screenshot); });
     w.no_ui = a.no_ui;
     if (!a.resize.empty()) {
         const Size r = parse_size("--resize", a.resize);
@@ -224,10 +229,7 @@ int run_eval(const EvalArgs& a, const std::string& platform_name)
     } else {
         const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
         platform::HeadlessContext context(platform_kind);
-        std::vector<EvalPoint> points;
-        for (const EvalRow& r : rows)
-            points.push_back(
-                {light_direction(r.theta_i), view_direction(r.theta_r, r.phi), r.sigma, r.rho});
+        const std::vector<EvalPoint> points = eval_points(rows);
         EvalOptions options;
         options.lut_size = lut_size;
         const GlEvaluator evaluator(library, models, options);
@@ -281,10 +283,7 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
     const std::vector<Model> models = a.models.empty() ? all_models() : parse_model_list(a.models);
     const Model reference = parse_model(a.reference);
     const std::vector<Angles> grid = dense_angle_grid();
-    std::vector<EvalPoint> points;
-    for (const Angles& g : grid)
-        points.push_back(
-            {light_direction(g.theta_i), view_direction(g.theta_r, g.phi), g.sigma, g.rho});
+    const std::vector<EvalPoint> points = eval_points(grid);
 
     std::vector<std::vector<double>> values(models.size(), std::vector<double>(grid.size()));
     if (a.backend == "cpu") {
@@ -408,6 +407,10 @@ int run_lut(const LutArgs& a)
         std::fprintf(stderr, "onlab: note: the chapter's table is 512^2; writing %d^2 as asked\n",
                      size);
     const SinTanLut lut = a.chapter ? make_chapter_lut(size) : make_onlab_lut(size);
+    std::string ext = fs::path(a.out).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".exr")
+        throw UsageError("--out '" + a.out + "': a lookup table is written as .exr");
     write_float_exr(
         lut.size, lut.size, lut.texels, a.out,
         {{"lut", lut.description}, {"axes", "x = N.V, y = N.L (row 0 = first texel row)"}});

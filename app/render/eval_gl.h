@@ -20,6 +20,18 @@ struct EvalPoint {
     double rho;
 };
 
+// The points of rows of eval's angles (theta_i, theta_r, phi, sigma, rho: brdf's Angles, the CSV's
+// rows) in its convention: n = +z, the light in the xz-plane, the view at azimuth phi from it.
+template <typename Row> std::vector<EvalPoint> eval_points(const std::vector<Row>& rows)
+{
+    std::vector<EvalPoint> points;
+    points.reserve(rows.size());
+    for (const Row& r : rows)
+        points.push_back(
+            {light_direction(r.theta_i), view_direction(r.theta_r, r.phi), r.sigma, r.rho});
+    return points;
+}
+
 struct SinTanLut;
 
 struct EvalOptions {

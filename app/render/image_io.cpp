@@ -49,11 +49,16 @@ void add_metadata(OIIO::ImageSpec& spec, const Metadata& metadata)
 
 } // namespace
 
-void check_writable(const fs::path& path)
+void check_image_extension(const fs::path& path)
 {
     const std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr")
-        throw UsageError("--out '" + path.string() + "': the extension must be .png or .exr");
+        throw UsageError("'" + path.string() + "': the extension must be .png or .exr");
+}
+
+void check_writable(const fs::path& path)
+{
+    check_image_extension(path);
     check_output_path(path);
 }
 
@@ -98,7 +103,7 @@ void write_float_exr(int width, int height, const std::vector<float>& values, co
                      const Metadata& metadata)
 {
     if (lower_extension(path) != ".exr")
-        throw UsageError("--out '" + path.string() + "': a lookup table is written as .exr");
+        throw UsageError("'" + path.string() + "': a lookup table is written as .exr");
     check_writable(path);
     OIIO::ImageSpec spec(width, height, 1, OIIO::TypeDesc::FLOAT);
     spec.channelnames = {"Y"};

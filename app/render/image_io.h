@@ -26,8 +26,12 @@ void write_srgb8_png(int width, int height, const std::vector<unsigned char>& rg
 void write_float_exr(int width, int height, const std::vector<float>& values,
                      const std::filesystem::path& path, const Metadata& metadata);
 
-// Checks up front that `path` can be written (its directory exists and is writable), so that a
-// long render does not end in an error; throws UsageError naming the path.
+// Throws UsageError naming `path` unless its extension is an image format onlab writes (.png,
+// .exr): the value's fault, whichever option gave it.
+void check_image_extension(const std::filesystem::path& path);
+
+// Checks up front that `path` can be written (an image extension, its directory exists and is
+// writable), so that a long render does not end in an error; throws UsageError naming the path.
 void check_writable(const std::filesystem::path& path);
 
 } // namespace onlab

@@ -16,7 +16,7 @@ void draw_labels(Image& image, const GridScene& scene)
 {
     const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
     if (!std::filesystem::exists(font))
-        throw EnvironmentError(std::string("--labels needs the font ") + font +
+        throw EnvironmentError(std::string("the labels need the font ") + font +
                                " (Debian package fonts-dejavu-core)");
     OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT),
                        image.rgb.data());

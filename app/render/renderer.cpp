@@ -24,7 +24,7 @@ void check_size(int width, int height)
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
     const int limit = std::min({max_rb, max_tex, dims[0], dims[1]});
     if (width < 1 || height < 1 || width > limit || height > limit)
-        throw UsageError("--size " + std::to_string(width) + "x" + std::to_string(height) +
+        throw UsageError(std::to_string(width) + "x" + std::to_string(height) +
                          ": each side must be 1 to " + std::to_string(limit) +
                          " (this GL's largest framebuffer)");
 }
@@ -54,7 +54,7 @@ void check_memory(int width, int height, int samples, bool with_inputs)
     if (available > 0 && bytes > 0.9 * available) {
         char text[200];
         std::snprintf(text, sizeof text,
-                      "--size %dx%d: needs %.1f GiB for its framebuffers and read-back; this "
+                      "%dx%d: needs %.1f GiB for its framebuffers and read-back; this "
                       "machine has %.1f GiB available",
                       width, height, bytes / (1 << 30), available / (1 << 30));
         throw UsageError(text);
@@ -95,7 +95,7 @@ gl::Object framebuffer(std::initializer_list<GLuint> colors, const char* what, i
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         // Within GL's stated limits, but more than this driver allocates (llvmpipe caps one
         // resource's size): a property of the size asked for.
-        throw UsageError("--size " + std::to_string(width) + "x" + std::to_string(height) +
+        throw UsageError(std::to_string(width) + "x" + std::to_string(height) +
                          ": this GL could not allocate the " + what +
                          " framebuffer that large; try a smaller size");
     return fbo;
@@ -145,7 +145,7 @@ void Renderer::allocate()
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
                                resolve_texture_.get(), 0);
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            throw UsageError("--size " + std::to_string(width) + "x" + std::to_string(height) +
+            throw UsageError(std::to_string(width) + "x" + std::to_string(height) +
                              ": this GL could not allocate the RGBA32F resolve texture that large");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -198,10 +198,7 @@ BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibr
 
     // Accuracy over the dense grid, through the GLSL.
     const std::vector<Angles> grid = dense_angle_grid();
-    std::vector<EvalPoint> points;
-    for (const Angles& a : grid)
-        points.push_back(
-            {light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma, a.rho});
+    const std::vector<EvalPoint> points = eval_points(grid);
     const auto values = GlEvaluator(library, models).evaluate(points);
     const Model on_full{ModelId::on_full};
     const glm::dvec3 n(0, 0, 1);

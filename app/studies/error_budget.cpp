@@ -12,6 +12,7 @@
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "brdf/angle_grid.h"
 #include "platform/headless.h"
 #include "studies/bench.h"
 #include "render/eval_gl.h"
@@ -21,19 +22,6 @@ namespace fs = std::filesystem;
 namespace onlab {
 
 namespace {
-
-// Visible points of a sphere under an orthographic camera: normals on a k x k grid of the disc.
-std::vector<glm::dvec3> disc_normals(int k)
-{
-    std::vector<glm::dvec3> normals;
-    for (int i = 0; i < k; ++i)
-        for (int j = 0; j < k; ++j) {
-            const double x = (i + 0.5) / k * 2 - 1, y = (j + 0.5) / k * 2 - 1;
-            if (x * x + y * y < 1)
-                normals.push_back({x, y, std::sqrt(1 - x * x - y * y)});
-        }
-    return normals;
-}
 
 // The direction d in a frame whose z axis is n (the models are isotropic: any tangent will do).
 glm::dvec3 local(const glm::dvec3& n, const glm::dvec3& d)

@@ -58,14 +58,10 @@ std::pair<std::string, std::string> run_lut_study(const platform::HeadlessContex
 
     // Error over the dense grid, through the GLSL, against the double on-simple.
     const std::vector<Angles> grid = dense_angle_grid();
-    std::vector<EvalPoint> points;
+    const std::vector<EvalPoint> points = eval_points(grid);
     std::vector<double> reference;
-    for (const Angles& a : grid) {
-        points.push_back(
-            {light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma, a.rho});
-        reference.push_back(evaluate(Model{ModelId::on_simple}, {0, 0, 1}, points.back().l,
-                                     points.back().v, a.sigma, a.rho));
-    }
+    for (const EvalPoint& p : points)
+        reference.push_back(evaluate(Model{ModelId::on_simple}, {0, 0, 1}, p.l, p.v, p.sigma, p.rho));
     for (size_t i = 0; i < variants.size(); ++i) {
         Variant& v = variants[i];
         EvalOptions options;

@@ -14,6 +14,8 @@
 #include <memory>
 
 #include "brdf/probes.h"
+#include "base/stats.h"
+#include "brdf/angle_grid.h"
 #include "brdf/models.h"
 #include "base/errors.h"
 #include "base/files.h"
@@ -107,25 +109,15 @@ DifferenceStats difference_stats(const GridScene& scene, int row)
 {
     const glm::dvec3 light = grid_light_direction(scene), view(0, 0, 1);
     const double rho = scene.rho.y;
-    double max = 0, sum = 0;
-    size_t n = 0;
-    const int k = 40;
+    const std::vector<glm::dvec3> normals = disc_normals(40);
+    ErrorAccumulator e;
     for (double sigma : scene.sigmas)
-        for (int i = 0; i < k; ++i)
-            for (int j = 0; j < k; ++j) {
-                const double x = (i + 0.5) / k * 2 - 1, y = (j + 0.5) / k * 2 - 1;
-                if (x * x + y * y >= 1)
-                    continue;
-                const glm::dvec3 normal(x, y, std::sqrt(1 - x * x - y * y));
-                const double a = evaluate(scene.rows[row], normal, light, view, sigma, rho);
-                const double b =
-                    evaluate(scene.difference_reference, normal, light, view, sigma, rho);
-                const double e = error_units(a, b, rho);
-                max = std::max(max, e);
-                sum += e * e;
-                ++n;
-            }
-    return {max, n ? std::sqrt(sum / n) : 0.0};
+        for (const glm::dvec3& normal : normals) {
+            const double a = evaluate(scene.rows[row], normal, light, view, sigma, rho);
+            const double b = evaluate(scene.difference_reference, normal, light, view, sigma, rho);
+            e.add(error_units(a, b, rho));
+        }
+    return {e.max, e.rms()};
 }
 
 ImU32 colour(const glm::vec3& linear)
