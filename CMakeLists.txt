@@ -84,16 +84,8 @@ add_subdirectory(app/cli)
 
 add_executable(onlab app/main.cpp)
 target_link_libraries(onlab PRIVATE onlab_cli)
-# The glsl and scenes directories and the error table travel beside the binary: the defaults it
-# finds. Copied on every build (cheap), so that an edited shader or scene is never stale there.
-add_custom_target(onlab_runtime_files ALL
-  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/glsl
-          ${CMAKE_CURRENT_BINARY_DIR}/glsl
-  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/scenes
-          ${CMAKE_CURRENT_BINARY_DIR}/scenes
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/docs/data/error-budget.json
-          ${CMAKE_CURRENT_BINARY_DIR}/data/error-budget.json)
-add_dependencies(onlab onlab_runtime_files)
+# The binary in the build tree reads glsl/, scenes/ and docs/data/ from the source tree (no copy
+# to go stale); an installed one reads its share/onlab/ (base/files.h, installed_or_source).
 
 include(GNUInstallDirs)
 install(TARGETS onlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -41,15 +41,13 @@ void check_output_path(const fs::path& path)
         throw UsageError("cannot write '" + path.string() + "': it is a directory");
 }
 
-fs::path beside_executable(const std::string& relative, const fs::path& fallback)
+fs::path installed_or_source(const std::string& relative, const fs::path& source)
 {
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec && fs::exists(exe.parent_path() / relative)) // the build tree
-        return exe.parent_path() / relative;
     if (!ec && fs::exists(exe.parent_path() / "../share/onlab" / relative)) // cmake --install
         return (exe.parent_path() / "../share/onlab" / relative).lexically_normal();
-    return fallback;
+    return source;
 }
 
 void write_text_file(const fs::path& path, const std::string& text)

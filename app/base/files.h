@@ -17,11 +17,12 @@ void commit_temporary(const std::filesystem::path& tmp, const std::filesystem::p
 // directory itself: checked before long work, not after it.
 void check_output_path(const std::filesystem::path& path);
 
-// `relative` beside the running executable if it exists there (where the build copies glsl/,
-// scenes/ and data/), else in ../share/onlab/ from it (where cmake --install puts them), else
-// `fallback` (the source tree, for binaries elsewhere in the build).
-std::filesystem::path beside_executable(const std::string& relative,
-                                        const std::filesystem::path& fallback);
+// `relative` in ../share/onlab/ from the running executable if it exists there (where cmake
+// --install puts glsl/, scenes/ and data/), else `source`, its place in the source tree: a binary
+// in a build tree reads the repository's own files, so an edited shader is what runs (and what
+// the window's hot reload watches), never a copy made at build time.
+std::filesystem::path installed_or_source(const std::string& relative,
+                                          const std::filesystem::path& source);
 
 // Writes `text` to `path` atomically; throws UsageError naming the path on failure.
 void write_text_file(const std::filesystem::path& path, const std::string& text);

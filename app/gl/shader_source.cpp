@@ -187,6 +187,6 @@ std::string ExpandedSource::translate_log(const std::string& driver_log) const
     return result;
 }
 
-fs::path default_glsl_dir() { return beside_executable("glsl", ONLAB_SOURCE_GLSL_DIR); }
+fs::path default_glsl_dir() { return installed_or_source("glsl", ONLAB_SOURCE_GLSL_DIR); }
 
 } // namespace onlab

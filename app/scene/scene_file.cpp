@@ -227,6 +227,6 @@ GridScene parse_scene(std::istream& in, const fs::path& file)
     return scene;
 }
 
-fs::path default_scenes_dir() { return beside_executable("scenes", ONLAB_SOURCE_SCENES_DIR); }
+fs::path default_scenes_dir() { return installed_or_source("scenes", ONLAB_SOURCE_SCENES_DIR); }
 
 } // namespace onlab

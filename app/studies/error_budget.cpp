@@ -159,7 +159,7 @@ ErrorTable load_error_table(const fs::path& file)
 
 fs::path default_error_table()
 {
-    return beside_executable("data/error-budget.json", ONLAB_SOURCE_ERROR_TABLE);
+    return installed_or_source("data/error-budget.json", ONLAB_SOURCE_ERROR_TABLE);
 }
 
 void apply_error_budget(GridScene& scene, const ErrorTable& table, double max_error,
