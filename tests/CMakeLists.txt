@@ -48,6 +48,12 @@ onlab_layer_tests(ui NO_DISCOVERY)
 add_test(NAME "ui: window" COMMAND xvfb-run -a -s "-screen 0 1600x1200x24"
          $<TARGET_FILE:onlab_tests_ui>)
 
+# The docs test: every command example marked runnable in README.md, scenes/README.md and docs/
+# runs, and every figure that names its command matches that command's output to the digits given
+# (tests/docs/check_docs.py says how they are marked).
+add_test(NAME "docs: commands and figures" COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
+         --root ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR})
+
 # valgrind memcheck of one render and one GL eval (about 20 s each): any error, or a definite leak
 # that is not Mesa's own (valgrind/mesa.supp), fails. Not in the sanitizer build, whose ASan
 # runtime valgrind cannot run under.

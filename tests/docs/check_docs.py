@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""The docs test: runs every command example marked runnable in README.md, scenes/README.md and
+docs/*.md, and checks every figure that names its command against that command's output.
+
+Markup (HTML comments, invisible on GitHub; docs/testing-docs.md describes it):
+
+  <!-- test: run -->            the fenced block that follows is run, line by line, with bash in a
+  <!-- test: run, exit 2 -->    scratch directory; each line must exit 0 (or the code given)
+
+  <!-- test: figures           one check a line: the figure as the text gives it, the command,
+  1.05e-6: CMD | table ROW COL  then where in the output (stdout and stderr together) it is:
+  0.43: CMD | regex PATTERN     `table ROW COL` (a Markdown table's cell; ROW matches the first
+  -->                           cell, backticks aside), or `regex` (the first group)
+
+A figure is compared to the digits given: the measured value rounded to the figure's significant
+digits must equal it. The figure must also appear in the text of its section, so that a check
+cannot drift away from the sentence it backs. Commands run from a scratch directory holding links
+to the build tree, glsl/ and scenes/, and a copy of docs/ and screenshots/: nothing is written
+into the repository.
+"""
+import argparse
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+FENCE = re.compile(r"^```")
+RUN = re.compile(r"^<!-- test: run(?:, exit (\d+))? -->\s*$")
+FIGURES = re.compile(r"^<!-- test: figures\s*$")
+
+
+def sections(lines):
+    """The heading-delimited section (its text) that each line belongs to."""
+    out, start = [], 0
+    bounds = [i for i, l in enumerate(lines) if l.startswith("#")] + [len(lines)]
+    for b in bounds:
+        text = re.sub(r"<!--.*?-->", "", "\n".join(lines[start:b]), flags=re.S)
+        out += [text] * (b - start)
+        start = b
+    return out
+
+
+def parse(path):
+    """(kind, line number, payload) for every run block and figure check in a document."""
+    lines = path.read_text().splitlines()
+    section = sections(lines)
+    items, i = [], 0
+    while i < len(lines):
+        m = RUN.match(lines[i])
+        if m:
+            if i + 1 >= len(lines) or not FENCE.match(lines[i + 1]):
+                raise SystemExit(f"{path}:{i + 1}: '<!-- test: run -->' must precede a fenced block")
+            j = i + 2
+            block = []
+            while j < len(lines) and not FENCE.match(lines[j]):
+                block.append(lines[j])
+                j += 1
+            for cmd in join_lines(block):
+                items.append(("run", i + 1, (cmd, int(m.group(1) or 0))))
+            i = j + 1
+            continue
+        if FIGURES.match(lines[i]):
+            j = i + 1
+            while j < len(lines) and lines[j].strip() != "-->":
+                if lines[j].strip():
+                    value, rest = lines[j].split(":", 1)
+                    cmd, where = rest.rsplit(" | ", 1)
+                    items.append(("figure", j + 1, (value.strip(), cmd.strip(), where.strip(),
+                                                   section[i])))
+                j += 1
+            i = j + 1
+            continue
+        i += 1
+    return items
+
+
+def join_lines(block):
+    """Shell lines, a trailing backslash continuing a line."""
+    out, cur = [], ""
+    for line in block:
+        if line.rstrip().endswith("\\"):
+            cur += line.rstrip()[:-1] + " "
+        else:
+            cur += line
+            if cur.strip():
+                out.append(cur)
+            cur = ""
+    return out
+
+
+def significant(text):
+    """The number a figure states and its significant digits ('1.05e-6' -> 1.05e-6, 3)."""
+    mantissa = re.split(r"[eE]", text)[0].lstrip("+-").replace(".", "").lstrip("0")
+    return float(text), max(1, len(mantissa))
+
+
+def same_to_digits(measured, text):
+    value, digits = significant(text)
+    return float(f"{measured:.{digits - 1}e}") == float(f"{value:.{digits - 1}e}")
+
+
+def table_cell(output, row, column):
+    """The cell of a Markdown table in `output` at the row whose first cell is `row`."""
+    header = None
+    for line in output.splitlines():
+        if not line.startswith("|"):
+            header = None
+            continue
+        cells = [c.strip().strip("`").strip() for c in line.strip().strip("|").split("|")]
+        if header is None:
+            header = cells
+        elif column in header and cells and cells[0] == row:
+            return cells[header.index(column)]
+    raise LookupError(f"no table row '{row}' with a column '{column}'")
+
+
+def extract(output, where):
+    kind, _, arg = where.partition(" ")
+    if kind == "table":
+        row, column = shlex.split(arg)
+        cell = table_cell(output, row, column)
+    elif kind == "regex":
+        m = re.search(arg, output)
+        if not m:
+            raise LookupError(f"no match for /{arg}/")
+        cell = m.group(1)
+    else:
+        raise LookupError(f"unknown extractor '{kind}' (table or regex)")
+    m = re.search(r"[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?", cell)
+    if not m:
+        raise LookupError(f"no number in '{cell}'")
+    return float(m.group(0))
+
+
+def scratch(root, build):
+    d = Path(tempfile.mkdtemp(prefix="onlab-docs."))
+    os.symlink(build, d / "build")
+    for name in ("glsl", "scenes", "scripts"):
+        os.symlink(root / name, d / name)
+    for name in ("docs", "screenshots"):
+        shutil.copytree(root / name, d / name)
+    return d
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--root", type=Path, required=True)
+    ap.add_argument("--build", type=Path, required=True)
+    ap.add_argument("files", nargs="*", type=Path)
+    a = ap.parse_args()
+    files = a.files or [a.root / "README.md", a.root / "scenes/README.md",
+                        *sorted((a.root / "docs").glob("*.md"))]
+    work = scratch(a.root, a.build.resolve())
+    outputs, failures, runs, figures = {}, [], 0, 0
+
+    def run(cmd):
+        if cmd not in outputs:
+            p = subprocess.run(["bash", "-o", "pipefail", "-c", cmd], cwd=work, text=True,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
+            outputs[cmd] = (p.returncode, p.stdout)
+        return outputs[cmd]
+
+    try:
+        for f in files:
+            rel = os.path.relpath(f, a.root)
+            for kind, line, payload in parse(f):
+                where = f"{rel}:{line}"
+                if kind == "run":
+                    cmd, want = payload
+                    runs += 1
+                    code, out = run(cmd)
+                    if code != want:
+                        failures.append(f"{where}: `{cmd}` exited {code}, not {want}:\n{out[-2000:]}")
+                    continue
+                value, cmd, spec, section = payload
+                figures += 1
+                if value not in section:
+                    failures.append(f"{where}: the figure {value} is not in the text of its section")
+                    continue
+                code, out = run(cmd)
+                try:
+                    if code != 0:
+                        raise LookupError(f"exited {code}:\n{out[-2000:]}")
+                    measured = extract(out, spec)
+                    if not same_to_digits(measured, value):
+                        failures.append(f"{where}: the text says {value}; `{cmd}` gives {measured:.6g}")
+                except LookupError as e:
+                    failures.append(f"{where}: `{cmd}` | {spec}: {e}")
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    for msg in failures:
+        print(msg, file=sys.stderr)
+    print(f"docs: {runs} commands run, {figures} figures checked, {len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
