@@ -10,7 +10,9 @@ Markup (HTML comments, invisible on GitHub; docs/testing-docs.md describes it):
   <!-- test: figures           one check a line: the figure as the text gives it, the command,
   1.05e-6: CMD | table ROW COL  then where in the output (stdout and stderr together) it is:
   0.43: CMD | regex PATTERN     `table ROW COL` (a Markdown table's cell; ROW matches the first
-  -->                           cell, backticks aside), or `regex` (the first group)
+  -->                           cell, backticks aside), `max ROWS COL...` (the largest value in
+                                those columns over the rows whose first cell matches the regular
+                                expression ROWS), or `regex` (the first group)
 
 A figure is compared to the digits given: the measured value rounded to the figure's significant
 digits must equal it. The figure must also appear in the text of its section, so that a check
@@ -118,8 +120,35 @@ def table_cell(output, row, column):
     raise LookupError(f"no table row '{row}' with a column '{column}'")
 
 
+def table_max(output, rows, columns):
+    """The largest number in `columns` over every Markdown table row whose first cell matches the
+    regular expression `rows`."""
+    best, header = None, None
+    for line in output.splitlines():
+        if not line.startswith("|"):
+            header = None
+            continue
+        cells = [c.strip().strip("`").strip() for c in line.strip().strip("|").split("|")]
+        if header is None:
+            header = cells
+            continue
+        if not re.fullmatch(rows, cells[0]):
+            continue
+        for col in columns:
+            if col in header:
+                m = re.match(r"[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?", cells[header.index(col)])
+                if m and (best is None or float(m.group(0)) > best):
+                    best = float(m.group(0))
+    if best is None:
+        raise LookupError(f"no table row matching /{rows}/ with a column in {columns}")
+    return best
+
+
 def extract(output, where):
     kind, _, arg = where.partition(" ")
+    if kind == "max":
+        rows, *columns = shlex.split(arg)
+        return table_max(output, rows, columns)
     if kind == "table":
         row, column = shlex.split(arg)
         cell = table_cell(output, row, column)
@@ -154,6 +183,7 @@ def main():
     a = ap.parse_args()
     files = a.files or [a.root / "README.md", a.root / "scenes/README.md",
                         *sorted((a.root / "docs").glob("*.md"))]
+    a.root = a.root.resolve()
     work = scratch(a.root, a.build.resolve())
     outputs, failures, runs, figures = {}, [], 0, 0
 
