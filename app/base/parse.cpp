@@ -116,7 +116,9 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
 std::vector<double> parse_sigmas(const std::string& option, const std::string& text)
 {
     return parse_number_list(option, text, "sigma", [](double s) {
-        return s < 0 ? "is negative (sigma is a standard deviation)" : "";
+        return s < 0            ? "is negative (sigma is a standard deviation)"
+               : s > kMaxSigma ? "is above 1e6 (onlab's largest sigma, in radians)"
+                               : "";
     });
 }
 

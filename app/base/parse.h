@@ -25,6 +25,11 @@ int parse_positive_int(const std::string& option, const std::string& text, int m
 // A lookup table's texels a side: a table needs 2 to interpolate.
 constexpr int kMinLutSize = 2, kMaxLutSize = 8192;
 
+// The largest sigma (radians) onlab takes from a user, everywhere (--sigmas, scene files, eval's
+// CSV): far past where every model has converged (sigma^2/(sigma^2 + 0.09) is 1 to 1e-13), and a
+// bound that keeps sigma^2 finite in float. The stability study probes beyond it on purpose.
+constexpr double kMaxSigma = 1e6;
+
 // Text from the user's input made safe for a one-line message: control characters written as
 // JSON writes them ("\n", "\u001b"), so that a newline or an escape in a file never splits or
 // garbles the error line.
