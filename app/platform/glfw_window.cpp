@@ -1,24 +1,19 @@
-// GLFW backend: the only file that includes GLFW.
+// GLFW backend: the only file that includes GLFW, and the only one that knows GLFW's key codes.
 #include <GL/glew.h>
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
 
+#include <bitset>
+#include <iterator>
 #include <string>
+#include <utility>
 
 #include "base/errors.h"
+#include "gl/gl.h"
 #include "gl/glew_routing.h"
 #include "platform/keep_loaded.h"
 #include "platform/window.h"
-#include "gl/gl.h"
-
-static_assert(onlab::platform::kKeyEscape == GLFW_KEY_ESCAPE &&
-                  onlab::platform::kKeyF1 == GLFW_KEY_F1 &&
-                  onlab::platform::kKeyF12 == GLFW_KEY_F12 &&
-                  onlab::platform::kKeyH == GLFW_KEY_H &&
-                  onlab::platform::kKeyLeft == GLFW_KEY_LEFT &&
-                  onlab::platform::kKeyDown == GLFW_KEY_DOWN,
-              "platform::Key must hold GLFW's key codes");
 
 namespace onlab::platform {
 
@@ -30,11 +25,66 @@ thread_local std::string g_last_glfw_error;
 
 void on_glfw_error(int, const char* description) { g_last_glfw_error = description; }
 
+constexpr size_t kKeys = size_t(Key::kCount);
+
+// GLFW's codes for onlab's keys: the one place they meet.
+constexpr std::pair<int, Key> kGlfwKeys[] = {
+    {GLFW_KEY_ESCAPE, Key::kEscape}, {GLFW_KEY_F1, Key::kF1},     {GLFW_KEY_F12, Key::kF12},
+    {GLFW_KEY_1, Key::k1},           {GLFW_KEY_2, Key::k2},       {GLFW_KEY_3, Key::k3},
+    {GLFW_KEY_D, Key::kD},           {GLFW_KEY_H, Key::kH},       {GLFW_KEY_L, Key::kL},
+    {GLFW_KEY_R, Key::kR},           {GLFW_KEY_S, Key::kS},       {GLFW_KEY_U, Key::kU},
+    {GLFW_KEY_V, Key::kV},           {GLFW_KEY_LEFT, Key::kLeft}, {GLFW_KEY_RIGHT, Key::kRight},
+    {GLFW_KEY_UP, Key::kUp},         {GLFW_KEY_DOWN, Key::kDown},
+};
+
+// Every onlab key once, and no GLFW code twice: a key added to the enum without a row here, or a
+// row pasted twice, does not compile.
+constexpr bool one_row_per_key()
+{
+    if (std::size(kGlfwKeys) != kKeys)
+        return false;
+    for (size_t i = 0; i < kKeys; ++i)
+        for (size_t j = i + 1; j < kKeys; ++j)
+            if (kGlfwKeys[i].first == kGlfwKeys[j].first ||
+                kGlfwKeys[i].second == kGlfwKeys[j].second)
+                return false;
+    return true;
+}
+static_assert(one_row_per_key(), "kGlfwKeys must map each platform::Key from one GLFW key");
+
 } // namespace
+
+std::optional<Key> key_from_glfw(int glfw_key)
+{
+    for (const auto& [code, key] : kGlfwKeys)
+        if (code == glfw_key)
+            return key;
+    return std::nullopt;
+}
 
 struct Window::Impl {
     GLFWwindow* window = nullptr;
     bool imgui = false;
+    std::bitset<kKeys> pressed; // since the last poll_events began
+    std::bitset<kKeys> down;
+
+    // Installed before ImGui's backend, which saves it and calls it from its own key callback
+    // (and puts it back at shutdown): the window sees every key whether or not ImGui runs, and
+    // ImGui still sees them all for its text fields.
+    static void on_key(GLFWwindow* window, int glfw_key, int, int action, int)
+    {
+        const std::optional<Key> key = key_from_glfw(glfw_key);
+        if (!key)
+            return;
+        Impl& impl = *static_cast<Impl*>(glfwGetWindowUserPointer(window));
+        const size_t k = size_t(*key);
+        if (action == GLFW_RELEASE) {
+            impl.down.reset(k);
+        } else { // GLFW_PRESS, or GLFW_REPEAT while held (the system's key repeat)
+            impl.pressed.set(k);
+            impl.down.set(k);
+        }
+    }
 };
 
 Window::Window(int width, int height, const std::string& title) : impl_(std::make_unique<Impl>())
@@ -54,6 +104,8 @@ Window::Window(int width, int height, const std::string& title) : impl_(std::mak
         glfwTerminate();
         throw EnvironmentError("cannot create an OpenGL 3.3 core window: " + why);
     }
+    glfwSetWindowUserPointer(impl_->window, impl_.get());
+    glfwSetKeyCallback(impl_->window, Impl::on_key);
     glfwMakeContextCurrent(impl_->window);
     keep_loaded_libraries(); // the driver glfwTerminate unloads, in sanitizer builds only
     try {
@@ -79,7 +131,11 @@ Window::~Window()
 
 bool Window::should_close() const { return glfwWindowShouldClose(impl_->window); }
 void Window::request_close() { glfwSetWindowShouldClose(impl_->window, GLFW_TRUE); }
-void Window::poll_events() { glfwPollEvents(); }
+void Window::poll_events()
+{
+    impl_->pressed.reset();
+    glfwPollEvents();
+}
 void Window::swap_buffers() { glfwSwapBuffers(impl_->window); }
 void Window::set_vsync(bool on) { glfwSwapInterval(on ? 1 : 0); }
 void Window::set_size(int width, int height) { glfwSetWindowSize(impl_->window, width, height); }
@@ -93,6 +149,9 @@ std::string Window::description() const
     return std::string("GLFW ") + glfwGetVersionString() + ": " + gl::renderer_string() +
            ", OpenGL " + gl::version_string();
 }
+
+bool Window::key_pressed(Key key) const { return impl_->pressed.test(size_t(key)); }
+bool Window::key_down(Key key) const { return impl_->down.test(size_t(key)); }
 
 void Window::imgui_init()
 {

@@ -1,32 +1,40 @@
-// The windowed platform: a GLFW window with an OpenGL 3.3 core context, GLEW loaded, and Dear
-// ImGui's GLFW platform backend. Only platform/glfw_window.cpp includes GLFW.
+// The windowed platform: a GLFW window with an OpenGL 3.3 core context, GLEW loaded, Dear ImGui's
+// GLFW platform backend, and the keyboard as onlab's own keys. Only platform/glfw_window.cpp
+// includes GLFW.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace onlab::platform {
 
-// Key codes as ImGui 1.86 sees them through its GLFW backend (GLFW's own values).
-enum Key : int {
-    kKeyEscape = 256,
-    kKeyF1 = 290,
-    kKeyF12 = 301,
-    kKey1 = 49,
-    kKey2 = 50,
-    kKey3 = 51,
-    kKeyD = 68,
-    kKeyH = 72,
-    kKeyL = 76,
-    kKeyR = 82,
-    kKeyS = 83,
-    kKeyU = 85,
-    kKeyV = 86,
-    kKeyLeft = 263,
-    kKeyRight = 262,
-    kKeyUp = 265,
-    kKeyDown = 264,
+// The keys the window's shortcuts use, numbered by onlab (not by any window system): each backend
+// translates its own codes, so that the ui never sees one (bgfx's entry::Key does the same).
+enum class Key : unsigned char {
+    kEscape,
+    kF1,
+    kF12,
+    k1,
+    k2,
+    k3,
+    kD,
+    kH,
+    kL,
+    kR,
+    kS,
+    kU,
+    kV,
+    kLeft,
+    kRight,
+    kUp,
+    kDown,
+    kCount // not a key: how many there are
 };
+
+// GLFW's key code (GLFW_KEY_*) as onlab's key; none for a key onlab has no use for. Public so that
+// a test can check the table without a window.
+std::optional<Key> key_from_glfw(int glfw_key);
 
 class Window {
   public:
@@ -38,12 +46,19 @@ class Window {
 
     bool should_close() const;
     void request_close();
+    // Handles the system's events; key presses are counted from here to the next call.
     void poll_events();
     void swap_buffers();
     void set_vsync(bool on);
     void set_size(int width, int height);
     void framebuffer_size(int& width, int& height) const;
     std::string description() const; // "GLFW 3.3.8 X11: llvmpipe ..., OpenGL 4.5 ..."
+
+    // Whether the key went down, or the system repeated it while held, during the last
+    // poll_events: a shortcut fires once per press however short the press was.
+    bool key_pressed(Key key) const;
+    // Whether the key is held now (the arrows move the light while held).
+    bool key_down(Key key) const;
 
     // Dear ImGui's platform side (input, display size); the GL side is ImGui_ImplOpenGL3.
     void imgui_init();

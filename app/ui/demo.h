@@ -12,7 +12,7 @@ struct WindowArgs {
     GridScene scene;
     int width = 1280, height = 720;
     std::string glsl_dir;
-    std::string report; // at exit: what the last frame created, as JSON
+    std::string report;     // at exit: what the last frame created, as JSON
     int frames = 0;         // 0: run until closed
     std::string screenshot; // with frames: the window's framebuffer after the last frame
     bool no_ui = false;     // draw the grid only (what `render` draws)

@@ -1,0 +1,59 @@
+// The window's controls: the state the panels edit beside the scene, what the user asked for in
+// a frame, and the panels (controls, help) that ask.
+#pragma once
+
+#include <string>
+
+#include "scene/scene.h"
+
+namespace onlab::ui {
+
+// What the controls hold that the scene does not (the sigma range before it is spread over the
+// columns, the LUT switch before it is applied to the rows, the panels shown).
+struct Controls {
+    float sigma_lo = 0, sigma_hi = 1;
+    int columns = 6;
+    bool lut = true;
+    bool vsync = true;
+    bool help = false;
+    bool hidden = false; // U: the grid alone
+    float plot_sigma = 0.5f;
+};
+
+// The controls that start from the scene given on the command line.
+Controls controls_for(const GridScene& scene);
+
+// What the user asked for this frame beyond edits to the scene and the controls, from the panel or
+// a shortcut; the run loop carries it out.
+struct Requests {
+    bool vsync_changed = false; // Controls::vsync is the new setting
+    bool screenshot = false;    // onlab-window-N.png
+    bool quit = false;
+    std::string preset_error; // a preset that did not load this frame, and why; empty if none
+
+    Requests& operator|=(const Requests& other);
+};
+
+// What the panel reports that it does not control (references: it is built every frame).
+struct PanelStatus {
+    double frame_ms;
+    const std::string& description;  // the window's GL and GLFW
+    const std::string& shader_error; // the last reload's, or a program that did not compile
+    const std::string& preset_error; // the last preset that did not load
+};
+
+// The presets are the scene files scenes/default.json, moon.json (the chapter's opening example:
+// light behind the viewer, Lambert beside a rough sphere) and grazing.json (light at 80 deg).
+// A preset that does not load leaves the scene as it was; the error says why.
+Requests load_preset(GridScene& scene, const char* name);
+
+// The LUT switch applied to every row that has a LUT mode.
+void apply_lut_switch(GridScene& scene, bool lut);
+
+// The control panel: models, rows, roughness and albedo, light and camera, LUT, difference view.
+Requests control_panel(GridScene& scene, Controls& controls, const PanelStatus& status);
+
+// The shortcuts, in a window of their own; `open` goes false when its close button is pressed.
+void help_window(bool& open);
+
+} // namespace onlab::ui
