@@ -1,0 +1,224 @@
+// The window's shortcuts pressed on a real keyboard: X key events from the XTest extension of the
+// virtual X server (CTest runs this suite under xvfb-run) travel through GLFW and its key codes'
+// translation into onlab's keys, and come out as screenshots, a moved light, the LUT switch and
+// quitting; a key pressed while ImGui holds the mouse (WantCaptureKeyboard) is no shortcut.
+#include <doctest/doctest.h>
+
+#include <dlfcn.h>
+#include <signal.h>
+
+#include <X11/keysym.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <thread>
+#include <utility>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support.h"
+
+using namespace onlab;
+namespace fs = std::filesystem;
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace {
+
+bool wait_for(const std::function<bool()>& done, int seconds)
+{
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+        if (done())
+            return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+}
+
+void sleep_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
+
+// A keyboard and mouse on $DISPLAY through XTest. libX11 and libXtst are loaded at run time: the
+// test executable links neither, and XTest's header comes only with libxtst-dev.
+class FakeInput {
+  public:
+    FakeInput()
+    {
+        x11_ = dlopen("libX11.so.6", RTLD_NOW | RTLD_LOCAL);
+        xtst_ = dlopen("libXtst.so.6", RTLD_NOW | RTLD_LOCAL);
+        if (x11_ == nullptr || xtst_ == nullptr)
+            return;
+        load(x11_, "XOpenDisplay", open_);
+        load(x11_, "XCloseDisplay", close_);
+        load(x11_, "XSync", sync_);
+        load(x11_, "XKeysymToKeycode", keycode_);
+        load(xtst_, "XTestFakeKeyEvent", key_);
+        load(xtst_, "XTestFakeButtonEvent", button_);
+        load(xtst_, "XTestFakeMotionEvent", motion_);
+        load(xtst_, "XTestQueryExtension", query_);
+        if (!(open_ && close_ && sync_ && keycode_ && key_ && button_ && motion_ && query_))
+            return;
+        display_ = open_(nullptr);
+        int event_base, error_base, major, minor;
+        if (display_ != nullptr && !query_(display_, &event_base, &error_base, &major, &minor)) {
+            close_(display_);
+            display_ = nullptr;
+        }
+    }
+    ~FakeInput()
+    {
+        if (display_ != nullptr)
+            close_(display_);
+        if (xtst_ != nullptr)
+            dlclose(xtst_);
+        if (x11_ != nullptr)
+            dlclose(x11_);
+    }
+    FakeInput(const FakeInput&) = delete;
+    FakeInput& operator=(const FakeInput&) = delete;
+
+    bool ok() const { return display_ != nullptr; }
+
+    // Press, hold for `ms`, release: short enough that the X server does not repeat the key.
+    void tap(unsigned long keysym, int ms = 60)
+    {
+        key(keysym, true);
+        sleep_ms(ms);
+        key(keysym, false);
+    }
+    void key(unsigned long keysym, bool down)
+    {
+        key_(display_, keycode_(display_, keysym), down, 0);
+        sync_(display_, 0);
+    }
+    void button(unsigned int b, bool down)
+    {
+        button_(display_, b, down, 0);
+        sync_(display_, 0);
+    }
+    // Without a window manager GLFW's window sits at the root's origin: these are its pixels.
+    void move(int x, int y)
+    {
+        motion_(display_, -1, x, y, 0); // -1: the pointer's screen
+        sync_(display_, 0);
+    }
+
+  private:
+    template <typename F> static void load(void* lib, const char* name, F& f)
+    {
+        f = reinterpret_cast<F>(dlsym(lib, name));
+    }
+
+    void* x11_ = nullptr;
+    void* xtst_ = nullptr;
+    void* display_ = nullptr;
+    void* (*open_)(const char*) = nullptr;
+    int (*close_)(void*) = nullptr;
+    int (*sync_)(void*, int) = nullptr;
+    unsigned char (*keycode_)(void*, unsigned long) = nullptr;
+    int (*key_)(void*, unsigned int, int, unsigned long) = nullptr;
+    int (*button_)(void*, unsigned int, int, unsigned long) = nullptr;
+    int (*motion_)(void*, int, int, int, unsigned long) = nullptr;
+    int (*query_)(void*, int*, int*, int*, int*) = nullptr;
+};
+
+// Ends the window if it is still running when the test ends (a check failed on the way).
+class StopOnExit {
+  public:
+    explicit StopOnExit(fs::path dir) : dir_(std::move(dir)) {}
+    ~StopOnExit()
+    {
+        if (fs::exists(dir_ / "rc") || !fs::exists(dir_ / "pid"))
+            return;
+        const pid_t pid = pid_t(std::atol(test::read_file(dir_ / "pid").c_str()));
+        if (pid > 0)
+            kill(pid, SIGTERM); // timeout passes it on to the window
+        wait_for([&] { return fs::exists(dir_ / "rc"); }, 10);
+    }
+    StopOnExit(const StopOnExit&) = delete;
+    StopOnExit& operator=(const StopOnExit&) = delete;
+
+  private:
+    fs::path dir_;
+};
+
+} // namespace
+
+TEST_SUITE("window input")
+{
+    TEST_CASE("shortcuts typed on the X keyboard: S and F12, an arrow, L, Esc; none while ImGui "
+              "holds the mouse")
+    {
+        REQUIRE_MESSAGE(std::getenv("DISPLAY"), "run under xvfb-run (ctest does)");
+        FakeInput input;
+        REQUIRE_MESSAGE(input.ok(), "needs libX11.so.6 and libXtst.so.6 (Debian libxtst6), and "
+                                    "an X server with the XTEST extension (Xvfb has it)");
+        const test::TempDir dir("window_keys");
+        // No --frames: only Esc ends this run. timeout is the guard if a key never arrives, and
+        // StopOnExit ends the run (through timeout's pid) when a failed check ends the test.
+        const std::string cmd = "cd '" + dir.path().string() +
+                                "' && (sh -c 'echo $$ > pid; exec timeout 120 \"$0\" window "
+                                "--size 800x450 --report r.json' '" ONLAB_EXE
+                                "' >out 2>err; echo $? > rc) &";
+        REQUIRE(std::system(cmd.c_str()) == 0);
+        const StopOnExit stop(dir.path());
+        const auto err_has = [&](const std::string& what) {
+            return test::read_file(dir / "err").find(what) != std::string::npos;
+        };
+        const auto wrote = [&](int n) {
+            const std::string line = "wrote onlab-window-" + std::to_string(n) + ".png";
+            return wait_for([&] { return err_has(line); }, 30);
+        };
+        REQUIRE_MESSAGE(wait_for([&] { return err_has("watching"); }, 60),
+                        test::read_file(dir / "err"));
+
+        input.move(600, 300); // over the grid, clear of the panels
+        input.tap(XK_s);
+        REQUIRE_MESSAGE(wrote(1), test::read_file(dir / "err")); // frames are running
+
+        // Held down on the control panel's title bar, the mouse makes ImGui's active item the
+        // window's move: WantCaptureKeyboard, and S is not a shortcut.
+        input.move(150, 18);
+        sleep_ms(300);
+        input.button(1, true);
+        sleep_ms(1000);
+        input.tap(XK_s);
+        sleep_ms(500);
+        input.button(1, false);
+        input.move(600, 300);
+        sleep_ms(300); // ImGui's capture flags trail its mouse by a frame
+
+        input.tap(XK_F12);
+        REQUIRE_MESSAGE(wrote(2), test::read_file(dir / "err"));
+        input.key(XK_Down, true); // held: the light goes down half a degree a frame
+        sleep_ms(400);
+        input.key(XK_Down, false);
+        input.tap(XK_s);
+        REQUIRE_MESSAGE(wrote(3), test::read_file(dir / "err"));
+        input.tap(XK_l); // the LUT switch off: no row reads the texture
+        sleep_ms(300);
+        input.tap(XK_Escape);
+        REQUIRE_MESSAGE(wait_for([&] { return fs::exists(dir / "rc"); }, 30),
+                        test::read_file(dir / "err"));
+        const std::string err = test::read_file(dir / "err");
+        CAPTURE(err);
+        CHECK(test::read_file(dir / "rc") == "0\n"); // Esc, not timeout's 124
+        // The S under the held mouse wrote nothing: F12's was the second, the last S's the third.
+        CHECK(!fs::exists(dir / "onlab-window-4.png"));
+
+        OIIO::ImageBuf before((dir / "onlab-window-2.png").string()),
+            after((dir / "onlab-window-3.png").string());
+        REQUIRE(before.read());
+        REQUIRE(after.read());
+        const OIIO::ImageBufAlgo::CompareResults moved =
+            OIIO::ImageBufAlgo::compare(before, after, 0.05f, 0.05f);
+        CHECK_MESSAGE(moved.maxerror > 0.1, "the arrow did not move the light");
+
+        const nlohmann::json report = nlohmann::json::parse(test::read_file(dir / "r.json"));
+        CHECK(report["textures"].empty());
+    }
+}
