@@ -6,6 +6,7 @@
 
 #include <bitset>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -52,8 +53,7 @@ constexpr bool one_row_per_key()
 }
 static_assert(one_row_per_key(), "kGlfwKeys must map each platform::Key from one GLFW key");
 
-} // namespace
-
+// None for a key onlab has no use for.
 std::optional<Key> key_from_glfw(int glfw_key)
 {
     for (const auto& [code, key] : kGlfwKeys)
@@ -61,6 +61,8 @@ std::optional<Key> key_from_glfw(int glfw_key)
             return key;
     return std::nullopt;
 }
+
+} // namespace
 
 struct Window::Impl {
     GLFWwindow* window = nullptr;

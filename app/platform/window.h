@@ -4,7 +4,6 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 #include <string>
 
 namespace onlab::platform {
@@ -31,10 +30,6 @@ enum class Key : unsigned char {
     kDown,
     kCount // not a key: how many there are
 };
-
-// GLFW's key code (GLFW_KEY_*) as onlab's key; none for a key onlab has no use for. Public so that
-// a test can check the table without a window.
-std::optional<Key> key_from_glfw(int glfw_key);
 
 class Window {
   public:

@@ -3,5 +3,4 @@ add_library(onlab_ui STATIC brdf_plot.cpp controls.cpp difference_overlay.cpp ho
             input.cpp run_loop.cpp screenshots.cpp)
 onlab_layer(onlab_ui ui)
 target_link_libraries(onlab_ui PUBLIC onlab_scene onlab_base
-  PRIVATE onlab_render onlab_platform onlab_gl onlab_brdf PkgConfig::IMGUI
-          nlohmann_json::nlohmann_json)
+  PRIVATE onlab_render onlab_platform onlab_gl onlab_brdf PkgConfig::IMGUI)

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <system_error>
+#include <utility>
 
 #include "base/errors.h"
 #include "render/renderer.h"
