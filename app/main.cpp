@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "cli/commands.h"
 #include "base/errors.h"
+#include "cli/run_cli.h"
 
 int main(int argc, char** argv)
 {

@@ -1,8 +1,10 @@
-# cli: the command line on top: CLI11's tree, one file per subcommand family, option names added
-# to the errors the layers below raise about values.
-add_library(onlab_cli STATIC commands.cpp csv.cpp energy.cpp)
+# cli: the command line on top: CLI11's tree (command_line.cpp), one file per subcommand family,
+# option names added to the errors the layers below raise about values. The layers whose types
+# the subcommands' checked options are made of are public: the unit tests (tests/cli) see them.
+add_library(onlab_cli STATIC bench_stability_lut.cpp command_line.cpp csv.cpp energy.cpp
+            eval_compare.cpp render_window.cpp run_cli.cpp shared_options.cpp version.cpp)
 onlab_layer(onlab_cli cli)
 target_compile_definitions(onlab_cli PRIVATE ONLAB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(onlab_cli PUBLIC onlab_base
-  PRIVATE onlab_ui onlab_studies onlab_truth onlab_render onlab_platform onlab_scene onlab_gl
-          onlab_lut onlab_brdf CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(onlab_cli
+  PUBLIC onlab_ui onlab_studies onlab_truth onlab_scene onlab_platform onlab_brdf onlab_base
+  PRIVATE onlab_render onlab_gl onlab_lut CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -6,12 +6,12 @@
 #include <iostream>
 #include <mutex>
 
-#include "brdf/albedo.h"
-#include "brdf/models.h"
-#include "cli/csv.h"
 #include "base/errors.h"
 #include "base/files.h"
 #include "base/parse.h"
+#include "brdf/albedo.h"
+#include "brdf/models.h"
+#include "cli/csv.h"
 #include "truth/vcavity.h"
 
 namespace onlab {
@@ -43,16 +43,27 @@ struct Furnace {
 
 } // namespace
 
-int run_albedo(const AlbedoArgs& a)
+AlbedoJob albedo_job(const AlbedoArgs& a)
 {
-    const std::vector<Model> models =
-        parse_model_list(a.models.empty() ? default_albedo_models() : a.models);
-    const std::vector<double> sigmas = parse_sigmas("--sigmas", a.sigmas);
-    const double rho = parse_rho("--rho", a.rho);
-    const std::vector<double> angles =
-        a.angles.empty() ? default_angles() : parse_incidence_angles("--angles", a.angles);
+    AlbedoJob job;
+    job.models = a.models.empty()
+                     ? parse_model_list(default_albedo_models())
+                     : for_option("--models", [&] { return parse_model_list(a.models); });
+    job.sigmas = parse_sigmas("--sigmas", a.sigmas);
+    job.rho = parse_rho("--rho", a.rho);
+    job.angles = a.angles.empty() ? default_angles() : parse_incidence_angles("--angles", a.angles);
     if (!a.markdown.empty())
         check_output_path(a.markdown);
+    return job;
+}
+
+int run_albedo(const AlbedoArgs& a)
+{
+    const AlbedoJob job = albedo_job(a);
+    const std::vector<Model>& models = job.models;
+    const std::vector<double>& sigmas = job.sigmas;
+    const double rho = job.rho;
+    const std::vector<double>& angles = job.angles;
 
     std::string csv = "model,sigma,rho,theta_i,albedo\n";
     double worst_error = 0;
@@ -101,7 +112,7 @@ int run_albedo(const AlbedoArgs& a)
     return write_stdout(csv);
 }
 
-int run_truth(const TruthArgs& a)
+truth::Options truth_options(const TruthArgs& a)
 {
     truth::Options options;
     // At least 2: a standard error needs two.
@@ -116,7 +127,12 @@ int run_truth(const TruthArgs& a)
         options.density = truth::SlopeDensity::angle;
     else if (a.density != "solid-angle")
         throw UsageError("--slope-density '" + a.density + "': expected solid-angle or angle");
+    return options;
+}
 
+int run_truth(const TruthArgs& a)
+{
+    truth::Options options = truth_options(a);
     const std::vector<EvalRow> rows = read_eval_csv(std::cin, "stdin");
     std::vector<truth::Query> queries;
     for (size_t k = 0; k < rows.size(); ++k) {

@@ -3,6 +3,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "brdf/models.h"
+#include "truth/vcavity.h"
 
 namespace onlab {
 
@@ -14,6 +18,18 @@ struct TruthArgs {
     std::string samples = "1000000", seed = "1", threads, density = "solid-angle";
     bool two_bounce = false;
 };
+
+// What albedo integrates, checked before any work (and --markdown's path).
+struct AlbedoJob {
+    std::vector<Model> models;
+    std::vector<double> sigmas;
+    double rho;
+    std::vector<double> angles; // theta_i, radians
+};
+AlbedoJob albedo_job(const AlbedoArgs& a);
+
+// Truth's options checked into the simulation's (no progress callback).
+truth::Options truth_options(const TruthArgs& a);
 
 int run_albedo(const AlbedoArgs& a);
 int run_truth(const TruthArgs& a);

@@ -1,4 +1,4 @@
-// The onlab command line: subcommands render, eval, lut.
+// The onlab command line: argv parsed (cli/command_line.h), then the subcommand it names run.
 #pragma once
 
 namespace onlab {

@@ -1,0 +1,42 @@
+// `onlab bench` (speed and error of every model, or one of its studies), `onlab stability` (the
+// extreme regions) and `onlab lut` (a sin*tan table as EXR).
+#pragma once
+
+#include <string>
+
+#include "studies/bench.h"
+
+namespace onlab {
+
+struct BenchArgs {
+    std::string size = "1280x720", frames = "30", models, json, markdown, dispatch = "both",
+                glsl_dir, samples = "4";
+    bool scaling = false, lut_study = false;
+    std::string error_table;
+};
+
+struct StabilityArgs {
+    std::string models, json, markdown, glsl_dir;
+};
+
+struct LutArgs {
+    std::string out = "lut.exr", size = "512";
+    bool chapter = false;
+};
+
+// Bench's frame, frames, samples, models and dispatch, checked.
+BenchOptions bench_options(const BenchArgs& a);
+
+// What lut writes, checked before the table is made: its size a side and an .exr --out.
+struct LutJob {
+    int size;
+    std::string out;
+    bool chapter;
+};
+LutJob lut_job(const LutArgs& a);
+
+int run_bench_command(const BenchArgs& a, const std::string& platform_name);
+int run_stability(const StabilityArgs& a, const std::string& platform_name);
+int run_lut(const LutArgs& a);
+
+} // namespace onlab

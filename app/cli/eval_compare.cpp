@@ -1,0 +1,127 @@
+// onlab eval and onlab compare: the models on the CPU or in the GLSL, then eval's CSV or
+// compare's table on stdout.
+#include "cli/eval_compare.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "base/errors.h"
+#include "base/parse.h"
+#include "cli/csv.h"
+#include "cli/shared_options.h"
+#include "platform/headless.h"
+#include "render/eval_gl.h"
+#include "studies/compare.h"
+
+namespace onlab {
+
+namespace {
+
+// values[m][k]: models[m] at rows[k] on the chosen backend.
+std::vector<std::vector<double>> eval_values(const EvalJob& job, const std::vector<EvalRow>& rows,
+                                             const EvalArgs& a,
+                                             platform::HeadlessPlatform platform_kind)
+{
+    std::vector<std::vector<double>> values(job.models.size(), std::vector<double>(rows.size()));
+    if (job.backend == Backend::cpu) {
+        const glm::dvec3 n(0, 0, 1);
+        for (size_t m = 0; m < job.models.size(); ++m)
+            for (size_t k = 0; k < rows.size(); ++k)
+                values[m][k] = evaluate(job.models[m], n, light_direction(rows[k].theta_i),
+                                        view_direction(rows[k].theta_r, rows[k].phi), rows[k].sigma,
+                                        rows[k].rho);
+        return values;
+    }
+    const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+    platform::HeadlessContext context(platform_kind);
+    EvalOptions options;
+    options.lut_size = job.lut_size;
+    const GlEvaluator evaluator(library, job.models, options);
+    const std::vector<std::vector<float>> gl_values = evaluator.evaluate(eval_points(rows));
+    for (size_t m = 0; m < job.models.size(); ++m)
+        for (size_t k = 0; k < rows.size(); ++k)
+            values[m][k] = gl_values[m][k];
+    return values;
+}
+
+void print_compare_report(const CompareReport& report, const std::string& backend)
+{
+    std::printf("Error against `%s` (C++ double) of each model (%s backend), in pi Lr/(rho E0), "
+                "over %zu points: theta_i, theta_r in [0, 90] deg, phi in [0, 360] deg, "
+                "sigma in [0, pi/2], rho 1 and 0.5. \"Away\" is both theta <= %.0f deg.\n\n",
+                report.reference.name().c_str(), backend.c_str(), report.points, kGrazingDeg);
+    std::printf("| model | max | at (theta_i, theta_r, phi deg; sigma) | RMS | max away | RMS away "
+                "| non-finite |\n|---|---|---|---|---|---|---|\n");
+    for (const ModelComparison& c : report.models) {
+        char at[96] = "-";
+        if (c.all.count > 0)
+            std::snprintf(at, sizeof at, "%.2f, %.2f, %.0f; %.3g", c.worst.theta_i * 180 / M_PI,
+                          c.worst.theta_r * 180 / M_PI, c.worst.phi * 180 / M_PI, c.worst.sigma);
+        std::printf("| %s | %.3g | %s | %.3g | %.3g | %.3g | %zu |\n", c.model.name().c_str(),
+                    c.all.max, at, c.all.rms(), c.away.max, c.away.rms(), c.all.non_finite);
+    }
+}
+
+} // namespace
+
+Backend parse_backend(const std::string& name)
+{
+    if (name == "cpu")
+        return Backend::cpu;
+    if (name == "gl")
+        return Backend::gl;
+    throw UsageError("--backend '" + name + "': expected cpu or gl");
+}
+
+EvalJob eval_job(const EvalArgs& a)
+{
+    const Backend backend = parse_backend(a.backend);
+    std::vector<Model> models = models_or_all(a.models);
+    return {backend, std::move(models),
+            parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize)};
+}
+
+CompareJob compare_job(const CompareArgs& a)
+{
+    const Backend backend = parse_backend(a.backend);
+    std::vector<Model> models = models_or_all(a.models);
+    return {backend, std::move(models), parse_model(a.reference)};
+}
+
+int run_eval(const EvalArgs& a, const std::string& platform_name)
+{
+    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
+    const EvalJob job = eval_job(a);
+    const std::vector<EvalRow> rows = read_eval_csv(std::cin, "stdin");
+    const std::vector<std::vector<double>> values = eval_values(job, rows, a, platform_kind);
+
+    // Everything is formatted before anything is written: no partial output on error.
+    std::string out = kEvalHeader;
+    for (const Model& m : job.models)
+        out += "," + m.name();
+    out += '\n';
+    for (size_t k = 0; k < rows.size(); ++k) {
+        out += rows[k].text;
+        for (size_t m = 0; m < job.models.size(); ++m)
+            out += "," + csv_number(values[m][k]);
+        out += '\n';
+    }
+    return write_stdout(out);
+}
+
+int run_compare(const CompareArgs& a, const std::string& platform_name)
+{
+    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
+    const CompareJob job = compare_job(a);
+    if (job.backend == Backend::cpu) {
+        print_compare_report(compare_cpu(job.models, job.reference), a.backend);
+        return 0;
+    }
+    const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+    const platform::HeadlessContext context(platform_kind);
+    print_compare_report(compare_gl(context, library, job.models, job.reference), a.backend);
+    return 0;
+}
+
+} // namespace onlab

@@ -1,0 +1,42 @@
+// `onlab eval` (models at the angles of a CSV from stdin) and `onlab compare` (each model's error
+// over the dense angle grid): the models evaluated in C++ double or in the GLSL.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "brdf/models.h"
+
+namespace onlab {
+
+struct EvalArgs {
+    std::string backend = "cpu", models, glsl_dir, lut_size = "512";
+};
+
+struct CompareArgs {
+    std::string models, reference = "on-full", backend = "cpu", glsl_dir;
+};
+
+// --backend cpu|gl of eval and compare.
+enum class Backend { cpu, gl };
+Backend parse_backend(const std::string& name);
+
+// What eval and compare are asked for, checked before any work.
+struct EvalJob {
+    Backend backend;
+    std::vector<Model> models;
+    int lut_size;
+};
+EvalJob eval_job(const EvalArgs& a);
+
+struct CompareJob {
+    Backend backend;
+    std::vector<Model> models;
+    Model reference;
+};
+CompareJob compare_job(const CompareArgs& a);
+
+int run_eval(const EvalArgs& a, const std::string& platform_name);
+int run_compare(const CompareArgs& a, const std::string& platform_name);
+
+} // namespace onlab

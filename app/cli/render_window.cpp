@@ -1,0 +1,163 @@
+// onlab render and onlab window: the grid options into a scene, then the headless image or the
+// live window.
+#include "cli/render_window.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "base/errors.h"
+#include "base/files.h"
+#include "cli/shared_options.h"
+#include "platform/headless.h"
+#include "render/image_io.h"
+#include "render/labels.h"
+#include "render/renderer.h"
+#include "render/report.h"
+#include "scene/scene_file.h"
+#include "studies/error_budget.h"
+
+namespace fs = std::filesystem;
+
+namespace onlab {
+
+namespace {
+
+// --max-error E: each material gets the cheapest model whose measured error stays within E.
+void apply_max_error(const RenderArgs& a, GridScene& scene)
+{
+    double e = 0;
+    if (!parse_finite(a.max_error, e) || e < 0)
+        throw UsageError("--max-error '" + a.max_error +
+                         "': a number >= 0 expected, in pi Lr/(rho E0)");
+    const fs::path table = a.error_table.empty() ? default_error_table() : fs::path(a.error_table);
+    apply_error_budget(scene, load_error_table(table), e, table.filename().string());
+}
+
+// The scene file, or the default scene; the grid options may not override a scene file.
+GridScene base_scene(const RenderArgs& a)
+{
+    if (a.scene.empty()) {
+        GridScene scene;
+        scene.rows_origin = a.models.empty() ? "the default rows" : "--models";
+        return scene;
+    }
+    for (const auto& [name, value] :
+         {std::pair<const char*, const std::string*>{"--models", &a.models},
+          {"--sigmas", &a.sigmas},
+          {"--light", &a.light},
+          {"--rho", &a.rho}})
+        if (!value->empty())
+            throw UsageError(std::string(name) + " with --scene: the scene file sets it");
+    return load_scene(a.scene);
+}
+
+} // namespace
+
+GridScene scene_from(const RenderArgs& a)
+{
+    GridScene scene = base_scene(a);
+    if (!a.models.empty())
+        scene.rows = for_option("--models", [&] { return parse_model_list(a.models); });
+    if (!a.sigmas.empty())
+        scene.sigmas = parse_sigmas("--sigmas", a.sigmas);
+    if (!a.light.empty())
+        parse_light("--light", a.light, scene.light_theta_deg, scene.light_phi_deg);
+    if (!a.rho.empty())
+        scene.rho = glm::dvec3(parse_rho("--rho", a.rho));
+    if (!a.lut_size.empty()) // else the scene file's, or the default
+        scene.lut_size = parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize);
+    scene.labels = scene.labels || a.labels;
+    if (!a.difference.empty())
+        scene.difference_rows =
+            parse_indices("--difference", a.difference, int(scene.rows.size()), "row");
+    scene.difference_reference = parse_model(a.reference);
+    double scale = 0;
+    if (!parse_finite(a.difference_scale, scale) || scale <= 0)
+        throw UsageError("--difference-scale '" + a.difference_scale +
+                         "': a positive number expected");
+    scene.difference_scale = scale;
+    if (!a.max_error.empty())
+        apply_max_error(a, scene);
+    return scene;
+}
+
+RenderJob render_job(const RenderArgs& a)
+{
+    RenderJob job{parse_size("--size", a.size), scene_from(a), fs::path(a.out)};
+    if (a.out == kDefaultRenderOut)
+        fs::create_directories(job.out.parent_path());
+    for_option("--out", [&] { check_image_extension(job.out); });
+    check_writable(job.out); // before the work, not after it
+    if (!a.report.empty())
+        check_output_path(a.report);
+    return job;
+}
+
+int run_render(const RenderArgs& a, const std::string& platform_name)
+{
+    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
+    const RenderJob job = render_job(a);
+    const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+
+    platform::HeadlessContext context(platform_kind);
+    Renderer renderer =
+        for_option("--size", [&] { return Renderer(library, job.size.width, job.size.height); });
+    RenderInfo info;
+    Image image = renderer.render(job.scene, &info);
+    if (job.scene.labels)
+        draw_labels(image, job.scene);
+    std::ostringstream rho;
+    rho << job.scene.rho.y;
+    std::string luts;
+    for (const std::string& lut : info.luts)
+        luts += (luts.empty() ? "" : " + ") + lut;
+    write_image(image, job.out,
+                {{"models", info.models},
+                 {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
+                 {"light", info.light},
+                 {"rho", rho.str()},
+                 {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
+                 {"renderer", context.description()},
+                 {"sphere_segments", std::to_string(info.sphere_segments)},
+                 {"luts", luts.empty() ? "none" : luts}});
+    if (!a.report.empty()) // after the image: a report never describes an image that failed
+        write_text_file(a.report, render_report_json(info));
+    std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", job.out.string().c_str(), job.size.width,
+                 job.size.height, info.renderer.c_str());
+    return 0;
+}
+
+WindowArgs window_args_from(const WindowCliArgs& a)
+{
+    WindowArgs w;
+    w.scene = scene_from(a.grid);
+    const Size size = parse_size("--size", a.grid.size);
+    w.width = size.width;
+    w.height = size.height;
+    w.glsl_dir = a.grid.glsl_dir;
+    w.report = a.grid.report;
+    if (!w.report.empty())
+        check_output_path(w.report);
+    w.frames = a.frames == "0" ? 0 : parse_positive_int("--frames", a.frames, 10000000);
+    w.screenshot = a.screenshot;
+    if (!w.screenshot.empty() && w.frames == 0 && a.exit_after_reload.empty())
+        throw UsageError("--screenshot needs --frames N (the frame to capture)");
+    if (!w.screenshot.empty())
+        for_option("--screenshot", [&] { check_image_extension(w.screenshot); });
+    w.no_ui = a.no_ui;
+    if (!a.resize.empty()) {
+        const Size r = parse_size("--resize", a.resize);
+        w.resize_width = r.width;
+        w.resize_height = r.height;
+    }
+    if (!a.exit_after_reload.empty())
+        w.exit_after_reload =
+            a.exit_after_reload == "0"
+                ? 0
+                : parse_positive_int("--exit-after-reload", a.exit_after_reload, 100000);
+    return w;
+}
+
+int run_window_command(const WindowCliArgs& a) { return run_window(window_args_from(a)); }
+
+} // namespace onlab

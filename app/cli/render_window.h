@@ -1,0 +1,51 @@
+// `onlab render` and `onlab window`: the sphere grid drawn headless into an image, or live in a
+// window; both read the same grid options into a scene.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "base/parse.h"
+#include "scene/scene.h"
+#include "ui/demo.h"
+
+namespace onlab {
+
+constexpr const char* kDefaultRenderOut = "screenshots/render.png";
+
+// The grid options of render (and window), as given.
+struct RenderArgs {
+    std::string out = kDefaultRenderOut, size = "1280x720", models, sigmas, light, rho, glsl_dir;
+    std::string lut_size, difference, reference = "on-full", difference_scale = "0.1";
+    std::string scene, report, max_error, error_table;
+    bool labels = false;
+};
+
+// Window's options, as given: the grid's and its own.
+struct WindowCliArgs {
+    RenderArgs grid;
+    std::string frames = "0", screenshot, resize, exit_after_reload;
+    bool no_ui = false;
+};
+
+// The scene the grid options describe: a scene file (--scene) or the grid options, then the
+// difference view and the error budget (--max-error). Throws UsageError naming the option.
+GridScene scene_from(const RenderArgs& a);
+
+// What render draws and writes, checked before any work: the frame size, the scene, the output
+// path (writable, an image extension) and --report's path. Creates screenshots/ when --out is
+// left at its default.
+struct RenderJob {
+    Size size;
+    GridScene scene;
+    std::filesystem::path out;
+};
+RenderJob render_job(const RenderArgs& a);
+
+// Window's options checked into the window's arguments.
+WindowArgs window_args_from(const WindowCliArgs& a);
+
+int run_render(const RenderArgs& a, const std::string& platform_name);
+int run_window_command(const WindowCliArgs& a);
+
+} // namespace onlab

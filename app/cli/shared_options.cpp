@@ -1,0 +1,35 @@
+// The options several subcommands share.
+#include "cli/shared_options.h"
+
+#include "base/errors.h"
+#include "base/files.h"
+#include "gl/shader_source.h"
+
+namespace onlab {
+
+platform::HeadlessPlatform headless_platform(const std::string& name)
+{
+    return name.empty() ? platform::default_platform()
+                        : platform::parse_platform(name, "--platform");
+}
+
+std::filesystem::path glsl_dir_or_default(const std::string& given)
+{
+    return given.empty() ? default_glsl_dir() : std::filesystem::path(given);
+}
+
+std::vector<Model> models_or_all(const std::string& list)
+{
+    if (list.empty())
+        return all_models();
+    return for_option("--models", [&] { return parse_model_list(list); });
+}
+
+void check_output_paths(std::initializer_list<std::string> paths)
+{
+    for (const std::string& path : paths)
+        if (!path.empty())
+            check_output_path(path);
+}
+
+} // namespace onlab

@@ -1,0 +1,28 @@
+// The options several subcommands share (--platform, --glsl-dir, --models, output paths): one
+// reading of each, so that every subcommand says the same thing about the same bad value.
+#pragma once
+
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "brdf/models.h"
+#include "platform/headless.h"
+
+namespace onlab {
+
+// --platform osmesa|egl: the headless GL platform of this run; ONLAB_PLATFORM's, or OSMesa, when
+// not given. Every context of the run is made on it and handed to what draws or measures.
+platform::HeadlessPlatform headless_platform(const std::string& name);
+
+// --glsl-dir: the shaders beside the binary unless given.
+std::filesystem::path glsl_dir_or_default(const std::string& given);
+
+// --models of eval, compare, bench and stability: every model unless given.
+std::vector<Model> models_or_all(const std::string& list);
+
+// --json, --markdown and the like: each one given checked before the work, not after it.
+void check_output_paths(std::initializer_list<std::string> paths);
+
+} // namespace onlab
