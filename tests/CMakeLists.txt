@@ -34,6 +34,7 @@ function(onlab_layer_tests layer)
   endif()
 endfunction()
 
+onlab_layer_tests(base onlab_base)
 onlab_layer_tests(brdf onlab_brdf)
 onlab_layer_tests(gl onlab_gl onlab_platform)
 onlab_layer_tests(platform onlab_platform EGL)
@@ -41,7 +42,8 @@ onlab_layer_tests(scene onlab_scene EGL)
 onlab_layer_tests(render onlab_render onlab_platform EGL)
 onlab_layer_tests(truth onlab_truth)
 onlab_layer_tests(studies onlab_studies EGL)
-onlab_layer_tests(cli nlohmann_json::nlohmann_json EGL)
+onlab_layer_tests(cli onlab_cli)
+onlab_layer_tests(e2e nlohmann_json::nlohmann_json EGL)
 onlab_layer_tests(ui NO_DISCOVERY)
 # A real window on a virtual X server (Debian's xvfb; scripts/setup installs it): the whole
 # executable under one server.

@@ -1,0 +1,193 @@
+// base/parse.h: strict numbers (parse_finite), bounded whole numbers, sizes, number lists and the
+// escaping of user text for one-line messages, against what parse.h promises.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "base/errors.h"
+#include "base/parse.h"
+
+using namespace onlab;
+
+namespace {
+
+// The message of the UsageError f() throws; fails the test case if it throws none.
+template <typename F> std::string usage_error(F&& f)
+{
+    try {
+        f();
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    FAIL("no UsageError");
+    return "";
+}
+
+bool finite(const std::string& text, double& value) { return parse_finite(text, value); }
+
+bool refused(const std::string& text)
+{
+    double v = 12345;
+    return !parse_finite(text, v);
+}
+
+} // namespace
+
+TEST_SUITE("parse")
+{
+    TEST_CASE("parse_finite takes decimal and scientific notation, the whole text")
+    {
+        double v = 0;
+        REQUIRE(finite("1.5", v));
+        CHECK(v == 1.5);
+        REQUIRE(finite("-2e3", v));
+        CHECK(v == -2000);
+        REQUIRE(finite("0", v));
+        CHECK(v == 0);
+        REQUIRE(finite("2.5E-1", v));
+        CHECK(v == 0.25);
+        REQUIRE(finite("+1", v)); // a leading '+' is a number's own sign
+        CHECK(v == 1);
+        REQUIRE(finite("+0.5e1", v));
+        CHECK(v == 5);
+    }
+
+    TEST_CASE("parse_finite refuses hex floats, stray signs, spaces, and what is not finite")
+    {
+        for (const char* text : {"0x10", "0x1p3", "0X1P-2", "+-1", "-+1", "++1", "+", "-", "", " 1",
+                                 "1 ", "1,5", "1.5x", "abc"}) {
+            CAPTURE(text);
+            CHECK(refused(text));
+        }
+        for (const char* text : {"1e400", "-1e400", "inf", "-inf", "infinity", "nan", "NaN"}) {
+            CAPTURE(text);
+            CHECK(refused(text));
+        }
+    }
+
+    TEST_CASE("parse_whole: whole numbers from min to max, the bounds included")
+    {
+        CHECK(parse_whole("--n", "3", 1, 5) == 3);
+        CHECK(parse_whole("--n", "1", 1, 5) == 1);
+        CHECK(parse_whole("--n", "5", 1, 5) == 5);
+        CHECK(parse_whole("--n", "-2", -3, 0) == -2);
+        CHECK(parse_whole("--n", "2e1", 0, 100) == 20); // scientific notation is a number too
+        CHECK(usage_error([] { parse_whole("--n", "0", 1, 5); }) ==
+              "--n '0': expected a whole number from 1 to 5");
+        CHECK(usage_error([] { parse_whole("--n", "6", 1, 5); }) ==
+              "--n '6': expected a whole number from 1 to 5");
+        for (const char* text : {"2.5", "abc", "", "nan", "1e400", "0x3"}) {
+            CAPTURE(text);
+            CHECK(usage_error([&] {
+                      parse_whole("--frames", text, 1, 5);
+                  }).rfind(std::string("--frames '") + text + "'", 0) == 0);
+        }
+        CHECK_THROWS_AS(parse_positive_int("--threads", "0", 10), UsageError); // min 1
+        CHECK(parse_positive_int("--threads", "10", 10) == 10);
+        CHECK_THROWS_AS(parse_positive_int("--threads", "11", 10), UsageError);
+    }
+
+    TEST_CASE("parse_size: WIDTHxHEIGHT, whole numbers from 1 up")
+    {
+        const Size s = parse_size("--size", "1280x720");
+        CHECK(s.width == 1280);
+        CHECK(s.height == 720);
+        const Size one = parse_size("--size", "1x1");
+        CHECK(one.width == 1);
+        CHECK(one.height == 1);
+        CHECK(usage_error([] { parse_size("--size", "1280"); }) ==
+              "--size '1280': expected WIDTHxHEIGHT, for example 1280x720");
+        CHECK(usage_error([] { parse_size("--size", "2x2x2"); }) ==
+              "--size '2x2x2': expected WIDTHxHEIGHT, for example 1280x720");
+        for (const char* text : {"0x5", "5x0", "-5x5", "1.5x2", "5x", "x5", "ax5", "1e9x1"}) {
+            CAPTURE(text);
+            CHECK(usage_error([&] { parse_size("--size", text); }) ==
+                  std::string("--size '") + text +
+                      "': width and height must be whole numbers from 1 up");
+        }
+    }
+
+    TEST_CASE("parse_sigmas: finite numbers, none negative, every item present")
+    {
+        CHECK(parse_sigmas("--sigmas", "0,0.5,1") == std::vector<double>{0, 0.5, 1});
+        CHECK(parse_sigmas("--sigmas", "2") == std::vector<double>{2});
+        CHECK(usage_error([] { parse_sigmas("--sigmas", "0,-1"); }) ==
+              "--sigmas '0,-1': sigma -1 is negative (sigma is a standard deviation)");
+        CHECK(usage_error([] { parse_sigmas("--sigmas", "-0.1"); }) ==
+              "--sigmas '-0.1': sigma -0.1 is negative (sigma is a standard deviation)");
+        CHECK(usage_error([] { parse_sigmas("--sigmas", "0,,1"); }) ==
+              "--sigmas '0,,1': sigma '' is not a finite number");
+        CHECK(usage_error([] { parse_sigmas("--sigmas", "0,"); }) ==
+              "--sigmas '0,': sigma '' is not a finite number");
+        CHECK(usage_error([] { parse_sigmas("--sigmas", "inf"); }) ==
+              "--sigmas 'inf': sigma 'inf' is not a finite number");
+    }
+
+    TEST_CASE("parse_indices: whole numbers below the count, named by what they index")
+    {
+        CHECK(parse_indices("--difference", "0,2", 4, "row") == std::vector<int>{0, 2});
+        CHECK(parse_indices("--difference", "3", 4, "row") == std::vector<int>{3});
+        CHECK(usage_error([] { parse_indices("--difference", "4", 4, "row"); }) ==
+              "--difference '4': row 4 is not a row number from 0 to 3");
+        CHECK_THROWS_AS(parse_indices("--difference", "-1", 4, "row"), UsageError);
+        CHECK_THROWS_AS(parse_indices("--difference", "1.5", 4, "row"), UsageError);
+        CHECK(usage_error([] { parse_indices("--difference", "0", 0, "row"); }) ==
+              "--difference '0': there is no row to choose");
+    }
+
+    TEST_CASE("parse_incidence_angles: radians from 0 up to, not including, pi/2")
+    {
+        CHECK(parse_incidence_angles("--angles", "0,1.5") == std::vector<double>{0, 1.5});
+        CHECK_THROWS_AS(parse_incidence_angles("--angles", "1.5708"), UsageError); // > pi/2
+        CHECK_THROWS_AS(parse_incidence_angles("--angles", "-0.1"), UsageError);
+        CHECK(usage_error([] {
+                  parse_incidence_angles("--angles", "1.6");
+              }).rfind("--angles '1.6': angle 1.6 must be within [0, pi/2)", 0) == 0);
+    }
+
+    TEST_CASE("parse_light: THETA_DEG,PHI_DEG with theta from 0 to 180")
+    {
+        double theta = 0, phi = 0;
+        parse_light("--light", "45,135", theta, phi);
+        CHECK(theta == 45);
+        CHECK(phi == 135);
+        parse_light("--light", "180,-30", theta, phi);
+        CHECK(theta == 180);
+        CHECK(phi == -30);
+        for (const char* text : {"45", "45,135,0", "45,nan", "a,b", ""}) {
+            CAPTURE(text);
+            CHECK(usage_error([&] { parse_light("--light", text, theta, phi); }) ==
+                  std::string("--light '") + text +
+                      "': expected THETA_DEG,PHI_DEG, for example 45,135");
+        }
+        CHECK_THROWS_AS(parse_light("--light", "181,0", theta, phi), UsageError);
+        CHECK_THROWS_AS(parse_light("--light", "-1,0", theta, phi), UsageError);
+    }
+
+    TEST_CASE("parse_rho: a number from 0 to 1")
+    {
+        CHECK(parse_rho("--rho", "0") == 0);
+        CHECK(parse_rho("--rho", "1") == 1);
+        CHECK(parse_rho("--rho", "0.5") == 0.5);
+        for (const char* text : {"1.01", "-0.5", "nan", "abc"}) {
+            CAPTURE(text);
+            CHECK(usage_error([&] { parse_rho("--rho", text); }) ==
+                  std::string("--rho '") + text + "': the albedo must be a number within [0, 1]");
+        }
+    }
+
+    TEST_CASE("printable escapes control characters as JSON does, and nothing else")
+    {
+        CHECK(printable("plain text, 45,135 'quoted'") == "plain text, 45,135 'quoted'");
+        CHECK(printable("a\nb") == "a\\nb");
+        CHECK(printable("a\rb") == "a\\rb");
+        CHECK(printable("a\tb") == "a\\tb");
+        CHECK(printable("\x1b[31m") == "\\u001b[31m");
+        CHECK(printable(std::string("a\0b", 3)) == "a\\u0000b");
+        CHECK(printable("\x01\x1f") == "\\u0001\\u001f");
+        CHECK(printable("\xc3\xa9") == "\xc3\xa9"); // UTF-8 (e acute) is not a control character
+        CHECK(printable("") == "");
+    }
+}

@@ -1,0 +1,44 @@
+// Helpers of the command line's unit tests: argv from words, and the message of a UsageError.
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "base/errors.h"
+#include "cli/command_line.h"
+
+namespace onlab::test {
+
+// parse_command_line over "onlab" followed by `words`.
+inline CommandLine parse_words(std::vector<std::string> words, std::ostream& help = std::cout)
+{
+    words.insert(words.begin(), "onlab");
+    std::vector<const char*> argv;
+    for (const std::string& w : words)
+        argv.push_back(w.c_str());
+    return parse_command_line(int(argv.size()), argv.data(), help);
+}
+
+// The message of the UsageError that f() throws (what main prints after "onlab: ", exit code
+// 2); fails the test case if f() throws none.
+template <typename F> std::string usage_error(F&& f)
+{
+    try {
+        f();
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    FAIL("no UsageError");
+    return "";
+}
+
+// Whether `message` begins with `prefix`: the option, then its value.
+inline bool starts_with(const std::string& message, const std::string& prefix)
+{
+    return message.rfind(prefix, 0) == 0;
+}
+
+} // namespace onlab::test
