@@ -1,6 +1,6 @@
 # The tests by layer: tests/<layer>/test_*.cpp, one executable a layer linking that layer (and a
 # platform where it needs a context), each test case a CTest test found by doctest's CMake module.
-# tests/cli holds the end-to-end tests of the command line, tests/ui those of the window.
+# tests/e2e holds the end-to-end tests of the command line, tests/ui those of the window.
 include(doctest)
 
 # What every test executable shares: the helpers (running onlab, temporary directories, image
@@ -20,6 +20,13 @@ target_compile_definitions(onlab_test_support PUBLIC
 function(onlab_layer_tests layer)
   cmake_parse_arguments(arg "EGL;NO_DISCOVERY" "" "" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
+  # CTest splits a discovered name at ';' into two tests that match no case and pass unrun.
+  foreach(source ${sources})
+    file(STRINGS ${source} bad REGEX "TEST_CASE\\(\"[^\"]*;")
+    if(bad)
+      message(FATAL_ERROR "${source}: a TEST_CASE name with ';' (CTest would split it): ${bad}")
+    endif()
+  endforeach()
   set(target onlab_tests_${layer})
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE onlab_test_support ${arg_UNPARSED_ARGUMENTS})
@@ -29,7 +36,9 @@ function(onlab_layer_tests layer)
   endif()
   doctest_discover_tests(${target} TEST_PREFIX "${layer}: ")
   if(arg_EGL)
-    doctest_discover_tests(${target} TEST_PREFIX "${layer} egl: "
+    # TEST_SPEC "*" (every case) only to make this call's file differ from the first: doctest's
+    # module names it from the spec and extra arguments, not the prefix.
+    doctest_discover_tests(${target} TEST_SPEC "*" TEST_PREFIX "${layer} egl: "
                            PROPERTIES ENVIRONMENT ONLAB_PLATFORM=egl)
   endif()
 endfunction()

@@ -210,7 +210,7 @@ TEST_SUITE("cli")
         CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}) == 1);
     }
 
-    TEST_CASE("lut writes the tables as EXR; the chapter's keeps its singular texel")
+    TEST_CASE("lut writes the tables as EXR, and the chapter's keeps its singular texel")
     {
         const test::TempDir dir("lut");
         REQUIRE(
