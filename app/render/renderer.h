@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "gl/gl.h"
-#include "scene/layout.h"
-#include "scene/scene.h"
 #include "gl/shader_source.h"
 #include "render/sphere_mesh.h"
+#include "scene/layout.h"
+#include "scene/scene.h"
 
 namespace onlab {
 
@@ -104,14 +104,32 @@ class Renderer {
     // A sphere program with its uniforms' locations, looked up once at link time (not per draw).
     struct SphereProgram {
         gl::Program program;
-        GLint viewport_px, light_dir, view_dir, difference_scale, irradiance, model, use_lut,
-            sigma, r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px;
+        GLint viewport_px, light_dir, view_dir, difference_scale, irradiance, model, use_lut, sigma,
+            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px;
     };
     const SphereProgram& program_for(int key); // compiled on first use
     SphereProgram build_program(int key) const;
     int program_key(const Model& model, const Model* reference) const;
     std::vector<std::string> defines_for(int key) const;
     void allocate();
+
+    // Which tables this frame's spheres sample.
+    struct LutUse {
+        bool onlab, chapter;
+    };
+    // What one frame drew, for RenderInfo.
+    struct FrameUse {
+        std::vector<int> keys;                     // programs, in first-use order
+        std::map<int, std::pair<int, int>> meshes; // segments -> (vertices, spheres)
+        size_t vertices_drawn = 0;
+    };
+    LutUse prepare_luts(const GridScene& scene, const std::vector<SphereDraw>& draws);
+    void begin_frame(const LutUse& luts);
+    void set_frame_uniforms(const SphereProgram& p, const GridScene& scene,
+                            const glm::dvec3& light) const;
+    void draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse& use);
+    void fill_info(RenderInfo& info, const GridScene& scene, const std::vector<SphereDraw>& draws,
+                   const LutUse& luts, const FrameUse& use) const;
 
     ShaderLibrary library_;
     int width_, height_;
