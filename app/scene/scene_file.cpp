@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "base/errors.h"
-#include "base/parse.h"
 #include "base/files.h"
+#include "base/parse.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -105,6 +105,121 @@ class Reader {
     std::string file_;
 };
 
+// Each section of the format, in the order of scenes/README.md.
+
+json parse_document(std::istream& in, const fs::path& file)
+{
+    try {
+        return json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw UsageError(file.string() + ": not valid JSON: " + printable(e.what()));
+    } catch (const json::out_of_range& e) {
+        // A number beyond double's range (1e400) is valid JSON that nlohmann refuses to hold:
+        // the user's input all the same (found by tests/fuzz/fuzz_scene).
+        throw UsageError(file.string() + ": a number out of range: " + printable(e.what()));
+    }
+}
+
+void read_light(const Reader& r, const json& l, GridScene& scene)
+{
+    r.keys(l, "$.light", {"theta_deg", "phi_deg"});
+    if (l.contains("theta_deg"))
+        scene.light_theta_deg = r.number(l["theta_deg"], "$.light.theta_deg", 0, 180);
+    if (l.contains("phi_deg"))
+        scene.light_phi_deg = r.number(l["phi_deg"], "$.light.phi_deg", -360, 360);
+}
+
+void read_camera(const Reader& r, const json& c, GridScene& scene)
+{
+    r.keys(c, "$.camera", {"yaw_deg", "pitch_deg"});
+    if (c.contains("yaw_deg"))
+        scene.camera_yaw_deg = r.number(c["yaw_deg"], "$.camera.yaw_deg", -360, 360);
+    if (c.contains("pitch_deg"))
+        scene.camera_pitch_deg = r.number(c["pitch_deg"], "$.camera.pitch_deg", -89, 89);
+}
+
+// A row is a model name or {"model": name, "lut": bool}.
+Model read_row(const Reader& r, const json& row, const std::string& path)
+{
+    if (!row.is_object())
+        return r.model(row, path, nullptr, "");
+    r.keys(row, path, {"model", "lut"});
+    if (!row.contains("model"))
+        r.fail(path + ".model", "missing");
+    return r.model(row["model"], path + ".model", row.contains("lut") ? &row["lut"] : nullptr,
+                   path + ".lut");
+}
+
+void read_grid(const Reader& r, const json& o, const std::string& path, GridScene& scene)
+{
+    r.keys(o, path, {"type", "rows", "sigmas", "rho"});
+    if (scene.grid)
+        r.fail(path, "a scene has at most one grid");
+    scene.grid = true;
+    if (!o.contains("rows") || !o["rows"].is_array() || o["rows"].empty())
+        r.fail(path + ".rows", "expected a non-empty list of models",
+               o.contains("rows") ? &o["rows"] : nullptr);
+    for (size_t k = 0; k < o["rows"].size(); ++k)
+        scene.rows.push_back(read_row(r, o["rows"][k], path + ".rows[" + std::to_string(k) + "]"));
+    if (!o.contains("sigmas") || !o["sigmas"].is_array() || o["sigmas"].empty())
+        r.fail(path + ".sigmas", "expected a non-empty list of sigma (radians)",
+               o.contains("sigmas") ? &o["sigmas"] : nullptr);
+    for (size_t k = 0; k < o["sigmas"].size(); ++k)
+        scene.sigmas.push_back(
+            r.number(o["sigmas"][k], path + ".sigmas[" + std::to_string(k) + "]", 0, 1e6));
+    if (o.contains("rho"))
+        scene.rho = r.albedo(o["rho"], path + ".rho");
+}
+
+FreeSphere read_sphere(const Reader& r, const json& o, const std::string& path,
+                       const fs::path& file)
+{
+    r.keys(o, path, {"type", "center", "radius", "material"});
+    FreeSphere s;
+    if (!o.contains("center") || !o["center"].is_array() || o["center"].size() != 2)
+        r.fail(path + ".center", "expected [x, y] in [0, 1] of the image, y down",
+               o.contains("center") ? &o["center"] : nullptr);
+    s.center = {r.number(o["center"][0], path + ".center[0]", 0, 1),
+                r.number(o["center"][1], path + ".center[1]", 0, 1)};
+    if (!o.contains("radius"))
+        r.fail(path + ".radius", "missing (a fraction of the image height)");
+    s.radius = r.number(o["radius"], path + ".radius", 1e-4, 1);
+    if (!o.contains("material"))
+        r.fail(path + ".material", "missing");
+    const json& m = o["material"];
+    const std::string mp = path + ".material";
+    r.keys(m, mp, {"model", "sigma", "rho", "lut"});
+    if (!m.contains("model"))
+        r.fail(mp + ".model", "missing");
+    s.model =
+        r.model(m["model"], mp + ".model", m.contains("lut") ? &m["lut"] : nullptr, mp + ".lut");
+    s.sigma = m.contains("sigma") ? r.number(m["sigma"], mp + ".sigma", 0, 1e6) : 0.0;
+    s.rho = m.contains("rho") ? r.albedo(m["rho"], mp + ".rho") : glm::dvec3(0.8);
+    s.why = file.filename().string() + " " + path.substr(2);
+    return s;
+}
+
+void read_objects(const Reader& r, const json& doc, const fs::path& file, GridScene& scene)
+{
+    if (!doc.contains("objects") || !doc["objects"].is_array() || doc["objects"].empty())
+        r.fail("$.objects", "expected a non-empty list of objects",
+               doc.contains("objects") ? &doc["objects"] : nullptr);
+    const json& objects = doc["objects"];
+    for (size_t i = 0; i < objects.size(); ++i) {
+        const std::string path = "$.objects[" + std::to_string(i) + "]";
+        const json& o = objects[i];
+        if (!o.is_object() || !o.contains("type") || !o["type"].is_string())
+            r.fail(path, "expected an object with a \"type\" of \"grid\" or \"sphere\"", &o);
+        const std::string type = o["type"];
+        if (type == "grid")
+            read_grid(r, o, path, scene);
+        else if (type == "sphere")
+            scene.spheres.push_back(read_sphere(r, o, path, file));
+        else
+            r.fail(path + ".type", "expected \"grid\" or \"sphere\"", &o["type"]);
+    }
+}
+
 } // namespace
 
 GridScene load_scene(const fs::path& file)
@@ -118,16 +233,7 @@ GridScene load_scene(const fs::path& file)
 GridScene parse_scene(std::istream& in, const fs::path& file)
 {
     const Reader r(file.string());
-    json doc;
-    try {
-        doc = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw UsageError(file.string() + ": not valid JSON: " + printable(e.what()));
-    } catch (const json::out_of_range& e) {
-        // A number beyond double's range (1e400) is valid JSON that nlohmann refuses to hold:
-        // the user's input all the same (found by tests/fuzz/fuzz_scene).
-        throw UsageError(file.string() + ": a number out of range: " + printable(e.what()));
-    }
+    const json doc = parse_document(in, file);
     r.keys(doc, "$", {"description", "camera", "light", "objects", "labels", "lut_size"});
 
     GridScene scene;
@@ -135,95 +241,15 @@ GridScene parse_scene(std::istream& in, const fs::path& file)
     scene.rows.clear();
     scene.sigmas.clear();
     scene.rows_origin = file.filename().string();
-    if (doc.contains("light")) {
-        const json& l = doc["light"];
-        r.keys(l, "$.light", {"theta_deg", "phi_deg"});
-        if (l.contains("theta_deg"))
-            scene.light_theta_deg = r.number(l["theta_deg"], "$.light.theta_deg", 0, 180);
-        if (l.contains("phi_deg"))
-            scene.light_phi_deg = r.number(l["phi_deg"], "$.light.phi_deg", -360, 360);
-    }
-    if (doc.contains("camera")) {
-        const json& c = doc["camera"];
-        r.keys(c, "$.camera", {"yaw_deg", "pitch_deg"});
-        if (c.contains("yaw_deg"))
-            scene.camera_yaw_deg = r.number(c["yaw_deg"], "$.camera.yaw_deg", -360, 360);
-        if (c.contains("pitch_deg"))
-            scene.camera_pitch_deg = r.number(c["pitch_deg"], "$.camera.pitch_deg", -89, 89);
-    }
+    if (doc.contains("light"))
+        read_light(r, doc["light"], scene);
+    if (doc.contains("camera"))
+        read_camera(r, doc["camera"], scene);
     if (doc.contains("labels"))
         scene.labels = r.boolean(doc["labels"], "$.labels");
     if (doc.contains("lut_size"))
         scene.lut_size = r.whole(doc["lut_size"], "$.lut_size", kMinLutSize, kMaxLutSize);
-    if (!doc.contains("objects") || !doc["objects"].is_array() || doc["objects"].empty())
-        r.fail("$.objects", "expected a non-empty list of objects",
-               doc.contains("objects") ? &doc["objects"] : nullptr);
-
-    const json& objects = doc["objects"];
-    for (size_t i = 0; i < objects.size(); ++i) {
-        const std::string path = "$.objects[" + std::to_string(i) + "]";
-        const json& o = objects[i];
-        if (!o.is_object() || !o.contains("type") || !o["type"].is_string())
-            r.fail(path, "expected an object with a \"type\" of \"grid\" or \"sphere\"", &o);
-        const std::string type = o["type"];
-        if (type == "grid") {
-            r.keys(o, path, {"type", "rows", "sigmas", "rho"});
-            if (scene.grid)
-                r.fail(path, "a scene has at most one grid");
-            scene.grid = true;
-            if (!o.contains("rows") || !o["rows"].is_array() || o["rows"].empty())
-                r.fail(path + ".rows", "expected a non-empty list of models",
-                       o.contains("rows") ? &o["rows"] : nullptr);
-            for (size_t k = 0; k < o["rows"].size(); ++k) {
-                const std::string rp = path + ".rows[" + std::to_string(k) + "]";
-                const json& row = o["rows"][k];
-                if (row.is_object()) {
-                    r.keys(row, rp, {"model", "lut"});
-                    if (!row.contains("model"))
-                        r.fail(rp + ".model", "missing");
-                    scene.rows.push_back(r.model(row["model"], rp + ".model",
-                                                 row.contains("lut") ? &row["lut"] : nullptr,
-                                                 rp + ".lut"));
-                } else {
-                    scene.rows.push_back(r.model(row, rp, nullptr, ""));
-                }
-            }
-            if (!o.contains("sigmas") || !o["sigmas"].is_array() || o["sigmas"].empty())
-                r.fail(path + ".sigmas", "expected a non-empty list of sigma (radians)",
-                       o.contains("sigmas") ? &o["sigmas"] : nullptr);
-            for (size_t k = 0; k < o["sigmas"].size(); ++k)
-                scene.sigmas.push_back(
-                    r.number(o["sigmas"][k], path + ".sigmas[" + std::to_string(k) + "]", 0, 1e6));
-            if (o.contains("rho"))
-                scene.rho = r.albedo(o["rho"], path + ".rho");
-        } else if (type == "sphere") {
-            r.keys(o, path, {"type", "center", "radius", "material"});
-            FreeSphere s;
-            if (!o.contains("center") || !o["center"].is_array() || o["center"].size() != 2)
-                r.fail(path + ".center", "expected [x, y] in [0, 1] of the image, y down",
-                       o.contains("center") ? &o["center"] : nullptr);
-            s.center = {r.number(o["center"][0], path + ".center[0]", 0, 1),
-                        r.number(o["center"][1], path + ".center[1]", 0, 1)};
-            if (!o.contains("radius"))
-                r.fail(path + ".radius", "missing (a fraction of the image height)");
-            s.radius = r.number(o["radius"], path + ".radius", 1e-4, 1);
-            if (!o.contains("material"))
-                r.fail(path + ".material", "missing");
-            const json& m = o["material"];
-            const std::string mp = path + ".material";
-            r.keys(m, mp, {"model", "sigma", "rho", "lut"});
-            if (!m.contains("model"))
-                r.fail(mp + ".model", "missing");
-            s.model = r.model(m["model"], mp + ".model", m.contains("lut") ? &m["lut"] : nullptr,
-                              mp + ".lut");
-            s.sigma = m.contains("sigma") ? r.number(m["sigma"], mp + ".sigma", 0, 1e6) : 0.0;
-            s.rho = m.contains("rho") ? r.albedo(m["rho"], mp + ".rho") : glm::dvec3(0.8);
-            s.why = file.filename().string() + " " + path.substr(2);
-            scene.spheres.push_back(s);
-        } else {
-            r.fail(path + ".type", "expected \"grid\" or \"sphere\"", &o["type"]);
-        }
-    }
+    read_objects(r, doc, file, scene);
     return scene;
 }
 
