@@ -1,5 +1,5 @@
 // The sin(alpha)*tan(beta) lookup tables of the simplified model's LUT mode: onlab's own and the
-// chapter's (their upload as textures: lut/lut_texture.h). Sampled by glsl/brdf/oren_nayar.glsl
+// chapter's (their upload as textures: gl/lut_texture.h). Sampled by glsl/brdf/oren_nayar.glsl
 // (on_simple_lut) and glsl/brdf/chapter.glsl (chapter_simple_switch).
 #pragma once
 

@@ -1,5 +1,5 @@
 # brdf: the shading models' double reference and float path, the model registry, directional
-# albedo, the comparison grid and the extreme-region probes.
-add_library(onlab_brdf STATIC albedo.cpp angle_grid.cpp models.cpp probes.cpp)
+# albedo, the comparison grid, the extreme-region probes and the error unit.
+add_library(onlab_brdf STATIC albedo.cpp angle_grid.cpp models.cpp extreme_regions.cpp)
 onlab_layer(onlab_brdf brdf)
 target_link_libraries(onlab_brdf PUBLIC onlab_base glm::glm)

@@ -1,30 +1,6 @@
-// The regions where the Oren-Nayar formulas break down, as probes: the inputs a model is given
-// (exactly as a GPU would see them, so possibly a few ULP off unit length) and the ideal
-// directions the double reference is evaluated at. Shared by `onlab stability` and the tests.
+// Forwarding header, to be deleted once its callers outside brdf (studies, ui) include
+// brdf/extreme_regions.h or brdf/error_units.h, the files its two halves moved to.
 #pragma once
 
-#include <string>
-#include <vector>
-
-#include <glm/vec3.hpp>
-
-namespace onlab {
-
-struct Probe {
-    glm::dvec3 l, v; // as given to the model (n = +z); float-exact where it matters
-    double sigma, rho;
-    glm::dvec3 l_ref, v_ref; // the unit directions they stand for, for the double reference
-};
-
-struct Region {
-    std::string name;
-    std::string what; // one line: which breakdown the region probes
-    std::vector<Probe> probes;
-};
-
-std::vector<Region> extreme_regions();
-
-// The error unit of every report: |a - b| in pi Lr/(rho E0); for rho < 1e-3, pi |a - b| / E0.
-double error_units(double a, double b, double rho);
-
-} // namespace onlab
+#include "brdf/error_units.h"
+#include "brdf/extreme_regions.h"

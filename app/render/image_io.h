@@ -1,37 +1,5 @@
-// Writing images through OpenImageIO, atomically: a temporary name in the same directory, then
-// rename, so that a failed or interrupted write leaves no partial file behind.
+// Forwarding header, to be deleted once its callers outside render (cli, ui) include
+// render/image_output.h: the file holds only image output, so it is named for that.
 #pragma once
 
-#include <filesystem>
-#include <string>
-#include <utility>
-#include <vector>
-
-#include "render/renderer.h"
-
-namespace onlab {
-
-using Metadata = std::vector<std::pair<std::string, std::string>>;
-
-// .png: 8-bit sRGB (OpenImageIO's linear -> sRGB transform); .exr: linear float.
-// Throws UsageError naming the path if it cannot be written or the extension is neither.
-void write_image(const Image& image, const std::filesystem::path& path, const Metadata& metadata);
-
-// 8-bit RGB that is already sRGB-encoded (a window's framebuffer, bottom-up as GL reads it), as
-// PNG, top row first.
-void write_srgb8_png(int width, int height, const std::vector<unsigned char>& rgb_bottom_up,
-                     const std::filesystem::path& path, const Metadata& metadata);
-
-// A single-channel float image (the lookup tables), as EXR.
-void write_float_exr(int width, int height, const std::vector<float>& values,
-                     const std::filesystem::path& path, const Metadata& metadata);
-
-// Throws UsageError naming `path` unless its extension is an image format onlab writes (.png,
-// .exr): the value's fault, whichever option gave it.
-void check_image_extension(const std::filesystem::path& path);
-
-// Checks up front that `path` can be written (an image extension, its directory exists and is
-// writable), so that a long render does not end in an error; throws UsageError naming the path.
-void check_writable(const std::filesystem::path& path);
-
-} // namespace onlab
+#include "render/image_output.h"

@@ -1,5 +1,5 @@
 // Image output through OpenImageIO.
-#include "render/image_io.h"
+#include "render/image_output.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

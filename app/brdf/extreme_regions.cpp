@@ -1,5 +1,5 @@
-// The probes of the stability report.
-#include "brdf/probes.h"
+// The probes of the stability report, one function a region.
+#include "brdf/extreme_regions.h"
 
 #include <cmath>
 
@@ -32,44 +32,47 @@ std::vector<double> coarse_thetas()
     return t;
 }
 
-} // namespace
-
-double error_units(double a, double b, double rho)
+// The view, or the light, along the normal and 1e-7..1e-2 from it.
+Region view_along_normal(const std::vector<double>& thetas)
 {
-    // Below rho = 1e-3 the unit would magnify float noise without bound: report pi Lr/E0 there.
-    return std::abs(a - b) * M_PI / (rho >= 1e-3 ? rho : 1.0);
-}
-
-std::vector<Region> extreme_regions()
-{
-    std::vector<Region> regions;
-    const std::vector<double> thetas = coarse_thetas();
-
     Region view{"view along the normal",
                 "theta_r = 0 and 1e-7..1e-2: the view's tangent projection vanishes (cos phi "
                 "undefined, beta = 0)",
                 {}};
+    for (double d : kNear)
+        for (double t : thetas)
+            for (double phi : kPhis)
+                for (double s : kSigmas)
+                    view.probes.push_back(angles(t, d, phi, s, 0.8));
+    return view;
+}
+
+Region light_along_normal(const std::vector<double>& thetas)
+{
     Region light{"light along the normal",
                  "theta_i = 0 and 1e-7..1e-2: the light's projection vanishes",
                  {}};
     for (double d : kNear)
         for (double t : thetas)
             for (double phi : kPhis)
-                for (double s : kSigmas) {
-                    view.probes.push_back(angles(t, d, phi, s, 0.8));
+                for (double s : kSigmas)
                     light.probes.push_back(angles(d, t, phi, s, 0.8));
-                }
-    regions.push_back(view);
-    regions.push_back(light);
+    return light;
+}
 
+Region both_along_normal()
+{
     Region both{"both along the normal", "theta_i, theta_r both 0 and 1e-7..1e-2", {}};
     for (double a : kNear)
         for (double b : kNear)
             for (double phi : kPhis)
                 for (double s : kSigmas)
                     both.probes.push_back(angles(a, b, phi, s, 0.8));
-    regions.push_back(both);
+    return both;
+}
 
+Region long_unit_vectors(const std::vector<double>& thetas)
+{
     Region ulp{"N.L, N.V a few ULP above 1",
                "unit vectors that rounding left 1 to 8 float ULP long, as normalised interpolated "
                "normals are: acos and sqrt(1 - x^2) see x > 1",
@@ -89,8 +92,11 @@ std::vector<Region> extreme_regions()
                     ulp.probes.push_back({l_off, v_unit, s, 0.8, light_direction(t), v_unit});
                 }
     }
-    regions.push_back(ulp);
+    return ulp;
+}
 
+Region both_grazing()
+{
     Region grazing{
         "both grazing (beta -> pi/2)",
         "theta_i, theta_r at 90 deg minus 1e-7..1e-2 rad: tan(beta) -> inf, cos(theta_i) -> 0",
@@ -103,8 +109,11 @@ std::vector<Region> extreme_regions()
                         continue; // exactly 90/90 is the next region's
                     grazing.probes.push_back(angles(M_PI / 2 - a, M_PI / 2 - b, phi, s, 0.8));
                 }
-    regions.push_back(grazing);
+    return grazing;
+}
 
+Region at_and_below_horizon(const std::vector<double>& thetas)
+{
     Region horizon{
         "theta = 90 deg exactly, and below the horizon",
         "N.L = 0 exactly (0 * inf), N.L < 0 and N.V < 0 (interpolated normals at silhouettes)",
@@ -127,8 +136,11 @@ std::vector<Region> extreme_regions()
                 }
             }
     horizon.probes.push_back({l_horizon, l_horizon, 1.0, 0.8, l_horizon, l_horizon});
-    regions.push_back(horizon);
+    return horizon;
+}
 
+Region sigma_extremes(const std::vector<double>& thetas)
+{
     Region sigma{
         "sigma extremes", "sigma = 0, 1e-8, pi/2, 10, 1e6 and 1e20 (sigma^2 overflows float)", {}};
     for (double s : {0.0, 1e-8, M_PI / 2, 10.0, 1e6, 1e20})
@@ -136,8 +148,11 @@ std::vector<Region> extreme_regions()
             for (double tr : thetas)
                 for (double phi : kPhis)
                     sigma.probes.push_back(angles(ti, tr, phi, s, 0.8));
-    regions.push_back(sigma);
+    return sigma;
+}
 
+Region phi_extremes(const std::vector<double>& thetas)
+{
     Region phi{
         "phi = 0, pi and outside [0, 2 pi]", "phi in {0, pi, -pi, 2 pi, 3 pi, -100, 100}", {}};
     for (double p : {0.0, M_PI, -M_PI, 2 * M_PI, 3 * M_PI, -100.0, 100.0})
@@ -145,8 +160,11 @@ std::vector<Region> extreme_regions()
             for (double tr : thetas)
                 for (double s : {0.0, 0.3, 1.0, M_PI / 2})
                     phi.probes.push_back(angles(ti, tr, p, s, 0.8));
-    regions.push_back(phi);
+    return phi;
+}
 
+Region rho_extremes(const std::vector<double>& thetas)
+{
     Region rho{"rho = 0 and rho = 1", "the albedo's ends (L2 goes with rho^2)", {}};
     for (double r : {0.0, 1.0})
         for (double ti : thetas)
@@ -154,8 +172,11 @@ std::vector<Region> extreme_regions()
                 for (double p : kPhis)
                     for (double s : {0.0, 0.3, 1.0, M_PI / 2})
                         rho.probes.push_back(angles(ti, tr, p, s, r));
-    regions.push_back(rho);
+    return rho;
+}
 
+Region negative_l1()
+{
     Region negative{
         "L1 negative (sigma > 0.66, grazing back-scatter)",
         "theta_i, theta_r in [80, 90) deg, phi = pi: L1 < 0 there, and the sum is clamped",
@@ -164,8 +185,11 @@ std::vector<Region> extreme_regions()
         for (double tr = 80; tr < 90; tr += 0.5)
             for (double s : {0.67, 0.8, 1.0, 1.2, M_PI / 2})
                 negative.probes.push_back(angles(ti * kDeg, tr * kDeg, M_PI, s, 1.0));
-    regions.push_back(negative);
+    return negative;
+}
 
+Region lut_edges(const std::vector<double>& thetas)
+{
     Region lut{"lookup-table edges, corner, diagonal",
                "cos at the table's ends (0 and 1), both near 0 (the singular corner), theta_i = "
                "theta_r +- 1e-4 (the alpha/beta kink), the chapter's texel positions 2x/512 - 1",
@@ -185,8 +209,11 @@ std::vector<Region> extreme_regions()
                 const double c = std::min(1.0, 2 * (x + half) / 512 - 1);
                 lut.probes.push_back(angles(std::acos(c), tr, 0, 1.0, 1.0));
             }
-    regions.push_back(lut);
+    return lut;
+}
 
+Region denormal_inputs(const std::vector<double>& thetas)
+{
     Region tiny{
         "denormal inputs", "float-subnormal direction components, sigma and rho (1e-40)", {}};
     for (double t : thetas)
@@ -197,8 +224,26 @@ std::vector<Region> extreme_regions()
                 {light_direction(t), {1e-40, 1e-40, 1}, s, 0.8, light_direction(t), {0, 0, 1}});
             tiny.probes.push_back({light_direction(t), v, s, 1e-40, light_direction(t), v});
         }
-    regions.push_back(tiny);
-    return regions;
+    return tiny;
+}
+
+} // namespace
+
+std::vector<Region> extreme_regions()
+{
+    const std::vector<double> thetas = coarse_thetas();
+    return {view_along_normal(thetas),
+            light_along_normal(thetas),
+            both_along_normal(),
+            long_unit_vectors(thetas),
+            both_grazing(),
+            at_and_below_horizon(thetas),
+            sigma_extremes(thetas),
+            phi_extremes(thetas),
+            rho_extremes(thetas),
+            negative_l1(),
+            lut_edges(thetas),
+            denormal_inputs(thetas)};
 }
 
 } // namespace onlab
