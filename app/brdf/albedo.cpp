@@ -73,7 +73,8 @@ Albedo directional_albedo(const Radiance& radiance, double theta_i, int n)
     if (!(theta_i >= 0 && theta_i < M_PI / 2))
         throw std::invalid_argument("directional_albedo: theta_i " + std::to_string(theta_i) +
                                     " outside [0, pi/2)");
-    // Building the rules costs about 25 us, a small share of the call's 11 500 evaluations.
+    // Built anew in every call: a small share of the call's 20 n^2 evaluations
+    // (docs/albedo-quadrature.md has the figures).
     const GaussLegendre coarse = gauss_legendre(n), fine = gauss_legendre(2 * n);
     const double cos_i = std::cos(theta_i);
     const double e_fine = hemisphere_integral(radiance, theta_i, fine) / cos_i;

@@ -42,20 +42,15 @@ struct Query {
 };
 
 // Inter-reflections a path may make at most when rho = 1 (below 1 a path also stops once rho^k
-// leaves less than 1e-12 to add, see kRemainderBound in vcavity.cpp). Only cavities close to a
-// closed slot (theta_a -> pi/2, which both densities allow) keep a path that long: a path needs
-// ~1/cos(theta_a) bounces to leave from near the rim and ~1/cos^2 from near the apex.
+// leaves less than 1e-12 to add, see kRemainderBound in truth/cavity_tracer.cpp). Only cavities
+// close to a closed slot (theta_a -> pi/2, which both densities allow) keep a path that long: a
+// path needs ~1/cos(theta_a) bounces to leave from near the rim and ~1/cos^2 from near the apex.
 // Every sample has its own generator, so raising the cap changes only the samples that reached it:
 // where `capped` is 0 the result is bit-identical under any larger cap (no cap bias at all), and
-// where it is not, rerunning with a larger cap measures the bias. Measured at rho = 1, sigma = 1:
-// away from the normal view capped is 0, or a few per million (e.g. (70, 20) deg) with no change
-// seen at a larger cap; with the view within a few degrees of the normal it is tens per million,
-// and at (theta_i, theta_r) = (3, 0) deg going from 2^20 to 2^22 still adds 2e-4 (0.2 standard
-// errors of 200k samples). At theta_i = theta_r = 0 exactly the all-bounce value is not settled:
-// light and view both along the normal reach the apex of every slot, whose radiance there grows
-// like cos(theta_a)^-0.7, and the value (0.400 at 2^12, 0.419 at 2^16, 0.433 at 2^20, 0.441 at
-// 2^22) converges slowly, with a heavy tail that makes its standard error understate the error.
-// 1 degree away (0.403) it has converged by 2^20.
+// where it is not, rerunning with a larger cap measures the bias (tests/truth/test_vcavity.cpp
+// checks both). 2^20 leaves the bias well below the standard error everywhere but the exact
+// normal view, where the all-bounce value does not settle at any cap: the figures at several caps
+// are in docs/truth-measurements.md.
 constexpr std::uint32_t kDefaultMaxBounces = 1u << 20;
 
 // The chunks fix the order of the sums: changing the size changes the results' last bits.

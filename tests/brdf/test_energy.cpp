@@ -206,6 +206,25 @@ TEST_SUITE("energy")
         CHECK_THROWS(directional_albedo(parse_model("lambert"), pi / 2, 0.0, 1.0));
     }
 
+    TEST_CASE("the albedo integrator evaluates 20 n^2 points, half of them at theta_i = 0")
+    {
+        // 2 x 2 pieces, each with the n-point and the 2n-point rule: 4 (n^2 + 4 n^2); at
+        // theta_i = 0 theta_r has one piece (docs/albedo-quadrature.md).
+        for (int n : {3, 24}) {
+            CAPTURE(n);
+            long calls = 0;
+            const Radiance count = [&](const glm::dvec3&, const glm::dvec3&) {
+                ++calls;
+                return 0.1;
+            };
+            directional_albedo(count, 0.5, n);
+            CHECK(calls == 20L * n * n);
+            calls = 0;
+            directional_albedo(count, 0.0, n);
+            CHECK(calls == 10L * n * n);
+        }
+    }
+
     TEST_CASE("eon keeps the white furnace within 1e-3 at every theta_i and r; fujii does not")
     {
         double worst_eon = 0, worst_approx = 0, worst_fujii = 0;

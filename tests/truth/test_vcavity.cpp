@@ -1,7 +1,7 @@
 // The V-cavity Monte Carlo against what it cannot fake: Lambert at sigma = 0, reciprocity, a
 // lossless furnace, the Torrance-Sparrow / Oren-Nayar masking-shadowing closed form for one cavity
-// (the ray geometry without the statistics), the 1/sqrt(N) law, determinism, and the paper's
-// retro-reflection.
+// (the ray geometry without the statistics), the 1/sqrt(N) law, determinism, what the bounce cap
+// changes, and the paper's retro-reflection.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -305,6 +305,48 @@ TEST_SUITE("truth")
         const auto f = truth::albedo({{deg(30), 0.5, 0.9}}, two);
         CHECK(same_bits(e[0].albedo_all, f[0].albedo_all));
         CHECK(same_bits(e[0].stderr_all, f[0].stderr_all));
+    }
+
+    TEST_CASE("the bounce cap changes only the samples that reached it (kDefaultMaxBounces)")
+    {
+        // rho = 1, sigma = 1, as docs/truth-measurements.md measures the cap: away from the
+        // normal no path reaches 2^16, so a larger cap gives the same bits.
+        Options small = options(50000), large = small;
+        small.max_bounces = 1u << 16;
+        large.max_bounces = 1u << 20;
+        const Query away{deg(70), deg(20), 0, 1.0, 1.0};
+        const truth::Result a16 = truth::simulate(away, small), a20 = truth::simulate(away, large);
+        CHECK(a16.capped == 0);
+        CHECK(same_bits(a16, a20));
+
+        // Near the normal view a cap of 2^8 stops some paths: a larger cap stops fewer, leaves
+        // the 1-bounce value's bits alone (the cap only ends inter-reflections) and adds light.
+        small.max_bounces = 1u << 8;
+        const Query near{deg(3), 0, 0, 1.0, 1.0};
+        const truth::Result n8 = truth::simulate(near, small), n20 = truth::simulate(near, large);
+        CHECK(n8.capped > 0);
+        CHECK(n20.capped < n8.capped);
+        CHECK(same_bits(n8.truth_1bounce, n20.truth_1bounce));
+        CHECK(same_bits(n8.stderr_1bounce, n20.stderr_1bounce));
+        CHECK(n20.truth_all > n8.truth_all);
+        // Below rho = 1 the remainder bound ends every path long before any cap.
+        const truth::Result lossy = truth::simulate({deg(3), 0, 0, 1.0, 0.9}, large);
+        CHECK(lossy.capped == 0);
+    }
+
+    TEST_CASE("at the exact normal view the all-bounce value keeps growing with the cap")
+    {
+        // Light and view along the normal reach the apex of every nearly closed slot: docs/
+        // truth-measurements.md has 0.400 at 2^12 and 0.419 at 2^16 (200 000 samples, seed 1).
+        Options o = options(200000, 1);
+        o.max_bounces = 1u << 12;
+        const truth::Result c12 = truth::simulate({0, 0, 0, 1.0, 1.0}, o);
+        o.max_bounces = 1u << 16;
+        const truth::Result c16 = truth::simulate({0, 0, 0, 1.0, 1.0}, o);
+        CAPTURE(c12.truth_all);
+        CAPTURE(c16.truth_all);
+        CHECK(c16.capped > 0);
+        CHECK(c16.truth_all - c12.truth_all > 5 * c12.stderr_all);
     }
 
     TEST_CASE("the paper's retro-reflection: backscatter brighter than Lambert at sigma = 0.5")
