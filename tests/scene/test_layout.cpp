@@ -1,0 +1,267 @@
+// The grid's layout in pixels (scene/layout.h): equal cells that fill the image, spheres inside
+// it and apart, the label bands and the window's left inset kept free, the order and materials
+// of scene_draws, and the labels' positions and texts. Every expected value is worked out by hand
+// from the layout's geometry, in the comments beside it.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "brdf/models.h"
+#include "scene/layout.h"
+#include "scene/scene.h"
+
+using namespace onlab;
+
+namespace {
+
+Model model(ModelId id) { return Model{id}; }
+
+GridScene grid_scene(std::vector<Model> rows, std::vector<double> sigmas, bool labels = false)
+{
+    GridScene s;
+    s.rows = std::move(rows);
+    s.sigmas = std::move(sigmas);
+    s.labels = labels;
+    return s;
+}
+
+// Every sphere within [left, right] x [bottom, top] of the image, and no two overlapping.
+void check_inside_and_apart(const std::vector<SpherePlacement>& spheres, double left, double right,
+                            double bottom, double top)
+{
+    for (size_t i = 0; i < spheres.size(); ++i) {
+        const SpherePlacement& s = spheres[i];
+        CAPTURE(i);
+        CHECK(s.radius_px > 0);
+        CHECK(s.center_px.x - s.radius_px >= left);
+        CHECK(s.center_px.x + s.radius_px <= right);
+        CHECK(s.center_px.y - s.radius_px >= bottom);
+        CHECK(s.center_px.y + s.radius_px <= top);
+        for (size_t j = i + 1; j < spheres.size(); ++j) {
+            CAPTURE(j);
+            const double d = std::hypot(s.center_px.x - spheres[j].center_px.x,
+                                        s.center_px.y - spheres[j].center_px.y);
+            CHECK(d >= s.radius_px + spheres[j].radius_px);
+        }
+    }
+}
+
+void check_centre(const SpherePlacement& s, int row, int column, double x, double y, double radius)
+{
+    CAPTURE(row);
+    CAPTURE(column);
+    CHECK(s.row == row);
+    CHECK(s.column == column);
+    CHECK(s.center_px.x == doctest::Approx(x));
+    CHECK(s.center_px.y == doctest::Approx(y));
+    CHECK(s.radius_px == doctest::Approx(radius));
+}
+
+} // namespace
+
+TEST_SUITE("scene")
+{
+    TEST_CASE("layout_grid: equal cells that fill the image's height or width, row 0 on top")
+    {
+        // 1280x720, 4 rows x 6 columns: cell = min(1280/6, 720/4) = 180, so the rows fill the
+        // height; the columns take 6 * 180 = 1080 of 1280, centred: x0 = 100. Centres at
+        // x = 100 + (c + 0.5) 180, y = (4 - r - 0.5) 180 from the bottom; radius 0.44 * 180.
+        const std::vector<SpherePlacement> s = layout_grid(4, 6, 1280, 720);
+        REQUIRE(s.size() == 24);
+        const double xs[] = {190, 370, 550, 730, 910, 1090}, ys[] = {630, 450, 270, 90};
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 6; ++c)
+                check_centre(s[r * 6 + c], r, c, xs[c], ys[r], 79.2);
+        check_inside_and_apart(s, 0, 1280, 0, 720);
+
+        // A wide image: 1000x200, 2 x 3: cell = min(333.3, 100) = 100, the rows fill the
+        // height and the columns are centred: x0 = (1000 - 300) / 2 = 350.
+        const std::vector<SpherePlacement> wide = layout_grid(2, 3, 1000, 200);
+        REQUIRE(wide.size() == 6);
+        check_centre(wide[0], 0, 0, 400, 150, 44);
+        check_centre(wide[2], 0, 2, 600, 150, 44);
+        check_centre(wide[3], 1, 0, 400, 50, 44);
+        check_inside_and_apart(wide, 0, 1000, 0, 200);
+
+        // A tall one: 300x900, 2 x 3: cell = min(100, 450) = 100, the columns fill the width and
+        // the rows are centred: y0 = (900 - 200) / 2 = 350, so row 0 at 350 + 150 = 500.
+        const std::vector<SpherePlacement> tall = layout_grid(2, 3, 300, 900);
+        REQUIRE(tall.size() == 6);
+        check_centre(tall[0], 0, 0, 50, 500, 44);
+        check_centre(tall[5], 1, 2, 250, 400, 44);
+        check_inside_and_apart(tall, 0, 300, 0, 900);
+    }
+
+    TEST_CASE("label_bands: 14% of the width within [60, 200], 6% of the height within [18, 48]")
+    {
+        CHECK(label_bands(1000, 500).x == doctest::Approx(140));
+        CHECK(label_bands(1000, 500).y == doctest::Approx(30));
+        CHECK(label_bands(200, 100).x == doctest::Approx(60));    // 28, raised to the floor
+        CHECK(label_bands(200, 100).y == doctest::Approx(18));    // 6
+        CHECK(label_bands(2000, 1000).x == doctest::Approx(200)); // 280, capped
+        CHECK(label_bands(2000, 1000).y == doctest::Approx(48));  // 60
+    }
+
+    TEST_CASE("layout_grid with labels keeps the left and top bands free")
+    {
+        // 1280x720: bands of 0.14 * 1280 = 179.2 on the left and 0.06 * 720 = 43.2 at the top,
+        // leaving 1100.8 x 676.8; cell = min(1100.8/6, 676.8/4) = 169.2; x0 = 179.2 +
+        // (1100.8 - 1015.2) / 2 = 222, y0 = 0.
+        const std::vector<SpherePlacement> s = layout_grid(4, 6, 1280, 720, true);
+        REQUIRE(s.size() == 24);
+        check_centre(s[0], 0, 0, 222 + 0.5 * 169.2, 3.5 * 169.2, 0.44 * 169.2);
+        check_centre(s[23], 3, 5, 222 + 5.5 * 169.2, 0.5 * 169.2, 0.44 * 169.2);
+        check_inside_and_apart(s, 179.2, 1280, 0, 720 - 43.2);
+    }
+
+    TEST_CASE("the Frame's left inset shifts the grid right, and at most 60% of the width")
+    {
+        GridScene scene = grid_scene({model(ModelId::lambert), model(ModelId::on_full),
+                                      model(ModelId::on_simple), model(ModelId::eon)},
+                                     {0, 0.2, 0.4, 0.6, 0.8, 1});
+        // 300 px kept on the left of 1280x720: the grid lays out in 980x720, cell =
+        // min(980/6, 720/4) = 163.33, the columns fill it (x0 = 300), the rows are centred:
+        // y0 = (720 - 4 * 163.33) / 2 = 33.33.
+        const double cell = 980.0 / 6, y0 = (720 - 4 * cell) / 2;
+        const std::vector<SpherePlacement> s = layout_grid(scene, {1280, 720, 300});
+        REQUIRE(s.size() == 24);
+        check_centre(s[0], 0, 0, 300 + 0.5 * cell, y0 + 3.5 * cell, 0.44 * cell);
+        check_centre(s[23], 3, 5, 300 + 5.5 * cell, y0 + 0.5 * cell, 0.44 * cell);
+        check_inside_and_apart(s, 300, 1280, 0, 720);
+
+        // An inset of 900 on 1000x500 is capped at 600: one row of 2 in 400x500, cell = 200,
+        // centres at x = 600 + 100 and 600 + 300, y = (500 - 200) / 2 + 100.
+        scene = grid_scene({model(ModelId::lambert)}, {0, 1});
+        const std::vector<SpherePlacement> capped = layout_grid(scene, {1000, 500, 900});
+        REQUIRE(capped.size() == 2);
+        check_centre(capped[0], 0, 0, 700, 250, 88);
+        check_centre(capped[1], 0, 1, 900, 250, 88);
+
+        // The inset is kept in whole pixels: 100.7 leaves 900 px, cells of 450.
+        const std::vector<SpherePlacement> whole = layout_grid(scene, {1000, 500, 100.7});
+        check_centre(whole[0], 0, 0, 100 + 225, 250, 0.44 * 450);
+
+        // With labels, the bands are those of the width left: label_bands(700, 500) = (98, 30);
+        // 1 x 2 in 602 x 470 beside and below them: cell = min(301, 470) = 301, x0 = 300 + 98,
+        // the row centred in the 470 below the top band.
+        scene.labels = true;
+        const std::vector<SpherePlacement> labelled = layout_grid(scene, {1000, 500, 300});
+        check_centre(labelled[0], 0, 0, 398 + 150.5, (470 - 301) / 2.0 + 150.5, 0.44 * 301);
+        check_inside_and_apart(labelled, 398, 1000, 0, 470);
+    }
+
+    TEST_CASE("scene_draws: the grid's cells row by row, then the free spheres, with materials")
+    {
+        GridScene scene =
+            grid_scene({model(ModelId::lambert), model(ModelId::on_full)}, {0.1, 0.5});
+        scene.rho = {0.3, 0.4, 0.5};
+        scene.difference_rows = {1};
+        scene.cell_models[{1, 0}] = {model(ModelId::eon), "the error budget's choice"};
+        FreeSphere free;
+        free.center = {0.25, 0.1}; // of the image, y down
+        free.radius = 0.2;         // of its height
+        free.model = Model{ModelId::on_simple, true};
+        free.sigma = 0.3;
+        free.rho = {0.5, 0.6, 0.7};
+        free.why = "test.json objects[1]";
+        scene.spheres.push_back(free);
+
+        // 400x200, 2 x 2: cell = min(200, 100) = 100, x0 = 100: centres at x = 150, 250 and
+        // y = 150 (row 0), 50 (row 1), radius 44. The free sphere at (0.25 * 400, 0.9 * 200),
+        // radius 0.2 * 200.
+        const std::vector<SphereDraw> d = scene_draws(scene, {400, 200}, true);
+        REQUIRE(d.size() == 5);
+        const struct {
+            double x, y, radius;
+            ModelId model;
+            double sigma;
+            bool difference;
+            std::string why;
+        } expected[] = {
+            {150, 150, 44, ModelId::lambert, 0.1, false, "the default rows row 0, sigma column 0"},
+            {250, 150, 44, ModelId::lambert, 0.5, false, "the default rows row 0, sigma column 1"},
+            {150, 50, 44, ModelId::eon, 0.1, true, "the error budget's choice"},
+            {250, 50, 44, ModelId::on_full, 0.5, true, "the default rows row 1, sigma column 1"},
+            {100, 180, 40, ModelId::on_simple, 0.3, false, "test.json objects[1]"},
+        };
+        for (size_t i = 0; i < d.size(); ++i) {
+            CAPTURE(i);
+            CHECK(d[i].center_px.x == doctest::Approx(expected[i].x));
+            CHECK(d[i].center_px.y == doctest::Approx(expected[i].y));
+            CHECK(d[i].radius_px == doctest::Approx(expected[i].radius));
+            CHECK(d[i].model.id == expected[i].model);
+            CHECK(d[i].sigma == expected[i].sigma);
+            CHECK(d[i].difference == expected[i].difference);
+            CHECK(d[i].why == expected[i].why);
+        }
+        for (size_t i = 0; i < 4; ++i)
+            CHECK(d[i].rho == scene.rho);
+        CHECK(d[4].rho == free.rho);
+        CHECK(d[4].model.lut);
+
+        // The reasons are text built per sphere: left empty unless asked for.
+        for (const SphereDraw& s : scene_draws(scene, {400, 200}))
+            CHECK(s.why.empty());
+
+        // No grid, or a grid without rows: the free spheres alone.
+        scene.grid = false;
+        REQUIRE(scene_draws(scene, {400, 200}).size() == 1);
+        scene.grid = true;
+        scene.rows.clear();
+        REQUIRE(scene_draws(scene, {400, 200}).size() == 1);
+    }
+
+    TEST_CASE("grid_labels: sigma with its unit above each column, the model beside each row")
+    {
+        GridScene scene = grid_scene(
+            {model(ModelId::lambert), model(ModelId::on_full), model(ModelId::on_simple)},
+            {0, 0.25, 1}, true);
+        scene.difference_rows = {2};
+        scene.difference_reference = model(ModelId::on_full);
+
+        // 1000x500: bands (140, 30), leaving 860 x 470; cell = min(286.7, 156.67) = 156.67,
+        // x0 = 140 + (860 - 470) / 2 = 335. Column centres 335 + (c + 0.5) 156.67; the column
+        // labels centred on them, halfway down the top band (15); the row labels 6 px from the
+        // left edge, at the row's centre from the top: 500 - (3 - r - 0.5) 156.67.
+        const double cell = 470.0 / 3;
+        const std::vector<Label> labels = grid_labels(scene, {1000, 500});
+        const struct {
+            std::string text;
+            double x, y;
+            bool centred;
+        } expected[] = {
+            {"sigma = 0.00 rad", 335 + 0.5 * cell, 15, true},
+            {"lambert", 6, 500 - 2.5 * cell, false},
+            {"sigma = 0.25 rad", 335 + 1.5 * cell, 15, true},
+            {"sigma = 1.00 rad", 335 + 2.5 * cell, 15, true},
+            {"on-full", 6, 500 - 1.5 * cell, false},
+            {"|on-simple - on-full|", 6, 500 - 0.5 * cell, false},
+        };
+        REQUIRE(labels.size() == 6);
+        for (size_t i = 0; i < labels.size(); ++i) {
+            CAPTURE(i);
+            CHECK(labels[i].text == expected[i].text);
+            CHECK(labels[i].x == doctest::Approx(expected[i].x));
+            CHECK(labels[i].y == doctest::Approx(expected[i].y));
+            CHECK(labels[i].centred == expected[i].centred);
+        }
+
+        // With 300 px kept on the left the row labels start 6 px past it; the columns follow the
+        // grid: label_bands(700, 500) = (98, 30), cell = min(602/3, 470/3) = 156.67, x0 = 300 +
+        // 98 + (602 - 470) / 2 = 464.
+        const std::vector<Label> inset = grid_labels(scene, {1000, 500, 300});
+        REQUIRE(inset.size() == 6);
+        CHECK(inset[0].x == doctest::Approx(464 + 0.5 * cell));
+        CHECK(inset[0].y == doctest::Approx(15));
+        CHECK(inset[1].x == doctest::Approx(306));
+        CHECK(inset[1].y == doctest::Approx(500 - 2.5 * cell));
+        // ... and the inset is capped at 60% of the width for the labels too.
+        CHECK(grid_labels(scene, {1000, 500, 900})[1].x == doctest::Approx(606));
+
+        // A scene without a grid has no labels.
+        scene.grid = false;
+        CHECK(grid_labels(scene, {1000, 500}).empty());
+    }
+}
