@@ -13,7 +13,7 @@
 #include "cli/shared_options.h"
 #include "lut/sin_tan_lut.h"
 #include "platform/headless.h"
-#include "render/image_io.h"
+#include "render/image_output.h"
 #include "studies/error_budget.h"
 #include "studies/lut_study.h"
 #include "studies/stability.h"

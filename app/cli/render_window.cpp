@@ -9,7 +9,7 @@
 #include "base/files.h"
 #include "cli/shared_options.h"
 #include "platform/headless.h"
-#include "render/image_io.h"
+#include "render/image_output.h"
 #include "render/labels.h"
 #include "render/renderer.h"
 #include "render/report.h"

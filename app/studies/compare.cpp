@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "brdf/probes.h"
+#include "brdf/error_units.h"
 #include "render/eval_gl.h"
 
 namespace onlab {

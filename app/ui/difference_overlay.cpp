@@ -10,7 +10,7 @@
 #include "base/stats.h"
 #include "brdf/angle_grid.h"
 #include "brdf/models.h"
-#include "brdf/probes.h"
+#include "brdf/error_units.h"
 #include "ui/heat.h"
 
 namespace onlab::ui {

@@ -14,7 +14,7 @@
 #include "gl/gl.h"
 #include "gl/shader_source.h"
 #include "platform/window.h"
-#include "render/image_io.h"
+#include "render/image_output.h"
 #include "render/renderer.h"
 #include "render/report.h"
 #include "ui/brdf_plot.h"

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "gl/gl.h"
-#include "render/image_io.h"
+#include "render/image_output.h"
 #include "render/renderer.h"
 
 namespace onlab::ui {

@@ -225,7 +225,7 @@ TEST_SUITE("energy")
         }
     }
 
-    TEST_CASE("eon keeps the white furnace within 1e-3 at every theta_i and r; fujii does not")
+    TEST_CASE("eon keeps the white furnace within 1e-3 at every theta_i and r, and fujii does not")
     {
         double worst_eon = 0, worst_approx = 0, worst_fujii = 0;
         for (int i = 0; i <= 18; ++i) {

@@ -42,7 +42,7 @@ TEST_SUITE("shader_source")
         CHECK(s.files == std::vector<std::string>{"top.frag", "lib/a.glsl", "lib/b.glsl"});
     }
 
-    TEST_CASE("an #include inside a comment is left alone; a second #include of a file is skipped")
+    TEST_CASE("an #include inside a comment is left alone, and a second #include of a file is skipped")
     {
         const test::TempDir dir("glsl_comments");
         write(dir / "top.frag",

@@ -39,7 +39,7 @@ fs::path scene(const std::string& name) { return test::source_dir() / "scenes" /
 
 TEST_SUITE("scene")
 {
-    TEST_CASE("a Lambert scene creates one program and no texture; one LUT sphere adds one of each")
+    TEST_CASE("a Lambert scene creates one program and no texture, and one LUT sphere adds one of each")
     {
         const test::TempDir dir("scene_lambert");
         const json a = report_of({"--scene", scene("lambert.json").string()}, dir);
