@@ -1,6 +1,7 @@
 # studies: measurements over the renderer, run in the context they are handed: bench, scaling,
 # the LUT study, stability, the error table.
-add_library(onlab_studies STATIC bench.cpp error_budget.cpp lut_study.cpp stability.cpp)
+add_library(onlab_studies STATIC bench.cpp error_budget.cpp lut_study.cpp scaling.cpp spirv.cpp
+            stability.cpp timing.cpp)
 onlab_layer(onlab_studies studies)
 target_compile_definitions(onlab_studies PRIVATE
   ONLAB_SOURCE_ERROR_TABLE="${PROJECT_SOURCE_DIR}/docs/data/error-budget.json")

@@ -6,9 +6,14 @@
 #include <vector>
 
 #include "brdf/models.h"
+#include "gl/shader_source.h"
 #include "platform/headless.h"
 #include "render/renderer.h"
-#include "gl/shader_source.h"
+// The bench's parts and its sibling study, which the command line and tests/studies reach through
+// this header: the timing loop and median, the SPIR-V count, run_scaling.
+#include "studies/scaling.h"
+#include "studies/spirv.h"
+#include "studies/timing.h"
 
 namespace onlab {
 
@@ -51,26 +56,11 @@ struct BenchReport {
     std::vector<BenchRow> rows;
 };
 
-// The median of a sample (the benchmark's statistic: robust to a noisy machine's outliers).
-double median(std::vector<double> values);
-
 // Progress goes to stderr, one line per model per phase.
-BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibrary& library, const BenchOptions& options);
+BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibrary& library,
+                      const BenchOptions& options);
 
 std::string bench_markdown(const BenchReport& report);
-
-// Frame time against resolution (320x180 to 3840x2160, 24 spheres) and against sphere count
-// (24 to 6144 at the same screen coverage, 1280x720) for lambert, on-simple and on-full, models
-// interleaved. Returns {"markdown", "json"}.
-std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext& context, const ShaderLibrary& library, int frames,
-                                                int samples);
 std::string bench_json(const BenchReport& report);
-
-// The SPIR-V instruction count of the sphere shader specialised for `model`, or nothing if
-// glslangValidator or spirv-opt is missing. Counts the instructions of the optimised module's
-// function bodies (labels excluded).
-// With uniform_switch, the chapter's one program (every model, the LUT switch a constant).
-std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model,
-                                           bool uniform_switch = false);
 
 } // namespace onlab

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 
 #include <glm/geometric.hpp>
 
@@ -12,10 +13,11 @@
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/stats.h"
 #include "brdf/angle_grid.h"
 #include "platform/headless.h"
-#include "studies/bench.h"
 #include "render/eval_gl.h"
+#include "studies/bench.h"
 
 namespace fs = std::filesystem;
 
@@ -49,7 +51,8 @@ double ErrorTable::error_at(const Entry& e, double sigma, double theta) const
         {e.error[s0 * n + t0], e.error[s0 * n + t1], e.error[s1 * n + t0], e.error[s1 * n + t1]});
 }
 
-ErrorTable measure_error_table(const platform::HeadlessContext& context, const ShaderLibrary& library, int frames)
+ErrorTable measure_error_table(const platform::HeadlessContext& context,
+                               const ShaderLibrary& library, int frames)
 {
     ErrorTable table;
     for (int s = 0; s <= 32; ++s)
@@ -96,13 +99,15 @@ ErrorTable measure_error_table(const platform::HeadlessContext& context, const S
         for (const BenchRow& row : costs.rows)
             if (row.model == models[m])
                 entry.cost_ms = row.ms_median;
-        for (size_t c = 0; c < cells; ++c)
+        for (size_t c = 0; c < cells; ++c) {
+            ErrorAccumulator cell; // a non-finite value is an infinite error: it shows in the max
             for (size_t k = 0; k < normals.size(); ++k) {
                 const size_t i = c * normals.size() + k;
                 const double v = values[m][i];
-                const double e = std::isfinite(v) ? std::abs(v - reference[i]) * M_PI : INFINITY;
-                entry.error[c] = std::max(entry.error[c], e);
+                cell.add(std::isfinite(v) ? std::abs(v - reference[i]) * M_PI : INFINITY, k);
             }
+            entry.error[c] = cell.max;
+        }
         if (models[m].id == ModelId::on_full && !models[m].lut)
             std::fill(entry.error.begin(), entry.error.end(), 0.0); // the reference itself
         table.models.push_back(entry);
@@ -151,6 +156,16 @@ ErrorTable load_error_table(const fs::path& file)
         }
         if (t.sigmas.empty() || t.light_thetas.empty() || t.models.empty())
             throw UsageError("empty");
+        // error_at brackets by binary search, which needs both grids ascending.
+        for (const auto* grid : {&t.sigmas, &t.light_thetas})
+            if (std::adjacent_find(grid->begin(), grid->end(), std::greater_equal<double>()) !=
+                grid->end())
+                throw UsageError(std::string(grid == &t.sigmas ? "sigmas" : "light_thetas") +
+                                 " not strictly ascending");
+        // apply_error_budget takes the first that qualifies: cheapest first, whatever the order
+        // in the file.
+        std::stable_sort(t.models.begin(), t.models.end(),
+                         [](const auto& a, const auto& b) { return a.cost_ms < b.cost_ms; });
         return t;
     } catch (const std::exception& e) {
         throw UsageError(file.string() + ": not an error table: " + e.what());

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "brdf/models.h"
-#include "scene/scene.h"
 #include "gl/shader_source.h"
 #include "platform/headless.h"
+#include "scene/scene.h"
 
 namespace onlab {
 
@@ -33,9 +33,12 @@ struct ErrorTable {
 };
 
 // Measures the table through the GLSL (and the bench's timing for the costs).
-ErrorTable measure_error_table(const platform::HeadlessContext& context, const ShaderLibrary& library, int frames);
+ErrorTable measure_error_table(const platform::HeadlessContext& context,
+                               const ShaderLibrary& library, int frames);
 std::string error_table_json(const ErrorTable& table);
-// Throws UsageError naming the file if it is missing or malformed.
+// Throws UsageError naming the file if it is missing or malformed (a key missing, an error list
+// of the wrong size, a grid empty or not strictly ascending, an unknown model). The models come
+// back cheapest first, whatever their order in the file.
 ErrorTable load_error_table(const std::filesystem::path& file);
 std::filesystem::path default_error_table();
 

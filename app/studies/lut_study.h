@@ -11,6 +11,7 @@
 namespace onlab {
 
 // Returns {markdown, json}. Progress on stderr.
-std::pair<std::string, std::string> run_lut_study(const platform::HeadlessContext& context, const ShaderLibrary& library, int frames);
+std::pair<std::string, std::string> run_lut_study(const platform::HeadlessContext& context,
+                                                  const ShaderLibrary& library, int frames);
 
 } // namespace onlab

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/stats.h"
 #include "brdf/angle_grid.h"
 #include "lut/lut_models.h"
 #include "platform/headless.h"
@@ -15,23 +16,42 @@ namespace onlab {
 
 namespace {
 
-void add(StabilityCell& cell, double value, double reference, const Probe& p)
+// One cell while it is measured, over the probes of one region and zone (indexed by the probe's
+// place in the region). A non-finite value is counted apart (ErrorAccumulator keeps a NaN out of
+// the max), as is a negative one; the relative error counts where the reference is at least 1e-4.
+struct CellErrors {
+    ErrorAccumulator abs, rel;
+    size_t negative = 0;
+
+    void add(double value, double reference, double rho, size_t probe)
+    {
+        if (!std::isfinite(value)) {
+            abs.add(NAN, probe);
+            return;
+        }
+        negative += value < 0;
+        abs.add(error_units(value, reference, rho), probe);
+        if (error_units(reference, 0, rho) >= 1e-4)
+            rel.add(std::abs(value - reference) / std::abs(reference), probe);
+    }
+};
+
+// The cell as reported: `values` and `references` by probe, for the worst case's.
+StabilityCell cell_of(const CellErrors& e, const std::vector<Probe>& probes,
+                      const std::vector<double>& values, const std::vector<double>& references)
 {
-    ++cell.count;
-    if (!std::isfinite(value)) {
-        ++cell.non_finite;
-        return;
+    StabilityCell c;
+    c.count = e.abs.count + e.abs.non_finite;
+    c.non_finite = e.abs.non_finite;
+    c.negative = e.negative;
+    c.max_abs = e.abs.max;
+    c.max_rel = e.rel.max;
+    if (e.abs.count) {
+        c.worst = probes[e.abs.worst];
+        c.worst_value = values[e.abs.worst];
+        c.worst_reference = references[e.abs.worst];
     }
-    cell.negative += value < 0;
-    const double e = error_units(value, reference, p.rho);
-    if (e > cell.max_abs || cell.count == 1) {
-        cell.max_abs = e;
-        cell.worst = p;
-        cell.worst_value = value;
-        cell.worst_reference = reference;
-    }
-    if (error_units(reference, 0, p.rho) >= 1e-4)
-        cell.max_rel = std::max(cell.max_rel, std::abs(value - reference) / std::abs(reference));
+    return c;
 }
 
 std::string where(const Probe& p)
@@ -50,7 +70,8 @@ Zone zone_of(const Probe& p)
     return std::min(p.l_ref.z, p.v_ref.z) < cos_limit ? kGrazing : kAway;
 }
 
-StabilityReport measure_stability(const platform::HeadlessContext& context, const ShaderLibrary& library, const std::vector<Model>& models)
+StabilityReport measure_stability(const platform::HeadlessContext& context,
+                                  const ShaderLibrary& library, const std::vector<Model>& models)
 {
     StabilityReport r;
     r.models = models;
@@ -71,15 +92,29 @@ StabilityReport measure_stability(const platform::HeadlessContext& context, cons
     const glm::dvec3 n(0, 0, 1);
     for (size_t m = 0; m < models.size(); ++m) {
         const Model reference_model{models[m].id, false};
-        size_t k = 0;
+        size_t k = 0; // the probe's index in gl_values, over every region
         for (size_t g = 0; g < r.regions.size(); ++g) {
-            for (const Probe& p : r.regions[g].probes) {
-                const double ref = evaluate(reference_model, n, p.l_ref, p.v_ref, p.sigma, p.rho);
-                const float f = evaluate(models[m], glm::vec3(n), glm::vec3(p.l), glm::vec3(p.v),
-                                         float(p.sigma), float(p.rho), tables);
-                add(r.cpu_float[m][g].zone[zone_of(p)], f, ref, p);
-                add(r.gl[m][g].zone[zone_of(p)], gl_values[m][k], ref, p);
-                ++k;
+            const std::vector<Probe>& probes = r.regions[g].probes;
+            std::vector<double> references, cpu_values, gl_region;
+            for (const Probe& p : probes) {
+                references.push_back(
+                    evaluate(reference_model, n, p.l_ref, p.v_ref, p.sigma, p.rho));
+                cpu_values.push_back(evaluate(models[m], glm::vec3(n), glm::vec3(p.l),
+                                              glm::vec3(p.v), float(p.sigma), float(p.rho),
+                                              tables));
+                gl_region.push_back(gl_values[m][k++]);
+            }
+            // Last to first: ErrorAccumulator keeps the last of equal maxima, and the report has
+            // always named the first probe, in region order, to reach a cell's max (many tie:
+            // the exact models' errors are a few float roundings).
+            CellErrors cpu[2], gpu[2];
+            for (size_t i = probes.size(); i-- > 0;) {
+                cpu[zone_of(probes[i])].add(cpu_values[i], references[i], probes[i].rho, i);
+                gpu[zone_of(probes[i])].add(gl_region[i], references[i], probes[i].rho, i);
+            }
+            for (int z : {kAway, kGrazing}) {
+                r.cpu_float[m][g].zone[z] = cell_of(cpu[z], probes, cpu_values, references);
+                r.gl[m][g].zone[z] = cell_of(gpu[z], probes, gl_region, references);
             }
         }
     }
@@ -99,7 +134,8 @@ std::string stability_markdown(const StabilityReport& r)
            "). Each region's probes "
            "are split into \"away\" (both directions within 80 deg of the normal) and "
            "\"grazing\" (either beyond).\n\n"
-           "Bounds held by tests/test_stability.cpp, for every model except the chapter's literal "
+           "Bounds held by tests/studies/test_stability.cpp, for every model except the chapter's "
+           "literal "
            "ports: no non-finite and no negative result anywhere; exact models within 1e-5 "
            "everywhere; onlab's 512^2 table within 2.5e-3 away from grazing and 0.5 at grazing "
            "(the singular corner, where the table holds ~1/cos). The chapter's ports are measured, "

@@ -1,13 +1,13 @@
 // Measures every model in every extreme region, on the C++ float path and in the GLSL, against
 // the double reference of the function the model implements (a +lut model: the function its
-// table approximates). Behind `onlab stability` and tests/test_stability.cpp.
+// table approximates). Behind `onlab stability` and tests/studies/test_stability.cpp.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "brdf/probes.h"
 #include "brdf/models.h"
+#include "brdf/probes.h"
 #include "gl/shader_source.h"
 #include "platform/headless.h"
 
@@ -40,7 +40,8 @@ struct StabilityReport {
 Zone zone_of(const Probe& p);
 
 // The GL side runs in `context`, current on this thread.
-StabilityReport measure_stability(const platform::HeadlessContext& context, const ShaderLibrary& library, const std::vector<Model>& models);
+StabilityReport measure_stability(const platform::HeadlessContext& context,
+                                  const ShaderLibrary& library, const std::vector<Model>& models);
 
 std::string stability_markdown(const StabilityReport& report);
 std::string stability_json(const StabilityReport& report);

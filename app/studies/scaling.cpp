@@ -1,0 +1,125 @@
+// The scaling study: the benchmark frame at seven resolutions, then at five sphere counts.
+#include "studies/scaling.h"
+
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "render/renderer.h"
+#include "render/sphere_mesh.h"
+#include "scene/layout.h"
+#include "studies/timing.h"
+
+namespace onlab {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// Each model's rows x columns frame, `frames` interleaved repetitions: the medians, and every
+// frame's time in run order (the JSON's "ms", from which a reader can judge the noise).
+struct Timings {
+    std::vector<double> median;
+    json ms = json::object();
+};
+
+Timings time_models(Renderer& renderer, const std::vector<Model>& models, int rows, int columns,
+                    int frames)
+{
+    std::vector<GridScene> scenes;
+    for (const Model& m : models)
+        scenes.push_back(bench_scene(m, rows, columns));
+    std::vector<TimedDraw> items;
+    for (const GridScene& scene : scenes)
+        items.push_back({&renderer, &scene});
+    const std::vector<std::vector<double>> ms = time_interleaved(items, frames, 1);
+    Timings t;
+    for (size_t m = 0; m < models.size(); ++m) {
+        t.median.push_back(median(ms[m]));
+        t.ms[models[m].name()] = ms[m];
+    }
+    return t;
+}
+
+// 24 spheres at every size; a renderer per size.
+json against_resolution(const ShaderLibrary& library, const std::vector<Model>& models, int frames,
+                        int samples, std::ostream& md)
+{
+    md << "| size | pixels | lambert | on-simple | on-full | lambert ns/pixel "
+          "|\n|---|---|---|---|---|---|\n";
+    const int sizes[][2] = {{320, 180},   {640, 360},   {960, 540},  {1280, 720},
+                            {1920, 1080}, {2560, 1440}, {3840, 2160}};
+    json resolution = json::array();
+    for (const auto& size : sizes) {
+        Renderer renderer(library, size[0], size[1], {Dispatch::per_model, samples, false});
+        const Timings timings = time_models(renderer, models, 4, 6, frames);
+        const std::vector<double>& t = timings.median;
+        const double pixels = double(size[0]) * size[1];
+        resolution.push_back({{"width", size[0]},
+                              {"height", size[1]},
+                              {"pixels", pixels},
+                              {"lambert", t[0]},
+                              {"on-simple", t[1]},
+                              {"on-full", t[2]},
+                              {"ms", timings.ms}});
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "| %dx%d | %.0f | %.2f | %.2f | %.2f | %.2f |\n", size[0],
+                      size[1], pixels, t[0], t[1], t[2], t[0] * 1e6 / pixels);
+        md << buf;
+        std::fprintf(stderr, "bench --scaling: %dx%d done\n", size[0], size[1]);
+    }
+    return resolution;
+}
+
+// 1280x720 throughout, the grid finer and its spheres smaller: the same screen coverage.
+json against_count(const ShaderLibrary& library, const std::vector<Model>& models, int frames,
+                   int samples, std::ostream& md)
+{
+    md << "| spheres | segments each | lambert | on-simple | on-full |\n|---|---|---|---|---|\n";
+    Renderer renderer(library, 1280, 720, {Dispatch::per_model, samples, false});
+    const int grids[][2] = {{4, 6}, {8, 12}, {16, 24}, {32, 48}, {64, 96}};
+    json count = json::array();
+    for (const auto& g : grids) {
+        const Timings timings = time_models(renderer, models, g[0], g[1], frames);
+        const std::vector<double>& t = timings.median;
+        const int segments =
+            sphere_segments_for_radius(layout_grid(g[0], g[1], 1280, 720).front().radius_px);
+        count.push_back({{"spheres", g[0] * g[1]},
+                         {"segments", segments},
+                         {"lambert", t[0]},
+                         {"on-simple", t[1]},
+                         {"on-full", t[2]},
+                         {"ms", timings.ms}});
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "| %d | %d | %.2f | %.2f | %.2f |\n", g[0] * g[1], segments,
+                      t[0], t[1], t[2]);
+        md << buf;
+        std::fprintf(stderr, "bench --scaling: %d spheres done\n", g[0] * g[1]);
+    }
+    return count;
+}
+
+} // namespace
+
+std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext& context,
+                                                const ShaderLibrary& library, int frames,
+                                                int samples)
+{
+    const std::vector<Model> models = parse_model_list("lambert,on-simple,on-full");
+    std::ostringstream md;
+    md << "Frame time (ms, median of " << frames << ", models interleaved; RGBA32F, " << samples
+       << "x MSAA; " << context.description() << ").\n\n### Against resolution (24 spheres)\n\n";
+    const json resolution = against_resolution(library, models, frames, samples, md);
+    md << "\n### Against sphere count (1280x720, the same screen coverage)\n\n";
+    const json count = against_count(library, models, frames, samples, md);
+    const json out{{"renderer", context.description()},
+                   {"frames", frames},
+                   {"samples", samples},
+                   {"resolution", resolution},
+                   {"sphere_count", count}};
+    return {md.str(), out.dump(2) + "\n"};
+}
+
+} // namespace onlab
