@@ -116,6 +116,7 @@ def plots(docs):
     (data / "truth-errors.md").write_text("\n".join(md) + "\n")
 
     # --- truth.png: the plane of incidence, simulation with error bars against closed forms ---
+    r_of_sigma = fujii_r(truth, closed)
     fig, axes = plt.subplots(len(SIGMAS), len(PLANE_THETA_I), figsize=(15, 11), dpi=90, sharex=True)
     styles = {"on-full-l1": ("tab:blue", "--"), "on-full": ("tab:blue", "-"),
               "on-simple": ("tab:green", "--"), "fujii": ("tab:orange", "-."),
@@ -136,7 +137,7 @@ def plots(docs):
                 ax.errorbar(xs, y, yerr=err, fmt="o", ms=2.5, color=colour, label=label, capsize=1.5)
             for m, (colour, ls) in styles.items():
                 ax.plot(xs, [float(sel[k][1][m]) for k in order], ls, color=colour, lw=1.2, label=m)
-            ax.set_title("sigma %g (r %.3f), theta_i %d deg" % (s, r_of_sigma(s), ti), fontsize=10)
+            ax.set_title("sigma %g (r %.3f), theta_i %d deg" % (s, r_of_sigma[s], ti), fontsize=10)
             ax.grid(alpha=0.3)
             if i == len(SIGMAS) - 1:
                 ax.set_xlabel("theta_r (deg), > 0 towards the light")
@@ -150,9 +151,34 @@ def plots(docs):
     plt.close(fig)
 
 
-def r_of_sigma(s):
-    s2 = s * s
-    return min(0.45 * s2 / (s2 + 0.09) / (1 - 0.5 * s2 / (s2 + 0.33)), 1.0)
+def fujii_r(truth, closed):
+    """Fujii's r for each sigma as onlab maps it (brdf::fon_r_from_sigma, docs/roughness.md), read
+    back from onlab eval's `fujii` column, so that the figure follows the C++ without a copy of it.
+
+    FON is rho/pi A (cos_i + r s cos_i / t) with s = sin_i sin_r cos(phi) and t = max(cos_i, cos_r)
+    where s > 0, t = 1 where s <= 0. In the plane of incidence with theta_r = theta_i = theta, and
+    the same theta_i with theta_r = 0 (s = 0) as f0: towards the light (s = sin^2) r = (f/f0 - 1)
+    cos(theta) / sin^2(theta), away from it (s = -sin^2) r = (1 - f/f0) / sin^2(theta). Both
+    sides at two angles must agree, or FON's form has changed under this reading and it stops."""
+    def value(sigma, ti, tr):  # tr signed as in PLANE_THETA_R
+        for t, c in zip(truth, closed):
+            if (float(t["sigma"]) == sigma and abs(math.degrees(float(t["theta_i"])) - ti) < 1e-9
+                    and abs(math.degrees(float(t["theta_r"])) - abs(tr)) < 1e-9
+                    and (float(t["phi"]) == 0) == (tr >= 0)):
+                return float(c["fujii"])
+        raise SystemExit("energy.py: no row sigma %g theta_i %g theta_r %g in the table" % (sigma, ti, tr))
+
+    out = {}
+    for sigma in SIGMAS:
+        estimates = []
+        for theta in (30, 60):
+            f0, s2 = value(sigma, theta, 0), math.sin(math.radians(theta)) ** 2
+            estimates.append((value(sigma, theta, theta) / f0 - 1) * math.cos(math.radians(theta)) / s2)
+            estimates.append((1 - value(sigma, theta, -theta) / f0) / s2)
+        if max(estimates) - min(estimates) > 1e-6:
+            raise SystemExit("energy.py: fujii's r at sigma %g read back inconsistently: %s" % (sigma, estimates))
+        out[sigma] = sum(estimates) / len(estimates)
+    return out
 
 
 if __name__ == "__main__":

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
-"""Turns the benchmark's JSON (docs/data/) into docs/tradeoff.md, docs/tradeoff.png and
-docs/scaling.png. Run by scripts/tradeoff; matplotlib from Debian (python3-matplotlib)."""
+"""Turns the benchmark's JSON (docs/data/) into docs/tradeoff.md, docs/lut-study.md,
+docs/tradeoff.png and docs/scaling.png. Run by scripts/tradeoff; matplotlib from Debian
+(python3-matplotlib). Every conclusion in the prose is chosen from the figures it is about: a
+difference of times is called one only where the interleaved frames show it (see Difference)."""
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -92,6 +95,50 @@ def by_name(report):
     return {m["name"]: m for m in report["models"]}
 
 
+# --- A difference of frame times against the noise ------------------------------------------------
+# Every study interleaves what it times: frame k of one row ran beside frame k of every other, so
+# the frames pair up, and a drift of the machine hits both of a pair alike. The sign test asks how
+# often one of the pair was the slower: under "neither is slower" that count is Binomial(n, 1/2).
+# It assumes nothing about the noise's shape (llvmpipe's frame times have long tails), and with few
+# frames it cannot call any difference (3 frames: p >= 0.25), which is the honest answer.
+ALPHA = 0.05
+
+
+class Difference:
+    def __init__(self, a, b):
+        pairs = [(x, y) for x, y in zip(a, b) if x != y]  # ties say nothing either way
+        self.frames = len(pairs)
+        self.slower = sum(x > y for x, y in pairs)
+        k = min(self.slower, self.frames - self.slower)
+        tail = sum(math.comb(self.frames, i) for i in range(k + 1)) / 2 ** self.frames
+        self.p = min(1.0, 2 * tail)
+        self.verdict = 0 if self.p >= ALPHA else (1 if 2 * self.slower > self.frames else -1)
+
+    def frames_text(self):
+        """'slower in 27 of 30 interleaved frames, sign test p = 1e-05' (or faster)."""
+        k = self.slower if 2 * self.slower >= self.frames else self.frames - self.slower
+        return "%s in %d of %d interleaved frames, sign test p = %.2g" % (
+            "slower" if k == self.slower else "faster", k, self.frames, self.p)
+
+
+def difference(a, b):
+    """a against b, frame by frame; None where the data has no per-frame times."""
+    return Difference(a, b) if a and b else None
+
+
+LEVEL = "sign test at the %g%% level" % (100 * ALPHA)
+
+
+def unjudged(what):
+    return "%s is not judged here: this data has no per-frame times (./scripts/tradeoff records them)" % what
+
+
+def shares(values):
+    """'a to b' of a list of ratios, or 'a' if they agree to the digits shown."""
+    lo, hi = "%.2f" % min(values), "%.2f" % max(values)
+    return lo if lo == hi else "%s to %s" % (lo, hi)
+
+
 def targets(report):
     m = by_name(report)
     ms = {k: v["ms_median"] for k, v in m.items()}
@@ -107,30 +154,53 @@ def targets(report):
     for name, value, op, limit in rows:
         ok = value <= limit if op == "<=" else value >= limit
         out.append("| %s | %.3g | %s |" % (name, value, "yes" if ok else "**no**"))
-    floor = ms["unlit"] / ms["lambert"]
+    floor = ms["unlit"]
+    # (floor + chapter shading) / (floor + onlab shading) < (floor + chapter shading) / floor, so
+    # a speed-up of x needs the chapter shader's shading alone above (x - 1) * floor.
+    needs = []
+    for name, speedup in (("chapter-full", 1.5), ("chapter-simple", 1.7)):
+        shading, need = m[name]["shading_ms"], (speedup - 1) * floor
+        needs.append("`%s`'s %.1fx needs more than %.1f ms, and it shades in %.2f ms (%s)" % (
+            name, speedup, need, shading,
+            "ruled out on this renderer" if shading <= need else "not ruled out by the floor"))
     out.append("")
     out.append("Where the time goes: the `unlit` floor (a constant colour through the same geometry "
                "and framebuffer) takes %.1f of lambert's %.1f ms (%.0f%%). A ratio of frame times "
-               "cannot exceed (floor + shading) / floor, so a target of 1.5x or 1.7x against a "
-               "chapter shader needs that shader's shading alone to cost more than %.1f ms; "
-               "measured, `chapter-full` shades in %.2f ms and `chapter-simple` in %.2f ms." %
-               (ms["unlit"], ms["lambert"], 100 * floor, ms["unlit"] * 0.5,
-                m["chapter-full"]["shading_ms"], m["chapter-simple"]["shading_ms"]))
+               "cannot exceed (floor + shading) / floor, so a target of x against a chapter shader "
+               "needs that shader's shading alone to cost more than (x - 1) times the floor: %s." %
+               (floor, ms["lambert"], 100 * floor / ms["lambert"], "; ".join(needs)))
     return "\n".join(out)
 
 
 def robustness(report):
     m = by_name(report)
-    return (
-        "The guarded forms (docs/stability.md) against the chapter's unguarded literal code for "
-        "the same terms, shading ms above the unlit floor in the production run: L1, `on-full-l1` "
-        "%.2f ms against `chapter-full` %.2f ms; the simplified model with 0.57, `on-simple-057` "
-        "%.2f ms against `chapter-simple` %.2f ms. The guards cost nothing measurable: the "
-        "trig-free and tangent-folded forms they live in are cheaper than the acos/tan/pow they "
-        "replace. The chapter's code also skips normalising gamma (errata M1), which would "
-        "otherwise cost it a division and two square roots." % (
-            m["on-full-l1"]["shading_ms"], m["chapter-full"]["shading_ms"],
-            m["on-simple-057"]["shading_ms"], m["chapter-simple"]["shading_ms"]))
+    pairs = (("L1", "on-full-l1", "chapter-full"),
+             ("the simplified model with 0.57", "on-simple-057", "chapter-simple"))
+    parts, verdicts = [], []
+    for what, guarded, chapter in pairs:
+        d = difference(m[guarded]["ms"], m[chapter]["ms"])
+        verdicts.append(d.verdict if d else None)
+        parts.append("%s, `%s` %.2f ms against `%s` %.2f ms%s" % (
+            what, guarded, m[guarded]["shading_ms"], chapter, m[chapter]["shading_ms"],
+            " (the guarded form %s)" % d.frames_text() if d else ""))
+    if None in verdicts:
+        conclusion = unjudged("Whether the guards cost anything") + "."
+    elif all(v < 0 for v in verdicts):
+        conclusion = ("The guards cost nothing measurable: both guarded forms ran faster than the "
+                      "chapter's, as the trig-free and tangent-folded forms they live in are "
+                      "cheaper than the acos/tan/pow they replace.")
+    elif any(v > 0 for v in verdicts):
+        conclusion = ("Here a guarded form ran slower than the chapter's code: the guards, or the "
+                      "forms they live in, cost time on this renderer.")
+    else:
+        conclusion = ("No cost of the guards is measurable in this run: %s within the "
+                      "frame-to-frame noise." % (
+                          "both differences are" if all(v == 0 for v in verdicts) else
+                          "one guarded form ran faster, the other's difference is"))
+    return ("The guarded forms (docs/stability.md) against the chapter's unguarded literal code for "
+            "the same terms, shading ms above the unlit floor in the production run: %s. %s The "
+            "chapter's code also skips normalising gamma (errata M1), which would otherwise cost it "
+            "a division and two square roots." % ("; ".join(parts), conclusion))
 
 
 def uniform_table(report):
@@ -144,10 +214,73 @@ def uniform_table(report):
         out.append("| %s | %.2f | %.2f | %.2f | %s |" % (m["name"], m["ms_median"], own, m["ms_median"] / own,
                                                       m["instructions"] if m["instructions"] is not None else "-"))
     out.append("")
-    out.append("llvmpipe runs a switch on a uniform as masked SIMD code, so every model pays for "
-               "all of them: the uniform-switch program costs about the same for every model, and "
-               "more than any model's own program.")
+    out.append(uniform_commentary(report))
     return "\n".join(out)
+
+
+def uniform_commentary(report):
+    per, rows = by_name(report), report["uniform"]
+    if not rows:
+        return ""
+    # The costliest uniform-switch row against the cheapest: choosing the extremes makes a
+    # difference easier to find, so "no difference" is the cautious reading.
+    lo = min(rows, key=lambda m: m["ms_median"])
+    hi = max(rows, key=lambda m: m["ms_median"])
+    spread = difference(hi["ms"], lo["ms"])
+    against_own = [difference(m["ms"], per[m["name"]]["ms"]) for m in rows]
+    if spread is None or None in against_own:
+        return unjudged("How the uniform switch compares with each model's own program") + "."
+    counts = [sum(d.verdict == v for d in against_own) for v in (1, 0, -1)]
+    text = ("The uniform-switch program took %.2f ms (`%s`) to %.2f ms (`%s`): %s (`%s` against "
+            "`%s`: %s). Against each model's own program it was slower for %d of the %d models, "
+            "indistinguishable for %d and faster for %d (%s)." % (
+                lo["ms_median"], lo["name"], hi["ms_median"], hi["name"],
+                "the same for every model within the noise of %d frames" % spread.frames
+                if spread.verdict == 0 else
+                "what it costs depends on the model it runs",
+                hi["name"], lo["name"], spread.frames_text(), counts[0], len(rows), counts[1],
+                counts[2], LEVEL))
+    if spread.verdict == 0 and counts[2] == 0:
+        text += (" That is what masked SIMD execution predicts: llvmpipe runs a switch on a uniform "
+                 "as masked vector code, so every model pays for all of them.")
+    return text
+
+
+def counts_and_time(report):
+    """Where the SPIR-V count and the frame time disagree, judged on this run."""
+    m = by_name(report)
+    out = ["SPIR-V counts `acos`, `atan`, `sin`, `tan` and `pow` as one instruction each "
+           "(GLSL.std.450 extended instructions), while llvmpipe expands each into a polynomial of "
+           "a dozen or more vector operations."]
+    if m["chapter-full"]["instructions"] is None:
+        out.append("This run has no SPIR-V counts (glslangValidator or spirv-tools missing).")
+        return " ".join(out)
+
+    def timed(a, b):
+        """(verdict, 'runs slower than `b` (slower in ...)') for a against b."""
+        d = difference(m[a]["ms"], m[b]["ms"])
+        if d is None:
+            return None, "against `%s`: %s" % (b, unjudged("its speed"))
+        word = {1: "runs slower than", 0: "runs neither faster nor slower, within the noise, than",
+                -1: "runs faster than"}
+        return d.verdict, "%s `%s` (%s)" % (word[d.verdict], b, d.frames_text())
+
+    ins = {k: m[k]["instructions"] for k in ("chapter-full", "on-full", "on-simple", "on-simple+lut")}
+    verdict, text = timed("chapter-full", "on-full")
+    fewer = ins["chapter-full"] < ins["on-full"]
+    out.append("`chapter-full` (4 acos, sin, 2 tan, 2 pow) counts %d instructions and `on-full` "
+               "(2 atan, divisions, selects) %d, and `chapter-full` %s%s" % (
+                   ins["chapter-full"], ins["on-full"], text,
+                   ": fewer instructions, no less time." if fewer and verdict is not None and verdict >= 0
+                   else "."))
+    verdict, text = timed("on-simple+lut", "on-simple")
+    out.append("A texture fetch (`+lut`) counts as one instruction: `on-simple+lut` counts %d, "
+               "`on-simple` %d, and `on-simple+lut` %s%s" % (
+                   ins["on-simple+lut"], ins["on-simple"], text,
+                   ": the fetch runs through llvmpipe's sampler (coordinate scaling, 4 texel reads, "
+                   "filtering), which costs more than the arithmetic it replaces." if verdict == 1
+                   else "."))
+    return " ".join(out)
 
 
 # The closed forms against the V-cavity simulation (scripts/energy), where it has been run.
@@ -179,40 +312,84 @@ def bench_table(report):
 
 
 def scaling_commentary(report):
-    res = report["resolution"]
+    res, counts = report["resolution"], report["sphere_count"]
+    frames = lambda row, model: row.get("ms", {}).get(model)  # noqa: E731
     marginal = [(b["lambert"] - a["lambert"]) / (b["pixels"] - a["pixels"]) * 1e6
                 for a, b in zip(res, res[1:])]
     fixed = res[0]["lambert"] - res[0]["pixels"] * marginal[0] / 1e6
-    counts = report["sphere_count"]
-    per_draw = (counts[-1]["lambert"] - counts[0]["lambert"]) / (counts[-1]["spheres"] - counts[0]["spheres"]) * 1e3
-    return (
-        "Against resolution the cost is affine rather than linear. The marginal cost of a "
-        "`lambert` pixel falls from %.0f ns between the two smallest sizes to %.0f ns between "
-        "the two largest, and there is a per-frame cost of about %.1f ms (clearing the float "
-        "framebuffer, 24 draws, llvmpipe's thread hand-off). The marginal cost falls because a "
-        "sphere's triangle count grows with its radius but its pixel count with the square, so "
-        "each triangle covers more pixels and its setup and binning are shared among more of "
-        "them. "
-        "The shading models add a near-constant share on top (at 3840x2160, `on-full` is "
-        "%.2fx `lambert`, against %.2fx at 1280x720).\n\n"
-        "Against sphere count the pixel count is held constant, yet the frame time grows by "
-        "about %.0f us a sphere: every sphere is one draw call with its uniforms, and llvmpipe "
-        "sets up and bins each draw separately. From a few hundred spheres on, that per-draw "
-        "cost exceeds the shading, and the models' differences shrink to noise (6144 spheres: "
-        "%.1f, %.1f and %.1f ms). Instancing would remove it. onlab's grids are small, so it "
-        "draws one sphere a call." % (
-            marginal[0], marginal[-1], fixed, res[-1]["on-full"] / res[-1]["lambert"],
-            [r for r in res if r["width"] == 1280][0]["on-full"] /
-            [r for r in res if r["width"] == 1280][0]["lambert"],
-            per_draw, counts[-1]["lambert"], counts[-1]["on-simple"], counts[-1]["on-full"]))
+    share = fixed / res[0]["lambert"]
+    text = []
+    # A per-frame cost of a tenth of the smallest frame or more is what "affine" is taken to mean.
+    text.append("Against resolution the cost is %s: a per-frame cost of about %.1f ms (%.0f%% of "
+                "the smallest frame; clearing the float framebuffer, 24 draws, llvmpipe's thread "
+                "hand-off)." % ("affine rather than linear" if share >= 0.1 else "close to linear",
+                                fixed, 100 * share))
+    trend = ("falls" if marginal[-1] < 0.9 * marginal[0] else
+             "rises" if marginal[-1] > 1.1 * marginal[0] else "stays about the same")
+    text.append("The marginal cost of a `lambert` pixel %s from %.0f ns between the two smallest "
+                "sizes to %.0f ns between the two largest%s" % (
+                    trend, marginal[0], marginal[-1],
+                    ": a sphere's triangle count grows with its radius but its pixel count with the "
+                    "square, so each triangle covers more pixels and its setup and binning are "
+                    "shared among more of them." if trend == "falls" else "."))
+    at_1280 = [r for r in res if r["width"] == 1280][0]
+    big = res[-1]
+    ratio = lambda r: r["on-full"] / r["lambert"]  # noqa: E731
+    # The share is "near-constant" if the two ratios differ less than one ratio varies over the
+    # frames of one size (its interquartile range).
+    spread = []
+    for r in (at_1280, big):
+        a, b = frames(r, "on-full"), frames(r, "lambert")
+        if a and b:
+            q = sorted(x / y for x, y in zip(a, b))
+            spread.append(q[(3 * len(q)) // 4] - q[len(q) // 4])
+    figures = "at %dx%d, `on-full` is %.2fx `lambert`, against %.2fx at 1280x720" % (
+        big["width"], big["height"], ratio(big), ratio(at_1280))
+    if len(spread) < 2:
+        text.append("The shading models add a share on top (%s); %s." % (
+            figures, unjudged("whether it is constant")))
+    elif abs(ratio(big) - ratio(at_1280)) <= max(spread):
+        text.append("The shading models add a near-constant share on top (%s: a difference within "
+                    "the spread of that ratio over one size's frames, %.2f)." % (figures, max(spread)))
+    else:
+        text.append("The shading models' share changes with size (%s: a difference beyond the "
+                    "spread of that ratio over one size's frames, %.2f)." % (figures, max(spread)))
+    per_draw = ((counts[-1]["lambert"] - counts[0]["lambert"]) /
+                (counts[-1]["spheres"] - counts[0]["spheres"]))  # ms a sphere
+    shading = counts[0]["on-full"] - counts[0]["lambert"]
+    para = ["Against sphere count the pixel count is held constant, yet the frame time %s by about "
+            "%.0f us a sphere%s" % (
+                "grows" if per_draw > 0 else "changes", 1e3 * per_draw,
+                ": every sphere is one draw call with its uniforms, and llvmpipe sets up and bins "
+                "each draw separately." if per_draw > 0 else ".")]
+    if per_draw > 0 and shading > 0:
+        para.append("That per-draw cost exceeds `on-full`'s shading over `lambert` (%.2f ms at %d "
+                    "spheres) from about %.0f spheres on." % (shading, counts[0]["spheres"],
+                                                               shading / per_draw))
+    last = counts[-1]
+    d = difference(frames(last, "on-full"), frames(last, "lambert"))
+    para.append("At %d spheres (%.1f, %.1f and %.1f ms for lambert, on-simple and on-full) %s." % (
+        last["spheres"], last["lambert"], last["on-simple"], last["on-full"],
+        unjudged("whether the models still differ") if d is None else
+        "the models cannot be told apart within the noise of %d frames (`on-full` against "
+        "`lambert`: %s)" % (d.frames, d.frames_text())
+        if d.verdict == 0 else
+        "`on-full` still differs from `lambert`, by %.0f%% (%s)" % (
+            100 * (last["on-full"] / last["lambert"] - 1), d.frames_text())))
+    para.append("Instancing would remove the per-draw cost. onlab's grids are small, so it draws one "
+                "sphere a call.")
+    return " ".join(text) + "\n\n" + " ".join(para)
 
 
-def lut_study_doc(report, table_md):
+def lut_study_doc(report, table_md, bench):
     tables = report["tables"]
     exact = report["on_simple_ms"]
+    exact_frames = report.get("baseline_ms", {}).get("on-simple")
     best = min(tables, key=lambda t: t["err_away_max"])
     fastest = min(tables, key=lambda t: t["ms_median"])
-    beats = [t for t in tables if t["ms_median"] < exact]
+    # The exact form's own error over the same grid: this run's if it has it, else the bench's
+    # (on-simple against its own double reference, the whole grid).
+    exact_err = report.get("on_simple_err_away_max", by_name(bench)["on-simple"]["err_vs_own_max"])
 
     def label(t):
         return "%s, %d^2 %s %s" % (t["mapping"], t["size"], t["format"], t["filter"])
@@ -221,42 +398,133 @@ def lut_study_doc(report, table_md):
         return [t for t in tables if mapping_part in t["mapping"] and t["size"] == size
                 and t["format"] == fmt and t["filter"] == flt][0]
 
-    onlab, cos01 = find("(onlab)"), find("cos on [0,1]")
-    chap, chap_c = find("(chapter)"), find("texel at its centre")
+    def series(key):
+        """Tables that differ only in `key`, grouped."""
+        groups = {}
+        for t in tables:
+            groups.setdefault(tuple(t[k] for k in ("mapping", "size", "format", "filter") if k != key), []).append(t)
+        return list(groups.values())
+
     lines = [
         "# The LUT study", "",
         "Generated by `./scripts/tradeoff` (`build/onlab bench --lut-study`). The exact, "
         "trig-free `on-simple` takes %.2f ms in the same run; `lambert` %.2f ms." % (exact, report["lambert_ms"]),
         "",
-        "- **Does any table beat the exact trig-free form on this renderer?** %s" % (
-            "No. Every table is slower than `on-simple` (%.2fx to %.2fx its time), and every one "
-            "is less accurate: a table can only add error to the formula it tabulates." % (
-                min(t["ratio_to_on_simple"] for t in tables), max(t["ratio_to_on_simple"] for t in tables))
-            if not beats else
-            "%d of %d tables ran faster than `on-simple` in this run (%s), all of them less accurate." % (
-                len(beats), len(tables), ", ".join(label(t) for t in beats[:4]))),
-        "- **Domain and centring, at 512^2 R32F linear (max error away from grazing):** onlab's "
-        "sqrt(1 - cos) layout %.3g; the same domain indexed by cos %.3g (sqrt(1 - cos^2) has an "
-        "infinite slope at cos = 1, which bilinear filtering in cos follows badly near the "
-        "normal); the chapter's [-1, 1) with its half-texel offset %.3g; [-1, 1] centred %.3g "
-        "(centring helps; the wasted half of each axis does not)." % (
-            onlab["err_away_max"], cos01["err_away_max"], chap["err_away_max"], chap_c["err_away_max"]),
-        "- **Size:** error falls with size, and memory grows with its square. The most accurate "
-        "table is %s: %.3g away from grazing, %d bytes." % (label(best), best["err_away_max"], best["bytes"]),
-        "- **Format:** R16F and R32F give nearly the same error. The table's values are smooth "
-        "away from the corner, so half precision costs less than the filtering does; it halves "
-        "the memory.",
-        "- **Filtering:** nearest roughly doubles the error of linear at equal size, and can be "
-        "slightly faster. The fastest table in this run was %s (%.2f ms)." % (label(fastest), fastest["ms_median"]),
-        "- **At grazing** (either direction beyond 80 deg) every table errs by about 0.43. The "
-        "singular corner holds ~1/cos, which no bilinear table follows within a texel of 0.",
+        "- **Does any table beat the exact trig-free form on this renderer?** " +
+        lut_speed(tables, exact_frames, exact_err, best, label),
+        lut_domain(find),
+        "- **Size:** %s, and memory grows with its square. The most accurate table is %s: %.3g "
+        "away from grazing, %d bytes." % (lut_size(series("size")), label(best), best["err_away_max"], best["bytes"]),
+        lut_format_filter(series("format"), series("filter"), fastest, label),
+        lut_grazing(series("size")),
         "",
         table_md,
     ]
     (docs / "lut-study.md").write_text("\n".join(lines) + "\n")
 
 
-lut_study_doc(json.loads((data / "lut-study.json").read_text()), (data / "lut-study.md").read_text())
+def lut_speed(tables, exact_frames, exact_err, best, label):
+    ratios = [t["ratio_to_on_simple"] for t in tables]
+    verdicts = [difference(t.get("ms"), exact_frames) for t in tables]
+    if None in verdicts:
+        # No per-frame times: the medians alone, said as such.
+        beats = [t for t in tables if t["ratio_to_on_simple"] < 1]
+        speed = ("By the medians (%.2fx to %.2fx on-simple's time), %s; %s." % (
+            min(ratios), max(ratios),
+            "no table was faster" if not beats else
+            "%d of %d tables were faster" % (len(beats), len(tables)),
+            unjudged("whether that exceeds the noise")))
+    else:
+        faster = [t for t, d in zip(tables, verdicts) if d.verdict < 0]
+        same = sum(d.verdict == 0 for d in verdicts)
+        speed = "%s Against on-simple's frames, %d of %d tables were slower, %d indistinguishable and %d faster (%s; %.2fx to %.2fx its time by the medians)%s." % (
+            "Yes, in this run:" if faster else "No." if same == 0 else "Not measurably.",
+            len(tables) - same - len(faster), len(tables), same, len(faster), LEVEL,
+            min(ratios), max(ratios),
+            "" if not faster else " (%s)" % ", ".join(label(t) for t in faster[:4]))
+    worse = sum(t["err_away_max"] > exact_err for t in tables)
+    if worse == len(tables):
+        accuracy = ("Every one is less accurate: the best errs by %.3g away from grazing, the "
+                    "exact form by %.2g (float rounding), as a table can only add error to the "
+                    "formula it tabulates." % (best["err_away_max"], exact_err))
+    else:
+        accuracy = ("%d tables are as accurate as the exact form's float rounding (%.2g) away from "
+                    "grazing." % (len(tables) - worse, exact_err))
+    return speed + " " + accuracy
+
+
+def lut_domain(find):
+    onlab, cos01 = find("(onlab)"), find("cos on [0,1]")
+    chap, chap_c = find("(chapter)"), find("texel at its centre")
+    e = lambda t: t["err_away_max"]  # noqa: E731
+    centring = ("centring helps" if e(chap_c) < e(chap) else "centring does not help")
+    half = ("the wasted half of each axis does not" if e(chap_c) > e(onlab) else
+            "even with the wasted half of each axis it matches onlab's layout")
+    return ("- **Domain and centring, at 512^2 R32F linear (max error away from grazing):** onlab's "
+            "sqrt(1 - cos) layout %.3g; the same domain indexed by cos %.3g%s; the chapter's "
+            "[-1, 1) with its half-texel offset %.3g; [-1, 1] centred %.3g (%s; %s)." % (
+                e(onlab), e(cos01),
+                " (sqrt(1 - cos^2) has an infinite slope at cos = 1, which bilinear filtering in "
+                "cos follows badly near the normal)" if e(cos01) > e(onlab) else "",
+                e(chap), e(chap_c), centring, half))
+
+
+def lut_size(groups):
+    falls = sum(all(a["err_away_max"] > b["err_away_max"]
+                    for a, b in zip(g, g[1:])) for g in
+                [sorted(g, key=lambda t: t["size"]) for g in groups])
+    if falls == len(groups):
+        return "error falls with size in every series"
+    return ("error falls with every doubling of size in %d of the %d series of one mapping, format "
+            "and filter (in the other %d some doubling does not lower it)" % (
+                falls, len(groups), len(groups) - falls))
+
+
+def lut_format_filter(by_format, by_filter, fastest, label):
+    def ratios(groups, key, num, den):
+        out = []
+        for g in groups:
+            t = {x[key]: x for x in g}
+            if t[den]["err_away_max"] > 0:
+                out.append(t[num]["err_away_max"] / t[den]["err_away_max"])
+        return sorted(out)
+
+    fmt, flt = ratios(by_format, "format", "R16F", "R32F"), ratios(by_filter, "filter", "nearest", "linear")
+    fmt_median, flt_median = fmt[len(fmt) // 2], flt[len(flt) // 2]
+    format_line = ("- **Format:** R16F's error is %s times R32F's (median %.2f)%s; it halves the "
+                   "memory." % (shares(fmt), fmt_median,
+                                ", so half precision costs less accuracy than nearest filtering "
+                                "does" if abs(fmt_median - 1) < abs(flt_median - 1) else ""))
+    # Speed of nearest against linear, frame by frame where the data has the frames.
+    diffs = []
+    for g in by_filter:
+        t = {x["filter"]: x for x in g}
+        diffs.append(difference(t["nearest"].get("ms"), t["linear"].get("ms")))
+    if None in diffs:
+        speed = unjudged("whether it is faster")
+    else:
+        faster = sum(d.verdict < 0 for d in diffs)
+        slower = sum(d.verdict > 0 for d in diffs)
+        speed = ("it was faster than linear for %d of %d tables and slower for %d (%s)"
+                 % (faster, len(diffs), slower, LEVEL))
+    return format_line + "\n" + (
+        "- **Filtering:** nearest errs %s times as much as linear at equal size (median %.2f); %s. "
+        "The fastest table in this run was %s (%.2f ms)." % (
+            shares(flt), flt_median, speed, label(fastest), fastest["ms_median"]))
+
+
+def lut_grazing(by_size):
+    """The grazing error, and whether size changes it (by more than 10% within a series)."""
+    g = [t["err_grazing_max"] for series in by_size for t in series]
+    fixed = all(max(t["err_grazing_max"] for t in series) <= 1.1 * min(t["err_grazing_max"] for t in series)
+                for series in by_size)
+    return ("- **At grazing** (either direction beyond 80 deg) every table errs by %s%s" % (
+        "%.2g" % min(g) if "%.2g" % min(g) == "%.2g" % max(g) else "%.2g to %.2g" % (min(g), max(g)),
+        ", whatever its size: the singular corner holds ~1/cos, which no bilinear table follows "
+        "within a texel of 0." if fixed else "; in some series size changes it."))
+
+
+lut_study_doc(json.loads((data / "lut-study.json").read_text()), (data / "lut-study.md").read_text(), bench)
 tradeoff_plot(bench, docs / "tradeoff.png")
 scaling_plot(scaling, docs / "scaling.png")
 
@@ -308,12 +576,7 @@ md = [
     "",
     "## Where counts and time disagree",
     "",
-    "SPIR-V counts `acos`, `atan`, `sin`, `tan` and `pow` as one instruction each (GLSL.std.450 "
-    "extended instructions), while llvmpipe expands each into a polynomial of a dozen or more "
-    "vector operations. So `chapter-full` (4 acos, sin, 2 tan, 2 pow) counts fewer instructions "
-    "than `on-full` (2 atan, divisions, selects) but does not run faster, and a texture fetch "
-    "(`+lut`) counts as one instruction but costs more than the arithmetic it replaces: the "
-    "fetch runs through llvmpipe's sampler (coordinate scaling, 4 texel reads, filtering).",
+    counts_and_time(bench),
     "",
     "## Scaling",
     "",

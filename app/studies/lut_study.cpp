@@ -56,17 +56,37 @@ std::vector<Variant> all_variants()
     return variants;
 }
 
-// Error over the dense grid, through the GLSL, against the double on-simple; a non-finite value
+// What the tables are measured against, in the same run: lambert's and the exact on-simple's
+// frame times, and the exact on-simple's own error (float rounding only).
+struct Baselines {
+    std::vector<double> lambert_ms, exact_ms;
+    ErrorAccumulator exact_away, exact_grazing;
+};
+
+// Errors over the dense grid against `reference`, split at near_grazing; a non-finite value
 // counts as an infinite error, so that it shows in the max.
+void add_errors(const std::vector<float>& values, const std::vector<double>& reference,
+                const std::vector<Angles>& grid, ErrorAccumulator& away, ErrorAccumulator& grazing)
+{
+    for (size_t k = 0; k < grid.size(); ++k) {
+        const double e =
+            std::isfinite(values[k]) ? error_units(values[k], reference[k], grid[k].rho) : INFINITY;
+        (near_grazing(grid[k]) ? grazing : away).add(e, k);
+    }
+}
+
+// Every table's error, and the exact on-simple's, through the GLSL against the double on-simple.
 void measure_errors(const ShaderLibrary& library, const Model& lut_model,
-                    std::vector<Variant>& variants)
+                    std::vector<Variant>& variants, Baselines& base)
 {
     const std::vector<Angles> grid = dense_angle_grid();
     const std::vector<EvalPoint> points = eval_points(grid);
+    const Model exact{ModelId::on_simple};
     std::vector<double> reference;
     for (const EvalPoint& p : points)
-        reference.push_back(
-            evaluate(Model{ModelId::on_simple}, {0, 0, 1}, p.l, p.v, p.sigma, p.rho));
+        reference.push_back(evaluate(exact, {0, 0, 1}, p.l, p.v, p.sigma, p.rho));
+    add_errors(GlEvaluator(library, {exact}).evaluate(points)[0], reference, grid, base.exact_away,
+               base.exact_grazing);
     for (size_t i = 0; i < variants.size(); ++i) {
         Variant& v = variants[i];
         EvalOptions options;
@@ -75,26 +95,17 @@ void measure_errors(const ShaderLibrary& library, const Model& lut_model,
         options.lut_filter = v.filter;
         options.defines = v.defines();
         const auto values = GlEvaluator(library, {lut_model}, options).evaluate(points);
-        for (size_t k = 0; k < grid.size(); ++k) {
-            const double e = std::isfinite(values[0][k])
-                                 ? error_units(values[0][k], reference[k], grid[k].rho)
-                                 : INFINITY;
-            (near_grazing(grid[k]) ? v.grazing : v.away).add(e, k);
-        }
+        add_errors(values[0], reference, grid, v.away, v.grazing);
         if ((i + 1) % 10 == 0)
             std::fprintf(stderr, "bench --lut-study: error of %zu of %zu tables done\n", i + 1,
                          variants.size());
     }
 }
 
-struct Baselines {
-    double lambert_ms, exact_ms; // medians in the same run
-};
-
 // Time: the benchmark frame (1280x720, single-sampled so that less fixed cost surrounds the
 // lookup) with each table, interleaved with lambert and the exact on-simple.
-Baselines time_variants(const ShaderLibrary& library, const Model& lut_model, int frames,
-                        std::vector<Variant>& variants)
+void time_variants(const ShaderLibrary& library, const Model& lut_model, int frames,
+                   std::vector<Variant>& variants, Baselines& base)
 {
     const GridScene scene = bench_scene(lut_model), exact = bench_scene(parse_model("on-simple")),
                     lambert = bench_scene(parse_model("lambert"));
@@ -115,33 +126,37 @@ Baselines time_variants(const ShaderLibrary& library, const Model& lut_model, in
                      frames);
     };
     std::vector<std::vector<double>> ms = time_interleaved(items, frames, 1, progress);
+    base.exact_ms = std::move(ms[0]);
+    base.lambert_ms = std::move(ms[1]);
     for (size_t i = 0; i < variants.size(); ++i)
         variants[i].ms = std::move(ms[2 + i]);
-    return {median(ms[1]), median(ms[0])};
 }
 
 std::pair<std::string, std::string> lut_report(const platform::HeadlessContext& context, int frames,
                                                const Baselines& base,
                                                const std::vector<Variant>& variants)
 {
+    const double lambert_ms = median(base.lambert_ms), exact_ms = median(base.exact_ms);
     std::ostringstream md;
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "%.3g away, %.3g at grazing", base.exact_away.max,
+                  base.exact_grazing.max);
     md << "`on-simple+lut` with each table against the double `on-simple`, in pi Lr/(rho E0), over "
           "the dense angle grid (away: both theta <= 80 deg). Time: the benchmark frame, 1280x720, "
           "single-sampled RGBA32F, 24 spheres, median of "
        << frames << " interleaved frames; " << context.description() << ".\n\n"
-       << "Baselines in the same run: `lambert` " << base.lambert_ms
-       << " ms; the exact trig-free `on-simple` " << base.exact_ms
-       << " ms (its error: float rounding only, below 2e-7).\n\n"
+       << "Baselines in the same run: `lambert` " << lambert_ms
+       << " ms; the exact trig-free `on-simple` " << exact_ms
+       << " ms (its error, float rounding only: " << buf << ").\n\n"
        << "| mapping | size | format | filter | bytes | max away | RMS away | max grazing | ms | "
           "x on-simple |\n|---|---|---|---|---|---|---|---|---|---|\n";
     json rows = json::array();
-    char buf[320];
     for (const Variant& v : variants) {
         const double ms = median(v.ms);
         std::snprintf(buf, sizeof buf,
                       "| %s | %d | %s | %s | %zu | %.3g | %.3g | %.3g | %.2f | %.2f |\n",
                       mapping_name(v.mapping), v.size, v.format_name(), v.filter_name(), v.bytes(),
-                      v.away.max, v.away.rms(), v.grazing.max, ms, ms / base.exact_ms);
+                      v.away.max, v.away.rms(), v.grazing.max, ms, ms / exact_ms);
         md << buf;
         rows.push_back({{"mapping", mapping_name(v.mapping)},
                         {"size", v.size},
@@ -152,12 +167,17 @@ std::pair<std::string, std::string> lut_report(const platform::HeadlessContext& 
                         {"err_away_rms", v.away.rms()},
                         {"err_grazing_max", v.grazing.max},
                         {"ms_median", ms},
-                        {"ratio_to_on_simple", ms / base.exact_ms}});
+                        {"ratio_to_on_simple", ms / exact_ms},
+                        {"ms", v.ms}});
     }
     const json out{{"renderer", context.description()},
                    {"frames", frames},
-                   {"lambert_ms", base.lambert_ms},
-                   {"on_simple_ms", base.exact_ms},
+                   {"lambert_ms", lambert_ms},
+                   {"on_simple_ms", exact_ms},
+                   {"on_simple_err_away_max", base.exact_away.max},
+                   {"on_simple_err_grazing_max", base.exact_grazing.max},
+                   // every frame's time in run order, the tables' in theirs: the noise
+                   {"baseline_ms", {{"lambert", base.lambert_ms}, {"on-simple", base.exact_ms}}},
                    {"tables", rows}};
     return {md.str(), out.dump(2) + "\n"};
 }
@@ -169,8 +189,9 @@ std::pair<std::string, std::string> run_lut_study(const platform::HeadlessContex
 {
     const Model lut_model = parse_model("on-simple+lut");
     std::vector<Variant> variants = all_variants();
-    measure_errors(library, lut_model, variants);
-    const Baselines base = time_variants(library, lut_model, frames, variants);
+    Baselines base;
+    measure_errors(library, lut_model, variants, base);
+    time_variants(library, lut_model, frames, variants, base);
     return lut_report(context, frames, base, variants);
 }
 
