@@ -12,7 +12,7 @@ namespace onlab {
 struct ErrorAccumulator {
     double max = 0, sum_sq = 0;
     std::size_t count = 0, non_finite = 0;
-    std::size_t worst = 0; // where max was reached (the last of equal maxima); valid if count > 0
+    std::size_t worst = 0; // where max was first reached; valid if count > 0
 
     void add(double error, std::size_t where = 0)
     {
@@ -21,7 +21,7 @@ struct ErrorAccumulator {
             return;
         }
         sum_sq += error * error;
-        if (count == 0 || error >= max) {
+        if (count == 0 || error > max) {
             max = error;
             worst = where;
         }

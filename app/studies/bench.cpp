@@ -13,7 +13,7 @@
 
 #include "base/stats.h"
 #include "brdf/angle_grid.h"
-#include "brdf/probes.h"
+#include "brdf/error_units.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
 

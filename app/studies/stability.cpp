@@ -8,6 +8,7 @@
 
 #include "base/stats.h"
 #include "brdf/angle_grid.h"
+#include "brdf/error_units.h"
 #include "lut/lut_models.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
@@ -104,11 +105,8 @@ StabilityReport measure_stability(const platform::HeadlessContext& context,
                                               tables));
                 gl_region.push_back(gl_values[m][k++]);
             }
-            // Last to first: ErrorAccumulator keeps the last of equal maxima, and the report has
-            // always named the first probe, in region order, to reach a cell's max (many tie:
-            // the exact models' errors are a few float roundings).
             CellErrors cpu[2], gpu[2];
-            for (size_t i = probes.size(); i-- > 0;) {
+            for (size_t i = 0; i < probes.size(); ++i) {
                 cpu[zone_of(probes[i])].add(cpu_values[i], references[i], probes[i].rho, i);
                 gpu[zone_of(probes[i])].add(gl_region[i], references[i], probes[i].rho, i);
             }

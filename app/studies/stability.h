@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "brdf/models.h"
-#include "brdf/probes.h"
+#include "brdf/extreme_regions.h"
 #include "gl/shader_source.h"
 #include "platform/headless.h"
 

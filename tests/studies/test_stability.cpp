@@ -9,6 +9,7 @@
 
 #include "brdf/models.h"
 #include "brdf/angle_grid.h"
+#include "brdf/error_units.h"
 #include "lut/lut_models.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"

@@ -68,7 +68,7 @@ TEST_SUITE("window")
         CHECK(img.spec().height == 500);
     }
 
-    TEST_CASE("a broken shader saved while the window runs is reported; the window keeps drawing")
+    TEST_CASE("a broken shader saved while the window runs is reported, and the window keeps drawing")
     {
         const test::TempDir dir("window_reload");
         fs::copy(test::glsl_dir(), dir / "glsl", fs::copy_options::recursive);
