@@ -7,6 +7,10 @@ Markup (HTML comments, invisible on GitHub; docs/testing-docs.md describes it):
   <!-- test: run -->            the fenced block that follows is run, line by line, with bash in a
   <!-- test: run, exit 2 -->    scratch directory; each line must exit 0 (or the code given)
 
+  <!-- test: layers -->         the fenced block that follows lists each layer and the layers it
+                                links ("cli -> ui studies ..."); it must equal the CMake files'
+                                link lines (app/*/CMakeLists.txt, lut/), which must have no cycle
+
   <!-- test: figures           one check a line: the figure as the text gives it, the command,
   1.05e-6: CMD | table ROW COL  then where in the output (stdout and stderr together) it is:
   0.43: CMD | regex PATTERN     `table ROW COL` (a Markdown table's cell; ROW matches the first
@@ -32,6 +36,7 @@ from pathlib import Path
 
 FENCE = re.compile(r"^```")
 RUN = re.compile(r"^<!-- test: run(?:, exit (\d+))? -->\s*$")
+LAYERS = re.compile(r"^<!-- test: layers -->\s*$")
 FIGURES = re.compile(r"^<!-- test: figures\s*$")
 
 
@@ -63,6 +68,15 @@ def parse(path):
                 j += 1
             for cmd in join_lines(block):
                 items.append(("run", i + 1, (cmd, int(m.group(1) or 0))))
+            i = j + 1
+            continue
+        if LAYERS.match(lines[i]):
+            j = i + 2
+            block = []
+            while j < len(lines) and not FENCE.match(lines[j]):
+                block.append(lines[j])
+                j += 1
+            items.append(("layers", i + 1, block))
             i = j + 1
             continue
         if FIGURES.match(lines[i]):
@@ -165,6 +179,48 @@ def extract(output, where):
     return float(m.group(0))
 
 
+def cmake_layers(root):
+    """Each onlab_* library of app/*/ and lut/ and the onlab_* libraries its CMake file links."""
+    layers = {}
+    for f in [*root.glob("app/*/CMakeLists.txt"), root / "lut/CMakeLists.txt"]:
+        text = re.sub(r"#.*", "", f.read_text())
+        for name in re.findall(r"add_library\(onlab_(\w+)", text):
+            links = set()
+            for args in re.findall(rf"target_link_libraries\(onlab_{name}\b([^)]*)\)", text):
+                links |= set(re.findall(r"\bonlab_(\w+)", args))
+            layers[name] = links
+    return layers
+
+
+def check_layers(block, root):
+    """The README's list of layers and their links against the CMake files; and no cycle."""
+    stated = {}
+    for line in block:
+        name, _, deps = line.partition("->")
+        if name.strip():
+            stated[name.strip()] = set(deps.split())
+    actual = cmake_layers(root)
+    errors = [f"layer {n}: the list says {sorted(stated.get(n, []))}, CMake links {sorted(actual.get(n, []))}"
+              for n in sorted(set(stated) | set(actual)) if stated.get(n) != actual.get(n)]
+    done, visiting = set(), []
+
+    def visit(n):
+        if n in visiting:
+            errors.append("a cycle: " + " -> ".join(visiting[visiting.index(n):] + [n]))
+            return
+        if n in done:
+            return
+        visiting.append(n)
+        for d in sorted(actual.get(n, [])):
+            visit(d)
+        visiting.pop()
+        done.add(n)
+
+    for n in sorted(actual):
+        visit(n)
+    return errors
+
+
 def scratch(root, build):
     d = Path(tempfile.mkdtemp(prefix="onlab-docs."))
     os.symlink(build, d / "build")
@@ -199,6 +255,9 @@ def main():
             rel = os.path.relpath(f, a.root)
             for kind, line, payload in parse(f):
                 where = f"{rel}:{line}"
+                if kind == "layers":
+                    failures += [f"{where}: {e}" for e in check_layers(payload, a.root)]
+                    continue
                 if kind == "run":
                     cmd, want = payload
                     runs += 1
