@@ -16,7 +16,7 @@ Markup (HTML comments, invisible on GitHub; docs/testing-docs.md describes it):
   0.43: CMD | regex PATTERN     `table ROW COL` (a Markdown table's cell; ROW matches the first
   -->                           cell, backticks aside), `max ROWS COL...` (the largest value in
                                 those columns over the rows whose first cell matches the regular
-                                expression ROWS), or `regex` (the first group)
+                                expression ROWS; `min` the smallest), or `regex` (the first group)
 
 A figure is compared to the digits given: the measured value rounded to the figure's significant
 digits must equal it. The figure must also appear in the text of its section, so that a check
@@ -134,9 +134,9 @@ def table_cell(output, row, column):
     raise LookupError(f"no table row '{row}' with a column '{column}'")
 
 
-def table_max(output, rows, columns):
-    """The largest number in `columns` over every Markdown table row whose first cell matches the
-    regular expression `rows`."""
+def table_extreme(output, rows, columns, pick=max):
+    """The largest (or, with pick=min, smallest) number in `columns` over every Markdown table row
+    whose first cell matches the regular expression `rows`."""
     best, header = None, None
     for line in output.splitlines():
         if not line.startswith("|"):
@@ -151,8 +151,8 @@ def table_max(output, rows, columns):
         for col in columns:
             if col in header:
                 m = re.match(r"[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?", cells[header.index(col)])
-                if m and (best is None or float(m.group(0)) > best):
-                    best = float(m.group(0))
+                if m:
+                    best = float(m.group(0)) if best is None else pick(best, float(m.group(0)))
     if best is None:
         raise LookupError(f"no table row matching /{rows}/ with a column in {columns}")
     return best
@@ -160,9 +160,9 @@ def table_max(output, rows, columns):
 
 def extract(output, where):
     kind, _, arg = where.partition(" ")
-    if kind == "max":
+    if kind in ("max", "min"):
         rows, *columns = shlex.split(arg)
-        return table_max(output, rows, columns)
+        return table_extreme(output, rows, columns, max if kind == "max" else min)
     if kind == "table":
         row, column = shlex.split(arg)
         cell = table_cell(output, row, column)
