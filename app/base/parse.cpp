@@ -1,6 +1,8 @@
 // Command-line value parsing.
 #include "base/parse.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -63,6 +65,67 @@ bool parse_finite(const std::string& text, double& value)
     return first != last && error == std::errc() && end == last && std::isfinite(value);
 }
 
+namespace {
+
+std::string lower(std::string s)
+{
+    for (char& c : s)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+// Levenshtein distance: insertions, deletions and substitutions, one row at a time.
+size_t edit_distance(const std::string& a, const std::string& b)
+{
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diagonal = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+} // namespace
+
+std::string closest_name(const std::string& word, const std::vector<std::string>& known)
+{
+    const std::string w = lower(word);
+    // Dashes aside in the length: "--sigma" is a word of 5 letters, like "sigma".
+    const size_t letters = w.size() - std::min(w.find_first_not_of('-'), w.size());
+    const size_t allowed = letters <= 4 ? 1 : 2;
+    std::string best;
+    size_t best_distance = allowed + 1;
+    for (const std::string& name : known) {
+        const size_t d = edit_distance(w, lower(name));
+        if (d < best_distance) {
+            best = name;
+            best_distance = d;
+        }
+    }
+    if (!best.empty() || letters < 2)
+        return best;
+    for (const std::string& name : known) // "--sig" for "--sigmas", if nothing else begins so
+        if (lower(name).rfind(w, 0) == 0) {
+            if (!best.empty())
+                return "";
+            best = name;
+        }
+    return best;
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& known)
+{
+    const std::string name = closest_name(word, known);
+    return name.empty() ? "" : " (did you mean '" + name + "'?)";
+}
+
 int parse_whole(const std::string& option, const std::string& text, int min, int max)
 {
     double v = 0;
@@ -116,7 +179,7 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
 std::vector<double> parse_sigmas(const std::string& option, const std::string& text)
 {
     return parse_number_list(option, text, "sigma", [](double s) {
-        return s < 0            ? "is negative (sigma is a standard deviation)"
+        return s < 0           ? "is negative (sigma is a standard deviation)"
                : s > kMaxSigma ? "is above 1e6 (onlab's largest sigma, in radians)"
                                : "";
     });
@@ -127,8 +190,8 @@ std::vector<int> parse_indices(const std::string& option, const std::string& tex
 {
     if (count == 0)
         bad(option, text, std::string("there is no ") + what + " to choose");
-    const std::string range = "is not a " + std::string(what) + " number from 0 to " +
-                              std::to_string(count - 1);
+    const std::string range =
+        "is not a " + std::string(what) + " number from 0 to " + std::to_string(count - 1);
     std::vector<int> indices;
     for (double v : parse_number_list(option, text, what, [&](double i) {
              return i < 0 || i >= count || i != std::floor(i) ? range : std::string();

@@ -38,4 +38,12 @@ std::string printable(const std::string& text);
 // Strict number parsing: the whole text, finite. Returns false otherwise.
 bool parse_finite(const std::string& text, double& value);
 
+// The name in `known` that `word` most likely misspells, for a "did you mean" hint: the closest
+// by edit distance (case aside) if within one edit of a word of up to 4 letters, two of a longer
+// one, or else the only name that `word` begins; "" when none is that close (a far-fetched guess
+// misleads more than no guess).
+std::string closest_name(const std::string& word, const std::vector<std::string>& known);
+// " (did you mean 'NAME'?)" for closest_name's answer, "" when it has none.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& known);
+
 } // namespace onlab

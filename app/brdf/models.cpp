@@ -3,9 +3,10 @@
 
 #include <cmath>
 
+#include "base/errors.h"
+#include "base/parse.h"
 #include "brdf/eon.h"
 #include "brdf/oren_nayar.h"
-#include "base/errors.h"
 
 namespace onlab {
 
@@ -83,8 +84,12 @@ Model parse_model(std::string_view name)
             return m;
     if (name == "unlit")
         return {ModelId::unlit};
-    throw UsageError("unknown model '" + std::string(name) +
-                     "' (known: " + join_names(all_models()) + ")");
+    std::vector<std::string> names{"unlit"};
+    for (const Model& m : all_models())
+        names.push_back(m.name());
+    const std::string hint = did_you_mean(std::string(name), names);
+    throw UsageError("unknown model '" + printable(std::string(name)) + "'" + hint +
+                     " (known: " + join_names(all_models()) + ")");
 }
 
 std::vector<Model> parse_model_list(std::string_view list)
@@ -96,7 +101,7 @@ std::vector<Model> parse_model_list(std::string_view list)
         try {
             out.push_back(parse_model(list.substr(start, comma - start)));
         } catch (const UsageError& e) {
-            throw UsageError("'" + std::string(list) + "': " + e.what()); // which list it was
+            throw UsageError("'" + printable(std::string(list)) + "': " + e.what()); // which list
         }
         if (comma == std::string_view::npos)
             break;

@@ -1,7 +1,8 @@
-// The CLI11 tree: every subcommand's options, their help texts and defaults, and the checks of
-// argv that come before any subcommand's own (unknown subcommand, empty values).
+// The CLI11 tree: every subcommand's options, their help texts and defaults; argv parsed through
+// it, with the checks and messages of command_line_messages.h around CLI11's.
 #include "cli/command_line.h"
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -10,63 +11,90 @@
 #include "base/errors.h"
 #include "base/parse.h"
 #include "brdf/models.h"
+#include "cli/command_line_messages.h"
 #include "ui/demo.h"
 
 namespace onlab {
 
 namespace {
 
-using Subcommands = std::vector<std::pair<Command, CLI::App*>>;
+// Each option's value is named by its kind in --help (CLI11 says TEXT for every string).
+const char* const kNumber = "NUMBER"; // a real number
+const char* const kCount = "N";       // a whole number
+const char* const kSize = "WxH";      // WIDTHxHEIGHT in pixels
+const char* const kList = "LIST";     // comma-separated
+const char* const kPath = "PATH";     // a file written, or read
+const char* const kModel = "MODEL";
 
-const char* const kGlslDirHelp = "shader directory (default: beside the binary)";
+const char* const kGlslDirHelp = "shader directory (default: the source tree's glsl/ for a build, "
+                                 "share/onlab/glsl installed; onlab --version names it)";
 
 std::string model_help() { return "comma-separated models: " + join_names(all_models()); }
 
 void add_platform(CLI::App* sub, std::string& platform)
 {
     sub->add_option("--platform", platform,
-                    "headless GL: osmesa (default, or $ONLAB_PLATFORM) or egl (surfaceless)");
+                    "headless GL: osmesa (default, or $ONLAB_PLATFORM) or egl (surfaceless)")
+        ->type_name("osmesa|egl");
 }
 
 // The grid options shared by render and window.
 void add_grid_options(CLI::App* sub, RenderArgs& r)
 {
-    sub->add_option("--size", r.size, "WIDTHxHEIGHT")->capture_default_str();
+    sub->add_option("--size", r.size, "frame size in pixels")
+        ->type_name(kSize)
+        ->capture_default_str();
     sub->add_option("--models", r.models, "rows, " + model_help())
+        ->type_name(kList)
         ->default_str("lambert,on-full,on-simple,on-simple+lut");
-    sub->add_option("--sigmas", r.sigmas, "columns: roughness sigma in radians")
+    sub->add_option("--sigmas", r.sigmas, "columns: roughness sigma in radians, 0 to 1e6")
+        ->type_name(kList)
         ->default_str("0,0.2,0.4,0.6,0.8,1");
     sub->add_option("--light", r.light,
                     "THETA_DEG,PHI_DEG: light direction from the view axis, and about it "
                     "counter-clockwise from screen right")
+        ->type_name("DEG,DEG")
         ->default_str("45,135");
-    sub->add_option("--rho", r.rho, "albedo in [0, 1]")->default_str("0.8");
+    sub->add_option("--rho", r.rho, "albedo in [0, 1]")->type_name(kNumber)->default_str("0.8");
     sub->add_option("--lut-size", r.lut_size, "texels a side of onlab's sin*tan table")
+        ->type_name(kCount)
         ->default_str("512, or the scene's");
-    sub->add_option("--glsl-dir", r.glsl_dir, kGlslDirHelp);
+    sub->add_option("--glsl-dir", r.glsl_dir, kGlslDirHelp)->type_name("DIR");
     sub->add_option("--scene", r.scene,
-                    "a scene file (JSON; see scenes/): instead of the grid options");
+                    "a scene file (JSON; scenes/README.md) instead of the grid options; a bare "
+                    "name missing here is read from onlab's scenes (onlab --version names them)")
+        ->type_name(kPath);
     sub->add_option("--report", r.report,
-                    "write what was created (programs, textures, vertices, materials) as JSON");
+                    "write what was created (programs, textures, vertices, materials) as JSON")
+        ->type_name(kPath);
     sub->add_option("--max-error", r.max_error,
-                    "error budget in pi Lr/(rho E0): each material gets the cheapest model "
-                    "whose measured error against on-full stays within it");
+                    "error budget in pi Lr/(rho E0): each material gets the cheapest model, of "
+                    "those the table measured, whose error against on-full stays within it "
+                    "(--models then sets only the number of rows)")
+        ->type_name(kNumber);
     sub->add_option("--error-table", r.error_table,
-                    "the measured table for --max-error (default: docs/data/error-budget.json)");
+                    "the measured table for --max-error (default: docs/data/error-budget.json, "
+                    "share/onlab/data installed)")
+        ->type_name(kPath);
     sub->add_option("--difference", r.difference,
-                    "rows (0-based, comma-separated) shown as |model - reference| heat maps");
+                    "rows (0-based, comma-separated) shown as |model - reference| heat maps")
+        ->type_name(kList);
     sub->add_option("--reference", r.reference, "the difference view's reference model")
+        ->type_name(kModel)
         ->capture_default_str();
     sub->add_option("--difference-scale", r.difference_scale,
                     "the heat map's top, in pi Lr/(rho E0)")
+        ->type_name(kNumber)
         ->capture_default_str();
 }
 
 CLI::App* add_render(CLI::App& app, CommandLine& cl)
 {
     RenderArgs& r = cl.render;
-    CLI::App* render = app.add_subcommand("render", "render the sphere grid headless (OSMesa)");
+    CLI::App* render =
+        app.add_subcommand("render", "render the sphere grid headless (OSMesa or EGL: --platform)");
     render->add_option("--out", r.out, "output image: .png (8-bit sRGB) or .exr (linear float)")
+        ->type_name(kPath)
         ->capture_default_str();
     add_grid_options(render, r);
     render->add_flag("--labels", r.labels, "sigma above each column, the model beside each row");
@@ -80,13 +108,20 @@ CLI::App* add_window(CLI::App& app, WindowCliArgs& w)
         "window", "the live demo: the same grid in a GLFW window with controls (needs a display)");
     add_grid_options(window, w.grid);
     window->add_option("--frames", w.frames, "draw N frames, then exit (0: until closed)")
+        ->type_name(kCount)
         ->capture_default_str();
-    window->add_option("--screenshot", w.screenshot,
-                       "with --frames: write the window's framebuffer as PNG after the last frame");
+    window
+        ->add_option("--screenshot", w.screenshot,
+                     "with --frames: write the window's framebuffer after the last frame, as "
+                     ".png (8-bit sRGB, as shown; for linear float use render --out x.exr)")
+        ->type_name(kPath);
     window->add_flag("--no-ui", w.no_ui, "draw the grid only, no controls (what render draws)");
-    window->add_option("--resize", w.resize, "with --frames: resize to WxH half way (tests)");
-    window->add_option("--exit-after-reload", w.exit_after_reload,
-                       "exit N frames after the first shader reload (tests)");
+    window->add_option("--resize", w.resize, "with --frames: resize to WxH half way (tests)")
+        ->type_name(kSize);
+    window
+        ->add_option("--exit-after-reload", w.exit_after_reload,
+                     "exit N frames after the first shader reload (tests)")
+        ->type_name(kCount);
     window->footer(std::string("Keyboard and mouse:\n") + window_shortcuts());
     return window;
 }
@@ -96,12 +131,19 @@ CLI::App* add_eval(CLI::App& app, CommandLine& cl)
     EvalArgs& e = cl.eval;
     CLI::App* eval = app.add_subcommand(
         "eval", "evaluate models on CSV from stdin (theta_i,theta_r,phi,sigma,rho in radians)");
-    eval->add_option("--backend", e.backend, "cpu (double reference) or gl (the GLSL in OSMesa)")
+    eval->add_option("--backend", e.backend, "cpu (double reference) or gl (the GLSL, headless)")
+        ->type_name("cpu|gl")
         ->capture_default_str();
-    eval->add_option("--models", e.models, model_help() + " (default: all)");
+    eval->add_option("--models", e.models, model_help() + " (default: all)")->type_name(kList);
     eval->add_option("--lut-size", e.lut_size, "texels a side of onlab's sin*tan table")
+        ->type_name(kCount)
         ->capture_default_str();
-    eval->add_option("--glsl-dir", e.glsl_dir, kGlslDirHelp);
+    eval->add_option("--glsl-dir", e.glsl_dir, kGlslDirHelp)->type_name("DIR");
+    eval->footer("Input: the header theta_i,theta_r,phi,sigma,rho, then one row a line, in "
+                 "radians:\n  theta_i, theta_r within [0, pi] (light below the horizon gives 0)\n"
+                 "  phi within [-2 pi, 2 pi]\n  sigma within [0, 1e6]\n  rho within [0, 1]\n"
+                 "A value outside is refused, naming its line and column (an angle that looks "
+                 "like degrees, with its value in radians).");
     add_platform(eval, cl.platform);
     return eval;
 }
@@ -111,12 +153,14 @@ CLI::App* add_compare(CLI::App& app, CommandLine& cl)
     CompareArgs& c = cl.compare;
     CLI::App* compare = app.add_subcommand(
         "compare", "tabulate each model's error against a reference over a dense angle grid");
-    compare->add_option("--models", c.models, model_help() + " (default: all)");
+    compare->add_option("--models", c.models, model_help() + " (default: all)")->type_name(kList);
     compare->add_option("--reference", c.reference, "the model compared against, in double")
+        ->type_name(kModel)
         ->capture_default_str();
-    compare->add_option("--backend", c.backend, "cpu (C++ double) or gl (the GLSL in OSMesa)")
+    compare->add_option("--backend", c.backend, "cpu (C++ double) or gl (the GLSL, headless)")
+        ->type_name("cpu|gl")
         ->capture_default_str();
-    compare->add_option("--glsl-dir", c.glsl_dir, kGlslDirHelp);
+    compare->add_option("--glsl-dir", c.glsl_dir, kGlslDirHelp)->type_name("DIR");
     add_platform(compare, cl.platform);
     return compare;
 }
@@ -126,17 +170,24 @@ CLI::App* add_bench(CLI::App& app, CommandLine& cl)
     BenchArgs& b = cl.bench;
     CLI::App* bench = app.add_subcommand(
         "bench", "time and measure the error of every model, side by side, in one run");
-    bench->add_option("--size", b.size, "WIDTHxHEIGHT of the benchmark frame")
+    bench->add_option("--size", b.size, "the benchmark frame's size in pixels")
+        ->type_name(kSize)
         ->capture_default_str();
     bench->add_option("--frames", b.frames, "timed frames per model, after a warm-up")
+        ->type_name(kCount)
         ->capture_default_str();
-    bench->add_option("--models", b.models,
-                      model_help() + " (default: all; lambert and unlit always)");
+    bench
+        ->add_option("--models", b.models,
+                     model_help() + " (default: all; lambert and unlit always)")
+        ->type_name(kList);
     bench
         ->add_option("--dispatch", b.dispatch,
-                     "per-model (one program per model) or uniform (the chapter's one program)")
+                     "per-model (one program per model), uniform (the chapter's one program), or "
+                     "both")
+        ->type_name("per-model|uniform|both")
         ->capture_default_str();
     bench->add_option("--samples", b.samples, "MSAA samples of the benchmark framebuffer")
+        ->type_name(kCount)
         ->capture_default_str();
     bench->add_flag("--scaling", b.scaling,
                     "instead: frame time against resolution and sphere count (lambert, on-simple, "
@@ -144,11 +195,13 @@ CLI::App* add_bench(CLI::App& app, CommandLine& cl)
     bench->add_flag("--lut-study", b.lut_study,
                     "instead: on-simple+lut with tables of every size, format, domain, centring "
                     "and filter: error, memory, time");
-    bench->add_option("--error-table", b.error_table,
-                      "instead: measure the table that --max-error reads, and write it here");
-    bench->add_option("--json", b.json, "write every figure as JSON");
-    bench->add_option("--markdown", b.markdown, "write the table as Markdown");
-    bench->add_option("--glsl-dir", b.glsl_dir, kGlslDirHelp);
+    bench
+        ->add_option("--error-table", b.error_table,
+                     "instead: measure the table that --max-error reads, and write it here")
+        ->type_name(kPath);
+    bench->add_option("--json", b.json, "write every figure as JSON")->type_name(kPath);
+    bench->add_option("--markdown", b.markdown, "write the table as Markdown")->type_name(kPath);
+    bench->add_option("--glsl-dir", b.glsl_dir, kGlslDirHelp)->type_name("DIR");
     add_platform(bench, cl.platform);
     return bench;
 }
@@ -158,10 +211,11 @@ CLI::App* add_stability(CLI::App& app, CommandLine& cl)
     StabilityArgs& s = cl.stability;
     CLI::App* stability = app.add_subcommand(
         "stability", "report each model's error, NaN and negative counts in the extreme regions");
-    stability->add_option("--models", s.models, model_help() + " (default: all)");
-    stability->add_option("--json", s.json, "write every figure as JSON");
-    stability->add_option("--markdown", s.markdown, "write the report as Markdown");
-    stability->add_option("--glsl-dir", s.glsl_dir, kGlslDirHelp);
+    stability->add_option("--models", s.models, model_help() + " (default: all)")->type_name(kList);
+    stability->add_option("--json", s.json, "write every figure as JSON")->type_name(kPath);
+    stability->add_option("--markdown", s.markdown, "write the report as Markdown")
+        ->type_name(kPath);
+    stability->add_option("--glsl-dir", s.glsl_dir, kGlslDirHelp)->type_name("DIR");
     add_platform(stability, cl.platform);
     return stability;
 }
@@ -169,8 +223,8 @@ CLI::App* add_stability(CLI::App& app, CommandLine& cl)
 CLI::App* add_lut(CLI::App& app, LutArgs& l)
 {
     CLI::App* lut = app.add_subcommand("lut", "write a sin*tan lookup table as EXR");
-    lut->add_option("--out", l.out, "output .exr")->capture_default_str();
-    lut->add_option("--size", l.size, "texels a side")->capture_default_str();
+    lut->add_option("--out", l.out, "output .exr")->type_name(kPath)->capture_default_str();
+    lut->add_option("--size", l.size, "texels a side")->type_name(kCount)->capture_default_str();
     lut->add_flag("--chapter", l.chapter, "the chapter's table instead of onlab's");
     return lut;
 }
@@ -179,12 +233,20 @@ CLI::App* add_albedo(CLI::App& app, AlbedoArgs& a)
 {
     CLI::App* albedo = app.add_subcommand(
         "albedo", "each model's directional albedo E(theta_i) as CSV, and the white furnace");
-    albedo->add_option("--models", a.models, model_help())->default_str(default_albedo_models());
-    albedo->add_option("--sigmas", a.sigmas, "roughness sigma in radians")->capture_default_str();
-    albedo->add_option("--rho", a.rho, "albedo in [0, 1]")->capture_default_str();
+    albedo->add_option("--models", a.models, model_help())
+        ->type_name(kList)
+        ->default_str(default_albedo_models());
+    albedo->add_option("--sigmas", a.sigmas, "roughness sigma in radians, 0 to 1e6")
+        ->type_name(kList)
+        ->capture_default_str();
+    albedo->add_option("--rho", a.rho, "albedo in [0, 1]")
+        ->type_name(kNumber)
+        ->capture_default_str();
     albedo->add_option("--angles", a.angles, "theta_i in radians, within [0, pi/2)")
+        ->type_name(kList)
         ->default_str("0 to 85 deg by 5, and 89 deg");
-    albedo->add_option("--markdown", a.markdown, "write the white-furnace table as Markdown");
+    albedo->add_option("--markdown", a.markdown, "write the white-furnace table as Markdown")
+        ->type_name(kPath);
     return albedo;
 }
 
@@ -192,24 +254,32 @@ CLI::App* add_truth(CLI::App& app, TruthArgs& t)
 {
     CLI::App* truth = app.add_subcommand(
         "truth", "simulate the paper's V-cavity surface (Monte Carlo) on eval's CSV from stdin");
-    truth->add_option("--samples", t.samples, "samples per row")->capture_default_str();
-    truth->add_option("--seed", t.seed, "random seed: the same seed gives the same bytes")
+    truth->add_option("--samples", t.samples, "samples per row")
+        ->type_name(kCount)
         ->capture_default_str();
-    truth->add_option("--threads", t.threads, "worker threads (default: every CPU)");
+    truth->add_option("--seed", t.seed, "random seed: the same seed gives the same bytes")
+        ->type_name(kCount)
+        ->capture_default_str();
+    truth->add_option("--threads", t.threads, "worker threads (default: every CPU)")
+        ->type_name(kCount);
     truth
         ->add_option("--slope-density", t.density,
                      "solid-angle (the paper's integral: exp(-t^2/2s^2) sin t) or angle "
                      "(exp(-t^2/2s^2))")
+        ->type_name("solid-angle|angle")
         ->capture_default_str();
     truth->add_flag("--two-bounce", t.two_bounce,
                     "also truth_2bounce,stderr_2bounce: at most one inter-reflection (the paper's "
                     "L1 + L2)");
+    truth->footer("Input: eval's CSV (onlab eval --help), with theta_i and theta_r within "
+                  "[0, pi/2]: light and viewer above the surface.");
     return truth;
 }
 
 // The whole tree, its options bound to `cl`'s fields; the subcommands in the order --help lists.
 Subcommands add_subcommands(CLI::App& app, CommandLine& cl)
 {
+    app.formatter(std::make_shared<HelpFormatter>()); // before the subcommands: they copy it
     app.add_flag("--version", "the version and the headless backends with their renderers");
     app.require_subcommand(1);
     // A later --size (say) overrides an earlier one, as in most tools: scripts append overrides.
@@ -223,32 +293,6 @@ Subcommands add_subcommands(CLI::App& app, CommandLine& cl)
         {Command::truth, add_truth(app, cl.truth)}};
 }
 
-// CLI11 answers an unknown first word with "A subcommand is required": name it instead.
-void refuse_unknown_subcommand(int argc, const char* const* argv, const Subcommands& subs)
-{
-    if (argc <= 1 || argv[1][0] == '-')
-        return;
-    std::string known;
-    bool found = false;
-    for (const auto& [command, sub] : subs) {
-        found = found || sub->get_name() == argv[1];
-        known += (known.empty() ? "" : ", ") + sub->get_name();
-    }
-    if (!found)
-        throw UsageError("unknown subcommand '" + printable(argv[1]) + "' (known: " + known + ")");
-}
-
-// An option given with an empty value is bad input, not "use the default".
-void refuse_empty_values(const CLI::App& app)
-{
-    for (const CLI::App* sub : app.get_subcommands())
-        for (const CLI::Option* option : sub->get_options())
-            if (option->count() > 0 && option->get_expected_min() > 0)
-                for (const std::string& value : option->results())
-                    if (value.empty())
-                        throw UsageError(option->get_name() + " '': an empty value");
-}
-
 } // namespace
 
 CommandLine parse_command_line(int argc, const char* const* argv, std::ostream& help)
@@ -260,9 +304,11 @@ CommandLine parse_command_line(int argc, const char* const* argv, std::ostream& 
     }
     CLI::App app{"onlab: a laboratory for the Oren-Nayar rough-diffuse reflectance model"};
     const Subcommands subs = add_subcommands(app, cl);
-    refuse_unknown_subcommand(argc, argv, subs);
+    refuse_bad_first_word(argc, argv, subs);
     try {
         app.parse(argc, argv);
+    } catch (const CLI::ExtrasError& e) {
+        throw UsageError(explain_extras(argc, argv, subs, e.what()));
     } catch (const CLI::CallForHelp& h) {
         cl.help_exit = app.exit(h, help);
         return cl;

@@ -2,6 +2,7 @@
 #include "cli/csv.h"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 
 #include "base/errors.h"
@@ -9,9 +10,48 @@
 
 namespace onlab {
 
-std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source)
+namespace {
+
+const std::array<const char*, 5> names = {"theta_i", "theta_r", "phi", "sigma", "rho"};
+
+// A field as a message shows it: a finite number may still be a long run of digits.
+std::string shown(const std::string& field) { return field.substr(0, 40); }
+
+// "; in degrees? 30 deg is 0.523598776 rad" for an angle that no angle in radians is (beyond
+// pi, or 2 pi for phi) and a degree could be (a full turn at most); "" otherwise.
+std::string degrees_hint(const std::string& field, double value, double beyond)
 {
-    static const std::array<const char*, 5> names = {"theta_i", "theta_r", "phi", "sigma", "rho"};
+    if (std::abs(value) <= beyond || std::abs(value) > 360)
+        return "";
+    return "; in degrees? " + shown(field) + " deg is " + csv_number(value * M_PI / 180) + " rad";
+}
+
+// Each value within its column's domain (csv.h), else the line, the column and the value.
+void check_domain(const std::string& where, const std::array<std::string, 5>& fields,
+                  const std::array<double, 5>& v, const ThetaDomain& theta)
+{
+    for (int c = 0; c < 2; ++c)
+        if (v[c] < 0 || v[c] > theta.max)
+            throw UsageError(where + names[c] + " " + shown(fields[c]) + " is outside " +
+                             theta.text + " radians" + theta.why +
+                             degrees_hint(fields[c], v[c], M_PI));
+    if (std::abs(v[2]) > kMaxPhi)
+        throw UsageError(where + "phi " + shown(fields[2]) + " is outside [-2 pi, 2 pi] radians" +
+                         degrees_hint(fields[2], v[2], kMaxPhi));
+    if (v[3] < 0)
+        throw UsageError(where + "sigma " + shown(fields[3]) + " is negative");
+    if (v[3] > kMaxSigma)
+        throw UsageError(where + "sigma " + shown(fields[3]) +
+                         " is above 1e6 (onlab's largest sigma, in radians)");
+    if (v[4] < 0 || v[4] > 1)
+        throw UsageError(where + "rho " + shown(fields[4]) + " is outside [0, 1]");
+}
+
+} // namespace
+
+std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source,
+                                   const ThetaDomain& theta)
+{
     std::vector<EvalRow> rows;
     std::string line;
     size_t number = 0;
@@ -45,10 +85,7 @@ std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source)
                                  "' is not a finite number");
             start = comma + 1;
         }
-        if (v[3] < 0)
-            throw UsageError(where + "sigma " + fields[3] + " is negative");
-        if (v[4] < 0 || v[4] > 1)
-            throw UsageError(where + "rho " + fields[4] + " is outside [0, 1]");
+        check_domain(where, fields, v, theta);
         rows.push_back({line, number, v[0], v[1], v[2], v[3], v[4]});
     }
     if (!have_header)

@@ -1,6 +1,7 @@
 // The CSV that `onlab eval` reads: theta_i,theta_r,phi,sigma,rho (radians), one row per line.
 #pragma once
 
+#include <cmath>
 #include <istream>
 #include <string>
 #include <vector>
@@ -15,8 +16,26 @@ struct EvalRow {
     double theta_i, theta_r, phi, sigma, rho;
 };
 
-// Throws UsageError naming the line, the column and the value of the first bad row.
-std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source_name);
+// The polar angles' domain. eval takes any direction, [0, pi] (a model gives 0 below the horizon);
+// truth's V-cavity surface needs light and viewer above it, [0, pi/2].
+struct ThetaDomain {
+    double max;
+    const char* text; // "[0, pi]"
+    const char* why;  // appended to the refusal: "" or " (light and viewer above the surface)"
+};
+constexpr ThetaDomain kEvalTheta{M_PI, "[0, pi]", ""};
+constexpr ThetaDomain kTruthTheta{M_PI / 2, "[0, pi/2]", " (light and viewer above the surface)"};
+
+// The domain of the other columns, the same for eval and truth: phi within [-2 pi, 2 pi] (both
+// [0, 2 pi) and (-pi, pi] conventions, and a turn either way), sigma within [0, kMaxSigma]
+// (base/parse.h: one limit everywhere), rho within [0, 1].
+constexpr double kMaxPhi = 2 * M_PI;
+
+// Throws UsageError naming the line, the column and the value of the first bad row: a value that
+// is no finite number, or outside its column's domain (an angle that looks like degrees, above
+// the domain and at most 360, gets the value in radians as a hint).
+std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source_name,
+                                   const ThetaDomain& theta = kEvalTheta);
 
 // A number in the CSV onlab writes (eval, albedo, truth): 9 significant digits, which round-trip
 // a float and are far below any model's error in double.

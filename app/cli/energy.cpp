@@ -133,17 +133,10 @@ truth::Options truth_options(const TruthArgs& a)
 int run_truth(const TruthArgs& a)
 {
     truth::Options options = truth_options(a);
-    const std::vector<EvalRow> rows = read_eval_csv(std::cin, "stdin");
+    const std::vector<EvalRow> rows = read_eval_csv(std::cin, "stdin", kTruthTheta);
     std::vector<truth::Query> queries;
-    for (size_t k = 0; k < rows.size(); ++k) {
-        const EvalRow& r = rows[k];
-        for (const auto& [name, value] : {std::pair{"theta_i", r.theta_i}, {"theta_r", r.theta_r}})
-            if (!(value >= 0 && value <= M_PI / 2))
-                throw UsageError("stdin line " + std::to_string(r.line) + ": " + name + " " +
-                                 csv_number(value) +
-                                 " is outside [0, pi/2] (light and viewer above the surface)");
+    for (const EvalRow& r : rows)
         queries.push_back({r.theta_i, r.theta_r, r.phi, r.sigma, r.rho});
-    }
     std::mutex progress_lock;
     int last_percent = -1;
     options.progress = [&](std::size_t done, std::size_t all) {

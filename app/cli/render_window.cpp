@@ -2,6 +2,7 @@
 // live window.
 #include "cli/render_window.h"
 
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 
@@ -21,6 +22,14 @@ namespace fs = std::filesystem;
 namespace onlab {
 
 namespace {
+
+bool is_png(const fs::path& path)
+{
+    std::string ext = path.extension().string();
+    for (char& c : ext)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".png";
+}
 
 // --max-error E: each material gets the cheapest model whose measured error stays within E.
 void apply_max_error(const RenderArgs& a, GridScene& scene)
@@ -51,7 +60,24 @@ GridScene base_scene(const RenderArgs& a)
     return load_scene(a.scene);
 }
 
+// Prints max_error_note's note, if any: a choice the user's options leave to onlab is said.
+void print_max_error_note(const RenderArgs& a)
+{
+    const std::string note = max_error_note(a);
+    if (!note.empty())
+        std::fprintf(stderr, "onlab: note: %s\n", note.c_str());
+}
+
 } // namespace
+
+std::string max_error_note(const RenderArgs& a)
+{
+    if (a.max_error.empty() || a.models.empty())
+        return "";
+    return "--max-error chooses every sphere's model (the cheapest within the budget, of the "
+           "models the error table measured); --models '" +
+           printable(a.models) + "' sets only the number of rows";
+}
 
 GridScene scene_from(const RenderArgs& a)
 {
@@ -90,6 +116,7 @@ RenderJob render_job(const RenderArgs& a)
     check_writable(job.out); // before the work, not after it
     if (!a.report.empty())
         check_output_path(a.report);
+    print_max_error_note(a); // once every option is good: a refusal stays one line
     return job;
 }
 
@@ -142,8 +169,10 @@ WindowArgs window_args_from(const WindowCliArgs& a)
     w.screenshot = a.screenshot;
     if (!w.screenshot.empty() && w.frames == 0 && a.exit_after_reload.empty())
         throw UsageError("--screenshot needs --frames N (the frame to capture)");
-    if (!w.screenshot.empty())
-        for_option("--screenshot", [&] { check_image_extension(w.screenshot); });
+    if (!w.screenshot.empty() && !is_png(w.screenshot))
+        throw UsageError("--screenshot '" + printable(w.screenshot) +
+                         "': the window's framebuffer is written as .png (8-bit sRGB, as shown); "
+                         "`onlab render --out x.exr` writes linear float");
     w.no_ui = a.no_ui;
     if (!a.resize.empty()) {
         const Size r = parse_size("--resize", a.resize);
@@ -155,6 +184,7 @@ WindowArgs window_args_from(const WindowCliArgs& a)
             a.exit_after_reload == "0"
                 ? 0
                 : parse_positive_int("--exit-after-reload", a.exit_after_reload, 100000);
+    print_max_error_note(a.grid); // once every option is good: a refusal stays one line
     return w;
 }
 

@@ -32,6 +32,11 @@ struct WindowCliArgs {
 // difference view and the error budget (--max-error). Throws UsageError naming the option.
 GridScene scene_from(const RenderArgs& a);
 
+// The note that render and window print on stderr ("onlab: note: ...") when --max-error and
+// --models are both given: the budget chooses every sphere's model, so --models' names are not
+// drawn, only their count of rows kept. "" otherwise.
+std::string max_error_note(const RenderArgs& a);
+
 // What render draws and writes, checked before any work: the frame size, the scene, the output
 // path (writable, an image extension) and --report's path. Creates screenshots/ when --out is
 // left at its default.
@@ -42,7 +47,9 @@ struct RenderJob {
 };
 RenderJob render_job(const RenderArgs& a);
 
-// Window's options checked into the window's arguments.
+// Window's options checked into the window's arguments. --screenshot is .png only: the window's
+// framebuffer is 8-bit sRGB, already encoded for display, which an .exr (linear float) would
+// mislabel.
 WindowArgs window_args_from(const WindowCliArgs& a);
 
 int run_render(const RenderArgs& a, const std::string& platform_name);

@@ -10,7 +10,7 @@ namespace onlab {
 platform::HeadlessPlatform headless_platform(const std::string& name)
 {
     return name.empty() ? platform::default_platform()
-                        : platform::parse_platform(name, "--platform");
+                        : for_option("--platform", [&] { return platform::parse_platform(name); });
 }
 
 std::filesystem::path glsl_dir_or_default(const std::string& given)

@@ -16,7 +16,8 @@ namespace onlab {
 // not given. Every context of the run is made on it and handed to what draws or measures.
 platform::HeadlessPlatform headless_platform(const std::string& name);
 
-// --glsl-dir: the shaders beside the binary unless given.
+// --glsl-dir: the shaders of default_glsl_dir() (the source tree's, or the installed ones) unless
+// given.
 std::filesystem::path glsl_dir_or_default(const std::string& given);
 
 // --models of eval, compare, bench and stability: every model unless given.

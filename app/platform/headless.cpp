@@ -4,17 +4,18 @@
 #include <cstdlib>
 
 #include "base/errors.h"
+#include "base/parse.h"
 #include "gl/gl.h"
 
 namespace onlab::platform {
 
-HeadlessPlatform parse_platform(const std::string& name, const char* source)
+HeadlessPlatform parse_platform(const std::string& name)
 {
     if (name == "osmesa")
         return HeadlessPlatform::osmesa;
     if (name == "egl")
         return HeadlessPlatform::egl;
-    throw UsageError(std::string(source) + " '" + name + "': expected osmesa or egl");
+    throw UsageError("'" + printable(name) + "': expected osmesa or egl");
 }
 
 const char* platform_name(HeadlessPlatform p)
@@ -25,7 +26,8 @@ const char* platform_name(HeadlessPlatform p)
 HeadlessPlatform default_platform()
 {
     const char* env = std::getenv("ONLAB_PLATFORM");
-    return env && *env ? parse_platform(env, "ONLAB_PLATFORM") : HeadlessPlatform::osmesa;
+    return env && *env ? for_option("ONLAB_PLATFORM", [&] { return parse_platform(env); })
+                       : HeadlessPlatform::osmesa;
 }
 
 HeadlessContext::HeadlessContext(HeadlessPlatform platform) : platform_(platform)

@@ -10,9 +10,9 @@ namespace onlab::platform {
 
 enum class HeadlessPlatform { osmesa, egl };
 
-// "osmesa" or "egl"; throws UsageError naming anything else.
-// `source` names where the name came from in the error: the option, or $ONLAB_PLATFORM.
-HeadlessPlatform parse_platform(const std::string& name, const char* source = "--platform");
+// "osmesa" or "egl"; throws UsageError naming anything else ("'vulkan': expected osmesa or
+// egl"): the caller adds where it came from (the command line's --platform, or $ONLAB_PLATFORM).
+HeadlessPlatform parse_platform(const std::string& name);
 const char* platform_name(HeadlessPlatform p);
 // ONLAB_PLATFORM from the environment if set (how the tests run the GL suites on both), else
 // OSMesa.

@@ -1,7 +1,10 @@
 // Strict reading of scene files with nlohmann::json, every error naming the field's path.
 #include "scene/scene_file.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -39,7 +42,9 @@ class Reader {
             fail(path, "expected an object", &object);
         for (const auto& item : object.items())
             if (!allowed.count(item.key()))
-                fail(path + "." + item.key(), "unknown key", &item.value());
+                fail(path + "." + item.key(),
+                     "unknown key" + did_you_mean(item.key(), {allowed.begin(), allowed.end()}),
+                     &item.value());
     }
 
     double number(const json& v, const std::string& path, double lo, double hi) const
@@ -166,7 +171,7 @@ void read_grid(const Reader& r, const json& o, const std::string& path, GridScen
                o.contains("sigmas") ? &o["sigmas"] : nullptr);
     for (size_t k = 0; k < o["sigmas"].size(); ++k)
         scene.sigmas.push_back(
-            r.number(o["sigmas"][k], path + ".sigmas[" + std::to_string(k) + "]", 0, 1e6));
+            r.number(o["sigmas"][k], path + ".sigmas[" + std::to_string(k) + "]", 0, kMaxSigma));
     if (o.contains("rho"))
         scene.rho = r.albedo(o["rho"], path + ".rho");
 }
@@ -193,7 +198,7 @@ FreeSphere read_sphere(const Reader& r, const json& o, const std::string& path,
         r.fail(mp + ".model", "missing");
     s.model =
         r.model(m["model"], mp + ".model", m.contains("lut") ? &m["lut"] : nullptr, mp + ".lut");
-    s.sigma = m.contains("sigma") ? r.number(m["sigma"], mp + ".sigma", 0, 1e6) : 0.0;
+    s.sigma = m.contains("sigma") ? r.number(m["sigma"], mp + ".sigma", 0, kMaxSigma) : 0.0;
     s.rho = m.contains("rho") ? r.albedo(m["rho"], mp + ".rho") : glm::dvec3(0.8);
     s.why = file.filename().string() + " " + path.substr(2);
     return s;
@@ -220,14 +225,62 @@ void read_objects(const Reader& r, const json& doc, const fs::path& file, GridSc
     }
 }
 
+// The scene files in `dir`, by name, sorted; none if it cannot be listed.
+std::vector<std::string> scenes_in(const fs::path& dir)
+{
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+        if (entry.path().extension() == ".json")
+            names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
 } // namespace
 
-GridScene load_scene(const fs::path& file)
+fs::path find_scene(const fs::path& given)
 {
+    std::error_code ec;
+    const bool bare = !given.empty() && given == given.filename();
+    if (fs::exists(given, ec) || !bare)
+        return given;
+    const fs::path installed = default_scenes_dir() / given;
+    return fs::exists(installed, ec) ? installed : given;
+}
+
+GridScene load_scene(const fs::path& given)
+{
+    const fs::path file = find_scene(given);
+    const std::string cannot = "cannot read scene '" + printable(given.string()) + "': ";
+    std::error_code ec;
+    const fs::file_status status = fs::status(file, ec);
+    if (status.type() == fs::file_type::not_found) {
+        if (given != given.filename())
+            throw UsageError(cannot + "no such file");
+        const fs::path dir = default_scenes_dir();
+        throw UsageError(cannot + "no such file, here or in " + printable(dir.string()) +
+                         did_you_mean(given.string(), scenes_in(dir)));
+    }
+    if (status.type() == fs::file_type::directory) {
+        const std::vector<std::string> names = scenes_in(file);
+        throw UsageError(cannot + "it is a directory" +
+                         (names.empty() ? std::string(" (a scene is one .json file)")
+                                        : " (a scene is one .json file, such as '" +
+                                              printable((file / names[0]).string()) + "')"));
+    }
+    errno = 0; // what the open sets is the reason
     std::ifstream in(file);
     if (!in)
-        throw UsageError("cannot read scene '" + file.string() + "'");
-    return parse_scene(in, file);
+        throw UsageError(cannot + (errno ? std::strerror(errno) : "it cannot be opened"));
+    try {
+        return parse_scene(in, file);
+    } catch (const std::ios_base::failure& e) {
+        // libstdc++'s filebuf throws on a read error (EIO, ...) whatever the stream's exception
+        // mask: the file's fault, not onlab's. errno says it more plainly than e.what().
+        throw UsageError(cannot + "a read error (" +
+                         (errno ? std::string(std::strerror(errno)) : printable(e.what())) + ")");
+    }
 }
 
 GridScene parse_scene(std::istream& in, const fs::path& file)
@@ -235,6 +288,8 @@ GridScene parse_scene(std::istream& in, const fs::path& file)
     const Reader r(file.string());
     const json doc = parse_document(in, file);
     r.keys(doc, "$", {"description", "camera", "light", "objects", "labels", "lut_size"});
+    if (doc.contains("description") && !doc["description"].is_string())
+        r.fail("$.description", "expected a string (free text)", &doc["description"]);
 
     GridScene scene;
     scene.grid = false;

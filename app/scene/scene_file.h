@@ -10,8 +10,16 @@
 namespace onlab {
 
 // Throws UsageError "FILE: PATH: what (value)" for bad JSON, an unknown key, a wrong type, an
-// unknown model or a value out of range; nothing is drawn or written then.
+// unknown model or a value out of range; nothing is drawn or written then. A file that cannot be
+// read gets "cannot read scene 'FILE': " and why: no such file, a directory, or the system's
+// reason (permission denied). `file` is looked up as find_scene says.
 GridScene load_scene(const std::filesystem::path& file);
+
+// Where a scene named on the command line is read from: `given` itself if it exists or names a
+// directory (a/b.json, ./b.json); a bare file name (moon.json) that does not exist in the working
+// directory is looked up in default_scenes_dir(), so that an installed onlab finds the scenes it
+// installed. The working directory comes first: a user's own moon.json is never shadowed.
+std::filesystem::path find_scene(const std::filesystem::path& given);
 // The same from a stream (the fuzz target's way in); `file` only names it in errors and reports.
 GridScene parse_scene(std::istream& in, const std::filesystem::path& file);
 

@@ -190,4 +190,29 @@ TEST_SUITE("parse")
         CHECK(printable("\xc3\xa9") == "\xc3\xa9"); // UTF-8 (e acute) is not a control character
         CHECK(printable("") == "");
     }
+
+    TEST_CASE("closest_name: a hint only when the word is one slip from a name, else none")
+    {
+        const std::vector<std::string> options = {"--size", "--sigmas", "--scene", "--light"};
+        CHECK(closest_name("--sigma", options) == "--sigmas");  // one letter short
+        CHECK(closest_name("--sigmaz", options) == "--sigmas"); // one letter wrong
+        CHECK(closest_name("--lihgt", options) == "--light");   // two letters swapped
+        CHECK(closest_name("--SIZE", options) == "--size");     // case aside
+        CHECK(closest_name("--sig", options) == "--sigmas");    // the only name it begins
+        CHECK(closest_name("--s", options) == "");              // begins three: no guess
+        CHECK(closest_name("--colour", options) == "");         // nothing near
+        CHECK(closest_name("", options) == "");
+        CHECK(closest_name("x", {}) == "");
+        const std::vector<std::string> models = {"lambert", "on-full", "on-simple", "eon"};
+        CHECK(closest_name("on-fill", models) == "on-full");
+        CHECK(closest_name("On-Full", models) == "on-full");
+        CHECK(closest_name("lambret", models) == "lambert");
+        CHECK(closest_name("eom", models) == "eon"); // a short word: one edit
+        CHECK(closest_name("oren", models) == "");   // two from eon is too far for 4 letters
+        CHECK(closest_name("oren-nayar", models) == "");
+        // The first of equally close names, in the order given.
+        CHECK(closest_name("ab", {"aa", "bb"}) == "aa");
+        CHECK(did_you_mean("on-fill", models) == " (did you mean 'on-full'?)");
+        CHECK(did_you_mean("oren", models) == "");
+    }
 }

@@ -244,14 +244,60 @@ TEST_SUITE("command_line")
         CHECK(usage_error([] {
                   parse_words({"render", "extra"});
               }).find("extra") != std::string::npos);
-        CHECK(usage_error([] { parse_words({}); }) == "A subcommand is required");
+    }
+
+    TEST_CASE("a bare onlab lists the subcommands, and an option before one is named")
+    {
+        CHECK(usage_error([] { parse_words({}); }) ==
+              "a subcommand is required, one of: render, window, eval, compare, bench, "
+              "stability, lut, albedo, truth (onlab --help says what each does)");
+        CHECK(test::starts_with(usage_error([] {
+                                    parse_words({"--sigmas", "1"});
+                                }),
+                                "unknown option '--sigmas' before the subcommand"));
+        CHECK(usage_error([] {
+                  parse_words({"--version", "extra"});
+              }) == "--version takes nothing after it (got 'extra')");
+    }
+
+    TEST_CASE("an unknown option is named with the one most likely meant")
+    {
+        CHECK(usage_error([] {
+                  parse_words({"render", "--sigma", "0.5"});
+              }) == "unknown option '--sigma' of render (did you mean '--sigmas'?) (onlab render "
+                    "--help lists them)");
+        CHECK(usage_error([] {
+                  parse_words({"render", "--sigma=0.5"});
+              }).find("'--sigma' of render (did you mean '--sigmas'?)") != std::string::npos);
+        // The first unknown word after good options, values that look like options skipped.
+        CHECK(test::starts_with(usage_error([] {
+                                    parse_words({"render", "--sigmas", "-1", "--labels", "--light",
+                                                 "45,0", "--sizes", "64x64"});
+                                }),
+                                "unknown option '--sizes' of render (did you mean '--size'?)"));
+        CHECK(usage_error([] {
+                  parse_words({"bench", "--frame", "2"});
+              }).find("(did you mean '--frames'?)") != std::string::npos);
+        CHECK(usage_error([] {
+                  parse_words({"truth", "--seeds", "2"});
+              }).find("(did you mean '--seed'?)") != std::string::npos);
+        // Nothing close: no guess.
+        CHECK(usage_error([] {
+                  parse_words({"render", "--colour", "red"});
+              }) == "unknown option '--colour' of render (onlab render --help lists them)");
+        CHECK(usage_error([] {
+                  parse_words({"render", "extra"});
+              }) ==
+              "unexpected argument 'extra' of render (each value follows its option: --option "
+              "VALUE)");
     }
 
     TEST_CASE("an unknown subcommand is named, with the known ones, its control characters escaped")
     {
         CHECK(usage_error([] { parse_words({"rendr"}); }) ==
-              "unknown subcommand 'rendr' (known: render, window, eval, compare, bench, "
-              "stability, lut, albedo, truth)");
+              "unknown subcommand 'rendr' (did you mean 'render'?) (known: render, window, eval, "
+              "compare, bench, stability, lut, albedo, truth)");
+        CHECK(usage_error([] { parse_words({"plot"}); }).find("did you mean") == std::string::npos);
         CHECK(test::starts_with(usage_error([] { parse_words({"a\x1b[31mb"}); }),
                                 "unknown subcommand 'a\\u001b[31mb'"));
     }
@@ -283,5 +329,46 @@ TEST_SUITE("command_line")
         std::ostringstream window;
         parse_words({"window", "--help"}, window);
         CHECK(window.str().find("Keyboard and mouse:") != std::string::npos);
+    }
+
+    TEST_CASE("--help names each value's kind, never TEXT, and puts the default after the text")
+    {
+        for (const char* name : {"render", "window", "eval", "compare", "bench", "stability", "lut",
+                                 "albedo", "truth"}) {
+            CAPTURE(name);
+            std::ostringstream help;
+            parse_words({name, "--help"}, help);
+            CHECK(help.str().find("TEXT") == std::string::npos);
+            // Every option that takes a value shows a kind after its name; a flag shows none.
+            std::istringstream lines(help.str());
+            for (std::string line; std::getline(lines, line);) {
+                if (line.rfind("  --", 0) != 0)
+                    continue;
+                CAPTURE(line);
+                const std::string opt = line.substr(2, line.find(' ', 2) - 2);
+                const bool flag = opt == "--labels" || opt == "--no-ui" || opt == "--scaling" ||
+                                  opt == "--lut-study" || opt == "--chapter" ||
+                                  opt == "--two-bounce";
+                // "--size WxH   ...": a kind right after the name; a flag's name is padded.
+                const bool kind = line.size() > opt.size() + 3 && line[opt.size() + 3] != ' ';
+                CHECK(kind != flag);
+            }
+        }
+        std::ostringstream render;
+        parse_words({"render", "--help"}, render);
+        CHECK(render.str().find("--size WxH ") != std::string::npos);
+        CHECK(render.str().find("--rho NUMBER ") != std::string::npos);
+        CHECK(render.str().find("--models LIST ") != std::string::npos);
+        CHECK(render.str().find("(default: 1280x720)") != std::string::npos);
+        CHECK(render.str().find("OSMesa or EGL") != std::string::npos);
+        CHECK(render.str().find("--platform osmesa|egl ") != std::string::npos);
+        std::ostringstream eval;
+        parse_words({"eval", "--help"}, eval);
+        CHECK(eval.str().find("theta_i, theta_r within [0, pi]") != std::string::npos);
+        CHECK(eval.str().find("phi within [-2 pi, 2 pi]") != std::string::npos);
+        std::ostringstream window;
+        parse_words({"window", "--help"}, window);
+        CHECK(window.str().find("--screenshot PATH") != std::string::npos);
+        CHECK(window.str().find(".png (8-bit sRGB") != std::string::npos);
     }
 }

@@ -169,8 +169,42 @@ TEST_SUITE("render_window")
         CHECK(usage_error([] {
                   window_args_from(window_args({"--screenshot", "w.png"}));
               }) == "--screenshot needs --frames N (the frame to capture)");
-        CHECK(usage_error([] {
-                  window_args_from(window_args({"--screenshot", "w.jpg", "--frames", "2"}));
-              }) == "--screenshot 'w.jpg': the extension must be .png or .exr");
+    }
+
+    TEST_CASE("window --screenshot: .png in any case, and nothing else (the help says PNG)")
+    {
+        for (const char* name : {"w.png", "w.PNG", "dir/w.Png"}) {
+            CAPTURE(name);
+            CHECK(
+                window_args_from(window_args({"--screenshot", name, "--frames", "2"})).screenshot ==
+                name);
+        }
+        // The framebuffer is 8-bit sRGB as shown: an .exr would hold encoded values as linear.
+        for (const char* name : {"w.exr", "w.EXR", "w.jpg", "w.tiff", "w"}) {
+            CAPTURE(name);
+            CHECK(usage_error([&] {
+                      window_args_from(window_args({"--screenshot", name, "--frames", "2"}));
+                  }) == std::string("--screenshot '") + name +
+                            "': the window's framebuffer is written as .png (8-bit sRGB, as "
+                            "shown); `onlab render --out x.exr` writes linear float");
+        }
+    }
+
+    TEST_CASE("--max-error with --models: a note that the budget chooses, none otherwise")
+    {
+        CHECK(max_error_note(render_args({"--max-error", "0.05", "--models", "lambert,eon"})) ==
+              "--max-error chooses every sphere's model (the cheapest within the budget, of the "
+              "models the error table measured); --models 'lambert,eon' sets only the number of "
+              "rows");
+        CHECK(max_error_note(render_args({"--max-error", "0.05"})).empty());
+        CHECK(max_error_note(render_args({"--models", "lambert"})).empty());
+        CHECK(max_error_note(window_args({"--max-error", "0", "--models", "eon"}).grid) != "");
+        // The rows keep --models' count; every cell's model is the budget's.
+        const GridScene s = scene_from(
+            render_args({"--max-error", "0", "--models", "lambert,eon", "--sigmas", "0.3,0.6"}));
+        CHECK(s.rows.size() == 2);
+        CHECK(s.cell_models.size() == 4);
+        for (const auto& [cell, choice] : s.cell_models)
+            CHECK(choice.first == parse_model("on-full")); // E = 0: the reference itself
     }
 }

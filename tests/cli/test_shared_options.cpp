@@ -3,6 +3,7 @@
 
 #include "cli/shared_options.h"
 #include "cli_helpers.h"
+#include "support.h"
 
 using namespace onlab;
 using test::starts_with;
@@ -27,9 +28,9 @@ TEST_SUITE("shared_options")
                           "--models 'eon,nope': unknown model 'nope'"));
     }
 
-    TEST_CASE("--glsl-dir: as given, else the default beside the binary")
+    TEST_CASE("--glsl-dir: as given, else the source tree's (for a binary in a build tree)")
     {
         CHECK(glsl_dir_or_default("some/dir") == std::filesystem::path("some/dir"));
-        CHECK_FALSE(glsl_dir_or_default("").empty());
+        CHECK(glsl_dir_or_default("") == test::source_dir() / "glsl");
     }
 }

@@ -47,6 +47,13 @@ TEST_SUITE("bad_input")
             {{"render", "--out", out + ".tiff"}, ""},
             {{"render", "--platform", "vulkan", "--out", out + ".png"}, ""},
             {{"render", "--scene", out + ".missing.json", "--out", out + ".png"}, ""},
+            {{"render", "--scene", ONLAB_SOURCE_DIR "/scenes", "--out", out + ".png"}, ""},
+            {{"render", "--scene", "/proc/self/mem", "--out", out + ".png"}, ""},
+            {{"render", "--scene", "no-such-scene.json", "--out", out + ".png"}, ""},
+            {{"render", "--sigma", "0.5", "--out", out + ".png"}, ""},
+            {{"render", "--sigmas", "0,2e6", "--out", out + ".png"}, ""},
+            {{"render", "--max-error", "0.05", "--models", "lambert", "--out", out + ".tiff"}, ""},
+            {{"window", "--screenshot", out + ".exr", "--frames", "2"}, ""},
             {{"render", "--difference", "0,", "--out", out + ".png"}, ""},
             {{"render", "--difference", "4", "--out", out + ".png"}, ""},
             {{"render", "--scene", ONLAB_SOURCE_DIR "/scenes/lambert.json", "--difference", "0",
@@ -61,6 +68,9 @@ TEST_SUITE("bad_input")
             {{"eval"}, header + "0x10,0,0,0.5,1\n"},
             {{"eval"}, header + "+-0.5,0,0,0.5,1\n"},
             {{"eval"}, header + "0,0,0,0.5,\x1b[31m1\n"},
+            {{"eval"}, header + "30,60,0,0.5,1\n"},
+            {{"eval"}, header + "0,0,90,0.5,1\n"},
+            {{"eval"}, header + "0,0,0,1e20,1\n"},
             {{"eval", "--lut-size", "1"}, header},
             {{"eval", "--backend"}, header},
             {{"eval", "--lut-size", "-3"}, header},
@@ -95,6 +105,8 @@ TEST_SUITE("bad_input")
             {{"truth", "--threads", "0"}, header},
             {{"truth", "--slope-density", "uniform"}, header},
             {{"nosuchcommand"}, ""},
+            {{"--sigma"}, ""},
+            {{"--version", "extra"}, ""},
         };
         for (const Case& c : cases) {
             std::string joined;

@@ -96,7 +96,8 @@ TEST_SUITE("cli")
         REQUIRE(r.exit_code == 0);
         CHECK(test::lines_of(r.out)[0] ==
               "theta_i,theta_r,phi,sigma,rho,lambert,on-full,on-full-l1,on-simple,on-simple-057,"
-              "chapter-full,chapter-simple,fujii,eon,eon-approx,on-simple+lut,on-simple-057+lut,chapter-simple+lut");
+              "chapter-full,chapter-simple,fujii,eon,eon-approx,on-simple+lut,on-simple-057+lut,"
+              "chapter-simple+lut");
     }
 
     TEST_CASE("eval refuses bad CSV with the line and the value")
@@ -115,11 +116,31 @@ TEST_SUITE("cli")
         check_refused(test::run_onlab({"eval"}, h + "0,0,0,-0.1,1\n"), "sigma -0.1 is negative");
         check_refused(test::run_onlab({"eval"}, h + "0,0,0,0.1,1.5\n"),
                       "rho 1.5 is outside [0, 1]");
+        // Degrees where radians belong (the row): the line, the column and a hint.
+        check_refused(test::run_onlab({"eval"}, h + "30,60,0,0.5,1\n"),
+                      "onlab: stdin line 2: theta_i 30 is outside [0, pi] radians; in degrees? 30 "
+                      "deg is 0.523598776 rad");
+        check_refused(test::run_onlab({"eval"}, h + "0.5,1,90,0.5,1\n"),
+                      "stdin line 2: phi 90 is outside [-2 pi, 2 pi] radians; in degrees?");
+        check_refused(test::run_onlab({"eval"}, h + "0,0,0,1e20,1\n"), "sigma 1e20 is above 1e6");
         check_refused(test::run_onlab({"eval", "--models", "lambert,oren"}, h),
                       "unknown model 'oren'");
         check_refused(test::run_onlab({"eval", "--backend", "vulkan"}, h), "--backend 'vulkan'");
         check_refused(test::run_onlab({"eval", "--backend", "gl", "--glsl-dir", "/nonexistent"}, h),
                       "glsl directory '/nonexistent' does not exist");
+    }
+
+    TEST_CASE("truth reads eval's CSV within its own domain, theta in [0, pi/2]")
+    {
+        const test::RunResult r = test::run_onlab({"truth", "--samples", "200"}, kInput);
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        CHECK(test::lines_of(r.out).size() == 4);
+        const std::string h = "theta_i,theta_r,phi,sigma,rho\n";
+        check_refused(test::run_onlab({"truth"}, h + "0.5,2,0,0.5,1\n"),
+                      "onlab: stdin line 2: theta_r 2 is outside [0, pi/2] radians (light and "
+                      "viewer above the surface)\n");
+        check_refused(test::run_onlab({"truth"}, h + "30,60,0,0.5,1\n"),
+                      "in degrees? 30 deg is 0.523598776 rad");
     }
 
     TEST_CASE("render writes PNG (8-bit sRGB) and EXR (linear float) with metadata")
@@ -163,6 +184,7 @@ TEST_SUITE("cli")
         check_refused(render({"--sigmas", "0,-0.5"}), "sigma -0.5 is negative");
         check_refused(render({"--sigmas", "0,nan"}), "sigma 'nan' is not a finite number");
         check_refused(render({"--sigmas", "0,inf"}), "sigma 'inf'");
+        check_refused(render({"--sigmas", "0,2e6"}), "sigma 2e6 is above 1e6");
         check_refused(render({"--rho", "1.5"}), "--rho '1.5'");
         check_refused(render({"--light", "45"}), "--light '45'");
         check_refused(render({"--size", "0x10"}), "--size '0x10'");
@@ -254,34 +276,49 @@ TEST_SUITE("cli")
         const test::RunResult version = test::run_onlab({"--version"});
         CHECK(version.exit_code == 0);
         CHECK(version.out.rfind("onlab ", 0) == 0);
-        check_refused(test::run_onlab({}), "A subcommand is required");
+        check_refused(test::run_onlab({}),
+                      "a subcommand is required, one of: render, window, eval, compare, bench, "
+                      "stability, lut, albedo, truth");
+        CHECK(help.out.find("TEXT") == std::string::npos);
+        CHECK(help.out.find("--size WxH") != std::string::npos);
     }
-}
 
-TEST_SUITE("cli")
-{
-    TEST_CASE("cmake --install: the installed onlab finds its shaders, scenes and table anywhere")
+    TEST_CASE("a misspelt option or model gets the name most likely meant")
     {
-        const test::TempDir dir("install");
-        const std::string prefix = (dir / "prefix").string();
-        const std::string cmd = "cmake --install '" ONLAB_BUILD_DIR "' --prefix '" + prefix +
-                                "' > '" + (dir / "log").string() + "' 2>&1";
-        REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, test::read_file(dir / "log"));
-        const fs::path exe = fs::path(prefix) / "bin/onlab";
-        REQUIRE(fs::exists(exe));
-        // From another working directory: the paths it reports are the installed ones.
-        const std::string run = "cd / && '" + exe.string() + "' --version > '" +
-                                (dir / "version").string() + "' && cd / && '" + exe.string() +
-                                "' render --size 160x90 --max-error 0.05 --scene '" + prefix +
-                                "/share/onlab/scenes/moon.json' --out '" +
-                                (dir / "x.png").string() + "' 2> '" + (dir / "err").string() + "'";
-        REQUIRE_MESSAGE(std::system(run.c_str()) == 0, test::read_file(dir / "err"));
-        const std::string version = test::read_file(dir / "version");
-        CAPTURE(version);
-        CHECK(version.find("glsl: " + prefix + "/share/onlab/glsl") != std::string::npos);
-        CHECK(version.find("scenes: " + prefix + "/share/onlab/scenes") != std::string::npos);
-        CHECK(version.find("error table: " + prefix + "/share/onlab/data/error-budget.json") !=
-              std::string::npos);
-        CHECK(fs::file_size(dir / "x.png") > 0);
+        check_refused(test::run_onlab({"render", "--sigma", "0.5"}),
+                      "onlab: unknown option '--sigma' of render (did you mean '--sigmas'?)");
+        check_refused(test::run_onlab({"render", "--models", "lambert,on-fill"}),
+                      "unknown model 'on-fill' (did you mean 'on-full'?)");
+        check_refused(
+            test::run_onlab({"eval", "--models", "eon-aprox"}, "theta_i,theta_r,phi,sigma,rho\n"),
+            "unknown model 'eon-aprox' (did you mean 'eon-approx'?)");
+        check_refused(test::run_onlab({"rendr"}),
+                      "unknown subcommand 'rendr' (did you mean 'render'?)");
+    }
+
+    TEST_CASE("--max-error with --models: one note on stderr, and the budget's models drawn")
+    {
+        const test::TempDir dir("max_error_note");
+        const test::RunResult r = test::run_onlab(
+            {"render", "--size", "96x54", "--max-error", "0.05", "--models", "lambert,eon", "--out",
+             (dir / "x.png").string(), "--report", (dir / "r.json").string()});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        const std::vector<std::string> lines = test::lines_of(r.err);
+        REQUIRE(lines.size() == 2);
+        CHECK(lines[0] == "onlab: note: --max-error chooses every sphere's model (the cheapest "
+                          "within the budget, of the models the error table measured); --models "
+                          "'lambert,eon' sets only the number of rows");
+        CHECK(lines[1].rfind("onlab: wrote ", 0) == 0);
+        const std::string report = test::read_file(dir / "r.json");
+        CHECK(report.find("\"eon\"") == std::string::npos); // eon is not in the table
+        // Without --models: no note.
+        const test::RunResult quiet = test::run_onlab({"render", "--size", "96x54", "--max-error",
+                                                       "0.05", "--out", (dir / "y.png").string()});
+        REQUIRE(quiet.exit_code == 0);
+        CHECK(test::lines_of(quiet.err).size() == 1);
+        // A refusal stays one line, the note left out.
+        check_refused(test::run_onlab({"render", "--max-error", "0.05", "--models", "lambert",
+                                       "--out", (dir / "z.tiff").string()}),
+                      "must be .png or .exr");
     }
 }

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <fstream>
 #include <set>
+#include <sstream>
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "brdf/models.h"
 #include "base/errors.h"
+#include "brdf/models.h"
+#include "scene/layout.h"
 #include "scene/scene_file.h"
 #include "support.h"
 
@@ -35,11 +38,34 @@ json report_of(const std::vector<std::string>& args, const test::TempDir& dir)
 
 fs::path scene(const std::string& name) { return test::source_dir() / "scenes" / name; }
 
+// parse_scene's refusal of `text` (as t.json), or "" if it takes it.
+std::string refusal(const std::string& text)
+{
+    std::istringstream in(text);
+    try {
+        parse_scene(in, "t.json");
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// The first ```json block of scenes/README.md.
+std::string readme_example()
+{
+    const std::string readme = test::read_file(test::source_dir() / "scenes/README.md");
+    const size_t start = readme.find("```json\n");
+    REQUIRE(start != std::string::npos);
+    const size_t body = start + 8;
+    return readme.substr(body, readme.find("```", body) - body);
+}
+
 } // namespace
 
 TEST_SUITE("scene")
 {
-    TEST_CASE("a Lambert scene creates one program and no texture, and one LUT sphere adds one of each")
+    TEST_CASE(
+        "a Lambert scene creates one program and no texture, and one LUT sphere adds one of each")
     {
         const test::TempDir dir("scene_lambert");
         const json a = report_of({"--scene", scene("lambert.json").string()}, dir);
@@ -213,6 +239,227 @@ TEST_SUITE("scene")
             CHECK(r.exit_code == 2);
             CHECK(test::lines_of(r.err).size() == 1);
             CHECK_FALSE(fs::exists(dir / "x.png"));
+        }
+    }
+}
+
+TEST_SUITE("scene")
+{
+    TEST_CASE("every rule of scenes/README.md: a scene breaking it is refused naming the field")
+    {
+        // A good grid and sphere, each broken one field at a time below.
+        const std::string grid = R"({"type": "grid", "rows": ["lambert"], "sigmas": [0]})";
+        const std::string sphere = R"({"type": "sphere", "center": [0.5, 0.5], "radius": 0.2, )"
+                                   R"("material": {"model": "lambert"}})";
+        const auto with = [&](const std::string& keys) {
+            return "{" + keys + (keys.empty() ? "" : ", ") + R"("objects": [)" + grid + "]}";
+        };
+        const auto objects = [](const std::string& list) {
+            return R"({"objects": [)" + list + "]}";
+        };
+        const auto in_grid = [&](const std::string& keys) {
+            return objects(R"({"type": "grid", )" + keys + "}");
+        };
+        const auto in_sphere = [&](const std::string& keys) {
+            return objects(R"({"type": "sphere", )" + keys + "}");
+        };
+        const std::string place = R"("center": [0.5, 0.5], "radius": 0.2, )";
+        const auto in_material = [&](const std::string& keys) {
+            return in_sphere(place + R"("material": {)" + keys + "}");
+        };
+        const std::vector<std::pair<std::string, std::string>> cases = {
+            // the file
+            {"{ \"objects\": [ }", "t.json: not valid JSON"},
+            {objects(R"({"type": "grid", "rows": ["lambert"], "sigmas": [1e400]})"),
+             "t.json: a number out of range"},
+            // $
+            {"[1]", "t.json: $: expected an object ([1])"},
+            {with(R"("colour": 1)"), "t.json: $.colour: unknown key (1)"},
+            {with(R"("description": 3)"), "$.description: expected a string (free text) (3)"},
+            // light
+            {with(R"("light": 45)"), "$.light: expected an object (45)"},
+            {with(R"("light": {"theta": 45})"), "$.light.theta: unknown key (did you mean "
+                                                "'theta_deg'?) (45)"},
+            {with(R"("light": {"theta_deg": "high"})"), "$.light.theta_deg: expected a number"},
+            {with(R"("light": {"theta_deg": -1})"), "$.light.theta_deg: must be within [0, 180]"},
+            {with(R"("light": {"theta_deg": 181})"), "$.light.theta_deg: must be within [0, 180]"},
+            {with(R"("light": {"phi_deg": -361})"), "$.light.phi_deg: must be within [-360, 360]"},
+            {with(R"("light": {"phi_deg": 361})"), "$.light.phi_deg: must be within [-360, 360]"},
+            // camera
+            {with(R"("camera": [0, 0])"), "$.camera: expected an object"},
+            {with(R"("camera": {"roll_deg": 0})"), "$.camera.roll_deg: unknown key"},
+            {with(R"("camera": {"yaw_deg": 361})"), "$.camera.yaw_deg: must be within [-360, 360]"},
+            {with(R"("camera": {"pitch_deg": 90})"),
+             "$.camera.pitch_deg: must be within [-89, 89]"},
+            {with(R"("camera": {"pitch_deg": -90})"),
+             "$.camera.pitch_deg: must be within [-89, 89]"},
+            // labels, lut_size
+            {with(R"("labels": "yes")"), "$.labels: expected true or false (\"yes\")"},
+            {with(R"("lut_size": 1)"), "$.lut_size: must be within [2, 8192] (1)"},
+            {with(R"("lut_size": 8193)"), "$.lut_size: must be within [2, 8192]"},
+            {with(R"("lut_size": 64.5)"), "$.lut_size: expected a whole number (64.5)"},
+            // objects
+            {"{}", "$.objects: expected a non-empty list of objects"},
+            {R"({"objects": []})", "$.objects: expected a non-empty list of objects ([])"},
+            {R"({"objects": {"type": "grid"}})", "$.objects: expected a non-empty list"},
+            {objects("1"), "$.objects[0]: expected an object with a \"type\" of \"grid\" or "
+                           "\"sphere\" (1)"},
+            {objects(R"({"rows": ["lambert"]})"), "$.objects[0]: expected an object with a "
+                                                  "\"type\""},
+            {objects(R"({"type": 1})"), "$.objects[0]: expected an object with a \"type\""},
+            {objects(R"({"type": "cube"})"), "$.objects[0].type: expected \"grid\" or "
+                                             "\"sphere\" (\"cube\")"},
+            // grid
+            {in_grid(R"("rows": ["lambert"], "sigma": [0])"),
+             "$.objects[0].sigma: unknown key (did you mean 'sigmas'?) ([0])"},
+            {objects(grid + ", " + grid), "$.objects[1]: a scene has at most one grid"},
+            {in_grid(R"("sigmas": [0])"), "$.objects[0].rows: expected a non-empty list of models"},
+            {in_grid(R"("rows": [], "sigmas": [0])"), "$.objects[0].rows: expected a non-empty"},
+            {in_grid(R"("rows": "lambert", "sigmas": [0])"), "$.objects[0].rows: expected a "
+                                                             "non-empty list"},
+            {in_grid(R"("rows": [3], "sigmas": [0])"),
+             "$.objects[0].rows[0]: expected a model name (3)"},
+            {in_grid(R"("rows": ["lambert", "oren"], "sigmas": [0])"),
+             "$.objects[0].rows[1]: unknown model 'oren'"},
+            {in_grid(R"("rows": [{"lut": true}], "sigmas": [0])"),
+             "$.objects[0].rows[0].model: missing"},
+            {in_grid(R"("rows": [{"model": "lambert", "sigma": 1}], "sigmas": [0])"),
+             "$.objects[0].rows[0].sigma: unknown key"},
+            {in_grid(R"("rows": [{"model": "on-full", "lut": true}], "sigmas": [0])"),
+             "$.objects[0].rows[0].lut: on-full has no lookup-table mode (true)"},
+            {in_grid(R"("rows": [{"model": "on-simple", "lut": 1}], "sigmas": [0])"),
+             "$.objects[0].rows[0].lut: expected true or false (1)"},
+            {in_grid(R"("rows": ["lambert"])"),
+             "$.objects[0].sigmas: expected a non-empty list of sigma (radians)"},
+            {in_grid(R"("rows": ["lambert"], "sigmas": [])"), "$.objects[0].sigmas: expected a "
+                                                              "non-empty list"},
+            {in_grid(R"("rows": ["lambert"], "sigmas": [0, -1])"),
+             "$.objects[0].sigmas[1]: must be within [0, 1e+06] (-1)"},
+            {in_grid(R"("rows": ["lambert"], "sigmas": [2e6])"),
+             "$.objects[0].sigmas[0]: must be within [0, 1e+06]"},
+            {in_grid(R"("rows": ["lambert"], "sigmas": [0], "rho": 1.5)"),
+             "$.objects[0].rho: must be within [0, 1] (1.5)"},
+            {in_grid(R"("rows": ["lambert"], "sigmas": [0], "rho": [1, 1])"),
+             "$.objects[0].rho: expected an albedo in [0, 1] or [r, g, b] ([1,1])"},
+            {in_grid(R"("rows": ["lambert"], "sigmas": [0], "rho": "grey")"),
+             "$.objects[0].rho: expected an albedo"},
+            // sphere
+            {in_sphere(place + R"("material": {"model": "lambert"}, "colour": 1)"),
+             "$.objects[0].colour: unknown key"},
+            {in_sphere(R"("radius": 0.2, "material": {"model": "lambert"})"),
+             "$.objects[0].center: expected [x, y] in [0, 1] of the image, y down"},
+            {in_sphere(R"("center": [0.5], "radius": 0.2, "material": {"model": "lambert"})"),
+             "$.objects[0].center: expected [x, y]"},
+            {in_sphere(R"("center": [1.5, 0.5], "radius": 0.2, "material": {"model": "lambert"})"),
+             "$.objects[0].center[0]: must be within [0, 1] (1.5)"},
+            {in_sphere(R"("center": [0.5, -0.1], "radius": 0.2, "material": {"model": "lambert"})"),
+             "$.objects[0].center[1]: must be within [0, 1]"},
+            {in_sphere(R"("center": [0.5, 0.5], "material": {"model": "lambert"})"),
+             "$.objects[0].radius: missing"},
+            {in_sphere(R"("center": [0.5, 0.5], "radius": 0, "material": {"model": "lambert"})"),
+             "$.objects[0].radius: must be within [0.0001, 1] (0)"},
+            {in_sphere(R"("center": [0.5, 0.5], "radius": 2, "material": {"model": "lambert"})"),
+             "$.objects[0].radius: must be within [0.0001, 1]"},
+            {in_sphere(R"("center": [0.5, 0.5], "radius": 0.2)"), "$.objects[0].material: missing"},
+            {in_sphere(place + R"("material": "lambert")"),
+             "$.objects[0].material: expected an object"},
+            {in_material(R"("model": "lambert", "roughness": 1)"),
+             "$.objects[0].material.roughness: unknown key"},
+            {in_material(R"("sigma": 0.5)"), "$.objects[0].material.model: missing"},
+            {in_material(R"("model": "on-ful")"),
+             "$.objects[0].material.model: unknown model 'on-ful' (did you mean 'on-full'?)"},
+            {in_material(R"("model": "lambert", "sigma": -1)"),
+             "$.objects[0].material.sigma: must be within [0, 1e+06] (-1)"},
+            {in_material(R"("model": "lambert", "sigma": 1000001)"),
+             "$.objects[0].material.sigma: must be within [0, 1e+06]"},
+            {in_material(R"("model": "lambert", "rho": [1, 2, 0])"),
+             "$.objects[0].material.rho[1]: must be within [0, 1] (2)"},
+            {in_material(R"("model": "chapter-full", "lut": true)"),
+             "$.objects[0].material.lut: chapter-full has no lookup-table mode"},
+            {in_material(R"("model": "on-simple", "lut": "yes")"),
+             "$.objects[0].material.lut: expected true or false"},
+        };
+        for (const auto& [text, expected] : cases) {
+            CAPTURE(text);
+            const std::string message = refusal(text);
+            CAPTURE(message);
+            CHECK(message.rfind("t.json: ", 0) == 0);
+            CHECK(message.find(expected) != std::string::npos);
+            CHECK(message.find('\n') == std::string::npos);
+        }
+    }
+
+    TEST_CASE("the rules' bounds are inclusive, and every key may be left out but the required")
+    {
+        for (const std::string& text : {
+                 std::string(R"({"light": {"theta_deg": 0, "phi_deg": -360}, "camera": {"yaw_deg":
+                     360, "pitch_deg": 89}, "lut_size": 2, "objects": [{"type": "grid", "rows":
+                     [{"model": "on-simple-057", "lut": true}, "on-simple+lut", "unlit"],
+                     "sigmas": [0, 1e6], "rho": [0, 1, 0.5]}]})"),
+                 std::string(R"({"description": "", "light": {"theta_deg": 180, "phi_deg": 360},
+                     "camera": {"pitch_deg": -89}, "labels": true, "lut_size": 8192, "objects":
+                     [{"type": "sphere", "center": [0, 1], "radius": 1e-4, "material": {"model":
+                     "chapter-simple", "lut": true, "sigma": 1e6, "rho": 0}}, {"type": "sphere",
+                     "center": [1, 0], "radius": 1, "material": {"model": "on-full", "lut":
+                     false}}]})"),
+                 std::string(
+                     R"({"objects": [{"type": "grid", "rows": ["eon"], "sigmas": [0.5]}]})"),
+             }) {
+            CAPTURE(text);
+            CHECK(refusal(text) == "");
+        }
+        // What is left out takes the documented value.
+        std::istringstream in(R"({"objects": [{"type": "grid", "rows": ["eon"], "sigmas": [0.5]},
+            {"type": "sphere", "center": [0.5, 0.5], "radius": 0.1, "material": {"model": "eon"}}]})");
+        const GridScene s = parse_scene(in, "t.json");
+        CHECK(s.light_theta_deg == 45);
+        CHECK(s.light_phi_deg == 135);
+        CHECK(s.camera_yaw_deg == 0);
+        CHECK(s.camera_pitch_deg == 0);
+        CHECK_FALSE(s.labels);
+        CHECK(s.lut_size == 512);
+        CHECK(s.rho == glm::dvec3(0.8));
+        REQUIRE(s.spheres.size() == 1);
+        CHECK(s.spheres[0].sigma == 0);
+        CHECK(s.spheres[0].rho == glm::dvec3(0.8));
+        CHECK_FALSE(s.spheres[0].model.lut);
+    }
+
+    TEST_CASE("scenes/example.json is the README's example, and it renders")
+    {
+        const json readme = json::parse(readme_example());
+        const json file = json::parse(test::read_file(scene("example.json")));
+        CHECK(readme == file);
+        const test::TempDir dir("scene_example");
+        // By its bare name: the build-tree binary finds it among the source tree's scenes.
+        const json r = report_of({"--scene", "example.json"}, dir);
+        CHECK(r["spheres"] == 3 * 3 + 1);
+    }
+
+    TEST_CASE("no scene in scenes/ puts a sphere over another, or outside a 16:9 image")
+    {
+        for (const auto& entry : fs::directory_iterator(test::source_dir() / "scenes")) {
+            if (entry.path().extension() != ".json")
+                continue;
+            GridScene s = load_scene(entry.path());
+            for (const bool labels : {false, true})
+                for (const auto& [w, h] :
+                     std::vector<std::pair<int, int>>{{480, 270}, {1280, 720}, {1920, 1080}}) {
+                    CAPTURE(entry.path().filename().string());
+                    CAPTURE(labels);
+                    CAPTURE(w);
+                    s.labels = labels;
+                    const std::vector<SphereDraw> d = scene_draws(s, Frame{w, h});
+                    for (size_t i = 0; i < d.size(); ++i) {
+                        CHECK(d[i].center_px.x - d[i].radius_px >= 0);
+                        CHECK(d[i].center_px.x + d[i].radius_px <= w);
+                        CHECK(d[i].center_px.y - d[i].radius_px >= 0);
+                        CHECK(d[i].center_px.y + d[i].radius_px <= h);
+                        for (size_t j = 0; j < i; ++j)
+                            CHECK(glm::length(d[i].center_px - d[j].center_px) >
+                                  d[i].radius_px + d[j].radius_px);
+                    }
+                }
         }
     }
 }
