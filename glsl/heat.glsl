@@ -1,5 +1,5 @@
 // A heat map for the difference view, black -> purple -> red -> yellow -> white over t in [0, 1]
-// (linear RGB). Mirrored in app/ui/heat.h for the colour bar.
+// (linear RGB). Mirrored in app/render/heat.h for the colour bars.
 vec3 heat(float t)
 {
     t = clamp(t, 0.0, 1.0);

@@ -2,6 +2,7 @@
 // live window.
 #include "cli/render_window.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 #include "render/labels.h"
 #include "render/renderer.h"
 #include "render/report.h"
+#include "scene/difference_stats.h"
 #include "scene/scene_file.h"
 #include "studies/error_budget.h"
 
@@ -49,6 +51,37 @@ GridScene base_scene(const RenderArgs& a)
         if (!value->empty())
             throw UsageError(std::string(name) + " with --scene: the scene file sets it");
     return load_scene(a.scene);
+}
+
+// The difference rows' figures, as the window shows them and --labels draws them.
+void add_difference_metadata(const GridScene& scene, Metadata& metadata)
+{
+    std::vector<int> rows = scene.difference_rows;
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    if (rows.empty())
+        return;
+    const auto number = [](double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", v);
+        return std::string(text);
+    };
+    const std::string unit = "pi Lr/(rho E0)";
+    metadata.push_back({"difference_scale", number(scene.difference_scale) + " (" + unit +
+                                                ", the heat map's top: white)"});
+    for (int row : rows) {
+        const DifferenceStats s = difference_stats(scene, row);
+        const std::string key = "difference_row" + std::to_string(row);
+        metadata.push_back({key, "|" + scene.rows[row].name() + " - " +
+                                     scene.difference_reference.name() + "| in " + unit +
+                                     ", over the visible disc of every sphere of the row, on the "
+                                     "double reference"});
+        metadata.push_back({key + "_max", number(s.max)});
+        metadata.push_back({key + "_rms", number(s.rms)});
+        metadata.push_back({key + "_saturated", s.max > scene.difference_scale
+                                                    ? "yes (the max is beyond the heat map's top)"
+                                                    : "no"});
+    }
 }
 
 } // namespace
@@ -111,15 +144,16 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
     std::string luts;
     for (const std::string& lut : info.luts)
         luts += (luts.empty() ? "" : " + ") + lut;
-    write_image(image, job.out,
-                {{"models", info.models},
-                 {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
-                 {"light", info.light},
-                 {"rho", rho.str()},
-                 {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
-                 {"renderer", context.description()},
-                 {"sphere_segments", std::to_string(info.sphere_segments)},
-                 {"luts", luts.empty() ? "none" : luts}});
+    Metadata metadata{{"models", info.models},
+                      {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
+                      {"light", info.light},
+                      {"rho", rho.str()},
+                      {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
+                      {"renderer", context.description()},
+                      {"sphere_segments", std::to_string(info.sphere_segments)},
+                      {"luts", luts.empty() ? "none" : luts}};
+    add_difference_metadata(job.scene, metadata);
+    write_image(image, job.out, metadata);
     if (!a.report.empty()) // after the image: a report never describes an image that failed
         write_text_file(a.report, render_report_json(info));
     std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", job.out.string().c_str(), job.size.width,

@@ -1,45 +1,89 @@
 // Headless labels through OpenImageIO.
 #include "render/labels.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "base/errors.h"
+#include "render/heat.h"
 
 namespace OIIO = OIIO_NAMESPACE;
 
 namespace onlab {
 
-void draw_labels(Image& image, const GridScene& scene)
+const char* label_font_path() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"; }
+
+LabelFont render_label_font(int width, int height)
 {
-    const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    const char* font = label_font_path();
     if (!std::filesystem::exists(font))
         throw EnvironmentError(std::string("the labels need the font ") + font +
                                " (Debian package fonts-dejavu-core)");
+    // OpenImageIO draws a centred text from its extent's left edge; a left-aligned one from its
+    // origin, which the extent may start past: the width to the extent's right edge covers both.
+    const MeasureText measure = [font](const std::string& text, int size) {
+        const OIIO::ROI r = OIIO::ImageBufAlgo::text_size(text, size, font);
+        return TextExtent{double(std::max(r.xend, r.width())), double(r.height())};
+    };
+    const int size = std::max(11, static_cast<int>(label_bands(width, height).y * 0.45));
+    return {measure, size, 8};
+}
+
+FittedLabels render_labels(const GridScene& scene, int width, int height)
+{
+    return fit_labels(scene, {width, height}, render_label_font(width, height),
+                      [&](int row) { return difference_stats(scene, row); });
+}
+
+namespace {
+
+void fill(OIIO::ImageBuf& buf, const Box& b, const glm::vec3& c)
+{
+    const float colour[3] = {c.x, c.y, c.z};
+    OIIO::ImageBufAlgo::fill(buf, colour,
+                             OIIO::ROI(int(std::lround(b.x0)), int(std::lround(b.x1)),
+                                       int(std::lround(b.y0)), int(std::lround(b.y1))));
+}
+
+// The bar one pixel column at a time, each the heat map at the column's centre; the saturation
+// marker a triangle in the top's colour, pointing right.
+void draw_bar(OIIO::ImageBuf& buf, const ColourBar& c)
+{
+    const int x0 = int(std::lround(c.bar.x0)), x1 = int(std::lround(c.bar.x1));
+    for (int x = x0; x < x1; ++x)
+        fill(buf, {double(x), c.bar.y0, double(x + 1), c.bar.y1},
+             heat(float((x - x0 + 0.5) / (x1 - x0))));
+    if (!c.saturated)
+        return;
+    const double w = c.beyond.x1 - c.beyond.x0, mid = 0.5 * (c.beyond.y0 + c.beyond.y1);
+    for (int x = int(std::lround(c.beyond.x0)); x < int(std::lround(c.beyond.x1)); ++x) {
+        const double half = 0.5 * (c.beyond.y1 - c.beyond.y0) * (c.beyond.x1 - x - 0.5) / w;
+        fill(buf, {double(x), mid - half, double(x + 1), mid + half}, heat(1.0f));
+    }
+}
+
+} // namespace
+
+void draw_labels(Image& image, const GridScene& scene)
+{
+    const FittedLabels fitted = render_labels(scene, image.width, image.height);
     OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT),
                        image.rgb.data());
-    const std::vector<Label> labels = grid_labels(scene, {image.width, image.height});
-    int size = std::max(11, static_cast<int>(label_bands(image.width, image.height).y * 0.45));
-    // Narrow columns: shrink the text until every column label fits its column (neighbouring
-    // centres are a column apart), down to 8 px, below which it stops being legible.
-    double column = image.width;
-    for (size_t i = 0; i + 1 < labels.size(); ++i)
-        if (labels[i].centred && labels[i + 1].centred && labels[i].y == labels[i + 1].y)
-            column = std::min(column, std::abs(labels[i + 1].x - labels[i].x));
-    for (const Label& label : labels)
-        if (label.centred)
-            while (size > 8 && OIIO::ImageBufAlgo::text_size(label.text, size, font).width() >
-                                   0.92 * column)
-                --size;
+    for (const ColourBar& c : fitted.bars)
+        draw_bar(buf, c);
     const float white[3] = {1.0f, 1.0f, 1.0f};
-    for (const Label& label : labels) {
-        const OIIO::ImageBufAlgo::TextAlignX align = label.centred
-                                                         ? OIIO::ImageBufAlgo::TextAlignX::Center
-                                                         : OIIO::ImageBufAlgo::TextAlignX::Left;
-        OIIO::ImageBufAlgo::render_text(buf, int(label.x), int(label.y), label.text, size, font,
-                                        white, align, OIIO::ImageBufAlgo::TextAlignY::Center);
+    for (const FittedLabel& l : fitted.labels) {
+        if (l.backdrop)
+            fill(buf, {l.box.x0 - 2, l.box.y0 - 2, l.box.x1 + 2, l.box.y1 + 2}, glm::vec3(0.01f));
+        OIIO::ImageBufAlgo::render_text(buf, int(l.x), int(l.y), l.text, l.size, label_font_path(),
+                                        white,
+                                        l.centred ? OIIO::ImageBufAlgo::TextAlignX::Center
+                                                  : OIIO::ImageBufAlgo::TextAlignX::Left,
+                                        OIIO::ImageBufAlgo::TextAlignY::Center);
     }
 }
 

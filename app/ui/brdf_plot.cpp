@@ -55,12 +55,18 @@ void axes(ImDrawList* draw, const ImVec2& origin, const ImVec2& size, double top
 
 } // namespace
 
-void brdf_plot(const GridScene& scene, float& sigma)
+void brdf_plot(const GridScene& scene, Controls& controls)
 {
+    float& sigma = controls.plot_sigma;
     ImGui::SetNextWindowSize(ImVec2(380, 300), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowPos(ImVec2(10, 440), ImGuiCond_FirstUseEver);
+    // Under the panel, or under its title bar when both start collapsed.
+    ImGui::SetNextWindowPos(ImVec2(10, controls.start_collapsed ? 36 : 440),
+                            ImGuiCond_FirstUseEver);
+    begin_panel_width(controls.start_collapsed, controls.plot_collapsed);
     ImGui::SetNextWindowBgAlpha(0.8f);
-    if (!ImGui::Begin("BRDF plot")) {
+    const bool open = ImGui::Begin("BRDF plot###plot");
+    controls.plot_collapsed = ImGui::IsWindowCollapsed();
+    if (!open) {
         ImGui::End();
         return;
     }

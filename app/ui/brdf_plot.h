@@ -2,10 +2,12 @@
 #pragma once
 
 #include "scene/scene.h"
+#include "ui/controls.h"
 
 namespace onlab::ui {
 
-// A window with the plot at the scene's light elevation; `sigma` is its own slider's roughness.
-void brdf_plot(const GridScene& scene, float& sigma);
+// A window with the plot at the scene's light elevation, at its own slider's roughness
+// (controls.plot_sigma); below the control panel, collapsed with it on a small window.
+void brdf_plot(const GridScene& scene, Controls& controls);
 
 } // namespace onlab::ui

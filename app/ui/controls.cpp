@@ -10,6 +10,7 @@
 
 #include "base/errors.h"
 #include "brdf/models.h"
+#include "scene/label_layout.h"
 #include "scene/scene_file.h"
 #include "ui/demo.h"
 
@@ -263,12 +264,28 @@ Requests panel_footer(Controls& c, const PanelStatus& status, const std::string&
 
 } // namespace
 
+void begin_panel_width(bool start_collapsed, bool collapsed)
+{
+    if (start_collapsed)
+        ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+    const float w = float(collapsed ? kCollapsedPanelWidthPx : kPanelWidthPx);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(w, 0), ImVec2(w, 1e6f));
+}
+
 Requests control_panel(GridScene& scene, Controls& controls, const PanelStatus& status)
 {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, 420), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(float(kPanelWidthPx), 420), ImGuiCond_FirstUseEver);
+    begin_panel_width(controls.start_collapsed, controls.panel_collapsed);
     ImGui::SetNextWindowBgAlpha(0.8f);
-    ImGui::Begin("onlab (U hides, H helps)");
+    // The same window (###controls) under a shorter title when collapsed to a narrow bar.
+    const bool open = ImGui::Begin(
+        controls.panel_collapsed ? "onlab###controls" : "onlab (U hides, H helps)###controls");
+    controls.panel_collapsed = ImGui::IsWindowCollapsed();
+    if (!open) {
+        ImGui::End();
+        return {};
+    }
     Requests r = panel_header(scene, controls, status.frame_ms);
     rows_section(scene);
     roughness_section(scene, controls);

@@ -18,6 +18,10 @@ struct Controls {
     bool help = false;
     bool hidden = false; // U: the grid alone
     float plot_sigma = 0.5f;
+    // A small window starts with its panels collapsed to narrow title bars (window_starts_collapsed
+    // in scene/label_layout.h), so that they leave the grid its room; what ImGui last drew.
+    bool start_collapsed = false;
+    bool panel_collapsed = false, plot_collapsed = false;
 };
 
 // The controls that start from the scene given on the command line.
@@ -49,6 +53,10 @@ Requests load_preset(GridScene& scene, const char* name);
 
 // The LUT switch applied to every row that has a LUT mode.
 void apply_lut_switch(GridScene& scene, bool lut);
+
+// The next panel's width: the column's (scene/label_layout.h), or a narrow title bar while
+// `collapsed`; collapsed from the start if `start_collapsed`. Call before ImGui::Begin.
+void begin_panel_width(bool start_collapsed, bool collapsed);
 
 // The control panel: models, rows, roughness and albedo, light and camera, LUT, difference view.
 Requests control_panel(GridScene& scene, Controls& controls, const PanelStatus& status);

@@ -1,34 +1,14 @@
-// The overlay over the grid: labels, the difference rows' colour bars and their figures.
+// The overlay over the grid: the fitted labels, the difference rows' colour bars and figures.
 #include "ui/difference_overlay.h"
 
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
-#include "base/stats.h"
-#include "brdf/angle_grid.h"
-#include "brdf/models.h"
-#include "brdf/error_units.h"
-#include "ui/heat.h"
+#include "render/heat.h"
 
 namespace onlab::ui {
-
-DifferenceStats difference_stats(const GridScene& scene, int row)
-{
-    const glm::dvec3 light = grid_light_direction(scene), view(0, 0, 1);
-    const double rho = scene.rho.y;
-    const std::vector<glm::dvec3> normals = disc_normals(40);
-    ErrorAccumulator e;
-    for (double sigma : scene.sigmas)
-        for (const glm::dvec3& normal : normals) {
-            const double a = evaluate(scene.rows[row], normal, light, view, sigma, rho);
-            const double b = evaluate(scene.difference_reference, normal, light, view, sigma, rho);
-            e.add(error_units(a, b, rho));
-        }
-    return {e.max, e.rms()};
-}
 
 const DifferenceStats& DifferenceCache::get(const GridScene& scene, int row)
 {
@@ -38,6 +18,9 @@ const DifferenceStats& DifferenceCache::get(const GridScene& scene, int row)
                            double(scene.difference_reference.lut)});
     for (const Model& m : scene.rows)
         now.insert(now.end(), {double(m.id), double(m.lut)});
+    for (const auto& [cell, choice] : scene.cell_models) // the error budget's, which the row draws
+        now.insert(now.end(), {double(cell.first), double(cell.second), double(choice.first.id),
+                               double(choice.first.lut)});
     if (now != key_) {
         key_ = now;
         stats_.clear();
@@ -46,6 +29,16 @@ const DifferenceStats& DifferenceCache::get(const GridScene& scene, int row)
     if (it == stats_.end())
         it = stats_.emplace(row, difference_stats(scene, row)).first;
     return it->second;
+}
+
+LabelFont window_label_font()
+{
+    const MeasureText measure = [](const std::string& text, int) {
+        const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+        return TextExtent{size.x, size.y};
+    };
+    const int size = int(ImGui::GetFontSize());
+    return {measure, size, size};
 }
 
 namespace {
@@ -60,44 +53,35 @@ ImU32 colour(const glm::vec3& linear)
     return ImGui::ColorConvertFloat4ToU32(ImVec4(enc(linear.x), enc(linear.y), enc(linear.z), 1));
 }
 
-void labels(ImDrawList* draw, const GridScene& scene, const Frame& frame)
-{
-    for (const Label& label : grid_labels(scene, frame)) {
-        const ImVec2 size = ImGui::CalcTextSize(label.text.c_str());
-        const float x = float(label.centred ? label.x - size.x / 2 : label.x);
-        draw->AddText(ImVec2(x, float(label.y) - size.y / 2), IM_COL32(235, 235, 235, 255),
-                      label.text.c_str());
-    }
-}
+ImVec2 at(double x, double y) { return ImVec2(float(x), float(y)); }
 
-// The heat map's colour bar from 0 to the scene's scale at (x0, y0), the row's figures under it.
-void colour_bar(ImDrawList* draw, float x0, float y0, double scale, const DifferenceStats& stats)
+// The bar a pixel column at a time, as `render` draws it; past its top, a triangle if saturated.
+void colour_bar(ImDrawList* draw, const ColourBar& c)
 {
-    const float w = 110, h = 8;
-    for (int i = 0; i < 22; ++i)
-        draw->AddRectFilled(ImVec2(x0 + w * i / 22, y0), ImVec2(x0 + w * (i + 1) / 22, y0 + h),
-                            colour(heat(i / 21.0f)));
-    char text[96];
-    std::snprintf(text, sizeof text, "0 .. %.3g\nmax %.3g, RMS %.3g", scale, stats.max, stats.rms);
-    draw->AddText(ImVec2(x0, y0 + h + 2), IM_COL32(235, 235, 235, 255), text);
+    const int x0 = int(std::lround(c.bar.x0)), x1 = int(std::lround(c.bar.x1));
+    for (int x = x0; x < x1; ++x)
+        draw->AddRectFilled(at(x, c.bar.y0), at(x + 1, c.bar.y1),
+                            colour(heat(float((x - x0 + 0.5) / (x1 - x0)))));
+    if (c.saturated)
+        draw->AddTriangleFilled(at(c.beyond.x0, c.beyond.y0),
+                                at(c.beyond.x1, 0.5 * (c.beyond.y0 + c.beyond.y1)),
+                                at(c.beyond.x0, c.beyond.y1), colour(heat(1.0f)));
 }
 
 } // namespace
 
 void overlay(const GridScene& scene, const Frame& frame, DifferenceCache& cache)
 {
+    const FittedLabels fitted = fit_labels(scene, frame, window_label_font(),
+                                           [&](int row) { return cache.get(scene, row); });
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
-    labels(draw, scene, frame);
-    const std::vector<SpherePlacement> spheres = layout_grid(scene, frame);
-    for (int row : scene.difference_rows) {
-        if (row >= int(scene.rows.size()))
-            continue;
-        double top = 0;
-        for (const SpherePlacement& s : spheres)
-            if (s.row == row)
-                top = frame.height - s.center_px.y + 10; // under the row's label
-        const float x0 = float(std::min(frame.left_inset_px, 0.6 * frame.width)) + 6;
-        colour_bar(draw, x0, float(top), scene.difference_scale, cache.get(scene, row));
+    for (const ColourBar& c : fitted.bars)
+        colour_bar(draw, c);
+    for (const FittedLabel& l : fitted.labels) {
+        if (l.backdrop)
+            draw->AddRectFilled(at(l.box.x0 - 2, l.box.y0 - 2), at(l.box.x1 + 2, l.box.y1 + 2),
+                                IM_COL32(0, 0, 0, 200));
+        draw->AddText(at(l.box.x0, l.box.y0), IM_COL32(235, 235, 235, 255), l.text.c_str());
     }
 }
 

@@ -1,22 +1,17 @@
-// What the window draws over the grid: the row and column labels, and each difference row's colour
-// bar with the row's figures (max and RMS of |model - reference|).
+// What the window draws over the grid: the labels fitted by scene/label_layout.h (the row and
+// column labels, the free spheres' labels, each difference row's colour bar with its figures),
+// in Dear ImGui's own font.
 #pragma once
 
 #include <map>
 #include <vector>
 
+#include "scene/difference_stats.h"
+#include "scene/label_layout.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
 
 namespace onlab::ui {
-
-struct DifferenceStats {
-    double max = 0, rms = 0;
-};
-
-// |row model - reference| in pi Lr/(rho E0) over the visible disc of every sphere of the row,
-// on the double reference: the figures under the heat map.
-DifferenceStats difference_stats(const GridScene& scene, int row);
 
 // The difference rows' figures, recomputed only when what they depend on changes (not every
 // frame: each is thousands of double-precision evaluations).
@@ -29,8 +24,11 @@ class DifferenceCache {
     std::map<int, DifferenceStats> stats_;
 };
 
-// Labels, and the difference rows' colour bars with their figures, over the grid laid out in
-// `frame` (ImGui's background draw list: under the panels).
+// ImGui's default font (ProggyClean, 13 px, ASCII only), as the labels measure it: one size, so
+// labels abbreviate or drop rather than shrink. Call inside an ImGui frame.
+LabelFont window_label_font();
+
+// The labels over the grid laid out in `frame` (ImGui's background draw list: under the panels).
 void overlay(const GridScene& scene, const Frame& frame, DifferenceCache& cache);
 
 } // namespace onlab::ui

@@ -17,6 +17,7 @@
 #include "render/image_output.h"
 #include "render/renderer.h"
 #include "render/report.h"
+#include "scene/label_layout.h"
 #include "ui/brdf_plot.h"
 #include "ui/controls.h"
 #include "ui/demo.h"
@@ -88,6 +89,8 @@ class Demo {
           controls_(ui::controls_for(scene_))
     {
         window_.framebuffer_size(fb_w_, fb_h_);
+        controls_.start_collapsed = window_starts_collapsed(fb_w_, fb_h_);
+        controls_.panel_collapsed = controls_.plot_collapsed = controls_.start_collapsed;
         window_.set_vsync(args.frames == 0 && controls_.vsync); // scripted runs as fast as they can
         std::fprintf(stderr, "onlab window: %s; watching %s for changes\n", description_.c_str(),
                      library.root().c_str());
@@ -201,11 +204,13 @@ ui::Requests Demo::ui_frame()
     if (!asked.preset_error.empty())
         preset_error_ = asked.preset_error;
     scene_.labels = !controls_.hidden;
-    renderer_->set_left_inset(controls_.hidden ? 0 : 400); // the panels' column
+    // The panels' column, as wide as the panels drew last frame (narrow title bars if collapsed).
+    const bool collapsed = controls_.panel_collapsed && controls_.plot_collapsed;
+    renderer_->set_left_inset(controls_.hidden ? 0 : window_left_inset(collapsed));
     if (!controls_.hidden) {
         asked |= ui::control_panel(scene_, controls_,
                                    {frame_ms_, description_, shader_error_, preset_error_});
-        ui::brdf_plot(scene_, controls_.plot_sigma);
+        ui::brdf_plot(scene_, controls_);
     }
     if (!asked.preset_error.empty())
         preset_error_ = asked.preset_error;

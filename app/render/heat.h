@@ -1,4 +1,5 @@
-// The difference view's heat map, mirrored from glsl/heat.glsl for the colour bar.
+// The difference view's heat map, mirrored from glsl/heat.glsl for the colour bars that `render`
+// and the window draw beside it.
 #pragma once
 
 #include <algorithm>
@@ -6,7 +7,7 @@
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
-namespace onlab::ui {
+namespace onlab {
 
 inline glm::vec3 heat(float t)
 {
@@ -20,4 +21,4 @@ inline glm::vec3 heat(float t)
     return glm::mix(c[i], c[i + 1], (t - 0.25f * i) / 0.25f);
 }
 
-} // namespace onlab::ui
+} // namespace onlab
