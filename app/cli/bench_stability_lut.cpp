@@ -14,6 +14,7 @@
 #include "lut/sin_tan_lut.h"
 #include "platform/headless.h"
 #include "render/image_output.h"
+#include "render/lut_preview.h"
 #include "studies/error_budget.h"
 #include "studies/lut_study.h"
 #include "studies/stability.h"
@@ -117,7 +118,15 @@ LutJob lut_job(const LutArgs& a)
                    [](unsigned char c) { return std::tolower(c); });
     if (ext != ".exr")
         throw UsageError("--out '" + a.out + "': a lookup table is written as .exr");
-    return {size, a.out, a.chapter};
+    if (!a.preview.empty()) {
+        std::string preview_ext = fs::path(a.preview).extension().string();
+        std::transform(preview_ext.begin(), preview_ext.end(), preview_ext.begin(),
+                       [](unsigned char c) { return std::tolower(c); });
+        if (preview_ext != ".png")
+            throw UsageError("--preview '" + a.preview + "': the preview is written as .png");
+        for_option("--preview", [&] { check_writable(a.preview); });
+    }
+    return {size, a.out, a.chapter, a.preview};
 }
 
 int run_lut(const LutArgs& a)
@@ -127,10 +136,19 @@ int run_lut(const LutArgs& a)
         std::fprintf(stderr, "onlab: note: the chapter's table is 512^2; writing %d^2 as asked\n",
                      job.size);
     const SinTanLut lut = job.chapter ? make_chapter_lut(job.size) : make_onlab_lut(job.size);
-    write_float_exr(
-        lut.size, lut.size, lut.texels, job.out,
-        {{"lut", lut.description}, {"axes", "x = N.V, y = N.L (row 0 = first texel row)"}});
+    const Metadata metadata{{"lut", lut.description},
+                            {"axes", "x = N.V, y = N.L (row 0 = first texel row)"}};
+    write_float_exr(lut.size, lut.size, lut.texels, job.out, metadata);
     std::fprintf(stderr, "onlab: wrote %s (%s)\n", job.out.c_str(), lut.description.c_str());
+    if (!job.preview.empty()) {
+        const std::string title = std::string(job.chapter ? "the chapter's" : "onlab's") +
+                                  " sin(alpha) tan(beta) table, " + std::to_string(job.size) +
+                                  "^2, row 0 at the top";
+        write_lut_preview(lut, job.chapter ? LutMapping::chapter_offset : LutMapping::sqrt_centred,
+                          title, job.preview, metadata);
+        std::fprintf(stderr, "onlab: wrote %s (%dx%d preview)\n", job.preview.c_str(),
+                     LutPreviewLayout::width, LutPreviewLayout::height);
+    }
     return 0;
 }
 

@@ -22,16 +22,19 @@ struct StabilityArgs {
 struct LutArgs {
     std::string out = "lut.exr", size = "512";
     bool chapter = false;
+    std::string preview; // also a viewable PNG of the table (render/lut_preview.h)
 };
 
 // Bench's frame, frames, samples, models and dispatch, checked.
 BenchOptions bench_options(const BenchArgs& a);
 
-// What lut writes, checked before the table is made: its size a side and an .exr --out.
+// What lut writes, checked before the table is made: its size a side, an .exr --out and a .png
+// --preview (empty: none).
 struct LutJob {
     int size;
     std::string out;
     bool chapter;
+    std::string preview;
 };
 LutJob lut_job(const LutArgs& a);
 

@@ -17,12 +17,17 @@ namespace onlab {
 
 const char* label_font_path() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"; }
 
+void require_label_font()
+{
+    if (!std::filesystem::exists(label_font_path()))
+        throw EnvironmentError(std::string("the labels need the font ") + label_font_path() +
+                               " (Debian package fonts-dejavu-core)");
+}
+
 LabelFont render_label_font(int width, int height)
 {
+    require_label_font();
     const char* font = label_font_path();
-    if (!std::filesystem::exists(font))
-        throw EnvironmentError(std::string("the labels need the font ") + font +
-                               " (Debian package fonts-dejavu-core)");
     // OpenImageIO draws a centred text from its extent's left edge; a left-aligned one from its
     // origin, which the extent may start past: the width to the extent's right edge covers both.
     const MeasureText measure = [font](const std::string& text, int size) {

@@ -10,8 +10,10 @@
 
 namespace onlab {
 
-// DejaVu Sans, where Debian's fonts-dejavu-core puts it.
+// DejaVu Sans, where Debian's fonts-dejavu-core puts it; require_label_font throws
+// EnvironmentError if it is not there.
 const char* label_font_path();
+void require_label_font();
 
 // The font as `render` measures and draws it for an image of width x height: 45% of the top
 // label band, at least 11 px, shrinking to 8 px. Throws EnvironmentError if the font is missing.
