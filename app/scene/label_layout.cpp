@@ -29,16 +29,19 @@ FittedLabel Fitter::text(const std::string& s, double x, double y, bool centred,
                          LabelKind kind) const
 {
     const TextExtent e = font.measure(s, size);
-    const double x0 = centred ? x - 0.5 * e.width : x;
-    return {
-        s, x, y, centred, size, kind, {x0, y - 0.5 * e.height, x0 + e.width, y + 0.5 * e.height}};
+    double x0 = centred ? x - 0.5 * e.width : x;
+    if (centred) // over a column at the image's edge: moved in, not cut off
+        x0 = std::max(std::min(x0, frame.width - e.width), out.left);
+    const Box box{x0, y - 0.5 * e.height, x0 + e.width, y + 0.5 * e.height};
+    return {s, centred ? x0 + 0.5 * e.width : x0, y, centred, size, kind, box};
 }
 
 std::string problem_with(const Box& b, LabelKind kind, bool backdrop, const FittedLabels& placed,
                          const Frame& frame, double gap)
 {
     const double slack = 0.5; // the drawing side rounds positions to whole pixels
-    if (b.x0 < placed.left - slack || b.x1 > frame.width + slack || b.y0 < -slack ||
+    const double left = std::min(frame.left_inset_px, 0.6 * frame.width);
+    if (b.x0 < left - slack || b.x1 > frame.width + slack || b.y0 < -slack ||
         b.y1 > frame.height + slack)
         return "outside the image's free part";
     const bool free_label = kind == LabelKind::sphere;

@@ -1,14 +1,18 @@
 // The grid's layout in pixels (scene/layout.h): equal cells that fill the image, spheres inside
 // it and apart, the label bands and the window's left inset kept free, the order and materials
 // of scene_draws, and the labels' positions and texts. Every expected value is worked out by hand
-// from the layout's geometry, in the comments beside it.
+// from the layout's geometry, in the comments beside it. Then the labels fitted to the image
+// (scene/label_layout.h) measured with the window's font: apart, inside, off the spheres at every
+// size, abbreviated and dropped in turn.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "brdf/models.h"
+#include "scene/label_layout.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
 
@@ -263,5 +267,215 @@ TEST_SUITE("scene")
         // A scene without a grid has no labels.
         scene.grid = false;
         CHECK(grid_labels(scene, {1000, 500}).empty());
+    }
+}
+
+namespace {
+
+// Dear ImGui's default font, ProggyClean at 13 px, as the window measures its labels: every glyph
+// 7 px wide, a line 13 px tall (ImGui::CalcTextSize; checked against ImGui 1.86).
+LabelFont window_font()
+{
+    return {[](const std::string& text, int) {
+                return TextExtent{7.0 * text.size(), 13.0};
+            },
+            13, 13};
+}
+
+// The window's frame at a size: the panels' column as a window of that size starts with it.
+Frame window_frame(int width, int height)
+{
+    return {width, height, window_left_inset(window_starts_collapsed(width, height))};
+}
+
+DifferenceStats no_stats(int) { return {0.12, 0.05}; }
+
+// The default grid with labels, two difference rows, and two free spheres: one clear of the grid
+// (on the right), one over its middle.
+GridScene busy_scene()
+{
+    GridScene scene;
+    scene.labels = true;
+    scene.difference_rows = {2, 3};
+    FreeSphere clear{{0.93, 0.15}, 0.05, Model{ModelId::lambert}, 0.0, {0.8, 0.8, 0.8}, ""};
+    FreeSphere over{{0.6, 0.5}, 0.12, Model{ModelId::on_simple}, 0.3, {0.8, 0.6, 0.4}, ""};
+    scene.spheres = {clear, over};
+    return scene;
+}
+
+size_t count(const FittedLabels& f, LabelKind kind)
+{
+    return size_t(std::count_if(f.labels.begin(), f.labels.end(),
+                                [&](const FittedLabel& l) { return l.kind == kind; }));
+}
+
+} // namespace
+
+TEST_SUITE("scene")
+{
+    TEST_CASE("label_problems finds labels outside the image, on each other and on spheres")
+    {
+        GridScene scene = grid_scene({model(ModelId::lambert)}, {0, 1}, true);
+        const Frame frame{400, 200};
+        FittedLabels f = fit_labels(scene, frame, window_font(), no_stats);
+        REQUIRE(label_problems(f, frame).empty());
+        FittedLabels moved = f;
+        moved.labels[0].box.x1 = 401; // past the right edge
+        REQUIRE_FALSE(label_problems(moved, frame).empty());
+        CHECK(label_problems(moved, frame)[0] ==
+              "'sigma = 0.00 rad': outside the image's free part");
+        moved = f;
+        moved.labels[1].box = moved.labels[0].box; // on the first one
+        CHECK_FALSE(label_problems(moved, frame).empty());
+        moved = f;
+        moved.labels[0].box = moved.grid_spheres[0]; // on a sphere
+        CHECK_FALSE(label_problems(moved, frame).empty());
+        // The window's panels are not the image's free part.
+        CHECK_FALSE(label_problems(f, {400, 200, 10}).empty()); // the row labels start at 6
+    }
+
+    TEST_CASE("the window's labels as grid_labels left them overprint at 960x540")
+    {
+        // The user's report: `window --size 960x540` with the panel's 400 px column. Each sigma
+        // label "sigma = 0.00 rad" is 112 px wide, the columns 80 px apart.
+        GridScene scene = busy_scene();
+        const Frame frame{960, 540, 400};
+        FittedLabels unfitted;
+        unfitted.left = 400;
+        for (const Label& l : grid_labels(scene, frame)) {
+            const double w = 7.0 * l.text.size(), x0 = l.centred ? l.x - w / 2 : l.x;
+            unfitted.labels.push_back({l.text,
+                                       l.x,
+                                       l.y,
+                                       l.centred,
+                                       13,
+                                       LabelKind::column,
+                                       {x0, l.y - 6.5, x0 + w, l.y + 6.5}});
+        }
+        CHECK_FALSE(label_problems(unfitted, frame).empty());
+    }
+
+    TEST_CASE("fitted labels keep apart, inside the image and off the spheres at every size")
+    {
+        for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1920, 1080},
+                                                                   {1280, 720},
+                                                                   {960, 540},
+                                                                   {800, 450},
+                                                                   {640, 360},
+                                                                   {480, 270},
+                                                                   {320, 180},
+                                                                   {400, 800}}) {
+            CAPTURE(w);
+            CAPTURE(h);
+            for (const Frame& frame : {window_frame(w, h), Frame{w, h}}) {
+                CAPTURE(frame.left_inset_px);
+                const FittedLabels f = fit_labels(busy_scene(), frame, window_font(), no_stats);
+                const std::vector<std::string> problems = label_problems(f, frame);
+                for (const std::string& p : problems)
+                    MESSAGE(p);
+                CHECK(problems.empty());
+                // Every row keeps a label, if shortened; the last column always has its sigma.
+                CHECK(count(f, LabelKind::row) == 4);
+                CHECK(count(f, LabelKind::column) >= 1);
+                CHECK(std::any_of(f.labels.begin(), f.labels.end(), [](const FittedLabel& l) {
+                    return l.kind == LabelKind::column && l.text.find("1.00") != std::string::npos;
+                }));
+            }
+        }
+    }
+
+    TEST_CASE("labels abbreviate with the unit in a header, then drop columns, as the room shrinks")
+    {
+        GridScene scene = busy_scene();
+        // 1280x720, the panel open: columns 126 px apart hold "sigma = 0.00 rad" (112 px).
+        FittedLabels f = fit_labels(scene, window_frame(1280, 720), window_font(), no_stats);
+        CHECK_FALSE(f.abbreviated);
+        CHECK(count(f, LabelKind::column) == 6);
+        CHECK(count(f, LabelKind::header) == 0);
+        CHECK(f.labels[0].text == "sigma = 0.00 rad");
+        // 960x540 (the panels collapsed, 130 px): 119 px apart; 0.92 * 119 < 112, so "0.00" and
+        // the header "sigma (rad)".
+        f = fit_labels(scene, window_frame(960, 540), window_font(), no_stats);
+        CHECK(f.abbreviated);
+        CHECK(count(f, LabelKind::column) == 6);
+        REQUIRE(count(f, LabelKind::header) == 1);
+        CHECK(f.labels[0].text == "sigma (rad)");
+        CHECK(f.labels[1].text == "0.00");
+        // 320x180: every other column, counted from the last.
+        f = fit_labels(scene, window_frame(320, 180), window_font(), no_stats);
+        CHECK(count(f, LabelKind::column) < 6);
+        CHECK(f.dropped > 0);
+    }
+
+    TEST_CASE(
+        "each difference row has a colour bar under its label, with the figures and the scale")
+    {
+        GridScene scene = busy_scene();
+        const FittedLabels f = fit_labels(scene, {1280, 720}, window_font(), [](int row) {
+            return DifferenceStats{0.02 * row, 0.01};
+        });
+        REQUIRE(f.bars.size() == 2);
+        CHECK(f.bars[0].row == 2);
+        CHECK(f.bars[1].row == 3);
+        CHECK_FALSE(f.bars[0].saturated); // 0.04 below the scale, 0.1
+        CHECK_FALSE(f.bars[1].saturated); // 0.06
+        std::vector<std::string> legend;
+        for (const FittedLabel& l : f.labels)
+            if (l.kind == LabelKind::legend)
+                legend.push_back(l.text);
+        REQUIRE(legend.size() == 4);
+        CHECK(legend[0] == "0 .. 0.1 pi Lr/(rho E0)");
+        CHECK(legend[1] == "max 0.04, RMS 0.01");
+        // The bar under the row's label, the lines under the bar.
+        for (const FittedLabel& l : f.labels)
+            if (l.kind == LabelKind::row && l.text.find("|on-simple -") == 0) {
+                CHECK(l.box.y1 < f.bars[0].bar.y0);
+            }
+        scene.difference_scale = 0.03; // now both rows exceed it: saturated, and said so
+        const FittedLabels s = fit_labels(scene, {1280, 720}, window_font(), [](int row) {
+            return DifferenceStats{0.02 * row, 0.01};
+        });
+        REQUIRE(s.bars.size() == 2);
+        CHECK(s.bars[0].saturated);
+        CHECK(s.bars[0].beyond.x0 > s.bars[0].bar.x1);
+        CHECK(std::count_if(s.labels.begin(), s.labels.end(), [](const FittedLabel& l) {
+                  return l.text.find("saturated") == 0;
+              }) == 2);
+        CHECK(label_problems(s, {1280, 720}).empty());
+    }
+
+    TEST_CASE("each free sphere is labelled with its model and sigma, next to it")
+    {
+        GridScene scene = busy_scene();
+        scene.grid = false;
+        const FittedLabels f = fit_labels(scene, {1280, 720}, window_font(), no_stats);
+        REQUIRE(count(f, LabelKind::sphere) == 2);
+        const char* expected[] = {"lambert, sigma = 0.00 rad", "on-simple, sigma = 0.30 rad"};
+        size_t i = 0;
+        for (const FittedLabel& l : f.labels) {
+            if (l.kind != LabelKind::sphere)
+                continue;
+            CHECK(l.text == expected[i]);
+            // Within a few pixels of its sphere's box.
+            const Box& s = f.free_spheres[i];
+            CHECK(boxes_meet(l.box, s, 6));
+            CHECK_FALSE(boxes_meet(l.box, s));
+            ++i;
+        }
+        CHECK(label_problems(f, {1280, 720}).empty());
+        // Over the grid, the second sphere's label sits on a grid sphere, on its dark backdrop.
+        scene.grid = true;
+        const FittedLabels g = fit_labels(scene, {1280, 720}, window_font(), no_stats);
+        CHECK(count(g, LabelKind::sphere) == 2);
+        CHECK(label_problems(g, {1280, 720}).empty());
+    }
+
+    TEST_CASE("the window's panels: collapsed on a small window, a narrow column then")
+    {
+        CHECK_FALSE(window_starts_collapsed(1280, 720));
+        CHECK(window_starts_collapsed(960, 540));
+        CHECK(window_starts_collapsed(1280, 500));
+        CHECK(window_left_inset(false) == 400); // the column the window always kept
+        CHECK(window_left_inset(true) == 130);
     }
 }

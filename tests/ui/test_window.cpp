@@ -1,5 +1,6 @@
 // The windowed demo in a real window (CTest runs this suite under xvfb-run): the same image as the
-// headless renderer, hot reload of a broken shader without a crash, resizing, and bad input.
+// headless renderer, the panels collapsed on a small window, hot reload of a broken shader without
+// a crash, resizing, and bad input.
 #include <doctest/doctest.h>
 
 #include <unistd.h>
@@ -68,7 +69,32 @@ TEST_SUITE("window")
         CHECK(img.spec().height == 500);
     }
 
-    TEST_CASE("a broken shader saved while the window runs is reported, and the window keeps drawing")
+    TEST_CASE("a small window collapses its panels to title bars and leaves the grid its room")
+    {
+        // At 480x270 the panels, open, would cover x from 10 to 390. Collapsed, they keep a
+        // 130 px column and the grid's lit spheres fill the rest.
+        const test::TempDir dir("window_small");
+        const test::RunResult r = test::run_onlab({"window", "--frames", "5", "--size", "480x270",
+                                                   "--screenshot", (dir / "s.png").string()});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        OIIO::ImageBuf shot((dir / "s.png").string());
+        REQUIRE(shot.read());
+        int lit = 0, lit_in_column = 0;
+        float px[3];
+        for (int y = 0; y < 270; ++y)
+            for (int x = 0; x < 480; ++x) {
+                shot.getpixel(x, y, px);
+                if (px[0] > 0.6f && px[1] > 0.6f) {
+                    lit += x >= 140 && x < 390;
+                    lit_in_column += x < 130 && y > 60; // below the two title bars
+                }
+            }
+        CHECK(lit > 3000);
+        CHECK(lit_in_column == 0);
+    }
+
+    TEST_CASE(
+        "a broken shader saved while the window runs is reported, and the window keeps drawing")
     {
         const test::TempDir dir("window_reload");
         fs::copy(test::glsl_dir(), dir / "glsl", fs::copy_options::recursive);
@@ -120,7 +146,8 @@ TEST_SUITE("window")
         const test::RunResult rr =
             test::run_onlab({"render", "--size", "400x300", "--out", (dir / "h.png").string()});
         REQUIRE_MESSAGE(rr.exit_code == 0, rr.err);
-        const test::Comparison c = test::compare_images(dir / "r.png", dir / "h.png", dir / "d.png");
+        const test::Comparison c =
+            test::compare_images(dir / "r.png", dir / "h.png", dir / "d.png");
         MESSAGE(c.message);
         CHECK(c.ok);
     }
