@@ -169,27 +169,29 @@ void fit_columns(Fitter& f, const GridScene& scene, const std::vector<SpherePlac
 }
 
 // Each row's model beside it at the largest size that fits there (a long name does not shrink the
-// others); where not even the smallest does, cut short with "..".
+// others); where not even the smallest size does, in a shorter form, or cut short with "..".
 void fit_rows(Fitter& f, const GridScene& scene, const std::vector<SpherePlacement>& grid)
 {
-    std::vector<std::pair<std::string, double>> rows; // name, centre from the top
+    const double x = f.out.left + 6;
+    const int top = std::max(f.font.size, f.font.min_size);
     for (const SpherePlacement& s : grid) {
         if (s.column != 0)
             continue;
-        std::string name = scene.rows[s.row].name();
-        if (scene.shows_difference(s.row))
-            name = "|" + name + " - " + scene.difference_reference.name() + "|";
-        rows.emplace_back(name, f.frame.height - s.center_px.y);
-    }
-    const double x = f.out.left + 6;
-    const int top = std::max(f.font.size, f.font.min_size);
-    for (const auto& [name, y] : rows) {
+        const double y = f.frame.height - s.center_px.y;
+        // A difference row's names its reference: "|a - b|", or without the bars for room.
+        std::vector<std::string> names{scene.rows[s.row].name()};
+        if (scene.shows_difference(s.row)) {
+            names = {names[0] + " - " + scene.difference_reference.name()};
+            names.insert(names.begin(), "|" + names[0] + "|");
+        }
         std::vector<FittedLabel> tries;
-        for (int size = top; size >= f.font.min_size; --size)
-            tries.push_back(f.text(name, x, y, false, size, LabelKind::row));
-        for (size_t keep = name.size() - 1; keep >= 3 && keep < name.size(); --keep)
+        for (const std::string& name : names)
+            for (int size = top; size >= f.font.min_size; --size)
+                tries.push_back(f.text(name, x, y, false, size, LabelKind::row));
+        const std::string& last = names.back();
+        for (size_t keep = last.size() - 1; keep >= 3 && keep < last.size(); --keep)
             tries.push_back(
-                f.text(name.substr(0, keep) + "..", x, y, false, f.font.min_size, LabelKind::row));
+                f.text(last.substr(0, keep) + "..", x, y, false, f.font.min_size, LabelKind::row));
         const auto fit = std::find_if(tries.begin(), tries.end(),
                                       [&](const FittedLabel& l) { return f.fits({l}, {}); });
         if (fit != tries.end())

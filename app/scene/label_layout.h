@@ -70,10 +70,11 @@ using StatsOfRow = std::function<DifferenceStats(int row)>;
 
 // The sigma of each column above it ("sigma = 0.20 rad", or "0.20" under a header "sigma (rad)"
 // where that does not fit, then every k-th column where even that does not), the model
-// beside each row (shrunk, then shortened with ".."), under each difference row its colour bar
-// with the scale, the row's max and RMS and whether it saturates, and beside each free sphere its
-// model and sigma. ASCII only: OpenImageIO 2.4 draws other characters as empty boxes. Whatever
-// `scene.labels` says: the caller decides whether to draw labels.
+// beside each row (a difference row's "|a - b|", then "a - b"; shrunk, then cut short with ".."),
+// under each difference row its colour bar with the scale, the row's max and RMS and whether it
+// saturates, and beside each free sphere its model and sigma. ASCII only: OpenImageIO 2.4 draws
+// other characters as empty boxes. Whatever `scene.labels` says: the caller decides whether to draw
+// labels.
 FittedLabels fit_labels(const GridScene& scene, const Frame& frame, const LabelFont& font,
                         const StatsOfRow& stats);
 

@@ -181,8 +181,9 @@ TEST_SUITE("window input")
         REQUIRE_MESSAGE(wrote(1), test::read_file(dir / "err")); // frames are running
 
         // Held down on the control panel's title bar, the mouse makes ImGui's active item the
-        // window's move: WantCaptureKeyboard, and S is not a shortcut.
-        input.move(150, 18);
+        // window's move: WantCaptureKeyboard, and S is not a shortcut. (At 800x450 the panel
+        // starts collapsed to a bar from x = 10 to 120.)
+        input.move(60, 18);
         sleep_ms(300);
         input.button(1, true);
         sleep_ms(1000);
