@@ -228,7 +228,8 @@ CLI::App* add_lut(CLI::App& app, LutArgs& l)
     lut->add_flag("--chapter", l.chapter, "the chapter's table instead of onlab's");
     lut->add_option("--preview", l.preview,
                     "also a 740x640 .png to look at: the table tone-mapped (s = sign(v) "
-                    "log10(1 + |v|), heat map), with its axes and a colour bar");
+                    "log10(1 + |v|), heat map), with its axes and a colour bar")
+        ->type_name(kPath);
     return lut;
 }
 
