@@ -42,30 +42,105 @@ def pareto(points):
     return front
 
 
+def renderer_name(description):
+    """'OSMesa: llvmpipe (LLVM 15.0.6, 256 bits)' of the context's description: up to its first
+    comma outside parentheses, so that a title never cuts a parenthesis open."""
+    depth = 0
+    for i, c in enumerate(description):
+        depth += {"(": 1, ")": -1}.get(c, 0)
+        if c == "," and depth == 0:
+            return description[:i]
+    return description
+
+
+# --- Labels beside their points, none over another ------------------------------------------------
+# Greedy, in display space: each label, in order of cost, takes the nearest of a ring of places
+# around its point where neither its box nor the line that leads from it to its point touches a
+# placed label, another marker, the drawn lines or the legend, and the box stays inside the axes
+# (so never over the title). Debian has no adjustText; this is deterministic, so the same data
+# gives the same picture.
+LABEL_RINGS = (12, 20, 30, 42, 56, 72, 92)  # offsets, points
+LABEL_DIRECTIONS = [(math.cos(math.radians(a)), math.sin(math.radians(a)))
+                    for a in (30, -30, 150, -150, 90, -90, 0, 180, 60, -60, 120, -120)]
+
+
+def label_points(fig, ax, points, avoid, legend):
+    """points: (x, y, name) in data coordinates; avoid: more (x, y) to keep labels off. The lines
+    already drawn on `ax` are kept clear as well."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    inside = ax.get_window_extent(renderer).padded(-3)
+    pad = 5 * fig.dpi / 72  # a marker's half-size and a margin, pixels
+    own = ax.transData.transform([(x, y) for x, y, _ in points])
+    markers = list(own) + list(ax.transData.transform(list(avoid)))
+    # the drawn lines (the Pareto front), as points every few pixels
+    for line in ax.get_lines():
+        xy = ax.transData.transform(line.get_xydata())
+        for a, b in zip(xy, xy[1:]):
+            steps = max(1, int(math.dist(a, b) / 4))
+            markers += [a + (b - a) * t / steps for t in range(steps + 1)]
+    boxes = [legend.get_window_extent(renderer)]
+
+    def place(name, x, y, offset, **line):
+        dx, dy = offset
+        return ax.annotate(name, (x, y), textcoords="offset points", xytext=offset, fontsize=8,
+                           ha="left" if dx > 1 else "right" if dx < -1 else "center",
+                           va="bottom" if dy > 1 else "top" if dy < -1 else "center", **line)
+
+    def near(u, v, others):
+        return sum(abs(u - a) < pad and abs(v - b) < pad for a, b in others)
+
+    for k, (x, y, name) in enumerate(points):
+        others = markers[:k] + markers[k + 1:]
+        best = None  # (clashes, offset, box)
+        for offset in [(r * dx, r * dy) for r in LABEL_RINGS for dx, dy in LABEL_DIRECTIONS]:
+            trial = place(name, x, y, offset)
+            box = trial.get_window_extent(renderer).padded(1.5)
+            trial.remove()
+            outside = not (inside.contains(box.x0, box.y0) and inside.contains(box.x1, box.y1))
+            # the leader, from the point to the box's nearest point, sampled
+            (u0, v0), (u1, v1) = own[k], (min(max(own[k][0], box.x0), box.x1),
+                                          min(max(own[k][1], box.y0), box.y1))
+            leader = [(u0 + (u1 - u0) * t / 8, v0 + (v1 - v0) * t / 8) for t in range(2, 9)]
+            clashes = (99 * outside + sum(box.overlaps(b) for b in boxes) +
+                       sum(box.contains(a, b) for a, b in others) +
+                       sum(near(u, v, others) + sum(b.contains(u, v) for b in boxes)
+                           for u, v in leader))
+            if best is None or clashes < best[0]:
+                best = (clashes, offset, box)
+            if clashes == 0:
+                break
+        place(name, x, y, best[1],
+              arrowprops=dict(arrowstyle="-", color="0.5", lw=0.6, shrinkA=1, shrinkB=3))
+        boxes.append(best[2])
+
+
 def tradeoff_plot(report, path):
     pts = [(m["ms_median"], max(m["err_vs_on_full_max"], 1e-8), m["name"])
            for m in report["models"] if m["name"] != "unlit"]
     rms = {m["name"]: max(m["err_vs_on_full_rms"], 1e-8) for m in report["models"]}
-    fig, ax = plt.subplots(figsize=(9, 5.5), dpi=110)
-    for i, (cost, err, name) in enumerate(sorted(pts)):
+    fig, ax = plt.subplots(figsize=(9, 6), dpi=110)
+    for cost, err, name in pts:
         ax.scatter(cost, err, color="tab:blue", zorder=3)
         ax.scatter(cost, rms[name], color="tab:orange", marker="x", zorder=3)
-        # alternate above and below so that neighbours' labels do not overlap
-        ax.annotate(name, (cost, err), textcoords="offset points",
-                    xytext=(4, 8 if i % 2 == 0 else -14), fontsize=8, rotation=20)
     front = pareto(pts)
     ax.plot([p[0] for p in front], [p[1] for p in front], "--", color="tab:green",
             label="Pareto front (max error)", zorder=2)
     ax.scatter([], [], color="tab:blue", label="max error vs on-full (dense grid)")
     ax.scatter([], [], color="tab:orange", marker="x", label="RMS error vs on-full")
     ax.set_yscale("log")
+    # Room above the highest point and beside the outermost for their labels.
+    lo, hi = min(p[0] for p in pts), max(p[0] for p in pts)
+    ax.set_xlim(lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
+    ax.set_ylim(min(min(rms.values()), min(p[1] for p in pts)) / 3, 8 * max(p[1] for p in pts))
     ax.set_xlabel("frame time, ms (median; %dx%d, 24 spheres, %dx MSAA)" %
                   (report["size"][0], report["size"][1], report["samples"]))
     ax.set_ylabel("error against on-full, pi Lr/(rho E0)")
-    ax.set_title("onlab: cost against error of every model (%s)" % report["renderer"].split(",")[0])
+    ax.set_title("onlab: cost against error of every model\n%s" % renderer_name(report["renderer"]))
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, loc="lower left")
+    legend = ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
+    label_points(fig, ax, sorted(pts), [(p[0], rms[p[2]]) for p in pts], legend)
     fig.savefig(path, metadata=PNG_META)
 
 
@@ -85,14 +160,28 @@ def scaling_plot(report, path):
     for ax in (a, b):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle("onlab frame time (%s, %dx MSAA)" % (report["renderer"].split(",")[0],
-                                                      report["samples"]))
+    fig.suptitle("onlab frame time, %dx MSAA RGBA32F\n%s" % (report["samples"],
+                                                           renderer_name(report["renderer"])))
     fig.tight_layout()
     fig.savefig(path, metadata=PNG_META)
 
 
 def by_name(report):
     return {m["name"]: m for m in report["models"]}
+
+
+# onlab bench leaves a shading figure null where the row's frames were not slower than the unlit
+# floor's beyond the floor's noise, and an error figure null where it was not measured.
+NOT_MEASURABLE = "not measurable at this size"
+
+
+def cell(value, fmt, empty=NOT_MEASURABLE):
+    return empty if value is None else fmt % value
+
+
+def shading_text(ms):
+    """'2.19 ms', or the reason there is no figure."""
+    return cell(ms, "%.2f ms")
 
 
 # --- A difference of frame times against the noise ------------------------------------------------
@@ -160,6 +249,11 @@ def targets(report):
     needs = []
     for name, speedup in (("chapter-full", 1.5), ("chapter-simple", 1.7)):
         shading, need = m[name]["shading_ms"], (speedup - 1) * floor
+        if shading is None:
+            needs.append("`%s`'s %.1fx needs more than %.1f ms, and its shading is %s (within the "
+                         "floor's noise), so the floor cannot rule it in or out" % (
+                             name, speedup, need, NOT_MEASURABLE))
+            continue
         needs.append("`%s`'s %.1fx needs more than %.1f ms, and it shades in %.2f ms (%s)" % (
             name, speedup, need, shading,
             "ruled out on this renderer" if shading <= need else "not ruled out by the floor"))
@@ -180,8 +274,9 @@ def robustness(report):
     for what, guarded, chapter in pairs:
         d = difference(m[guarded]["ms"], m[chapter]["ms"])
         verdicts.append(d.verdict if d else None)
-        parts.append("%s, `%s` %.2f ms against `%s` %.2f ms%s" % (
-            what, guarded, m[guarded]["shading_ms"], chapter, m[chapter]["shading_ms"],
+        parts.append("%s, `%s` %s against `%s` %s%s" % (
+            what, guarded, shading_text(m[guarded]["shading_ms"]), chapter,
+            shading_text(m[chapter]["shading_ms"]),
             " (the guarded form %s)" % d.frames_text() if d else ""))
     if None in verdicts:
         conclusion = unjudged("Whether the guards cost anything") + "."
@@ -302,13 +397,46 @@ def bench_table(report):
            "| RMS vs on-full | max vs own | RMS vs own | frame max vs own | SPIR-V | max / RMS vs V-cavity simulation |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for m in report["models"]:
-        out.append("| %s | %.2f (%.2f-%.2f) | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %s |" % (
+        frame = m["frame_vs_own"]
+        out.append("| %s | %.2f (%.2f-%.2f) | %.2f | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             m["name"], m["ms_median"], m["ms_min"], m["ms_max"], m["ratio_to_lambert"],
-            m["shading_ms"], m["shading_ratio_to_lambert"], m["err_vs_on_full_max"],
-            m["err_vs_on_full_rms"], m["err_vs_own_max"], m["err_vs_own_rms"],
-            m["frame_vs_own"]["max"], m["instructions"] if m["instructions"] is not None else "-",
+            cell(m["shading_ms"], "%.2f"), cell(m["shading_ratio_to_lambert"], "%.2f"),
+            cell(m["err_vs_on_full_max"], "%.3g", "-"), cell(m["err_vs_on_full_rms"], "%.3g", "-"),
+            cell(m["err_vs_own_max"], "%.3g", "-"), cell(m["err_vs_own_rms"], "%.3g", "-"),
+            cell(frame and frame["max"], "%.3g", "-"), cell(m["instructions"], "%s", "-"),
             truth_cell(m["name"])))
     return "\n".join(out)
+
+
+def same_frame(bench, scaling):
+    """The benchmark frame is timed by the bench and twice by the scaling study: whether the three
+    agree, and what a difference between runs means."""
+    size = tuple(bench["size"])
+    rows = [r for r in scaling["resolution"] if (r["width"], r["height"]) == size]
+    if not rows or size != (1280, 720) or bench["samples"] != scaling["samples"]:
+        return ""
+    at_size, at_24 = rows[0], scaling["sphere_count"][0]
+    b = by_name(bench)
+    lam, full = b["lambert"], b["on-full"]
+    text = ("The benchmark frame (1280x720, 24 spheres, %dx MSAA) is timed three times in these "
+            "pages: `lambert` takes %.2f ms in the production table (%.2f to %.2f over its %d "
+            "frames), %.2f ms at 1280x720 against resolution and %.2f ms at 24 spheres against "
+            "count. The studies draw it alike (the bench's scene, timing loop and warm-up), so " % (
+                bench["samples"], lam["ms_median"], lam["ms_min"], lam["ms_max"], bench["frames"],
+                at_size["lambert"], at_24["lambert"]))
+    if all(lam["ms_min"] <= r["lambert"] <= lam["ms_max"] for r in (at_size, at_24)):
+        return text + "the three agree within the bench's frame-to-frame spread."
+    shading = (full["ms_median"] - lam["ms_median"], at_size["on-full"] - at_size["lambert"])
+    text += ("a difference beyond the bench's frame-to-frame spread is the machine's: the bench "
+             "and the scaling study are separate runs, minutes apart, and on a shared machine a "
+             "frame time is the machine's state as well as the frame's. Compare within one table, "
+             "where the models are interleaved: `on-full` over `lambert` is %.2f ms in the bench "
+             "and %.2f ms in the scaling run" % shading)
+    drift = abs(lam["ms_median"] - at_size["lambert"])
+    if abs(shading[0] - shading[1]) < drift / 2:
+        text += (", closer than the frame times (%.2f ms apart): what moved between the runs is "
+                 "mostly the fixed cost around the shading" % drift)
+    return text + "."
 
 
 def scaling_commentary(report):
@@ -535,7 +663,7 @@ md = [
     "Renderer: " + bench["renderer"] + "; LP_NUM_THREADS " +
     (bench["lp_num_threads"] or "unset (llvmpipe's default)") + ".",
     "",
-    "Every model renders a %dx%d frame of 24 spheres (its own model only, sigma 0.1 to 1.1), %d "
+    ("Every model renders a %dx%d frame of 24 spheres (its own model only, sigma 0.1 to 1.1), %d "
     "times after a warm-up, each frame bounded by glFinish, the models interleaved within every "
     "repetition. Errors are in pi Lr/(rho E0) over the dense angle grid of `onlab compare` "
     "(371 800 points: theta_i, theta_r 0 to 90 deg with points at 1e-6 rad and 89.99 deg, phi "
@@ -543,11 +671,15 @@ md = [
     "reference, which isolates float and table error; \"frame\" is every pixel of the benchmark "
     "frame read back as float, against the reference at the normal and sigma it was shaded with. "
     "SPIR-V: instructions of the sphere shader specialised for the model, after "
-    "`glslangValidator -G` and `spirv-opt -O` (function bodies, labels excluded). The last column "
+    "`glslangValidator -G` and `spirv-opt -O` (function bodies, labels excluded). \"shading ms\": "
+    "the median above the `unlit` floor (a constant colour through the same geometry and "
+    "framebuffer), given where the model's frames were slower than the floor's beside them "
+    "beyond the floor's noise (sign test at the 5%% level), else \"" + NOT_MEASURABLE + "\". The "
+    "last column "
     "is each closed form against the V-cavity simulation of the paper's own surface (`onlab truth`, "
     "`./scripts/energy`; [truth.md](truth.md)): single-scattering forms against its 1-bounce "
     "value, the others against all bounces, in pi Lr/(rho E0); a `+lut` model is the function its "
-    "table approximates plus the table's own error (\"max vs own\")."
+    "table approximates plus the table's own error (\"max vs own\").")
     % (bench["size"][0], bench["size"][1], bench["frames"]),
     "",
     "![cost against error](tradeoff.png)",
@@ -585,6 +717,8 @@ md = [
     (data / "scaling.md").read_text(),
     "",
     scaling_commentary(scaling),
+    "",
+    same_frame(bench, scaling),
     "",
     "## The LUT study",
     "",

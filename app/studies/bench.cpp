@@ -64,6 +64,7 @@ BenchReport report_header(const platform::HeadlessContext& context, const BenchO
     report.width = o.width;
     report.height = o.height;
     report.frames = o.frames;
+    report.warmup = o.warmup;
     report.samples = o.samples;
     report.dispatch = o.dispatch == Dispatch::per_model ? "per-model programs" : "uniform switch";
     if (o.also_uniform_switch)
@@ -74,6 +75,29 @@ BenchReport report_header(const platform::HeadlessContext& context, const BenchO
         for (const Model& m : models)
             report.rows.push_back({m, true});
     return report;
+}
+
+// Each row's shading above the unlit floor (row 0), where its frames show one: slower than the
+// floor's frame beside it in enough of the repetitions that the floor's own noise cannot explain
+// it. A difference of medians alone would print noise as a cost, negative ones included.
+void shading_costs(BenchReport& report)
+{
+    const BenchRow& floor = report.rows[0];
+    const double lambert_ms = report.rows[1].ms_median;
+    for (size_t k = 0; k < report.rows.size(); ++k) {
+        BenchRow& row = report.rows[k];
+        row.ratio_to_lambert = row.ms_median / lambert_ms;
+        row.shading_test = sign_test(row.ms, floor.ms);
+        const double above = row.ms_median - floor.ms_median;
+        if (k == 0)
+            row.shading_ms = 0.0; // the floor itself
+        else if (row.shading_test.slower_beyond_noise() && above > 0)
+            row.shading_ms = above;
+    }
+    const std::optional<double> lambert = report.rows[1].shading_ms;
+    for (BenchRow& row : report.rows)
+        if (row.shading_ms && lambert)
+            row.shading_ratio_to_lambert = *row.shading_ms / *lambert;
 }
 
 // Timing: the production path (4x MSAA, RGBA32F), the rows interleaved within every repetition:
@@ -99,7 +123,7 @@ void time_rows(const ShaderLibrary& library, const BenchOptions& o,
                          o.frames, scenes.size());
     };
     const std::vector<std::vector<double>> ms =
-        time_interleaved(items, o.frames, o.warmup, progress);
+        time_interleaved(items, o.frames, o.warmup, progress, &report.window);
     for (size_t k = 0; k < report.rows.size(); ++k) {
         BenchRow& row = report.rows[k];
         row.ms = ms[k];
@@ -107,12 +131,7 @@ void time_rows(const ShaderLibrary& library, const BenchOptions& o,
         row.ms_min = *std::min_element(row.ms.begin(), row.ms.end());
         row.ms_max = *std::max_element(row.ms.begin(), row.ms.end());
     }
-    const double unlit_ms = report.rows[0].ms_median, lambert_ms = report.rows[1].ms_median;
-    for (BenchRow& row : report.rows) {
-        row.ratio_to_lambert = row.ms_median / lambert_ms;
-        row.shading_ms = row.ms_median - unlit_ms;
-        row.shading_ratio_to_lambert = row.shading_ms / (lambert_ms - unlit_ms);
-    }
+    shading_costs(report);
 }
 
 // Accuracy over the dense grid, through the GLSL. The grid figures come from eval.frag, which
@@ -217,78 +236,123 @@ BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibr
     return report;
 }
 
+namespace {
+
+// What a table cell holds in place of a figure the frames cannot show, or one never measured.
+constexpr const char* kNotMeasurable = "not measurable at this size";
+constexpr const char* kNotMeasured = "-";
+
+std::string number(double value, const char* format)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, format, value);
+    return buf;
+}
+
+std::string shading_cell(const std::optional<double>& ms)
+{
+    return ms ? number(*ms, "%.2f") : kNotMeasurable;
+}
+
+// The cells of an error figure: its max, and its RMS if asked.
+std::string error_cells(const std::optional<ErrorFigures>& e, bool with_rms)
+{
+    if (!e)
+        return with_rms ? std::string(kNotMeasured) + " | " + kNotMeasured : kNotMeasured;
+    return number(e->max, "%.3g") + (with_rms ? " | " + number(e->rms, "%.3g") : "");
+}
+
+std::string markdown_row(const BenchRow& row)
+{
+    return "| " + row.model.name() + (row.uniform_switch ? " [uniform switch]" : "") + " | " +
+           number(row.ms_median, "%.2f") + " | " + number(row.ms_min, "%.2f") + " | " +
+           number(row.ms_max, "%.2f") + " | " + number(row.ratio_to_lambert, "%.2f") + " | " +
+           shading_cell(row.shading_ms) + " | " + shading_cell(row.shading_ratio_to_lambert) +
+           " | " + error_cells(row.grid_vs_on_full, true) + " | " +
+           error_cells(row.grid_vs_own, true) + " | " + error_cells(row.frame_vs_on_full, true) +
+           " | " + error_cells(row.frame_vs_own, false) + " | " +
+           (row.instructions ? std::to_string(*row.instructions) : kNotMeasured) + " |\n";
+}
+
+} // namespace
+
 std::string bench_markdown(const BenchReport& r)
 {
     std::ostringstream s;
     s << "Renderer: " << r.renderer << "; " << r.cpus
       << " CPUs; LP_NUM_THREADS=" << (r.lp_num_threads.empty() ? "(default)" : r.lp_num_threads)
       << "; " << r.width << "x" << r.height << ", 24 spheres of one model, " << r.samples
-      << "x MSAA RGBA32F; " << r.frames << " timed frames per model, interleaved; " << r.dispatch
-      << ".\n\n"
+      << "x MSAA RGBA32F; " << r.frames << " timed frames per model, interleaved, after "
+      << r.warmup << " warm-up frames; " << r.dispatch << "; "
+      << number(r.window.page_faults_per_frame, "%.0f") << " page faults per timed frame.\n\n"
       << "Errors in pi Lr/(rho E0): against the double `on-full` and against the model's own "
          "double reference (isolates float and table error), over the dense angle grid (371 800 "
          "points, grazing included) and over the benchmark frame's pixels.\n\n"
       << "\"shading ms\" is the median above the `unlit` floor (a constant colour through the same "
-         "geometry and framebuffer): the model's own cost.\n\n"
+         "geometry and framebuffer): the model's own cost. \""
+      << kNotMeasurable
+      << "\": the model's frames were not slower than the floor's beside them often enough to "
+         "tell its shading from the floor's frame-to-frame noise (sign test over the interleaved "
+         "pairs at the 5% level; fewer than 6 frames can never show it): more frames or a larger "
+         "size may. \""
+      << kNotMeasured << "\": not measured (the frame pass reads back the main design only).\n\n"
       << "| model | ms median | min | max | x lambert | shading ms | shading x lambert | grid vs "
          "on-full max | RMS | grid vs own max | RMS | frame vs on-full max | RMS | frame vs own "
          "max | SPIR-V instructions |\n"
       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    char buf[512];
-    for (const BenchRow& row : r.rows) {
-        std::snprintf(
-            buf, sizeof buf,
-            "| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3g | %.3g | %.3g | %.3g | "
-            "%.3g | %.3g | %.3g | %s |\n",
-            (row.model.name() + (row.uniform_switch ? " [uniform switch]" : "")).c_str(),
-            row.ms_median, row.ms_min, row.ms_max, row.ratio_to_lambert, row.shading_ms,
-            row.shading_ratio_to_lambert, row.grid_vs_on_full.max, row.grid_vs_on_full.rms,
-            row.grid_vs_own.max, row.grid_vs_own.rms, row.frame_vs_on_full.max,
-            row.frame_vs_on_full.rms, row.frame_vs_own.max,
-            row.instructions ? std::to_string(*row.instructions).c_str() : "-");
-        s << buf;
-    }
+    for (const BenchRow& row : r.rows)
+        s << markdown_row(row);
     s << "\nWorst inputs (grid, against on-full):\n\n";
     for (const BenchRow& row : r.rows)
-        if (!row.uniform_switch)
-            s << "- " << row.model.name() << ": " << row.grid_vs_on_full.worst << "\n";
+        if (!row.uniform_switch && row.grid_vs_on_full)
+            s << "- " << row.model.name() << ": " << row.grid_vs_on_full->worst << "\n";
     return s.str();
 }
 
 std::string bench_json(const BenchReport& r)
 {
     using json = nlohmann::ordered_json;
-    const auto figures = [](const ErrorFigures& e) {
-        return json{{"max", e.max}, {"rms", e.rms}, {"worst", e.worst}, {"count", e.count}};
+    // null where not measured (or, for a shading figure, not measurable)
+    const auto figures = [](const std::optional<ErrorFigures>& e) {
+        return e ? json{{"max", e->max}, {"rms", e->rms}, {"worst", e->worst}, {"count", e->count}}
+                 : json();
     };
+    const auto value = [](const auto& v) { return v ? json(*v) : json(); };
+    const auto max = [](const std::optional<ErrorFigures>& e) { return e ? json(e->max) : json(); };
+    const auto rms = [](const std::optional<ErrorFigures>& e) { return e ? json(e->rms) : json(); };
     json models = json::array();
     for (const BenchRow& row : r.rows) {
-        models.push_back({{"name", row.model.name()},
-                          {"dispatch", row.uniform_switch ? "uniform switch" : "per-model program"},
-                          {"ms_median", row.ms_median},
-                          {"ms_min", row.ms_min},
-                          {"ms_max", row.ms_max},
-                          {"ratio_to_lambert", row.ratio_to_lambert},
-                          {"shading_ms", row.shading_ms},
-                          {"shading_ratio_to_lambert", row.shading_ratio_to_lambert},
-                          {"err_vs_on_full_max", row.grid_vs_on_full.max},
-                          {"err_vs_on_full_rms", row.grid_vs_on_full.rms},
-                          {"err_vs_own_max", row.grid_vs_own.max},
-                          {"err_vs_own_rms", row.grid_vs_own.rms},
-                          {"instructions", row.instructions ? json(*row.instructions) : json()},
-                          {"grid_vs_on_full", figures(row.grid_vs_on_full)},
-                          {"grid_vs_own", figures(row.grid_vs_own)},
-                          {"frame_vs_on_full", figures(row.frame_vs_on_full)},
-                          {"frame_vs_own", figures(row.frame_vs_own)},
-                          {"ms", row.ms}});
+        const SignTest& t = row.shading_test;
+        models.push_back(
+            {{"name", row.model.name()},
+             {"dispatch", row.uniform_switch ? "uniform switch" : "per-model program"},
+             {"ms_median", row.ms_median},
+             {"ms_min", row.ms_min},
+             {"ms_max", row.ms_max},
+             {"ratio_to_lambert", row.ratio_to_lambert},
+             {"shading_ms", value(row.shading_ms)},
+             {"shading_ratio_to_lambert", value(row.shading_ratio_to_lambert)},
+             {"shading_test", {{"slower", t.slower}, {"frames", t.frames}, {"p", t.p}}},
+             {"err_vs_on_full_max", max(row.grid_vs_on_full)},
+             {"err_vs_on_full_rms", rms(row.grid_vs_on_full)},
+             {"err_vs_own_max", max(row.grid_vs_own)},
+             {"err_vs_own_rms", rms(row.grid_vs_own)},
+             {"instructions", value(row.instructions)},
+             {"grid_vs_on_full", figures(row.grid_vs_on_full)},
+             {"grid_vs_own", figures(row.grid_vs_own)},
+             {"frame_vs_on_full", figures(row.frame_vs_on_full)},
+             {"frame_vs_own", figures(row.frame_vs_own)},
+             {"ms", row.ms}});
     }
     return json{{"renderer", r.renderer},
                 {"cpus", r.cpus},
                 {"lp_num_threads", r.lp_num_threads.empty() ? json() : json(r.lp_num_threads)},
                 {"size", {r.width, r.height}},
                 {"frames", r.frames},
+                {"warmup", r.warmup},
                 {"samples", r.samples},
                 {"dispatch", r.dispatch},
+                {"page_faults_per_frame", r.window.page_faults_per_frame},
                 {"units", "pi Lr/(rho E0)"},
                 {"models", models}}
                .dump(2) +

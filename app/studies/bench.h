@@ -19,7 +19,7 @@ namespace onlab {
 
 struct BenchOptions {
     int width = 1280, height = 720;
-    int frames = 30, warmup = 3;
+    int frames = 30, warmup = kWarmupFrames;
     std::vector<Model> models; // timed and measured; lambert and unlit are added if missing
     Dispatch dispatch = Dispatch::per_model;
     bool also_uniform_switch = false; // time every model through the chapter's design as well
@@ -38,12 +38,17 @@ struct BenchRow {
     bool uniform_switch = false; // timed through the chapter's one-program design
     std::vector<double> ms;      // every timed frame, in run order
     double ms_median = 0, ms_min = 0, ms_max = 0, ratio_to_lambert = 0; // lambert: per-model
-    // The shading's own cost: the median above the unlit floor, and its ratio to lambert's.
-    double shading_ms = 0, shading_ratio_to_lambert = 0;
+    // The shading's own cost: the median above the unlit floor's, and its ratio to lambert's.
+    // Empty where the frames cannot show it: the row was not slower than the floor beyond the
+    // floor's frame-to-frame noise (`shading_test`, frame by frame against the floor). The floor's
+    // own is 0 by definition.
+    std::optional<double> shading_ms, shading_ratio_to_lambert;
+    SignTest shading_test;
     // In pi Lr/(rho E0). "grid": the dense angle grid (onlab compare's), through the GLSL;
     // "frame": every pixel of the benchmark frame, read back as float, against the reference at
-    // the normal and sigma that pixel was shaded with.
-    ErrorFigures grid_vs_on_full, grid_vs_own, frame_vs_on_full, frame_vs_own;
+    // the normal and sigma that pixel was shaded with (for the main design only). Empty where not
+    // measured: timing_only, and the frame figures of the also_uniform_switch rows.
+    std::optional<ErrorFigures> grid_vs_on_full, grid_vs_own, frame_vs_on_full, frame_vs_own;
     std::optional<int> instructions; // SPIR-V after spirv-opt -O, if glslang and spirv-tools exist
 };
 
@@ -51,8 +56,9 @@ struct BenchReport {
     std::string renderer;
     int cpus = 0;
     std::string lp_num_threads; // as set in the environment, or "" (llvmpipe's default)
-    int width = 0, height = 0, frames = 0, samples = 0;
+    int width = 0, height = 0, frames = 0, warmup = 0, samples = 0;
     std::string dispatch;
+    TimingWindow window; // the timed frames' page faults
     std::vector<BenchRow> rows;
 };
 

@@ -12,8 +12,8 @@
 
 #include "base/stats.h"
 #include "brdf/angle_grid.h"
-#include "brdf/models.h"
 #include "brdf/error_units.h"
+#include "brdf/models.h"
 #include "lut/sin_tan_lut.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
@@ -125,7 +125,7 @@ void time_variants(const ShaderLibrary& library, const Model& lut_model, int fra
         std::fprintf(stderr, "bench --lut-study: timing, %d of %d repetitions done\n", done,
                      frames);
     };
-    std::vector<std::vector<double>> ms = time_interleaved(items, frames, 1, progress);
+    std::vector<std::vector<double>> ms = time_interleaved(items, frames, kWarmupFrames, progress);
     base.exact_ms = std::move(ms[0]);
     base.lambert_ms = std::move(ms[1]);
     for (size_t i = 0; i < variants.size(); ++i)

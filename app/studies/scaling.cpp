@@ -23,6 +23,7 @@ using json = nlohmann::ordered_json;
 struct Timings {
     std::vector<double> median;
     json ms = json::object();
+    TimingWindow window;
 };
 
 Timings time_models(Renderer& renderer, const std::vector<Model>& models, int rows, int columns,
@@ -34,8 +35,9 @@ Timings time_models(Renderer& renderer, const std::vector<Model>& models, int ro
     std::vector<TimedDraw> items;
     for (const GridScene& scene : scenes)
         items.push_back({&renderer, &scene});
-    const std::vector<std::vector<double>> ms = time_interleaved(items, frames, 1);
     Timings t;
+    const std::vector<std::vector<double>> ms =
+        time_interleaved(items, frames, kWarmupFrames, {}, &t.window);
     for (size_t m = 0; m < models.size(); ++m) {
         t.median.push_back(median(ms[m]));
         t.ms[models[m].name()] = ms[m];
@@ -63,6 +65,7 @@ json against_resolution(const ShaderLibrary& library, const std::vector<Model>& 
                               {"lambert", t[0]},
                               {"on-simple", t[1]},
                               {"on-full", t[2]},
+                              {"page_faults_per_frame", timings.window.page_faults_per_frame},
                               {"ms", timings.ms}});
         char buf[160];
         std::snprintf(buf, sizeof buf, "| %dx%d | %.0f | %.2f | %.2f | %.2f | %.2f |\n", size[0],
@@ -91,6 +94,7 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
                          {"lambert", t[0]},
                          {"on-simple", t[1]},
                          {"on-full", t[2]},
+                         {"page_faults_per_frame", timings.window.page_faults_per_frame},
                          {"ms", timings.ms}});
         char buf[160];
         std::snprintf(buf, sizeof buf, "| %d | %d | %.2f | %.2f | %.2f |\n", g[0] * g[1], segments,
@@ -109,16 +113,20 @@ std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext&
 {
     const std::vector<Model> models = parse_model_list("lambert,on-simple,on-full");
     std::ostringstream md;
-    md << "Frame time (ms, median of " << frames << ", models interleaved; RGBA32F, " << samples
-       << "x MSAA; " << context.description() << ").\n\n### Against resolution (24 spheres)\n\n";
+    md << "Frame time (ms, median of " << frames << " after " << kWarmupFrames
+       << " warm-up frames, models interleaved; RGBA32F, " << samples << "x MSAA; "
+       << context.description()
+       << "). The frames and their timing are `onlab bench`'s (its scene, its timing loop), so "
+          "the 1280x720 rows time the bench's frame; but each table is its own stretch of time, "
+          "and a shared machine's speed drifts between stretches and between runs: compare models "
+          "within a row, and a figure here with the bench's only when both come from one quiet "
+          "run.\n\n### Against resolution (24 spheres)\n\n";
     const json resolution = against_resolution(library, models, frames, samples, md);
     md << "\n### Against sphere count (1280x720, the same screen coverage)\n\n";
     const json count = against_count(library, models, frames, samples, md);
-    const json out{{"renderer", context.description()},
-                   {"frames", frames},
-                   {"samples", samples},
-                   {"resolution", resolution},
-                   {"sphere_count", count}};
+    const json out{{"renderer", context.description()}, {"frames", frames},
+                   {"warmup", kWarmupFrames},           {"samples", samples},
+                   {"resolution", resolution},          {"sphere_count", count}};
     return {md.str(), out.dump(2) + "\n"};
 }
 

@@ -1,12 +1,41 @@
-// The benchmark frame's scene and the interleaved timing loop.
+// The benchmark frame's scene, the interleaved timing loop and the sign test that judges its rows.
 #include "studies/timing.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+
+#include <sys/resource.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "gl/gl.h"
 
 namespace onlab {
+
+namespace {
+
+// Freed heap stays with the process (see time_interleaved). Both thresholds are set, at the
+// ceiling glibc's own adjustment would reach (32 MiB: smaller blocks from the heap) and far above
+// any frame's allocations, which also stops that adjustment: every timed window runs under the
+// same rule, however the process allocated before it.
+void keep_freed_heap()
+{
+#if defined(__GLIBC__)
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
+long minor_page_faults()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_minflt;
+}
+
+} // namespace
 
 GridScene bench_scene(const Model& model, int rows, int columns)
 {
@@ -22,8 +51,10 @@ GridScene bench_scene(const Model& model, int rows, int columns)
 
 std::vector<std::vector<double>> time_interleaved(const std::vector<TimedDraw>& items, int frames,
                                                   int warmup,
-                                                  const std::function<void(int)>& progress)
+                                                  const std::function<void(int)>& progress,
+                                                  TimingWindow* window)
 {
+    keep_freed_heap();
     for (const TimedDraw& item : items) {
         for (int w = 0; w < warmup; ++w)
             item.renderer->draw(*item.scene);
@@ -31,6 +62,7 @@ std::vector<std::vector<double>> time_interleaved(const std::vector<TimedDraw>& 
     }
     using clock = std::chrono::steady_clock;
     std::vector<std::vector<double>> ms(items.size());
+    const long faults_before = minor_page_faults();
     for (int f = 0; f < frames; ++f) {
         for (size_t k = 0; k < items.size(); ++k) {
             const auto start = clock::now();
@@ -42,6 +74,9 @@ std::vector<std::vector<double>> time_interleaved(const std::vector<TimedDraw>& 
         if (progress)
             progress(f + 1);
     }
+    if (window && frames > 0 && !items.empty())
+        window->page_faults_per_frame =
+            double(minor_page_faults() - faults_before) / (double(frames) * items.size());
     return ms;
 }
 
@@ -50,6 +85,25 @@ double median(std::vector<double> v)
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+SignTest sign_test(const std::vector<double>& a, const std::vector<double>& b)
+{
+    SignTest t;
+    for (size_t k = 0; k < std::min(a.size(), b.size()); ++k)
+        if (a[k] != b[k]) { // a tie says nothing either way
+            ++t.frames;
+            t.slower += a[k] > b[k];
+        }
+    // P(X <= min(slower, frames - slower)) for X ~ Binomial(frames, 1/2), term by term in logs
+    // (2^-frames underflows beyond 1074 frames), doubled for the two sides.
+    const int n = t.frames, k = std::min(t.slower, n - t.slower);
+    double tail = 0;
+    for (int i = 0; i <= k; ++i)
+        tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) -
+                         n * std::log(2.0));
+    t.p = std::min(1.0, 2 * tail);
+    return t;
 }
 
 } // namespace onlab

@@ -15,22 +15,54 @@ namespace onlab {
 // the `columns` columns (the default 4 x 6: 0.1, 0.3, ..., 1.1, 24 spheres).
 GridScene bench_scene(const Model& model, int rows = 4, int columns = 6);
 
+// The draws of every item before its timed frames: they compile its programs and build its
+// tables, and every study warms up alike, so that the same frame times the same in each.
+constexpr int kWarmupFrames = 3;
+
 // One thing to time: a renderer and the scene it draws (both outlive the timing).
 struct TimedDraw {
     Renderer* renderer;
     const GridScene* scene;
 };
 
+// What the timed window cost besides the frames: the minor page faults of the whole process
+// (llvmpipe's threads included) per timed frame. A frame that faults in memory pays the kernel
+// for it, which is no part of the frame's own work.
+struct TimingWindow {
+    double page_faults_per_frame = 0;
+};
+
 // Draws each item `warmup` times (compiling its programs, building its tables), then times
 // `frames` repetitions in which every item draws once, in list order: interleaved, so that a
 // drifting machine (thermal state, a neighbour's load) hits every item alike. Each draw is bounded
 // by glFinish, so a time is the whole frame's. Returns each item's times in ms, in run order.
-// `progress(done)` is called after each repetition, if given.
+// `progress(done)` is called after each repetition, if given; `window`, if given, gets the page
+// faults of the timed frames.
+//
+// Before timing it keeps the C library from returning freed heap to the kernel: Mesa allocates and
+// frees megabytes per frame, and glibc, until the process has freed one large block (which raises
+// its thresholds), trims the heap after each frame, so that the next one faults every page in
+// again (about 1100 faults, 2 to 3 ms, a 1280x720 4x MSAA frame on llvmpipe). Without this a
+// study's first renderer paid that and a later one did not.
 std::vector<std::vector<double>> time_interleaved(const std::vector<TimedDraw>& items, int frames,
                                                   int warmup,
-                                                  const std::function<void(int)>& progress = {});
+                                                  const std::function<void(int)>& progress = {},
+                                                  TimingWindow* window = nullptr);
 
 // The median of a sample (the benchmark's statistic: robust to a noisy machine's outliers).
 double median(std::vector<double> values);
+
+// Two rows' interleaved frames, pair by pair (frame k of one beside frame k of the other, so that
+// a drift of the machine hits both alike): in how many pairs `a` was the slower, and the two-sided
+// sign test's p of that count under "neither is slower" (Binomial(frames, 1/2)). It assumes
+// nothing about the noise's shape, and with few frames it can call no difference (2 frames: p =
+// 0.5; 6 is the fewest that can reach 0.05). scripts/plots.py judges differences the same way.
+struct SignTest {
+    int slower = 0, frames = 0; // frames: the pairs that are not ties
+    double p = 1;
+    // `a` slower than `b` beyond the noise: at the 5% level, in most pairs.
+    bool slower_beyond_noise() const { return p < 0.05 && 2 * slower > frames; }
+};
+SignTest sign_test(const std::vector<double>& a, const std::vector<double>& b);
 
 } // namespace onlab

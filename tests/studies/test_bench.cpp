@@ -2,6 +2,8 @@
 // asserted (the machines are noisy); errors are asserted where a bound is stated.
 #include <doctest/doctest.h>
 
+#include <cstdio>
+
 #include <nlohmann/json.hpp>
 
 #include "studies/bench.h"
@@ -56,6 +58,120 @@ TEST_SUITE("bench")
                 CHECK(m["instructions"].get<int>() > 10);
         }
         CHECK(test::read_file(dir / "b.md").find("| on-full |") != std::string::npos);
+    }
+
+    TEST_CASE("the sign test counts the slower frames and gives the two-sided binomial p")
+    {
+        const std::vector<double> one(6, 1.0), two(6, 2.0);
+        SignTest t = sign_test(two, one);
+        CHECK(t.slower == 6);
+        CHECK(t.frames == 6);
+        CHECK(t.p == doctest::Approx(2.0 / 64));
+        CHECK(t.slower_beyond_noise()); // 6 frames: the fewest that can
+        t = sign_test({2, 2, 2, 2, 2}, {1, 1, 1, 1, 1});
+        CHECK(t.p == doctest::Approx(2.0 / 32));
+        CHECK_FALSE(t.slower_beyond_noise());
+        t = sign_test(one, two); // faster beyond the noise is not slower
+        CHECK(t.slower == 0);
+        CHECK(t.p == doctest::Approx(2.0 / 64));
+        CHECK_FALSE(t.slower_beyond_noise());
+        t = sign_test({1, 2, 3}, {1, 1, 1}); // a tie says nothing
+        CHECK(t.frames == 2);
+        CHECK(t.p == doctest::Approx(0.5));
+        // 27 of 30, as scripts/plots.py computes it: 2 (1 + 30 + 435 + 4060) / 2^30
+        std::vector<double> a(30, 2.0);
+        for (int k = 0; k < 3; ++k)
+            a[k] = 0.5;
+        CHECK(sign_test(a, std::vector<double>(30, 1.0)).p == doctest::Approx(9052.0 / (1 << 30)));
+        // Many frames: no overflow, no NaN.
+        std::vector<double> up(3000), down(3000, 0.0);
+        for (size_t k = 0; k < up.size(); ++k)
+            up[k] = k % 2 ? 1.0 : -1.0;
+        CHECK(sign_test(up, down).p == doctest::Approx(1.0).epsilon(0.05));
+        CHECK(sign_test(std::vector<double>(3000, 1.0), down).p < 1e-300);
+    }
+
+    TEST_CASE("bench at a size too small to time says so and leaves unmeasured figures empty")
+    {
+        const test::TempDir dir("bench_tiny");
+        const test::RunResult r = test::run_onlab(
+            {"bench", "--size", "64x64", "--frames", "2", "--models", "on-full", "--dispatch",
+             "both", "--json", (dir / "b.json").string(), "--markdown", (dir / "b.md").string()});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        const json j = json::parse(test::read_file(dir / "b.json"));
+        REQUIRE(j["models"].size() == 6);
+        CHECK(j["models"][0]["shading_ms"] == 0.0); // the floor itself
+        for (size_t k = 0; k < j["models"].size(); ++k) {
+            const json& m = j["models"][k];
+            CAPTURE(m["name"]);
+            CAPTURE(m["dispatch"]);
+            // Two frames: no sign test can tell a difference from the noise.
+            if (k > 0)
+                CHECK(m["shading_ms"].is_null());
+            CHECK(m["shading_ratio_to_lambert"].is_null());
+            CHECK(m["shading_test"]["p"].get<double>() >= 0.5);
+            CHECK(m["err_vs_on_full_max"].is_number()); // the grid's, for both designs
+            // The frame pass reads back the main design only.
+            const bool uniform = m["dispatch"] == "uniform switch";
+            CHECK(m["frame_vs_own"].is_null() == uniform);
+            CHECK(m["frame_vs_on_full"].is_null() == uniform);
+        }
+        // The table: the note in every shading cell after the floor's, no negative figure, and
+        // "-" for the uniform switch's frame errors.
+        const std::string md = test::read_file(dir / "b.md");
+        int rows = 0;
+        for (const std::string& line : test::lines_of(md)) {
+            if (line.rfind("| ", 0) != 0 || line.find("---") != std::string::npos ||
+                line.rfind("| model", 0) == 0)
+                continue;
+            std::vector<std::string> cells;
+            for (size_t a = 1, b; (b = line.find(" |", a)) != std::string::npos; a = b + 2)
+                cells.push_back(line.substr(a + 1, b - a - 1));
+            REQUIRE(cells.size() == 15);
+            CAPTURE(line);
+            ++rows;
+            for (const std::string& c : cells)
+                CHECK((c.rfind("-", 0) != 0 || c == "-")); // no "-0.55"
+            CHECK(cells[6] == "not measurable at this size");
+            if (cells[0] != "unlit")
+                CHECK(cells[5] == "not measurable at this size");
+            if (cells[0].find("[uniform switch]") != std::string::npos)
+                for (int c : {11, 12, 13})
+                    CHECK(cells[c] == "-");
+        }
+        CHECK(rows == 6);
+    }
+
+    TEST_CASE("a bench run long enough to time prints its shading figures")
+    {
+        // Single-sampled, so that on-simple+lut's shading is over half the floor's frame: the
+        // sign test needs it slower in 15 of the 20 pairs, which a loaded machine still gives.
+        const test::TempDir dir("bench_normal");
+        const test::RunResult r =
+            test::run_onlab({"bench", "--size", "1280x720", "--samples", "1", "--frames", "20",
+                             "--models", "on-simple+lut", "--dispatch", "per-model", "--json",
+                             (dir / "b.json").string(), "--markdown", (dir / "b.md").string()});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        const json j = json::parse(test::read_file(dir / "b.json"));
+        REQUIRE(j["models"].size() == 3);
+        const json& lut = j["models"][2];
+        REQUIRE(lut["name"] == "on-simple+lut");
+        CAPTURE(lut["shading_test"].dump());
+        REQUIRE(lut["shading_ms"].is_number());
+        CHECK(lut["shading_ms"].get<double>() > 0);
+        CHECK(lut["shading_ms"].get<double>() ==
+              doctest::Approx(lut["ms_median"].get<double>() -
+                              j["models"][0]["ms_median"].get<double>()));
+        if (j["models"][1]["shading_ms"].is_number())
+            CHECK(lut["shading_ratio_to_lambert"].get<double>() > 1);
+        char cell[32];
+        std::snprintf(cell, sizeof cell, "| %.2f |", lut["shading_ms"].get<double>());
+        CHECK(test::read_file(dir / "b.md").find(cell) != std::string::npos);
+#if !defined(__SANITIZE_ADDRESS__) // ASan's allocator is its own, and ignores mallopt
+        // The timed frames fault no pages in: glibc keeps the heap Mesa frees after each frame
+        // (without that, about 1100 faults a frame at 1280x720 4x MSAA).
+        CHECK(j["page_faults_per_frame"].get<double>() < 50);
+#endif
     }
 
     TEST_CASE("the SPIR-V count grows with the model's terms")
