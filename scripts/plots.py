@@ -427,9 +427,11 @@ def same_frame(bench, scaling):
     if all(lam["ms_min"] <= r["lambert"] <= lam["ms_max"] for r in (at_size, at_24)):
         return text + "the three agree within the bench's frame-to-frame spread."
     shading = (full["ms_median"] - lam["ms_median"], at_size["on-full"] - at_size["lambert"])
-    text += ("a difference beyond the bench's frame-to-frame spread is the machine's: the bench "
+    text += ("a difference beyond the bench's frame-to-frame spread is not the frame's: the bench "
              "and the scaling study are separate runs, minutes apart, and on a shared machine a "
-             "frame time is the machine's state as well as the frame's. Compare within one table, "
+             "frame time is the machine's state as well as the frame's (llvmpipe splits each frame "
+             "over one thread a CPU: a neighbour that takes a CPU can double it). Compare within "
+             "one table, "
              "where the models are interleaved: `on-full` over `lambert` is %.2f ms in the bench "
              "and %.2f ms in the scaling run" % shading)
     drift = abs(lam["ms_median"] - at_size["lambert"])

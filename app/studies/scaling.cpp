@@ -116,17 +116,22 @@ std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext&
     md << "Frame time (ms, median of " << frames << " after " << kWarmupFrames
        << " warm-up frames, models interleaved; RGBA32F, " << samples << "x MSAA; "
        << context.description()
-       << "). The frames and their timing are `onlab bench`'s (its scene, its timing loop), so "
-          "the 1280x720 rows time the bench's frame; but each table is its own stretch of time, "
-          "and a shared machine's speed drifts between stretches and between runs: compare models "
-          "within a row, and a figure here with the bench's only when both come from one quiet "
-          "run.\n\n### Against resolution (24 spheres)\n\n";
+       << "). The frames and their timing are `onlab bench`'s (its scene, timing loop and "
+          "warm-up), so the 1280x720 rows time the bench's frame. Each table is its own stretch "
+          "of time, though, and on a shared machine a frame time is the machine's state too: "
+          "llvmpipe splits every frame over its threads, one a CPU, and a neighbour that takes a "
+          "CPU can double it. Compare the models within a row; compare a figure here with the "
+          "bench's only across runs on a quiet machine, and as a ratio if at all.\n\n"
+          "### Against resolution (24 spheres)\n\n";
     const json resolution = against_resolution(library, models, frames, samples, md);
     md << "\n### Against sphere count (1280x720, the same screen coverage)\n\n";
     const json count = against_count(library, models, frames, samples, md);
-    const json out{{"renderer", context.description()}, {"frames", frames},
-                   {"warmup", kWarmupFrames},           {"samples", samples},
-                   {"resolution", resolution},          {"sphere_count", count}};
+    json out{{"renderer", context.description()},
+             {"frames", frames},
+             {"samples", samples},
+             {"resolution", resolution},
+             {"sphere_count", count}};
+    out["warmup"] = kWarmupFrames;
     return {md.str(), out.dump(2) + "\n"};
 }
 
