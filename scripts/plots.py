@@ -74,11 +74,12 @@ def label_points(fig, ax, points, avoid, legend):
     own = ax.transData.transform([(x, y) for x, y, _ in points])
     markers = list(own) + list(ax.transData.transform(list(avoid)))
     # the drawn lines (the Pareto front), as points every few pixels
+    lines = []
     for line in ax.get_lines():
         xy = ax.transData.transform(line.get_xydata())
         for a, b in zip(xy, xy[1:]):
             steps = max(1, int(math.dist(a, b) / 4))
-            markers += [a + (b - a) * t / steps for t in range(steps + 1)]
+            lines += [a + (b - a) * t / steps for t in range(steps + 1)]
     boxes = [legend.get_window_extent(renderer)]
 
     def place(name, x, y, offset, **line):
@@ -91,7 +92,9 @@ def label_points(fig, ax, points, avoid, legend):
         return sum(abs(u - a) < pad and abs(v - b) < pad for a, b in others)
 
     for k, (x, y, name) in enumerate(points):
-        others = markers[:k] + markers[k + 1:]
+        # every other marker, and the lines but where they leave this point
+        others = (markers[:k] + markers[k + 1:] +
+                  [q for q in lines if math.dist(q, own[k]) > 3 * pad])
         best = None  # (clashes, offset, box)
         for offset in [(r * dx, r * dy) for r in LABEL_RINGS for dx, dy in LABEL_DIRECTIONS]:
             trial = place(name, x, y, offset)
