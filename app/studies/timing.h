@@ -42,8 +42,10 @@ struct TimingWindow {
 // Before timing it keeps the C library from returning freed heap to the kernel: Mesa allocates and
 // frees megabytes per frame, and glibc, until the process has freed one large block (which raises
 // its thresholds), trims the heap after each frame, so that the next one faults every page in
-// again (about 1100 faults and 2 ms a 1280x720 4x MSAA frame on llvmpipe). Without this a
-// study's first renderer paid that and a later one did not.
+// again (about 1100 faults and 2 ms a 1280x720 4x MSAA frame on llvmpipe). Without this, whether
+// a window paid that depended on what the process had freed before it: `bench --models lambert`
+// did; the full bench (its uniform-switch program's compile frees large blocks) and the scaling
+// study after its first size did not.
 std::vector<std::vector<double>> time_interleaved(const std::vector<TimedDraw>& items, int frames,
                                                   int warmup,
                                                   const std::function<void(int)>& progress = {},
