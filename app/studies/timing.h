@@ -44,8 +44,8 @@ struct TimingWindow {
 // its thresholds), trims the heap after each frame, so that the next one faults every page in
 // again (about 1100 faults and 2 ms a 1280x720 4x MSAA frame on llvmpipe). Without this, whether
 // a window paid that depended on what the process had freed before it: `bench --models lambert`
-// did; the full bench (its uniform-switch program's compile frees large blocks) and the scaling
-// study after its first size did not.
+// did; the full bench (what it builds before timing frees large blocks) and the scaling study
+// after its first size did not.
 std::vector<std::vector<double>> time_interleaved(const std::vector<TimedDraw>& items, int frames,
                                                   int warmup,
                                                   const std::function<void(int)>& progress = {},
