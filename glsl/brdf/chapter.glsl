@@ -1,4 +1,4 @@
-// The chapter's two HLSL pixel shaders (shared/seed/oren-nayar-chapter.txt), ported to GLSL
+// The chapter's two HLSL pixel shaders (docs/chapter-errata.md says which text), ported to GLSL
 // literally: only what stops them compiling is fixed, each fix marked "onlab:". Their mistakes
 // against the paper are kept on purpose and measured in docs/chapter-errata.md.
 // Mirrored in app/brdf/oren_nayar.h (chapter_full, chapter_simple).

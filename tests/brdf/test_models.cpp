@@ -13,7 +13,7 @@ using namespace onlab;
 
 namespace {
 
-// Copied from shared/reference/oren_nayar_values.csv: Lr/E0 (1/sr) computed independently from
+// Copied from tests/data/oren_nayar_values.csv: Lr/E0 (1/sr) computed independently from
 // the equations of Oren & Nayar, SIGGRAPH 1994, cross-checked against two public implementations'
 // formulas to 5e-14. Unclamped: the on-full-l1 value of the 12th row is negative.
 struct ReferenceRow {

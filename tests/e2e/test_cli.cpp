@@ -15,7 +15,7 @@ namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
 
-// Three rows of shared/reference/oren_nayar_values.csv with their independent values of
+// Three rows of tests/data/oren_nayar_values.csv with their independent values of
 // lambert, on-full, on-full-l1, on-simple, on-simple-057.
 const char* kInput = "theta_i,theta_r,phi,sigma,rho\n"
                      "0.52359877559829882,1.0471975511965976,0,0.5,1\n"

@@ -188,7 +188,8 @@ TEST_SUITE("render")
         // The bar's colours are the shader's: the pixel at the centre of the sigma = 1 sphere of
         // row 2 shows heat(|on-simple - on-full| / 0.1) at that pixel's normal.
         const GridScene scene = labelled_difference_scene();
-        const SpherePlacement& s = layout_grid(scene, {960, 540})[2 * 6 + 5];
+        const SpherePlacement s =
+            layout_grid(scene, {960, 540})[2 * 6 + 5]; // a copy: the vector is a temporary
         const int x = int(s.center_px.x), y_up = int(s.center_px.y); // y from the bottom
         const double nx = (x + 0.5 - s.center_px.x) / s.radius_px,
                      ny = (y_up + 0.5 - s.center_px.y) / s.radius_px;
