@@ -41,7 +41,10 @@ struct Model {
     }
     // The chapter's shaders ported literally (chapter-full, chapter-simple and its +lut): their
     // mistakes kept, so they are exempt from the bounds the other models keep.
-    bool is_chapter_port() const { return id == ModelId::chapter_full || id == ModelId::chapter_simple; }
+    bool is_chapter_port() const
+    {
+        return id == ModelId::chapter_full || id == ModelId::chapter_simple;
+    }
     // The chapter's 512^2 [-1, 1] table (chapter-simple+lut) or onlab's own (the others).
     bool uses_chapter_lut() const { return lut && id == ModelId::chapter_simple; }
     bool uses_onlab_lut() const { return lut && id != ModelId::chapter_simple; }

@@ -12,9 +12,9 @@
 
 #include <string>
 
+#include "gl/gl.h"
 #include "gl/glew_routing.h"
 #include "platform/keep_loaded.h"
-#include "gl/gl.h"
 
 namespace onlab::platform {
 

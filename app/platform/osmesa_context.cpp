@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "base/errors.h"
+#include "gl/gl.h"
 #include "gl/glew_routing.h"
 #include "platform/headless.h"
-#include "gl/gl.h"
 
 namespace onlab::platform {
 

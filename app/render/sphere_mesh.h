@@ -15,12 +15,11 @@ struct SphereMeshData {
     std::vector<uint32_t> indices;
 };
 
-SphereMeshData make_sphere(int segments);
+SphereMeshData make_sphere(int segments); // segments around, segments/2 from pole to pole
 
 // Segments around a sphere of this radius so that the polygon's silhouette stays within a quarter
 // pixel of the circle (r (1 - cos(pi/n)) <= 0.25), and no finer.
 int sphere_segments_for_radius(double radius_px);
- // segments around, segments/2 from pole to pole
 
 class SphereMesh {
   public:

@@ -32,7 +32,7 @@ struct GridScene {
     double light_phi_deg = 135.0;  // about it, counter-clockwise from screen right: upper left
     glm::dvec3 rho{0.8, 0.8, 0.8}; // albedo per channel
     int lut_size = 512;
-    bool labels = false;      // leave room for the row and column labels
+    bool labels = false; // leave room for the row and column labels
     // The difference view: rows listed here show |model - reference| as a heat map instead.
     std::vector<int> difference_rows;
     Model difference_reference{ModelId::on_full};
@@ -40,8 +40,8 @@ struct GridScene {
     // An orbit camera: the light's direction is given in the world, and the camera turned by
     // these angles about the grid; every sphere is round, so only the light moves in view space.
     double camera_yaw_deg = 0, camera_pitch_deg = 0;
-    bool grid = true;                    // a scene file may have free spheres only
-    std::vector<FreeSphere> spheres;     // drawn after the grid
+    bool grid = true;                             // a scene file may have free spheres only
+    std::vector<FreeSphere> spheres;              // drawn after the grid
     std::string rows_origin = "the default rows"; // for --report: where the rows came from
     // The error budget's choice per grid cell (row, column), replacing the row's model there.
     std::map<std::pair<int, int>, std::pair<Model, std::string>> cell_models;

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string>
 
-#include "cli/csv.h"
 #include "base/errors.h"
+#include "cli/csv.h"
 #include "oracle.h"
 
 namespace {

@@ -150,8 +150,9 @@ class StopOnExit {
 
 TEST_SUITE("window input")
 {
-    TEST_CASE("shortcuts typed on the X keyboard: S and F12, an arrow, L, Esc, and none while ImGui "
-              "holds the mouse")
+    TEST_CASE(
+        "shortcuts typed on the X keyboard: S and F12, an arrow, L, Esc, and none while ImGui "
+        "holds the mouse")
     {
         REQUIRE_MESSAGE(std::getenv("DISPLAY"), "run under xvfb-run (ctest does)");
         FakeInput input;
