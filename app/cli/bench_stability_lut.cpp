@@ -2,8 +2,6 @@
 // here, its figures written where asked and its table printed.
 #include "cli/bench_stability_lut.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 
@@ -17,6 +15,7 @@
 #include "render/lut_preview.h"
 #include "studies/error_budget.h"
 #include "studies/lut_study.h"
+#include "studies/scaling.h"
 #include "studies/stability.h"
 
 namespace fs = std::filesystem;
@@ -113,16 +112,10 @@ int run_stability(const StabilityArgs& a, const std::string& platform_name)
 LutJob lut_job(const LutArgs& a)
 {
     const int size = parse_whole("--size", a.size, kMinLutSize, kMaxLutSize);
-    std::string ext = fs::path(a.out).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    if (ext != ".exr")
+    if (lower_extension(a.out) != ".exr")
         throw UsageError("--out '" + a.out + "': a lookup table is written as .exr");
     if (!a.preview.empty()) {
-        std::string preview_ext = fs::path(a.preview).extension().string();
-        std::transform(preview_ext.begin(), preview_ext.end(), preview_ext.begin(),
-                       [](unsigned char c) { return std::tolower(c); });
-        if (preview_ext != ".png")
+        if (lower_extension(a.preview) != ".png")
             throw UsageError("--preview '" + a.preview + "': the preview is written as .png");
         for_option("--preview", [&] { check_writable(a.preview); });
     }

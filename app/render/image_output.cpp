@@ -12,8 +12,6 @@ namespace OIIO = OIIO_NAMESPACE;
 
 namespace onlab {
 
-namespace {
-
 std::string lower_extension(const fs::path& path)
 {
     std::string ext = path.extension().string();
@@ -21,6 +19,8 @@ std::string lower_extension(const fs::path& path)
         c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return ext;
 }
+
+namespace {
 
 // Writes `buf` as `format` to a temporary sibling of `path`, then renames it into place.
 void write_atomically(const OIIO::ImageBuf& buf, const fs::path& path, OIIO::TypeDesc format)

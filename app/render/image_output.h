@@ -26,6 +26,9 @@ void write_srgb8_png(int width, int height, const std::vector<unsigned char>& rg
 void write_float_exr(int width, int height, const std::vector<float>& values,
                      const std::filesystem::path& path, const Metadata& metadata);
 
+// The extension of `path` in lower case ("x.PNG" -> ".png"): the format onlab writes it in.
+std::string lower_extension(const std::filesystem::path& path);
+
 // Throws UsageError naming `path` unless its extension is an image format onlab writes (.png,
 // .exr): the value's fault, whichever option gave it.
 void check_image_extension(const std::filesystem::path& path);
