@@ -16,6 +16,7 @@
 #include "brdf/error_units.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
+#include "studies/spirv.h"
 
 namespace onlab {
 

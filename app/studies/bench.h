@@ -9,10 +9,6 @@
 #include "gl/shader_source.h"
 #include "platform/headless.h"
 #include "render/renderer.h"
-// The bench's parts and its sibling study, which the command line and tests/studies reach through
-// this header: the timing loop and median, the SPIR-V count, run_scaling.
-#include "studies/scaling.h"
-#include "studies/spirv.h"
 #include "studies/timing.h"
 
 namespace onlab {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "studies/bench.h"
+#include "studies/spirv.h"
 #include "support.h"
 
 using namespace onlab;
