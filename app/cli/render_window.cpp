@@ -2,9 +2,8 @@
 // live window.
 #include "cli/render_window.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "base/errors.h"
@@ -24,14 +23,6 @@ namespace fs = std::filesystem;
 namespace onlab {
 
 namespace {
-
-bool is_png(const fs::path& path)
-{
-    std::string ext = path.extension().string();
-    for (char& c : ext)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".png";
-}
 
 // --max-error E: each material gets the cheapest model whose measured error stays within E.
 void apply_max_error(const RenderArgs& a, GridScene& scene)
@@ -70,13 +61,22 @@ void print_max_error_note(const RenderArgs& a)
         std::fprintf(stderr, "onlab: note: %s\n", note.c_str());
 }
 
-// The difference rows' figures, as the window shows them and --labels draws them.
-void add_difference_metadata(const GridScene& scene, Metadata& metadata)
+// The difference rows' figures, as the window shows them: once per row, for the labels and the
+// metadata alike.
+std::map<int, DifferenceStats> difference_rows_stats(const GridScene& scene)
 {
-    std::vector<int> rows = scene.difference_rows;
-    std::sort(rows.begin(), rows.end());
-    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
-    if (rows.empty())
+    std::map<int, DifferenceStats> stats;
+    for (int row : scene.difference_rows)
+        if (row < int(scene.rows.size()) && !stats.count(row))
+            stats.emplace(row, difference_stats(scene, row));
+    return stats;
+}
+
+// The difference rows' figures in the image's metadata, in row order.
+void add_difference_metadata(const GridScene& scene, const std::map<int, DifferenceStats>& stats,
+                             Metadata& metadata)
+{
+    if (stats.empty())
         return;
     const auto number = [](double v) {
         char text[32];
@@ -86,8 +86,7 @@ void add_difference_metadata(const GridScene& scene, Metadata& metadata)
     const std::string unit = "pi Lr/(rho E0)";
     metadata.push_back({"difference_scale", number(scene.difference_scale) + " (" + unit +
                                                 ", the heat map's top: white)"});
-    for (int row : rows) {
-        const DifferenceStats s = difference_stats(scene, row);
+    for (const auto& [row, s] : stats) {
         const std::string key = "difference_row" + std::to_string(row);
         metadata.push_back({key, "|" + scene.rows[row].name() + " - " +
                                      scene.difference_reference.name() + "| in " + unit +
@@ -146,7 +145,7 @@ RenderJob render_job(const RenderArgs& a)
     if (a.out == kDefaultRenderOut)
         fs::create_directories(job.out.parent_path());
     for_option("--out", [&] { check_image_extension(job.out); });
-    check_writable(job.out); // before the work, not after it
+    check_output_path(job.out); // before the work, not after it
     if (!a.report.empty())
         check_output_path(a.report);
     print_max_error_note(a); // once every option is good: a refusal stays one line
@@ -164,8 +163,10 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
         for_option("--size", [&] { return Renderer(library, job.size.width, job.size.height); });
     RenderInfo info;
     Image image = renderer.render(job.scene, &info);
+    const std::map<int, DifferenceStats> stats = difference_rows_stats(job.scene);
     if (job.scene.labels)
-        draw_labels(image, job.scene);
+        draw_labels(image, render_labels(job.scene, image.width, image.height,
+                                         [&](int row) { return stats.at(row); }));
     std::ostringstream rho;
     rho << job.scene.rho.y;
     std::string luts;
@@ -179,7 +180,7 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
                       {"renderer", context.description()},
                       {"sphere_segments", std::to_string(info.sphere_segments)},
                       {"luts", luts.empty() ? "none" : luts}};
-    add_difference_metadata(job.scene, metadata);
+    add_difference_metadata(job.scene, stats, metadata);
     write_image(image, job.out, metadata);
     if (!a.report.empty()) // after the image: a report never describes an image that failed
         write_text_file(a.report, render_report_json(info));
@@ -203,7 +204,7 @@ WindowArgs window_args_from(const WindowCliArgs& a)
     w.screenshot = a.screenshot;
     if (!w.screenshot.empty() && w.frames == 0 && a.exit_after_reload.empty())
         throw UsageError("--screenshot needs --frames N (the frame to capture)");
-    if (!w.screenshot.empty() && !is_png(w.screenshot))
+    if (!w.screenshot.empty() && lower_extension(w.screenshot) != ".png")
         throw UsageError("--screenshot '" + printable(w.screenshot) +
                          "': the window's framebuffer is written as .png (8-bit sRGB, as shown); "
                          "`onlab render --out x.exr` writes linear float");

@@ -38,10 +38,11 @@ LabelFont render_label_font(int width, int height)
     return {measure, size, 8};
 }
 
-FittedLabels render_labels(const GridScene& scene, int width, int height)
+FittedLabels render_labels(const GridScene& scene, int width, int height, const StatsOfRow& stats)
 {
-    return fit_labels(scene, {width, height}, render_label_font(width, height),
-                      [&](int row) { return difference_stats(scene, row); });
+    return fit_labels(
+        scene, {width, height}, render_label_font(width, height),
+        stats ? stats : [&](int row) { return difference_stats(scene, row); });
 }
 
 namespace {
@@ -73,9 +74,8 @@ void draw_bar(OIIO::ImageBuf& buf, const ColourBar& c)
 
 } // namespace
 
-void draw_labels(Image& image, const GridScene& scene)
+void draw_labels(Image& image, const FittedLabels& fitted)
 {
-    const FittedLabels fitted = render_labels(scene, image.width, image.height);
     OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT),
                        image.rgb.data());
     for (const ColourBar& c : fitted.bars)

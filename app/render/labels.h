@@ -20,11 +20,13 @@ void require_label_font();
 LabelFont render_label_font(int width, int height);
 
 // The labels `render` draws for the scene in an image of width x height, the difference rows'
-// figures from difference_stats.
-FittedLabels render_labels(const GridScene& scene, int width, int height);
+// figures from `stats` (by default difference_stats: a caller that also writes the figures into
+// the metadata passes the ones it computed, so that they are computed once).
+FittedLabels render_labels(const GridScene& scene, int width, int height,
+                           const StatsOfRow& stats = {});
 
-// Draws render_labels into the image: white text, the colour bars, and for a saturated row a
+// Draws fitted labels into the image: white text, the colour bars, and for a saturated row a
 // white triangle past its bar's top.
-void draw_labels(Image& image, const GridScene& scene);
+void draw_labels(Image& image, const FittedLabels& fitted);
 
 } // namespace onlab

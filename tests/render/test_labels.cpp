@@ -99,8 +99,8 @@ TEST_SUITE("render")
             GridScene scene = labelled_difference_scene();
             scene.spheres.push_back({{0.9, 0.1}, 0.05, Model{ModelId::lambert}, 0, {1, 1, 1}, ""});
             Image image{w, h, std::vector<float>(size_t(w) * h * 3, 0.0f)};
-            draw_labels(image, scene);
             const FittedLabels f = render_labels(scene, w, h);
+            draw_labels(image, f);
             std::vector<Box> boxes;
             for (const FittedLabel& l : f.labels)
                 boxes.push_back(l.box);
