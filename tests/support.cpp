@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
+#include <thread>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -86,6 +88,17 @@ Comparison compare_images(const fs::path& actual, const fs::path& golden, const 
         m << "; actual " << actual << ", |diff| x10 " << diff_path;
     }
     return {ok, m.str()};
+}
+
+bool wait_for(const std::function<bool()>& done, int seconds)
+{
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+        if (done())
+            return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
 }
 
 fs::path source_dir() { return ONLAB_SOURCE_DIR; }

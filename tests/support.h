@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct Comparison {
 };
 Comparison compare_images(const std::filesystem::path& actual, const std::filesystem::path& golden,
                           const std::filesystem::path& diff_path);
+
+// Polls done() every 50 ms until it holds or `seconds` pass; whether it held.
+bool wait_for(const std::function<bool()>& done, int seconds);
 
 std::filesystem::path source_dir(); // the repository root
 std::filesystem::path glsl_dir();   // <root>/glsl

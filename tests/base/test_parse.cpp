@@ -8,22 +8,13 @@
 
 #include "base/errors.h"
 #include "base/parse.h"
+#include "usage_error.h"
+
+using onlab::test::usage_error;
 
 using namespace onlab;
 
 namespace {
-
-// The message of the UsageError f() throws; fails the test case if it throws none.
-template <typename F> std::string usage_error(F&& f)
-{
-    try {
-        f();
-    } catch (const UsageError& e) {
-        return e.what();
-    }
-    FAIL("no UsageError");
-    return "";
-}
 
 bool finite(const std::string& text, double& value) { return parse_finite(text, value); }
 

@@ -9,6 +9,7 @@
 
 #include "base/errors.h"
 #include "cli/command_line.h"
+#include "usage_error.h"
 
 namespace onlab::test {
 
@@ -20,19 +21,6 @@ inline CommandLine parse_words(std::vector<std::string> words, std::ostream& hel
     for (const std::string& w : words)
         argv.push_back(w.c_str());
     return parse_command_line(int(argv.size()), argv.data(), help);
-}
-
-// The message of the UsageError that f() throws (what main prints after "onlab: ", exit code
-// 2); fails the test case if f() throws none.
-template <typename F> std::string usage_error(F&& f)
-{
-    try {
-        f();
-    } catch (const UsageError& e) {
-        return e.what();
-    }
-    FAIL("no UsageError");
-    return "";
 }
 
 // Whether `message` begins with `prefix`: the option, then its value.

@@ -119,8 +119,12 @@ def same_to_digits(measured, text):
     return float(f"{measured:.{digits - 1}e}") == float(f"{value:.{digits - 1}e}")
 
 
-def table_cell(output, row, column):
-    """The cell of a Markdown table in `output` at the row whose first cell is `row`."""
+NUMBER = re.compile(r"[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?")
+
+
+def table_rows(output):
+    """(header, cells) for every body row of every Markdown table in `output`, cells stripped of
+    spaces and backticks."""
     header = None
     for line in output.splitlines():
         if not line.startswith("|"):
@@ -129,7 +133,14 @@ def table_cell(output, row, column):
         cells = [c.strip().strip("`").strip() for c in line.strip().strip("|").split("|")]
         if header is None:
             header = cells
-        elif column in header and cells and cells[0] == row:
+        else:
+            yield header, cells
+
+
+def table_cell(output, row, column):
+    """The cell of a Markdown table in `output` at the row whose first cell is `row`."""
+    for header, cells in table_rows(output):
+        if column in header and cells[0] == row:
             return cells[header.index(column)]
     raise LookupError(f"no table row '{row}' with a column '{column}'")
 
@@ -137,25 +148,13 @@ def table_cell(output, row, column):
 def table_extreme(output, rows, columns, pick=max):
     """The largest (or, with pick=min, smallest) number in `columns` over every Markdown table row
     whose first cell matches the regular expression `rows`."""
-    best, header = None, None
-    for line in output.splitlines():
-        if not line.startswith("|"):
-            header = None
-            continue
-        cells = [c.strip().strip("`").strip() for c in line.strip().strip("|").split("|")]
-        if header is None:
-            header = cells
-            continue
-        if not re.fullmatch(rows, cells[0]):
-            continue
-        for col in columns:
-            if col in header:
-                m = re.match(r"[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?", cells[header.index(col)])
-                if m:
-                    best = float(m.group(0)) if best is None else pick(best, float(m.group(0)))
-    if best is None:
+    values = [float(m.group(0))
+              for header, cells in table_rows(output) if re.fullmatch(rows, cells[0])
+              for col in columns if col in header
+              for m in [NUMBER.match(cells[header.index(col)])] if m]
+    if not values:
         raise LookupError(f"no table row matching /{rows}/ with a column in {columns}")
-    return best
+    return pick(values)
 
 
 def extract(output, where):
@@ -173,7 +172,7 @@ def extract(output, where):
         cell = m.group(1)
     else:
         raise LookupError(f"unknown extractor '{kind}' (table or regex)")
-    m = re.search(r"[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?", cell)
+    m = NUMBER.search(cell)
     if not m:
         raise LookupError(f"no number in '{cell}'")
     return float(m.group(0))

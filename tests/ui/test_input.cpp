@@ -24,21 +24,11 @@
 #include "support.h"
 
 using namespace onlab;
+using onlab::test::wait_for;
 namespace fs = std::filesystem;
 namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
-
-bool wait_for(const std::function<bool()>& done, int seconds)
-{
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
-    while (std::chrono::steady_clock::now() < until) {
-        if (done())
-            return true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return false;
-}
 
 void sleep_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 
