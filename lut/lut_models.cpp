@@ -16,6 +16,12 @@ float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3&
     if (m.uses_chapter_lut() && luts.chapter)
         return clamp_nonnegative(
             brdf::chapter_simple_lut(n, l, v, sigma, rho, LutSampler(*luts.chapter)));
+    if (m.uses_full_lut() && luts.full) {
+        float l1, l2;
+        brdf::on_full_lut_terms(n, l, v, brdf::on_roughness(sigma), rho, FullLutSampler(*luts.full),
+                                l1, l2);
+        return clamp_nonnegative(m.id == ModelId::on_full ? l1 + l2 : l1);
+    }
     return evaluate(m, n, l, v, sigma, rho);
 }
 

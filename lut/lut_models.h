@@ -4,6 +4,7 @@
 #include <glm/vec3.hpp>
 
 #include "brdf/models.h"
+#include "lut/full_lut.h"
 #include "lut/sin_tan_lut.h"
 
 namespace onlab {
@@ -12,6 +13,7 @@ namespace onlab {
 struct LutTables {
     const SinTanLut* onlab = nullptr;
     const SinTanLut* chapter = nullptr;
+    const FullLut* full = nullptr; // on-full+lut's and on-full-l1+lut's
 };
 
 // A +lut model samples its table from `luts` (bilinear, clamped to the edge, as the GPU does) or,

@@ -45,6 +45,7 @@ endfunction()
 
 onlab_layer_tests(base onlab_base)
 onlab_layer_tests(brdf onlab_brdf)
+onlab_layer_tests(lut onlab_lut)
 onlab_layer_tests(gl onlab_gl onlab_platform)
 onlab_layer_tests(platform onlab_platform EGL)
 onlab_layer_tests(scene onlab_scene EGL)

@@ -73,6 +73,8 @@ const std::vector<Model>& all_models()
         {ModelId::on_simple, true},
         {ModelId::on_simple_057, true},
         {ModelId::chapter_simple, true},
+        {ModelId::on_full, true},
+        {ModelId::on_full_l1, true},
     };
     return models;
 }

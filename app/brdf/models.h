@@ -33,11 +33,13 @@ struct Model {
 
     std::string name() const;
     bool operator==(const Model& o) const { return id == o.id && lut == o.lut; }
-    // The simplified models, whose sin*tan factor can come from a table (the +lut variants).
+    // The models whose angle factors can come from a table (the +lut variants): the simplified
+    // ones' sin*tan, and the full model's four factors in one RGBA table (lut/full_lut.h).
     bool has_lut_mode() const
     {
         return id == ModelId::on_simple || id == ModelId::on_simple_057 ||
-               id == ModelId::chapter_simple;
+               id == ModelId::chapter_simple || id == ModelId::on_full ||
+               id == ModelId::on_full_l1;
     }
     // The chapter's shaders ported literally (chapter-full, chapter-simple and its +lut): their
     // mistakes kept, so they are exempt from the bounds the other models keep.
@@ -45,9 +47,17 @@ struct Model {
     {
         return id == ModelId::chapter_full || id == ModelId::chapter_simple;
     }
-    // The chapter's 512^2 [-1, 1] table (chapter-simple+lut) or onlab's own (the others).
+    // The chapter's 512^2 [-1, 1] table (chapter-simple+lut) or onlab's sin*tan (on-simple's).
     bool uses_chapter_lut() const { return lut && id == ModelId::chapter_simple; }
-    bool uses_onlab_lut() const { return lut && id != ModelId::chapter_simple; }
+    bool uses_onlab_lut() const
+    {
+        return lut && (id == ModelId::on_simple || id == ModelId::on_simple_057);
+    }
+    // The full model's RGBA table (on-full+lut, on-full-l1+lut).
+    bool uses_full_lut() const
+    {
+        return lut && (id == ModelId::on_full || id == ModelId::on_full_l1);
+    }
 };
 
 // Every model name, in the order eval prints them by default (unlit is not among them).

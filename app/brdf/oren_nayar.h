@@ -163,6 +163,30 @@ T on_full_l1(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughne
     return l1;
 }
 
+// The same model with every angle-dependent factor read from onlab's one RGBA table
+// (lut/full_lut.h) through `lut`, a bilinear sampler of texture coordinates returning the four
+// channels: lut(s, t) and lut.size(). Indexed as on_simple_lut; cos phi and the sigma factors are
+// arithmetic, and there is no trigonometry at all.
+template <typename T, typename Sampler>
+void on_full_lut_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r,
+                       T rho, const Sampler& lut, T& l1, T& l2)
+{
+    const Geometry<T> g = on_geometry(n, l, v);
+    if (!(g.cos_i > T(0))) {
+        l1 = l2 = T(0);
+        return;
+    }
+    const T size = T(lut.size());
+    const T u_r = std::sqrt(T(1) - g.cos_r), u_i = std::sqrt(T(1) - g.cos_i);
+    const auto t = lut((u_r * (size - T(1)) + T(0.5)) / size, (u_i * (size - T(1)) + T(0.5)) / size);
+    // The C2 factors hold cos(beta) tan(beta): cos_i / cos(beta) <= 1 makes it cos_i tan(beta).
+    const T c2 = T(g.cos_phi >= T(0) ? t[0] : t[1]) * (g.cos_i / std::max(g.cos_i, g.cos_r));
+    l1 = rho / kPi<T> *
+         (g.cos_i * (T(1) - T(0.5) * r.r33) + T(0.45) * r.r09 * g.cos_phi * c2 +
+          T(0.125) * r.r09 * (T(1) - std::abs(g.cos_phi)) * T(t[2]));
+    l2 = T(0.17) * rho * rho / kPi<T> * g.cos_i * r.r13 * (T(1) - g.cos_phi * T(t[3]));
+}
+
 // Oren & Nayar 1994, eq. 47, the qualitative model: A with 0.33 (eq. 47), or with the footnote's
 // 0.57 where `footnote`. max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r) exactly, since
 // sin(alpha) sin(beta) = sin_i sin_r and cos(beta) = max(cos_i, cos_r): no trigonometry at all.

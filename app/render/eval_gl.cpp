@@ -36,6 +36,11 @@ GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>&
                                         options.lut_format, options.lut_filter);
     if (any([](const Model& m) { return m.uses_chapter_lut(); }))
         chapter_lut_ = upload_lut_texture(make_chapter_lut());
+    if (any([](const Model& m) { return m.uses_full_lut(); }))
+        full_lut_ = upload_full_lut_texture(options.full_lut ? *options.full_lut : make_full_lut(),
+                                            options.full_lut_format);
+    if (options.volume_lut)
+        volume_lut_ = upload_volume_lut_texture(*options.volume_lut, options.volume_lut_format);
 }
 
 std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoint>& points) const
@@ -48,6 +53,8 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
     glUniform1i(program_.uniform("u_view_rho"), 1);
     glUniform1i(program_.uniform("u_sin_tan_lut"), 2);
     glUniform1i(program_.uniform("u_chapter_lut"), 3);
+    glUniform1i(program_.uniform("u_full_lut"), 4);
+    glUniform1i(program_.uniform("u_full_lut_3d"), 5); // -1, ignored, without ONLAB_FULL_LUT_3D
     glBindVertexArray(vao_.get());
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
@@ -70,10 +77,11 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
         const gl::Object in_b = float_texture(width, height, view_rho);
         // Every unit is bound after every texture is created: creating one binds it to the
         // active unit, which would replace whatever that unit held.
-        const GLuint units[] = {in_a.get(), in_b.get(), onlab_lut_.get(), chapter_lut_.get()};
-        for (int u = 0; u < 4; ++u) {
+        const GLuint units[] = {in_a.get(),        in_b.get(),     onlab_lut_.get(),
+                                chapter_lut_.get(), full_lut_.get(), volume_lut_.get()};
+        for (int u = 0; u < 6; ++u) {
             glActiveTexture(GL_TEXTURE0 + u);
-            glBindTexture(GL_TEXTURE_2D, units[u]);
+            glBindTexture(u == 5 ? GL_TEXTURE_3D : GL_TEXTURE_2D, units[u]);
         }
         glActiveTexture(GL_TEXTURE0);
 

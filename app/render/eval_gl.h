@@ -33,11 +33,19 @@ template <typename Row> std::vector<EvalPoint> eval_points(const std::vector<Row
 }
 
 struct SinTanLut;
+struct FullLut;
+struct VolumeLut;
 
 struct EvalOptions {
     int lut_size = 512;                   // onlab's table, built if a model needs it...
     const SinTanLut* onlab_lut = nullptr; // ...unless this one is given (the LUT study's)
     GLenum lut_format = GL_R32F, lut_filter = GL_LINEAR;
+    // The full model's table, built at kFullLutSize if a model needs it, unless given (the LUT
+    // study's, like the 3D table, which the GLSL samples when compiled with ONLAB_FULL_LUT_3D).
+    const FullLut* full_lut = nullptr;
+    GLenum full_lut_format = GL_RGBA32F;
+    const VolumeLut* volume_lut = nullptr;
+    GLenum volume_lut_format = GL_RG16F;
     std::vector<std::string> defines; // variant defines for eval.frag
 };
 
@@ -56,6 +64,7 @@ class GlEvaluator {
     gl::Object vao_;
     gl::Object onlab_lut_;
     gl::Object chapter_lut_;
+    gl::Object full_lut_, volume_lut_;
 };
 
 } // namespace onlab

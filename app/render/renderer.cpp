@@ -24,9 +24,8 @@ std::string join(const std::vector<double>& v)
 
 RenderInfo::Texture texture_info(const std::string& description, int size, GLenum format)
 {
-    const bool half = format == GL_R16F;
-    return RenderInfo::Texture{description, size, half ? "R16F" : "R32F",
-                               size_t(size) * size * (half ? 2 : 4)};
+    return RenderInfo::Texture{description, size, format_name(format),
+                               size_t(size) * size * texel_bytes(format)};
 }
 
 } // namespace
@@ -56,6 +55,8 @@ Renderer::SphereProgram Renderer::build_program(int key) const
     glUseProgram(s.program.get());
     glUniform1i(at("u_sin_tan_lut"), 0);
     glUniform1i(at("u_chapter_lut"), 1);
+    glUniform1i(at("u_full_lut"), 2);
+    glUniform1i(at("u_full_lut_3d"), 3); // -1, ignored, without ONLAB_FULL_LUT_3D
     glUseProgram(0);
     return s;
 }
@@ -130,7 +131,8 @@ Renderer::LutUse Renderer::prepare_luts(const GridScene& scene,
 {
     const auto any = [&](auto pred) { return std::any_of(draws.begin(), draws.end(), pred); };
     const LutUse use{any([](const SphereDraw& d) { return d.model.uses_onlab_lut(); }),
-                     any([](const SphereDraw& d) { return d.model.uses_chapter_lut(); })};
+                     any([](const SphereDraw& d) { return d.model.uses_chapter_lut(); }),
+                     any([](const SphereDraw& d) { return d.model.uses_full_lut(); })};
     // Tables are built only for the spheres that use them, and kept for the next frame.
     if (use.onlab && options_.onlab_lut && !onlab_lut_) {
         onlab_lut_ =
@@ -150,7 +152,20 @@ Renderer::LutUse Renderer::prepare_luts(const GridScene& scene,
         chapter_lut_description_ = lut.description;
         chapter_lut_size_ = lut.size;
     }
+    if (use.full && !full_lut_)
+        prepare_full_lut();
     return use;
+}
+
+void Renderer::prepare_full_lut()
+{
+    const FullLut built = options_.full_lut ? FullLut{} : make_full_lut();
+    const FullLut& lut = options_.full_lut ? *options_.full_lut : built;
+    full_lut_ = upload_full_lut_texture(lut, options_.full_lut_format);
+    full_lut_size_ = lut.size;
+    full_lut_description_ = lut.description;
+    if (options_.volume_lut)
+        volume_lut_ = upload_volume_lut_texture(*options_.volume_lut, options_.volume_lut_format);
 }
 
 void Renderer::begin_frame(const LutUse& luts)
@@ -170,6 +185,10 @@ void Renderer::begin_frame(const LutUse& luts)
     glBindTexture(GL_TEXTURE_2D, luts.onlab ? onlab_lut_.get() : 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, luts.chapter ? chapter_lut_.get() : 0);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, luts.full ? full_lut_.get() : 0);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_3D, luts.full ? volume_lut_.get() : 0);
 }
 
 void Renderer::set_frame_uniforms(const SphereProgram& p, const GridScene& scene,
@@ -233,6 +252,11 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
     if (luts.chapter) {
         info.luts.push_back(chapter_lut_description_);
         info.textures.push_back(texture_info(chapter_lut_description_, chapter_lut_size_, GL_R32F));
+    }
+    if (luts.full) {
+        info.luts.push_back(full_lut_description_);
+        info.textures.push_back(
+            texture_info(full_lut_description_, full_lut_size_, options_.full_lut_format));
     }
     info.programs.clear();
     for (int key : use.keys) {

@@ -29,7 +29,7 @@ struct RenderInfo {
     struct Texture {
         std::string description;
         int size;
-        const char* format; // "R32F" or "R16F"
+        const char* format; // "R32F", "R16F", "RGBA32F", ...
         size_t bytes;
     };
     std::vector<Texture> textures;
@@ -47,6 +47,8 @@ struct RenderInfo {
 };
 
 struct SinTanLut;
+struct FullLut;
+struct VolumeLut;
 
 // How the sphere shader picks its model: one program per model with the model a compile-time
 // constant (only its code is compiled), or the chapter's one program with the model a uniform.
@@ -61,6 +63,12 @@ struct RenderOptions {
     std::vector<std::string> defines;     // added to every sphere program (the LUT study's)
     const SinTanLut* onlab_lut = nullptr; // replaces onlab's table (the LUT study's)
     GLenum lut_format = GL_R32F, lut_filter = GL_LINEAR;
+    // The full model's table (else make_full_lut()) and the 3D one of ONLAB_FULL_LUT_3D: the
+    // LUT study's.
+    const FullLut* full_lut = nullptr;
+    GLenum full_lut_format = GL_RGBA32F;
+    const VolumeLut* volume_lut = nullptr;
+    GLenum volume_lut_format = GL_RG16F;
 };
 
 class Renderer {
@@ -115,7 +123,7 @@ class Renderer {
 
     // Which tables this frame's spheres sample.
     struct LutUse {
-        bool onlab, chapter;
+        bool onlab, chapter, full;
     };
     // What one frame drew, for RenderInfo.
     struct FrameUse {
@@ -124,6 +132,7 @@ class Renderer {
         size_t vertices_drawn = 0;
     };
     LutUse prepare_luts(const GridScene& scene, const std::vector<SphereDraw>& draws);
+    void prepare_full_lut();
     void begin_frame(const LutUse& luts);
     void set_frame_uniforms(const SphereProgram& p, const GridScene& scene,
                             const glm::dvec3& light) const;
@@ -146,6 +155,9 @@ class Renderer {
     int onlab_lut_size_ = 0, chapter_lut_size_ = 0;
     GLenum onlab_lut_format_ = GL_R32F;
     std::string onlab_lut_description_, chapter_lut_description_;
+    gl::Object full_lut_, volume_lut_; // the full model's, built on first use
+    int full_lut_size_ = 0;
+    std::string full_lut_description_;
 };
 
 } // namespace onlab

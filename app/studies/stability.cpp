@@ -81,7 +81,8 @@ StabilityReport measure_stability(const platform::HeadlessContext& context,
     r.gl = r.cpu_float;
 
     const SinTanLut onlab_lut = make_onlab_lut(512), chapter_lut = make_chapter_lut();
-    const LutTables tables{&onlab_lut, &chapter_lut};
+    const FullLut full_lut = make_full_lut();
+    const LutTables tables{&onlab_lut, &chapter_lut, &full_lut};
 
     std::vector<EvalPoint> points;
     for (const Region& region : r.regions)

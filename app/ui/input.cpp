@@ -15,7 +15,7 @@ const char* window_shortcuts()
     return "  H, F1      show or hide the help\n"
            "  U          show or hide the controls (the grid alone, as `render` draws it)\n"
            "  1, 2, 3    presets: default comparison, the rough full moon, grazing light\n"
-           "  L          the LUT switch: the simplified rows take sin*tan from the texture\n"
+           "  L          the LUT switch: simplified and full rows take their factors from tables\n"
            "  D          difference view of every row against the reference, on or off\n"
            "  V          vsync on or off\n"
            "  S, F12     screenshot: a PNG like `onlab render` writes (onlab-window-N.png)\n"

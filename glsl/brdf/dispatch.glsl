@@ -19,6 +19,18 @@ const int MODEL_EON_APPROX = 10;
 
 uniform sampler2D u_sin_tan_lut; // onlab's table; bound only when a +lut model is drawn
 uniform sampler2D u_chapter_lut; // the chapter's table; likewise
+uniform sampler2D u_full_lut;    // the full model's RGBA table (on-full+lut); likewise
+
+// The full model with or without its table: the same LUT switch as the simplified models'.
+vec3 on_full_switch(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool use_lut, bool with_l2)
+{
+    vec3 l1, l2;
+    if (use_lut)
+        on_full_lut_terms(n, l, v, r, rho, u_full_lut, l1, l2);
+    else
+        on_full_terms(n, l, v, r, rho, l1, l2);
+    return with_l2 ? l1 + l2 : l1;
+}
 
 // r: the material's on_roughness(sigma), computed once per material where it can be (the sphere
 // shader's uniform); the chapter's literal ports take sigma itself.
@@ -27,8 +39,8 @@ vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, Ro
     vec3 f;
     switch (model) {
     case MODEL_LAMBERT: f = lambert(n, l, rho); break;
-    case MODEL_ON_FULL: f = on_full(n, l, v, r, rho); break;
-    case MODEL_ON_FULL_L1: f = on_full_l1(n, l, v, r, rho); break;
+    case MODEL_ON_FULL: f = on_full_switch(n, l, v, r, rho, use_lut, true); break;
+    case MODEL_ON_FULL_L1: f = on_full_switch(n, l, v, r, rho, use_lut, false); break;
     case MODEL_ON_SIMPLE:
         f = use_lut ? on_simple_lut(n, l, v, r, rho, false, u_sin_tan_lut)
                     : on_simple(n, l, v, r, rho, false);

@@ -75,6 +75,8 @@ double bound_away_from_grazing(const Model& m)
     if (m.uses_onlab_lut())
         return 2.5e-3; // bilinear filtering of a 512^2 table: worst where alpha and beta swap
                        // (the diagonal kink) at 80 degrees, where 1/cos(beta) is steep
+    if (m.uses_full_lut())
+        return 2.5e-3; // the same, of the full model's 256^2 RGBA table (lut/full_lut.h)
     if (m.uses_chapter_lut())
         return 5e-3; // the same, plus the chapter's half-texel offset and its [-1, 1) domain
     if (m.is_chapter_port())

@@ -103,7 +103,7 @@ TEST_SUITE("scene")
             bool lut = false;
             for (const Model& m : s.rows) {
                 ids.insert(int(m.id));
-                lut |= m.uses_onlab_lut();
+                lut |= m.uses_onlab_lut() || m.uses_full_lut();
             }
             CHECK(r["programs"].size() == ids.size());
             CHECK(r["textures"].size() == (lut ? 1u : 0u));
@@ -150,8 +150,8 @@ TEST_SUITE("scene")
                 "$.objects[0].material.model: unknown model 'oren'");
         refused(R"({"objects": [)" + sphere + R"("material": {"model": "lambert", "sigma": -1}}]})",
                 "$.objects[0].material.sigma: must be within [0, 1e+06] (-1)");
-        refused(R"({"objects": [)" + sphere + R"("material": {"model": "on-full", "lut": true}}]})",
-                "$.objects[0].material.lut: on-full has no lookup-table mode (true)");
+        refused(R"({"objects": [)" + sphere + R"("material": {"model": "fujii", "lut": true}}]})",
+                "$.objects[0].material.lut: fujii has no lookup-table mode (true)");
         refused(R"({"objects": [{"type": "grid", "rows": ["lambert"], "sigmas": ["a"]}]})",
                 "$.objects[0].sigmas[0]: expected a number (\"a\")");
         refused(R"({"objects": [{"type": "grid", "rows": ["lambert"], "sigmas": [1e400]}]})",
@@ -325,8 +325,8 @@ TEST_SUITE("scene")
              "$.objects[0].rows[0].model: missing"},
             {in_grid(R"("rows": [{"model": "lambert", "sigma": 1}], "sigmas": [0])"),
              "$.objects[0].rows[0].sigma: unknown key"},
-            {in_grid(R"("rows": [{"model": "on-full", "lut": true}], "sigmas": [0])"),
-             "$.objects[0].rows[0].lut: on-full has no lookup-table mode (true)"},
+            {in_grid(R"("rows": [{"model": "eon", "lut": true}], "sigmas": [0])"),
+             "$.objects[0].rows[0].lut: eon has no lookup-table mode (true)"},
             {in_grid(R"("rows": [{"model": "on-simple", "lut": 1}], "sigmas": [0])"),
              "$.objects[0].rows[0].lut: expected true or false (1)"},
             {in_grid(R"("rows": ["lambert"])"),

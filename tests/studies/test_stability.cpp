@@ -27,7 +27,8 @@ double bound(const Model& m, Zone zone)
     if (!m.lut)
         return 1e-5; // the exact forms: float rounding of the inputs and of atan/sqrt only
     if (zone == kAway)
-        return 2.5e-3; // bilinear filtering of the 512^2 table (worst at the alpha/beta kink)
+        return 2.5e-3; // bilinear filtering of the 512^2 sin*tan table or the 256^2 RGBA one
+                       // (worst at the alpha/beta kink)
     // Near the singular corner (both cosines -> 0) the table holds ~1/cos, which bilinear
     // filtering cannot follow within a texel of 0; the product with cos_i stays below 1 anyway.
     return 0.5;
@@ -87,6 +88,7 @@ TEST_SUITE("stability")
         platform::HeadlessContext context;
         const auto gl = GlEvaluator(ShaderLibrary(test::glsl_dir()), models).evaluate(points);
         const SinTanLut lut = make_onlab_lut(512);
+        const FullLut full = make_full_lut();
         for (size_t m = 0; m < models.size(); ++m) {
             CAPTURE(models[m].name());
             REQUIRE(models[0].id == ModelId::lambert); // gl[0] is the Lambert every model must equal
@@ -95,7 +97,7 @@ TEST_SUITE("stability")
                 const glm::vec3 n(0, 0, 1), l(points[k].l), v(points[k].v);
                 const float rho = float(points[k].rho);
                 const float lam = evaluate(parse_model("lambert"), n, l, v, 0.0f, rho);
-                cpu_diff += evaluate(models[m], n, l, v, 0.0f, rho, {&lut, nullptr}) != lam;
+                cpu_diff += evaluate(models[m], n, l, v, 0.0f, rho, {&lut, nullptr, &full}) != lam;
                 gl_diff += std::memcmp(&gl[m][k], &gl[0][k], sizeof(float)) != 0;
             }
             CHECK(cpu_diff == 0);
@@ -109,16 +111,18 @@ TEST_SUITE("stability")
         for (const Angles& a : dense_angle_grid())
             points.push_back(
                 {light_direction(a.theta_i), view_direction(a.theta_r, a.phi), a.sigma, a.rho});
-        const std::vector<Model> models = parse_model_list("on-simple+lut,chapter-simple+lut");
+        const std::vector<Model> models =
+            parse_model_list("on-simple+lut,chapter-simple+lut,on-full+lut,on-full-l1+lut");
         platform::HeadlessContext context;
         const auto gl = GlEvaluator(ShaderLibrary(test::glsl_dir()), models).evaluate(points);
         const SinTanLut onlab_lut = make_onlab_lut(512), chapter_lut = make_chapter_lut();
+        const FullLut full_lut = make_full_lut();
         for (size_t m = 0; m < models.size(); ++m) {
             double worst = 0;
             for (size_t k = 0; k < points.size(); ++k) {
                 const float f = evaluate(models[m], {0, 0, 1}, glm::vec3(points[k].l),
                                          glm::vec3(points[k].v), float(points[k].sigma),
-                                         float(points[k].rho), {&onlab_lut, &chapter_lut});
+                                         float(points[k].rho), {&onlab_lut, &chapter_lut, &full_lut});
                 worst = std::max(worst, error_units(f, gl[m][k], points[k].rho));
             }
             MESSAGE(models[m].name() << ": max |C++ float - GLSL| = " << worst);
