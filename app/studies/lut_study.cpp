@@ -1,5 +1,5 @@
 // The LUT study: 80 tables (mapping x size x format x filter), each measured for error over the
-// dense grid and timed in the benchmark frame.
+// dense grid and timed in the benchmark frame; then the full model's forms (lut_study_full.cpp).
 #include "studies/lut_study.h"
 
 #include <cmath>
@@ -18,6 +18,7 @@
 #include "platform/headless.h"
 #include "render/eval_gl.h"
 #include "render/renderer.h"
+#include "studies/lut_study_full.h"
 #include "studies/timing.h"
 
 namespace onlab {
@@ -192,7 +193,12 @@ std::pair<std::string, std::string> run_lut_study(const platform::HeadlessContex
     Baselines base;
     measure_errors(library, lut_model, variants, base);
     time_variants(library, lut_model, frames, variants, base);
-    return lut_report(context, frames, base, variants);
+    auto [md, out] = lut_report(context, frames, base, variants);
+    // The full model's forms, measured in the same run (studies/lut_study_full.h).
+    auto [full_md, full_json] = run_full_lut_study(context, library, frames);
+    json report = json::parse(out);
+    report["full_model"] = std::move(full_json);
+    return {md + "\n" + full_md, report.dump(2) + "\n"};
 }
 
 } // namespace onlab

@@ -205,7 +205,10 @@ TEST_SUITE("reference")
     {
         for (const Model& m : all_models())
             CHECK(parse_model(m.name()) == m);
-        CHECK(all_models().size() == 13);
+        CHECK(all_models().size() == 15);
+        CHECK(parse_model("on-full+lut").uses_full_lut());
+        CHECK(!parse_model("on-simple+lut").uses_full_lut());
+        CHECK(!parse_model("on-full+lut").uses_onlab_lut());
         CHECK_THROWS_WITH_AS(parse_model("on-ful"), doctest::Contains("unknown model 'on-ful'"),
                              std::runtime_error);
     }

@@ -220,6 +220,21 @@ TEST_SUITE("bench")
         CHECK(onlab_512 > 0);
         CHECK(onlab_512 <= 2.5e-3); // the bound the stability tests hold the default table to
         CHECK(chapter_512 > 5 * onlab_512);
+        // The full model: arithmetic, 4 sizes x 2 formats of the 2D table, 3 x 2 of the 3D one.
+        const json& forms = l["full_model"]["forms"];
+        REQUIRE(forms.size() == 15);
+        CHECK(forms[0]["bytes"] == 0);
+        CHECK(forms[0]["err_away_max"] < 1e-5);
+        for (const json& f : forms) {
+            CAPTURE(f["form"]);
+            CHECK(f["ms"].size() == 1);
+            if (f["size"] == 256 && f["format"] == "RGBA32F") {
+                CHECK(f["bytes"] == 256 * 256 * 16);
+                CHECK(f["err_away_max"] <= 2.5e-3);
+            }
+            if (f["size"] == 128 && f["format"] == "RG16F")
+                CHECK(f["bytes"] == 128 * 128 * 128 * 4); // 8 MiB: the chapter's 4 MiB, twice
+        }
     }
 
     TEST_CASE("bench refuses bad arguments")

@@ -1,0 +1,230 @@
+// The full model's forms in the LUT study: each measured for error over the dense grid through
+// the GLSL and timed in the benchmark frame, interleaved with lambert and the arithmetic on-full.
+#include "studies/lut_study_full.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "base/stats.h"
+#include "brdf/angle_grid.h"
+#include "brdf/error_units.h"
+#include "brdf/models.h"
+#include "gl/lut_texture.h"
+#include "lut/full_lut.h"
+#include "render/eval_gl.h"
+#include "render/renderer.h"
+#include "studies/timing.h"
+
+namespace onlab {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// One form of the full model: the arithmetic one (no table), a 2D RGBA table or a 3D one.
+struct FullForm {
+    enum Kind { arithmetic, table_2d, table_3d } kind;
+    int size = 0;
+    GLenum format = 0;
+    std::unique_ptr<FullLut> lut_2d;
+    std::unique_ptr<VolumeLut> lut_3d;
+    ErrorAccumulator away, grazing;
+    std::vector<double> ms;
+
+    std::string name() const
+    {
+        return kind == arithmetic ? "arithmetic on-full"
+                                  : kind == table_2d ? "2D RGBA table (on-full+lut)"
+                                                     : "3D table (the chapter's proposal)";
+    }
+    size_t bytes() const
+    {
+        const size_t n = size_t(size);
+        return kind == arithmetic ? 0 : (kind == table_2d ? n * n : n * n * n) * texel_bytes(format);
+    }
+    Model model() const { return {ModelId::on_full, kind != arithmetic}; }
+    std::vector<std::string> defines() const
+    {
+        return kind == table_3d ? std::vector<std::string>{"ONLAB_FULL_LUT_3D"}
+                                : std::vector<std::string>{};
+    }
+    template <typename Options> void set_tables(Options& o) const
+    {
+        o.defines = defines();
+        if (lut_2d) {
+            o.full_lut = lut_2d.get();
+            o.full_lut_format = format;
+        }
+        if (lut_3d) {
+            o.volume_lut = lut_3d.get();
+            o.volume_lut_format = format;
+        }
+    }
+};
+
+std::vector<FullForm> all_forms()
+{
+    std::vector<FullForm> forms;
+    forms.push_back({FullForm::arithmetic});
+    for (int size : {64, 128, 256, 512})
+        for (GLenum format : {GL_RGBA32F, GL_RGBA16F}) {
+            FullForm f{FullForm::table_2d, size, format};
+            f.lut_2d = std::make_unique<FullLut>(make_full_lut(size));
+            forms.push_back(std::move(f));
+        }
+    for (int size : {32, 64, 128})
+        for (GLenum format : {GL_RG32F, GL_RG16F}) {
+            FullForm f{FullForm::table_3d, size, format};
+            f.lut_3d = std::make_unique<VolumeLut>(make_volume_lut(size));
+            forms.push_back(std::move(f));
+        }
+    return forms;
+}
+
+// Every form's error through the GLSL against the double on-full, split at near_grazing; a
+// non-finite value counts as an infinite error.
+void measure_errors(const ShaderLibrary& library, std::vector<FullForm>& forms)
+{
+    const std::vector<Angles> grid = dense_angle_grid();
+    const std::vector<EvalPoint> points = eval_points(grid);
+    std::vector<double> reference;
+    for (const EvalPoint& p : points)
+        reference.push_back(evaluate(Model{ModelId::on_full}, {0, 0, 1}, p.l, p.v, p.sigma, p.rho));
+    for (FullForm& f : forms) {
+        EvalOptions options;
+        f.set_tables(options);
+        const auto values = GlEvaluator(library, {f.model()}, options).evaluate(points)[0];
+        for (size_t k = 0; k < grid.size(); ++k) {
+            const double e = std::isfinite(values[k])
+                                 ? error_units(values[k], reference[k], grid[k].rho)
+                                 : INFINITY;
+            (near_grazing(grid[k]) ? f.grazing : f.away).add(e, k);
+        }
+    }
+    std::fprintf(stderr, "bench --lut-study: error of the full model's %zu forms done\n",
+                 forms.size());
+}
+
+// The benchmark frame with each form, single-sampled, interleaved with lambert; returns lambert's.
+std::vector<double> time_forms(const ShaderLibrary& library, int frames,
+                               std::vector<FullForm>& forms)
+{
+    const GridScene lambert = bench_scene(parse_model("lambert")),
+                    arithmetic = bench_scene(Model{ModelId::on_full}),
+                    table = bench_scene(Model{ModelId::on_full, true});
+    Renderer lambert_renderer(library, 1280, 720, {Dispatch::per_model, 1, false});
+    std::vector<std::unique_ptr<Renderer>> renderers;
+    std::vector<TimedDraw> items = {{&lambert_renderer, &lambert}};
+    for (const FullForm& f : forms) {
+        RenderOptions options{Dispatch::per_model, 1, false};
+        f.set_tables(options);
+        renderers.push_back(std::make_unique<Renderer>(library, 1280, 720, options));
+        items.push_back({renderers.back().get(), f.kind == FullForm::arithmetic ? &arithmetic : &table});
+    }
+    const auto progress = [&](int done) {
+        std::fprintf(stderr, "bench --lut-study: full model, %d of %d repetitions done\n", done,
+                     frames);
+    };
+    std::vector<std::vector<double>> ms = time_interleaved(items, frames, kWarmupFrames, progress);
+    for (size_t i = 0; i < forms.size(); ++i)
+        forms[i].ms = std::move(ms[1 + i]);
+    return ms[0];
+}
+
+// Which form wins here: the fastest by the median, and each table against the arithmetic form by
+// the sign test over the interleaved frames.
+std::string verdict(const std::vector<FullForm>& forms, const std::string& renderer)
+{
+    const FullForm& arith = forms[0];
+    int slower = 0, faster = 0, same = 0;
+    const FullForm* fastest = &forms[0];
+    for (const FullForm& f : forms) {
+        if (median(f.ms) < median(fastest->ms))
+            fastest = &f;
+        if (&f == &arith)
+            continue;
+        if (sign_test(f.ms, arith.ms).slower_beyond_noise())
+            ++slower;
+        else if (sign_test(arith.ms, f.ms).slower_beyond_noise())
+            ++faster;
+        else
+            ++same;
+    }
+    char buf[640];
+    std::snprintf(buf, sizeof buf,
+                  "**Which wins on this renderer (%s)?** Against the arithmetic `on-full`'s "
+                  "interleaved frames, %d of %zu tables were slower, %d indistinguishable and %d "
+                  "faster (sign test at the 5%% level); the fastest form by the median was the %s"
+                  "%s. No GPU was lent to the session that measured this: on a GPU, where a "
+                  "filtered fetch is cheap next to atan, the answer may differ, and that "
+                  "difference is the finding to measure.",
+                  renderer.c_str(), slower, forms.size() - 1, same, faster, fastest->name().c_str(),
+                  fastest->kind == FullForm::arithmetic
+                      ? ""
+                      : (", " + std::to_string(fastest->size) + " " + format_name(fastest->format))
+                            .c_str());
+    return buf;
+}
+
+std::pair<std::string, json> full_report(const std::vector<FullForm>& forms, double lambert_ms,
+                                         const std::string& renderer)
+{
+    const double arith_ms = median(forms[0].ms);
+    std::ostringstream md;
+    md << "## The full model through a table\n\n"
+       << "`on-full` three ways, in one run: arithmetic (2 atan, no table); onlab's one 2D RGBA "
+          "table of its four angle factors indexed by the two cosines (`on-full+lut`, "
+          "lut/full_lut.h: cos phi and the sigma factors arithmetic, no trigonometry); and the "
+          "chapter's proposal, a 3D table over (cos_i, cos_r, cos phi) holding L1's and L2's "
+          "angle parts (two channels; L1 alone would need one, the chapter's \"4mb\" at 128^3 "
+          "half). Errors against the double `on-full` through the GLSL, as above; time: the same "
+          "frame, `on-full` on every sphere, interleaved with `lambert` ("
+       << lambert_ms << " ms); \"shading\" is the median above it.\n\n"
+       << verdict(forms, renderer) << "\n\n"
+       << "| form | size | format | bytes | max away | RMS away | max grazing | RMS grazing | ms | "
+          "shading ms | x arithmetic |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    json rows = json::array();
+    char buf[400];
+    for (const FullForm& f : forms) {
+        const double ms = median(f.ms);
+        const std::string size = f.kind == FullForm::arithmetic ? "-"
+                                 : f.kind == FullForm::table_2d
+                                     ? std::to_string(f.size) + "^2"
+                                     : std::to_string(f.size) + "^3";
+        const char* format = f.kind == FullForm::arithmetic ? "-" : format_name(f.format);
+        std::snprintf(buf, sizeof buf,
+                      "| %s | %s | %s | %zu | %.3g | %.3g | %.3g | %.3g | %.2f | %.2f | %.2f |\n",
+                      f.name().c_str(), size.c_str(), format, f.bytes(), f.away.max, f.away.rms(),
+                      f.grazing.max, f.grazing.rms(), ms, ms - lambert_ms, ms / arith_ms);
+        md << buf;
+        rows.push_back({{"form", f.name()},
+                        {"size", f.size},
+                        {"format", format},
+                        {"bytes", f.bytes()},
+                        {"err_away_max", f.away.max},
+                        {"err_away_rms", f.away.rms()},
+                        {"err_grazing_max", f.grazing.max},
+                        {"err_grazing_rms", f.grazing.rms()},
+                        {"ms_median", ms},
+                        {"shading_ms", ms - lambert_ms},
+                        {"ratio_to_arithmetic", ms / arith_ms},
+                        {"ms", f.ms}});
+    }
+    return {md.str(), json{{"lambert_ms", lambert_ms}, {"forms", rows}}};
+}
+
+} // namespace
+
+std::pair<std::string, json> run_full_lut_study(const platform::HeadlessContext& context,
+                                                const ShaderLibrary& library, int frames)
+{
+    std::vector<FullForm> forms = all_forms();
+    measure_errors(library, forms);
+    const std::vector<double> lambert_ms = time_forms(library, frames, forms);
+    return full_report(forms, median(lambert_ms), context.description());
+}
+
+} // namespace onlab
