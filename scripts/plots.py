@@ -514,6 +514,15 @@ def scaling_commentary(report):
     return " ".join(text) + "\n\n" + " ".join(para)
 
 
+def full_model_section(table_md):
+    """The LUT study's full-model part (arithmetic, 2D RGBA table, the chapter's 3D table), measured
+    in its run: the section as the study wrote it."""
+    heading = "## The full model through a table"
+    if heading not in table_md:
+        return ""
+    return heading + " (from the LUT study's run)" + table_md.split(heading, 1)[1].rstrip("\n")
+
+
 def lut_study_doc(report, table_md, bench):
     tables = report["tables"]
     exact = report["on_simple_ms"]
@@ -728,5 +737,7 @@ md = [
     "## The LUT study",
     "",
     "Every table layout, size, format and filter: [lut-study.md](lut-study.md).",
+    "",
+    full_model_section((data / "lut-study.md").read_text()),
 ]
 (docs / "tradeoff.md").write_text("\n".join(md) + "\n")

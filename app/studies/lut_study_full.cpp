@@ -173,6 +173,8 @@ std::pair<std::string, json> full_report(const std::vector<FullForm>& forms, dou
                                          const std::string& renderer)
 {
     const double arith_ms = median(forms[0].ms);
+    char lambert_text[32];
+    std::snprintf(lambert_text, sizeof lambert_text, "%.2f ms", lambert_ms);
     std::ostringstream md;
     md << "## The full model through a table\n\n"
        << "`on-full` three ways, in one run: arithmetic (2 atan, no table); onlab's one 2D RGBA "
@@ -182,7 +184,7 @@ std::pair<std::string, json> full_report(const std::vector<FullForm>& forms, dou
           "angle parts (two channels; L1 alone would need one, the chapter's \"4mb\" at 128^3 "
           "half). Errors against the double `on-full` through the GLSL, as above; time: the same "
           "frame, `on-full` on every sphere, interleaved with `lambert` ("
-       << lambert_ms << " ms); \"shading\" is the median above it.\n\n"
+       << lambert_text << "); \"shading\" is the median above it.\n\n"
        << verdict(forms, renderer) << "\n\n"
        << "| form | size | format | bytes | max away | RMS away | max grazing | RMS grazing | ms | "
           "shading ms | x arithmetic |\n|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -12,6 +12,7 @@
 #include "brdf/models.h"
 #include "platform/headless.h"
 #include "scene/scene.h"
+#include "lut/full_lut.h"
 #include "render/renderer.h"
 #include "support.h"
 
@@ -178,6 +179,45 @@ TEST_SUITE("render")
         renderer.render(scene, &info);
         REQUIRE(info.luts.size() == 1);
         CHECK(info.luts[0].rfind("chapter", 0) == 0);
+        // The full model's RGBA table, with its size and bytes, beside onlab's sin*tan table.
+        scene.rows = parse_model_list("on-simple+lut,on-full+lut,on-full-l1+lut");
+        renderer.render(scene, &info);
+        REQUIRE(info.textures.size() == 2);
+        CHECK(info.textures[1].description.rfind("onlab full-model", 0) == 0);
+        CHECK(info.textures[1].size == kFullLutSize);
+        CHECK(std::string(info.textures[1].format) == "RGBA32F");
+        CHECK(info.textures[1].bytes == size_t(kFullLutSize) * kFullLutSize * 16);
+    }
+
+    TEST_CASE("the difference view shows the full model's table error, and no error without it")
+    {
+        // on-full+lut against on-full: the heat map is the table's error, > 0 somewhere and within
+        // the 2.5e-3 bound away from the limb; the arithmetic on-full against itself is 0.
+        platform::HeadlessContext context;
+        Renderer renderer(ShaderLibrary(test::glsl_dir()), 320, 160, {Dispatch::per_model, 1});
+        GridScene scene;
+        scene.rows = parse_model_list("on-full+lut,on-full");
+        scene.sigmas = {1.0};
+        scene.light_theta_deg = 60;
+        scene.difference_rows = {0, 1};
+        scene.difference_scale = 1e-3; // the heat map saturates at 1e-3
+        const Image image = renderer.render(scene);
+        const std::vector<SpherePlacement> spheres = layout_grid(2, 1, 320, 160);
+        double lit[2] = {0, 0}; // the brightest heat well inside each sphere
+        for (const SpherePlacement& sp : spheres)
+            for (int y = 0; y < 160; ++y)
+                for (int x = 0; x < 320; ++x) {
+                    const double nx = (x + 0.5 - sp.center_px.x) / sp.radius_px,
+                                 ny = (160 - 1 - y + 0.5 - sp.center_px.y) / sp.radius_px;
+                    if (nx * nx + ny * ny > 0.8 * 0.8)
+                        continue;
+                    const size_t i = (size_t(y) * 320 + size_t(x)) * 3;
+                    lit[sp.row] = std::max({lit[sp.row], double(image.rgb[i]),
+                                            double(image.rgb[i + 1]), double(image.rgb[i + 2])});
+                }
+        MESSAGE("brightest heat: on-full+lut " << lit[0] << ", on-full " << lit[1]);
+        CHECK(lit[1] == 0);
+        CHECK(lit[0] > 0);
     }
 
     TEST_CASE("the literal chapter ports render without crashing, even at grazing light")
