@@ -72,7 +72,8 @@ FullLut make_full_lut(int size)
         for (int x = 0; x < size; ++x) {
             const Factors f = factors(x * step, y * step, floor);
             float* t = &lut.texels[(static_cast<size_t>(y) * size + x) * 4];
-            t[0] = float(f.c2_plus), t[1] = float(f.c2_minus), t[2] = float(f.c3), t[3] = float(f.l2);
+            t[0] = float(f.c2_plus), t[1] = float(f.c2_minus), t[2] = float(f.c3),
+            t[3] = float(f.l2);
         }
     }
     lut.description = "onlab full-model factors (C2+, C2-, C3, L2), cos folded in, u = sqrt(1 - "

@@ -16,7 +16,8 @@ namespace onlab {
 // Every sigma-dependent factor of eq. 30 and eq. 39 is a scalar per material (a uniform), and every
 // angle-dependent one a function of alpha and beta alone, so of (theta_i, theta_r); cos phi
 // multiplies them and is arithmetic. Texel (x, y) holds, at u_r = x / (size - 1) and
-// u_i = y / (size - 1) with u = sqrt(1 - cos) (the layout of onlab's sin*tan table, lut/sin_tan_lut.h):
+// u_i = y / (size - 1) with u = sqrt(1 - cos) (the layout of onlab's sin*tan table,
+// lut/sin_tan_lut.h):
 //   r = cos(beta) sin(alpha) tan(beta)                      the C2 term for cos phi >= 0
 //   g = cos(beta) (sin(alpha) - (2 beta / pi)^3) tan(beta)  the C2 term for cos phi < 0
 //   b = cos_i (4 alpha beta / pi^2)^2 tan((alpha + beta) / 2)  the C3 term

@@ -38,8 +38,7 @@ struct Model {
     bool has_lut_mode() const
     {
         return id == ModelId::on_simple || id == ModelId::on_simple_057 ||
-               id == ModelId::chapter_simple || id == ModelId::on_full ||
-               id == ModelId::on_full_l1;
+               id == ModelId::chapter_simple || id == ModelId::on_full || id == ModelId::on_full_l1;
     }
     // The chapter's shaders ported literally (chapter-full, chapter-simple and its +lut): their
     // mistakes kept, so they are exempt from the bounds the other models keep.

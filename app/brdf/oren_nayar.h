@@ -178,7 +178,8 @@ void on_full_lut_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, con
     }
     const T size = T(lut.size());
     const T u_r = std::sqrt(T(1) - g.cos_r), u_i = std::sqrt(T(1) - g.cos_i);
-    const auto t = lut((u_r * (size - T(1)) + T(0.5)) / size, (u_i * (size - T(1)) + T(0.5)) / size);
+    const auto t =
+        lut((u_r * (size - T(1)) + T(0.5)) / size, (u_i * (size - T(1)) + T(0.5)) / size);
     // The C2 factors hold cos(beta) tan(beta): cos_i / cos(beta) <= 1 makes it cos_i tan(beta).
     const T c2 = T(g.cos_phi >= T(0) ? t[0] : t[1]) * (g.cos_i / std::max(g.cos_i, g.cos_r));
     l1 = rho / kPi<T> *

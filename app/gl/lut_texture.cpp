@@ -37,8 +37,8 @@ gl::Object upload_full_lut_texture(const FullLut& lut, GLenum internal_format)
     gl::Object texture = gl::make_texture();
     glBindTexture(GL_TEXTURE_2D, texture.get());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), lut.size, lut.size, 0, GL_RGBA,
-                 GL_FLOAT, lut.texels.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), lut.size, lut.size, 0, GL_RGBA, GL_FLOAT,
+                 lut.texels.data());
     set_linear_clamped(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, 0);
     gl::check_error("uploading the full model's lookup texture");
@@ -62,8 +62,10 @@ size_t texel_bytes(GLenum f)
 {
     switch (f) {
     case GL_R16F: return 2;
-    case GL_R32F: case GL_RG16F: return 4;
-    case GL_RG32F: case GL_RGBA16F: return 8;
+    case GL_R32F:
+    case GL_RG16F: return 4;
+    case GL_RG32F:
+    case GL_RGBA16F: return 8;
     case GL_RGBA32F: return 16;
     default: return 0;
     }

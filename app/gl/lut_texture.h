@@ -2,9 +2,9 @@
 // (the C++ models, the scene parser's fuzz target) includes and links the tables without it.
 #pragma once
 
+#include "gl/gl.h"
 #include "lut/full_lut.h"
 #include "lut/sin_tan_lut.h"
-#include "gl/gl.h"
 
 namespace onlab {
 

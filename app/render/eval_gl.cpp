@@ -77,7 +77,7 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
         const gl::Object in_b = float_texture(width, height, view_rho);
         // Every unit is bound after every texture is created: creating one binds it to the
         // active unit, which would replace whatever that unit held.
-        const GLuint units[] = {in_a.get(),        in_b.get(),     onlab_lut_.get(),
+        const GLuint units[] = {in_a.get(),         in_b.get(),      onlab_lut_.get(),
                                 chapter_lut_.get(), full_lut_.get(), volume_lut_.get()};
         for (int u = 0; u < 6; ++u) {
             glActiveTexture(GL_TEXTURE0 + u);

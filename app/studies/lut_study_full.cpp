@@ -37,13 +37,14 @@ struct FullForm {
     std::string name() const
     {
         return kind == arithmetic ? "arithmetic on-full"
-                                  : kind == table_2d ? "2D RGBA table (on-full+lut)"
-                                                     : "3D table (the chapter's proposal)";
+               : kind == table_2d ? "2D RGBA table (on-full+lut)"
+                                  : "3D table (the chapter's proposal)";
     }
     size_t bytes() const
     {
         const size_t n = size_t(size);
-        return kind == arithmetic ? 0 : (kind == table_2d ? n * n : n * n * n) * texel_bytes(format);
+        return kind == arithmetic ? 0
+                                  : (kind == table_2d ? n * n : n * n * n) * texel_bytes(format);
     }
     Model model() const { return {ModelId::on_full, kind != arithmetic}; }
     std::vector<std::string> defines() const
@@ -122,7 +123,8 @@ std::vector<double> time_forms(const ShaderLibrary& library, int frames,
         RenderOptions options{Dispatch::per_model, 1, false};
         f.set_tables(options);
         renderers.push_back(std::make_unique<Renderer>(library, 1280, 720, options));
-        items.push_back({renderers.back().get(), f.kind == FullForm::arithmetic ? &arithmetic : &table});
+        items.push_back(
+            {renderers.back().get(), f.kind == FullForm::arithmetic ? &arithmetic : &table});
     }
     const auto progress = [&](int done) {
         std::fprintf(stderr, "bench --lut-study: full model, %d of %d repetitions done\n", done,
@@ -154,18 +156,18 @@ std::string verdict(const std::vector<FullForm>& forms, const std::string& rende
             ++same;
     }
     char buf[640];
-    std::snprintf(buf, sizeof buf,
-                  "**Which wins on this renderer (%s)?** Against the arithmetic `on-full`'s "
-                  "interleaved frames, %d of %zu tables were slower, %d indistinguishable and %d "
-                  "faster (sign test at the 5%% level); the fastest form by the median was the %s"
-                  "%s. No GPU was lent to the session that measured this: on a GPU, where a "
-                  "filtered fetch is cheap next to atan, the answer may differ, and that "
-                  "difference is the finding to measure.",
-                  renderer.c_str(), slower, forms.size() - 1, same, faster, fastest->name().c_str(),
-                  fastest->kind == FullForm::arithmetic
-                      ? ""
-                      : (", " + std::to_string(fastest->size) + " " + format_name(fastest->format))
-                            .c_str());
+    std::snprintf(
+        buf, sizeof buf,
+        "**Which wins on this renderer (%s)?** Against the arithmetic `on-full`'s "
+        "interleaved frames, %d of %zu tables were slower, %d indistinguishable and %d "
+        "faster (sign test at the 5%% level); the fastest form by the median was the %s"
+        "%s. No GPU was lent to the session that measured this: on a GPU, where a "
+        "filtered fetch is cheap next to atan, the answer may differ, and that "
+        "difference is the finding to measure.",
+        renderer.c_str(), slower, forms.size() - 1, same, faster, fastest->name().c_str(),
+        fastest->kind == FullForm::arithmetic
+            ? ""
+            : (", " + std::to_string(fastest->size) + " " + format_name(fastest->format)).c_str());
     return buf;
 }
 
@@ -193,9 +195,8 @@ std::pair<std::string, json> full_report(const std::vector<FullForm>& forms, dou
     for (const FullForm& f : forms) {
         const double ms = median(f.ms);
         const std::string size = f.kind == FullForm::arithmetic ? "-"
-                                 : f.kind == FullForm::table_2d
-                                     ? std::to_string(f.size) + "^2"
-                                     : std::to_string(f.size) + "^3";
+                                 : f.kind == FullForm::table_2d ? std::to_string(f.size) + "^2"
+                                                                : std::to_string(f.size) + "^3";
         const char* format = f.kind == FullForm::arithmetic ? "-" : format_name(f.format);
         std::snprintf(buf, sizeof buf,
                       "| %s | %s | %s | %zu | %.3g | %.3g | %.3g | %.3g | %.2f | %.2f | %.2f |\n",

@@ -214,7 +214,8 @@ void lut_section(GridScene& scene, Controls& c)
 {
     if (!ImGui::CollapsingHeader("lookup table", ImGuiTreeNodeFlags_DefaultOpen))
         return;
-    if (ImGui::Checkbox("LUT switch: the simplified and full rows read their factors from textures", &c.lut))
+    if (ImGui::Checkbox("LUT switch: the simplified and full rows read their factors from textures",
+                        &c.lut))
         apply_lut_switch(scene, c.lut);
     int size_index = int(std::log2(scene.lut_size)) - 6;
     const char* sizes[] = {"64", "128", "256", "512", "1024"};

@@ -97,7 +97,7 @@ TEST_SUITE("cli")
         CHECK(test::lines_of(r.out)[0] ==
               "theta_i,theta_r,phi,sigma,rho,lambert,on-full,on-full-l1,on-simple,on-simple-057,"
               "chapter-full,chapter-simple,fujii,eon,eon-approx,on-simple+lut,on-simple-057+lut,"
-              "chapter-simple+lut");
+              "chapter-simple+lut,on-full+lut,on-full-l1+lut");
     }
 
     TEST_CASE("eval refuses bad CSV with the line and the value")

@@ -93,7 +93,8 @@ TEST_SUITE("full_lut")
             const float* t = &f.texels[(3 * 9 + 5) * 4];
             const double cos_r = 1 - 25.0 / 64, cos_i = 1 - 9.0 / 64; // u = 5/8, 3/8
             const double c2 = (cos_phi >= 0 ? t[0] : t[1]) * cos_i / std::max(cos_i, cos_r);
-            CHECK(a[0] == doctest::Approx(0.45 * cos_phi * c2 + 0.125 * (1 - std::abs(cos_phi)) * t[2]));
+            CHECK(a[0] ==
+                  doctest::Approx(0.45 * cos_phi * c2 + 0.125 * (1 - std::abs(cos_phi)) * t[2]));
             CHECK(a[1] == doctest::Approx(1 - cos_phi * t[3]));
         }
     }
@@ -108,7 +109,8 @@ TEST_SUITE("full_lut")
             double away = 0, grazing = 0;
             int bad = 0;
             for (const Angles& a : dense_angle_grid()) {
-                const glm::dvec3 l = light_direction(a.theta_i), v = view_direction(a.theta_r, a.phi);
+                const glm::dvec3 l = light_direction(a.theta_i),
+                                 v = view_direction(a.theta_r, a.phi);
                 const float f = evaluate(m, glm::vec3(0, 0, 1), glm::vec3(l), glm::vec3(v),
                                          float(a.sigma), float(a.rho), tables);
                 const double d = evaluate(Model{m.id}, {0, 0, 1}, l, v, a.sigma, a.rho);
@@ -116,7 +118,8 @@ TEST_SUITE("full_lut")
                 double& worst = near_grazing(a) ? grazing : away;
                 worst = std::max(worst, error_units(f, d, a.rho));
             }
-            MESSAGE(m.name() << ": max error away from grazing " << away << ", at grazing " << grazing);
+            MESSAGE(m.name() << ": max error away from grazing " << away << ", at grazing "
+                             << grazing);
             CHECK(bad == 0);
             CHECK(away <= 2.5e-3);
             CHECK(grazing <= 0.5);

@@ -10,10 +10,10 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "brdf/models.h"
-#include "platform/headless.h"
-#include "scene/scene.h"
 #include "lut/full_lut.h"
+#include "platform/headless.h"
 #include "render/renderer.h"
+#include "scene/scene.h"
 #include "support.h"
 
 using namespace onlab;

@@ -120,9 +120,10 @@ TEST_SUITE("stability")
         for (size_t m = 0; m < models.size(); ++m) {
             double worst = 0;
             for (size_t k = 0; k < points.size(); ++k) {
-                const float f = evaluate(models[m], {0, 0, 1}, glm::vec3(points[k].l),
-                                         glm::vec3(points[k].v), float(points[k].sigma),
-                                         float(points[k].rho), {&onlab_lut, &chapter_lut, &full_lut});
+                const float f =
+                    evaluate(models[m], {0, 0, 1}, glm::vec3(points[k].l), glm::vec3(points[k].v),
+                             float(points[k].sigma), float(points[k].rho),
+                             {&onlab_lut, &chapter_lut, &full_lut});
                 worst = std::max(worst, error_units(f, gl[m][k], points[k].rho));
             }
             MESSAGE(models[m].name() << ": max |C++ float - GLSL| = " << worst);
