@@ -232,9 +232,15 @@ TEST_SUITE("bench")
                 CHECK(f["bytes"] == 256 * 256 * 16);
                 CHECK(f["err_away_max"] <= 2.5e-3);
             }
-            if (f["size"] == 128 && f["format"] == "RG16F")
+            if (f["size"] == 128 && f["format"] == "RG16F") {
                 CHECK(f["bytes"] == 128 * 128 * 128 * 4); // 8 MiB: the chapter's 4 MiB, twice
+                // The 3D GLSL path samples what it should: near on-full, if less near than 2D.
+                CHECK(f["err_away_max"] < 0.02);
+                CHECK(f["err_away_max"] > forms[5]["err_away_max"]); // 256^2 RGBA32F
+            }
+            CHECK(f["err_grazing_max"] < 0.5); // finite: a NaN or Inf would count as infinite
         }
+        CHECK(forms[5]["size"] == 256);
     }
 
     TEST_CASE("bench refuses bad arguments")
