@@ -219,7 +219,7 @@ void lut_section(GridScene& scene, Controls& c)
         apply_lut_switch(scene, c.lut);
     int size_index = int(std::log2(scene.lut_size)) - 6;
     const char* sizes[] = {"64", "128", "256", "512", "1024"};
-    if (ImGui::Combo("LUT size", &size_index, sizes, 5))
+    if (ImGui::Combo("sin*tan LUT size", &size_index, sizes, 5)) // the full rows: 256^2 always
         scene.lut_size = 64 << size_index;
 }
 
