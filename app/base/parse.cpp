@@ -185,6 +185,14 @@ std::vector<double> parse_sigmas(const std::string& option, const std::string& t
     });
 }
 
+std::vector<double> parse_bounded_list(const std::string& option, const std::string& text,
+                                       const char* what, double max, const std::string& why_above)
+{
+    return parse_number_list(option, text, what, [&](double v) {
+        return v < 0 ? std::string("is negative") : v > max ? why_above : std::string();
+    });
+}
+
 std::vector<int> parse_indices(const std::string& option, const std::string& text, int count,
                                const char* what)
 {

@@ -12,6 +12,9 @@ struct Size {
 
 Size parse_size(const std::string& option, const std::string& text); // "1280x720"
 std::vector<double> parse_sigmas(const std::string& option, const std::string& text);
+// A list of numbers called `what` within [0, max]; `why_above` says why a larger one is refused.
+std::vector<double> parse_bounded_list(const std::string& option, const std::string& text,
+                                       const char* what, double max, const std::string& why_above);
 // Indices into a list of `count` things called `what` ("row"): "0,2".
 std::vector<int> parse_indices(const std::string& option, const std::string& text, int count,
                                const char* what);

@@ -50,6 +50,10 @@ void add_grid_options(CLI::App* sub, RenderArgs& r)
     sub->add_option("--sigmas", r.sigmas, "columns: roughness sigma in radians, 0 to 1e6")
         ->type_name(kList)
         ->default_str("0,0.2,0.4,0.6,0.8,1");
+    sub->add_option("--roughness", r.roughness,
+                    "columns as roughness r in [0, 0.9) (OpenPBR, MaterialX, Blender), mapped to "
+                    "sigma as docs/roughness.md says; instead of --sigmas")
+        ->type_name(kList);
     sub->add_option("--light", r.light,
                     "THETA_DEG,PHI_DEG: light direction from the view axis, and about it "
                     "counter-clockwise from screen right")
@@ -97,7 +101,16 @@ CLI::App* add_render(CLI::App& app, CommandLine& cl)
         ->type_name(kPath)
         ->capture_default_str();
     add_grid_options(render, r);
-    render->add_flag("--labels", r.labels, "sigma above each column, the model beside each row");
+    CLI::Option* labels = render->add_flag(
+        "--labels", r.labels,
+        "the default: roughness above each column, the model beside each row, the light below");
+    render->add_flag("--no-labels", r.no_labels, "the bare grid, without labels")->excludes(labels);
+    render
+        ->add_option("--sweep", r.sweep,
+                     "PARAM=FROM:TO:N, PARAM light-theta, light-phi (degrees), sigma (rad) or r: "
+                     "N frames into --out, an animated .gif or a numbered sequence (a %d in a "
+                     ".png or .exr name)")
+        ->type_name("PARAM=FROM:TO:N");
     add_platform(render, cl.platform);
     return render;
 }
@@ -280,6 +293,41 @@ CLI::App* add_truth(CLI::App& app, TruthArgs& t)
     return truth;
 }
 
+CLI::App* add_plot(CLI::App& app, PlotArgs& p)
+{
+    CLI::App* plot = app.add_subcommand(
+        "plot", "the window's BRDF plot as a PNG: radiance against theta_r, polar, or theta_i");
+    plot->add_option("--out", p.out, "output .png")->type_name(kPath)->capture_default_str();
+    plot->add_option("--kind", p.kind,
+                     "plane (against theta_r in the plane of incidence), polar (the same in "
+                     "polar form), theta-i (against the light's angle, view fixed)")
+        ->type_name("plane|polar|theta-i")
+        ->capture_default_str();
+    plot->add_option("--models", p.models, "curves, " + model_help())
+        ->type_name(kList)
+        ->capture_default_str();
+    plot->add_option("--sigmas", p.sigmas, "roughness sigma in radians, 0 to 1e6")
+        ->type_name(kList)
+        ->default_str("0.5");
+    plot->add_option("--roughness", p.roughness,
+                     "roughness as r in [0, 0.9) (docs/roughness.md), instead of --sigmas")
+        ->type_name(kList);
+    plot->add_option("--rho", p.rho, "albedo in [0, 1]")->type_name(kNumber)->capture_default_str();
+    plot->add_option("--theta-i", p.theta_i, "plane and polar: the light's angles, degrees")
+        ->type_name(kList)
+        ->capture_default_str();
+    plot->add_option("--view", p.view, "theta-i: the view's angles from the normal, degrees")
+        ->type_name(kList)
+        ->capture_default_str();
+    plot->add_option("--size", p.size, "image size in pixels")
+        ->type_name(kSize)
+        ->capture_default_str();
+    plot->add_option("--csv", p.csv,
+                     "also the plotted values: eval's inputs (radians) and pi Lr/E0 per sample")
+        ->type_name(kPath);
+    return plot;
+}
+
 // The whole tree, its options bound to `cl`'s fields; the subcommands in the order --help lists.
 Subcommands add_subcommands(CLI::App& app, CommandLine& cl)
 {
@@ -290,11 +338,11 @@ Subcommands add_subcommands(CLI::App& app, CommandLine& cl)
     // Set before the subcommands are added: they take the defaults they find.
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     return {
-        {Command::render, add_render(app, cl)},    {Command::window, add_window(app, cl.window)},
-        {Command::eval, add_eval(app, cl)},        {Command::compare, add_compare(app, cl)},
-        {Command::bench, add_bench(app, cl)},      {Command::stability, add_stability(app, cl)},
-        {Command::lut, add_lut(app, cl.lut)},      {Command::albedo, add_albedo(app, cl.albedo)},
-        {Command::truth, add_truth(app, cl.truth)}};
+        {Command::render, add_render(app, cl)},     {Command::window, add_window(app, cl.window)},
+        {Command::eval, add_eval(app, cl)},         {Command::compare, add_compare(app, cl)},
+        {Command::bench, add_bench(app, cl)},       {Command::stability, add_stability(app, cl)},
+        {Command::lut, add_lut(app, cl.lut)},       {Command::albedo, add_albedo(app, cl.albedo)},
+        {Command::truth, add_truth(app, cl.truth)}, {Command::plot, add_plot(app, cl.plot)}};
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 #include "cli/bench_stability_lut.h"
 #include "cli/energy.h"
 #include "cli/eval_compare.h"
+#include "cli/plot.h"
 #include "cli/render_window.h"
 
 namespace onlab {
@@ -23,7 +24,8 @@ enum class Command {
     stability,
     lut,
     albedo,
-    truth
+    truth,
+    plot
 };
 
 // What argv asked for: the subcommand, and its options as given (those of the other subcommands
@@ -41,6 +43,7 @@ struct CommandLine {
     LutArgs lut;
     AlbedoArgs albedo;
     TruthArgs truth;
+    PlotArgs plot;
 };
 
 // argv[0] is the program. --help (of onlab or of a subcommand) is printed to `help` and gives

@@ -9,6 +9,7 @@
 #include "base/errors.h"
 #include "base/files.h"
 #include "cli/shared_options.h"
+#include "cli/sweep.h"
 #include "platform/headless.h"
 #include "render/image_output.h"
 #include "render/labels.h"
@@ -46,6 +47,7 @@ GridScene base_scene(const RenderArgs& a)
     for (const auto& [name, value] :
          {std::pair<const char*, const std::string*>{"--models", &a.models},
           {"--sigmas", &a.sigmas},
+          {"--roughness", &a.roughness},
           {"--light", &a.light},
           {"--rho", &a.rho}})
         if (!value->empty())
@@ -116,15 +118,21 @@ GridScene scene_from(const RenderArgs& a)
     GridScene scene = base_scene(a);
     if (!a.models.empty())
         scene.rows = for_option("--models", [&] { return parse_model_list(a.models); });
+    if (!a.sigmas.empty() && !a.roughness.empty())
+        throw UsageError("--sigmas and --roughness both given: the columns are one or the other");
     if (!a.sigmas.empty())
         scene.sigmas = parse_sigmas("--sigmas", a.sigmas);
+    if (!a.roughness.empty()) {
+        scene.sigmas = parse_roughness("--roughness", a.roughness);
+        scene.roughness_unit = RoughnessUnit::r;
+    }
     if (!a.light.empty())
         parse_light("--light", a.light, scene.light_theta_deg, scene.light_phi_deg);
     if (!a.rho.empty())
         scene.rho = glm::dvec3(parse_rho("--rho", a.rho));
     if (!a.lut_size.empty()) // else the scene file's, or the default
         scene.lut_size = parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize);
-    scene.labels = scene.labels || a.labels;
+    scene.labels = !a.no_labels; // render labels its images unless told not to
     if (!a.difference.empty())
         scene.difference_rows =
             parse_indices("--difference", a.difference, int(scene.rows.size()), "row");
@@ -144,13 +152,90 @@ RenderJob render_job(const RenderArgs& a)
     RenderJob job{parse_size("--size", a.size), scene_from(a), fs::path(a.out)};
     if (a.out == kDefaultRenderOut)
         fs::create_directories(job.out.parent_path());
-    for_option("--out", [&] { check_image_extension(job.out); });
+    if (a.sweep.empty()) {
+        for_option("--out", [&] { check_image_extension(job.out); });
+    } else {
+        parse_sweep(a.sweep); // its refusal before any work
+        if (!sweep_is_gif(job.out))
+            for_option("--out", [&] { check_image_extension(sweep_frame_path(job.out, 0)); });
+    }
     check_output_path(job.out); // before the work, not after it
     if (!a.report.empty())
         check_output_path(a.report);
     print_max_error_note(a); // once every option is good: a refusal stays one line
     return job;
 }
+
+namespace {
+
+// One image as render writes it: drawn, labelled unless the scene says not, and its metadata.
+struct Rendered {
+    Image image;
+    Metadata metadata;
+    RenderInfo info;
+};
+
+Rendered render_image(Renderer& renderer, const GridScene& scene, const std::string& platform)
+{
+    Rendered out;
+    out.image = renderer.render(scene, &out.info);
+    const RenderInfo& info = out.info;
+    const std::map<int, DifferenceStats> stats = difference_rows_stats(scene);
+    if (scene.labels)
+        draw_labels(out.image, render_labels(scene, out.image.width, out.image.height,
+                                             [&](int row) { return stats.at(row); }));
+    std::ostringstream rho;
+    rho << scene.rho.y;
+    std::string luts;
+    for (const std::string& lut : info.luts)
+        luts += (luts.empty() ? "" : " + ") + lut;
+    out.metadata = {{"models", info.models},
+                    {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
+                    {"light", info.light},
+                    {"rho", rho.str()},
+                    {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
+                    {"renderer", platform},
+                    {"sphere_segments", std::to_string(info.sphere_segments)},
+                    {"luts", luts.empty() ? "none" : luts}};
+    if (scene.roughness_unit == RoughnessUnit::r) {
+        std::string rs;
+        for (double sigma : scene.sigmas) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%s%.6g", rs.empty() ? "" : ",",
+                          fon_r_of_sigma(sigma));
+            rs += text;
+        }
+        out.metadata.push_back({"roughness_r", rs + " (r in [0, 1], docs/roughness.md)"});
+    }
+    if (!scene.caption.empty())
+        out.metadata.push_back({"caption", scene.caption});
+    add_difference_metadata(scene, stats, out.metadata);
+    return out;
+}
+
+// --sweep: every frame through the same renderer, into one GIF or one file a frame.
+void write_sweep(Renderer& renderer, const RenderJob& job, const std::string& text,
+                 const std::string& platform)
+{
+    const Sweep sweep = parse_sweep(text);
+    std::vector<Image> frames;
+    Metadata metadata;
+    for (int k = 0; k < sweep.frames; ++k) {
+        Rendered r = render_image(renderer, sweep_frame(job.scene, sweep, k), platform);
+        if (!sweep_is_gif(job.out)) {
+            write_image(r.image, sweep_frame_path(job.out, k), r.metadata);
+            continue;
+        }
+        metadata = r.metadata;
+        frames.push_back(std::move(r.image));
+    }
+    if (sweep_is_gif(job.out)) {
+        metadata.back() = {"sweep", text}; // the caption names one frame; the file holds all
+        write_gif(frames, job.out, metadata, 6);
+    }
+}
+
+} // namespace
 
 int run_render(const RenderArgs& a, const std::string& platform_name)
 {
@@ -161,31 +246,19 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
     platform::HeadlessContext context(platform_kind);
     Renderer renderer =
         for_option("--size", [&] { return Renderer(library, job.size.width, job.size.height); });
-    RenderInfo info;
-    Image image = renderer.render(job.scene, &info);
-    const std::map<int, DifferenceStats> stats = difference_rows_stats(job.scene);
-    if (job.scene.labels)
-        draw_labels(image, render_labels(job.scene, image.width, image.height,
-                                         [&](int row) { return stats.at(row); }));
-    std::ostringstream rho;
-    rho << job.scene.rho.y;
-    std::string luts;
-    for (const std::string& lut : info.luts)
-        luts += (luts.empty() ? "" : " + ") + lut;
-    Metadata metadata{{"models", info.models},
-                      {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
-                      {"light", info.light},
-                      {"rho", rho.str()},
-                      {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
-                      {"renderer", context.description()},
-                      {"sphere_segments", std::to_string(info.sphere_segments)},
-                      {"luts", luts.empty() ? "none" : luts}};
-    add_difference_metadata(job.scene, stats, metadata);
-    write_image(image, job.out, metadata);
+    std::string renderer_name;
+    if (!a.sweep.empty()) {
+        write_sweep(renderer, job, a.sweep, context.description());
+        std::fprintf(stderr, "onlab: wrote %s (%dx%d, sweep %s)\n", job.out.string().c_str(),
+                     job.size.width, job.size.height, a.sweep.c_str());
+        return 0;
+    }
+    const Rendered r = render_image(renderer, job.scene, context.description());
+    write_image(r.image, job.out, r.metadata);
     if (!a.report.empty()) // after the image: a report never describes an image that failed
-        write_text_file(a.report, render_report_json(info));
+        write_text_file(a.report, render_report_json(r.info));
     std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", job.out.string().c_str(), job.size.width,
-                 job.size.height, info.renderer.c_str());
+                 job.size.height, r.info.renderer.c_str());
     return 0;
 }
 

@@ -18,7 +18,10 @@ struct RenderArgs {
     std::string out = kDefaultRenderOut, size = "1280x720", models, sigmas, light, rho, glsl_dir;
     std::string lut_size, difference, reference = "on-full", difference_scale = "0.1";
     std::string scene, report, max_error, error_table;
-    bool labels = false;
+    std::string roughness; // --roughness: the columns as r in [0, 1] instead of --sigmas
+    std::string sweep;     // --sweep PARAM=FROM:TO:N (render only)
+    bool labels = false;   // --labels: the default since labels are drawn unless --no-labels
+    bool no_labels = false;
 };
 
 // Window's options, as given: the grid's and its own.

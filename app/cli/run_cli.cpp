@@ -21,6 +21,7 @@ int run_cli(int argc, char** argv)
     case Command::lut: return run_lut(cl.lut);
     case Command::albedo: return run_albedo(cl.albedo);
     case Command::truth: return run_truth(cl.truth);
+    case Command::plot: return run_plot(cl.plot);
     }
     return 1; // unreachable: every Command is handled above
 }

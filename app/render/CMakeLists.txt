@@ -1,6 +1,6 @@
 # render: the forward renderer into its own framebuffer, the GLSL evaluator, labels, image output,
 # the lookup tables' preview and the render report. Given a current context; it never makes one.
-add_library(onlab_render STATIC eval_gl.cpp image_output.cpp labels.cpp lut_preview.cpp
+add_library(onlab_render STATIC eval_gl.cpp image_output.cpp labels.cpp lut_preview.cpp plot_image.cpp
             renderer.cpp renderer_framebuffers.cpp report.cpp sphere_mesh.cpp)
 onlab_layer(onlab_render render)
 target_compile_definitions(onlab_render PRIVATE ONLAB_VERSION="${PROJECT_VERSION}")

@@ -3,6 +3,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 
 #include "base/errors.h"
 #include "base/files.h"
@@ -110,6 +111,49 @@ void write_float_exr(int width, int height, const std::vector<float>& values, co
     add_metadata(spec, metadata);
     OIIO::ImageBuf buf(spec, const_cast<float*>(values.data()));
     write_atomically(buf.copy(OIIO::TypeDesc::FLOAT), path, OIIO::TypeDesc::FLOAT);
+}
+
+void write_gif(const std::vector<Image>& frames, const fs::path& path, const Metadata& metadata,
+               int frames_per_second)
+{
+    if (lower_extension(path) != ".gif")
+        throw UsageError("'" + path.string() + "': an animation is written as .gif");
+    check_output_path(path);
+    if (frames.empty())
+        throw UsageError("'" + path.string() + "': an animation needs a frame");
+    const fs::path tmp = temporary_sibling(path);
+    auto out = OIIO::ImageOutput::create(tmp.string());
+    if (!out || !out->supports("multiimage"))
+        throw EnvironmentError("this OpenImageIO cannot write an animated GIF");
+    std::vector<OIIO::ImageSpec> specs;
+    std::vector<std::vector<unsigned char>> pixels;
+    for (const Image& frame : frames) {
+        OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::FLOAT);
+        OIIO::ImageBuf linear(spec, const_cast<float*>(frame.rgb.data()));
+        const OIIO::ImageBuf srgb = OIIO::ImageBufAlgo::colorconvert(linear, "linear", "sRGB");
+        pixels.emplace_back(size_t(frame.width) * frame.height * 3);
+        srgb.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, pixels.back().data());
+        OIIO::ImageSpec out_spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
+        add_metadata(out_spec, metadata);
+        const int rate[2] = {frames_per_second, 1};
+        out_spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+        out_spec.attribute("gif:LoopCount", 0); // for ever
+        specs.push_back(out_spec);
+    }
+    bool ok = out->open(tmp.string(), int(specs.size()), specs.data());
+    for (size_t k = 0; ok && k < specs.size(); ++k) {
+        if (k > 0)
+            ok = out->open(tmp.string(), specs[k], OIIO::ImageOutput::AppendSubimage);
+        ok = ok && out->write_image(OIIO::TypeDesc::UINT8, pixels[k].data());
+    }
+    ok = out->close() && ok;
+    if (!ok) {
+        const std::string why = out->geterror();
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw UsageError("cannot write '" + path.string() + "': " + why);
+    }
+    commit_temporary(tmp, path);
 }
 
 } // namespace onlab

@@ -22,6 +22,11 @@ void write_image(const Image& image, const std::filesystem::path& path, const Me
 void write_srgb8_png(int width, int height, const std::vector<unsigned char>& rgb_bottom_up,
                      const std::filesystem::path& path, const Metadata& metadata);
 
+// Frames as one animated GIF (8-bit sRGB, looping, `frames_per_second`), atomically. GIF keeps
+// 256 colours a frame: for teaching, not measurement (a numbered .png sequence keeps them all).
+void write_gif(const std::vector<Image>& frames, const std::filesystem::path& path,
+               const Metadata& metadata, int frames_per_second);
+
 // A single-channel float image (the lookup tables), as EXR.
 void write_float_exr(int width, int height, const std::vector<float>& values,
                      const std::filesystem::path& path, const Metadata& metadata);

@@ -1,7 +1,7 @@
 # scene: the scene model (grid rows, sigma columns, light, free spheres), its layout in pixels
 # with the labels fitted to it, the difference rows' figures, and the scene-file parser that the
 # command line and the window both use.
-add_library(onlab_scene STATIC difference_stats.cpp label_layout.cpp label_legends.cpp layout.cpp
+add_library(onlab_scene STATIC difference_stats.cpp label_caption.cpp label_layout.cpp label_legends.cpp layout.cpp
             scene.cpp scene_file.cpp)
 onlab_layer(onlab_scene scene)
 target_compile_definitions(onlab_scene PRIVATE

@@ -30,6 +30,14 @@ struct Fitter {
     void place(const std::vector<FittedLabel>& labels, const std::vector<ColourBar>& bars);
 };
 
+// The caption in the band under the grid: the scene's caption (a sweep's frame), then the light's
+// direction, shorter where the full form does not fit.
+void fit_caption(Fitter& f, const GridScene& scene);
+
+// The light's direction in words, most explicit first ("light 45 deg from the view axis, from the
+// upper left (azimuth 135 deg)"), for the caption.
+std::vector<std::string> light_descriptions(double theta_deg, double phi_deg);
+
 // Each difference row's colour bar and figures under its label; every row in the same form.
 void fit_legends(Fitter& f, const GridScene& scene, const std::vector<SpherePlacement>& grid,
                  const StatsOfRow& stats);

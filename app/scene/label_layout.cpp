@@ -125,22 +125,24 @@ void fit_columns(Fitter& f, const GridScene& scene, const std::vector<SpherePlac
         int smallest;
     };
     const int top = std::max(f.font.size, f.font.min_size);
-    std::vector<Form> forms{
-        {"sigma = %.2f rad", false, std::max(f.font.min_size, int(std::ceil(0.8 * top)))}};
+    const RoughnessUnit unit = scene.roughness_unit;
+    std::vector<Form> forms{{unit == RoughnessUnit::r ? "r = %.2f" : "sigma = %.2f rad", false,
+                             std::max(f.font.min_size, int(std::ceil(0.8 * top)))}};
     forms.push_back({"%.2f", true, f.font.min_size});
     const auto attempt = [&](const Form& form, int size, int k) {
         std::vector<FittedLabel> labels;
         if (form.header)
-            labels.push_back(
-                f.text("sigma (rad)", f.out.left + 6, y, false, size, LabelKind::header));
+            labels.push_back(f.text(roughness_unit_header(unit), f.out.left + 6, y, false, size,
+                                    LabelKind::header));
         std::vector<int> kept;
         for (int c = 0; c < n; ++c)
             if ((n - 1 - c) % k == 0)
                 kept.push_back(c);
         for (size_t i = 0; i < kept.size(); ++i) {
             const int c = kept[i];
-            const FittedLabel l = f.text(label_fit::format_number(form.format, scene.sigmas[c]),
-                                         xs[c], y, true, size, LabelKind::column);
+            const FittedLabel l =
+                f.text(label_fit::format_number(form.format, in_unit(scene.sigmas[c], unit)), xs[c],
+                       y, true, size, LabelKind::column);
             double room = f.frame.width;
             if (i > 0)
                 room = std::min(room, xs[c] - xs[kept[i - 1]]);
@@ -220,6 +222,8 @@ FittedLabels fit_labels(const GridScene& scene, const Frame& frame, const LabelF
     Fitter f{frame, font, out};
     fit_columns(f, scene, grid);
     fit_rows(f, scene, grid);
+    if (!grid.empty())
+        label_fit::fit_caption(f, scene);
     label_fit::fit_legends(f, scene, grid, stats);
     label_fit::fit_free_spheres(f, scene);
     return out;

@@ -33,7 +33,7 @@ struct LabelFont {
     int min_size; // the smallest legible size: below it a label abbreviates or drops instead
 };
 
-enum class LabelKind { column, header, row, legend, sphere };
+enum class LabelKind { column, header, row, legend, sphere, caption };
 
 // A text drawn at (x, y): its centre if `centred`, else its left edge; y is its vertical centre.
 struct FittedLabel {

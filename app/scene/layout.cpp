@@ -68,10 +68,11 @@ std::vector<SpherePlacement> layout_grid(const GridScene& scene, const Frame& fr
 std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height, bool labels)
 {
     const glm::dvec2 band = labels ? label_bands(width, height) : glm::dvec2(0, 0);
-    const double w = width - band.x, h = height - band.y;
+    // The top band holds the columns' roughness, the bottom one (as high) the caption.
+    const double w = width - band.x, h = height - 2 * band.y;
     const double cell = std::min(w / columns, h / rows);
     const double x0 = band.x + 0.5 * (w - cell * columns);
-    const double y0 = 0.5 * (h - cell * rows);
+    const double y0 = band.y + 0.5 * (h - cell * rows);
     std::vector<SpherePlacement> out;
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < columns; ++c)

@@ -41,7 +41,8 @@ struct SpherePlacement {
 };
 
 // Equal cells that fill the image, spheres centred in them with a margin between; with labels,
-// a band on the left (model names) and at the top (sigma) is kept free.
+// a band on the left (model names), at the top (sigma) and at the bottom (the caption: the light)
+// is kept free.
 std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height,
                                          bool labels = false);
 std::vector<SpherePlacement> layout_grid(const GridScene& scene, const Frame& frame);

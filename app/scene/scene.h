@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "brdf/models.h"
+#include "brdf/roughness_units.h"
 
 namespace onlab {
 
@@ -32,7 +33,11 @@ struct GridScene {
     double light_phi_deg = 135.0;  // about it, counter-clockwise from screen right: upper left
     glm::dvec3 rho{0.8, 0.8, 0.8}; // albedo per channel
     int lut_size = 512;
-    bool labels = false; // leave room for the row and column labels
+    bool labels = false; // leave room for the row and column labels and the caption
+    // The unit the columns' roughness is shown in (the sigmas are radians whatever it says).
+    RoughnessUnit roughness_unit = RoughnessUnit::sigma_rad;
+    // Said first in the caption, before the light: a sweep's frame and its swept value.
+    std::string caption;
     // The difference view: rows listed here show |model - reference| as a heat map instead.
     std::vector<int> difference_rows;
     Model difference_reference{ModelId::on_full};

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "brdf/models.h"
+#include "brdf/plot_data.h"
 
 namespace onlab::ui {
 
 namespace {
 
-constexpr int kSamples = 179; // theta_r from -89 to 89 deg, a degree apart
+const int kSamples = int(plot_angles_deg().size()); // theta_r from -89 to 89 deg
 
 // The rows' models, each once, in the order they first appear.
 std::vector<Model> distinct_models(const GridScene& scene)
@@ -26,16 +27,13 @@ std::vector<Model> distinct_models(const GridScene& scene)
     return models;
 }
 
-// pi Lr/(rho E0) of a facing normal against theta_r; negative theta_r is the far side (phi = 180).
-std::vector<double> curve(const Model& m, double theta_i, double sigma)
+// pi Lr/(rho E0) of a facing normal against theta_r (rho = 1): the samples `onlab plot` draws
+// (brdf/plot_data.h); negative theta_r is the far side (phi = 180).
+std::vector<double> curve(const Model& m, double theta_i_deg, double sigma)
 {
     std::vector<double> c;
-    for (int k = 0; k < kSamples; ++k) {
-        const double tr = (-89.0 + k) * M_PI / 180;
-        const glm::dvec3 v(std::sin(tr), 0, std::cos(tr));
-        c.push_back(M_PI *
-                    evaluate(m, glm::dvec3(0, 0, 1), light_direction(theta_i), v, sigma, 1.0));
-    }
+    for (const PlotSample& s : plot_curve(m, sigma, 1.0, PlotAxis::theta_r, theta_i_deg).samples)
+        c.push_back(s.value);
     return c;
 }
 
@@ -85,7 +83,7 @@ void brdf_plot(const GridScene& scene, Controls& controls)
     std::vector<std::vector<double>> curves;
     double top = 0.2; // the least scale, so that curves near black are not blown up to fill it
     for (const Model& m : models) {
-        curves.push_back(curve(m, scene.light_theta_deg * M_PI / 180, double(sigma)));
+        curves.push_back(curve(m, scene.light_theta_deg, double(sigma)));
         top = std::max(top, *std::max_element(curves.back().begin(), curves.back().end()));
     }
     top *= 1.1; // headroom over the highest curve

@@ -35,7 +35,8 @@ TEST_SUITE("window")
                                                "lambert,on-full,on-simple+lut,chapter-full"};
         std::vector<std::string> w = {"window",  "--frames",     "3",
                                       "--no-ui", "--screenshot", (dir / "window.png").string()};
-        std::vector<std::string> r = {"render", "--out", (dir / "render.png").string()};
+        std::vector<std::string> r = {"render", "--no-labels", "--out",
+                                      (dir / "render.png").string()};
         w.insert(w.end(), grid.begin(), grid.end());
         r.insert(r.end(), grid.begin(), grid.end());
         const test::RunResult wr = test::run_onlab(w), rr = test::run_onlab(r);
@@ -133,8 +134,8 @@ TEST_SUITE("window")
         CHECK(img.spec().width == 400);
         CHECK(img.spec().height == 300);
         // ... and the renderer drew at the new size: the grid laid out for 400x300, as render does
-        const test::RunResult rr =
-            test::run_onlab({"render", "--size", "400x300", "--out", (dir / "h.png").string()});
+        const test::RunResult rr = test::run_onlab(
+            {"render", "--no-labels", "--size", "400x300", "--out", (dir / "h.png").string()});
         REQUIRE_MESSAGE(rr.exit_code == 0, rr.err);
         const test::Comparison c =
             test::compare_images(dir / "r.png", dir / "h.png", dir / "d.png");

@@ -1,0 +1,127 @@
+// onlab plot: curves from brdf/plot_data.h, drawn by render/plot_image.h.
+#include "cli/plot.h"
+
+#include <cstdio>
+
+#include "base/errors.h"
+#include "base/files.h"
+#include "base/parse.h"
+#include "render/image_output.h"
+#include "render/plot_image.h"
+
+namespace onlab {
+
+namespace {
+
+std::string fmt(const char* format, double v)
+{
+    char s[64];
+    std::snprintf(s, sizeof s, format, v);
+    return s;
+}
+
+// The curves' fixed angles (degrees): --theta-i of a theta_r plot, --view of a theta_i plot.
+std::vector<double> fixed_angles(const std::string& option, const std::string& text)
+{
+    return parse_bounded_list(option, text, "angle", 89, "is above 89 deg (grazing)");
+}
+
+std::string curve_name(const PlotJob& job, const PlotCurve& c, bool several_fixed)
+{
+    std::string name = c.model.name() + ", " +
+                       (job.unit == RoughnessUnit::r ? fmt("r = %.2f", fon_r_of_sigma(c.sigma))
+                                                     : fmt("sigma = %.2f rad", c.sigma));
+    if (several_fixed)
+        name += (job.axis == PlotAxis::theta_r ? ", theta_i " : ", view ") +
+                fmt("%.0f deg", c.fixed_deg);
+    return name;
+}
+
+} // namespace
+
+PlotJob plot_job(const PlotArgs& a)
+{
+    PlotJob job;
+    if (a.kind == "polar")
+        job.polar = true;
+    else if (a.kind == "theta-i")
+        job.axis = PlotAxis::theta_i;
+    else if (a.kind != "plane")
+        throw UsageError("--kind '" + printable(a.kind) +
+                         "': plane (against theta_r), polar or theta-i expected" +
+                         did_you_mean(a.kind, {"plane", "polar", "theta-i"}));
+    const std::vector<Model> models =
+        for_option("--models", [&] { return parse_model_list(a.models); });
+    if (!a.sigmas.empty() && !a.roughness.empty())
+        throw UsageError("--sigmas and --roughness both given: the curves are one or the other");
+    std::vector<double> sigmas{0.5};
+    if (!a.sigmas.empty())
+        sigmas = parse_sigmas("--sigmas", a.sigmas);
+    if (!a.roughness.empty()) {
+        sigmas = parse_roughness("--roughness", a.roughness);
+        job.unit = RoughnessUnit::r;
+    }
+    job.rho = parse_rho("--rho", a.rho);
+    const std::vector<double> fixed = job.axis == PlotAxis::theta_r
+                                          ? fixed_angles("--theta-i", a.theta_i)
+                                          : fixed_angles("--view", a.view);
+    for (double f : fixed)
+        for (const Model& m : models)
+            for (double s : sigmas)
+                job.curves.push_back(plot_curve(m, s, job.rho, job.axis, f));
+    for (const PlotCurve& c : job.curves)
+        job.names.push_back(curve_name(job, c, fixed.size() > 1));
+    return job;
+}
+
+std::string plot_csv(const PlotJob& job)
+{
+    std::string csv = "model,sigma,r,x_deg,theta_i,theta_r,phi,rho,pi_Lr_over_E0\n";
+    for (const PlotCurve& c : job.curves)
+        for (const PlotSample& s : c.samples)
+            csv += c.model.name() + "," + fmt("%.17g", c.sigma) + "," +
+                   fmt("%.17g", fon_r_of_sigma(c.sigma)) + "," + fmt("%.17g", s.x_deg) + "," +
+                   fmt("%.17g", s.theta_i) + "," + fmt("%.17g", s.theta_r) + "," +
+                   fmt("%.17g", s.phi) + "," + fmt("%.17g", job.rho) + "," + fmt("%.17g", s.value) +
+                   "\n";
+    return csv;
+}
+
+int run_plot(const PlotArgs& a)
+{
+    const PlotJob job = plot_job(a);
+    const Size size = parse_size("--size", a.size);
+    if (size.width < 400 || size.height < 300)
+        throw UsageError("--size '" + a.size + "': a plot needs at least 400x300");
+    if (lower_extension(a.out) != ".png")
+        throw UsageError("--out '" + printable(a.out) + "': a plot is written as .png");
+    check_output_path(a.out);
+    if (!a.csv.empty())
+        check_output_path(a.csv);
+    PlotPicture p;
+    p.polar = job.polar;
+    p.curves = job.curves;
+    p.names = job.names;
+    p.light_deg = job.curves.front().fixed_deg;
+    const std::string rho = fmt("%.3g", job.rho);
+    if (job.axis == PlotAxis::theta_r) {
+        const std::string fixed = job.curves.front().fixed_deg == job.curves.back().fixed_deg
+                                      ? fmt(" at theta_i = %.0f deg", p.light_deg)
+                                      : "";
+        p.title =
+            std::string(job.polar ? "Polar plot" : "Plane of incidence") + fixed + ", rho = " + rho;
+        p.x_label = "theta_r (deg); negative: past the normal from the light (phi = 180)";
+    } else {
+        p.title = "Radiance against the light's angle, view fixed, rho = " + rho;
+        p.x_label = "theta_i (deg); negative: the light past the normal from the viewer";
+    }
+    p.y_label = "pi Lr/E0 (radiance at E0 = pi)";
+    write_image(draw_plot(p, size.width, size.height), a.out,
+                {{"plot", p.title}, {"y", p.y_label}, {"x", p.x_label}});
+    if (!a.csv.empty())
+        write_text_file(a.csv, plot_csv(job));
+    std::fprintf(stderr, "onlab: wrote %s (%zu curves)\n", a.out.c_str(), job.curves.size());
+    return 0;
+}
+
+} // namespace onlab
