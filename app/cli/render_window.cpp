@@ -41,6 +41,7 @@ GridScene base_scene(const RenderArgs& a)
 {
     if (a.scene.empty()) {
         GridScene scene;
+        scene.labels = true; // render labels its images unless told not to
         scene.rows_origin = a.models.empty() ? "the default rows" : "--models";
         return scene;
     }
@@ -132,7 +133,7 @@ GridScene scene_from(const RenderArgs& a)
         scene.rho = glm::dvec3(parse_rho("--rho", a.rho));
     if (!a.lut_size.empty()) // else the scene file's, or the default
         scene.lut_size = parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize);
-    scene.labels = !a.no_labels; // render labels its images unless told not to
+    scene.labels = scene.labels && !a.no_labels;
     if (!a.difference.empty())
         scene.difference_rows =
             parse_indices("--difference", a.difference, int(scene.rows.size()), "row");
@@ -249,8 +250,9 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
     std::string renderer_name;
     if (!a.sweep.empty()) {
         write_sweep(renderer, job, a.sweep, context.description());
-        std::fprintf(stderr, "onlab: wrote %s (%dx%d, sweep %s)\n", job.out.string().c_str(),
-                     job.size.width, job.size.height, a.sweep.c_str());
+        std::fprintf(stderr, "onlab: wrote %s (%dx%d, sweep %s: %d frames)\n",
+                     job.out.string().c_str(), job.size.width, job.size.height, a.sweep.c_str(),
+                     parse_sweep(a.sweep).frames);
         return 0;
     }
     const Rendered r = render_image(renderer, job.scene, context.description());

@@ -300,6 +300,7 @@ GridScene parse_scene(std::istream& in, const fs::path& file)
         read_light(r, doc["light"], scene);
     if (doc.contains("camera"))
         read_camera(r, doc["camera"], scene);
+    scene.labels = true; // as render draws its images, unless the file says otherwise
     if (doc.contains("labels"))
         scene.labels = r.boolean(doc["labels"], "$.labels");
     if (doc.contains("lut_size"))

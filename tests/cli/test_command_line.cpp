@@ -250,7 +250,7 @@ TEST_SUITE("command_line")
     {
         CHECK(usage_error([] { parse_words({}); }) ==
               "a subcommand is required, one of: render, window, eval, compare, bench, "
-              "stability, lut, albedo, truth (onlab --help says what each does)");
+              "stability, lut, albedo, truth, plot (onlab --help says what each does)");
         CHECK(test::starts_with(usage_error([] {
                                     parse_words({"--sigmas", "1"});
                                 }),
@@ -296,8 +296,8 @@ TEST_SUITE("command_line")
     {
         CHECK(usage_error([] { parse_words({"rendr"}); }) ==
               "unknown subcommand 'rendr' (did you mean 'render'?) (known: render, window, eval, "
-              "compare, bench, stability, lut, albedo, truth)");
-        CHECK(usage_error([] { parse_words({"plot"}); }).find("did you mean") == std::string::npos);
+              "compare, bench, stability, lut, albedo, truth, plot)");
+        CHECK(usage_error([] { parse_words({"graph"}); }).find("did you mean") == std::string::npos);
         CHECK(test::starts_with(usage_error([] { parse_words({"a\x1b[31mb"}); }),
                                 "unknown subcommand 'a\\u001b[31mb'"));
     }
@@ -334,7 +334,7 @@ TEST_SUITE("command_line")
     TEST_CASE("--help names each value's kind, never TEXT, and puts the default after the text")
     {
         for (const char* name : {"render", "window", "eval", "compare", "bench", "stability", "lut",
-                                 "albedo", "truth"}) {
+                                 "albedo", "truth", "plot"}) {
             CAPTURE(name);
             std::ostringstream help;
             parse_words({name, "--help"}, help);
@@ -346,7 +346,7 @@ TEST_SUITE("command_line")
                     continue;
                 CAPTURE(line);
                 const std::string opt = line.substr(2, line.find(' ', 2) - 2);
-                const bool flag = opt == "--labels" || opt == "--no-ui" || opt == "--scaling" ||
+                const bool flag = opt == "--labels" || opt == "--no-labels" || opt == "--no-ui" || opt == "--scaling" ||
                                   opt == "--lut-study" || opt == "--chapter" ||
                                   opt == "--two-bounce";
                 // "--size WxH   ...": a kind right after the name; a flag's name is padded.

@@ -44,7 +44,9 @@ TEST_SUITE("render_window")
         CHECK(s.difference_rows.empty());
         CHECK(s.difference_reference == parse_model("on-full"));
         CHECK(s.difference_scale == 0.1);
-        CHECK_FALSE(s.labels);
+        CHECK(s.labels); // render labels its images unless --no-labels
+        CHECK_FALSE(scene_from(render_args({"--no-labels"})).labels);
+        CHECK(s.roughness_unit == RoughnessUnit::sigma_rad);
         CHECK(s.rows_origin == "the default rows");
     }
 

@@ -77,9 +77,12 @@ TEST_SUITE("render")
             for (const std::string& p : problems)
                 MESSAGE(p);
             CHECK(problems.empty());
-            // The figures stay, if small, down to rows 63 px apart (at 320x180, 40 px, they
-            // drop: the metadata still has them).
-            CHECK(f.bars.size() == (h >= 270 ? 2u : 0u));
+            // The figures stay, if small, down to rows 81 px apart (at 480x270, under the
+            // caption's band, 58 px, they drop: the metadata still has them).
+            CHECK(f.bars.size() == (h >= 360 ? 2u : 0u));
+            CHECK(std::count_if(f.labels.begin(), f.labels.end(), [](const FittedLabel& l) {
+                      return l.kind == LabelKind::caption;
+                  }) == 1);
             CHECK(std::count_if(f.labels.begin(), f.labels.end(), [](const FittedLabel& l) {
                       return l.kind == LabelKind::row;
                   }) == 4);

@@ -108,16 +108,16 @@ TEST_SUITE("scene")
         CHECK(label_bands(2000, 1000).y == doctest::Approx(48));  // 60
     }
 
-    TEST_CASE("layout_grid with labels keeps the left and top bands free")
+    TEST_CASE("layout_grid with labels keeps the left, top and bottom bands free")
     {
-        // 1280x720: bands of 0.14 * 1280 = 179.2 on the left and 0.06 * 720 = 43.2 at the top,
-        // leaving 1100.8 x 676.8; cell = min(1100.8/6, 676.8/4) = 169.2; x0 = 179.2 +
-        // (1100.8 - 1015.2) / 2 = 222, y0 = 0.
+        // 1280x720: bands of 0.14 * 1280 = 179.2 on the left and 0.06 * 720 = 43.2 at the top
+        // and at the bottom (the caption), leaving 1100.8 x 633.6; cell = min(1100.8/6,
+        // 633.6/4) = 158.4; x0 = 179.2 + (1100.8 - 950.4) / 2 = 254.4, y0 = 43.2.
         const std::vector<SpherePlacement> s = layout_grid(4, 6, 1280, 720, true);
         REQUIRE(s.size() == 24);
-        check_centre(s[0], 0, 0, 222 + 0.5 * 169.2, 3.5 * 169.2, 0.44 * 169.2);
-        check_centre(s[23], 3, 5, 222 + 5.5 * 169.2, 0.5 * 169.2, 0.44 * 169.2);
-        check_inside_and_apart(s, 179.2, 1280, 0, 720 - 43.2);
+        check_centre(s[0], 0, 0, 254.4 + 0.5 * 158.4, 43.2 + 3.5 * 158.4, 0.44 * 158.4);
+        check_centre(s[23], 3, 5, 254.4 + 5.5 * 158.4, 43.2 + 0.5 * 158.4, 0.44 * 158.4);
+        check_inside_and_apart(s, 179.2, 1280, 43.2, 720 - 43.2);
     }
 
     TEST_CASE("the Frame's left inset shifts the grid right, and at most 60% of the width")
@@ -148,12 +148,12 @@ TEST_SUITE("scene")
         check_centre(whole[0], 0, 0, 100 + 225, 250, 0.44 * 450);
 
         // With labels, the bands are those of the width left: label_bands(700, 500) = (98, 30);
-        // 1 x 2 in 602 x 470 beside and below them: cell = min(301, 470) = 301, x0 = 300 + 98,
-        // the row centred in the 470 below the top band.
+        // 1 x 2 in 602 x 440 beside them and between the top and bottom bands: cell =
+        // min(301, 440) = 301, x0 = 300 + 98, the row centred in the 440 between the bands.
         scene.labels = true;
         const std::vector<SpherePlacement> labelled = layout_grid(scene, {1000, 500, 300});
-        check_centre(labelled[0], 0, 0, 398 + 150.5, (470 - 301) / 2.0 + 150.5, 0.44 * 301);
-        check_inside_and_apart(labelled, 398, 1000, 0, 470);
+        check_centre(labelled[0], 0, 0, 398 + 150.5, 30 + (440 - 301) / 2.0 + 150.5, 0.44 * 301);
+        check_inside_and_apart(labelled, 398, 1000, 30, 470);
     }
 
     TEST_CASE("scene_draws: the grid's cells row by row, then the free spheres, with materials")
@@ -225,23 +225,24 @@ TEST_SUITE("scene")
         scene.difference_rows = {2};
         scene.difference_reference = model(ModelId::on_full);
 
-        // 1000x500: bands (140, 30), leaving 860 x 470; cell = min(286.7, 156.67) = 156.67,
-        // x0 = 140 + (860 - 470) / 2 = 335. Column centres 335 + (c + 0.5) 156.67; the column
-        // labels centred on them, halfway down the top band (15); the row labels 6 px from the
-        // left edge, at the row's centre from the top: 500 - (3 - r - 0.5) 156.67.
-        const double cell = 470.0 / 3;
+        // 1000x500: bands (140, 30) and a bottom band of 30, leaving 860 x 440; cell =
+        // min(286.7, 146.67) = 146.67, x0 = 140 + (860 - 440) / 2 = 350, y0 = 30. Column
+        // centres 350 + (c + 0.5) 146.67; the column labels centred on them, halfway down the
+        // top band (15); the row labels 6 px from the left edge, at the row's centre from the
+        // top: 500 - 30 - (3 - r - 0.5) 146.67.
+        const double cell = 440.0 / 3;
         const std::vector<Label> labels = grid_labels(scene, {1000, 500});
         const struct {
             std::string text;
             double x, y;
             bool centred;
         } expected[] = {
-            {"sigma = 0.00 rad", 335 + 0.5 * cell, 15, true},
-            {"lambert", 6, 500 - 2.5 * cell, false},
-            {"sigma = 0.25 rad", 335 + 1.5 * cell, 15, true},
-            {"sigma = 1.00 rad", 335 + 2.5 * cell, 15, true},
-            {"on-full", 6, 500 - 1.5 * cell, false},
-            {"|on-simple - on-full|", 6, 500 - 0.5 * cell, false},
+            {"sigma = 0.00 rad", 350 + 0.5 * cell, 15, true},
+            {"lambert", 6, 470 - 2.5 * cell, false},
+            {"sigma = 0.25 rad", 350 + 1.5 * cell, 15, true},
+            {"sigma = 1.00 rad", 350 + 2.5 * cell, 15, true},
+            {"on-full", 6, 470 - 1.5 * cell, false},
+            {"|on-simple - on-full|", 6, 470 - 0.5 * cell, false},
         };
         REQUIRE(labels.size() == 6);
         for (size_t i = 0; i < labels.size(); ++i) {
@@ -253,14 +254,14 @@ TEST_SUITE("scene")
         }
 
         // With 300 px kept on the left the row labels start 6 px past it; the columns follow the
-        // grid: label_bands(700, 500) = (98, 30), cell = min(602/3, 470/3) = 156.67, x0 = 300 +
-        // 98 + (602 - 470) / 2 = 464.
+        // grid: label_bands(700, 500) = (98, 30), cell = min(602/3, 440/3) = 146.67, x0 = 300 +
+        // 98 + (602 - 440) / 2 = 479.
         const std::vector<Label> inset = grid_labels(scene, {1000, 500, 300});
         REQUIRE(inset.size() == 6);
-        CHECK(inset[0].x == doctest::Approx(464 + 0.5 * cell));
+        CHECK(inset[0].x == doctest::Approx(479 + 0.5 * cell));
         CHECK(inset[0].y == doctest::Approx(15));
         CHECK(inset[1].x == doctest::Approx(306));
-        CHECK(inset[1].y == doctest::Approx(500 - 2.5 * cell));
+        CHECK(inset[1].y == doctest::Approx(470 - 2.5 * cell));
         // ... and the inset is capped at 60% of the width for the labels too.
         CHECK(grid_labels(scene, {1000, 500, 900})[1].x == doctest::Approx(606));
 

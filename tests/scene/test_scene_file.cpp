@@ -416,7 +416,7 @@ TEST_SUITE("scene")
         CHECK(s.light_phi_deg == 135);
         CHECK(s.camera_yaw_deg == 0);
         CHECK(s.camera_pitch_deg == 0);
-        CHECK_FALSE(s.labels);
+        CHECK(s.labels); // as render draws its images
         CHECK(s.lut_size == 512);
         CHECK(s.rho == glm::dvec3(0.8));
         REQUIRE(s.spheres.size() == 1);
