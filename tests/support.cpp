@@ -10,6 +10,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -66,10 +67,11 @@ TempDir::~TempDir()
     fs::remove_all(path_, ec);
 }
 
-Comparison compare_images(const fs::path& actual, const fs::path& golden, const fs::path& diff_path)
+Comparison compare_images(const fs::path& actual, const fs::path& golden, const fs::path& diff_path,
+                          int subimage)
 {
     namespace OIIO = OIIO_NAMESPACE;
-    const OIIO::ImageBuf a(actual.string()), g(golden.string());
+    const OIIO::ImageBuf a(actual.string(), subimage, 0), g(golden.string(), subimage, 0);
     const auto cmp = OIIO::ImageBufAlgo::compare(a, g, 0.004f, 0.004f);
     const size_t pixels = size_t(a.spec().width) * a.spec().height;
     const bool same_size = a.spec().width == g.spec().width && a.spec().height == g.spec().height;
@@ -88,6 +90,18 @@ Comparison compare_images(const fs::path& actual, const fs::path& golden, const 
         m << "; actual " << actual << ", |diff| x10 " << diff_path;
     }
     return {ok, m.str()};
+}
+
+int subimages_of(const fs::path& path)
+{
+    namespace OIIO = OIIO_NAMESPACE;
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in)
+        return 0;
+    int n = 0;
+    while (in->seek_subimage(n, 0))
+        ++n;
+    return n;
 }
 
 bool wait_for(const std::function<bool()>& done, int seconds)

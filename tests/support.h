@@ -37,7 +37,9 @@ struct Comparison {
     std::string message;
 };
 Comparison compare_images(const std::filesystem::path& actual, const std::filesystem::path& golden,
-                          const std::filesystem::path& diff_path);
+                          const std::filesystem::path& diff_path, int subimage = 0);
+// How many subimages (a GIF's frames) the file holds; 0 if it cannot be read.
+int subimages_of(const std::filesystem::path& path);
 
 // Polls done() every 50 ms until it holds or `seconds` pass; whether it held.
 bool wait_for(const std::function<bool()>& done, int seconds);

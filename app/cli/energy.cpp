@@ -49,7 +49,9 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
     job.models = a.models.empty()
                      ? parse_model_list(default_albedo_models())
                      : for_option("--models", [&] { return parse_model_list(a.models); });
-    job.sigmas = parse_sigmas("--sigmas", a.sigmas);
+    job.in_r = !a.roughness.empty();
+    job.sigmas = job.in_r ? parse_roughness("--roughness", a.roughness)
+                          : parse_sigmas("--sigmas", a.sigmas);
     job.rho = parse_rho("--rho", a.rho);
     job.angles = a.angles.empty() ? default_angles() : parse_incidence_angles("--angles", a.angles);
     if (!a.markdown.empty())
@@ -65,7 +67,9 @@ int run_albedo(const AlbedoArgs& a)
     const double rho = job.rho;
     const std::vector<double>& angles = job.angles;
 
-    std::string csv = "model,sigma,rho,theta_i,albedo\n";
+    // The unit in the header: sigma in radians; r, where given, dimensionless (docs/roughness.md).
+    std::string csv = job.in_r ? "model,r,sigma,rho,theta_i,albedo\n"
+                               : "model,sigma,rho,theta_i,albedo\n";
     double worst_error = 0;
     std::string worst_at = "-";
     std::vector<std::vector<Furnace>> furnace(models.size(), std::vector<Furnace>(sigmas.size()));
@@ -73,7 +77,9 @@ int run_albedo(const AlbedoArgs& a)
         for (size_t s = 0; s < sigmas.size(); ++s)
             for (double theta : angles) {
                 const Albedo e = directional_albedo(models[m], theta, sigmas[s], rho);
-                csv += models[m].name() + "," + csv_number(sigmas[s]) + "," + csv_number(rho) +
+                csv += models[m].name() + "," +
+                       (job.in_r ? csv_number(fon_r_of_sigma(sigmas[s])) + "," : "") +
+                       csv_number(sigmas[s]) + "," + csv_number(rho) +
                        "," + csv_number(theta) + "," + csv_number(e.value) + "\n";
                 if (!(e.error <= worst_error)) { // a NaN error is the worst
                     worst_error = e.error;
@@ -92,14 +98,18 @@ int run_albedo(const AlbedoArgs& a)
     std::string md = "White furnace (rho = 1): the directional albedo E(theta_i) over theta_i = " +
                      std::to_string(angles.size()) +
                      " angles; 1 is a surface that loses nothing. Quadrature error at most " +
-                     csv_number(worst_error) + ".\n\n| model | sigma (rad) | min E | max E | " +
-                     "max abs(1 - E) |\n|---|---|---|---|---|\n";
+                     csv_number(worst_error) + ".\n\n| model | " + (job.in_r ? "r | " : "") +
+                     "sigma (rad) | min E | max E | max abs(1 - E) |\n|---|---|---|---|---|" +
+                     (job.in_r ? "---|" : "") + "\n";
     for (size_t m = 0; m < models.size(); ++m)
         for (size_t s = 0; s < sigmas.size(); ++s) {
             const Furnace& f = furnace[m][s];
-            char row[200];
-            std::snprintf(row, sizeof row, "| %s | %g | %.6f | %.6f | %.2e |\n",
-                          models[m].name().c_str(), sigmas[s], f.min, f.max,
+            char r[40] = "";
+            if (job.in_r)
+                std::snprintf(r, sizeof r, "%.4g | ", fon_r_of_sigma(sigmas[s]));
+            char row[240];
+            std::snprintf(row, sizeof row, "| %s | %s%.6g | %.6f | %.6f | %.2e |\n",
+                          models[m].name().c_str(), r, sigmas[s], f.min, f.max,
                           std::max(std::abs(1 - f.min), std::abs(1 - f.max)));
             md += row;
         }

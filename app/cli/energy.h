@@ -6,12 +6,14 @@
 #include <vector>
 
 #include "brdf/models.h"
+#include "brdf/roughness_units.h"
 #include "truth/vcavity.h"
 
 namespace onlab {
 
 struct AlbedoArgs {
     std::string models, sigmas = "0,0.2,0.4,0.6,0.8,1", rho = "1", angles, markdown;
+    std::string roughness; // r in [0, 1] instead of --sigmas (docs/roughness.md)
 };
 
 struct TruthArgs {
@@ -23,6 +25,7 @@ struct TruthArgs {
 struct AlbedoJob {
     std::vector<Model> models;
     std::vector<double> sigmas;
+    bool in_r = false; // given as --roughness: the CSV and the table have an r column too
     double rho;
     std::vector<double> angles; // theta_i, radians
 };

@@ -10,6 +10,7 @@
 
 #include "brdf/models.h"
 #include "brdf/plot_data.h"
+#include "brdf/roughness_units.h"
 
 namespace onlab::ui {
 
@@ -68,7 +69,13 @@ void brdf_plot(const GridScene& scene, Controls& controls)
         ImGui::End();
         return;
     }
-    ImGui::SliderFloat("sigma (rad)", &sigma, 0.0f, 1.5708f, "%.2f");
+    if (scene.roughness_unit == RoughnessUnit::r) { // the slider in r, the curve at its sigma
+        float r = float(fon_r_of_sigma(sigma));
+        if (ImGui::SliderFloat("r (0..1)", &r, 0.0f, 0.89f, "%.2f"))
+            sigma = float(sigma_of_fon_r(std::clamp(double(r), 0.0, 0.89)));
+    } else {
+        ImGui::SliderFloat("sigma (rad)", &sigma, 0.0f, 1.5708f, "%.2f");
+    }
     ImGui::TextWrapped("pi Lr/(rho E0) against theta_r in the plane of incidence (theta_i = %.0f "
                        "deg; negative theta_r: the far side, phi = 180 deg)",
                        scene.light_theta_deg);

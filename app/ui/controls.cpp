@@ -19,8 +19,8 @@ namespace onlab::ui {
 Controls controls_for(const GridScene& scene)
 {
     Controls c;
-    c.sigma_lo = float(scene.sigmas.front());
-    c.sigma_hi = float(scene.sigmas.back());
+    c.sigma_lo = float(in_unit(scene.sigmas.front(), scene.roughness_unit));
+    c.sigma_hi = float(in_unit(scene.sigmas.back(), scene.roughness_unit));
     c.columns = int(scene.sigmas.size());
     c.lut = std::any_of(scene.rows.begin(), scene.rows.end(), [](auto& m) { return m.lut; });
     return c;
@@ -42,6 +42,7 @@ Requests load_preset(GridScene& scene, const char* name)
     try {
         GridScene loaded = load_scene(default_scenes_dir() / (std::string(name) + ".json"));
         loaded.labels = scene.labels;
+        loaded.roughness_unit = scene.roughness_unit; // the axis the user chose stays
         scene = loaded;
     } catch (const UsageError& e) {
         r.preset_error = e.what();
@@ -156,11 +157,26 @@ void roughness_section(GridScene& scene, Controls& c)
 {
     if (!ImGui::CollapsingHeader("roughness and albedo", ImGuiTreeNodeFlags_DefaultOpen))
         return;
-    bool changed = ImGui::DragFloatRange2("sigma (rad)", &c.sigma_lo, &c.sigma_hi, 0.01f, 0.0f,
-                                          3.0f, "%.2f", "%.2f");
+    // The axis in sigma (radians, the paper's) or in r (OpenPBR's, MaterialX's and Blender's
+    // roughness, docs/roughness.md): the same columns, their range shown and edited in the unit.
+    bool in_r = scene.roughness_unit == RoughnessUnit::r;
+    if (ImGui::Checkbox("roughness as r (OpenPBR, Blender)", &in_r)) {
+        scene.roughness_unit = in_r ? RoughnessUnit::r : RoughnessUnit::sigma_rad;
+        c.sigma_lo = float(in_unit(scene.sigmas.front(), scene.roughness_unit));
+        c.sigma_hi = float(in_unit(scene.sigmas.back(), scene.roughness_unit));
+    }
+    const float top = in_r ? float(max_mapped_r()) - 1e-3f : 3.0f;
+    bool changed = ImGui::DragFloatRange2(in_r ? "r (0..1)" : "sigma (rad)", &c.sigma_lo,
+                                          &c.sigma_hi, in_r ? 0.005f : 0.01f, 0.0f, top, "%.2f",
+                                          "%.2f");
     changed |= ImGui::SliderInt("columns", &c.columns, 1, 12);
     if (changed) {
+        c.sigma_lo = std::clamp(c.sigma_lo, 0.0f, top);
+        c.sigma_hi = std::clamp(c.sigma_hi, c.sigma_lo, top);
         scene.sigmas = even_sigmas(c.sigma_lo, c.sigma_hi, c.columns);
+        if (in_r) // evenly spaced in r, each column drawn at its sigma
+            for (double& v : scene.sigmas)
+                v = sigma_of_fon_r(v);
         scene.cell_models.clear(); // the error budget chose per sigma: an edit ends its choice
     }
     float rho[3] = {float(scene.rho.x), float(scene.rho.y), float(scene.rho.z)};

@@ -8,8 +8,8 @@
 
 namespace onlab::ui {
 
-// What the controls hold that the scene does not (the sigma range before it is spread over the
-// columns, the LUT switch before it is applied to the rows, the panels shown).
+// What the controls hold that the scene does not (the roughness range before it is spread over
+// the columns, in the scene's roughness_unit, the LUT switch before it is applied to the rows, the panels shown).
 struct Controls {
     float sigma_lo = 0, sigma_hi = 1;
     int columns = 6;

@@ -26,11 +26,13 @@ struct Shot {
     std::vector<std::string> args;
 };
 
-std::vector<Shot> manifest()
+// The images a manifest lists (screenshots/ for the README, docs/lesson/ for the lesson): a file
+// name, then the arguments of `onlab render` that make it, or of another subcommand named first
+// (`plot ...`).
+std::vector<Shot> manifest(const fs::path& dir)
 {
     std::vector<Shot> shots;
-    for (const std::string& line :
-         test::lines_of(test::read_file(test::source_dir() / "screenshots/manifest.txt"))) {
+    for (const std::string& line : test::lines_of(test::read_file(dir / "manifest.txt"))) {
         if (line.empty() || line[0] == '#')
             continue;
         std::istringstream words(line);
@@ -38,6 +40,8 @@ std::vector<Shot> manifest()
         words >> s.name;
         for (std::string w; words >> w;)
             s.args.push_back(w);
+        if (s.args.empty() || s.args[0] != "plot")
+            s.args.insert(s.args.begin(), "render");
         shots.push_back(s);
     }
     return shots;
@@ -113,29 +117,41 @@ TEST_SUITE("render")
         CHECK(worst_excess <= 0);
     }
 
-    TEST_CASE("the committed screenshots match a fresh render at OpenImageIO's thresholds")
+    TEST_CASE("the committed screenshots and lesson figures match a fresh run at OpenImageIO's "
+              "thresholds")
     {
         const fs::path out_dir =
             fs::path(ONLAB_TEST_OUTPUT) /
             ("screenshots-" + std::string(platform::platform_name(platform::default_platform())));
         fs::create_directories(out_dir);
-        const std::vector<Shot> shots = manifest();
-        REQUIRE(shots.size() >= 3);
-        for (const Shot& shot : shots) {
-            CAPTURE(shot.name);
-            const fs::path actual = out_dir / shot.name;
-            std::vector<std::string> args = {"render", "--out", actual.string()};
-            args.insert(args.end(), shot.args.begin(), shot.args.end());
-            const test::RunResult r = test::run_onlab(args);
-            REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-
-            const test::Comparison c =
-                test::compare_images(actual, test::source_dir() / "screenshots" / shot.name,
-                                     out_dir / ("diff-" + shot.name));
-            const bool ok = c.ok;
-            if (!ok)
-                MESSAGE(c.message);
-            CHECK(ok);
+        for (const char* dir : {"screenshots", "docs/lesson"}) {
+            const std::vector<Shot> shots = manifest(test::source_dir() / dir);
+            REQUIRE(shots.size() >= 3);
+            for (const Shot& shot : shots) {
+                CAPTURE(dir);
+                CAPTURE(shot.name);
+                const fs::path actual = out_dir / shot.name;
+                std::vector<std::string> args = {shot.args[0], "--out", actual.string()};
+                args.insert(args.end(), shot.args.begin() + 1, shot.args.end());
+                const test::RunResult r = test::run_onlab(args);
+                REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+                // A GIF frame by frame: the same count, each within the thresholds.
+                const fs::path golden = test::source_dir() / dir / shot.name;
+                const int frames = test::subimages_of(golden);
+                CHECK(frames >= 1);
+                CHECK(test::subimages_of(actual) == frames);
+                for (int k = 0; k < frames; ++k) {
+                    CAPTURE(k);
+                    const test::Comparison c = test::compare_images(
+                        actual, golden,
+                        out_dir / ("diff-" + fs::path(shot.name).stem().string() + "-" +
+                                   std::to_string(k) + ".png"),
+                        k);
+                    if (!c.ok)
+                        MESSAGE(c.message);
+                    CHECK(c.ok);
+                }
+            }
         }
     }
 
