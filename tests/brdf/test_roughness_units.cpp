@@ -37,7 +37,7 @@ TEST_SUITE("brdf")
         CHECK(in_unit(0.5, RoughnessUnit::r) == fon_r_of_sigma(0.5));
     }
 
-    TEST_CASE("--roughness takes r in [0, 0.9) and refuses the rest, naming the value")
+    TEST_CASE("--roughness takes r from 0 to below 0.9 and refuses the rest, naming the value")
     {
         const std::vector<double> s = parse_roughness("--roughness", "0,0.4218,0.6615");
         REQUIRE(s.size() == 3);

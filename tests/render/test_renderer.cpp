@@ -28,7 +28,7 @@ struct Shot {
 
 // The images a manifest lists (screenshots/ for the README, docs/lesson/ for the lesson): a file
 // name, then the arguments of `onlab render` that make it, or of another subcommand named first
-// (`plot ...`).
+// (`plot ...`, or `lut ...` for its --preview).
 std::vector<Shot> manifest(const fs::path& dir)
 {
     std::vector<Shot> shots;
@@ -40,7 +40,7 @@ std::vector<Shot> manifest(const fs::path& dir)
         words >> s.name;
         for (std::string w; words >> w;)
             s.args.push_back(w);
-        if (s.args.empty() || s.args[0] != "plot")
+        if (s.args.empty() || (s.args[0] != "plot" && s.args[0] != "lut"))
             s.args.insert(s.args.begin(), "render");
         shots.push_back(s);
     }
@@ -131,7 +131,11 @@ TEST_SUITE("render")
                 CAPTURE(dir);
                 CAPTURE(shot.name);
                 const fs::path actual = out_dir / shot.name;
+                // A lut line's image is its --preview (its --out, the table, is left aside).
                 std::vector<std::string> args = {shot.args[0], "--out", actual.string()};
+                if (shot.args[0] == "lut")
+                    args = {"lut", "--out", actual.string() + ".exr", "--preview",
+                            actual.string()};
                 args.insert(args.end(), shot.args.begin() + 1, shot.args.end());
                 const test::RunResult r = test::run_onlab(args);
                 REQUIRE_MESSAGE(r.exit_code == 0, r.err);
