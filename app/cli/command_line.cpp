@@ -256,8 +256,9 @@ CLI::App* add_albedo(CLI::App& app, AlbedoArgs& a)
     albedo->add_option("--sigmas", a.sigmas, "roughness sigma in radians, 0 to 1e6")
         ->type_name(kList)
         ->capture_default_str();
-    albedo->add_option("--roughness", a.roughness,
-                       "roughness as r in [0, 0.9) (docs/roughness.md), instead of --sigmas")
+    albedo
+        ->add_option("--roughness", a.roughness,
+                     "roughness as r in [0, 0.9) (docs/roughness.md), instead of --sigmas")
         ->type_name(kList);
     albedo->add_option("--rho", a.rho, "albedo in [0, 1]")
         ->type_name(kNumber)

@@ -50,8 +50,8 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
                      ? parse_model_list(default_albedo_models())
                      : for_option("--models", [&] { return parse_model_list(a.models); });
     job.in_r = !a.roughness.empty();
-    job.sigmas = job.in_r ? parse_roughness("--roughness", a.roughness)
-                          : parse_sigmas("--sigmas", a.sigmas);
+    job.sigmas =
+        job.in_r ? parse_roughness("--roughness", a.roughness) : parse_sigmas("--sigmas", a.sigmas);
     job.rho = parse_rho("--rho", a.rho);
     job.angles = a.angles.empty() ? default_angles() : parse_incidence_angles("--angles", a.angles);
     if (!a.markdown.empty())
@@ -68,8 +68,8 @@ int run_albedo(const AlbedoArgs& a)
     const std::vector<double>& angles = job.angles;
 
     // The unit in the header: sigma in radians; r, where given, dimensionless (docs/roughness.md).
-    std::string csv = job.in_r ? "model,r,sigma,rho,theta_i,albedo\n"
-                               : "model,sigma,rho,theta_i,albedo\n";
+    std::string csv =
+        job.in_r ? "model,r,sigma,rho,theta_i,albedo\n" : "model,sigma,rho,theta_i,albedo\n";
     double worst_error = 0;
     std::string worst_at = "-";
     std::vector<std::vector<Furnace>> furnace(models.size(), std::vector<Furnace>(sigmas.size()));
@@ -79,8 +79,8 @@ int run_albedo(const AlbedoArgs& a)
                 const Albedo e = directional_albedo(models[m], theta, sigmas[s], rho);
                 csv += models[m].name() + "," +
                        (job.in_r ? csv_number(fon_r_of_sigma(sigmas[s])) + "," : "") +
-                       csv_number(sigmas[s]) + "," + csv_number(rho) +
-                       "," + csv_number(theta) + "," + csv_number(e.value) + "\n";
+                       csv_number(sigmas[s]) + "," + csv_number(rho) + "," + csv_number(theta) +
+                       "," + csv_number(e.value) + "\n";
                 if (!(e.error <= worst_error)) { // a NaN error is the worst
                     worst_error = e.error;
                     worst_at = models[m].name() + " at sigma " + csv_number(sigmas[s]) +

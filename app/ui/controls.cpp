@@ -166,9 +166,9 @@ void roughness_section(GridScene& scene, Controls& c)
         c.sigma_hi = float(in_unit(scene.sigmas.back(), scene.roughness_unit));
     }
     const float top = in_r ? float(max_mapped_r()) - 1e-3f : 3.0f;
-    bool changed = ImGui::DragFloatRange2(in_r ? "r (0..1)" : "sigma (rad)", &c.sigma_lo,
-                                          &c.sigma_hi, in_r ? 0.005f : 0.01f, 0.0f, top, "%.2f",
-                                          "%.2f");
+    bool changed =
+        ImGui::DragFloatRange2(in_r ? "r (0..1)" : "sigma (rad)", &c.sigma_lo, &c.sigma_hi,
+                               in_r ? 0.005f : 0.01f, 0.0f, top, "%.2f", "%.2f");
     changed |= ImGui::SliderInt("columns", &c.columns, 1, 12);
     if (changed) {
         c.sigma_lo = std::clamp(c.sigma_lo, 0.0f, top);

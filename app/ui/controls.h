@@ -9,7 +9,8 @@
 namespace onlab::ui {
 
 // What the controls hold that the scene does not (the roughness range before it is spread over
-// the columns, in the scene's roughness_unit, the LUT switch before it is applied to the rows, the panels shown).
+// the columns, in the scene's roughness_unit, the LUT switch before it is applied to the rows, the
+// panels shown).
 struct Controls {
     float sigma_lo = 0, sigma_hi = 1;
     int columns = 6;

@@ -13,9 +13,9 @@ TEST_SUITE("brdf")
     TEST_CASE("r(sigma) is docs/roughness.md's table, and sigma_of_fon_r inverts it")
     {
         // The table's rows, computed there from B/A of eq. 47 by hand: sigma -> r.
-        const double table[][2] = {{0, 0},         {0.1, 0.0457}, {0.2, 0.1464}, {0.3, 0.2520},
-                                   {0.5, 0.4218},  {0.8, 0.5887}, {1, 0.6615},   {2, 0.8179},
-                                   {10, 0.8962}};
+        const double table[][2] = {{0, 0},        {0.1, 0.0457}, {0.2, 0.1464},
+                                   {0.3, 0.2520}, {0.5, 0.4218}, {0.8, 0.5887},
+                                   {1, 0.6615},   {2, 0.8179},   {10, 0.8962}};
         for (const auto& [sigma, r] : table) {
             CAPTURE(sigma);
             CHECK(fon_r_of_sigma(sigma) == doctest::Approx(r).epsilon(6e-4));

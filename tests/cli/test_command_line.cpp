@@ -297,7 +297,8 @@ TEST_SUITE("command_line")
         CHECK(usage_error([] { parse_words({"rendr"}); }) ==
               "unknown subcommand 'rendr' (did you mean 'render'?) (known: render, window, eval, "
               "compare, bench, stability, lut, albedo, truth, plot)");
-        CHECK(usage_error([] { parse_words({"graph"}); }).find("did you mean") == std::string::npos);
+        CHECK(usage_error([] { parse_words({"graph"}); }).find("did you mean") ==
+              std::string::npos);
         CHECK(test::starts_with(usage_error([] { parse_words({"a\x1b[31mb"}); }),
                                 "unknown subcommand 'a\\u001b[31mb'"));
     }
@@ -346,9 +347,9 @@ TEST_SUITE("command_line")
                     continue;
                 CAPTURE(line);
                 const std::string opt = line.substr(2, line.find(' ', 2) - 2);
-                const bool flag = opt == "--labels" || opt == "--no-labels" || opt == "--no-ui" || opt == "--scaling" ||
-                                  opt == "--lut-study" || opt == "--chapter" ||
-                                  opt == "--two-bounce";
+                const bool flag = opt == "--labels" || opt == "--no-labels" || opt == "--no-ui" ||
+                                  opt == "--scaling" || opt == "--lut-study" ||
+                                  opt == "--chapter" || opt == "--two-bounce";
                 // "--size WxH   ...": a kind right after the name; a flag's name is padded.
                 const bool kind = line.size() > opt.size() + 3 && line[opt.size() + 3] != ' ';
                 CHECK(kind != flag);

@@ -11,8 +11,8 @@
 
 #include "brdf/models.h"
 #include "platform/headless.h"
-#include "scene/scene.h"
 #include "render/renderer.h"
+#include "scene/scene.h"
 #include "support.h"
 
 using namespace onlab;
@@ -134,8 +134,7 @@ TEST_SUITE("render")
                 // A lut line's image is its --preview (its --out, the table, is left aside).
                 std::vector<std::string> args = {shot.args[0], "--out", actual.string()};
                 if (shot.args[0] == "lut")
-                    args = {"lut", "--out", actual.string() + ".exr", "--preview",
-                            actual.string()};
+                    args = {"lut", "--out", actual.string() + ".exr", "--preview", actual.string()};
                 args.insert(args.end(), shot.args.begin() + 1, shot.args.end());
                 const test::RunResult r = test::run_onlab(args);
                 REQUIRE_MESSAGE(r.exit_code == 0, r.err);
