@@ -128,7 +128,8 @@ CLI::App* add_window(CLI::App& app, WindowCliArgs& w)
                      "with --frames: write the window's framebuffer after the last frame, as "
                      ".png (8-bit sRGB, as shown; for linear float use render --out x.exr)")
         ->type_name(kPath);
-    window->add_flag("--no-ui", w.no_ui, "draw the grid only, no controls (what render draws)");
+    window->add_flag("--no-ui", w.no_ui,
+                     "draw the grid only, no controls or labels (what render --no-labels draws)");
     window->add_option("--resize", w.resize, "with --frames: resize to WxH half way (tests)")
         ->type_name(kSize);
     window

@@ -284,6 +284,8 @@ WindowArgs window_args_from(const WindowCliArgs& a)
                          "': the window's framebuffer is written as .png (8-bit sRGB, as shown); "
                          "`onlab render --out x.exr` writes linear float");
     w.no_ui = a.no_ui;
+    if (w.no_ui) // the grid alone, as `render --no-labels` draws it: no band kept for labels
+        w.scene.labels = false;
     if (!a.resize.empty()) {
         const Size r = parse_size("--resize", a.resize);
         w.resize_width = r.width;
