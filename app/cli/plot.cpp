@@ -62,9 +62,10 @@ PlotJob plot_job(const PlotArgs& a)
         job.unit = RoughnessUnit::r;
     }
     job.rho = parse_rho("--rho", a.rho);
-    const std::vector<double> fixed = job.axis == PlotAxis::theta_r
-                                          ? fixed_angles("--theta-i", a.theta_i)
-                                          : fixed_angles("--view", a.view);
+    // Both checked, whichever the kind uses: a bad value is refused, not silently ignored.
+    const std::vector<double> lights = fixed_angles("--theta-i", a.theta_i),
+                              views = fixed_angles("--view", a.view);
+    const std::vector<double>& fixed = job.axis == PlotAxis::theta_r ? lights : views;
     for (double f : fixed)
         for (const Model& m : models)
             for (double s : sigmas)
