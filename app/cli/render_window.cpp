@@ -156,7 +156,14 @@ RenderJob render_job(const RenderArgs& a)
     if (a.sweep.empty()) {
         for_option("--out", [&] { check_image_extension(job.out); });
     } else {
-        parse_sweep(a.sweep); // its refusal before any work
+        const Sweep sweep = parse_sweep(a.sweep); // its refusal before any work
+        // A GIF's frames are held until it is written, in float: a bound on their memory (2 GB).
+        const double pixels = double(sweep.frames) * job.size.width * job.size.height;
+        if (sweep_is_gif(job.out) && pixels > 1.5e8)
+            throw UsageError("--sweep '" + printable(a.sweep) +
+                             "': " + std::to_string(sweep.frames) + " frames of " + a.size +
+                             " are too many for one GIF (at most 1.5e8 pixels in all); write a "
+                             "numbered sequence instead (--out frames/f-%03d.png)");
         if (!sweep_is_gif(job.out))
             for_option("--out", [&] { check_image_extension(sweep_frame_path(job.out, 0)); });
     }

@@ -95,6 +95,7 @@ TEST_SUITE("bad_input")
             {{"render", "--roughness", "-0.1"}, ""},
             {{"render", "--sweep", "light-theta=0:85:x"}, ""},
             {{"render", "--sweep", "sigma=0:1:3", "--out", "x.png"}, ""},
+            {{"render", "--sweep", "light-phi=0:360:500", "--out", out + ".gif"}, ""},
             {{"plot", "--kind", "bar"}, ""},
             {{"plot", "--theta-i", "95"}, ""},
             {{"plot", "--view", "-5"}, ""},
