@@ -37,11 +37,8 @@ double sigma_of_fon_r(double r)
 
 std::vector<double> parse_roughness(const std::string& option, const std::string& text)
 {
-    char why[160];
-    std::snprintf(why, sizeof why,
-                  "is above %.6g, the roughest r a sigma reaches (r(sigma) of docs/roughness.md "
-                  "tends to 0.9)",
-                  max_mapped_r());
+    const std::string why = "is not below 0.9: r(sigma) of docs/roughness.md tends to 0.9 as "
+                            "sigma grows, and no sigma reaches it";
     std::vector<double> sigmas;
     for (double r : parse_bounded_list(option, text, "r", max_mapped_r(), why))
         sigmas.push_back(sigma_of_fon_r(r));
