@@ -5,6 +5,12 @@
 // - not defined: the chapter's design of one program for every model, the model and the LUT
 //   chosen by uniforms.
 // ONLAB_USE_LUT 0 or 1 makes the LUT switch a constant as well (SPIR-V has no bool uniforms).
+// Two geometries:
+// - ONLAB_IMPOSTOR defined (the default renderer): a quad per sphere from impostor.vert, the
+//   material per instance; the exact normal at the pixel centre, and the pixel's analytic
+//   coverage at the silhouette as alpha (blended over the background).
+// - not defined: the tessellated sphere of sphere.vert, the material as uniforms, the normal
+//   interpolated between the facets' vertices (multisampled for its silhouette).
 #include "brdf/dispatch.glsl"
 #include "heat.glsl"
 
@@ -18,37 +24,92 @@ const bool u_use_lut = ONLAB_USE_LUT != 0;
 #else
 uniform bool u_use_lut;
 #endif
+#ifdef ONLAB_IMPOSTOR
+flat in vec3 v_center_radius_px; // from the bottom-left corner, in pixels
+flat in vec4 v_material;         // sigma, rho.rgb
+flat in vec4 v_roughness_a;      // on_roughness(sigma), computed once per material on the CPU
+flat in vec2 v_roughness_b;
+#else
 uniform float u_sigma;
 uniform Roughness u_roughness; // on_roughness(u_sigma), computed once per material on the CPU
 uniform vec3 u_rho;
+in vec3 v_normal;
+#endif
 uniform vec3 u_light_dir;   // unit, towards the light
 uniform vec3 u_view_dir;    // unit, towards the viewer
 uniform float u_irradiance; // E0
+#ifdef ONLAB_IMPOSTOR
+// Where no two spheres' quads overlap (the grid), a silhouette pixel is composited over the
+// background here, and blending stays off (a blended float target costs every pixel a read);
+// otherwise the coverage goes out as alpha, blended over what was drawn before.
+uniform bool u_over_background;
+uniform float u_background;
+#endif
 #ifdef ONLAB_REFERENCE_MODEL // the difference view: |model - reference| as a heat map
 uniform float u_difference_scale; // the heat map's top, in pi Lr/(rho E0)
 #endif
 
-in vec3 v_normal;
 layout(location = 0) out vec4 o_color;  // linear radiance
 layout(location = 1) out vec4 o_inputs; // the normal and sigma shaded with, for accuracy checks
 
+#ifdef ONLAB_IMPOSTOR
+// The fraction of this pixel inside the circle: the silhouette taken as straight across the
+// pixel, at the distance of the pixel centre (0 outside r + 1/2, 1 inside r - 1/2).
+float coverage_at(float dist, float r) { return clamp(r - dist + 0.5, 0.0, 1.0); }
+
+// The unit normal the pixel is shaded with: exact at the pixel centre where the pixel is fully
+// covered; in a silhouette pixel, at the centroid of its covered strip (r - coverage/2 from the
+// centre), which is continuous with the inside and stays on the sphere.
+vec3 impostor_normal(vec2 d, float dist, float r, float coverage)
+{
+    vec2 xy = coverage < 1.0 ? d * ((r - 0.5 * coverage) / (dist * r)) : d / r;
+    return vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));
+}
+#endif
+
 void main()
 {
-    vec3 n = normalize(v_normal);
-#ifdef ONLAB_MODEL
-    vec3 f = onlab_brdf(c_model, u_use_lut, n, u_light_dir, u_view_dir, u_sigma, u_roughness, u_rho);
+#ifdef ONLAB_IMPOSTOR
+    vec2 d = gl_FragCoord.xy - v_center_radius_px.xy;
+    float dist = length(d);
+    float coverage = coverage_at(dist, v_center_radius_px.z);
+    if (coverage <= 0.0)
+        discard;
+    vec3 n = impostor_normal(d, dist, v_center_radius_px.z, coverage);
+    float sigma = v_material.x;
+    vec3 rho = v_material.yzw;
+    Roughness rough = Roughness(v_roughness_a.x, v_roughness_a.y, v_roughness_a.z,
+                                v_roughness_a.w, v_roughness_b.x, v_roughness_b.y);
 #else
-    vec3 f = onlab_brdf(u_model, u_use_lut, n, u_light_dir, u_view_dir, u_sigma, u_roughness, u_rho);
+    vec3 n = normalize(v_normal);
+    float sigma = u_sigma;
+    vec3 rho = u_rho;
+    Roughness rough = u_roughness;
+    const float coverage = 1.0; // the multisampling's
+#endif
+#ifdef ONLAB_MODEL
+    vec3 f = onlab_brdf(c_model, u_use_lut, n, u_light_dir, u_view_dir, sigma, rough, rho);
+#else
+    vec3 f = onlab_brdf(u_model, u_use_lut, n, u_light_dir, u_view_dir, sigma, rough, rho);
 #endif
 #ifdef ONLAB_REFERENCE_MODEL
-    vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, u_light_dir, u_view_dir, u_sigma,
-                        u_roughness, u_rho);
+    vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, u_light_dir, u_view_dir, sigma, rough,
+                        rho);
     // The green channel (luminance's largest share), in the units of app/brdf/extremes.h's
     // error_units: pi Lr/(rho E0), or pi Lr/E0 below rho = 1e-3.
-    float e = abs(f.g - r.g) * PI / (u_rho.g >= 1e-3 ? u_rho.g : 1.0);
-    o_color = vec4(heat(e / u_difference_scale), 1.0);
+    float e = abs(f.g - r.g) * PI / (rho.g >= 1e-3 ? rho.g : 1.0);
+    vec3 color = heat(e / u_difference_scale);
 #else
-    o_color = vec4(f * u_irradiance, 1.0);
+    vec3 color = f * u_irradiance;
 #endif
-    o_inputs = vec4(n, u_sigma);
+#ifdef ONLAB_IMPOSTOR
+    if (u_over_background)
+        o_color = vec4(coverage < 1.0 ? mix(vec3(u_background), color, coverage) : color, 1.0);
+    else
+        o_color = vec4(color, coverage);
+#else
+    o_color = vec4(color, 1.0);
+#endif
+    // A silhouette pixel's colour is a blend with the background: no one shading to check.
+    o_inputs = coverage >= 1.0 ? vec4(n, sigma) : vec4(0.0);
 }

@@ -41,8 +41,10 @@ int run_bench_study(const BenchArgs& a, const BenchOptions& o, const ShaderLibra
         std::fprintf(stderr, "onlab: wrote %s\n", a.error_table.c_str());
         return 0;
     }
-    const auto [markdown, json] = a.scaling ? run_scaling(context, library, o.frames, o.samples)
-                                            : run_lut_study(context, library, o.frames);
+    const auto [markdown, json] = a.scaling
+                                      ? run_scaling(context, library, o.frames, o.samples,
+                                                    o.also_mesh ? Geometry::impostor : o.geometry)
+                                      : run_lut_study(context, library, o.frames);
     write_if_asked(a.json, json);
     write_if_asked(a.markdown, markdown);
     std::fwrite(markdown.data(), 1, markdown.size(), stdout);
@@ -66,6 +68,16 @@ BenchOptions bench_options(const BenchArgs& a)
         o.also_uniform_switch = true;
     else if (a.dispatch != "per-model")
         throw UsageError("--dispatch '" + a.dispatch + "': expected per-model, uniform or both");
+    if (a.geometry == "mesh")
+        o.geometry = Geometry::mesh;
+    else if (a.geometry == "both")
+        o.also_mesh = true;
+    else if (a.geometry != "impostor")
+        throw UsageError("--geometry '" + a.geometry + "': expected impostor, mesh or both");
+    if (a.format == "rgba32f")
+        o.color_format = GL_RGBA32F;
+    else if (a.format != "rgba16f")
+        throw UsageError("--format '" + a.format + "': expected rgba16f or rgba32f");
     return o;
 }
 

@@ -10,7 +10,7 @@ namespace onlab {
 
 struct BenchArgs {
     std::string size = "1280x720", frames = "30", models, json, markdown, dispatch = "both",
-                glsl_dir, samples = "4";
+                glsl_dir, samples = "4", geometry = "impostor", format = "rgba16f";
     bool scaling = false, lut_study = false;
     std::string error_table;
 };

@@ -122,6 +122,17 @@ CLI::App* add_window(CLI::App& app, WindowCliArgs& w)
         ->add_option("--exit-after-reload", w.exit_after_reload,
                      "exit N frames after the first shader reload (tests)")
         ->type_name(kCount);
+    window->add_flag("--move-light", w.move_light,
+                     "turn the light a degree every frame (a redraw each frame); print the median "
+                     "and p95 frame times at exit");
+    window
+        ->add_option("--idle-seconds", w.idle_seconds,
+                     "once settled, rest this many seconds, print the CPU the process used "
+                     "meanwhile (getrusage), and exit")
+        ->type_name("S");
+    window->add_flag("--resources", w.resources,
+                     "print the live GL objects and the resident memory at the first and last "
+                     "frame (the soak test's figures)");
     window->footer(std::string("Keyboard and mouse:\n") + window_shortcuts());
     return window;
 }
@@ -186,7 +197,19 @@ CLI::App* add_bench(CLI::App& app, CommandLine& cl)
                      "both")
         ->type_name("per-model|uniform|both")
         ->capture_default_str();
-    bench->add_option("--samples", b.samples, "MSAA samples of the benchmark framebuffer")
+    bench
+        ->add_option("--geometry", b.geometry,
+                     "impostor (instanced ray-cast quads, the renderer's), mesh (the tessellated "
+                     "spheres under MSAA, before issue 13), or both, timed side by side")
+        ->type_name("impostor|mesh|both")
+        ->capture_default_str();
+    bench
+        ->add_option("--format", b.format,
+                     "the impostors' colour target: rgba16f (what PNG and the window use) or "
+                     "rgba32f (what EXR uses)")
+        ->type_name("rgba16f|rgba32f")
+        ->capture_default_str();
+    bench->add_option("--samples", b.samples, "MSAA samples of the mesh geometry's framebuffer")
         ->type_name(kCount)
         ->capture_default_str();
     bench->add_flag("--scaling", b.scaling,

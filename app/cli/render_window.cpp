@@ -159,8 +159,12 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
 
     platform::HeadlessContext context(platform_kind);
-    Renderer renderer =
-        for_option("--size", [&] { return Renderer(library, job.size.width, job.size.height); });
+    // 8-bit PNG needs no more than RGBA16F; an EXR keeps RGBA32F's floats (render/renderer.h).
+    RenderOptions options;
+    if (lower_extension(job.out) == ".png")
+        options.color_format = GL_RGBA16F;
+    Renderer renderer = for_option(
+        "--size", [&] { return Renderer(library, job.size.width, job.size.height, options); });
     RenderInfo info;
     Image image = renderer.render(job.scene, &info);
     const std::map<int, DifferenceStats> stats = difference_rows_stats(job.scene);
@@ -219,6 +223,16 @@ WindowArgs window_args_from(const WindowCliArgs& a)
             a.exit_after_reload == "0"
                 ? 0
                 : parse_positive_int("--exit-after-reload", a.exit_after_reload, 100000);
+    w.move_light = a.move_light;
+    w.resources = a.resources;
+    if (!a.idle_seconds.empty()) {
+        if (!parse_finite(a.idle_seconds, w.idle_seconds) || !(w.idle_seconds > 0) ||
+            w.idle_seconds > 3600)
+            throw UsageError("--idle-seconds '" + printable(a.idle_seconds) +
+                             "': expected seconds, more than 0 and at most 3600");
+        if (w.frames > 0)
+            throw UsageError("--idle-seconds and --frames: the one rests, the other draws");
+    }
     print_max_error_note(a.grid); // once every option is good: a refusal stays one line
     return w;
 }

@@ -24,8 +24,8 @@ struct RenderArgs {
 // Window's options, as given: the grid's and its own.
 struct WindowCliArgs {
     RenderArgs grid;
-    std::string frames = "0", screenshot, resize, exit_after_reload;
-    bool no_ui = false;
+    std::string frames = "0", screenshot, resize, exit_after_reload, idle_seconds;
+    bool no_ui = false, move_light = false, resources = false;
 };
 
 // The scene the grid options describe: a scene file (--scene) or the grid options, then the

@@ -17,7 +17,7 @@ class Object {
   public:
     using Deleter = void (*)(GLuint);
     Object() = default;
-    Object(GLuint name, Deleter deleter) : name_(name), deleter_(deleter) {}
+    Object(GLuint name, Deleter deleter) : name_(name), deleter_(deleter) { live_ += name != 0; }
     Object(Object&& o) noexcept : name_(std::exchange(o.name_, 0)), deleter_(o.deleter_) {}
     Object& operator=(Object&& o) noexcept
     {
@@ -34,14 +34,19 @@ class Object {
 
     GLuint get() const { return name_; }
     explicit operator bool() const { return name_ != 0; }
+    // How many names all Objects own now (the window's soak prints it: a leak shows as growth).
+    static long live() { return live_; }
 
   private:
     void reset()
     {
         if (name_ != 0 && deleter_ != nullptr)
             deleter_(name_);
+        if (name_ != 0)
+            --live_;
         name_ = 0;
     }
+    inline static long live_ = 0; // one GL context's thread touches these
     GLuint name_ = 0;
     Deleter deleter_ = nullptr;
 };

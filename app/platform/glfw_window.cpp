@@ -69,16 +69,36 @@ struct Window::Impl {
     bool imgui = false;
     std::bitset<kKeys> pressed; // since the last poll_events began
     std::bitset<kKeys> down;
+    unsigned long events = 0; // every callback counts one: whether anything happened
+
+    // Installed before ImGui's backend, which chains to them: each only counts the event.
+    static void count(GLFWwindow* window)
+    {
+        ++static_cast<Impl*>(glfwGetWindowUserPointer(window))->events;
+    }
+    static void install_counters(GLFWwindow* w)
+    {
+        glfwSetCursorPosCallback(w, [](GLFWwindow* w, double, double) { count(w); });
+        glfwSetMouseButtonCallback(w, [](GLFWwindow* w, int, int, int) { count(w); });
+        glfwSetScrollCallback(w, [](GLFWwindow* w, double, double) { count(w); });
+        glfwSetCharCallback(w, [](GLFWwindow* w, unsigned) { count(w); });
+        glfwSetCursorEnterCallback(w, [](GLFWwindow* w, int) { count(w); });
+        glfwSetWindowFocusCallback(w, [](GLFWwindow* w, int) { count(w); });
+        glfwSetFramebufferSizeCallback(w, [](GLFWwindow* w, int, int) { count(w); });
+        glfwSetWindowRefreshCallback(w, [](GLFWwindow* w) { count(w); });
+        glfwSetWindowCloseCallback(w, [](GLFWwindow* w) { count(w); });
+    }
 
     // Installed before ImGui's backend, which saves it and calls it from its own key callback
     // (and puts it back at shutdown): the window sees every key whether or not ImGui runs, and
     // ImGui still sees them all for its text fields.
     static void on_key(GLFWwindow* window, int glfw_key, int, int action, int)
     {
+        Impl& impl = *static_cast<Impl*>(glfwGetWindowUserPointer(window));
+        ++impl.events; // any key: ImGui's text fields take them all
         const std::optional<Key> key = key_from_glfw(glfw_key);
         if (!key)
             return;
-        Impl& impl = *static_cast<Impl*>(glfwGetWindowUserPointer(window));
         const size_t k = size_t(*key);
         if (action == GLFW_RELEASE) {
             impl.down.reset(k);
@@ -108,6 +128,7 @@ Window::Window(int width, int height, const std::string& title) : impl_(std::mak
     }
     glfwSetWindowUserPointer(impl_->window, impl_.get());
     glfwSetKeyCallback(impl_->window, Impl::on_key);
+    Impl::install_counters(impl_->window);
     glfwMakeContextCurrent(impl_->window);
     keep_loaded_libraries(); // the driver glfwTerminate unloads, in sanitizer builds only
     try {
@@ -133,10 +154,19 @@ Window::~Window()
 
 bool Window::should_close() const { return glfwWindowShouldClose(impl_->window); }
 void Window::request_close() { glfwSetWindowShouldClose(impl_->window, GLFW_TRUE); }
-void Window::poll_events()
+bool Window::poll_events()
 {
     impl_->pressed.reset();
+    const unsigned long before = impl_->events;
     glfwPollEvents();
+    return impl_->events != before;
+}
+bool Window::wait_events(double timeout_s)
+{
+    impl_->pressed.reset();
+    const unsigned long before = impl_->events;
+    glfwWaitEventsTimeout(timeout_s);
+    return impl_->events != before;
 }
 void Window::swap_buffers() { glfwSwapBuffers(impl_->window); }
 void Window::set_vsync(bool on) { glfwSwapInterval(on ? 1 : 0); }

@@ -41,8 +41,12 @@ class Window {
 
     bool should_close() const;
     void request_close();
-    // Handles the system's events; key presses are counted from here to the next call.
-    void poll_events();
+    // Handles the system's events; key presses are counted from here to the next call. Returns
+    // whether any event (a key, the mouse, a resize, an expose) arrived.
+    bool poll_events();
+    // The same, but sleeps until an event arrives or `timeout_s` passes (a window at rest costs
+    // no CPU; the timeout lets the caller look at its shader files).
+    bool wait_events(double timeout_s);
     void swap_buffers();
     void set_vsync(bool on);
     void set_size(int width, int height);

@@ -22,6 +22,16 @@ std::string join(const std::vector<double>& v)
     return s.str();
 }
 
+// A program's name in --report: its model, and the difference view's reference.
+std::string program_name(int key)
+{
+    const int model = key % 100, reference = key / 100 - 1;
+    std::string name = model == 99 ? "uniform switch" : Model{ModelId(model)}.name();
+    if (reference >= 0)
+        name += " - " + Model{ModelId(reference)}.name();
+    return name;
+}
+
 RenderInfo::Texture texture_info(const std::string& description, int size, GLenum format)
 {
     const bool half = format == GL_R16F;
@@ -33,7 +43,8 @@ RenderInfo::Texture texture_info(const std::string& description, int size, GLenu
 
 Renderer::SphereProgram Renderer::build_program(int key) const
 {
-    SphereProgram s{gl::Program(library_, "sphere.vert", "sphere.frag", defines_for(key))};
+    const char* vertex = options_.geometry == Geometry::impostor ? "impostor.vert" : "sphere.vert";
+    SphereProgram s{gl::Program(library_, vertex, "sphere.frag", defines_for(key))};
     const auto at = [&](const char* name) { return s.program.uniform(name); };
     s.viewport_px = at("u_viewport_px");
     s.light_dir = at("u_light_dir");
@@ -52,6 +63,8 @@ Renderer::SphereProgram Renderer::build_program(int key) const
     s.rho = at("u_rho");
     s.center_px = at("u_center_px");
     s.radius_px = at("u_radius_px");
+    s.over_background = at("u_over_background");
+    s.background = at("u_background");
     // The samplers' texture units never change: set once.
     glUseProgram(s.program.get());
     glUniform1i(at("u_sin_tan_lut"), 0);
@@ -90,6 +103,8 @@ void Renderer::reload_programs()
 std::vector<std::string> Renderer::defines_for(int key) const
 {
     std::vector<std::string> defines = options_.defines;
+    if (options_.geometry == Geometry::impostor)
+        defines.push_back("ONLAB_IMPOSTOR");
     const int model = key % 100, reference = key / 100 - 1;
     if (model != 99 && options_.dispatch == Dispatch::per_model)
         defines.push_back("ONLAB_MODEL " + std::to_string(model));
@@ -106,6 +121,19 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     begin_frame(luts);
     const glm::dvec3 light = grid_light_direction(scene);
     FrameUse use;
+    if (options_.geometry == Geometry::impostor)
+        draw_impostors(scene, draws, light, use);
+    else
+        draw_meshes(scene, draws, light, use);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl::check_error("drawing the sphere grid");
+    if (info)
+        fill_info(*info, scene, draws, luts, use);
+}
+
+void Renderer::draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,
+                           const glm::dvec3& light, FrameUse& use)
+{
     GLuint current = 0;
     for (const SphereDraw& d : draws) {
         const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
@@ -119,10 +147,6 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
         }
         draw_sphere(p, d, use);
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    gl::check_error("drawing the sphere grid");
-    if (info)
-        fill_info(*info, scene, draws, luts, use);
 }
 
 Renderer::LutUse Renderer::prepare_luts(const GridScene& scene,
@@ -163,9 +187,19 @@ void Renderer::begin_frame(const LutUse& luts)
     if (options_.with_inputs)
         glClearBufferfv(GL_COLOR, 1, no_inputs);
     glDisable(GL_DEPTH_TEST);
-    glEnable(GL_CULL_FACE); // a convex sphere needs no depth buffer: culling hides its back
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
+    if (options_.geometry == Geometry::mesh) {
+        glEnable(GL_CULL_FACE); // a convex sphere needs no depth buffer: culling hides its back
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+    } else {
+        // A silhouette pixel's alpha is its coverage: blended over what is behind it (the
+        // background, or an earlier sphere). Full coverage writes the shading exactly (x 1 + 0).
+        glDisable(GL_CULL_FACE);
+        glEnablei(GL_BLEND, 0); // draw_impostors turns it off where no quads overlap
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        if (options_.with_inputs)
+            glDisablei(GL_BLEND, 1);
+    }
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, luts.onlab ? onlab_lut_.get() : 0);
     glActiveTexture(GL_TEXTURE1);
@@ -182,11 +216,16 @@ void Renderer::set_frame_uniforms(const SphereProgram& p, const GridScene& scene
     glUniform1f(p.irradiance, float(M_PI));
 }
 
-void Renderer::draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse& use)
+void Renderer::set_material_switches(const SphereProgram& p, const Model& model) const
 {
     if (options_.dispatch == Dispatch::uniform_switch)
-        glUniform1i(p.model, static_cast<int>(d.model.id));
-    glUniform1i(p.use_lut, d.model.lut ? 1 : 0);
+        glUniform1i(p.model, static_cast<int>(model.id));
+    glUniform1i(p.use_lut, model.lut ? 1 : 0);
+}
+
+void Renderer::draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse& use)
+{
+    set_material_switches(p, d.model);
     glUniform1f(p.sigma, float(d.sigma));
     // The sigma-dependent constants, once per material here rather than per fragment.
     const brdf::Roughness<double> r = brdf::on_roughness(d.sigma);
@@ -235,17 +274,22 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
         info.textures.push_back(texture_info(chapter_lut_description_, chapter_lut_size_, GL_R32F));
     }
     info.programs.clear();
-    for (int key : use.keys) {
-        const int model = key % 100, reference = key / 100 - 1;
-        std::string name = model == 99 ? "uniform switch" : Model{ModelId(model)}.name();
-        if (reference >= 0)
-            name += " - " + Model{ModelId(reference)}.name();
-        info.programs.push_back({name, defines_for(key)});
-    }
+    for (int key : use.keys)
+        info.programs.push_back({program_name(key), defines_for(key)});
     info.meshes.clear();
     for (const auto& [segments, count] : use.meshes)
         info.meshes.push_back({segments, count.first, count.second});
     info.vertices_drawn = use.vertices_drawn;
+    info.draws.clear();
+    for (const FrameUse::Draw& d : use.draws)
+        info.draws.push_back({program_name(d.key) + (d.lut ? ", LUT switch on" : ""), d.instances});
+    info.instance_bytes = use.instance_bytes;
+    info.framebuffer_bytes = framebuffer_bytes();
+    info.geometry = options_.geometry == Geometry::impostor
+                        ? std::string("impostor quads, instanced, analytic coverage, 1 sample ") +
+                              (color_format() == GL_RGBA16F ? "RGBA16F" : "RGBA32F")
+                        : "tessellated mesh, one draw per sphere, " +
+                              std::to_string(options_.samples) + "x MSAA RGBA32F";
     info.materials = draws;
 }
 

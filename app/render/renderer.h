@@ -1,5 +1,7 @@
-// The forward renderer: draws a GridScene into its own multisampled float framebuffer and reads
-// back linear radiance. Takes a current GL context and a size, never a window.
+// The forward renderer: draws a GridScene into its own float framebuffer and reads back linear
+// radiance. Takes a current GL context and a size, never a window. By default every sphere is a
+// ray-cast impostor (one instanced quad per sphere, the exact normal per pixel, analytic coverage
+// at the silhouette, single-sampled); the tessellated mesh under MSAA stays selectable.
 #pragma once
 
 #include <map>
@@ -41,8 +43,16 @@ struct RenderInfo {
     struct MeshUse {
         int segments, vertices, spheres;
     };
-    std::vector<MeshUse> meshes;
+    std::vector<MeshUse> meshes; // the mesh geometry's
     size_t vertices_drawn = 0;
+    std::string geometry; // how the spheres were drawn, and into what
+    struct DrawUse {      // the impostor geometry's: one instanced draw per run of a program
+        std::string program;
+        int instances;
+    };
+    std::vector<DrawUse> draws;
+    size_t instance_bytes = 0;         // the per-instance buffer's
+    size_t framebuffer_bytes = 0;      // every colour target's, resolve included
     std::vector<SphereDraw> materials; // every sphere's resolved material, and why
 };
 
@@ -53,14 +63,27 @@ struct SinTanLut;
 // Either way the LUT switch is a uniform.
 enum class Dispatch { per_model, uniform_switch };
 
+// How a sphere reaches the pixels: a screen-aligned quad per sphere ray-cast in the fragment
+// shader (instanced, single-sampled, analytic coverage), or the tessellated UV sphere drawn one
+// call per sphere under MSAA (the renderer before issue 13, kept for `bench --compare-mesh`).
+enum class Geometry { impostor, mesh };
+
 struct RenderOptions {
     Dispatch dispatch = Dispatch::per_model;
-    int samples = 4;          // MSAA for smooth silhouettes; 1 draws straight into float targets
+    int samples = 4; // the mesh's MSAA for smooth silhouettes; 1 draws straight into float targets.
+                     // The impostor geometry is always single-sampled: its coverage is analytic.
     bool with_inputs = false; // a second float target with the normal and sigma each pixel was
-                              // shaded with (needs samples = 1)
+                              // shaded with (the mesh needs samples = 1)
     std::vector<std::string> defines;     // added to every sphere program (the LUT study's)
     const SinTanLut* onlab_lut = nullptr; // replaces onlab's table (the LUT study's)
     GLenum lut_format = GL_R32F, lut_filter = GL_LINEAR;
+    Geometry geometry = Geometry::impostor;
+    // The impostors' colour target. RGBA16F halves the frame's memory traffic and is enough for
+    // 8-bit output (PNG, the window): its relative step, 2^-11, is at least 17x finer than an
+    // sRGB code's at every level (the test "RGBA16F ..." shows the PNGs agree). RGBA32F keeps what
+    // the EXR output and the float read-back (radiometry, bench's accuracy) need. The mesh
+    // geometry is always RGBA32F.
+    GLenum color_format = GL_RGBA32F;
 };
 
 class Renderer {
@@ -99,13 +122,21 @@ class Renderer {
 
     int width() const { return width_; }
     int height() const { return height_; }
+    Geometry geometry() const { return options_.geometry; }
+    // The framebuffer's samples per pixel: the mesh's MSAA, or 1 for impostors.
+    int samples() const { return options_.geometry == Geometry::impostor ? 1 : options_.samples; }
+    GLenum color_format() const
+    {
+        return options_.geometry == Geometry::impostor ? options_.color_format : GL_RGBA32F;
+    }
 
   private:
     // A sphere program with its uniforms' locations, looked up once at link time (not per draw).
     struct SphereProgram {
         gl::Program program;
         GLint viewport_px, light_dir, view_dir, difference_scale, irradiance, model, use_lut, sigma,
-            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px;
+            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background,
+            background;
     };
     const SphereProgram& program_for(int key); // compiled on first use
     SphereProgram build_program(int key) const;
@@ -122,12 +153,25 @@ class Renderer {
         std::vector<int> keys;                     // programs, in first-use order
         std::map<int, std::pair<int, int>> meshes; // segments -> (vertices, spheres)
         size_t vertices_drawn = 0;
+        struct Draw {
+            int key;
+            bool lut;
+            int instances;
+        };
+        std::vector<Draw> draws; // the impostors': one per instanced call
+        size_t instance_bytes = 0;
     };
     LutUse prepare_luts(const GridScene& scene, const std::vector<SphereDraw>& draws);
     void begin_frame(const LutUse& luts);
     void set_frame_uniforms(const SphereProgram& p, const GridScene& scene,
                             const glm::dvec3& light) const;
+    void draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,
+                     const glm::dvec3& light, FrameUse& use);
     void draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse& use);
+    void draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
+                        const glm::dvec3& light, FrameUse& use);
+    void set_material_switches(const SphereProgram& p, const Model& model) const;
+    size_t framebuffer_bytes() const;
     void fill_info(RenderInfo& info, const GridScene& scene, const std::vector<SphereDraw>& draws,
                    const LutUse& luts, const FrameUse& use) const;
 
@@ -142,6 +186,7 @@ class Renderer {
     std::unique_ptr<gl::Program> present_program_;
     gl::Object present_vao_;
     std::map<int, std::unique_ptr<SphereMesh>> meshes_; // by segment count
+    gl::Object impostor_vao_, instance_buffer_;         // the impostors' (made on first use)
     gl::Object onlab_lut_, chapter_lut_;
     int onlab_lut_size_ = 0, chapter_lut_size_ = 0;
     GLenum onlab_lut_format_ = GL_R32F;

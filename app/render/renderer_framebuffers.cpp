@@ -69,15 +69,31 @@ gl::Object float_renderbuffer(int samples, int width, int height)
     return rb;
 }
 
-gl::Object framebuffer(std::initializer_list<GLuint> colors, const char* what, int width,
-                       int height)
+// A single-sampled float texture (RGBA32F or RGBA16F): what the present pass samples.
+gl::Object float_texture(int width, int height, GLenum format)
+{
+    gl::Object texture = gl::make_texture();
+    glBindTexture(GL_TEXTURE_2D, texture.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(format), width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return texture;
+}
+
+// A framebuffer of the colour attachments: `texture_first` if the first is a texture.
+gl::Object framebuffer(std::initializer_list<GLuint> colors, bool texture_first, const char* what,
+                       int width, int height)
 {
     gl::Object fbo = gl::make_framebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
     std::vector<GLenum> buffers;
     for (GLuint c : colors) {
         const GLenum attachment = GL_COLOR_ATTACHMENT0 + GLenum(buffers.size());
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, c);
+        if (buffers.empty() && texture_first)
+            glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, c, 0);
+        else
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, c);
         buffers.push_back(attachment);
     }
     glDrawBuffers(GLsizei(buffers.size()), buffers.data());
@@ -95,7 +111,7 @@ gl::Object framebuffer(std::initializer_list<GLuint> colors, const char* what, i
 Renderer::Renderer(const ShaderLibrary& library, int width, int height, RenderOptions options)
     : library_(library), width_(width), height_(height), options_(options)
 {
-    if (options.with_inputs && options.samples != 1)
+    if (options.with_inputs && samples() != 1)
         throw std::logic_error("Renderer: with_inputs needs samples = 1");
     allocate();
 }
@@ -111,17 +127,23 @@ void Renderer::allocate()
 {
     const int width = width_, height = height_;
     const RenderOptions& options = options_;
+    const int samples = this->samples();
     check_size(width, height);
-    check_memory(width, height, options.samples, options.with_inputs);
-    draw_color_ = float_renderbuffer(options.samples, width, height);
+    check_memory(width, height, samples, options.with_inputs);
+    // Single-sampled, the drawn target is a texture that the present pass samples directly.
+    const bool texture = samples == 1;
+    draw_color_ = texture ? float_texture(width, height, color_format())
+                          : float_renderbuffer(samples, width, height);
     if (options.with_inputs) {
         inputs_color_ = float_renderbuffer(1, width, height);
-        draw_fbo_ = framebuffer({draw_color_.get(), inputs_color_.get()}, "RGBA32F colour + inputs",
-                                width, height);
+        draw_fbo_ = framebuffer({draw_color_.get(), inputs_color_.get()}, texture,
+                                "RGBA32F colour + inputs", width, height);
     } else {
-        draw_fbo_ = framebuffer({draw_color_.get()}, "RGBA32F colour", width, height);
+        draw_fbo_ = framebuffer({draw_color_.get()}, texture, "RGBA32F colour", width, height);
     }
-    if (options.samples > 1) {
+    resolve_texture_ = gl::Object();
+    resolve_fbo_ = gl::Object();
+    if (samples > 1) {
         // A texture, not a renderbuffer: the window's present pass samples it.
         resolve_texture_ = gl::make_texture();
         glBindTexture(GL_TEXTURE_2D, resolve_texture_.get());
@@ -141,18 +163,23 @@ void Renderer::allocate()
     gl::check_error("creating the framebuffers");
 }
 
+size_t Renderer::framebuffer_bytes() const
+{
+    const size_t pixels = size_t(width_) * height_;
+    const size_t color = color_format() == GL_RGBA16F ? 8 : 16;
+    return pixels *
+           (color * samples() + (samples() > 1 ? 16 : 0) + (options_.with_inputs ? 16 : 0));
+}
+
 void Renderer::present()
 {
-    // The image is shown from the resolve texture, which only a multisampled renderer has (the
-    // window always asks for 4 samples).
-    if (!resolve_texture_)
-        throw std::logic_error("Renderer::present needs samples > 1");
+    // The image is shown from the resolve texture (multisampled) or the drawn texture itself.
     if (!present_program_) {
         present_program_ =
             std::make_unique<gl::Program>(library_, "fullscreen.vert", "present.frag");
         present_vao_ = gl::make_vertex_array();
     }
-    if (options_.samples > 1) {
+    if (samples() > 1) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
         glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
@@ -164,7 +191,7 @@ void Renderer::present()
     glUseProgram(present_program_->get());
     glUniform1i(present_program_->uniform("u_image"), 0);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, resolve_texture_.get());
+    glBindTexture(GL_TEXTURE_2D, samples() > 1 ? resolve_texture_.get() : draw_color_.get());
     glBindVertexArray(present_vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
@@ -173,7 +200,7 @@ void Renderer::present()
 
 Image Renderer::read_color()
 {
-    if (options_.samples > 1) {
+    if (samples() > 1) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
         glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,

@@ -20,6 +20,12 @@ std::string render_report_json(const RenderInfo& info)
     for (const auto& m : info.meshes)
         meshes.push_back(
             {{"segments", m.segments}, {"vertices", m.vertices}, {"spheres", m.spheres}});
+    json draws = json::array();
+    size_t texture_bytes = 0;
+    for (const auto& t : info.textures)
+        texture_bytes += t.bytes;
+    for (const auto& d : info.draws)
+        draws.push_back({{"program", d.program}, {"instances", d.instances}});
     for (const SphereDraw& d : info.materials)
         materials.push_back({{"model", d.model.name()},
                              {"sigma", d.sigma},
@@ -29,8 +35,14 @@ std::string render_report_json(const RenderInfo& info)
     return json{{"renderer", info.renderer},
                 {"programs", programs},
                 {"textures", textures},
+                {"geometry", info.geometry},
+                {"draws", draws},
                 {"meshes", meshes},
                 {"vertices_drawn", info.vertices_drawn},
+                {"bytes",
+                 {{"instances", info.instance_bytes},
+                  {"textures", texture_bytes},
+                  {"framebuffers", info.framebuffer_bytes}}},
                 {"spheres", info.materials.size()},
                 {"materials", materials}}
                .dump(2) +

@@ -1,7 +1,7 @@
 # studies: measurements over the renderer, run in the context they are handed: bench, scaling,
 # the LUT study, stability, the error table, compare.
 add_library(onlab_studies STATIC bench.cpp compare.cpp error_budget.cpp lut_study.cpp scaling.cpp
-            spirv.cpp stability.cpp timing.cpp)
+            spirv.cpp stability.cpp supersample.cpp timing.cpp bench_report.cpp)
 onlab_layer(onlab_studies studies)
 target_compile_definitions(onlab_studies PRIVATE
   ONLAB_SOURCE_ERROR_TABLE="${PROJECT_SOURCE_DIR}/docs/data/error-budget.json")

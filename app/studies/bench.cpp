@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -70,12 +71,32 @@ BenchReport report_header(const platform::HeadlessContext& context, const BenchO
     report.dispatch = o.dispatch == Dispatch::per_model ? "per-model programs" : "uniform switch";
     if (o.also_uniform_switch)
         report.dispatch += ", and every model again through the uniform switch";
+    report.geometry = geometry_name(o.geometry, o.samples, o.color_format);
+    if (o.also_mesh)
+        report.geometry += "; and every model again through the " +
+                           geometry_name(Geometry::mesh, o.samples, GL_RGBA32F) +
+                           " (per-model programs)";
     for (const Model& m : models)
-        report.rows.push_back({m, o.dispatch == Dispatch::uniform_switch});
+        report.rows.push_back({m, o.dispatch == Dispatch::uniform_switch, o.geometry});
     if (o.also_uniform_switch)
         for (const Model& m : models)
-            report.rows.push_back({m, true});
+            report.rows.push_back({m, true, o.geometry});
+    if (o.also_mesh)
+        for (const Model& m : models)
+            report.rows.push_back({m, false, Geometry::mesh});
     return report;
+}
+
+// The first row of the block that holds row k: its floor (unlit) and, one after, its lambert.
+// The uniform switch is measured against the main design's; the compared mesh against its own.
+size_t block_start(const BenchReport& report, size_t k)
+{
+    if (report.rows[k].geometry == report.rows[0].geometry)
+        return 0;
+    size_t start = k;
+    while (start > 0 && report.rows[start - 1].geometry == report.rows[k].geometry)
+        --start;
+    return start;
 }
 
 // Each row's shading above the unlit floor (row 0), where its frames show one: slower than the
@@ -83,41 +104,56 @@ BenchReport report_header(const platform::HeadlessContext& context, const BenchO
 // it. A difference of medians alone would print noise as a cost, negative ones included.
 void shading_costs(BenchReport& report)
 {
-    const BenchRow& floor = report.rows[0];
-    const double lambert_ms = report.rows[1].ms_median;
     for (size_t k = 0; k < report.rows.size(); ++k) {
+        const size_t start = block_start(report, k);
+        const BenchRow& floor = report.rows[start];
         BenchRow& row = report.rows[k];
-        row.ratio_to_lambert = row.ms_median / lambert_ms;
+        row.ratio_to_lambert = row.ms_median / report.rows[start + 1].ms_median;
         row.shading_test = sign_test(row.ms, floor.ms);
         const double above = row.ms_median - floor.ms_median;
-        if (k == 0)
+        if (k == start)
             row.shading_ms = 0.0; // the floor itself
         else if (row.shading_test.slower_beyond_noise() && above > 0)
             row.shading_ms = above;
     }
-    const std::optional<double> lambert = report.rows[1].shading_ms;
-    for (BenchRow& row : report.rows)
+    for (size_t k = 0; k < report.rows.size(); ++k) {
+        BenchRow& row = report.rows[k];
+        const std::optional<double> lambert = report.rows[block_start(report, k) + 1].shading_ms;
         if (row.shading_ms && lambert)
             row.shading_ratio_to_lambert = *row.shading_ms / *lambert;
+    }
 }
 
-// Timing: the production path (4x MSAA, RGBA32F), the rows interleaved within every repetition:
-// every model through the main design, then (also_uniform_switch) every model again through the
-// uniform switch. Fills the rows' times and ratios.
+RenderOptions render_options(Dispatch dispatch, int samples, bool with_inputs, Geometry geometry,
+                             GLenum color_format = GL_RGBA32F)
+{
+    RenderOptions r{dispatch, samples, with_inputs};
+    r.geometry = geometry;
+    r.color_format = color_format;
+    return r;
+}
+
+// Timing: the production path, the rows interleaved within every repetition: every model through
+// the main design, then (also_uniform_switch) every model again through the uniform switch, then
+// (also_mesh) every model again through the mesh geometry. Fills the rows' times and ratios.
 void time_rows(const ShaderLibrary& library, const BenchOptions& o,
                const std::vector<GridScene>& scenes, BenchReport& report)
 {
-    Renderer renderer(library, o.width, o.height, {o.dispatch, o.samples, false});
-    std::unique_ptr<Renderer> uniform;
+    std::vector<std::unique_ptr<Renderer>> renderers;
+    const auto add = [&](Dispatch dispatch, Geometry geometry) {
+        renderers.push_back(std::make_unique<Renderer>(
+            library, o.width, o.height,
+            render_options(dispatch, o.samples, false, geometry, o.color_format)));
+    };
+    add(o.dispatch, o.geometry);
     if (o.also_uniform_switch)
-        uniform = std::make_unique<Renderer>(
-            library, o.width, o.height, RenderOptions{Dispatch::uniform_switch, o.samples, false});
+        add(Dispatch::uniform_switch, o.geometry);
+    if (o.also_mesh)
+        add(o.dispatch, Geometry::mesh);
     std::vector<TimedDraw> items;
-    for (const GridScene& scene : scenes)
-        items.push_back({&renderer, &scene});
-    if (uniform)
+    for (const auto& renderer : renderers)
         for (const GridScene& scene : scenes)
-            items.push_back({uniform.get(), &scene});
+            items.push_back({renderer.get(), &scene});
     const auto progress = [&](int done) {
         if (done % std::max(1, o.frames / 5) == 0 || done == o.frames)
             std::fprintf(stderr, "bench: timing, %d of %d repetitions of %zu models done\n", done,
@@ -174,7 +210,7 @@ void measure_frame(const ShaderLibrary& library, const BenchOptions& o,
                    const std::vector<Model>& models, const std::vector<GridScene>& scenes,
                    BenchReport& report)
 {
-    Renderer probe(library, o.width, o.height, {o.dispatch, 1, true});
+    Renderer probe(library, o.width, o.height, render_options(o.dispatch, 1, true, o.geometry));
     const glm::dvec3 light = grid_light_direction(scenes[0]);
     const Model on_full{ModelId::on_full};
     for (size_t m = 0; m < models.size(); ++m) {
@@ -219,6 +255,33 @@ void measure_frame(const ShaderLibrary& library, const BenchOptions& o,
     }
 }
 
+// Every main-dispatch row's frame, as the timed renderer draws it, against the 16x-supersampled
+// CPU reference of the same scene: the image quality each geometry buys with its time.
+void measure_quality(const ShaderLibrary& library, const BenchOptions& o,
+                     const std::vector<GridScene>& scenes, BenchReport& report)
+{
+    std::map<Geometry, std::unique_ptr<Renderer>> renderers;
+    const glm::dvec3 light = grid_light_direction(scenes[0]);
+    for (size_t k = 0; k < report.rows.size(); ++k) {
+        BenchRow& row = report.rows[k];
+        if (row.uniform_switch)
+            continue;
+        auto& renderer = renderers[row.geometry];
+        if (!renderer)
+            renderer =
+                std::make_unique<Renderer>(library, o.width, o.height,
+                                           render_options(Dispatch::per_model, o.samples, false,
+                                                          row.geometry, o.color_format));
+        const GridScene& scene = scenes[k - block_start(report, k)];
+        const std::vector<SphereDraw> draws = scene_draws(scene, {o.width, o.height});
+        const Image reference = supersampled_reference(draws, light, o.width, o.height);
+        row.vs_supersampled = image_error(renderer->render(scene), reference, draws);
+        std::fprintf(stderr, "bench: quality against the 16x supersampled frame, %s (%s)\n",
+                     row.model.name().c_str(),
+                     row.geometry == Geometry::impostor ? "impostor" : "mesh");
+    }
+}
+
 } // namespace
 
 BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibrary& library,
@@ -234,130 +297,17 @@ BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibr
         return report;
     measure_grid(library, models, report);
     measure_frame(library, o, models, scenes, report);
+    measure_quality(library, o, scenes, report);
     return report;
 }
 
-namespace {
-
-// What a table cell holds in place of a figure the frames cannot show, or one never measured.
-constexpr const char* kNotMeasurable = "not measurable at this size";
-constexpr const char* kNotMeasured = "-";
-
-std::string number(double value, const char* format)
+std::string geometry_name(Geometry g, int samples, GLenum color_format)
 {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, format, value);
-    return buf;
-}
-
-std::string shading_cell(const std::optional<double>& ms)
-{
-    return ms ? number(*ms, "%.2f") : kNotMeasurable;
-}
-
-// The cells of an error figure: its max, and its RMS if asked.
-std::string error_cells(const std::optional<ErrorFigures>& e, bool with_rms)
-{
-    if (!e)
-        return with_rms ? std::string(kNotMeasured) + " | " + kNotMeasured : kNotMeasured;
-    return number(e->max, "%.3g") + (with_rms ? " | " + number(e->rms, "%.3g") : "");
-}
-
-std::string markdown_row(const BenchRow& row)
-{
-    return "| " + row.model.name() + (row.uniform_switch ? " [uniform switch]" : "") + " | " +
-           number(row.ms_median, "%.2f") + " | " + number(row.ms_min, "%.2f") + " | " +
-           number(row.ms_max, "%.2f") + " | " + number(row.ratio_to_lambert, "%.2f") + " | " +
-           shading_cell(row.shading_ms) + " | " + shading_cell(row.shading_ratio_to_lambert) +
-           " | " + error_cells(row.grid_vs_on_full, true) + " | " +
-           error_cells(row.grid_vs_own, true) + " | " + error_cells(row.frame_vs_on_full, true) +
-           " | " + error_cells(row.frame_vs_own, false) + " | " +
-           (row.instructions ? std::to_string(*row.instructions) : kNotMeasured) + " |\n";
-}
-
-} // namespace
-
-std::string bench_markdown(const BenchReport& r)
-{
-    std::ostringstream s;
-    s << "Renderer: " << r.renderer << "; " << r.cpus
-      << " CPUs; LP_NUM_THREADS=" << (r.lp_num_threads.empty() ? "(default)" : r.lp_num_threads)
-      << "; " << r.width << "x" << r.height << ", 24 spheres of one model, " << r.samples
-      << "x MSAA RGBA32F; " << r.frames << " timed frames per model, interleaved, after "
-      << r.warmup << " warm-up frames; " << r.dispatch << "; "
-      << number(r.window.page_faults_per_frame, "%.0f") << " page faults per timed frame.\n\n"
-      << "Errors in pi Lr/(rho E0): against the double `on-full` and against the model's own "
-         "double reference (isolates float and table error), over the dense angle grid (371 800 "
-         "points, grazing included) and over the benchmark frame's pixels.\n\n"
-      << "\"shading ms\" is the median above the `unlit` floor (a constant colour through the same "
-         "geometry and framebuffer): the model's own cost. \""
-      << kNotMeasurable
-      << "\": the model's frames were not slower than the floor's beside them often enough to "
-         "tell its shading from the floor's frame-to-frame noise (sign test over the interleaved "
-         "pairs at the 5% level; fewer than 6 frames can never show it): more frames or a larger "
-         "size may. \""
-      << kNotMeasured << "\": not measured (the frame pass reads back the main design only).\n\n"
-      << "| model | ms median | min | max | x lambert | shading ms | shading x lambert | grid vs "
-         "on-full max | RMS | grid vs own max | RMS | frame vs on-full max | RMS | frame vs own "
-         "max | SPIR-V instructions |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const BenchRow& row : r.rows)
-        s << markdown_row(row);
-    s << "\nWorst inputs (grid, against on-full):\n\n";
-    for (const BenchRow& row : r.rows)
-        if (!row.uniform_switch && row.grid_vs_on_full)
-            s << "- " << row.model.name() << ": " << row.grid_vs_on_full->worst << "\n";
-    return s.str();
-}
-
-std::string bench_json(const BenchReport& r)
-{
-    using json = nlohmann::ordered_json;
-    // null where not measured (or, for a shading figure, not measurable)
-    const auto figures = [](const std::optional<ErrorFigures>& e) {
-        return e ? json{{"max", e->max}, {"rms", e->rms}, {"worst", e->worst}, {"count", e->count}}
-                 : json();
-    };
-    const auto value = [](const auto& v) { return v ? json(*v) : json(); };
-    const auto max = [](const std::optional<ErrorFigures>& e) { return e ? json(e->max) : json(); };
-    const auto rms = [](const std::optional<ErrorFigures>& e) { return e ? json(e->rms) : json(); };
-    json models = json::array();
-    for (const BenchRow& row : r.rows) {
-        const SignTest& t = row.shading_test;
-        models.push_back(
-            {{"name", row.model.name()},
-             {"dispatch", row.uniform_switch ? "uniform switch" : "per-model program"},
-             {"ms_median", row.ms_median},
-             {"ms_min", row.ms_min},
-             {"ms_max", row.ms_max},
-             {"ratio_to_lambert", row.ratio_to_lambert},
-             {"shading_ms", value(row.shading_ms)},
-             {"shading_ratio_to_lambert", value(row.shading_ratio_to_lambert)},
-             {"shading_test", {{"slower", t.slower}, {"frames", t.frames}, {"p", t.p}}},
-             {"err_vs_on_full_max", max(row.grid_vs_on_full)},
-             {"err_vs_on_full_rms", rms(row.grid_vs_on_full)},
-             {"err_vs_own_max", max(row.grid_vs_own)},
-             {"err_vs_own_rms", rms(row.grid_vs_own)},
-             {"instructions", value(row.instructions)},
-             {"grid_vs_on_full", figures(row.grid_vs_on_full)},
-             {"grid_vs_own", figures(row.grid_vs_own)},
-             {"frame_vs_on_full", figures(row.frame_vs_on_full)},
-             {"frame_vs_own", figures(row.frame_vs_own)},
-             {"ms", row.ms}});
-    }
-    return json{{"renderer", r.renderer},
-                {"cpus", r.cpus},
-                {"lp_num_threads", r.lp_num_threads.empty() ? json() : json(r.lp_num_threads)},
-                {"size", {r.width, r.height}},
-                {"frames", r.frames},
-                {"warmup", r.warmup},
-                {"samples", r.samples},
-                {"dispatch", r.dispatch},
-                {"page_faults_per_frame", r.window.page_faults_per_frame},
-                {"units", "pi Lr/(rho E0)"},
-                {"models", models}}
-               .dump(2) +
-           "\n";
+    return g == Geometry::impostor
+               ? std::string("impostor quads (instanced, analytic coverage, 1 sample ") +
+                     (color_format == GL_RGBA16F ? "RGBA16F" : "RGBA32F") + ")"
+               : "tessellated mesh (one draw per sphere, " + std::to_string(samples) +
+                     "x MSAA RGBA32F)";
 }
 
 } // namespace onlab

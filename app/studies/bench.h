@@ -9,6 +9,7 @@
 #include "gl/shader_source.h"
 #include "platform/headless.h"
 #include "render/renderer.h"
+#include "studies/supersample.h"
 #include "studies/timing.h"
 
 namespace onlab {
@@ -20,7 +21,11 @@ struct BenchOptions {
     Dispatch dispatch = Dispatch::per_model;
     bool also_uniform_switch = false; // time every model through the chapter's design as well
     bool timing_only = false; // skip the accuracy and SPIR-V passes (the error table's costs)
-    int samples = 4;          // the renderer's MSAA; 1 leaves less fixed cost around the shading
+    int samples = 4; // the mesh geometry's MSAA; 1 leaves less fixed cost around the shading
+    Geometry geometry = Geometry::impostor;
+    GLenum color_format = GL_RGBA16F; // the impostors': the PNG and window path's (RGBA32F: EXR's)
+    bool also_mesh = false; // time every model through the mesh (the renderer before issue 13)
+                            // as well, and measure both geometries against the supersampled frame
 };
 
 struct ErrorFigures {
@@ -32,7 +37,8 @@ struct ErrorFigures {
 struct BenchRow {
     Model model;
     bool uniform_switch = false; // timed through the chapter's one-program design
-    std::vector<double> ms;      // every timed frame, in run order
+    Geometry geometry = Geometry::impostor;
+    std::vector<double> ms; // every timed frame, in run order
     double ms_median = 0, ms_min = 0, ms_max = 0, ratio_to_lambert = 0; // lambert: per-model
     // The shading's own cost: the median above the unlit floor's, and its ratio to lambert's.
     // Empty where the frames cannot show it: the row was not slower than the floor beyond the
@@ -46,6 +52,9 @@ struct BenchRow {
     // measured: timing_only, and the frame figures of the also_uniform_switch rows.
     std::optional<ErrorFigures> grid_vs_on_full, grid_vs_own, frame_vs_on_full, frame_vs_own;
     std::optional<int> instructions; // SPIR-V after spirv-opt -O, if glslang and spirv-tools exist
+    // The frame as drawn (per-model programs) against the 16x-supersampled CPU reference, in
+    // radiance (E0 = pi); measured for the rows of the main dispatch, unless timing_only.
+    std::optional<ImageError> vs_supersampled;
 };
 
 struct BenchReport {
@@ -53,12 +62,15 @@ struct BenchReport {
     int cpus = 0;
     std::string lp_num_threads; // as set in the environment, or "" (llvmpipe's default)
     int width = 0, height = 0, frames = 0, warmup = 0, samples = 0;
-    std::string dispatch;
-    TimingWindow window; // the timed frames' page faults
+    std::string dispatch, geometry; // the main rows' geometry, and the mesh's too if compared
+    TimingWindow window;            // the timed frames' page faults
     std::vector<BenchRow> rows;
 };
 
 // Progress goes to stderr, one line per model per phase.
+// How a geometry is described in the report.
+std::string geometry_name(Geometry g, int samples, GLenum color_format);
+
 BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibrary& library,
                       const BenchOptions& options);
 

@@ -47,7 +47,7 @@ Timings time_models(Renderer& renderer, const std::vector<Model>& models, int ro
 
 // 24 spheres at every size; a renderer per size.
 json against_resolution(const ShaderLibrary& library, const std::vector<Model>& models, int frames,
-                        int samples, std::ostream& md)
+                        const RenderOptions& options, std::ostream& md)
 {
     md << "| size | pixels | lambert | on-simple | on-full | lambert ns/pixel "
           "|\n|---|---|---|---|---|---|\n";
@@ -55,7 +55,7 @@ json against_resolution(const ShaderLibrary& library, const std::vector<Model>& 
                             {1920, 1080}, {2560, 1440}, {3840, 2160}};
     json resolution = json::array();
     for (const auto& size : sizes) {
-        Renderer renderer(library, size[0], size[1], {Dispatch::per_model, samples, false});
+        Renderer renderer(library, size[0], size[1], options);
         const Timings timings = time_models(renderer, models, 4, 6, frames);
         const std::vector<double>& t = timings.median;
         const double pixels = double(size[0]) * size[1];
@@ -78,27 +78,39 @@ json against_resolution(const ShaderLibrary& library, const std::vector<Model>& 
 
 // 1280x720 throughout, the grid finer and its spheres smaller: the same screen coverage.
 json against_count(const ShaderLibrary& library, const std::vector<Model>& models, int frames,
-                   int samples, std::ostream& md)
+                   const RenderOptions& options, std::ostream& md)
 {
-    md << "| spheres | segments each | lambert | on-simple | on-full |\n|---|---|---|---|---|\n";
-    Renderer renderer(library, 1280, 720, {Dispatch::per_model, samples, false});
+    md << "| spheres | segments each | draws | lambert | on-simple | on-full | on-full x 24 "
+          "spheres "
+          "|\n|---|---|---|---|---|---|---|\n";
+    Renderer renderer(library, 1280, 720, options);
+    const bool mesh = options.geometry == Geometry::mesh;
+    double first_on_full = 0;
     const int grids[][2] = {{4, 6}, {8, 12}, {16, 24}, {32, 48}, {64, 96}};
     json count = json::array();
     for (const auto& g : grids) {
         const Timings timings = time_models(renderer, models, g[0], g[1], frames);
         const std::vector<double>& t = timings.median;
+        // The mesh's tessellation, and its draws: one a sphere; the impostors' one a frame.
         const int segments =
-            sphere_segments_for_radius(layout_grid(g[0], g[1], 1280, 720).front().radius_px);
+            mesh ? sphere_segments_for_radius(layout_grid(g[0], g[1], 1280, 720).front().radius_px)
+                 : 0;
+        const int draws = mesh ? g[0] * g[1] : 1;
+        if (first_on_full == 0)
+            first_on_full = t[2];
         count.push_back({{"spheres", g[0] * g[1]},
                          {"segments", segments},
+                         {"draws", draws},
+                         {"on_full_ratio_to_24", t[2] / first_on_full},
                          {"lambert", t[0]},
                          {"on-simple", t[1]},
                          {"on-full", t[2]},
                          {"page_faults_per_frame", timings.window.page_faults_per_frame},
                          {"ms", timings.ms}});
         char buf[160];
-        std::snprintf(buf, sizeof buf, "| %d | %d | %.2f | %.2f | %.2f |\n", g[0] * g[1], segments,
-                      t[0], t[1], t[2]);
+        std::snprintf(buf, sizeof buf, "| %d | %s | %d | %.2f | %.2f | %.2f | %.2f |\n",
+                      g[0] * g[1], mesh ? std::to_string(segments).c_str() : "- (impostor)", draws,
+                      t[0], t[1], t[2], t[2] / first_on_full);
         md << buf;
         std::fprintf(stderr, "bench --scaling: %d spheres done\n", g[0] * g[1]);
     }
@@ -109,13 +121,21 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
 
 std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext& context,
                                                 const ShaderLibrary& library, int frames,
-                                                int samples)
+                                                int samples, Geometry geometry)
 {
+    RenderOptions options{Dispatch::per_model, samples, false};
+    options.geometry = geometry;
+    options.color_format = GL_RGBA16F; // the impostors': bench's default, the PNG path
+    const std::string framebuffer =
+        geometry == Geometry::mesh
+            ? "tessellated mesh, one draw per sphere, RGBA32F, " + std::to_string(samples) +
+                  "x MSAA"
+            : std::string(
+                  "impostor quads, one instanced draw, analytic coverage, 1 sample RGBA16F");
     const std::vector<Model> models = parse_model_list("lambert,on-simple,on-full");
     std::ostringstream md;
     md << "Frame time (ms, median of " << frames << " after " << kWarmupFrames
-       << " warm-up frames, models interleaved; RGBA32F, " << samples << "x MSAA; "
-       << context.description()
+       << " warm-up frames, models interleaved; " << framebuffer << "; " << context.description()
        << "). The frames and their timing are `onlab bench`'s (its scene, timing loop and "
           "warm-up), so the 1280x720 rows time the bench's frame. Each table is its own stretch "
           "of time, though, and on a shared machine a frame time is the machine's state too: "
@@ -123,12 +143,13 @@ std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext&
           "CPU can double it. Compare the models within a row; compare a figure here with the "
           "bench's only across runs on a quiet machine, and as a ratio if at all.\n\n"
           "### Against resolution (24 spheres)\n\n";
-    const json resolution = against_resolution(library, models, frames, samples, md);
+    const json resolution = against_resolution(library, models, frames, options, md);
     md << "\n### Against sphere count (1280x720, the same screen coverage)\n\n";
-    const json count = against_count(library, models, frames, samples, md);
+    const json count = against_count(library, models, frames, options, md);
     json out{{"renderer", context.description()},
              {"frames", frames},
-             {"samples", samples},
+             {"samples", geometry == Geometry::mesh ? samples : 1},
+             {"geometry", geometry == Geometry::mesh ? "mesh" : "impostor"},
              {"resolution", resolution},
              {"sphere_count", count}};
     out["warmup"] = kWarmupFrames;

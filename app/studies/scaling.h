@@ -6,6 +6,7 @@
 
 #include "gl/shader_source.h"
 #include "platform/headless.h"
+#include "render/renderer.h"
 
 namespace onlab {
 
@@ -14,6 +15,7 @@ namespace onlab {
 // interleaved. Returns {"markdown", "json"}.
 std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext& context,
                                                 const ShaderLibrary& library, int frames,
-                                                int samples);
+                                                int samples,
+                                                Geometry geometry = Geometry::impostor);
 
 } // namespace onlab

@@ -18,6 +18,9 @@ struct WindowArgs {
     bool no_ui = false;     // draw the grid only (what `render` draws)
     int resize_width = 0, resize_height = 0; // with frames: resize half way (for the tests)
     int exit_after_reload = -1; // >= 0: exit this many frames after the first shader reload
+    bool move_light = false;    // turn the light a little every frame; print the frame times
+    double idle_seconds = 0;    // > 0: once settled, measure this long at rest, print the CPU, exit
+    bool resources = false;     // print the live GL objects and the RSS at the first and last frame
 };
 
 // The keyboard shortcuts, for --help and the on-screen help.

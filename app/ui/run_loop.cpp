@@ -3,11 +3,18 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <vector>
+
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "base/errors.h"
 #include "base/files.h"
@@ -31,6 +38,60 @@ namespace onlab {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Frames drawn after a change before the window rests: Dear ImGui settles hover and layout
+// over a frame or two after the input that changed them.
+constexpr int kSettleFrames = 3;
+constexpr double kRestWaitS = 0.25; // the longest sleep at rest: the shader files' look-up period
+
+// The resident set, from /proc/self/statm (0 if unknown).
+double resident_mib()
+{
+    std::ifstream statm("/proc/self/statm");
+    long pages = 0, resident = 0;
+    statm >> pages >> resident;
+    return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1 << 20);
+}
+
+double cpu_seconds()
+{
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// --idle-seconds: the process's own CPU time (getrusage, every thread) over a stretch at rest,
+// once the first frames have settled; true when the stretch is over and the figure printed.
+class IdleMeter {
+  public:
+    bool measure(double seconds, int frames_drawn, bool settled)
+    {
+        if (!start_ && !settled)
+            return false;
+        const Clock::time_point now = Clock::now();
+        if (!start_) {
+            start_ = now;
+            cpu_start_ = cpu_seconds();
+            frames_start_ = frames_drawn;
+            return false;
+        }
+        const double wall = std::chrono::duration<double>(now - *start_).count();
+        if (wall < seconds)
+            return false;
+        const double cpu = cpu_seconds() - cpu_start_;
+        std::fprintf(stderr,
+                     "onlab window: at rest %.2f%% of one core over %.1f s (getrusage: %.3f s of "
+                     "CPU; %d frames drawn meanwhile)\n",
+                     100 * cpu / wall, wall, cpu, frames_drawn - frames_start_);
+        return true;
+    }
+
+  private:
+    std::optional<Clock::time_point> start_;
+    double cpu_start_ = 0;
+    int frames_start_ = 0;
+};
 
 // Dear ImGui's context and both its backends (GLFW's through the window, OpenGL 3's), for as long
 // as the window shows controls; torn down before the window and its context are.
@@ -74,7 +135,9 @@ std::unique_ptr<Renderer> renderer_for(const ShaderLibrary& library, const platf
 {
     int width = 0, height = 0;
     w.framebuffer_size(width, height);
-    return std::make_unique<Renderer>(library, width, height);
+    RenderOptions options; // an 8-bit window: RGBA16F is enough (render/renderer.h)
+    options.color_format = GL_RGBA16F;
+    return std::make_unique<Renderer>(library, width, height, options);
 }
 
 // One run of the window: what it keeps from frame to frame. Members are declared in the order
@@ -98,9 +161,16 @@ class Demo {
 
     void run()
     {
-        while (!window_.should_close())
-            if (frame())
+        while (!window_.should_close()) {
+            const bool draw_now = should_draw();
+            if (args_.idle_seconds > 0 &&
+                idle_.measure(args_.idle_seconds, frame_, settle_frames_ == 0))
                 break;
+            if (draw_now && frame())
+                break;
+        }
+        if (args_.move_light)
+            print_frame_times();
     }
 
     // --report: what the last frame that drew created.
@@ -112,8 +182,11 @@ class Demo {
     }
 
   private:
+    bool should_draw();
     bool frame();
-    void reload_and_resize(Clock::time_point now);
+    bool reload_and_resize(Clock::time_point now);
+    void print_frame_times() const;
+    void print_resources() const;
     ui::Requests ui_frame();
     void draw();
     void screenshot();
@@ -137,14 +210,43 @@ class Demo {
     double frame_ms_ = 0; // smoothed
     int frame_ = 0, screenshots_ = 0;
     int frames_since_reload_ = -1; // -1 until the first reload (--exit-after-reload counts these)
+    int settle_frames_ = kSettleFrames; // frames still to draw after the last change
+    std::vector<double> frame_gaps_ms_; // --move-light: from each frame's start to the next's
+    std::optional<Clock::time_point> last_start_;
+    IdleMeter idle_;
 };
+
+// Whether to draw now. A scripted, moving or settling window always does; at rest, only once an
+// event, a changed shader file or a resize arrives: it sleeps in the window system's wait, a
+// quarter second at most, so that the shader files are looked at four times a second without a
+// busy loop (the frame's cost is the renderer's, and at rest nothing is drawn).
+bool Demo::should_draw()
+{
+    const bool held =
+        window_.key_down(platform::Key::kLeft) || window_.key_down(platform::Key::kRight) ||
+        window_.key_down(platform::Key::kUp) || window_.key_down(platform::Key::kDown);
+    const bool continuous = args_.frames > 0 || args_.exit_after_reload >= 0 || args_.move_light ||
+                            settle_frames_ > 0 || held;
+    const bool event = continuous ? window_.poll_events() : window_.wait_events(kRestWaitS);
+    const bool changed = reload_and_resize(Clock::now());
+    if (event || changed)
+        settle_frames_ = kSettleFrames;
+    return continuous || event || changed;
+}
 
 // One frame; true if it was the last one asked for.
 bool Demo::frame()
 {
     const Clock::time_point start = Clock::now();
-    window_.poll_events();
-    reload_and_resize(start);
+    if (args_.move_light) {
+        if (last_start_ && frame_ > kSettleFrames)
+            frame_gaps_ms_.push_back(
+                std::chrono::duration<double, std::milli>(start - *last_start_).count());
+        last_start_ = start;
+        scene_.light_phi_deg = std::fmod(scene_.light_phi_deg + 1.0, 360.0);
+    }
+    if (settle_frames_ > 0)
+        --settle_frames_;
     const ui::Requests asked = imgui_ ? ui_frame() : ui::Requests{};
     if (asked.vsync_changed)
         window_.set_vsync(controls_.vsync);
@@ -171,6 +273,8 @@ bool Demo::frame()
     }
     gl::check_error("the window's frame");
     window_.swap_buffers();
+    if (args_.resources && (frame_ == 1 || last))
+        print_resources(); // after the first frame has made what every frame uses
     if (!last) {
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         frame_ms_ = frame_ == 1 ? ms : 0.9 * frame_ms_ + 0.1 * ms;
@@ -178,9 +282,10 @@ bool Demo::frame()
     return last;
 }
 
-void Demo::reload_and_resize(Clock::time_point now)
+bool Demo::reload_and_resize(Clock::time_point now)
 {
     const ui::ReloadResult reload = reload_.poll(*renderer_, now);
+    bool changed = reload.reloaded;
     if (reload.reloaded) {
         shader_error_ = reload.error;
         if (frames_since_reload_ < 0)
@@ -192,7 +297,29 @@ void Demo::reload_and_resize(Clock::time_point now)
         renderer_->resize(w, h);
         fb_w_ = w;
         fb_h_ = h;
+        changed = true;
     }
+    return changed;
+}
+
+void Demo::print_frame_times() const
+{
+    if (frame_gaps_ms_.empty())
+        return;
+    std::vector<double> ms = frame_gaps_ms_;
+    std::sort(ms.begin(), ms.end());
+    const auto at = [&](double q) { return ms[std::min(ms.size() - 1, size_t(q * ms.size()))]; };
+    std::fprintf(stderr,
+                 "onlab window: %zu frames with the light moving every frame, %dx%d, controls %s: "
+                 "median %.2f ms, p95 %.2f ms (frame start to frame start)\n",
+                 ms.size(), fb_w_, fb_h_, imgui_ && !controls_.hidden ? "shown" : "hidden", at(0.5),
+                 at(0.95));
+}
+
+void Demo::print_resources() const
+{
+    std::fprintf(stderr, "onlab window: frame %d: %ld live GL objects, RSS %.1f MiB\n", frame_,
+                 gl::Object::live(), resident_mib());
 }
 
 // ImGui's frame: the shortcuts and drags, then the panels (which leave a column on the left).

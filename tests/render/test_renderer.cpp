@@ -2,8 +2,10 @@
 // OpenImageIO's test thresholds, determinism, and the LUT built only when a row needs it.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <OpenImageIO/imagebuf.h>
@@ -11,8 +13,10 @@
 
 #include "brdf/models.h"
 #include "platform/headless.h"
-#include "scene/scene.h"
 #include "render/renderer.h"
+#include "render/sphere_mesh.h"
+#include "scene/layout.h"
+#include "scene/scene.h"
 #include "support.h"
 
 using namespace onlab;
@@ -43,74 +47,152 @@ std::vector<Shot> manifest()
     return shots;
 }
 
+// The radiometry tests' scene: five models, four sigmas, a light off the axes.
+GridScene radiometry_scene()
+{
+    GridScene scene;
+    scene.rows = parse_model_list("lambert,on-full,on-full-l1,on-simple,on-simple-057");
+    scene.sigmas = {0.0, 0.5, 1.0, 1.5};
+    scene.light_theta_deg = 30;
+    scene.light_phi_deg = 200;
+    scene.rho = glm::dvec3(0.7);
+    return scene;
+}
+
+// A pixel well inside a sphere: where its colour is in the image, pi * the reference at the
+// exact normal at its centre, and the same with the normal's xy scaled (the mesh's facets).
+struct Pixel {
+    size_t index;
+    double expected;
+    std::function<double(double)> shade;
+};
+
+// Every pixel whose centre lies at most r - margin from a sphere's centre, in the layout's
+// bottom-up coordinates, computed independently of the renderer (layout_grid and the double
+// reference only).
+template <typename Visit>
+void for_each_inner_pixel(const GridScene& scene, int width, int height, double margin, Visit visit)
+{
+    const glm::dvec3 light = grid_light_direction(scene);
+    const std::vector<SpherePlacement> spheres =
+        layout_grid(int(scene.rows.size()), int(scene.sigmas.size()), width, height);
+    for (const SpherePlacement& s : spheres) {
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const double px = x + 0.5, py = height - 1 - y + 0.5; // pixel centre
+                const double nx = (px - s.center_px.x) / s.radius_px;
+                const double ny = (py - s.center_px.y) / s.radius_px;
+                const double limit = (s.radius_px - margin) / s.radius_px;
+                if (nx * nx + ny * ny > limit * limit)
+                    continue;
+                const auto shade = [&, nx, ny](double scale) {
+                    const double sx = nx * scale, sy = ny * scale;
+                    const glm::dvec3 n(sx, sy, std::sqrt(std::max(0.0, 1 - sx * sx - sy * sy)));
+                    return M_PI * evaluate(scene.rows[s.row], n, light, {0, 0, 1},
+                                           scene.sigmas[s.column], scene.rho.y);
+                };
+                visit(Pixel{(size_t(y) * width + x) * 3, shade(1.0), shade});
+            }
+        }
+    }
+}
+
 } // namespace
 
 TEST_SUITE("render")
 {
-    TEST_CASE("every pixel of every sphere shows pi * the reference at its exact normal")
+    TEST_CASE("every fully covered impostor pixel is pi * the reference at its exact normal")
     {
         // An independent check of the whole pipeline: light direction convention, E0 = pi,
-        // albedo, the model of each row, the sigma of each column, linear output.
+        // albedo, the model of each row, the sigma of each column, linear output. The impostor's
+        // normal is exact at the pixel centre, so every pixel the sphere covers wholly (centre at
+        // most r - 1/2 from the sphere's) is the double reference there, to float rounding.
         const int width = 600, height = 400;
-        GridScene scene;
-        scene.rows = parse_model_list("lambert,on-full,on-full-l1,on-simple,on-simple-057");
-        scene.sigmas = {0.0, 0.5, 1.0, 1.5};
-        scene.light_theta_deg = 30;
-        scene.light_phi_deg = 200;
-        scene.rho = glm::dvec3(0.7);
+        const GridScene scene = radiometry_scene();
         platform::HeadlessContext context;
         Renderer renderer(ShaderLibrary(test::glsl_dir()), width, height);
+        REQUIRE(renderer.geometry() == Geometry::impostor);
         const Image image = renderer.render(scene);
         REQUIRE(image.width == width);
         REQUIRE(image.height == height);
+        double worst = 0;
+        int checked = 0;
+        for_each_inner_pixel(scene, width, height, 0.5, [&](const Pixel& p) {
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(image.rgb[p.index + c] - p.expected));
+            ++checked;
+        });
+        MESSAGE("max |pixel - pi * reference| = " << worst << " over " << checked << " pixels");
+        CHECK(checked > 40000);
+        CHECK(worst <= 1e-5);
+    }
 
-        const glm::dvec3 light = grid_light_direction(scene);
+    TEST_CASE("the mesh geometry's pixels stay within its facets' bound of the reference")
+    {
+        // The renderer before impostors, still selectable (bench --geometry mesh): a pixel sees a
+        // facet point p, shaded with p/|p|, whose xy is the true normal's scaled by 1/|p|. Every
+        // triangle's vertices lie within one grid step of angle, 2 pi/segments, of each other, so
+        // |p| >= cos(2 pi/segments). The tolerance is the largest change of the reference under
+        // such scalings. Well inside the silhouette only: no MSAA blend.
+        const int width = 600, height = 400;
+        const GridScene scene = radiometry_scene();
+        platform::HeadlessContext context;
+        RenderOptions options;
+        options.geometry = Geometry::mesh;
+        Renderer renderer(ShaderLibrary(test::glsl_dir()), width, height, options);
+        const Image image = renderer.render(scene);
         const std::vector<SpherePlacement> spheres = layout_grid(5, 4, width, height);
-        // The mesh is a polygon: a pixel sees a facet point p, shaded with p/|p|, whose xy is the
-        // true normal's scaled by 1/|p|. Every triangle's vertices lie within one grid step of
-        // angle, 2 pi/segments, of each other, so |p| >= cos(2 pi/segments). The tolerance is the
-        // largest change of the reference under such scalings.
         const int segments = sphere_segments_for_radius(spheres.front().radius_px);
         const double inset = std::cos(2 * M_PI / segments);
-        double worst = 0, worst_excess = -1;
+        double worst_excess = -1;
         int checked = 0;
-        for (const SpherePlacement& s : spheres) {
-            for (int y = 0; y < height; ++y) {
-                for (int x = 0; x < width; ++x) {
-                    // pixel centre, in the layout's bottom-up coordinates
-                    const double px = x + 0.5, py = height - 1 - y + 0.5;
-                    const double nx = (px - s.center_px.x) / s.radius_px;
-                    const double ny = (py - s.center_px.y) / s.radius_px;
-                    if (nx * nx + ny * ny > 0.8 * 0.8) // well inside the silhouette: no MSAA blend
-                        continue;
-                    const auto shade = [&](double sx, double sy) {
-                        const glm::dvec3 n(sx, sy, std::sqrt(std::max(0.0, 1 - sx * sx - sy * sy)));
-                        return M_PI * evaluate(scene.rows[s.row], n, light, {0, 0, 1},
-                                               scene.sigmas[s.column], scene.rho.y);
-                    };
-                    const double expected = shade(nx, ny);
-                    double tolerance = 0; // the largest change over scalings in [1, 1/inset]
-                    for (int k = 1; k <= 8; ++k) {
-                        const double scale = 1 + (1 / inset - 1) * k / 8;
-                        tolerance =
-                            std::max(tolerance, std::abs(shade(nx * scale, ny * scale) - expected));
-                    }
-                    tolerance += 1e-5; // float shading
-                    const size_t i = (static_cast<size_t>(y) * width + x) * 3;
-                    for (int c = 0; c < 3; ++c) {
-                        const double e = std::abs(image.rgb[i + c] - expected);
-                        worst = std::max(worst, e);
-                        worst_excess = std::max(worst_excess, e - tolerance);
-                    }
-                    ++checked;
+        for_each_inner_pixel(
+            scene, width, height, 0.2 * spheres.front().radius_px, [&](const Pixel& p) {
+                double tolerance = 0; // over scalings in [1, 1/inset]
+                for (int k = 1; k <= 8; ++k) {
+                    const double scale = 1 + (1 / inset - 1) * k / 8;
+                    tolerance = std::max(tolerance, std::abs(p.shade(scale) - p.expected));
                 }
-            }
-        }
-        MESSAGE("max |pixel - pi * reference| = " << worst << " over " << checked
-                                                  << " pixels; max excess over the facet bound "
-                                                  << worst_excess);
+                tolerance += 1e-5; // float shading
+                for (int c = 0; c < 3; ++c)
+                    worst_excess = std::max(
+                        worst_excess, std::abs(image.rgb[p.index + c] - p.expected) - tolerance);
+                ++checked;
+            });
+        MESSAGE("max excess over the facet bound " << worst_excess << " over " << checked
+                                                   << " pixels");
         CHECK(checked > 20000);
         CHECK(worst_excess <= 0);
+    }
+
+    TEST_CASE("RGBA16F is enough for 8-bit sRGB: its image encodes to within one code of RGBA32F's")
+    {
+        // The PNG and window path's colour target (render/renderer.h): half's relative step,
+        // 2^-11, is finer than an sRGB code's everywhere, so only a value within that step of a
+        // rounding boundary can land one code over.
+        platform::HeadlessContext context;
+        const ShaderLibrary library(test::glsl_dir());
+        GridScene scene;
+        scene.rows = parse_model_list("lambert,on-full,chapter-simple,on-simple+lut");
+        RenderOptions half;
+        half.color_format = GL_RGBA16F;
+        Renderer a(library, 640, 360), b(library, 640, 360, half);
+        const Image full = a.render(scene), reduced = b.render(scene);
+        const auto code = [](double v) {
+            v = std::clamp(v, 0.0, 1.0);
+            const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+            return int(std::lround(255 * s));
+        };
+        int worst = 0;
+        size_t differ = 0;
+        for (size_t i = 0; i < full.rgb.size(); ++i) {
+            const int d = std::abs(code(full.rgb[i]) - code(reduced.rgb[i]));
+            worst = std::max(worst, d);
+            differ += d != 0;
+        }
+        MESSAGE(differ << " of " << full.rgb.size() << " channel values one code apart");
+        CHECK(worst <= 1);
+        CHECK(differ < full.rgb.size() / 20); // 1.2% here: values near a code's boundary
     }
 
     TEST_CASE("the committed screenshots match a fresh render at OpenImageIO's thresholds")

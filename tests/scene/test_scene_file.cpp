@@ -70,7 +70,7 @@ TEST_SUITE("scene")
         const test::TempDir dir("scene_lambert");
         const json a = report_of({"--scene", scene("lambert.json").string()}, dir);
         CHECK(a["programs"].size() == 1);
-        CHECK(a["programs"][0]["defines"] == json::array({"ONLAB_MODEL 0"}));
+        CHECK(a["programs"][0]["defines"] == json::array({"ONLAB_IMPOSTOR", "ONLAB_MODEL 0"}));
         CHECK(a["textures"].empty());
         CHECK(a["spheres"] == 2);
         const json b = report_of({"--scene", scene("lambert-and-lut.json").string()}, dir);
@@ -78,8 +78,15 @@ TEST_SUITE("scene")
         REQUIRE(b["textures"].size() == 1);
         CHECK(b["textures"][0]["bytes"] == 512 * 512 * 4);
         CHECK(b["spheres"] == 3);
-        // Tessellation follows each sphere's size on screen: the small one has fewer segments.
-        CHECK(b["meshes"].size() == 3);
+        // One instanced draw per run of a program and LUT switch: both Lambert spheres in one.
+        REQUIRE(b["draws"].size() == 2);
+        CHECK(b["draws"][0]["program"] == "lambert");
+        CHECK(b["draws"][0]["instances"] == 2);
+        CHECK(b["draws"][1]["program"] == "on-simple, LUT switch on");
+        CHECK(b["draws"][1]["instances"] == 1);
+        CHECK(b["bytes"]["instances"] == 3 * 13 * 4); // 13 floats a sphere
+        CHECK(b["bytes"]["textures"] == 512 * 512 * 4);
+        CHECK(b["meshes"].empty());
         CHECK(b["materials"][2]["model"] == "on-simple+lut");
         CHECK(b["materials"][2]["why"] == "lambert-and-lut.json objects[2]");
         // The scene's table size, and --lut-size over it, even when given as the default value.

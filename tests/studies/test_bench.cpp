@@ -61,6 +61,43 @@ TEST_SUITE("bench")
         CHECK(test::read_file(dir / "b.md").find("| on-full |") != std::string::npos);
     }
 
+    TEST_CASE(
+        "bench --geometry both times the mesh beside the impostors, and the impostors lose no "
+        "image quality against the 16x-supersampled frame")
+    {
+        const test::TempDir dir("bench_geometry");
+        const test::RunResult r = test::run_onlab(
+            {"bench", "--size", "480x270", "--frames", "3", "--models", "lambert,on-full",
+             "--dispatch", "per-model", "--geometry", "both", "--json", (dir / "b.json").string(),
+             "--markdown", (dir / "b.md").string()});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        const json j = json::parse(test::read_file(dir / "b.json"));
+        REQUIRE(j["models"].size() == 6); // unlit, lambert, on-full through each geometry
+        for (size_t k = 0; k < 3; ++k) {
+            const json &impostor = j["models"][k], &mesh = j["models"][k + 3];
+            CAPTURE(impostor["name"]);
+            REQUIRE(impostor["geometry"] == "impostor");
+            REQUIRE(mesh["geometry"] == "mesh");
+            REQUIRE(mesh["name"] == impostor["name"]);
+            const json &a = impostor["vs_supersampled"], &b = mesh["vs_supersampled"];
+            REQUIRE(a.is_object());
+            REQUIRE(b.is_object());
+            CHECK(a["pixels"].get<double>() > 0.4 * 480 * 270);
+            CHECK(a["silhouette_pixels"].get<double>() > 0);
+            // Not worse anywhere: the worst pixel and the RMS, over the discs and their rims.
+            for (const char* key : {"max", "rms", "silhouette_max", "silhouette_rms"}) {
+                CAPTURE(key);
+                CHECK(a[key].get<double>() <= b[key].get<double>());
+            }
+            // The exact normal: inside the rims, only RGBA16F's rounding and the pixel's
+            // footprint (16 subsamples against its centre) remain.
+            CHECK(a["rms"].get<double>() < 0.01);
+        }
+        const std::string md = test::read_file(dir / "b.md");
+        CHECK(md.find("| lambert [mesh] |") != std::string::npos);
+        CHECK(md.find("mesh / impostor") != std::string::npos);
+    }
+
     TEST_CASE("the sign test counts the slower frames and gives the two-sided binomial p")
     {
         const std::vector<double> one(6, 1.0), two(6, 2.0);
@@ -122,6 +159,8 @@ TEST_SUITE("bench")
         const std::string md = test::read_file(dir / "b.md");
         int rows = 0;
         for (const std::string& line : test::lines_of(md)) {
+            if (line.rfind("Worst inputs", 0) == 0)
+                break; // the main table is over (the quality table follows)
             if (line.rfind("| ", 0) != 0 || line.find("---") != std::string::npos ||
                 line.rfind("| model", 0) == 0)
                 continue;
@@ -227,6 +266,8 @@ TEST_SUITE("bench")
         for (const auto& args :
              std::vector<std::vector<std::string>>{{"bench", "--frames", "0"},
                                                    {"bench", "--dispatch", "magic"},
+                                                   {"bench", "--geometry", "voxels"},
+                                                   {"bench", "--format", "rgb8"},
                                                    {"bench", "--scaling", "--lut-study"},
                                                    {"bench", "--models", "nope"}}) {
             const test::RunResult r = test::run_onlab(args);

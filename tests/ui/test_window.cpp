@@ -121,6 +121,38 @@ TEST_SUITE("window")
         CHECK(brightest > 0.7f);
     }
 
+    TEST_CASE("a window at rest draws nothing and prints the CPU it used, from getrusage")
+    {
+        // The redraw is on change only: with no input, no shader change and no resize, not one
+        // frame is drawn while it rests (a count, not a time: it cannot flake).
+        const test::RunResult r =
+            test::run_onlab({"window", "--size", "640x360", "--idle-seconds", "1.5"});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        CAPTURE(r.err);
+        CHECK(r.err.find("onlab window: at rest ") != std::string::npos);
+        CHECK(r.err.find("of one core over 1.") != std::string::npos);
+        CHECK(r.err.find("; 0 frames drawn meanwhile)") != std::string::npos);
+    }
+
+    TEST_CASE("--move-light redraws every frame and prints the median and p95 frame times; "
+              "--resources prints the GL objects and RSS, the same objects at both ends")
+    {
+        const test::RunResult r = test::run_onlab(
+            {"window", "--size", "640x360", "--frames", "12", "--move-light", "--resources"});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        CAPTURE(r.err);
+        CHECK(r.err.find("frames with the light moving every frame, 640x360, controls shown: "
+                         "median ") != std::string::npos);
+        CHECK(r.err.find(" ms, p95 ") != std::string::npos);
+        std::vector<long> objects;
+        for (const std::string& line : test::lines_of(r.err))
+            if (line.find(" live GL objects, RSS ") != std::string::npos)
+                objects.push_back(std::stol(line.substr(line.rfind(": ") + 2)));
+        REQUIRE(objects.size() == 2); // frame 1 and frame 12
+        CHECK(objects[0] > 0);
+        CHECK(objects[0] == objects[1]);
+    }
+
     TEST_CASE("resizing changes the framebuffer size without errors")
     {
         const test::TempDir dir("window_resize");
@@ -152,7 +184,8 @@ TEST_SUITE("window")
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         const nlohmann::json report = nlohmann::json::parse(test::read_file(dir / "r.json"));
         REQUIRE(report["programs"].size() == 1); // the moon scene is on-full only
-        CHECK(report["programs"][0]["defines"] == nlohmann::json::array({"ONLAB_MODEL 1"}));
+        CHECK(report["programs"][0]["defines"] ==
+              nlohmann::json::array({"ONLAB_IMPOSTOR", "ONLAB_MODEL 1"}));
         CHECK(report["textures"].empty());
     }
 

@@ -1,0 +1,131 @@
+// The impostor geometry's frame: every sphere one instance of a 4-vertex quad, the consecutive
+// spheres of one program (and one LUT switch) drawn by one instanced call.
+#include "render/renderer.h"
+
+#include <algorithm>
+
+#include "brdf/oren_nayar.h"
+
+namespace onlab {
+
+namespace {
+
+// One sphere's per-instance attributes (impostor.vert's locations 0 to 3).
+struct Instance {
+    float center_radius_px[3];
+    float material[4];    // sigma, rho
+    float roughness_a[4]; // r09, r13, r33, r57
+    float roughness_b[2]; // fon_r, fon_a
+};
+
+Instance instance_of(const SphereDraw& d)
+{
+    // The sigma-dependent constants, once per sphere here rather than per fragment.
+    const brdf::Roughness<double> r = brdf::on_roughness(d.sigma);
+    return {{float(d.center_px.x), float(d.center_px.y), float(d.radius_px)},
+            {float(d.sigma), float(d.rho.x), float(d.rho.y), float(d.rho.z)},
+            {float(r.r09), float(r.r13), float(r.r33), float(r.r57)},
+            {float(r.fon_r), float(r.fon_a)}};
+}
+
+// A run of consecutive spheres that one call draws: the same program and the same switches.
+// Consecutive only, so that overlapping spheres stack in the scene's order, as the mesh's do.
+struct Run {
+    int key;
+    Model model;
+    size_t first, count;
+};
+
+void point_attributes(size_t first)
+{
+    const auto at = [&](GLuint location, GLint size, size_t offset) {
+        glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                              reinterpret_cast<const void*>(first * sizeof(Instance) + offset));
+    };
+    at(0, 3, offsetof(Instance, center_radius_px));
+    at(1, 4, offsetof(Instance, material));
+    at(2, 4, offsetof(Instance, roughness_a));
+    at(3, 2, offsetof(Instance, roughness_b));
+}
+
+// Whether any two spheres' quads (radius + 1 pixel: the coverage's reach) overlap: a sweep over
+// the spheres sorted by their left edge, each compared with those that start before it ends.
+bool quads_overlap(const std::vector<SphereDraw>& draws)
+{
+    std::vector<const SphereDraw*> by_left;
+    for (const SphereDraw& d : draws)
+        by_left.push_back(&d);
+    const auto left = [](const SphereDraw* d) { return d->center_px.x - d->radius_px - 1; };
+    std::sort(by_left.begin(), by_left.end(),
+              [&](const SphereDraw* a, const SphereDraw* b) { return left(a) < left(b); });
+    for (size_t i = 0; i < by_left.size(); ++i) {
+        const SphereDraw& a = *by_left[i];
+        for (size_t j = i + 1;
+             j < by_left.size() && left(by_left[j]) < a.center_px.x + a.radius_px + 1; ++j) {
+            const SphereDraw& b = *by_left[j];
+            const double reach = a.radius_px + b.radius_px + 2;
+            const glm::dvec2 gap = a.center_px - b.center_px;
+            if (gap.x * gap.x + gap.y * gap.y < reach * reach)
+                return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
+                              const glm::dvec3& light, FrameUse& use)
+{
+    std::vector<Instance> instances;
+    std::vector<Run> runs;
+    instances.reserve(draws.size());
+    for (const SphereDraw& d : draws) {
+        const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
+        const bool same = !runs.empty() && runs.back().key == key &&
+                          runs.back().model.id == d.model.id &&
+                          runs.back().model.lut == d.model.lut;
+        if (!same)
+            runs.push_back({key, d.model, instances.size(), 0});
+        ++runs.back().count;
+        instances.push_back(instance_of(d));
+    }
+    if (!impostor_vao_) {
+        impostor_vao_ = gl::make_vertex_array();
+        instance_buffer_ = gl::make_buffer();
+        glBindVertexArray(impostor_vao_.get());
+        for (GLuint location = 0; location < 4; ++location) {
+            glEnableVertexAttribArray(location);
+            glVertexAttribDivisor(location, 1);
+        }
+    }
+    glBindVertexArray(impostor_vao_.get());
+    glBindBuffer(GL_ARRAY_BUFFER, instance_buffer_.get());
+    use.instance_bytes = instances.size() * sizeof(Instance);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(use.instance_bytes), instances.data(), GL_STREAM_DRAW);
+    const bool over_background = !quads_overlap(draws);
+    if (over_background)
+        glDisable(GL_BLEND);
+    GLuint current = 0;
+    for (const Run& run : runs) {
+        const SphereProgram& p = program_for(run.key);
+        if (std::find(use.keys.begin(), use.keys.end(), run.key) == use.keys.end())
+            use.keys.push_back(run.key);
+        if (p.program.get() != current) { // per-frame uniforms, once per program switch
+            current = p.program.get();
+            glUseProgram(current);
+            set_frame_uniforms(p, scene, light);
+            glUniform1i(p.over_background, over_background ? 1 : 0);
+            glUniform1f(p.background, kBackground);
+        }
+        set_material_switches(p, run.model);
+        point_attributes(run.first);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(run.count));
+        use.draws.push_back({run.key, run.model.lut, int(run.count)});
+    }
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glDisable(GL_BLEND); // the window's present pass and its controls set their own
+}
+
+} // namespace onlab
