@@ -16,10 +16,15 @@ import matplotlib.pyplot as plt  # noqa: E402
 docs = Path(sys.argv[1])
 data = docs / "data"
 def split_dispatch(report):
-    """The per-model rows stay in report["models"]; the uniform-switch rows move to "uniform"."""
+    """The per-model rows of the main geometry stay in report["models"]; the uniform-switch rows
+    move to "uniform", and the rows of the compared mesh geometry (bench --geometry both) to
+    "mesh"."""
     rows = report["models"]
-    report["models"] = [m for m in rows if m.get("dispatch", "per-model program") != "uniform switch"]
-    report["uniform"] = [m for m in rows if m.get("dispatch") == "uniform switch"]
+    main = [m for m in rows if m.get("geometry", "impostor") != "mesh" or
+            all(r.get("geometry") == "mesh" for r in rows)]
+    report["mesh"] = [m for m in rows if m not in main]
+    report["models"] = [m for m in main if m.get("dispatch", "per-model program") != "uniform switch"]
+    report["uniform"] = [m for m in main if m.get("dispatch") == "uniform switch"]
     return report
 
 
@@ -266,6 +271,48 @@ def targets(report):
                "cannot exceed (floor + shading) / floor, so a target of x against a chapter shader "
                "needs that shader's shading alone to cost more than (x - 1) times the floor: %s." %
                (floor, ms["lambert"], 100 * floor / ms["lambert"], "; ".join(needs)))
+    return "\n".join(out)
+
+
+def geometry_section(report):
+    """The impostors against the mesh (the renderer before issue 13), measured in one run: frame
+    ratios, the floor's share, each path's shading, the issue's targets, and the image quality
+    against the 16x-supersampled CPU frame."""
+    if not report.get("mesh"):
+        return "Not measured in this run (`bench --geometry both` measures it)."
+    new, old = by_name(report), {m["name"]: m for m in report["mesh"]}
+    out = ["Both geometries timed in the same run, frames interleaved: %s." % report["geometry"], "",
+           "| model | mesh ms | impostor ms | mesh / impostor | impostor shading ms | mesh shading ms |",
+           "|---|---|---|---|---|---|"]
+    cell = lambda v: NOT_MEASURABLE if v is None else "%.2f" % v
+    for name, m in new.items():
+        if name in old:
+            out.append("| %s | %.2f | %.2f | %.2f | %s | %s |" % (
+                name, old[name]["ms_median"], m["ms_median"], old[name]["ms_median"] / m["ms_median"],
+                cell(m["shading_ms"]), cell(old[name]["shading_ms"])))
+    ms = {k: v["ms_median"] for k, v in new.items()}
+    shade = {k: v["shading_ms"] for k, v in new.items()}
+    rows = [("lambert frame >= 5x faster than the mesh", old["lambert"]["ms_median"] / ms["lambert"], ">=", 5),
+            ("on-full frame >= 5x faster than the mesh", old["on-full"]["ms_median"] / ms["on-full"], ">=", 5),
+            ("unlit floor <= 30% of an on-full frame", ms["unlit"] / ms["on-full"], "<=", 0.3)]
+    if all(shade.get(k) for k in ("on-simple", "chapter-simple", "lambert", "on-full", "chapter-full")):
+        rows += [("on-simple shading <= 1/1.7 of chapter-simple's", shade["on-simple"] / shade["chapter-simple"], "<=", 1 / 1.7),
+                 ("on-simple shading <= 1.5x lambert's", shade["on-simple"] / shade["lambert"], "<=", 1.5),
+                 ("on-full shading <= 1/1.5 of chapter-full's", shade["on-full"] / shade["chapter-full"], "<=", 1 / 1.5)]
+    out += ["", "| target | measured | met |", "|---|---|---|"]
+    for name, value, op, limit in rows:
+        ok = value <= limit if op == "<=" else value >= limit
+        out.append("| %s | %.3g | %s |" % (name, value, "yes" if ok else "**no**"))
+    out += ["", "Image quality against the same frame rendered on the CPU with 16 subsamples a pixel, "
+            "each the double reference at its exact normal (|difference| in radiance, E0 = pi, over "
+            "every pixel a sphere reaches; silhouette: centre within a pixel of a rim):", "",
+            "| model | geometry | max | RMS | silhouette max | silhouette RMS |", "|---|---|---|---|---|---|"]
+    for m in report["models"] + report["mesh"]:
+        q = m.get("vs_supersampled")
+        if q:
+            out.append("| %s | %s | %.3g | %.3g | %.3g | %.3g |" % (
+                m["name"], m.get("geometry", "impostor"), q["max"], q["rms"], q["silhouette_max"],
+                q["silhouette_rms"]))
     return "\n".join(out)
 
 
@@ -689,7 +736,11 @@ md = [
     "",
     "![cost against error](tradeoff.png)",
     "",
-    "## The production framebuffer (RGBA32F, %dx MSAA)" % bench["samples"],
+    "## The renderer: impostors against the mesh",
+    "",
+    geometry_section(bench),
+    "",
+    "## The production renderer (%s)" % bench.get("geometry", "%dx MSAA RGBA32F" % bench["samples"]).split(";")[0],
     "",
     bench_table(bench),
     "",
@@ -701,7 +752,7 @@ md = [
     "",
     uniform_table(bench),
     "",
-    "## Single-sampled (less fixed cost around the shading)",
+    "## The mesh single-sampled (its fixed cost without MSAA)",
     "",
     bench_table(bench1),
     "",

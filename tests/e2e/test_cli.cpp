@@ -190,8 +190,10 @@ TEST_SUITE("cli")
         check_refused(render({"--size", "0x10"}), "--size '0x10'");
         check_refused(render({"--size", "64by64"}), "--size '64by64'");
         check_refused(render({"--size", "100000x64"}), "--size 100000x64");
-        // Within GL's limit but beyond this machine's memory: refused with the figure.
-        check_refused(render({"--size", "16384x16384"}), "GiB available");
+        // Within GL's limit but beyond this machine's memory (refused with the figure) or beyond
+        // what the driver allocates (single-sampled, the impostors need a quarter of the mesh's
+        // 4x MSAA memory, which may fit): one line naming the size either way.
+        check_refused(render({"--size", "16384x16384"}), "--size 16384x16384: ");
         check_refused(render({"--glsl-dir", "/nonexistent"}), "glsl directory '/nonexistent'");
         check_refused(render({"--bogus"}), "--bogus");
         CHECK_FALSE(fs::exists(out));
