@@ -295,12 +295,16 @@ def geometry_section(report):
     rows = [("lambert frame >= 5x faster than the mesh", old["lambert"]["ms_median"] / ms["lambert"], ">=", 5),
             ("on-full frame >= 5x faster than the mesh", old["on-full"]["ms_median"] / ms["on-full"], ">=", 5),
             ("unlit floor <= 30% of an on-full frame", ms["unlit"] / ms["on-full"], "<=", 0.3)]
-    if all(shade.get(k) for k in ("on-simple", "chapter-simple", "lambert", "on-full", "chapter-full")):
-        rows += [("on-simple shading <= 1/1.7 of chapter-simple's", shade["on-simple"] / shade["chapter-simple"], "<=", 1 / 1.7),
-                 ("on-simple shading <= 1.5x lambert's", shade["on-simple"] / shade["lambert"], "<=", 1.5),
-                 ("on-full shading <= 1/1.5 of chapter-full's", shade["on-full"] / shade["chapter-full"], "<=", 1 / 1.5)]
+    # Shading is frame time above the unlit floor; a ratio needs both shadings measurable.
+    ratio = lambda a, b: shade[a] / shade[b] if shade.get(a) and shade.get(b) else None
+    rows += [("on-simple shading <= 1/1.7 (0.588) of chapter-simple's", ratio("on-simple", "chapter-simple"), "<=", 1 / 1.7),
+             ("on-simple shading <= 1.5x lambert's", ratio("on-simple", "lambert"), "<=", 1.5),
+             ("on-full shading <= 1/1.5 (0.667) of chapter-full's", ratio("on-full", "chapter-full"), "<=", 1 / 1.5)]
     out += ["", "| target | measured | met |", "|---|---|---|"]
     for name, value, op, limit in rows:
+        if value is None:
+            out.append("| %s | %s | - |" % (name, NOT_MEASURABLE))
+            continue
         ok = value <= limit if op == "<=" else value >= limit
         out.append("| %s | %.3g | %s |" % (name, value, "yes" if ok else "**no**"))
     out += ["", "Image quality against the same frame rendered on the CPU with 16 subsamples a pixel, "
