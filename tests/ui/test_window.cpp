@@ -134,7 +134,7 @@ TEST_SUITE("window")
         CHECK(r.err.find("; 0 frames drawn meanwhile)") != std::string::npos);
     }
 
-    TEST_CASE("--move-light redraws every frame and prints the median and p95 frame times; "
+    TEST_CASE("--move-light redraws every frame and prints the median and p95 frame times, and "
               "--resources prints the GL objects and RSS, the same objects at both ends")
     {
         const test::RunResult r = test::run_onlab(
