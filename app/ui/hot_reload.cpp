@@ -2,6 +2,9 @@
 #include "ui/hot_reload.h"
 
 #include <cstdio>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <system_error>
 #include <utility>
 
@@ -46,6 +49,11 @@ ReloadResult HotReload::poll(Renderer& renderer, std::chrono::steady_clock::time
     try {
         renderer.reload_programs();
         std::fprintf(stderr, "onlab window: shaders reloaded\n");
+#if defined(__GLIBC__)
+        // Compiling a program allocates and frees megabytes (LLVM's); glibc keeps freed heap
+        // unless trimmed, so that a long session's reloads would show as growth of the RSS.
+        malloc_trim(0);
+#endif
     } catch (const UsageError& e) {
         r.error = e.what();
         std::fprintf(stderr, "onlab window: %s\n", e.what());
