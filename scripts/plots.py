@@ -16,10 +16,15 @@ import matplotlib.pyplot as plt  # noqa: E402
 docs = Path(sys.argv[1])
 data = docs / "data"
 def split_dispatch(report):
-    """The per-model rows stay in report["models"]; the uniform-switch rows move to "uniform"."""
+    """The per-model rows of the main geometry stay in report["models"]; the uniform-switch rows
+    move to "uniform", and the rows of the compared mesh geometry (bench --geometry both) to
+    "mesh"."""
     rows = report["models"]
-    report["models"] = [m for m in rows if m.get("dispatch", "per-model program") != "uniform switch"]
-    report["uniform"] = [m for m in rows if m.get("dispatch") == "uniform switch"]
+    main = [m for m in rows if m.get("geometry", "impostor") != "mesh" or
+            all(r.get("geometry") == "mesh" for r in rows)]
+    report["mesh"] = [m for m in rows if m not in main]
+    report["models"] = [m for m in main if m.get("dispatch", "per-model program") != "uniform switch"]
+    report["uniform"] = [m for m in main if m.get("dispatch") == "uniform switch"]
     return report
 
 
@@ -266,6 +271,94 @@ def targets(report):
                "cannot exceed (floor + shading) / floor, so a target of x against a chapter shader "
                "needs that shader's shading alone to cost more than (x - 1) times the floor: %s." %
                (floor, ms["lambert"], 100 * floor / ms["lambert"], "; ".join(needs)))
+    return "\n".join(out)
+
+
+def geometry_section(report):
+    """The impostors against the mesh (the earlier renderer), measured in one run: frame
+    ratios, the floor's share, each path's shading, the issue's targets, and the image quality
+    against the 16x-supersampled CPU frame."""
+    if not report.get("mesh"):
+        return "Not measured in this run (`bench --geometry both` measures it)."
+    new, old = by_name(report), {m["name"]: m for m in report["mesh"]}
+    out = ["Both geometries timed in the same run, frames interleaved: %s." % report["geometry"], "",
+           "| model | mesh ms | impostor ms | mesh / impostor | impostor shading ms | mesh shading ms |",
+           "|---|---|---|---|---|---|"]
+    cell = lambda v: NOT_MEASURABLE if v is None else "%.2f" % v
+    for name, m in new.items():
+        if name in old:
+            out.append("| %s | %.2f | %.2f | %.2f | %s | %s |" % (
+                name, old[name]["ms_median"], m["ms_median"], old[name]["ms_median"] / m["ms_median"],
+                cell(m["shading_ms"]), cell(old[name]["shading_ms"])))
+    ms = {k: v["ms_median"] for k, v in new.items()}
+    shade = {k: v["shading_ms"] for k, v in new.items()}
+    rows = [("lambert frame >= 5x faster than the mesh", old["lambert"]["ms_median"] / ms["lambert"], ">=", 5),
+            ("on-full frame >= 5x faster than the mesh", old["on-full"]["ms_median"] / ms["on-full"], ">=", 5),
+            ("unlit floor <= 30% of an on-full frame", ms["unlit"] / ms["on-full"], "<=", 0.3)]
+    # Shading is frame time above the unlit floor; a ratio needs both shadings measurable.
+    ratio = lambda a, b: shade[a] / shade[b] if shade.get(a) and shade.get(b) else None
+    rows += [("on-simple shading <= 1/1.7 (0.588) of chapter-simple's", ratio("on-simple", "chapter-simple"), "<=", 1 / 1.7),
+             ("on-simple shading <= 1.5x lambert's", ratio("on-simple", "lambert"), "<=", 1.5),
+             ("on-full shading <= 1/1.5 (0.667) of chapter-full's", ratio("on-full", "chapter-full"), "<=", 1 / 1.5)]
+    out += ["", "| target | measured | met |", "|---|---|---|"]
+    for name, value, op, limit in rows:
+        if value is None:
+            out.append("| %s | %s | - |" % (name, NOT_MEASURABLE))
+            continue
+        ok = value <= limit if op == "<=" else value >= limit
+        out.append("| %s | %.3g | %s |" % (name, value, "yes" if ok else "**no**"))
+    out += ["", "Image quality against the same frame rendered on the CPU with 16 subsamples a pixel, "
+            "each the double reference at its exact normal (|difference| in radiance, E0 = pi, over "
+            "every pixel a sphere reaches; silhouette: centre within a pixel of a rim):", "",
+            "| model | geometry | max | RMS | silhouette max | silhouette RMS |", "|---|---|---|---|---|---|"]
+    for m in report["models"] + report["mesh"]:
+        q = m.get("vs_supersampled")
+        if q:
+            out.append("| %s | %s | %.3g | %.3g | %.3g | %.3g |" % (
+                m["name"], m.get("geometry", "impostor"), q["max"], q["rms"], q["silhouette_max"],
+                q["silhouette_rms"]))
+    return "\n".join(out)
+
+
+def shading_analysis(report):
+    """Where the shading time goes, from this run's figures: each model's shading above the unlit
+    floor beside its SPIR-V size (spirv-opt -O of the same program), so that a reader sees whether
+    time follows the instruction count; the conclusion is chosen from the figures."""
+    m = by_name(report)
+    out = ["| model | shading ms | SPIR-V instructions | shading us per instruction |", "|---|---|---|---|"]
+    per = {}
+    for name in ("lambert", "on-simple", "chapter-simple", "on-full", "chapter-full", "on-simple+lut"):
+        row = m.get(name)
+        if not row:
+            continue
+        sh, n = row["shading_ms"], row["instructions"]
+        if sh is not None and n:
+            per[name] = 1000 * sh / n
+        out.append("| %s | %s | %s | %s |" % (name, NOT_MEASURABLE if sh is None else "%.2f" % sh,
+                                            n if n else "-", "%.1f" % per[name] if name in per else "-"))
+    out.append("")
+    pairs = [("on-simple", "chapter-simple"), ("on-full", "chapter-full")]
+    words = []
+    for a, b in pairs:
+        if a in m and b in m and m[a]["instructions"] and m[b]["instructions"] and a in per and b in per:
+            words.append("`%s` compiles to %d instructions against `%s`'s %d (%.2fx) and shades in "
+                         "%.2fx its time" % (a, m[a]["instructions"], b, m[b]["instructions"],
+                                             m[a]["instructions"] / m[b]["instructions"],
+                                             m[a]["shading_ms"] / m[b]["shading_ms"]))
+    if words:
+        trig = [per[k] for k in ("chapter-simple", "chapter-full") if k in per]
+        free = [per[k] for k in ("on-simple", "on-full") if k in per]
+        out.append("SPIR-V counts a built-in (`acos`, `atan`, `sin`, `tan`, `sqrt`) as one "
+                   "instruction, while llvmpipe expands the trigonometric ones into inline "
+                   "polynomial code: " + "; ".join(words) + ". " +
+                   ("Per SPIR-V instruction the chapter's shaders cost %.0f to %.0f us against "
+                    "onlab's %.0f to %.0f: their trig built-ins carry the difference. " %
+                    (min(trig), max(trig), min(free), max(free)) if trig and free else "") +
+                   "So the trig-free forms do save the trigonometry, but what they keep (square "
+                   "roots, divisions, the extra terms of `on-full`) costs nearly as much on a CPU "
+                   "rasterizer, and the saving stays far from the 1.5x to 1.7x the chapter "
+                   "reports for GPUs. Instruction counts of llvmpipe's JIT code under callgrind "
+                   "were not taken for this run.")
     return "\n".join(out)
 
 
@@ -698,7 +791,15 @@ md = [
     "",
     "![cost against error](tradeoff.png)",
     "",
-    "## The production framebuffer (RGBA32F, %dx MSAA)" % bench["samples"],
+    "## The renderer: impostors against the mesh",
+    "",
+    geometry_section(bench),
+    "",
+    "## Where the shading time goes",
+    "",
+    shading_analysis(bench),
+    "",
+    "## The production renderer (%s)" % bench.get("geometry", "%dx MSAA RGBA32F" % bench["samples"]).split(";")[0],
     "",
     bench_table(bench),
     "",
@@ -710,7 +811,7 @@ md = [
     "",
     uniform_table(bench),
     "",
-    "## Single-sampled (less fixed cost around the shading)",
+    "## The mesh single-sampled (its fixed cost without MSAA)",
     "",
     bench_table(bench1),
     "",
