@@ -55,6 +55,14 @@ if(ONLAB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The coverage stage (scripts/coverage): a Debug build with gcov's counters. Atomic counter
+# updates, because the renderer and the studies run threads: plain ones race, and lose counts.
+option(ONLAB_COVERAGE "Build with --coverage (gcov), for scripts/coverage" OFF)
+if(ONLAB_COVERAGE)
+  add_compile_options(--coverage -fprofile-update=atomic)
+  add_link_options(--coverage)
+endif()
+
 # GLM's types are shared across every layer's interface: one configuration for all of them.
 add_compile_definitions(GLM_FORCE_XYZW_ONLY)
 

@@ -85,22 +85,28 @@ class Demo {
         : args_(args), window_(args.width, args.height, "onlab: Oren-Nayar laboratory"),
           imgui_(args.no_ui ? std::nullopt : std::make_optional<ImGuiSession>(window_)),
           renderer_(renderer_for(library, window_)), description_(window_.description()),
-          reload_(library.root()), scene_(args.scene), last_good_(scene_),
+          watched_(library.root()), reload_(library.root()), scene_(args.scene), last_good_(scene_),
           controls_(ui::controls_for(scene_))
     {
         window_.framebuffer_size(fb_w_, fb_h_);
         controls_.start_collapsed = window_starts_collapsed(fb_w_, fb_h_);
         controls_.panel_collapsed = controls_.plot_collapsed = controls_.start_collapsed;
         window_.set_vsync(args.frames == 0 && controls_.vsync); // scripted runs as fast as they can
-        std::fprintf(stderr, "onlab window: %s; watching %s for changes\n", description_.c_str(),
-                     library.root().c_str());
     }
 
+    // "watching" once the first frame has drawn: its programs compiled from the files as they
+    // were, so that any change after this line is a reload (before it, a broken file fails the
+    // start, and a slow first frame, as in a coverage build, would turn an edit into that).
     void run()
     {
-        while (!window_.should_close())
-            if (frame())
+        while (!window_.should_close()) {
+            const bool last = frame();
+            if (frame_ == 1)
+                std::fprintf(stderr, "onlab window: %s; watching %s for changes\n",
+                             description_.c_str(), watched_.c_str());
+            if (last)
                 break;
+        }
     }
 
     // --report: what the last frame that drew created.
@@ -128,6 +134,7 @@ class Demo {
     std::optional<ImGuiSession> imgui_; // none with --no-ui
     std::unique_ptr<Renderer> renderer_;
     const std::string description_;
+    const std::filesystem::path watched_; // the glsl directory, for the "watching" line
     ui::HotReload reload_;
     GridScene scene_, last_good_; // last_good_: the last scene whose programs all compiled
     ui::Controls controls_;

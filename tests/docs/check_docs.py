@@ -234,6 +234,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--root", type=Path, required=True)
     ap.add_argument("--build", type=Path, required=True)
+    ap.add_argument("--figures-citing", metavar="TEXT",
+                    help="check only the figures whose command contains TEXT, and run nothing else "
+                         "(scripts/coverage: its README figures against the table it just wrote)")
     ap.add_argument("files", nargs="*", type=Path)
     a = ap.parse_args()
     files = a.files or [a.root / "README.md", a.root / "scenes/README.md",
@@ -254,6 +257,8 @@ def main():
             rel = os.path.relpath(f, a.root)
             for kind, line, payload in parse(f):
                 where = f"{rel}:{line}"
+                if a.figures_citing and (kind != "figure" or a.figures_citing not in payload[1]):
+                    continue
                 if kind == "layers":
                     failures += [f"{where}: {e}" for e in check_layers(payload, a.root)]
                     continue
@@ -280,6 +285,8 @@ def main():
                     failures.append(f"{where}: `{cmd}` | {spec}: {e}")
     finally:
         shutil.rmtree(work, ignore_errors=True)
+    if a.figures_citing and figures == 0:
+        failures.append(f"no figure's command contains '{a.figures_citing}'")
     for msg in failures:
         print(msg, file=sys.stderr)
     print(f"docs: {runs} commands run, {figures} figures checked, {len(failures)} failures")
