@@ -99,9 +99,9 @@ TEST_SUITE("error table and refusals")
     {
         const test::TempDir dir("refused_outputs");
         fs::create_directories(dir / "shot.png");
-        check_one_line_refusal(
-            test::run_onlab({"render", "--out", (dir / "shot.png").string()}),
-            "cannot write '" + (dir / "shot.png").string() + "': it is a directory");
+        check_one_line_refusal(test::run_onlab({"render", "--out", (dir / "shot.png").string()}),
+                               "cannot write '" + (dir / "shot.png").string() +
+                                   "': it is a directory");
         // Not writable: as root every directory is, so run as nobody where setpriv is.
         if (geteuid() == 0 && std::system("command -v setpriv >/dev/null") != 0) {
             MESSAGE("root without setpriv: the unwritable case is not run");
@@ -113,8 +113,8 @@ TEST_SUITE("error table and refusals")
                                     fs::perms::group_read | fs::perms::group_exec |
                                     fs::perms::others_read | fs::perms::others_exec);
         const std::string out = (locked / "x.png").string();
-        std::string cmd = geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups "
-                                         : "";
+        std::string cmd =
+            geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
         cmd += "'" ONLAB_EXE "' render --size 64x64 --out '" + out + "' 2>'" +
                (dir / "err").string() + "'";
         const int status = std::system(cmd.c_str());
