@@ -37,6 +37,8 @@ EGLDisplay open_display()
     if (display != EGL_NO_DISPLAY)
         return display;
     // No Mesa surfaceless platform (a GPU vendor's EGL): the first device.
+    // GCOVR_EXCL_START: out of the coverage stage's count, since no test machine gets here: its
+    // EGL is Mesa's, which always has the surfaceless platform.
     const auto query_devices =
         reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
     EGLDeviceEXT device = nullptr;
@@ -47,6 +49,7 @@ EGLDisplay open_display()
         throw EnvironmentError("EGL: neither the surfaceless platform nor a device display (" +
                                egl_error() + ")");
     return display;
+    // GCOVR_EXCL_STOP
 }
 
 class EglBackend : public HeadlessContext::Backend {
