@@ -169,11 +169,11 @@ TEST_SUITE("window controls, scripted")
     {
         Panels p;
         REQUIRE(p.controls.lut); // the default rows end with on-simple+lut
-        p.click("LUT switch: the simplified rows read sin*tan from the texture");
+        p.click("LUT switch: the simplified and full rows read their factors from textures");
         CHECK_FALSE(p.controls.lut);
         for (const Model& m : p.scene.rows)
             CHECK_FALSE(m.lut);
-        p.click("LUT switch: the simplified rows read sin*tan from the texture");
+        p.click("LUT switch: the simplified and full rows read their factors from textures");
         // On again: every row that has a LUT mode reads it, the others cannot.
         for (const Model& m : p.scene.rows)
             CHECK(m.lut == m.has_lut_mode());
@@ -211,6 +211,36 @@ TEST_SUITE("window controls, scripted")
         CHECK(p.scene.sigmas.size() == size_t(p.controls.columns));
     }
 
+    TEST_CASE("roughness as r: the range is shown in r, and a drag spreads the columns evenly in r")
+    {
+        // r = B/A of the qualitative model (eq. 47, docs/roughness.md), written out here.
+        const auto r_of = [](double s) {
+            const double s2 = s * s;
+            return (0.45 * s2 / (s2 + 0.09)) / (1 - 0.5 * s2 / (s2 + 0.33));
+        };
+        Panels p;
+        const std::vector<double> sigmas = p.scene.sigmas;
+        p.click("roughness as r (OpenPBR, Blender)");
+        CHECK(p.scene.roughness_unit == RoughnessUnit::r);
+        CHECK(p.controls.sigma_lo == doctest::Approx(r_of(sigmas.front())).epsilon(1e-6));
+        CHECK(p.controls.sigma_hi == doctest::Approx(r_of(sigmas.back())).epsilon(1e-6));
+        CHECK(p.scene.sigmas == sigmas); // the unit changes what is shown, not what is drawn
+
+        const ImVec2 lo = p.ends(kPanel, Panels::id_of(kPanel, "##min", "r (0..1)")).first;
+        p.drag(lo, ImVec2(lo.x + 40, lo.y));
+        REQUIRE(p.scene.sigmas.size() >= 3);
+        CHECK(p.controls.sigma_lo > 0.05f);
+        const size_t n = p.scene.sigmas.size();
+        const double step = (r_of(p.scene.sigmas.back()) - r_of(p.scene.sigmas.front())) / (n - 1);
+        for (size_t k = 0; k < n; ++k)
+            CHECK(r_of(p.scene.sigmas[k]) ==
+                  doctest::Approx(p.controls.sigma_lo + k * step).epsilon(1e-5));
+
+        p.click("roughness as r (OpenPBR, Blender)"); // and back to sigma, in radians
+        CHECK(p.scene.roughness_unit == RoughnessUnit::sigma_rad);
+        CHECK(p.controls.sigma_lo == doctest::Approx(p.scene.sigmas.front()));
+    }
+
     TEST_CASE("the combos: a row's model, the LUT size, and the difference view's reference")
     {
         Panels p;
@@ -220,9 +250,9 @@ TEST_SUITE("window controls, scripted")
         p.choose(Panels::id_of(kPanel, "##model", 1), all[1].name(), 1);
         CHECK(p.scene.rows[1] == all[1]);
         CHECK(p.scene.cell_models.empty()); // an edit ends the budget's per-cell choice
-        p.choose(Panels::id_of(kPanel, "LUT size"), "128", 1);
+        p.choose(Panels::id_of(kPanel, "sin*tan LUT size"), "128", 1);
         CHECK(p.scene.lut_size == 128);
-        p.choose(Panels::id_of(kPanel, "LUT size"), "1024", 4);
+        p.choose(Panels::id_of(kPanel, "sin*tan LUT size"), "1024", 4);
         CHECK(p.scene.lut_size == 1024);
         // The difference view starts closed: its header opens it.
         p.click("difference view");
