@@ -7,3 +7,9 @@ target_compile_definitions(onlab_studies PRIVATE
   ONLAB_SOURCE_ERROR_TABLE="${PROJECT_SOURCE_DIR}/docs/data/error-budget.json")
 target_link_libraries(onlab_studies PUBLIC onlab_render onlab_platform onlab_scene onlab_gl
   onlab_lut onlab_brdf onlab_base PRIVATE nlohmann_json::nlohmann_json)
+# The 16x-supersampled CPU frame evaluates the double reference ~15 million times a model at
+# 1280x720: at the coverage build's -O0 (GLM uninlined) that alone took bench's tests minutes.
+# Optimised in that build too; its lines and branches are still counted.
+if(ONLAB_COVERAGE)
+  set_source_files_properties(supersample.cpp PROPERTIES COMPILE_OPTIONS -O2)
+endif()
