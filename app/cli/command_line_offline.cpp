@@ -17,7 +17,7 @@ CLI::App* add_albedo(CLI::App& app, AlbedoArgs& a)
         ->default_str(default_albedo_models());
     albedo->add_option("--sigmas", a.sigmas, "roughness sigma in radians, 0 to 1e6")
         ->type_name(kList)
-        ->capture_default_str();
+        ->default_str(kDefaultAlbedoSigmas);
     albedo
         ->add_option("--roughness", a.roughness,
                      "roughness as r in [0, 0.9) (docs/roughness.md), instead of --sigmas")

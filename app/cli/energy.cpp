@@ -12,6 +12,7 @@
 #include "brdf/albedo.h"
 #include "brdf/models.h"
 #include "cli/csv.h"
+#include "cli/shared_options.h"
 #include "truth/vcavity.h"
 
 namespace onlab {
@@ -49,9 +50,9 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
     job.models = a.models.empty()
                      ? parse_model_list(default_albedo_models())
                      : for_option("--models", [&] { return parse_model_list(a.models); });
-    job.in_r = !a.roughness.empty();
-    job.sigmas =
-        job.in_r ? parse_roughness("--roughness", a.roughness) : parse_sigmas("--sigmas", a.sigmas);
+    const auto given = sigmas_or_roughness(a.sigmas, a.roughness, "the sigmas");
+    job.in_r = given && given->unit == RoughnessUnit::r;
+    job.sigmas = given ? given->sigmas : parse_sigmas("--sigmas", kDefaultAlbedoSigmas);
     job.rho = parse_rho("--rho", a.rho);
     job.angles = a.angles.empty() ? default_angles() : parse_incidence_angles("--angles", a.angles);
     if (!a.markdown.empty())

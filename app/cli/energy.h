@@ -11,8 +11,10 @@
 
 namespace onlab {
 
+inline const char* const kDefaultAlbedoSigmas = "0,0.2,0.4,0.6,0.8,1";
+
 struct AlbedoArgs {
-    std::string models, sigmas = "0,0.2,0.4,0.6,0.8,1", rho = "1", angles, markdown;
+    std::string models, sigmas, rho = "1", angles, markdown; // sigmas: kDefaultAlbedoSigmas
     std::string roughness; // r in [0, 1] instead of --sigmas (docs/roughness.md)
 };
 

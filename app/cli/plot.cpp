@@ -1,5 +1,6 @@
 // onlab plot: curves from brdf/plot_data.h, drawn by render/plot_image.h.
 #include "cli/plot.h"
+#include "cli/shared_options.h"
 
 #include <cstdio>
 
@@ -52,14 +53,10 @@ PlotJob plot_job(const PlotArgs& a)
                          did_you_mean(a.kind, {"plane", "polar", "theta-i"}));
     const std::vector<Model> models =
         for_option("--models", [&] { return parse_model_list(a.models); });
-    if (!a.sigmas.empty() && !a.roughness.empty())
-        throw UsageError("--sigmas and --roughness both given: the curves are one or the other");
     std::vector<double> sigmas{0.5};
-    if (!a.sigmas.empty())
-        sigmas = parse_sigmas("--sigmas", a.sigmas);
-    if (!a.roughness.empty()) {
-        sigmas = parse_roughness("--roughness", a.roughness);
-        job.unit = RoughnessUnit::r;
+    if (const auto given = sigmas_or_roughness(a.sigmas, a.roughness, "the curves")) {
+        sigmas = given->sigmas;
+        job.unit = given->unit;
     }
     job.rho = parse_rho("--rho", a.rho);
     // Both checked, whichever the kind uses: a bad value is refused, not silently ignored.

@@ -119,13 +119,9 @@ GridScene scene_from(const RenderArgs& a)
     GridScene scene = base_scene(a);
     if (!a.models.empty())
         scene.rows = for_option("--models", [&] { return parse_model_list(a.models); });
-    if (!a.sigmas.empty() && !a.roughness.empty())
-        throw UsageError("--sigmas and --roughness both given: the columns are one or the other");
-    if (!a.sigmas.empty())
-        scene.sigmas = parse_sigmas("--sigmas", a.sigmas);
-    if (!a.roughness.empty()) {
-        scene.sigmas = parse_roughness("--roughness", a.roughness);
-        scene.roughness_unit = RoughnessUnit::r;
+    if (const auto given = sigmas_or_roughness(a.sigmas, a.roughness, "the columns")) {
+        scene.sigmas = given->sigmas;
+        scene.roughness_unit = given->unit;
     }
     if (!a.light.empty())
         parse_light("--light", a.light, scene.light_theta_deg, scene.light_phi_deg);

@@ -3,6 +3,7 @@
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/parse.h"
 #include "gl/shader_source.h"
 
 namespace onlab {
@@ -30,6 +31,19 @@ void check_output_paths(std::initializer_list<std::string> paths)
     for (const std::string& path : paths)
         if (!path.empty())
             check_output_path(path);
+}
+
+std::optional<Roughnesses> sigmas_or_roughness(const std::string& sigmas,
+                                               const std::string& roughness, const char* what)
+{
+    if (!sigmas.empty() && !roughness.empty())
+        throw UsageError(std::string("--sigmas and --roughness both given: ") + what +
+                         " are one or the other");
+    if (!sigmas.empty())
+        return Roughnesses{parse_sigmas("--sigmas", sigmas), RoughnessUnit::sigma_rad};
+    if (!roughness.empty())
+        return Roughnesses{parse_roughness("--roughness", roughness), RoughnessUnit::r};
+    return std::nullopt;
 }
 
 } // namespace onlab

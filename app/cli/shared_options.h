@@ -4,10 +4,12 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "brdf/models.h"
+#include "brdf/roughness_units.h"
 #include "platform/headless.h"
 
 namespace onlab {
@@ -22,6 +24,16 @@ std::filesystem::path glsl_dir_or_default(const std::string& given);
 
 // --models of eval, compare, bench and stability: every model unless given.
 std::vector<Model> models_or_all(const std::string& list);
+
+// --sigmas or --roughness (r, docs/roughness.md), never both: the sigmas given, in radians, and
+// the unit they were given in; nullopt when neither was. `what` names what they are in the
+// refusal of both ("the columns", "the curves").
+struct Roughnesses {
+    std::vector<double> sigmas;
+    RoughnessUnit unit = RoughnessUnit::sigma_rad;
+};
+std::optional<Roughnesses> sigmas_or_roughness(const std::string& sigmas,
+                                               const std::string& roughness, const char* what);
 
 // --json, --markdown and the like: each one given checked before the work, not after it.
 void check_output_paths(std::initializer_list<std::string> paths);
