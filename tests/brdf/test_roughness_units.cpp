@@ -5,6 +5,7 @@
 
 #include "base/errors.h"
 #include "brdf/roughness_units.h"
+#include "usage_error.h"
 
 using namespace onlab;
 
@@ -47,11 +48,8 @@ TEST_SUITE("brdf")
             CAPTURE(bad);
             CHECK_THROWS_AS(parse_roughness("--roughness", bad), UsageError);
         }
-        try {
-            parse_roughness("--roughness", "0.95");
-        } catch (const UsageError& e) {
-            CHECK(std::string(e.what()).find("0.95") != std::string::npos);
-            CHECK(std::string(e.what()).find("--roughness") == 0);
-        }
+        const std::string m = test::usage_error([] { parse_roughness("--roughness", "0.95"); });
+        CHECK(m.rfind("--roughness", 0) == 0);
+        CHECK(m.find("0.95") != std::string::npos);
     }
 }

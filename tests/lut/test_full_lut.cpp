@@ -85,17 +85,20 @@ TEST_SUITE("full_lut")
 
     TEST_CASE("the 3D table's texels are L1's and L2's angle parts at their cos phi")
     {
+        // The paper's factors at texel (x = 5, y = 3) of a 9^3 table, written with tan here.
         const VolumeLut v = make_volume_lut(9);
-        const FullLut f = make_full_lut(9);
+        const double theta_i = theta_at(3, 9), theta_r = theta_at(5, 9);
+        const PaperFactors p = paper_factors(theta_i, theta_r);
+        const double cos_i = std::cos(theta_i), cos_r = std::cos(theta_r);
         for (int z = 0; z < 9; ++z) {
             const double cos_phi = 2.0 * z / 8 - 1;
             const float* a = &v.texels[((z * 9 + 3) * 9 + 5) * 2]; // x = 5 (u_r), y = 3 (u_i)
-            const float* t = &f.texels[(3 * 9 + 5) * 4];
-            const double cos_r = 1 - 25.0 / 64, cos_i = 1 - 9.0 / 64; // u = 5/8, 3/8
-            const double c2 = (cos_phi >= 0 ? t[0] : t[1]) * cos_i / std::max(cos_i, cos_r);
+            const double c2 =
+                (cos_phi >= 0 ? p.c2_plus : p.c2_minus) * cos_i / std::max(cos_i, cos_r);
             CHECK(a[0] ==
-                  doctest::Approx(0.45 * cos_phi * c2 + 0.125 * (1 - std::abs(cos_phi)) * t[2]));
-            CHECK(a[1] == doctest::Approx(1 - cos_phi * t[3]));
+                  doctest::Approx(0.45 * cos_phi * c2 + 0.125 * (1 - std::abs(cos_phi)) * p.c3)
+                      .epsilon(1e-5));
+            CHECK(a[1] == doctest::Approx(1 - cos_phi * p.l2).epsilon(1e-5));
         }
     }
 
