@@ -63,9 +63,9 @@ Renderer::SphereProgram Renderer::build_program(int key) const
     s.center_px = at("u_center_px");
     s.radius_px = at("u_radius_px");
     s.over_background = at("u_over_background");
-    s.background = at("u_background");
-    // The samplers' texture units never change: set once.
+    // The samplers' texture units and the background never change: set once.
     glUseProgram(s.program.get());
+    glUniform1f(at("u_background"), kBackground); // -1, ignored, in the mesh's programs
     glUniform1i(at("u_sin_tan_lut"), 0);
     glUniform1i(at("u_chapter_lut"), 1);
     glUniform1i(at("u_full_lut"), 2);

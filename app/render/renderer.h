@@ -143,8 +143,7 @@ class Renderer {
     struct SphereProgram {
         gl::Program program;
         GLint viewport_px, light_dir, view_dir, difference_scale, irradiance, model, use_lut, sigma,
-            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background,
-            background;
+            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background;
     };
     const SphereProgram& program_for(int key); // compiled on first use
     SphereProgram build_program(int key) const;

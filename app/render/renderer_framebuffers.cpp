@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 #include "base/errors.h"
+#include "gl/lut_texture.h"
 
 namespace onlab {
 
@@ -41,12 +43,10 @@ double available_memory_bytes()
 
 // Refuses up front a size whose framebuffers and read-back would need more memory than the
 // machine has, with the figure, rather than failing inside the driver.
-void check_memory(int width, int height, int samples, bool with_inputs)
+void check_memory(int width, int height, size_t framebuffer_bytes)
 {
-    const double pixels = double(width) * height;
-    // RGBA32F: the drawn samples, the resolve, the inputs target, the read-back and the RGB image
-    const double bytes =
-        pixels * (16.0 * samples + (samples > 1 ? 16 : 0) + (with_inputs ? 16 : 0) + 16 + 12);
+    // The framebuffers (Renderer::framebuffer_bytes), then the RGBA32F read-back and the RGB image.
+    const double bytes = double(framebuffer_bytes) + double(width) * height * (16 + 12);
     const double available = available_memory_bytes();
     if (available > 0 && bytes > 0.9 * available) {
         char text[200];
@@ -82,8 +82,8 @@ gl::Object float_texture(int width, int height, GLenum format)
 }
 
 // A framebuffer of the colour attachments: `texture_first` if the first is a texture.
-gl::Object framebuffer(std::initializer_list<GLuint> colors, bool texture_first, const char* what,
-                       int width, int height)
+gl::Object framebuffer(std::initializer_list<GLuint> colors, bool texture_first,
+                       const std::string& what, int width, int height)
 {
     gl::Object fbo = gl::make_framebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
@@ -129,28 +129,24 @@ void Renderer::allocate()
     const RenderOptions& options = options_;
     const int samples = this->samples();
     check_size(width, height);
-    check_memory(width, height, samples, options.with_inputs);
+    check_memory(width, height, framebuffer_bytes());
     // Single-sampled, the drawn target is a texture that the present pass samples directly.
     const bool texture = samples == 1;
+    const std::string colour = format_name(color_format());
     draw_color_ = texture ? float_texture(width, height, color_format())
                           : float_renderbuffer(samples, width, height);
     if (options.with_inputs) {
         inputs_color_ = float_renderbuffer(1, width, height);
         draw_fbo_ = framebuffer({draw_color_.get(), inputs_color_.get()}, texture,
-                                "RGBA32F colour + inputs", width, height);
+                                colour + " colour + RGBA32F inputs", width, height);
     } else {
-        draw_fbo_ = framebuffer({draw_color_.get()}, texture, "RGBA32F colour", width, height);
+        draw_fbo_ = framebuffer({draw_color_.get()}, texture, colour + " colour", width, height);
     }
     resolve_texture_ = gl::Object();
     resolve_fbo_ = gl::Object();
     if (samples > 1) {
         // A texture, not a renderbuffer: the window's present pass samples it.
-        resolve_texture_ = gl::make_texture();
-        glBindTexture(GL_TEXTURE_2D, resolve_texture_.get());
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glBindTexture(GL_TEXTURE_2D, 0);
+        resolve_texture_ = float_texture(width, height, GL_RGBA32F);
         resolve_fbo_ = gl::make_framebuffer();
         glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.get());
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
@@ -166,7 +162,7 @@ void Renderer::allocate()
 size_t Renderer::framebuffer_bytes() const
 {
     const size_t pixels = size_t(width_) * height_;
-    const size_t color = color_format() == GL_RGBA16F ? 8 : 16;
+    const size_t color = texel_bytes(color_format());
     return pixels *
            (color * samples() + (samples() > 1 ? 16 : 0) + (options_.with_inputs ? 16 : 0));
 }

@@ -116,7 +116,6 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
             glUseProgram(current);
             set_frame_uniforms(p, scene, light);
             glUniform1i(p.over_background, over_background ? 1 : 0);
-            glUniform1f(p.background, kBackground);
         }
         set_material_switches(p, run.model);
         point_attributes(run.first);
