@@ -28,6 +28,17 @@ std::string quote(const std::string& s)
     return q + "'";
 }
 
+// Runs `cmd`, whose stdout and stderr go to `streams`/stdout and /stderr.
+RunResult finish(const std::string& cmd, const fs::path& streams)
+{
+    const int status = std::system(cmd.c_str());
+    RunResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = read_file(streams / "stdout");
+    r.err = read_file(streams / "stderr");
+    return r;
+}
+
 } // namespace
 
 RunResult run_onlab(const std::vector<std::string>& args, const std::string& input,
@@ -45,12 +56,29 @@ RunResult run_onlab(const std::vector<std::string>& args, const std::string& inp
     for (const std::string& a : args)
         cmd += " " + quote(a);
     cmd += " <stdin >stdout 2>stderr";
-    const int status = std::system(cmd.c_str());
-    RunResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = read_file(dir / "stdout");
-    r.err = read_file(dir / "stderr");
-    return r;
+    return finish(cmd, dir.path());
+}
+
+RunResult run_onlab_in(const fs::path& dir, const std::vector<std::string>& args,
+                       const std::string& exe, const std::string& prefix)
+{
+    static int counter = 0;
+    const TempDir streams("streams" + std::to_string(getpid()) + "_" + std::to_string(counter++));
+    std::string cmd = "cd " + quote(dir.string()) + " && " + prefix + quote(exe);
+    for (const std::string& a : args)
+        cmd += " " + quote(a);
+    cmd += " </dev/null >" + quote((streams / "stdout").string()) + " 2>" +
+           quote((streams / "stderr").string());
+    return finish(cmd, streams.path());
+}
+
+std::optional<std::string> unprivileged_prefix()
+{
+    if (geteuid() != 0)
+        return "";
+    if (std::system("command -v setpriv >/dev/null") != 0)
+        return std::nullopt;
+    return "setpriv --reuid=65534 --regid=65534 --clear-groups ";
 }
 
 // The process id keeps suites that CTest runs side by side (the _egl ones) out of each other's way.

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,16 @@ struct RunResult {
 // Runs build/onlab with the arguments (each shell-quoted) and `input` on stdin.
 RunResult run_onlab(const std::vector<std::string>& args, const std::string& input = "",
                     const std::vector<std::string>& env = {});
+
+// Runs `exe` (build/onlab unless given) with `args` in the working directory `dir`, nothing on
+// stdin. `prefix` goes before the executable (unprivileged_prefix(), to drop root).
+RunResult run_onlab_in(const std::filesystem::path& dir, const std::vector<std::string>& args,
+                       const std::string& exe = ONLAB_EXE, const std::string& prefix = "");
+
+// What runs onlab as a user who is not root: "" when the tests are not root, setpriv's command
+// (as nobody) when they are, nullopt when they are root and setpriv is missing (a permission
+// test then cannot run: every file is readable and writable to root).
+std::optional<std::string> unprivileged_prefix();
 
 // A fresh empty directory under the build tree, removed with its contents at scope exit.
 class TempDir {

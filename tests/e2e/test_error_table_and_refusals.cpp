@@ -5,7 +5,6 @@
 #include <doctest/doctest.h>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -103,7 +102,8 @@ TEST_SUITE("error table and refusals")
                                "cannot write '" + (dir / "shot.png").string() +
                                    "': it is a directory");
         // Not writable: as root every directory is, so run as nobody where setpriv is.
-        if (geteuid() == 0 && std::system("command -v setpriv >/dev/null") != 0) {
+        const std::optional<std::string> prefix = test::unprivileged_prefix();
+        if (!prefix) {
             MESSAGE("root without setpriv: the unwritable case is not run");
             return;
         }
@@ -113,13 +113,8 @@ TEST_SUITE("error table and refusals")
                                     fs::perms::group_read | fs::perms::group_exec |
                                     fs::perms::others_read | fs::perms::others_exec);
         const std::string out = (locked / "x.png").string();
-        std::string cmd =
-            geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
-        cmd += "'" ONLAB_EXE "' render --size 64x64 --out '" + out + "' 2>'" +
-               (dir / "err").string() + "'";
-        const int status = std::system(cmd.c_str());
-        test::RunResult r{WIFEXITED(status) ? WEXITSTATUS(status) : 128, "",
-                          test::read_file(dir / "err")};
+        const test::RunResult r = test::run_onlab_in(
+            dir.path(), {"render", "--size", "64x64", "--out", out}, ONLAB_EXE, *prefix);
         check_one_line_refusal(r, "cannot write '" + out + "': directory '" + locked.string() +
                                       "' is not writable");
         CHECK_FALSE(fs::exists(out));

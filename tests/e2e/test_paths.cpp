@@ -4,7 +4,6 @@
 #include <doctest/doctest.h>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -18,32 +17,6 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 namespace {
-
-std::string quote(const std::string& s)
-{
-    std::string q = "'";
-    for (const char c : s)
-        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-// Runs `exe` (build/onlab unless given) with `args` in the working directory `dir`; stdout and
-// stderr in r.out and r.err. `prefix` goes before the executable (setpriv, to drop root).
-test::RunResult run_in(const fs::path& dir, const std::vector<std::string>& args,
-                       const std::string& exe = ONLAB_EXE, const std::string& prefix = "")
-{
-    std::string cmd = "cd " + quote(dir.string()) + " && " + prefix + quote(exe);
-    for (const std::string& a : args)
-        cmd += " " + quote(a);
-    cmd += " >" + quote((dir / ".out").string()) + " 2>" + quote((dir / ".err").string());
-    const int status = std::system(cmd.c_str());
-    test::RunResult r{WIFEXITED(status) ? WEXITSTATUS(status) : 128, "", ""};
-    r.out = test::read_file(dir / ".out");
-    r.err = test::read_file(dir / ".err");
-    fs::remove(dir / ".out");
-    fs::remove(dir / ".err");
-    return r;
-}
 
 // Exit code 2, exactly the one line "onlab: `message`", nothing on stdout.
 void check_refused(const test::RunResult& r, const std::string& message)
@@ -139,8 +112,8 @@ TEST_SUITE("paths")
         const test::TempDir dir("paths_bare");
         const auto spheres = [&] {
             const test::RunResult r =
-                run_in(dir.path(), {"render", "--size", "96x54", "--scene", "moon.json", "--report",
-                                    "r.json", "--out", "x.png"});
+                test::run_onlab_in(dir.path(), {"render", "--size", "96x54", "--scene", "moon.json",
+                                                "--report", "r.json", "--out", "x.png"});
             REQUIRE_MESSAGE(r.exit_code == 0, r.err);
             return json::parse(test::read_file(dir / "r.json"))["spheres"].get<int>();
         };
@@ -151,7 +124,7 @@ TEST_SUITE("paths")
                                 "material": {"model": "lambert"}}]})";
         CHECK(spheres() == 1);
         // A path with a directory part is only that path.
-        check_refused(run_in(dir.path(), {"render", "--scene", "./default.json"}),
+        check_refused(test::run_onlab_in(dir.path(), {"render", "--scene", "./default.json"}),
                       "cannot read scene './default.json': no such file");
     }
 
@@ -186,16 +159,14 @@ TEST_SUITE("paths")
         const fs::path locked = dir / "locked.json";
         fs::copy_file(test::source_dir() / "scenes/moon.json", locked);
         fs::permissions(locked, fs::perms::none);
-        std::string prefix;
-        if (geteuid() == 0) {
-            if (std::system("command -v setpriv >/dev/null") != 0) {
-                MESSAGE("root without setpriv: the permission case is not run");
-                return;
-            }
-            prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+        const std::optional<std::string> prefix = test::unprivileged_prefix();
+        if (!prefix) {
+            MESSAGE("root without setpriv: the permission case is not run");
+            return;
         }
-        check_refused(run_in(dir.path(), {"render", "--scene", "locked.json", "--out", "y.png"},
-                             ONLAB_EXE, prefix),
+        check_refused(test::run_onlab_in(dir.path(),
+                                         {"render", "--scene", "locked.json", "--out", "y.png"},
+                                         ONLAB_EXE, *prefix),
                       "cannot read scene 'locked.json': Permission denied");
         CHECK_FALSE(fs::exists(out));
         CHECK_FALSE(fs::exists(dir / "y.png"));
@@ -214,20 +185,20 @@ TEST_SUITE("paths")
         // bare scene name is one of its installed scenes.
         const fs::path work = dir / "work";
         fs::create_directories(work);
-        const test::RunResult version = run_in(work, {"--version"}, exe.string());
+        const test::RunResult version = test::run_onlab_in(work, {"--version"}, exe.string());
         CAPTURE(version.out);
         CHECK(version.out.find("glsl: " + prefix + "/share/onlab/glsl\n") != std::string::npos);
         CHECK(version.out.find("scenes: " + prefix + "/share/onlab/scenes\n") != std::string::npos);
         CHECK(version.out.find("error table: " + prefix +
                                "/share/onlab/data/error-budget.json\n") != std::string::npos);
         const test::RunResult r =
-            run_in(work,
-                   {"render", "--size", "160x90", "--max-error", "0.05", "--scene", "moon.json",
-                    "--out", (dir / "x.png").string()},
-                   exe.string());
+            test::run_onlab_in(work,
+                               {"render", "--size", "160x90", "--max-error", "0.05", "--scene",
+                                "moon.json", "--out", (dir / "x.png").string()},
+                               exe.string());
         CHECK_MESSAGE(r.exit_code == 0, r.err);
         CHECK(fs::file_size(dir / "x.png") > 0);
-        check_refused(run_in(work, {"render", "--scene", "mon.json"}, exe.string()),
+        check_refused(test::run_onlab_in(work, {"render", "--scene", "mon.json"}, exe.string()),
                       "cannot read scene 'mon.json': no such file, here or in " + prefix +
                           "/share/onlab/scenes (did you mean 'moon.json'?)");
     }
