@@ -4,7 +4,6 @@
 // user cannot write.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>

@@ -3,7 +3,6 @@
 // the command line: the path as given, a bare name from onlab's scenes, or why it cannot be read.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
