@@ -185,7 +185,8 @@ TEST_SUITE("command_line")
     TEST_CASE("albedo and truth: defaults and options")
     {
         const AlbedoArgs a0 = parse_words({"albedo"}).albedo;
-        CHECK(a0.sigmas == "0,0.2,0.4,0.6,0.8,1");
+        CHECK(a0.sigmas.empty()); // so that --roughness alone is told from both given
+        CHECK(albedo_job(a0).sigmas == std::vector<double>{0, 0.2, 0.4, 0.6, 0.8, 1});
         CHECK(a0.rho == "1");
         CHECK(a0.models.empty()); // every model but the +lut ones
         CHECK(a0.angles.empty()); // 0 to 85 deg by 5, and 89 deg
