@@ -5,7 +5,7 @@
 
 namespace onlab {
 
-float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
+float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
                float rho, const LutTables& luts)
 {
     if (m.uses_onlab_lut() && luts.onlab) {

@@ -26,12 +26,13 @@ const char* base_name(ModelId id)
     case ModelId::fujii: return "fujii";
     case ModelId::eon: return "eon";
     case ModelId::eon_approx: return "eon-approx";
+    case ModelId::user: return "file:";
     }
     return "?";
 }
 
 template <typename T>
-T evaluate_t(Model m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf::Vec3<T>& v,
+T evaluate_t(const Model& m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf::Vec3<T>& v,
              T sigma, T rho)
 {
     using namespace brdf;
@@ -49,13 +50,19 @@ T evaluate_t(Model m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, const brdf
     case ModelId::fujii: f = fujii(n, l, v, r, rho); break;
     case ModelId::eon: f = eon(n, l, v, r, rho, true); break;
     case ModelId::eon_approx: f = eon(n, l, v, r, rho, false); break;
+    case ModelId::user: require_builtin({m}); break;
     }
     return clamp_nonnegative(f);
 }
 
 } // namespace
 
-std::string Model::name() const { return std::string(base_name(id)) + (lut ? "+lut" : ""); }
+std::string Model::name() const
+{
+    if (id == ModelId::user)
+        return "file:" + user_file;
+    return std::string(base_name(id)) + (lut ? "+lut" : "");
+}
 
 const std::vector<Model>& all_models()
 {
@@ -81,6 +88,13 @@ const std::vector<Model>& all_models()
 
 Model parse_model(std::string_view name)
 {
+    constexpr std::string_view file_prefix = "file:";
+    if (name.substr(0, file_prefix.size()) == file_prefix) {
+        if (name.size() == file_prefix.size())
+            throw UsageError("model 'file:' needs a path: file:PATH names a GLSL file with "
+                             "user_brdf()");
+        return {ModelId::user, false, std::string(name.substr(file_prefix.size()))};
+    }
     for (const Model& m : all_models())
         if (m.name() == name)
             return m;
@@ -91,7 +105,8 @@ Model parse_model(std::string_view name)
         names.push_back(m.name());
     const std::string hint = did_you_mean(std::string(name), names);
     throw UsageError("unknown model '" + printable(std::string(name)) + "'" + hint +
-                     " (known: " + join_names(all_models()) + ")");
+                     " (known: " + join_names(all_models()) +
+                     "; or file:PATH for a shader of your own)");
 }
 
 std::vector<Model> parse_model_list(std::string_view list)
@@ -120,13 +135,21 @@ std::string join_names(const std::vector<Model>& models)
     return s;
 }
 
-double evaluate(Model m, const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v,
+void require_builtin(const std::vector<Model>& models)
+{
+    for (const Model& m : models)
+        if (m.is_user())
+            throw UsageError("model '" + printable(m.name()) +
+                             "' has no C++ reference: use --backend gl");
+}
+
+double evaluate(const Model& m, const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v,
                 double sigma, double rho)
 {
     return evaluate_t<double>(m, n, l, v, sigma, rho);
 }
 
-float evaluate(Model m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
+float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
                float rho)
 {
     return evaluate_t<float>(m, n, l, v, sigma, rho);

@@ -78,6 +78,8 @@ EvalJob eval_job(const EvalArgs& a)
 {
     const Backend backend = parse_backend(a.backend);
     std::vector<Model> models = models_or_all(a.models);
+    if (backend == Backend::cpu)
+        for_option("--models", [&] { require_builtin(models); });
     return {backend, std::move(models),
             parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize)};
 }
@@ -86,7 +88,11 @@ CompareJob compare_job(const CompareArgs& a)
 {
     const Backend backend = parse_backend(a.backend);
     std::vector<Model> models = models_or_all(a.models);
-    return {backend, std::move(models), parse_model(a.reference)};
+    if (backend == Backend::cpu)
+        for_option("--models", [&] { require_builtin(models); });
+    const Model reference = parse_model(a.reference);
+    for_option("--reference", [&] { require_builtin({reference}); }); // it is the C++ double
+    return {backend, std::move(models), reference};
 }
 
 int run_eval(const EvalArgs& a, const std::string& platform_name)

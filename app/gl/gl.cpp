@@ -3,7 +3,9 @@
 #include <vector>
 
 #include "base/errors.h"
+#include "base/parse.h"
 #include "gl/gl.h"
+#include "gl/user_shader.h"
 
 namespace onlab::gl {
 
@@ -33,9 +35,9 @@ std::string info_log(GLuint object, bool is_program)
 }
 
 Object compile(const ShaderLibrary& library, GLenum stage, const std::string& path,
-               const std::vector<std::string>& defines)
+               const std::vector<std::string>& defines, const UserShader* user)
 {
-    const ExpandedSource source = library.load(path, defines);
+    const ExpandedSource source = library.load(path, defines, user);
     Object shader(glCreateShader(stage), delete_shader);
     const char* text = source.text.c_str();
     glShaderSource(shader.get(), 1, &text, nullptr);
@@ -44,7 +46,10 @@ Object compile(const ShaderLibrary& library, GLenum stage, const std::string& pa
     glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE) {
         const std::string log = source.translate_log(info_log(shader.get(), false));
-        throw UsageError(log.empty() ? "glsl/" + path + ": compile failed" : log);
+        if (!log.empty())
+            throw UsageError(log);
+        throw UsageError(user ? printable(user->path) + ": compile failed (glsl/" + path + ")"
+                              : "glsl/" + path + ": compile failed");
     }
     return shader;
 }
@@ -84,15 +89,26 @@ Object make_renderbuffer()
 
 Program::Program(const ShaderLibrary& library, const std::string& vertex,
                  const std::string& fragment, const std::vector<std::string>& defines)
+    : Program(library, vertex, fragment, defines, nullptr)
 {
-    const Object vs = compile(library, GL_VERTEX_SHADER, vertex, defines);
-    const Object fs = compile(library, GL_FRAGMENT_SHADER, fragment, defines);
+}
+
+Program::Program(const ShaderLibrary& library, const std::string& vertex,
+                 const std::string& fragment, const std::vector<std::string>& defines,
+                 const UserShader* user)
+{
+    const Object vs = compile(library, GL_VERTEX_SHADER, vertex, defines, user);
+    const Object fs = compile(library, GL_FRAGMENT_SHADER, fragment, defines, user);
     program_ = Object(glCreateProgram(), delete_program);
     glAttachShader(program_.get(), vs.get());
     glAttachShader(program_.get(), fs.get());
     glLinkProgram(program_.get());
     GLint ok = GL_FALSE;
     glGetProgramiv(program_.get(), GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE && user) // one line: the log may span several
+        throw UsageError(printable(user->path) + ": link failed (glsl/" + vertex + " + glsl/" +
+                         fragment + "): " +
+                         printable(info_log(program_.get(), true).substr(0, 300)));
     if (ok != GL_TRUE)
         throw UsageError("glsl/" + vertex + " + glsl/" + fragment +
                          ": link failed: " + info_log(program_.get(), true));

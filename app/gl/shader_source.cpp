@@ -8,6 +8,8 @@
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/parse.h"
+#include "gl/user_shader.h"
 
 namespace fs = std::filesystem;
 
@@ -16,17 +18,9 @@ namespace onlab {
 namespace {
 
 constexpr int kMaxIncludeDepth = 16;
-
-// Each file's lines are numbered from id * kLineStride in #line directives, and the id is also
-// given as the source-string number. Mesa 22 keeps the source number in syntax errors but drops
-// it (reports 0) in semantic ones, while the line survives both; so the line alone identifies the
-// file. Files are limited to kLineStride - 1 lines.
-constexpr size_t kLineStride = 100000;
-
-std::string line_directive(size_t line, size_t id)
-{
-    return "#line " + std::to_string(id * kLineStride + line) + " " + std::to_string(id) + "\n";
-}
+constexpr const char* kVirtualBrdf = "onlab:brdf";
+constexpr const char* kBuiltinBrdf = "brdf/dispatch.glsl";
+constexpr size_t kMaxQuote = 160; // of a user's source line in a message
 
 std::string display_path(const std::string& relative) { return "glsl/" + relative; }
 
@@ -63,16 +57,47 @@ std::string include_target(const std::string& line, bool& in_block_comment)
     return std::regex_match(line, m, include_re) ? m[1].str() : "";
 }
 
+// The user's expanded text appended with its file ids moved past onlab's: every #line in it is
+// the loader's own (load_user_shader refuses a user's #line).
+void splice_user(ExpandedSource& out, const ExpandedSource& user)
+{
+    const size_t offset = out.files.size();
+    for (size_t i = 0; i < user.files.size(); ++i) {
+        out.files.push_back(user.files[i]);
+        out.lines.push_back(user.lines[i]);
+        out.from_user.push_back(true);
+    }
+    static const std::regex line_re(R"(^#line (\d+) (\d+)$)");
+    std::istringstream in(user.text);
+    for (std::string line; std::getline(in, line);) {
+        std::smatch m;
+        if (std::regex_match(line, m, line_re)) {
+            const size_t id = std::stoul(m[2].str()) + offset;
+            out.text += line_directive(std::stoul(m[1].str()) % kLineStride, id);
+        } else {
+            out.text += line + '\n';
+        }
+    }
+}
+
 struct Expander {
     const fs::path& root;
     ExpandedSource& out;
+    const UserShader* user;
 
     int file_id(const std::string& relative)
     {
         for (size_t i = 0; i < out.files.size(); ++i)
-            if (out.files[i] == relative)
+            if (!out.is_user_file(i) && out.files[i] == relative)
                 return static_cast<int>(i);
         return -1;
+    }
+
+    // "onlab:brdf" for a user program: the user's file in place of onlab's library.
+    void splice(size_t resume_line, int id)
+    {
+        splice_user(out, user->source);
+        out.text += line_directive(resume_line, id);
     }
 
     // Appends the file's lines from first_line on (0-based), expanding includes.
@@ -105,8 +130,14 @@ struct Expander {
             if (depth + 1 > kMaxIncludeDepth)
                 throw UsageError(where + ": #include nested deeper than " +
                                  std::to_string(kMaxIncludeDepth) + " (a cycle?)");
+            if (target == kVirtualBrdf && user) {
+                splice(i + 2, id);
+                continue;
+            }
             const std::string child =
-                (fs::path(relative).parent_path() / target).lexically_normal().generic_string();
+                target == kVirtualBrdf
+                    ? std::string(kBuiltinBrdf)
+                    : (fs::path(relative).parent_path() / target).lexically_normal().generic_string();
             if (file_id(child) >= 0) { // included once per program, like #pragma once
                 out.text += "\n";
                 continue;
@@ -117,6 +148,7 @@ struct Expander {
                                  (root / child).string() + ")");
             out.files.push_back(child);
             out.lines.push_back(std::move(child_lines));
+            out.from_user.push_back(false);
             const int child_id = static_cast<int>(out.files.size()) - 1;
             if (out.lines.back().size() >= kLineStride)
                 throw UsageError(display_path(child) + ": longer than " +
@@ -137,7 +169,8 @@ ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root))
 }
 
 ExpandedSource ShaderLibrary::load(const std::string& relative_path,
-                                   const std::vector<std::string>& defines) const
+                                   const std::vector<std::string>& defines,
+                                   const UserShader* user) const
 {
     ExpandedSource out;
     std::vector<std::string> lines = read_lines(root_ / relative_path);
@@ -147,14 +180,44 @@ ExpandedSource ShaderLibrary::load(const std::string& relative_path,
         throw UsageError(display_path(relative_path) + ":1: the first line must be #version");
     out.files.push_back(relative_path);
     out.lines.push_back(std::move(lines));
+    out.from_user.push_back(false);
     // Variant defines go right after #version, the only line that must precede them.
     out.text = out.lines[0][0] + "\n";
     for (const std::string& d : defines)
         out.text += "#define " + d + "\n";
+    if (user)
+        out.text += "#define ONLAB_USER_MODEL 1\n";
     out.text += line_directive(2, 0);
-    Expander{root_, out}.expand(relative_path, 0, 1, 0);
+    Expander{root_, out, user}.expand(relative_path, 0, 1, 0);
     return out;
 }
+
+std::string line_directive(size_t line, size_t id)
+{
+    return "#line " + std::to_string(id * kLineStride + line) + " " + std::to_string(id) + "\n";
+}
+
+std::string ExpandedSource::display_name(size_t id) const
+{
+    return is_user_file(id) ? files[id] : display_path(files[id]);
+}
+
+bool ExpandedSource::has_user_file() const
+{
+    for (const bool u : from_user)
+        if (u)
+            return true;
+    return false;
+}
+
+namespace {
+
+std::string cut(const std::string& text, size_t max)
+{
+    return text.size() <= max ? text : text.substr(0, max) + "...";
+}
+
+} // namespace
 
 std::string ExpandedSource::translate_log(const std::string& driver_log) const
 {
@@ -163,23 +226,38 @@ std::string ExpandedSource::translate_log(const std::string& driver_log) const
     static const std::regex mesa_re(R"(^\s*(\d+)(?::(\d+)(?:\(\d+\))?|\((\d+)\)) ?: (.*)$)");
     std::istringstream in(driver_log);
     std::string result;
+    // A line the pattern does not map: kept as it is, or in a user program only the first, cut.
+    const auto keep_unmapped = [&](const std::string& line) {
+        if (!has_user_file())
+            result += line + '\n';
+        else if (result.empty())
+            result = printable(cut(line, 2 * kMaxQuote)) + '\n';
+    };
     for (std::string line; std::getline(in, line);) {
         if (line.empty())
             continue;
         std::smatch m;
         if (!std::regex_match(line, m, mesa_re)) {
-            result += line + '\n';
+            keep_unmapped(line);
             continue;
         }
         const size_t encoded = std::stoul(m[2].matched ? m[2].str() : m[3].str());
         const size_t id = encoded >= kLineStride ? encoded / kLineStride : std::stoul(m[1].str());
         const size_t number = encoded % kLineStride;
         if (id >= files.size()) {
-            result += line + '\n';
+            keep_unmapped(line);
             continue;
         }
+        const bool quotable = number >= 1 && number <= lines[id].size();
+        if (has_user_file()) { // one line, and only the user's own source quoted
+            std::string one = display_name(id) + ":" + std::to_string(number) + ": " +
+                              printable(cut(m[4].str(), 2 * kMaxQuote));
+            if (quotable && is_user_file(id))
+                one += " (in: " + printable(cut(lines[id][number - 1], kMaxQuote)) + ")";
+            return one;
+        }
         result += display_path(files[id]) + ":" + std::to_string(number) + ": " + m[4].str() + '\n';
-        if (number >= 1 && number <= lines[id].size())
+        if (quotable)
             result += "    " + lines[id][number - 1] + '\n';
     }
     if (!result.empty() && result.back() == '\n')

@@ -1,19 +1,41 @@
 // GLSL loaded at run time from a directory: #include expanded with #line mapping, variant
-// #defines inserted after #version, and driver messages translated back to glsl/<file>:<line>.
+// #defines inserted after #version, and driver messages translated back to glsl/<file>:<line>
+// (or to PATH:LINE in a user's shader, spliced at the virtual include "onlab:brdf").
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace onlab {
 
-struct ExpandedSource {
-    std::string text;               // what the driver compiles
-    std::vector<std::string> files; // #line source-string id -> path relative to the glsl root
-    std::vector<std::vector<std::string>> lines; // id -> that file's lines, to quote a failure
+struct UserShader;
 
-    // "0:12(5): error: x" -> "glsl/brdf/oren_nayar.glsl:12: error: x" and the line quoted.
+// Each file's lines are numbered from id * kLineStride in #line directives, and the id is also
+// given as the source-string number. Mesa 22 keeps the source number in syntax errors but drops
+// it (reports 0) in semantic ones, while the line survives both; so the line alone identifies the
+// file. Files are limited to kLineStride - 1 lines.
+constexpr size_t kLineStride = 100000;
+// "#line <id * kLineStride + line> <id>\n".
+std::string line_directive(size_t line, size_t id);
+
+struct ExpandedSource {
+    std::string text; // what the driver compiles
+    // #line source-string id -> onlab's files: the path relative to the glsl root; the user's
+    // (from_user[id]): the name messages give it, PATH or a path beside PATH.
+    std::vector<std::string> files;
+    std::vector<std::vector<std::string>> lines; // id -> that file's lines, to quote a failure
+    std::vector<bool> from_user;                 // id -> whether the file is the user's
+
+    bool is_user_file(size_t id) const { return id < from_user.size() && from_user[id]; }
+    bool has_user_file() const;
+    // How messages name file `id`: glsl/<relative> for onlab's, the user's as given.
+    std::string display_name(size_t id) const;
+
+    // "0:12(5): error: x" -> "glsl/brdf/oren_nayar.glsl:12: error: x" and the line quoted. With a
+    // user's file in the source: the first error only, in one line, its source line (the user's
+    // own, never an onlab file's in that case) cut short and made printable.
     std::string translate_log(const std::string& driver_log) const;
 };
 
@@ -22,9 +44,12 @@ class ShaderLibrary {
     // Throws UsageError if root is not a directory.
     explicit ShaderLibrary(std::filesystem::path root);
 
-    // Throws UsageError naming the file and line of a missing include or a cycle.
+    // Throws UsageError naming the file and line of a missing include or a cycle. The virtual
+    // include "onlab:brdf" is brdf/dispatch.glsl, or with `user` the user's expanded file, and
+    // ONLAB_USER_MODEL defined: a user program holds no onlab BRDF code (docs/user-shaders.md).
     ExpandedSource load(const std::string& relative_path,
-                        const std::vector<std::string>& defines = {}) const;
+                        const std::vector<std::string>& defines = {},
+                        const UserShader* user = nullptr) const;
 
     const std::filesystem::path& root() const { return root_; }
 

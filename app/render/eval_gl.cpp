@@ -26,10 +26,30 @@ gl::Object float_texture(int width, int height, const std::vector<float>& rgba)
 
 GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>& models,
                          const EvalOptions& options)
-    : models_(models), program_(library, "fullscreen.vert", "eval.frag", options.defines),
-      vao_(gl::make_vertex_array())
+    : models_(models), user_params_(options.user_params),
+      eval_seconds_(options.user_limits.eval_seconds), vao_(gl::make_vertex_array())
 {
+    std::vector<UserShader> loaded; // every file read and checked before any compiles
+    for (const Model& m : models) {
+        user_shaders_.push_back(
+            m.is_user() ? std::make_unique<UserShader>(load_user_shader(m.user_file,
+                                                                        options.user_limits))
+                        : nullptr);
+        if (m.is_user())
+            loaded.push_back(*user_shaders_.back());
+    }
+    check_user_params(loaded, options.user_params);
+    for (const auto& shader : user_shaders_) {
+        // TODO watchdog: compile + link within options.user_limits.compile_seconds
+        user_programs_.push_back(shader ? std::make_unique<gl::Program>(
+                                              library, "fullscreen.vert", "eval.frag",
+                                              options.defines, shader.get())
+                                        : nullptr);
+    }
     const auto any = [&](auto pred) { return std::any_of(models.begin(), models.end(), pred); };
+    if (any([](const Model& m) { return !m.is_user(); }))
+        program_ = std::make_unique<gl::Program>(library, "fullscreen.vert", "eval.frag",
+                                                 options.defines);
     if (any([](const Model& m) { return m.uses_onlab_lut(); }))
         onlab_lut_ = upload_lut_texture(options.onlab_lut ? *options.onlab_lut
                                                           : make_onlab_lut(options.lut_size),
@@ -43,18 +63,34 @@ GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>&
         volume_lut_ = upload_volume_lut_texture(*options.volume_lut, options.volume_lut_format);
 }
 
+const UserShader* GlEvaluator::user_shader(size_t m) const { return user_shaders_.at(m).get(); }
+
+// Model m into the bound framebuffer: its program, its uniforms, one triangle.
+void GlEvaluator::draw_model(size_t m) const
+{
+    const gl::Program& program = user_programs_[m] ? *user_programs_[m] : *program_;
+    glUseProgram(program.get());
+    glUniform1i(program.uniform("onlab_light_sigma"), 0);
+    glUniform1i(program.uniform("onlab_view_rho"), 1);
+    if (user_programs_[m]) {
+        set_user_uniforms(program, *user_shaders_[m], user_params_);
+        // TODO watchdog: this draw and its read-back within eval_seconds_
+    } else {
+        glUniform1i(program.uniform("u_sin_tan_lut"), 2);
+        glUniform1i(program.uniform("u_chapter_lut"), 3);
+        glUniform1i(program.uniform("u_full_lut"), 4);
+        glUniform1i(program.uniform("u_full_lut_3d"), 5); // -1, ignored, without ONLAB_FULL_LUT_3D
+        glUniform1i(program.uniform("onlab_model"), static_cast<int>(models_[m].id));
+        glUniform1i(program.uniform("onlab_use_lut"), models_[m].lut ? 1 : 0);
+    }
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
 std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoint>& points) const
 {
     std::vector<std::vector<float>> result(models_.size(), std::vector<float>(points.size()));
     const size_t batch_size = static_cast<size_t>(kBatchWidth) * kMaxBatchHeight;
 
-    glUseProgram(program_.get());
-    glUniform1i(program_.uniform("u_light_sigma"), 0);
-    glUniform1i(program_.uniform("u_view_rho"), 1);
-    glUniform1i(program_.uniform("u_sin_tan_lut"), 2);
-    glUniform1i(program_.uniform("u_chapter_lut"), 3);
-    glUniform1i(program_.uniform("u_full_lut"), 4);
-    glUniform1i(program_.uniform("u_full_lut_3d"), 5); // -1, ignored, without ONLAB_FULL_LUT_3D
     glBindVertexArray(vao_.get());
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
@@ -95,9 +131,7 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
 
         std::vector<float> out(4 * texels);
         for (size_t m = 0; m < models_.size(); ++m) {
-            glUniform1i(program_.uniform("u_model"), static_cast<int>(models_[m].id));
-            glUniform1i(program_.uniform("u_use_lut"), models_[m].lut ? 1 : 0);
-            glDrawArrays(GL_TRIANGLES, 0, 3);
+            draw_model(m);
             glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data());
             for (size_t k = 0; k < count; ++k)
                 result[m][first + k] = out[4 * k];

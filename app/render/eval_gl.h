@@ -2,6 +2,7 @@
 // RGBA32F framebuffer, so that the shaders can be checked against the C++ reference at any angles.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -9,6 +10,7 @@
 #include "brdf/models.h"
 #include "gl/gl.h"
 #include "gl/shader_source.h"
+#include "gl/user_shader.h"
 
 namespace onlab {
 
@@ -47,20 +49,36 @@ struct EvalOptions {
     const VolumeLut* volume_lut = nullptr;
     GLenum volume_lut_format = GL_RG16F;
     std::vector<std::string> defines; // variant defines for eval.frag
+    // User models (file:PATH): their @param values (the declared default where not given) and
+    // the bounds their loading and running keep.
+    UserParams user_params;
+    UserLimits user_limits;
 };
 
 class GlEvaluator {
   public:
     // Needs a current GL 3.3 context; creates a LUT texture only for the LUT models asked for.
+    // A user model is loaded (load_user_shader) and compiled into a program of its own; the
+    // built-in models share one. Throws UsageError for a bad user file or --param.
     GlEvaluator(const ShaderLibrary& library, const std::vector<Model>& models,
                 const EvalOptions& options = {});
 
-    // result[m][k]: model m at point k, clamped at 0 (Lr/E0, 1/sr).
+    // result[m][k]: model m at point k (Lr/E0, 1/sr), a built-in one clamped at 0; a user's as
+    // its user_brdf returned it, NaN, Inf and negative values kept.
     std::vector<std::vector<float>> evaluate(const std::vector<EvalPoint>& points) const;
 
+    // Model m's loaded shader, or nullptr for a built-in model (--report names its files).
+    const UserShader* user_shader(size_t m) const;
+
   private:
+    void draw_model(size_t m) const;
+
     std::vector<Model> models_;
-    gl::Program program_;
+    std::unique_ptr<gl::Program> program_; // the built-in models', if any is asked for
+    std::vector<std::unique_ptr<UserShader>> user_shaders_; // model index -> or nullptr
+    std::vector<std::unique_ptr<gl::Program>> user_programs_;
+    UserParams user_params_;
+    double eval_seconds_ = 0;
     gl::Object vao_;
     gl::Object onlab_lut_;
     gl::Object chapter_lut_;

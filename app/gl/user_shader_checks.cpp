@@ -1,0 +1,241 @@
+// Token-level checks of a user's shader: no identifier of onlab's, user_brdf as documented, and
+// every uniform a float parameter with its range and default.
+#include "gl/user_shader_checks.h"
+
+#include <cctype>
+#include <regex>
+
+#include "base/errors.h"
+#include "base/parse.h"
+
+namespace onlab {
+
+namespace {
+
+struct Token {
+    std::string text;
+    size_t file, line; // id and 0-based line
+    bool directive;    // on a preprocessor line
+};
+
+bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// Identifiers, numbers and one-character punctuation of a comment-stripped line; the quoted
+// name of an #include is skipped (it is a path, not GLSL).
+void tokenize_line(const std::string& code, size_t file, size_t line, std::vector<Token>& out)
+{
+    size_t i = code.find_first_not_of(" \t\r");
+    const bool directive = i != std::string::npos && code[i] == '#';
+    while (i < code.size()) {
+        const char c = code[i];
+        size_t end = i + 1;
+        if (c == '"') {
+            end = code.find('"', i + 1);
+            i = end == std::string::npos ? code.size() : end + 1;
+            continue;
+        }
+        if (std::isspace(static_cast<unsigned char>(c))) {
+            ++i;
+            continue;
+        }
+        if (is_ident_start(c)) {
+            while (end < code.size() && is_ident_char(code[end]))
+                ++end;
+        } else if (std::isdigit(static_cast<unsigned char>(c)) ||
+                   (c == '.' && i + 1 < code.size() &&
+                    std::isdigit(static_cast<unsigned char>(code[i + 1])))) {
+            while (end < code.size() && (is_ident_char(code[end]) || code[end] == '.' ||
+                                         ((code[end] == '+' || code[end] == '-') &&
+                                          (code[end - 1] == 'e' || code[end - 1] == 'E'))))
+                ++end;
+        }
+        out.push_back({code.substr(i, end - i), file, line, directive});
+        i = end;
+    }
+}
+
+std::string where(const UserShader& s, const Token& t)
+{
+    return s.source.files[t.file] + ":" + std::to_string(t.line + 1);
+}
+
+void check_reserved_prefix(const UserShader& s, const std::vector<Token>& tokens)
+{
+    for (const Token& t : tokens)
+        if (t.text.rfind("onlab_", 0) == 0 || t.text.rfind("ONLAB_", 0) == 0)
+            throw UsageError(where(s, t) + ": '" + cut_text(t.text, 64) +
+                             "' starts with onlab_ or ONLAB_, the prefix reserved for onlab's "
+                             "own GLSL: rename it");
+}
+
+bool is_qualifier(const std::string& w)
+{
+    return w == "const" || w == "in" || w == "highp" || w == "mediump" || w == "lowp";
+}
+
+// "float user_brdf(vec3, float)": the types of a declaration, for the message.
+std::string declared_types(const std::vector<Token>& t, size_t name, size_t close,
+                           std::vector<std::string>& types)
+{
+    std::string text = t[name - 1].text + " user_brdf(";
+    std::vector<std::string> words;
+    const auto flush = [&] {
+        size_t k = 0;
+        while (k < words.size() && is_qualifier(words[k]))
+            ++k;
+        std::string type = k < words.size() ? words[k] : ""; // out, inout: shown as the type
+        if (words.size() - k > 2)
+            type += " ..."; // an array or more
+        types.push_back(type);
+        text += (types.size() > 1 ? ", " : "") + type;
+        words.clear();
+    };
+    for (size_t k = name + 2; k < close; ++k) {
+        if (t[k].text == ",")
+            flush();
+        else
+            words.push_back(t[k].text);
+    }
+    if (!words.empty() || !types.empty())
+        flush();
+    return cut_text(text + ")", 160);
+}
+
+void check_user_brdf(const UserShader& s, const std::vector<Token>& t)
+{
+    const std::vector<std::string> expected = {"vec3", "vec3", "vec3", "float", "vec3"};
+    bool defined = false;
+    for (size_t k = 1; k + 1 < t.size(); ++k) {
+        if (t[k].text != "user_brdf" || t[k].directive || t[k + 1].text != "(" ||
+            !is_ident_start(t[k - 1].text[0]) || t[k - 1].text == "return")
+            continue;
+        size_t close = k + 2;
+        while (close < t.size() && t[close].text != ")" && t[close].text != "{" &&
+               t[close].text != ";")
+            ++close;
+        if (close + 1 >= t.size() || t[close].text != ")" ||
+            (t[close + 1].text != "{" && t[close + 1].text != ";"))
+            continue; // not a declaration
+        std::vector<std::string> types;
+        const std::string found = declared_types(t, k, close, types);
+        if (t[k - 1].text != "vec3" || types != expected)
+            throw UsageError(where(s, t[k]) + ": user_brdf must be declared '" +
+                             kUserBrdfSignature + "', not '" + found + "'");
+        defined = defined || t[close + 1].text == "{";
+    }
+    if (!defined)
+        throw UsageError(s.source.files[0] + ": no user_brdf: the file must define " +
+                         kUserBrdfSignature);
+}
+
+// `uniform float NAME; // @param(MIN, MAX, DEFAULT)` on one line, else a refusal.
+UserParam parse_uniform(const UserShader& s, const std::vector<Token>& t, size_t k)
+{
+    const std::string at = where(s, t[k]);
+    const std::string form = "uniform float NAME; // @param(MIN, MAX, DEFAULT)";
+    size_t j = k + 1;
+    while (j < t.size() && (t[j].text == "highp" || t[j].text == "mediump" || t[j].text == "lowp"))
+        ++j;
+    if (j + 2 >= t.size() || t[j].text != "float" || !is_ident_start(t[j + 1].text[0]) ||
+        t[j + 2].text != ";" || t[j + 2].line != t[k].line || t[j + 2].file != t[k].file)
+        throw UsageError(at + ": a user shader's uniforms must each be '" + form +
+                         "' on one line (float only)");
+    UserParam p{t[j + 1].text, 0, 0, 0, static_cast<int>(t[k].line + 1), s.source.files[t[k].file]};
+    const std::string& raw = s.source.lines[t[k].file][t[k].line];
+    static const std::regex param_re(
+        R"(//\s*@param\s*\(\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*\))");
+    std::smatch m;
+    if (!std::regex_search(raw, m, param_re))
+        throw UsageError(at + ": uniform '" + p.name + "' has no annotation: write 'uniform float " +
+                         p.name + "; // @param(MIN, MAX, DEFAULT)'");
+    if (!parse_finite(m[1].str(), p.min) || !parse_finite(m[2].str(), p.max) ||
+        !parse_finite(m[3].str(), p.value))
+        throw UsageError(at + ": @param of '" + p.name + "' needs three finite numbers (MIN, MAX, " +
+                         "DEFAULT)");
+    if (!(p.min <= p.value && p.value <= p.max))
+        throw UsageError(at + ": @param(MIN, MAX, DEFAULT) of '" + p.name +
+                         "' needs MIN <= DEFAULT <= MAX");
+    return p;
+}
+
+void collect_params(UserShader& s, const std::vector<Token>& t)
+{
+    for (size_t k = 0; k < t.size(); ++k) {
+        if (t[k].text != "uniform" || t[k].directive)
+            continue;
+        UserParam p = parse_uniform(s, t, k);
+        for (const UserParam& q : s.params)
+            if (q.name == p.name)
+                throw UsageError(where(s, t[k]) + ": uniform '" + p.name +
+                                 "' declared twice (first at " + q.file + ":" +
+                                 std::to_string(q.line) + ")");
+        s.params.push_back(std::move(p));
+    }
+}
+
+} // namespace
+
+std::string cut_text(const std::string& text, size_t max)
+{
+    return text.size() <= max ? text : text.substr(0, max) + "...";
+}
+
+std::vector<std::string> strip_comments(const std::vector<std::string>& lines)
+{
+    std::vector<std::string> out;
+    out.reserve(lines.size());
+    bool in_block = false;
+    for (const std::string& line : lines) {
+        std::string code = line;
+        bool in_quote = false;
+        for (size_t i = 0; i < code.size(); ++i) {
+            const bool two = i + 1 < code.size();
+            if (in_block) {
+                if (two && code[i] == '*' && code[i + 1] == '/') {
+                    code[i] = code[i + 1] = ' ';
+                    in_block = false;
+                    ++i;
+                } else {
+                    code[i] = ' ';
+                }
+            } else if (code[i] == '"') {
+                in_quote = !in_quote;
+            } else if (!in_quote && two && code[i] == '/' && code[i + 1] == '/') {
+                code.replace(i, std::string::npos, code.size() - i, ' ');
+                break;
+            } else if (!in_quote && two && code[i] == '/' && code[i + 1] == '*') {
+                code[i] = code[i + 1] = ' ';
+                in_block = true;
+                ++i;
+            }
+        }
+        out.push_back(std::move(code));
+    }
+    return out;
+}
+
+void check_version(const std::string& code, const std::string& where, bool first_line)
+{
+    if (!first_line)
+        throw UsageError(where + ": #version belongs on line 1 of the file given, only");
+    static const std::regex version_re(R"(^\s*#\s*version\s+330(\s+core)?\s*$)");
+    if (!std::regex_match(code, version_re))
+        throw UsageError(where + ": only '#version 330 core' is supported (onlab compiles GLSL "
+                                 "330)");
+}
+
+void check_user_source(UserShader& s)
+{
+    std::vector<Token> tokens;
+    for (size_t id = 0; id < s.source.lines.size(); ++id) {
+        const std::vector<std::string> code = strip_comments(s.source.lines[id]);
+        for (size_t line = 0; line < code.size(); ++line)
+            tokenize_line(code[line], id, line, tokens);
+    }
+    check_reserved_prefix(s, tokens);
+    collect_params(s, tokens);
+    check_user_brdf(s, tokens);
+}
+
+} // namespace onlab

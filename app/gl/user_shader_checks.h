@@ -1,0 +1,26 @@
+// The checks a user's expanded shader passes before a driver sees it: the reserved prefix,
+// user_brdf's signature and the annotated parameters (gl/user_shader.h says which and why).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gl/user_shader.h"
+
+namespace onlab {
+
+// Each line with its comments blanked out (block comments across lines too), so that checks see
+// code only; a quoted include name is kept as it is.
+std::vector<std::string> strip_comments(const std::vector<std::string>& lines);
+
+// text cut to at most max bytes, "..." marking a cut.
+std::string cut_text(const std::string& text, size_t max);
+
+// `code`: a #version line, comments stripped. Throws unless it is `#version 330 [core]` and on
+// the first line of the file given.
+void check_version(const std::string& code, const std::string& where, bool first_line);
+
+// The prefix, user_brdf and parameter checks over every file of the shader; fills its params.
+void check_user_source(UserShader& shader);
+
+} // namespace onlab
