@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -33,6 +34,13 @@ using Radiance = std::function<double(const glm::dvec3& l, const glm::dvec3& v)>
 // either side of pi/2 (where cos(phi), and so s, changes sign), and phi over [0, pi] only, twice,
 // since the models are isotropic (phi and -phi are the same configuration).
 Albedo directional_albedo(const Radiance& radiance, double theta_i, int n = 24);
-Albedo directional_albedo(Model m, double theta_i, double sigma, double rho, int n = 24);
+
+// The same quadrature with every node evaluated in one call: Lr/E0 at each (l, v) pair, in order
+// (the GL evaluator draws them in one batch). The per-point overload above runs through it, so
+// the CPU and the GL albedo (onlab albedo --backend gl) share one quadrature.
+using BatchRadiance = std::function<std::vector<double>(
+    const std::vector<std::pair<glm::dvec3, glm::dvec3>>& light_view)>;
+Albedo directional_albedo_batched(const BatchRadiance& radiance, double theta_i, int n = 24);
+Albedo directional_albedo(const Model& m, double theta_i, double sigma, double rho, int n = 24);
 
 } // namespace onlab

@@ -9,6 +9,7 @@
 #include "base/files.h"
 #include "base/parse.h"
 #include "cli/shared_options.h"
+#include "cli/user_options.h"
 #include "lut/sin_tan_lut.h"
 #include "platform/headless.h"
 #include "render/image_output.h"
@@ -106,10 +107,13 @@ int run_stability(const StabilityArgs& a, const std::string& platform_name)
 {
     const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
     const std::vector<Model> models = models_or_all(a.models);
+    StabilityOptions options;
+    options.eval.user_params = user_params(a.params);
+    load_user_models(models, options.eval.user_params);
     check_output_paths({a.json, a.markdown});
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
     const platform::HeadlessContext context(platform_kind);
-    const StabilityReport report = measure_stability(context, library, models);
+    const StabilityReport report = measure_stability(context, library, models, options);
     const std::string markdown = stability_markdown(report);
     write_if_asked(a.json, stability_json(report));
     if (!a.markdown.empty())

@@ -17,6 +17,7 @@ struct BenchArgs {
 
 struct StabilityArgs {
     std::string models, json, markdown, glsl_dir;
+    std::vector<std::string> params; // --param of user models
 };
 
 struct LutArgs {

@@ -3,10 +3,15 @@
 
 #include "brdf/models.h"
 #include "cli/energy.h"
+#include "cli/user_options.h"
 
 namespace onlab::command_line_parts {
 
-std::string model_help() { return "comma-separated models: " + join_names(all_models()); }
+std::string model_help()
+{
+    return "comma-separated models: " + join_names(all_models()) +
+           ", or file:PATH (a GLSL file defining user_brdf, docs/user-shaders.md)";
+}
 
 CLI::App* add_albedo(CLI::App& app, AlbedoArgs& a)
 {
@@ -30,6 +35,14 @@ CLI::App* add_albedo(CLI::App& app, AlbedoArgs& a)
         ->default_str("0 to 85 deg by 5, and 89 deg");
     albedo->add_option("--markdown", a.markdown, "write the white-furnace table as Markdown")
         ->type_name(kPath);
+    albedo->add_option("--backend", a.backend,
+                       "cpu (the double reference) or gl (the GLSL, headless: user models too)")
+        ->type_name("cpu|gl")
+        ->capture_default_str();
+    albedo->add_option("--glsl-dir", a.glsl_dir, "shader directory (--backend gl)")->type_name("DIR");
+    albedo->add_option("--platform", a.platform, "headless GL of --backend gl: osmesa or egl")
+        ->type_name("osmesa|egl");
+    add_user_options(albedo, a.params);
     return albedo;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <mutex>
 
 #include "base/errors.h"
@@ -12,7 +13,11 @@
 #include "brdf/albedo.h"
 #include "brdf/models.h"
 #include "cli/csv.h"
+#include "cli/eval_compare.h"
 #include "cli/shared_options.h"
+#include "cli/user_options.h"
+#include "platform/headless.h"
+#include "render/eval_gl.h"
 #include "truth/vcavity.h"
 
 namespace onlab {
@@ -42,6 +47,45 @@ struct Furnace {
     double min = INFINITY, max = -INFINITY;
 };
 
+// E(theta_i) of one model, on the CPU (the double reference) or through its GLSL.
+class AlbedoIntegrator {
+  public:
+    explicit AlbedoIntegrator(const AlbedoJob& job, const std::string& glsl_dir,
+                              const std::string& platform)
+    {
+        if (!job.gl)
+            return;
+        library_ = std::make_unique<ShaderLibrary>(glsl_dir_or_default(glsl_dir));
+        context_ = std::make_unique<platform::HeadlessContext>(headless_platform(platform));
+        EvalOptions options;
+        options.user_params = job.params;
+        for (const Model& m : job.models) // one each: only its own program compiled
+            evaluators_.push_back(std::make_unique<GlEvaluator>(*library_,
+                                                                std::vector<Model>{m}, options));
+    }
+
+    Albedo operator()(size_t m, const Model& model, double theta, double sigma, double rho) const
+    {
+        if (evaluators_.empty())
+            return directional_albedo(model, theta, sigma, rho);
+        return directional_albedo_batched(
+            [&](const std::vector<std::pair<glm::dvec3, glm::dvec3>>& light_view) {
+                std::vector<EvalPoint> points;
+                points.reserve(light_view.size());
+                for (const auto& [l, v] : light_view)
+                    points.push_back({l, v, sigma, rho});
+                const std::vector<float> f = evaluators_[m]->evaluate(points)[0];
+                return std::vector<double>(f.begin(), f.end());
+            },
+            theta);
+    }
+
+  private:
+    std::unique_ptr<ShaderLibrary> library_;
+    std::unique_ptr<platform::HeadlessContext> context_;
+    std::vector<std::unique_ptr<GlEvaluator>> evaluators_;
+};
+
 } // namespace
 
 AlbedoJob albedo_job(const AlbedoArgs& a)
@@ -55,6 +99,11 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
     job.sigmas = given ? given->sigmas : parse_sigmas("--sigmas", kDefaultAlbedoSigmas);
     job.rho = parse_rho("--rho", a.rho);
     job.angles = a.angles.empty() ? default_angles() : parse_incidence_angles("--angles", a.angles);
+    job.gl = parse_backend(a.backend) == Backend::gl;
+    if (!job.gl)
+        for_option("--models", [&] { require_builtin(job.models); });
+    job.params = user_params(a.params);
+    load_user_models(job.models, job.params);
     if (!a.markdown.empty())
         check_output_path(a.markdown);
     return job;
@@ -63,6 +112,7 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
 int run_albedo(const AlbedoArgs& a)
 {
     const AlbedoJob job = albedo_job(a);
+    const AlbedoIntegrator integrate(job, a.glsl_dir, a.platform);
     const std::vector<Model>& models = job.models;
     const std::vector<double>& sigmas = job.sigmas;
     const double rho = job.rho;
@@ -77,7 +127,7 @@ int run_albedo(const AlbedoArgs& a)
     for (size_t m = 0; m < models.size(); ++m)
         for (size_t s = 0; s < sigmas.size(); ++s)
             for (double theta : angles) {
-                const Albedo e = directional_albedo(models[m], theta, sigmas[s], rho);
+                const Albedo e = integrate(m, models[m], theta, sigmas[s], rho);
                 csv += models[m].name() + "," +
                        (job.in_r ? csv_number(fon_r_of_sigma(sigmas[s])) + "," : "") +
                        csv_number(sigmas[s]) + "," + csv_number(rho) + "," + csv_number(theta) +
@@ -88,7 +138,7 @@ int run_albedo(const AlbedoArgs& a)
                                ", theta_i " + csv_number(theta);
                 }
                 const double white =
-                    rho == 1 ? e.value : directional_albedo(models[m], theta, sigmas[s], 1.0).value;
+                    rho == 1 ? e.value : integrate(m, models[m], theta, sigmas[s], 1.0).value;
                 Furnace& f = furnace[m][s];
                 f.min = std::isnan(white) ? NAN : std::min(f.min, white);
                 f.max = std::isnan(white) ? NAN : std::max(f.max, white);

@@ -16,6 +16,8 @@ inline const char* const kDefaultAlbedoSigmas = "0,0.2,0.4,0.6,0.8,1";
 struct AlbedoArgs {
     std::string models, sigmas, rho = "1", angles, markdown; // sigmas: kDefaultAlbedoSigmas
     std::string roughness; // r in [0, 1] instead of --sigmas (docs/roughness.md)
+    std::string backend = "cpu", glsl_dir, platform; // gl: the GLSL through GlEvaluator
+    std::vector<std::string> params;                 // --param of user models
 };
 
 struct TruthArgs {
@@ -30,6 +32,8 @@ struct AlbedoJob {
     bool in_r = false; // given as --roughness: the CSV and the table have an r column too
     double rho;
     std::vector<double> angles; // theta_i, radians
+    bool gl = false;            // --backend gl: the models' GLSL, one batch per quadrature
+    UserParams params;
 };
 AlbedoJob albedo_job(const AlbedoArgs& a);
 

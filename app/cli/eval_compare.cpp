@@ -10,6 +10,7 @@
 #include "base/parse.h"
 #include "cli/csv.h"
 #include "cli/shared_options.h"
+#include "cli/user_options.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
 #include "studies/compare.h"
@@ -37,6 +38,7 @@ std::vector<std::vector<double>> eval_values(const EvalJob& job, const std::vect
     platform::HeadlessContext context(platform_kind);
     EvalOptions options;
     options.lut_size = job.lut_size;
+    options.user_params = job.params;
     const GlEvaluator evaluator(library, job.models, options);
     const std::vector<std::vector<float>> gl_values = evaluator.evaluate(eval_points(rows));
     for (size_t m = 0; m < job.models.size(); ++m)
@@ -80,8 +82,10 @@ EvalJob eval_job(const EvalArgs& a)
     std::vector<Model> models = models_or_all(a.models);
     if (backend == Backend::cpu)
         for_option("--models", [&] { require_builtin(models); });
-    return {backend, std::move(models),
-            parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize)};
+    const int lut_size = parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize);
+    UserParams params = user_params(a.params);
+    load_user_models(models, params); // a bad file or --param refused before stdin is read
+    return {backend, std::move(models), lut_size, std::move(params)};
 }
 
 CompareJob compare_job(const CompareArgs& a)
@@ -92,7 +96,9 @@ CompareJob compare_job(const CompareArgs& a)
         for_option("--models", [&] { require_builtin(models); });
     const Model reference = parse_model(a.reference);
     for_option("--reference", [&] { require_builtin({reference}); }); // it is the C++ double
-    return {backend, std::move(models), reference};
+    UserParams params = user_params(a.params);
+    load_user_models(models, params);
+    return {backend, std::move(models), reference, std::move(params)};
 }
 
 int run_eval(const EvalArgs& a, const std::string& platform_name)
@@ -126,7 +132,10 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
     }
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
     const platform::HeadlessContext context(platform_kind);
-    print_compare_report(compare_gl(context, library, job.models, job.reference), a.backend);
+    EvalOptions options;
+    options.user_params = job.params;
+    print_compare_report(compare_gl(context, library, job.models, job.reference, options),
+                         a.backend);
     return 0;
 }
 

@@ -11,10 +11,12 @@ namespace onlab {
 
 struct EvalArgs {
     std::string backend = "cpu", models, glsl_dir, lut_size = "512";
+    std::vector<std::string> params; // --param NAME=VALUE of user models
 };
 
 struct CompareArgs {
     std::string models, reference = "on-full", backend = "cpu", glsl_dir;
+    std::vector<std::string> params;
 };
 
 // --backend cpu|gl of eval and compare.
@@ -26,6 +28,7 @@ struct EvalJob {
     Backend backend;
     std::vector<Model> models;
     int lut_size;
+    UserParams params; // checked against the user models' files (loaded once, before any work)
 };
 EvalJob eval_job(const EvalArgs& a);
 
@@ -33,6 +36,7 @@ struct CompareJob {
     Backend backend;
     std::vector<Model> models;
     Model reference;
+    UserParams params;
 };
 CompareJob compare_job(const CompareArgs& a);
 

@@ -277,8 +277,7 @@ void parse_user_param(const std::string& text, UserParams& values)
     double value = 0;
     if (!parse_finite(text.substr(eq + 1), value))
         throw UsageError(shown + ": the value is not a finite number");
-    if (!values.emplace(name, value).second)
-        throw UsageError(shown + ": " + printable(cut_text(name, 64)) + " given twice");
+    values[name] = value; // a later one overrides, as every option of onlab's does
 }
 
 namespace {

@@ -57,8 +57,8 @@ UserShader load_user_shader(const std::string& path, const UserLimits& limits = 
 // Throws UsageError for a name no shader declares, or a value outside a declaring shader's range.
 void check_user_params(const std::vector<UserShader>& shaders, const UserParams& values);
 
-// "NAME=VALUE" (--param), added to `values`; throws UsageError for a malformed one, a value that
-// is not a finite number, or a name given twice.
+// "NAME=VALUE" (--param), added to `values` (a later one of a name overrides); throws UsageError
+// for a malformed one or a value that is not a finite number.
 void parse_user_param(const std::string& text, UserParams& values);
 
 // The shader's parameters as uniforms of `program` (in use): the value given, else the default.

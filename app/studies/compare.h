@@ -10,6 +10,7 @@
 #include "brdf/models.h"
 #include "gl/shader_source.h"
 #include "platform/headless.h"
+#include "render/eval_gl.h"
 
 namespace onlab {
 
@@ -36,7 +37,9 @@ CompareReport compare_values(const std::vector<Model>& models, const Model& refe
 CompareReport compare_cpu(const std::vector<Model>& models, const Model& reference);
 
 // The models' GLSL, evaluated in `context` (current on this thread), against the reference.
+// User models' values are their own, unclamped; `options` carries their --param values.
 CompareReport compare_gl(const platform::HeadlessContext& context, const ShaderLibrary& library,
-                         const std::vector<Model>& models, const Model& reference);
+                         const std::vector<Model>& models, const Model& reference,
+                         const EvalOptions& options = {});
 
 } // namespace onlab

@@ -72,10 +72,12 @@ Zone zone_of(const Probe& p)
 }
 
 StabilityReport measure_stability(const platform::HeadlessContext& context,
-                                  const ShaderLibrary& library, const std::vector<Model>& models)
+                                  const ShaderLibrary& library, const std::vector<Model>& models,
+                                  const StabilityOptions& options)
 {
     StabilityReport r;
     r.models = models;
+    r.user_reference = options.user_reference;
     r.regions = extreme_regions();
     r.cpu_float.assign(models.size(), std::vector<StabilityCells>(r.regions.size()));
     r.gl = r.cpu_float;
@@ -89,11 +91,13 @@ StabilityReport measure_stability(const platform::HeadlessContext& context,
         for (const Probe& p : region.probes)
             points.push_back({p.l, p.v, p.sigma, p.rho});
     r.renderer = context.description();
-    const auto gl_values = GlEvaluator(library, models).evaluate(points);
+    const auto gl_values = GlEvaluator(library, models, options.eval).evaluate(points);
 
     const glm::dvec3 n(0, 0, 1);
     for (size_t m = 0; m < models.size(); ++m) {
-        const Model reference_model{models[m].id, false};
+        const bool user = models[m].is_user();
+        const Model reference_model =
+            user ? options.user_reference : Model{models[m].id, false, {}};
         size_t k = 0; // the probe's index in gl_values, over every region
         for (size_t g = 0; g < r.regions.size(); ++g) {
             const std::vector<Probe>& probes = r.regions[g].probes;
@@ -101,14 +105,16 @@ StabilityReport measure_stability(const platform::HeadlessContext& context,
             for (const Probe& p : probes) {
                 references.push_back(
                     evaluate(reference_model, n, p.l_ref, p.v_ref, p.sigma, p.rho));
-                cpu_values.push_back(evaluate(models[m], glm::vec3(n), glm::vec3(p.l),
-                                              glm::vec3(p.v), float(p.sigma), float(p.rho),
-                                              tables));
+                cpu_values.push_back(user ? NAN
+                                          : evaluate(models[m], glm::vec3(n), glm::vec3(p.l),
+                                                     glm::vec3(p.v), float(p.sigma),
+                                                     float(p.rho), tables));
                 gl_region.push_back(gl_values[m][k++]);
             }
             CellErrors cpu[2], gpu[2];
             for (size_t i = 0; i < probes.size(); ++i) {
-                cpu[zone_of(probes[i])].add(cpu_values[i], references[i], probes[i].rho, i);
+                if (!user) // no C++ float path: its cells stay empty
+                    cpu[zone_of(probes[i])].add(cpu_values[i], references[i], probes[i].rho, i);
                 gpu[zone_of(probes[i])].add(gl_region[i], references[i], probes[i].rho, i);
             }
             for (int z : {kAway, kGrazing}) {
@@ -151,6 +157,13 @@ std::string stability_markdown(const StabilityReport& r)
            "sigma^2 capped at 1e30 (sigma^2 overflows float past 1.8e19, and inf/inf is NaN); a "
            "result of exactly 0 where N.L <= 0; and the sum clamped at 0 without turning a NaN "
            "into 0.\n";
+    for (const Model& m : r.models)
+        if (m.is_user()) {
+            out += "\nA user model (" + m.name() + ") has no C++ path: its float columns say \"-\", "
+                   "and its GLSL is measured against " + r.user_reference.name() +
+                   "'s double reference.\n";
+            break;
+        }
     for (size_t g = 0; g < r.regions.size(); ++g) {
         const Region& region = r.regions[g];
         std::snprintf(buf, sizeof buf, "\n## %s\n\n%s; %zu probes.\n\n", region.name.c_str(),
@@ -166,12 +179,20 @@ std::string stability_markdown(const StabilityReport& r)
                 const StabilityCell& q = r.gl[m][g].zone[z];
                 if (q.count == 0)
                     continue;
-                std::snprintf(
-                    buf, sizeof buf,
-                    "| %s | %s | %zu | %.3g | %.3g | %.3g | %.3g | %zu / %zu | %zu / %zu | %s |\n",
-                    r.models[m].name().c_str(), z == kAway ? "away" : "grazing", q.count, c.max_abs,
-                    c.max_rel, q.max_abs, q.max_rel, c.non_finite, q.non_finite, c.negative,
-                    q.negative, where(q.worst).c_str());
+                // A user model has no float path: its float columns say "-".
+                const bool has_float = c.count > 0;
+                const auto f = [&](const char* format, auto value) {
+                    char cell[32] = "-";
+                    if (has_float)
+                        std::snprintf(cell, sizeof cell, format, value);
+                    return std::string(cell);
+                };
+                std::snprintf(buf, sizeof buf,
+                              "| %s | %s | %zu | %s | %s | %.3g | %.3g | %s / %zu | %s / %zu | %s |\n",
+                              r.models[m].name().c_str(), z == kAway ? "away" : "grazing", q.count,
+                              f("%.3g", c.max_abs).c_str(), f("%.3g", c.max_rel).c_str(), q.max_abs,
+                              q.max_rel, f("%zu", c.non_finite).c_str(), q.non_finite,
+                              f("%zu", c.negative).c_str(), q.negative, where(q.worst).c_str());
                 out += buf;
             }
         }

@@ -10,6 +10,7 @@
 #include "brdf/extreme_regions.h"
 #include "gl/shader_source.h"
 #include "platform/headless.h"
+#include "render/eval_gl.h"
 
 namespace onlab {
 
@@ -35,13 +36,23 @@ struct StabilityReport {
     // [model][region]
     std::vector<std::vector<StabilityCells>> cpu_float, gl;
     std::string renderer;
+    Model user_reference{ModelId::on_full}; // what user models are measured against
 };
 
 Zone zone_of(const Probe& p);
 
+// A user model (file:PATH) has no C++ path and no reference of its own: its GLSL half is measured
+// against user_reference's double reference, and its float half is left empty (count 0, shown
+// as "-"). eval carries the user models' --param values.
+struct StabilityOptions {
+    EvalOptions eval;
+    Model user_reference{ModelId::on_full};
+};
+
 // The GL side runs in `context`, current on this thread.
 StabilityReport measure_stability(const platform::HeadlessContext& context,
-                                  const ShaderLibrary& library, const std::vector<Model>& models);
+                                  const ShaderLibrary& library, const std::vector<Model>& models,
+                                  const StabilityOptions& options = {});
 
 std::string stability_markdown(const StabilityReport& report);
 std::string stability_json(const StabilityReport& report);
