@@ -118,16 +118,18 @@ struct UserExpander {
         return shader.source.files[id] + ":" + std::to_string(line + 1);
     }
 
-    // Reads a file into a new id, counting its bytes against the bound.
-    size_t add_file(const fs::path& real, const fs::path& inside, const std::string& shown)
+    // Reads a file into a new id, counting its bytes against the bound. `who` names it in a
+    // refusal: PATH, or the include as written with its file:line.
+    size_t add_file(const fs::path& real, const fs::path& inside, const std::string& shown,
+                    const std::string& who)
     {
         if (shader.source.files.size() >= kMaxUserFiles)
-            throw UsageError(shown + ": more than " + std::to_string(kMaxUserFiles) +
+            throw UsageError(who + ": more than " + std::to_string(kMaxUserFiles) +
                              " files included");
         const size_t left = limits.max_source_bytes - bytes;
-        const std::string text = read_bounded(real, left, shown);
+        const std::string text = read_bounded(real, left, who);
         if (text.size() > left)
-            throw UsageError(shown + ": the shader source is over " +
+            throw UsageError(who + ": the shader source is over " +
                              std::to_string(limits.max_source_bytes) +
                              " bytes, includes counted (the source-size limit)");
         bytes += text.size();
@@ -137,7 +139,7 @@ struct UserExpander {
         canonical.push_back(real);
         inside_dir.push_back(inside.parent_path());
         if (shader.source.lines.back().size() >= kLineStride)
-            throw UsageError(shown + ": longer than " + std::to_string(kLineStride - 1) +
+            throw UsageError(who + ": longer than " + std::to_string(kLineStride - 1) +
                              " lines");
         return shader.source.files.size() - 1;
     }
@@ -146,8 +148,9 @@ struct UserExpander {
     // names the include as written and never the target's contents.
     size_t resolve(size_t id, size_t line, const std::string& target, int depth)
     {
-        const std::string refused =
-            where(id, line) + ": #include \"" + printable(cut_text(target, 120)) + "\" refused: ";
+        const std::string include =
+            where(id, line) + ": #include \"" + printable(cut_text(target, 120)) + "\"";
+        const std::string refused = include + " refused: ";
         if (target.rfind("onlab:", 0) == 0)
             throw UsageError(refused + "onlab's GLSL is not available to a user shader");
         if (target.empty() || fs::path(target).is_absolute())
@@ -169,7 +172,7 @@ struct UserExpander {
             if (canonical[k] == real)
                 return k; // included once per program, like onlab's own
         const std::string shown = (shown_folder / inside).generic_string();
-        return add_file(real, inside, shown);
+        return add_file(real, inside, shown, include);
     }
 
     void expand(size_t id, int depth)
@@ -235,7 +238,7 @@ UserShader load_user_shader(const std::string& path, const UserLimits& limits)
     if (error)
         throw UsageError(shown + ": cannot open its folder (" + error.message() + ")");
     UserExpander expander{limits, folder, fs::path(path).parent_path(), shader, {}, {}, 0};
-    expander.add_file(real, fs::path(path).filename(), shown);
+    expander.add_file(real, fs::path(path).filename(), shown, shown);
     shader.source.text = line_directive(1, 0);
     expander.expand(0, 0);
     check_user_source(shader);
