@@ -1,7 +1,7 @@
 # cli: the command line on top: CLI11's tree (command_line.cpp), one file per subcommand family,
 # option names added to the errors the layers below raise about values. The layers whose types
 # the subcommands' checked options are made of are public: the unit tests (tests/cli) see them.
-add_library(onlab_cli STATIC bench_stability_lut.cpp command_line.cpp command_line_messages.cpp command_line_offline.cpp csv.cpp energy.cpp
+add_library(onlab_cli STATIC bench_stability_lut.cpp check.cpp command_line.cpp command_line_messages.cpp command_line_offline.cpp csv.cpp energy.cpp
             eval_compare.cpp plot.cpp render_window.cpp run_cli.cpp shared_options.cpp sweep.cpp
             version.cpp)
 onlab_layer(onlab_cli cli)

@@ -277,7 +277,8 @@ Subcommands add_subcommands(CLI::App& app, CommandLine& cl)
         {Command::eval, add_eval(app, cl)},         {Command::compare, add_compare(app, cl)},
         {Command::bench, add_bench(app, cl)},       {Command::stability, add_stability(app, cl)},
         {Command::lut, add_lut(app, cl.lut)},       {Command::albedo, add_albedo(app, cl.albedo)},
-        {Command::truth, add_truth(app, cl.truth)}, {Command::plot, add_plot(app, cl.plot)}};
+        {Command::truth, add_truth(app, cl.truth)}, {Command::plot, add_plot(app, cl.plot)},
+        {Command::check, add_check(app, cl.check)}};
 }
 
 } // namespace

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/bench_stability_lut.h"
+#include "cli/check.h"
 #include "cli/energy.h"
 #include "cli/eval_compare.h"
 #include "cli/plot.h"
@@ -25,7 +26,8 @@ enum class Command {
     lut,
     albedo,
     truth,
-    plot
+    plot,
+    check
 };
 
 // What argv asked for: the subcommand, and its options as given (those of the other subcommands
@@ -44,6 +46,7 @@ struct CommandLine {
     AlbedoArgs albedo;
     TruthArgs truth;
     PlotArgs plot;
+    CheckArgs check;
 };
 
 // argv[0] is the program. --help (of onlab or of a subcommand) is printed to `help` and gives

@@ -22,6 +22,7 @@ int run_cli(int argc, char** argv)
     case Command::albedo: return run_albedo(cl.albedo);
     case Command::truth: return run_truth(cl.truth);
     case Command::plot: return run_plot(cl.plot);
+    case Command::check: return run_check(cl.check);
     }
     return 1; // unreachable: every Command is handled above
 }

@@ -1,6 +1,7 @@
 # studies: measurements over the renderer, run in the context they are handed: bench, scaling,
 # the LUT study, stability, the error table, compare.
-add_library(onlab_studies STATIC bench.cpp bench_report.cpp compare.cpp error_budget.cpp lut_study.cpp
+add_library(onlab_studies STATIC bench.cpp bench_report.cpp check.cpp check_fit.cpp check_image.cpp
+            check_report.cpp compare.cpp error_budget.cpp lut_study.cpp
             lut_study_full.cpp scaling.cpp spirv.cpp stability.cpp supersample.cpp timing.cpp)
 onlab_layer(onlab_studies studies)
 target_compile_definitions(onlab_studies PRIVATE

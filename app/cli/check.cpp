@@ -1,0 +1,199 @@
+// onlab check: options checked here, the GL work in check_work (forked off by run_isolated once
+// base/isolate.h exists), the files written by this process, the verdict as the exit code.
+#include "cli/check.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+
+#include "base/errors.h"
+#include "base/files.h"
+#include "base/parse.h"
+#include "cli/command_line_parts.h"
+#include "cli/shared_options.h"
+#include "platform/headless.h"
+#include "render/image_output.h"
+#include "studies/check.h"
+#include "studies/check_image.h"
+
+namespace onlab {
+
+namespace {
+
+// The shader checked: a built-in model's name (how the report is tried on onlab's own GLSL).
+Model checked_model(const std::string& path)
+{
+    if (path.empty())
+        throw UsageError("check: a shader PATH is required");
+    return parse_model(path);
+}
+
+std::optional<Model> against_model(const std::string& name)
+{
+    if (name.empty())
+        return std::nullopt;
+    const Model m = for_option("--against", [&] { return parse_model(name); });
+    for (const Model& c : check_candidates())
+        if (c == m)
+            return m;
+    throw UsageError("--against '" + printable(name) + "': check compares with " +
+                     join_names(check_candidates()));
+}
+
+std::pair<std::string, double> parse_param(const std::string& text)
+{
+    const size_t eq = text.find('=');
+    double v = 0;
+    if (eq == std::string::npos || eq == 0 || !parse_finite(text.substr(eq + 1), v))
+        throw UsageError("--param '" + printable(text) + "': NAME=VALUE expected, VALUE a number");
+    return {text.substr(0, eq), v};
+}
+
+void put(std::string& out, const void* data, uint64_t bytes)
+{
+    out.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+    out.append(static_cast<const char*>(data), bytes);
+}
+
+std::string take(const std::string& in, size_t& at)
+{
+    uint64_t bytes = 0;
+    if (in.size() < at + sizeof bytes)
+        throw EnvironmentError("check: the measurement's results came back cut short");
+    std::memcpy(&bytes, in.data() + at, sizeof bytes);
+    at += sizeof bytes;
+    if (in.size() - at < bytes)
+        throw EnvironmentError("check: the measurement's results came back cut short");
+    at += bytes;
+    return in.substr(at - bytes, bytes);
+}
+
+} // namespace
+
+CheckJob check_job(const CheckArgs& a)
+{
+    CheckJob job{checked_model(a.path), against_model(a.against), std::nullopt, {},
+                 a.markdown, a.json, a.image, a.glsl_dir, a.platform, !a.no_cost};
+    double tolerance = 0;
+    if (!parse_finite(a.tolerance, tolerance) || tolerance < 0)
+        throw UsageError("--tolerance '" + printable(a.tolerance) +
+                         "': a number at least 0 expected (pi Lr/(rho E0))");
+    if (job.against)
+        job.tolerance = tolerance;
+    for (const std::string& p : a.params)
+        job.params.push_back(parse_param(p));
+    if (!job.params.empty())
+        throw UsageError("--param '" + printable(a.params.front()) + "': " + job.model.name() +
+                         " has no parameters");
+    headless_platform(a.platform); // refused here, before any work
+    check_output_paths({a.markdown, a.json});
+    if (!a.image.empty())
+        for_option("--image", [&] { check_writable(a.image); });
+    return job;
+}
+
+std::string serialize(const CheckResult& r)
+{
+    std::string out;
+    put(out, r.markdown.data(), r.markdown.size());
+    put(out, r.json.data(), r.json.size());
+    const int32_t head[3] = {r.verdict, r.image_width, r.image_height};
+    put(out, head, sizeof head);
+    put(out, r.image_rgb.data(), r.image_rgb.size() * sizeof(float));
+    return out;
+}
+
+CheckResult deserialize_check(const std::string& bytes)
+{
+    CheckResult r;
+    size_t at = 0;
+    r.markdown = take(bytes, at);
+    r.json = take(bytes, at);
+    const std::string head = take(bytes, at), rgb = take(bytes, at);
+    int32_t h[3] = {-1, 0, 0};
+    if (head.size() != sizeof h || rgb.size() % sizeof(float) != 0)
+        throw EnvironmentError("check: the measurement's results came back malformed");
+    std::memcpy(h, head.data(), sizeof h);
+    r.verdict = h[0], r.image_width = h[1], r.image_height = h[2];
+    r.image_rgb.resize(rgb.size() / sizeof(float));
+    std::memcpy(r.image_rgb.data(), rgb.data(), rgb.size());
+    if (r.image_rgb.size() != size_t(r.image_width) * size_t(r.image_height) * 3)
+        throw EnvironmentError("check: the measurement's image came back malformed");
+    return r;
+}
+
+std::string check_work(const CheckJob& job)
+{
+    const ShaderLibrary library(glsl_dir_or_default(job.glsl_dir));
+    const platform::HeadlessContext context(headless_platform(job.platform));
+    std::optional<CheckCostOptions> cost;
+    if (job.cost)
+        cost = CheckCostOptions{};
+    const CheckReport report = check_gl(context, library, job.model, cost);
+    std::optional<bool> verdict;
+    if (job.against)
+        verdict = check_passes(report, *job.against, *job.tolerance);
+    CheckResult r;
+    r.markdown = check_markdown(report, job.against, verdict);
+    r.json = check_json(report, job.against, job.tolerance, verdict);
+    r.verdict = verdict ? int(*verdict) : -1;
+    if (!job.image.empty()) {
+        const Image image = check_image(library, job.model, report.closest_model().model);
+        r.image_width = image.width, r.image_height = image.height, r.image_rgb = image.rgb;
+    }
+    return serialize(r);
+}
+
+int run_check(const CheckArgs& a)
+{
+    const CheckJob job = check_job(a);
+    // TODO isolate: run_isolated(check_work) once base/isolate.h is on this branch.
+    const CheckResult r = deserialize_check(check_work(job));
+    if (!job.json.empty())
+        write_text_file(job.json, r.json);
+    if (!job.markdown.empty())
+        write_text_file(job.markdown, r.markdown);
+    if (!job.image.empty())
+        write_image({r.image_width, r.image_height, r.image_rgb}, job.image,
+                    {{"check", job.model.name()}});
+    std::fwrite(r.markdown.data(), 1, r.markdown.size(), stdout);
+    if (r.verdict == 0)
+        std::fprintf(stderr, "onlab: check: %s fails against %s within %g\n",
+                     job.model.name().c_str(), job.against->name().c_str(), *job.tolerance);
+    return r.verdict == 0 ? 1 : 0;
+}
+
+CLI::App* add_check(CLI::App& app, CheckArgs& a)
+{
+    using namespace command_line_parts;
+    CLI::App* check = app.add_subcommand(
+        "check", "measure a shader against the paper's models: error, scale, roughness mapping, "
+                 "reciprocity, breakdowns, energy, cost (docs/check.md)");
+    check->add_option("PATH", a.path, "the shader: a user file, or a built-in model's name")
+        ->type_name(kPath)
+        ->required();
+    check->add_option("--against", a.against,
+                      "the model the verdict is against: exit 1 when farther than --tolerance "
+                      "off grazing, or any NaN, Inf or negative value")
+        ->type_name(kModel);
+    check->add_option("--tolerance", a.tolerance, "the verdict's bound, in pi Lr/(rho E0)")
+        ->type_name(kNumber)
+        ->capture_default_str();
+    check->add_option("--markdown", a.markdown, "write the report as Markdown")->type_name(kPath);
+    check->add_option("--json", a.json, "write every figure as JSON")->type_name(kPath);
+    check->add_option("--image", a.image,
+                      "write the shader's row beside the closest model's, their |difference| "
+                      "and the plane-of-incidence plot (.png or .exr)")
+        ->type_name(kPath);
+    check->add_option("--param", a.params, "NAME=VALUE: a parameter the shader declares")
+        ->type_name("NAME=VALUE")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    check->add_flag("--no-cost", a.no_cost,
+                    "skip the timing (item 8): the report's bytes then repeat run to run");
+    check->add_option("--glsl-dir", a.glsl_dir, "onlab's shader directory")->type_name("DIR");
+    check->add_option("--platform", a.platform, "headless GL: osmesa (default) or egl")
+        ->type_name("osmesa|egl");
+    return check;
+}
+
+} // namespace onlab

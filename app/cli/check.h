@@ -1,0 +1,51 @@
+// `onlab check PATH`: one shader's report against the paper's models (studies/check.h), its
+// Markdown, JSON and image written by this process from what the GL work (check_work) returns,
+// and a verdict for CI with --against and --tolerance.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "brdf/models.h"
+
+namespace onlab {
+
+struct CheckArgs {
+    std::string path, against, tolerance = "1e-3", markdown, json, image, glsl_dir;
+    std::vector<std::string> params; // NAME=VALUE, repeatable
+    bool no_cost = false;
+    std::string platform; // this subcommand's --platform ("": the default)
+};
+
+// The checked options.
+struct CheckJob {
+    Model model;
+    std::optional<Model> against;
+    std::optional<double> tolerance; // with against only
+    std::vector<std::pair<std::string, double>> params;
+    std::string markdown, json, image, glsl_dir, platform;
+    bool cost = true;
+};
+CheckJob check_job(const CheckArgs& a);
+
+// Every GL step of the check (context, compile, evaluations, timing, renders), its results
+// serialized: what a forked child returns to the parent, which creates no GL context.
+std::string check_work(const CheckJob& job);
+
+// What check_work returned, read back.
+struct CheckResult {
+    std::string markdown, json;
+    int verdict = -1; // -1: none asked, 0: fail, 1: pass
+    int image_width = 0, image_height = 0;
+    std::vector<float> image_rgb; // linear RGB, top row first; empty without --image
+};
+std::string serialize(const CheckResult& r);
+CheckResult deserialize_check(const std::string& bytes);
+
+CLI::App* add_check(CLI::App& app, CheckArgs& a);
+int run_check(const CheckArgs& a);
+
+} // namespace onlab

@@ -1,0 +1,219 @@
+// onlab check's measurement: the grid, reciprocity, the extreme regions and the white furnace,
+// over the shader's values in batches; the cost in the bench frame for the GLSL.
+#include "studies/check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "base/errors.h"
+#include "brdf/albedo.h"
+#include "brdf/angle_grid.h"
+#include "brdf/error_units.h"
+#include "brdf/extreme_regions.h"
+#include "studies/bench.h"
+#include "studies/stability.h"
+
+namespace onlab {
+
+namespace {
+
+const glm::dvec3 kNormal(0, 0, 1);
+
+// The sweep: the dense grid's sigmas, in their order there.
+std::vector<double> grid_sigmas(const std::vector<Angles>& grid)
+{
+    std::vector<double> sigmas;
+    for (const Angles& a : grid)
+        if (std::find(sigmas.begin(), sigmas.end(), a.sigma) == sigmas.end())
+            sigmas.push_back(a.sigma);
+    return sigmas;
+}
+
+void count_value(CheckReport& r, double v)
+{
+    r.nan += std::isnan(v);
+    r.inf += std::isinf(v);
+    r.negative += v < 0;
+}
+
+void sigma0_and_counts(CheckReport& r, const std::vector<Angles>& grid,
+                       const std::vector<double>& u)
+{
+    for (size_t k = 0; k < grid.size(); ++k) {
+        count_value(r, u[k]);
+        if (grid[k].sigma != 0 || !std::isfinite(u[k]))
+            continue;
+        // Lambert: rho cos(theta_i) / pi, the light's cosine being l.z in eval's convention.
+        const double lambert = grid[k].rho * std::max(0.0, std::cos(grid[k].theta_i)) / M_PI;
+        const double e = error_units(u[k], lambert, grid[k].rho);
+        double& max = near_grazing(grid[k]) ? r.sigma0_vs_lambert_max_grazing
+                                            : r.sigma0_vs_lambert_max;
+        max = std::max(max, e);
+    }
+    r.sigma0_vs_lambert_max_grazing =
+        std::max(r.sigma0_vs_lambert_max_grazing, r.sigma0_vs_lambert_max);
+}
+
+// f_r(l, v) against f_r(v, l): the grid holds both, theta_i and theta_r being the same list.
+void reciprocity(CheckReport& r, const std::vector<Angles>& grid, const std::vector<double>& u)
+{
+    std::map<std::tuple<double, double, double, double, double>, size_t> index;
+    for (size_t k = 0; k < grid.size(); ++k)
+        index[{grid[k].theta_i, grid[k].theta_r, grid[k].phi, grid[k].sigma, grid[k].rho}] = k;
+    for (size_t k = 0; k < grid.size(); ++k) {
+        const Angles& a = grid[k];
+        if (near_grazing(a) || a.theta_i >= a.theta_r)
+            continue;
+        const size_t j = index.at({a.theta_r, a.theta_i, a.phi, a.sigma, a.rho});
+        const double f = u[k] / std::cos(a.theta_i), g = u[j] / std::cos(a.theta_r);
+        if (std::isfinite(f) && std::isfinite(g))
+            r.reciprocity_max = std::max(r.reciprocity_max, error_units(f, g, a.rho));
+    }
+}
+
+// Each region's breaks: counts, and the worst error against the closest model's reference.
+void regions(CheckReport& r, const BatchRadiance& shader)
+{
+    const std::vector<Region> all = extreme_regions();
+    std::vector<EvalPoint> points;
+    for (const Region& region : all)
+        for (const Probe& p : region.probes)
+            points.push_back({p.l, p.v, p.sigma, p.rho});
+    const std::vector<double> u = shader(points);
+    const Model closest = r.closest_model().model;
+    size_t k = 0;
+    for (const Region& region : all) {
+        RegionCheck c;
+        c.name = region.name;
+        c.probes = region.probes.size();
+        for (const Probe& p : region.probes) {
+            const double v = u[k++];
+            c.nan += std::isnan(v);
+            c.inf += std::isinf(v);
+            c.negative += v < 0;
+            if (!std::isfinite(v))
+                continue;
+            const double ref = evaluate(closest, kNormal, p.l_ref, p.v_ref, p.sigma, p.rho);
+            double& worst = zone_of(p) == kAway ? c.worst_away : c.worst_grazing;
+            worst = std::max(worst, error_units(v, ref, p.rho));
+        }
+        r.nan += c.nan;
+        r.inf += c.inf;
+        r.negative += c.negative;
+        r.regions.push_back(c);
+    }
+}
+
+} // namespace
+
+std::vector<Model> check_candidates()
+{
+    std::vector<Model> models;
+    for (const Model& m : all_models())
+        if (!m.lut)
+            models.push_back(m);
+    return models;
+}
+
+const ModelError* CheckReport::find(const Model& m) const
+{
+    for (const ModelError& e : against)
+        if (e.model == m)
+            return &e;
+    return nullptr;
+}
+
+// The quadrature asks for its directions in a fixed order: a first pass records them, one batch
+// evaluates them, a second pass replays the values in the same order.
+std::vector<AlbedoCheck> furnace_albedo(const BatchRadiance& shader,
+                                        const std::vector<double>& sigmas)
+{
+    const double thetas_deg[] = {0, 15, 30, 45, 60, 70, 80, 85, 89};
+    std::vector<EvalPoint> points;
+    for (double s : sigmas)
+        for (double t : thetas_deg)
+            directional_albedo(
+                [&](const glm::dvec3& l, const glm::dvec3& v) {
+                    points.push_back({l, v, s, 1.0});
+                    return 0.0;
+                },
+                t * M_PI / 180);
+    const std::vector<double> u = shader(points);
+    size_t k = 0;
+    std::vector<AlbedoCheck> out;
+    for (double s : sigmas) {
+        AlbedoCheck a;
+        a.sigma = s;
+        for (double t : thetas_deg) {
+            const Albedo e = directional_albedo(
+                [&](const glm::dvec3&, const glm::dvec3&) { return u[k++]; }, t * M_PI / 180);
+            if (std::isfinite(a.max) && !(e.value <= a.max)) // a NaN, once met, stays
+                a.max = e.value, a.theta_i_deg = t, a.error = e.error;
+        }
+        a.exceeds = !(a.max - a.error <= 1); // a NaN albedo exceeds too
+        out.push_back(a);
+    }
+    return out;
+}
+
+CheckReport measure_check(const BatchRadiance& shader, const std::string& name)
+{
+    const std::vector<Angles> grid = dense_angle_grid();
+    const std::vector<double> u = shader(eval_points(grid));
+    CheckReport r;
+    r.name = name;
+    r.sigmas = grid_sigmas(grid);
+    r.grid_points = grid.size();
+    sigma0_and_counts(r, grid, u);
+    fit_models(r, u);
+    reciprocity(r, grid, u);
+    regions(r, shader);
+    r.albedo = furnace_albedo(shader, r.sigmas);
+    for (const AlbedoCheck& a : r.albedo)
+        if (std::isfinite(r.albedo_max) && !(a.max <= r.albedo_max))
+            r.albedo_max = a.max;
+    return r;
+}
+
+bool check_passes(const CheckReport& r, const Model& model, double tolerance)
+{
+    const ModelError* e = r.find(model);
+    if (!e)
+        throw UsageError("--against '" + model.name() + "': not a model check compares with (" +
+                         join_names(check_candidates()) + ")");
+    return e->max <= tolerance && r.nan == 0 && r.inf == 0 && r.negative == 0;
+}
+
+CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibrary& library,
+                     const Model& model, const std::optional<CheckCostOptions>& cost)
+{
+    const GlEvaluator evaluator(library, {model});
+    const BatchRadiance shader = [&](const std::vector<EvalPoint>& points) {
+        const std::vector<float> v = evaluator.evaluate(points).front();
+        return std::vector<double>(v.begin(), v.end());
+    };
+    CheckReport r = measure_check(shader, model.name());
+    r.renderer = context.description();
+    if (!cost)
+        return r;
+    BenchOptions o;
+    o.width = cost->width;
+    o.height = cost->height;
+    o.frames = cost->frames;
+    o.timing_only = true;
+    o.models = {model, r.closest_model().model};
+    const BenchReport bench = run_bench(context, library, o);
+    const auto ms = [&](const Model& m) -> double {
+        for (const BenchRow& row : bench.rows)
+            if (row.model == m)
+                return row.ms_median;
+        return NAN;
+    };
+    r.cost_ratio_to_lambert = ms(model) / ms({ModelId::lambert});
+    r.cost_ratio_to_closest = ms(model) / ms(r.closest_model().model);
+    return r;
+}
+
+} // namespace onlab

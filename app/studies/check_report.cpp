@@ -1,0 +1,151 @@
+// onlab check's report as Markdown (a figure a line) and JSON.
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "brdf/angle_grid.h"
+#include "studies/check.h"
+
+namespace onlab {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+std::string num(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return buf;
+}
+
+// A non-finite figure as null: JSON has no NaN (nlohmann writes null for it anyway).
+json value(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json optional_value(const std::optional<double>& v) { return v ? value(*v) : json(nullptr); }
+
+std::string verdict_text(std::optional<bool> verdict)
+{
+    return verdict ? (*verdict ? "pass" : "fail") : "none";
+}
+
+void markdown_models(std::string& out, const CheckReport& r)
+{
+    out += "\n## 2. Error against every built-in model (off grazing: both theta <= 80 deg)\n\n"
+           "| model | max | RMS | max with grazing | after scale and sigma mapping: RMS | scale |\n"
+           "|---|---|---|---|---|---|\n";
+    for (const ModelError& e : r.against)
+        out += "| " + e.model.name() + " | " + num(e.max) + " | " + num(e.rms) + " | " +
+               num(e.max_grazing) + " | " + num(e.corrected_rms) + " | " + num(e.scale) + " |\n";
+    const ModelError& c = r.closest_model();
+    out += "\nclosest: " + c.model.name() + " (least RMS after its best scale and sigma mapping)\n";
+    out += "\nPer sigma against " + c.model.name() + ":\n\n| sigma | max | RMS | best sigma' |\n"
+           "|---|---|---|---|\n";
+    for (size_t s = 0; s < r.sigmas.size(); ++s)
+        out += "| " + num(r.sigmas[s]) + " | " + num(c.sigma_max[s]) + " | " + num(c.sigma_rms[s]) +
+               " | " + num(c.best_sigmas[s]) + " |\n";
+}
+
+void markdown_regions(std::string& out, const CheckReport& r)
+{
+    out += "\n## 6. Extreme regions (worst error against " + r.closest_model().model.name() +
+           ")\n\n| region | probes | NaN | Inf | negative | worst away | worst grazing |\n"
+           "|---|---|---|---|---|---|---|\n";
+    for (const RegionCheck& g : r.regions)
+        out += "| " + g.name + " | " + std::to_string(g.probes) + " | " + std::to_string(g.nan) +
+               " | " + std::to_string(g.inf) + " | " + std::to_string(g.negative) + " | " +
+               num(g.worst_away) + " | " + num(g.worst_grazing) + " |\n";
+}
+
+void markdown_albedo(std::string& out, const CheckReport& r)
+{
+    out += "\n## 7. White-furnace albedo (rho = 1), max over theta_i\n\n"
+           "| sigma | max | at theta_i (deg) | quadrature bound | above 1 |\n|---|---|---|---|---|\n";
+    for (const AlbedoCheck& a : r.albedo)
+        out += "| " + num(a.sigma) + " | " + num(a.max) + " | " + num(a.theta_i_deg) + " | " +
+               num(a.error) + " | " + (a.exceeds ? "yes" : "no") + " |\n";
+}
+
+} // namespace
+
+std::string check_markdown(const CheckReport& r, const std::optional<Model>& against,
+                           std::optional<bool> verdict)
+{
+    const ModelError& c = r.closest_model();
+    std::string out = "# onlab check " + r.name + "\n\nFigures in pi Lr/(rho E0) over " +
+                      std::to_string(r.grid_points) + " points of the dense grid" +
+                      (r.renderer.empty() ? "" : ", evaluated by " + r.renderer) + ".\n\n";
+    out += "- 1. at sigma = 0, max error against lambert: " + num(r.sigma0_vs_lambert_max) +
+           " off grazing, " + num(r.sigma0_vs_lambert_max_grazing) + " with grazing\n";
+    out += "- 2. closest model: " + c.model.name() + " (max " + num(c.max) + ", RMS " +
+           num(c.rms) + " off grazing)\n";
+    out += "- 3. best scale against " + c.model.name() + ": " + num(c.scale) +
+           " (1/pi = 0.3183, pi = 3.142)\n";
+    out += "- 4. roughness mapping: sigma' = " + num(r.law_c) + " sigma^" + num(r.law_p) +
+           " (over " + std::to_string(r.law_points) + " sigmas)\n";
+    out += "- 5. reciprocity: max " + num(r.reciprocity_max) + " (pi |f_r(l,v) - f_r(v,l)| / rho)\n";
+    out += "- 6. NaN " + std::to_string(r.nan) + ", Inf " + std::to_string(r.inf) +
+           ", negative " + std::to_string(r.negative) + " (grid and extreme regions)\n";
+    out += "- 7. white-furnace albedo: max " + num(r.albedo_max) + "\n";
+    if (r.cost_ratio_to_lambert)
+        out += "- 8. cost: " + num(*r.cost_ratio_to_lambert) + "x lambert, " +
+               num(*r.cost_ratio_to_closest) + "x " + c.model.name() +
+               " (median frame times, bench frame)\n";
+    if (against)
+        out += "- verdict against " + against->name() + ": " + verdict_text(verdict) + "\n";
+    markdown_models(out, r);
+    markdown_regions(out, r);
+    markdown_albedo(out, r);
+    return out;
+}
+
+std::string check_json(const CheckReport& r, const std::optional<Model>& against,
+                       std::optional<double> tolerance, std::optional<bool> verdict)
+{
+    json models = json::array(), mapping = json::array(), regions = json::array(),
+         albedo = json::array();
+    for (const ModelError& e : r.against) {
+        json per_sigma = json::array();
+        for (size_t s = 0; s < r.sigmas.size(); ++s)
+            per_sigma.push_back({{"sigma", r.sigmas[s]},
+                                 {"max", value(e.sigma_max[s])},
+                                 {"rms", value(e.sigma_rms[s])},
+                                 {"best_sigma", e.best_sigmas[s]}});
+        models.push_back({{"model", e.model.name()}, {"max", value(e.max)}, {"rms", value(e.rms)},
+                          {"max_grazing", value(e.max_grazing)},
+                          {"corrected_rms", value(e.corrected_rms)},
+                          {"corrected_max", value(e.corrected_max)},
+                          {"scale", value(e.scale)}, {"per_sigma", per_sigma}});
+    }
+    const ModelError& c = r.closest_model();
+    for (size_t s = 0; s < r.sigmas.size(); ++s)
+        mapping.push_back({{"sigma", r.sigmas[s]}, {"best_sigma", c.best_sigmas[s]}});
+    for (const RegionCheck& g : r.regions)
+        regions.push_back({{"region", g.name}, {"probes", g.probes}, {"nan", g.nan},
+                           {"inf", g.inf}, {"negative", g.negative},
+                           {"worst_away", value(g.worst_away)},
+                           {"worst_grazing", value(g.worst_grazing)}});
+    for (const AlbedoCheck& a : r.albedo)
+        albedo.push_back({{"sigma", a.sigma}, {"max", value(a.max)},
+                          {"theta_i_deg", a.theta_i_deg}, {"error", value(a.error)},
+                          {"exceeds_1", a.exceeds}});
+    json out = {{"shader", r.name}, {"renderer", r.renderer}, {"units", "pi Lr/(rho E0)"},
+                {"grazing_deg", kGrazingDeg}, {"closest", c.model.name()},
+                {"scale", value(c.scale)}, {"sigma0_vs_lambert_max", value(r.sigma0_vs_lambert_max)},
+                {"sigma0_vs_lambert_max_grazing", value(r.sigma0_vs_lambert_max_grazing)},
+                {"against", models}, {"mapping", mapping},
+                {"mapping_law", {{"c", value(r.law_c)}, {"p", value(r.law_p)},
+                                 {"points", r.law_points}}},
+                {"reciprocity_max", value(r.reciprocity_max)}, {"nonfinite", r.nan + r.inf},
+                {"nan", r.nan}, {"inf", r.inf}, {"negative", r.negative}, {"regions", regions},
+                {"albedo", albedo}, {"albedo_max", value(r.albedo_max)},
+                {"cost_ratio_to_lambert", optional_value(r.cost_ratio_to_lambert)},
+                {"cost_ratio_to_closest", optional_value(r.cost_ratio_to_closest)},
+                {"against_model", against ? json(against->name()) : json(nullptr)},
+                {"tolerance", tolerance ? json(*tolerance) : json(nullptr)},
+                {"verdict", verdict ? json(*verdict ? "pass" : "fail") : json(nullptr)}};
+    return out.dump(2) + "\n";
+}
+
+} // namespace onlab
