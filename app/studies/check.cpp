@@ -20,6 +20,7 @@ namespace onlab {
 namespace {
 
 const glm::dvec3 kNormal(0, 0, 1);
+constexpr double kAlbedoSlack = 1e-4;
 
 // The sweep: the dense grid's sigmas, in their order there.
 std::vector<double> grid_sigmas(const std::vector<Angles>& grid)
@@ -152,7 +153,9 @@ std::vector<AlbedoCheck> furnace_albedo(const BatchRadiance& shader,
             if (std::isfinite(a.max) && !(e.value <= a.max)) // a NaN, once met, stays
                 a.max = e.value, a.theta_i_deg = t, a.error = e.error;
         }
-        a.exceeds = !(a.max - a.error <= 1); // a NaN albedo exceeds too
+        // Beyond the quadrature's bound and the float evaluation's noise (~1e-6 of the sum); a
+        // NaN albedo exceeds too.
+        a.exceeds = !(a.max - a.error <= 1 + kAlbedoSlack);
         out.push_back(a);
     }
     return out;

@@ -58,26 +58,33 @@ double model_at(const Model& m, const GridView& g, size_t k, double sigma)
 }
 
 // The squared error of model m at sigma_m against the shader's values over `subset`, with the
-// shader's values scaled by the least-squares factor (in the report's units, pi / rho).
+// shader's values scaled by the least-squares factor (in the report's units, pi / rho). Summed
+// from the residuals, not as sum m^2 - (sum u m)^2 / sum u^2, which cancels to noise (even below
+// 0) where the fit is exact.
 double scaled_sse(const Model& m, const GridView& g, const std::vector<size_t>& subset,
                   const std::vector<double>& u, double sigma_m)
 {
-    double uu = 0, um = 0, mm = 0;
+    std::vector<std::pair<size_t, double>> values;
+    double uu = 0, um = 0;
     for (size_t k : subset) {
         if (!std::isfinite(u[k]))
             continue;
         const double w = std::pow(M_PI / g.grid[k].rho, 2), mk = model_at(m, g, k, sigma_m);
         uu += w * u[k] * u[k];
         um += w * u[k] * mk;
-        mm += w * mk * mk;
+        values.push_back({k, mk});
     }
-    return uu > 0 ? mm - um * um / uu : mm; // min over s of sum w (s u - m)^2
+    const double s = uu > 0 ? um / uu : 1;
+    double sse = 0;
+    for (const auto& [k, mk] : values)
+        sse += std::pow(M_PI / g.grid[k].rho * (s * u[k] - mk), 2);
+    return sse;
 }
 
 // The sigma of model m that fits the shader best at one sigma of the sweep: a scan on a square-
 // root scale (fine near 0, where the models change as sigma^2), then golden section about the best.
 double best_sigma(const Model& m, const GridView& g, const std::vector<size_t>& subset,
-                  const std::vector<double>& u)
+                  const std::vector<double>& u, double sigma)
 {
     const int n = 48;
     const auto at = [&](int j) { return kMaxMappedSigma * double(j * j) / (n * n); };
@@ -103,8 +110,11 @@ double best_sigma(const Model& m, const GridView& g, const std::vector<size_t>& 
             d = a + r * (b - a), ed = scaled_sse(m, g, subset, u, d);
         }
     }
-    const double found = 0.5 * (a + b);
-    return scaled_sse(m, g, subset, u, found) < best_e ? found : at(best);
+    // The sweep's own sigma competes too: a shader without a mapping mistake maps to it exactly.
+    double found = 0.5 * (a + b), found_e = scaled_sse(m, g, subset, u, found);
+    if (found_e >= best_e)
+        found = at(best), found_e = best_e;
+    return scaled_sse(m, g, subset, u, sigma) <= found_e ? sigma : found;
 }
 
 // The raw errors of model m (as the shader is), overall and per sigma.
@@ -135,31 +145,55 @@ void raw_errors(ModelError& e, const GridView& g, const std::vector<double>& u, 
         e.sigma_rms.push_back(count[s] ? std::sqrt(sum[s] / count[s]) : 0);
 }
 
-// The best sigmas, then the one scale over them all, then the error left (off grazing).
-void corrected_errors(ModelError& e, const GridView& g, const std::vector<double>& u)
+struct Corrected {
+    double scale = 1, rms = 0, max = 0;
+};
+
+// The one scale over every sigma with the model at `mapped` sigmas, and the error left.
+Corrected apply_mapping(const Model& model, const GridView& g, const std::vector<double>& u,
+                        const std::vector<double>& mapped_sigmas)
 {
-    for (size_t s = 0; s < g.fit_points.size(); ++s)
-        e.best_sigmas.push_back(best_sigma(e.model, g, g.fit_points[s], u));
     std::vector<std::pair<size_t, double>> mapped; // (grid index, the model there)
     double uu = 0, um = 0;
     for (size_t s = 0; s < g.away.size(); ++s)
         for (size_t k : g.away[s]) {
             if (!std::isfinite(u[k]))
                 continue;
-            const double m = model_at(e.model, g, k, e.best_sigmas[s]);
+            const double m = model_at(model, g, k, mapped_sigmas[s]);
             const double w = std::pow(M_PI / g.grid[k].rho, 2);
             uu += w * u[k] * u[k];
             um += w * u[k] * m;
             mapped.push_back({k, m});
         }
-    e.scale = uu > 0 ? um / uu : 1;
+    Corrected c;
+    c.scale = uu > 0 ? um / uu : 1;
     double sum = 0;
     for (const auto& [k, m] : mapped) {
-        const double err = error_units(e.scale * u[k], m, g.grid[k].rho);
-        e.corrected_max = std::max(e.corrected_max, err);
+        const double err = error_units(c.scale * u[k], m, g.grid[k].rho);
+        c.max = std::max(c.max, err);
         sum += err * err;
     }
-    e.corrected_rms = mapped.empty() ? 0 : std::sqrt(sum / double(mapped.size()));
+    c.rms = mapped.empty() ? 0 : std::sqrt(sum / double(mapped.size()));
+    return c;
+}
+
+// The best sigmas (each fitted with a scale of its own), then the one scale over them all. The
+// sweep's own sigmas with their one scale compete, so that the correction never fits worse
+// than the scale alone (a flaw the per-sigma scales hide can make the mapping a worse fit).
+void corrected_errors(ModelError& e, const GridView& g, const std::vector<double>& u,
+                      const std::vector<double>& sigmas)
+{
+    for (size_t s = 0; s < g.fit_points.size(); ++s)
+        e.best_sigmas.push_back(best_sigma(e.model, g, g.fit_points[s], u, sigmas[s]));
+    Corrected c = apply_mapping(e.model, g, u, e.best_sigmas);
+    if (e.best_sigmas != sigmas) {
+        const Corrected identity = apply_mapping(e.model, g, u, sigmas);
+        if (identity.rms <= c.rms) {
+            c = identity;
+            e.best_sigmas = sigmas;
+        }
+    }
+    e.scale = c.scale, e.corrected_rms = c.rms, e.corrected_max = c.max;
 }
 
 // sigma' = c sigma^p by least squares in log space, over the sweep's sigmas above 0 whose best
@@ -194,7 +228,7 @@ void fit_models(CheckReport& r, const std::vector<double>& u)
         ModelError e;
         e.model = m;
         raw_errors(e, g, u, r.sigmas.size());
-        corrected_errors(e, g, u);
+        corrected_errors(e, g, u, r.sigmas);
         r.against.push_back(e);
     }
     // The least error after the corrections; of those within 1e-5 of it (a Lambert shader fits

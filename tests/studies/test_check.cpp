@@ -1,0 +1,176 @@
+// onlab check's analysis on C++ stand-ins for flawed shaders: each flaw's expected figure comes
+// from the flaw itself (a missing 1/pi scales by pi, sigma^2 for sigma maps sigma' = sigma^2),
+// not from a run. The GLSL gallery (tests/data/user/flawed) is checked end to end in tests/e2e.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "brdf/models.h"
+#include "studies/check.h"
+#include "usage_error.h"
+
+using namespace onlab;
+
+namespace {
+
+const glm::dvec3 kN(0, 0, 1);
+
+// A model through evaluate(), its sigma and value changed by `sigma_of` and `scale`.
+BatchRadiance stand_in(ModelId id, double scale, double (*sigma_of)(double))
+{
+    return [=](const std::vector<EvalPoint>& points) {
+        std::vector<double> v;
+        for (const EvalPoint& p : points)
+            v.push_back(scale * evaluate({id}, kN, p.l, p.v, sigma_of(p.sigma), p.rho));
+        return v;
+    };
+}
+
+double same(double s) { return s; }
+double squared(double s) { return s * s; }
+
+// Oren-Nayar eq. 47 written out here, with cos(phi) left unclamped when `clamp_phi` is false.
+double simple_on(const EvalPoint& p, bool clamp_phi)
+{
+    const double ci = p.l.z, cr = p.v.z;
+    if (ci <= 0 || cr < 0)
+        return 0;
+    const double ti = std::acos(std::min(ci, 1.0)), tr = std::acos(std::min(cr, 1.0));
+    const double s2 = p.sigma * p.sigma;
+    const double a = 1 - 0.5 * s2 / (s2 + 0.33), b = 0.45 * s2 / (s2 + 0.09);
+    const double lx = std::hypot(p.l.x, p.l.y), vx = std::hypot(p.v.x, p.v.y);
+    const double cos_phi =
+        lx > 0 && vx > 0 ? (p.l.x * p.v.x + p.l.y * p.v.y) / (lx * vx) : 0.0;
+    const double c = clamp_phi ? std::max(0.0, cos_phi) : cos_phi;
+    const double alpha = std::max(ti, tr), beta = std::min(ti, tr);
+    return p.rho / M_PI * ci * (a + b * c * std::sin(alpha) * std::tan(beta));
+}
+
+const ModelError& row(const CheckReport& r, ModelId id)
+{
+    const ModelError* e = r.find({id});
+    REQUIRE(e);
+    return *e;
+}
+
+const RegionCheck& region(const CheckReport& r, const std::string& name)
+{
+    for (const RegionCheck& g : r.regions)
+        if (g.name == name)
+            return g;
+    FAIL("no region " << name);
+    return r.regions.front();
+}
+
+} // namespace
+
+TEST_SUITE("check")
+{
+    TEST_CASE("check: a shader without 1/pi is named after its model, with scale 1/pi")
+    {
+        const CheckReport r = measure_check(stand_in(ModelId::on_simple, M_PI, same), "x");
+        CHECK(r.closest_model().model == Model{ModelId::on_simple});
+        CHECK(r.closest_model().scale == doctest::Approx(1 / M_PI).epsilon(1e-3));
+        CHECK(r.law_p == doctest::Approx(1).epsilon(0.01));
+        CHECK(r.law_c == doctest::Approx(1).epsilon(0.01));
+        // pi - 1 times Lambert's value facing the light, at sigma = 0 and normal incidence.
+        CHECK(r.sigma0_vs_lambert_max == doctest::Approx(M_PI - 1).epsilon(1e-6));
+        CHECK_FALSE(check_passes(r, {ModelId::on_simple}, 1e-3));
+        CHECK(r.nan + r.inf + r.negative == 0);
+    }
+
+    TEST_CASE("check: sigma^2 passed for sigma maps as sigma' = sigma^2")
+    {
+        const CheckReport r = measure_check(stand_in(ModelId::on_full, 1, squared), "x");
+        const ModelError& c = r.closest_model();
+        CHECK(c.model == Model{ModelId::on_full});
+        CHECK(c.scale == doctest::Approx(1).epsilon(1e-3));
+        CHECK(r.law_p == doctest::Approx(2).epsilon(0.01));
+        CHECK(r.law_c == doctest::Approx(1).epsilon(0.01));
+        for (size_t s = 0; s < r.sigmas.size(); ++s)
+            if (r.sigmas[s] >= 0.1)
+                CHECK(c.best_sigmas[s] == doctest::Approx(squared(r.sigmas[s])).epsilon(1e-3));
+        CHECK(c.corrected_max < 1e-6);
+        CHECK(r.sigma0_vs_lambert_max < 1e-12); // sigma^2 = 0 at sigma = 0: still Lambert
+    }
+
+    TEST_CASE("check: onlab's own models pass against themselves")
+    {
+        for (ModelId id : {ModelId::on_full, ModelId::on_simple, ModelId::eon}) {
+            const CheckReport r = measure_check(stand_in(id, 1, same), "x");
+            CHECK(r.closest_model().model == Model{id});
+            CHECK(row(r, id).max < 1e-12);
+            CHECK(r.closest_model().scale == doctest::Approx(1).epsilon(1e-12));
+            CHECK(check_passes(r, {id}, 1e-6));
+        }
+    }
+
+    TEST_CASE("check: Lambert is closest to itself, though every model at sigma' = 0 fits it")
+    {
+        const CheckReport r = measure_check(stand_in(ModelId::lambert, 1, same), "x");
+        CHECK(r.closest_model().model == Model{ModelId::lambert});
+        CHECK(r.sigma0_vs_lambert_max < 1e-12);
+        CHECK(r.reciprocity_max < 1e-12);
+        // An Oren-Nayar model fits Lambert exactly at sigma' = 0.
+        CHECK(row(r, ModelId::on_full).corrected_max < 1e-12);
+    }
+
+    TEST_CASE("check: NaN where N.L exceeds 1 shows in that region and fails the verdict")
+    {
+        const BatchRadiance base = stand_in(ModelId::on_simple, 1, same);
+        const BatchRadiance nan_above_1 = [&](const std::vector<EvalPoint>& points) {
+            std::vector<double> v = base(points);
+            for (size_t k = 0; k < points.size(); ++k)
+                if (points[k].l.z > 1 || points[k].v.z > 1) // acos(x > 1)
+                    v[k] = NAN;
+            return v;
+        };
+        const CheckReport r = measure_check(nan_above_1, "x");
+        CHECK(r.closest_model().model == Model{ModelId::on_simple});
+        CHECK(region(r, "N.L, N.V a few ULP above 1").nan > 0);
+        CHECK(region(r, "sigma extremes").nan == 0);
+        CHECK_FALSE(check_passes(r, {ModelId::on_simple}, 1e9));
+    }
+
+    TEST_CASE("check: cos(phi) without max(0, .) goes negative in back-scatter")
+    {
+        const auto flawed = [](const std::vector<EvalPoint>& points) {
+            std::vector<double> v;
+            for (const EvalPoint& p : points)
+                v.push_back(simple_on(p, false));
+            return v;
+        };
+        const CheckReport r = measure_check(flawed, "x");
+        // The model written, or the full model's L1, whose C2 cos(phi) tan(beta) term keeps both
+        // signs of cos(phi) as the flawed eq. 47 now does.
+        const Model closest = r.closest_model().model;
+        CHECK((closest == Model{ModelId::on_simple} || closest == Model{ModelId::on_full_l1}));
+        // sigma = pi/2, theta_i = theta_r = 60, phi = pi: A = 0.559, B sin(a) tan(b) = 0.65.
+        CHECK(r.negative > 0);
+        CHECK(region(r, "L1 negative (sigma > 0.66, grazing back-scatter)").negative > 0);
+        // cos(phi) >= 0 is the paper's model: the error lies at phi > 90 deg alone.
+        CHECK(row(r, ModelId::on_simple).sigma_max.front() < 1e-12); // sigma = 0: no B term
+        CHECK_FALSE(check_passes(r, {ModelId::on_simple}, 1e9));
+    }
+
+    TEST_CASE("check: the written-out eq. 47 is on-simple")
+    {
+        const auto written = [](const std::vector<EvalPoint>& points) {
+            std::vector<double> v;
+            for (const EvalPoint& p : points)
+                v.push_back(simple_on(p, true));
+            return v;
+        };
+        const CheckReport r = measure_check(written, "x");
+        CHECK(r.closest_model().model == Model{ModelId::on_simple});
+        CHECK(row(r, ModelId::on_simple).max < 1e-9);
+    }
+
+    TEST_CASE("check: the verdict names a model check does not measure")
+    {
+        const CheckReport r = measure_check(stand_in(ModelId::lambert, 1, same), "x");
+        const std::string message =
+            test::usage_error([&] { check_passes(r, Model{ModelId::on_simple, true}, 1); });
+        CHECK(message.find("on-simple+lut") != std::string::npos);
+    }
+}
