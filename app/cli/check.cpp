@@ -11,6 +11,7 @@
 #include "base/parse.h"
 #include "cli/command_line_parts.h"
 #include "cli/shared_options.h"
+#include "gl/user_shader.h"
 #include "platform/headless.h"
 #include "render/image_output.h"
 #include "studies/check.h"
@@ -20,12 +21,28 @@ namespace onlab {
 
 namespace {
 
-// The shader checked: a built-in model's name (how the report is tried on onlab's own GLSL).
-Model checked_model(const std::string& path)
+// The shader checked: file:PATH or PATH, or a built-in model's name (onlab's own GLSL, the
+// report's own check). A file is loaded here, so that a missing one, a bad include, a clash with
+// onlab's names or a bad --param is refused before any GL work.
+Model checked_model(const std::string& path, const UserParams& params)
 {
     if (path.empty())
         throw UsageError("check: a shader PATH is required");
-    return parse_model(path);
+    Model m{ModelId::user, false, path};
+    if (path.rfind("file:", 0) == 0)
+        m = parse_model(path);
+    else
+        for (const Model& b : all_models())
+            if (b.name() == path)
+                m = b;
+    if (!m.is_user()) {
+        if (!params.empty())
+            throw UsageError("--param '" + printable(params.begin()->first) + "': " + m.name() +
+                             " has no parameters");
+        return m;
+    }
+    check_user_params({load_user_shader(m.user_file)}, params);
+    return m;
 }
 
 std::optional<Model> against_model(const std::string& name)
@@ -38,15 +55,6 @@ std::optional<Model> against_model(const std::string& name)
             return m;
     throw UsageError("--against '" + printable(name) + "': check compares with " +
                      join_names(check_candidates()));
-}
-
-std::pair<std::string, double> parse_param(const std::string& text)
-{
-    const size_t eq = text.find('=');
-    double v = 0;
-    if (eq == std::string::npos || eq == 0 || !parse_finite(text.substr(eq + 1), v))
-        throw UsageError("--param '" + printable(text) + "': NAME=VALUE expected, VALUE a number");
-    return {text.substr(0, eq), v};
 }
 
 void put(std::string& out, const void* data, uint64_t bytes)
@@ -72,7 +80,10 @@ std::string take(const std::string& in, size_t& at)
 
 CheckJob check_job(const CheckArgs& a)
 {
-    CheckJob job{checked_model(a.path), against_model(a.against), std::nullopt, {},
+    UserParams params;
+    for (const std::string& p : a.params)
+        for_option("--param", [&] { parse_user_param(p, params); });
+    CheckJob job{checked_model(a.path, params), against_model(a.against), std::nullopt, params,
                  a.markdown, a.json, a.image, a.glsl_dir, a.platform, !a.no_cost};
     double tolerance = 0;
     if (!parse_finite(a.tolerance, tolerance) || tolerance < 0)
@@ -80,11 +91,6 @@ CheckJob check_job(const CheckArgs& a)
                          "': a number at least 0 expected (pi Lr/(rho E0))");
     if (job.against)
         job.tolerance = tolerance;
-    for (const std::string& p : a.params)
-        job.params.push_back(parse_param(p));
-    if (!job.params.empty())
-        throw UsageError("--param '" + printable(a.params.front()) + "': " + job.model.name() +
-                         " has no parameters");
     headless_platform(a.platform); // refused here, before any work
     check_output_paths({a.markdown, a.json});
     if (!a.image.empty())
@@ -129,7 +135,9 @@ std::string check_work(const CheckJob& job)
     std::optional<CheckCostOptions> cost;
     if (job.cost)
         cost = CheckCostOptions{};
-    const CheckReport report = check_gl(context, library, job.model, cost);
+    EvalOptions options;
+    options.user_params = job.params;
+    const CheckReport report = check_gl(context, library, job.model, options, cost);
     std::optional<bool> verdict;
     if (job.against)
         verdict = check_passes(report, *job.against, *job.tolerance);
@@ -138,7 +146,7 @@ std::string check_work(const CheckJob& job)
     r.json = check_json(report, job.against, job.tolerance, verdict);
     r.verdict = verdict ? int(*verdict) : -1;
     if (!job.image.empty()) {
-        const Image image = check_image(library, job.model, report.closest_model().model);
+        const Image image = check_image(library, job.model, report.closest_model().model, options);
         r.image_width = image.width, r.image_height = image.height, r.image_rgb = image.rgb;
     }
     return serialize(r);

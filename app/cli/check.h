@@ -25,7 +25,7 @@ struct CheckJob {
     Model model;
     std::optional<Model> against;
     std::optional<double> tolerance; // with against only
-    std::vector<std::pair<std::string, double>> params;
+    UserParams params; // --param, checked against the shader's declarations
     std::string markdown, json, image, glsl_dir, platform;
     bool cost = true;
 };

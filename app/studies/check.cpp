@@ -189,22 +189,15 @@ bool check_passes(const CheckReport& r, const Model& model, double tolerance)
     return e->max <= tolerance && r.nan == 0 && r.inf == 0 && r.negative == 0;
 }
 
-CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibrary& library,
-                     const Model& model, const std::optional<CheckCostOptions>& cost)
+// The frame time of the shader's rows over lambert's and the closest model's, in one bench run.
+void measure_cost(CheckReport& r, const platform::HeadlessContext& context,
+                  const ShaderLibrary& library, const Model& model,
+                  const CheckCostOptions& cost)
 {
-    const GlEvaluator evaluator(library, {model});
-    const BatchRadiance shader = [&](const std::vector<EvalPoint>& points) {
-        const std::vector<float> v = evaluator.evaluate(points).front();
-        return std::vector<double>(v.begin(), v.end());
-    };
-    CheckReport r = measure_check(shader, model.name());
-    r.renderer = context.description();
-    if (!cost)
-        return r;
     BenchOptions o;
-    o.width = cost->width;
-    o.height = cost->height;
-    o.frames = cost->frames;
+    o.width = cost.width;
+    o.height = cost.height;
+    o.frames = cost.frames;
     o.timing_only = true;
     o.models = {model, r.closest_model().model};
     const BenchReport bench = run_bench(context, library, o);
@@ -216,6 +209,32 @@ CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibra
     };
     r.cost_ratio_to_lambert = ms(model) / ms({ModelId::lambert});
     r.cost_ratio_to_closest = ms(model) / ms(r.closest_model().model);
+}
+
+CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibrary& library,
+                     const Model& model, const EvalOptions& options,
+                     const std::optional<CheckCostOptions>& cost)
+{
+    const GlEvaluator evaluator(library, {model}, options);
+    const BatchRadiance shader = [&](const std::vector<EvalPoint>& points) {
+        const std::vector<float> v = evaluator.evaluate(points).front();
+        return std::vector<double>(v.begin(), v.end());
+    };
+    CheckReport r = measure_check(shader, model.name());
+    r.renderer = context.description();
+    if (!cost)
+        return r;
+    if (model.is_user()) { // TODO user-render: time user rows once the renderer draws them
+        r.cost_note = "the renderer of this build draws no user rows";
+        return r;
+    }
+    try {
+        measure_cost(r, context, library, model, *cost);
+    } catch (const std::exception& e) {
+        // The renderer draws no user rows yet (the bench frame's cost needs them): the report
+        // says so rather than fail on the figure it cannot time.
+        r.cost_note = e.what();
+    }
     return r;
 }
 

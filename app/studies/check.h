@@ -59,6 +59,7 @@ struct CheckReport {
     std::vector<AlbedoCheck> albedo;
     double albedo_max = 0;
     std::optional<double> cost_ratio_to_lambert, cost_ratio_to_closest;
+    std::string cost_note; // why the cost is missing, where it was asked for
 
     const ModelError& closest_model() const { return against[closest]; }
     const ModelError* find(const Model& m) const;
@@ -88,10 +89,12 @@ struct CheckCostOptions {
     int width = 640, height = 360, frames = 10;
 };
 
-// The whole report, `model`'s GLSL evaluated in `context` (current on this thread), its cost
-// timed in the bench frame unless `cost` is empty.
+// The whole report, `model`'s GLSL evaluated in `context` (current on this thread) with
+// `options` (a user model's parameters and limits), its cost timed in the bench frame unless
+// `cost` is empty.
 CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibrary& library,
-                     const Model& model, const std::optional<CheckCostOptions>& cost);
+                     const Model& model, const EvalOptions& options,
+                     const std::optional<CheckCostOptions>& cost);
 
 std::string check_markdown(const CheckReport& report, const std::optional<Model>& against,
                            std::optional<bool> verdict);

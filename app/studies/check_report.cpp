@@ -92,6 +92,8 @@ std::string check_markdown(const CheckReport& r, const std::optional<Model>& aga
         out += "- 8. cost: " + num(*r.cost_ratio_to_lambert) + "x lambert, " +
                num(*r.cost_ratio_to_closest) + "x " + c.model.name() +
                " (median frame times, bench frame)\n";
+    else if (!r.cost_note.empty())
+        out += "- 8. cost: not measured (" + r.cost_note + ")\n";
     if (against)
         out += "- verdict against " + against->name() + ": " + verdict_text(verdict) + "\n";
     markdown_models(out, r);
@@ -142,6 +144,7 @@ std::string check_json(const CheckReport& r, const std::optional<Model>& against
                 {"albedo", albedo}, {"albedo_max", value(r.albedo_max)},
                 {"cost_ratio_to_lambert", optional_value(r.cost_ratio_to_lambert)},
                 {"cost_ratio_to_closest", optional_value(r.cost_ratio_to_closest)},
+                {"cost_note", r.cost_note.empty() ? json(nullptr) : json(r.cost_note)},
                 {"against_model", against ? json(against->name()) : json(nullptr)},
                 {"tolerance", tolerance ? json(*tolerance) : json(nullptr)},
                 {"verdict", verdict ? json(*verdict ? "pass" : "fail") : json(nullptr)}};
