@@ -93,7 +93,7 @@ Albedo directional_albedo(const Radiance& radiance, double theta_i, int n)
         theta_i, n);
 }
 
-Albedo directional_albedo_batched(const BatchRadiance& radiance, double theta_i, int n)
+Albedo directional_albedo_batched(const RadianceBatch& radiance, double theta_i, int n)
 {
     if (!(theta_i >= 0 && theta_i < M_PI / 2))
         throw std::invalid_argument("directional_albedo: theta_i " + std::to_string(theta_i) +

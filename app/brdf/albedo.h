@@ -38,9 +38,9 @@ Albedo directional_albedo(const Radiance& radiance, double theta_i, int n = 24);
 // The same quadrature with every node evaluated in one call: Lr/E0 at each (l, v) pair, in order
 // (the GL evaluator draws them in one batch). The per-point overload above runs through it, so
 // the CPU and the GL albedo (onlab albedo --backend gl) share one quadrature.
-using BatchRadiance = std::function<std::vector<double>(
+using RadianceBatch = std::function<std::vector<double>(
     const std::vector<std::pair<glm::dvec3, glm::dvec3>>& light_view)>;
-Albedo directional_albedo_batched(const BatchRadiance& radiance, double theta_i, int n = 24);
+Albedo directional_albedo_batched(const RadianceBatch& radiance, double theta_i, int n = 24);
 Albedo directional_albedo(const Model& m, double theta_i, double sigma, double rho, int n = 24);
 
 } // namespace onlab

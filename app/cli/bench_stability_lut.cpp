@@ -109,7 +109,8 @@ int run_stability(const StabilityArgs& a, const std::string& platform_name)
     const std::vector<Model> models = models_or_all(a.models);
     StabilityOptions options;
     options.eval.user_params = user_params(a.params);
-    load_user_models(models, options.eval.user_params);
+    options.eval.user_limits = a.limits;
+    load_user_models(models, options.eval.user_params, a.limits);
     check_output_paths({a.json, a.markdown});
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
     const platform::HeadlessContext context(platform_kind);

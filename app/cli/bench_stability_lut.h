@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "gl/user_shader.h"
 #include "studies/bench.h"
 
 namespace onlab {
@@ -18,6 +19,7 @@ struct BenchArgs {
 struct StabilityArgs {
     std::string models, json, markdown, glsl_dir;
     std::vector<std::string> params; // --param of user models
+    UserLimits limits;
 };
 
 struct LutArgs {

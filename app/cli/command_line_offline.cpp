@@ -42,7 +42,7 @@ CLI::App* add_albedo(CLI::App& app, AlbedoArgs& a)
     albedo->add_option("--glsl-dir", a.glsl_dir, "shader directory (--backend gl)")->type_name("DIR");
     albedo->add_option("--platform", a.platform, "headless GL of --backend gl: osmesa or egl")
         ->type_name("osmesa|egl");
-    add_user_options(albedo, a.params);
+    add_user_options(albedo, a.params, a.limits);
     return albedo;
 }
 

@@ -59,6 +59,7 @@ class AlbedoIntegrator {
         context_ = std::make_unique<platform::HeadlessContext>(headless_platform(platform));
         EvalOptions options;
         options.user_params = job.params;
+        options.user_limits = job.limits;
         for (const Model& m : job.models) // one each: only its own program compiled
             evaluators_.push_back(std::make_unique<GlEvaluator>(*library_,
                                                                 std::vector<Model>{m}, options));
@@ -103,7 +104,8 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
     if (!job.gl)
         for_option("--models", [&] { require_builtin(job.models); });
     job.params = user_params(a.params);
-    load_user_models(job.models, job.params);
+    job.limits = a.limits;
+    load_user_models(job.models, job.params, job.limits);
     if (!a.markdown.empty())
         check_output_path(a.markdown);
     return job;

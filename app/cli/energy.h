@@ -7,6 +7,7 @@
 
 #include "brdf/models.h"
 #include "brdf/roughness_units.h"
+#include "gl/user_shader.h"
 #include "truth/vcavity.h"
 
 namespace onlab {
@@ -18,6 +19,7 @@ struct AlbedoArgs {
     std::string roughness; // r in [0, 1] instead of --sigmas (docs/roughness.md)
     std::string backend = "cpu", glsl_dir, platform; // gl: the GLSL through GlEvaluator
     std::vector<std::string> params;                 // --param of user models
+    UserLimits limits;
 };
 
 struct TruthArgs {
@@ -34,6 +36,7 @@ struct AlbedoJob {
     std::vector<double> angles; // theta_i, radians
     bool gl = false;            // --backend gl: the models' GLSL, one batch per quadrature
     UserParams params;
+    UserLimits limits;
 };
 AlbedoJob albedo_job(const AlbedoArgs& a);
 

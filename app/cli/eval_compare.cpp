@@ -39,6 +39,7 @@ std::vector<std::vector<double>> eval_values(const EvalJob& job, const std::vect
     EvalOptions options;
     options.lut_size = job.lut_size;
     options.user_params = job.params;
+    options.user_limits = job.limits;
     const GlEvaluator evaluator(library, job.models, options);
     const std::vector<std::vector<float>> gl_values = evaluator.evaluate(eval_points(rows));
     for (size_t m = 0; m < job.models.size(); ++m)
@@ -84,8 +85,8 @@ EvalJob eval_job(const EvalArgs& a)
         for_option("--models", [&] { require_builtin(models); });
     const int lut_size = parse_whole("--lut-size", a.lut_size, kMinLutSize, kMaxLutSize);
     UserParams params = user_params(a.params);
-    load_user_models(models, params); // a bad file or --param refused before stdin is read
-    return {backend, std::move(models), lut_size, std::move(params)};
+    load_user_models(models, params, a.limits); // a bad file or --param: before stdin is read
+    return {backend, std::move(models), lut_size, std::move(params), a.limits};
 }
 
 CompareJob compare_job(const CompareArgs& a)
@@ -97,8 +98,8 @@ CompareJob compare_job(const CompareArgs& a)
     const Model reference = parse_model(a.reference);
     for_option("--reference", [&] { require_builtin({reference}); }); // it is the C++ double
     UserParams params = user_params(a.params);
-    load_user_models(models, params);
-    return {backend, std::move(models), reference, std::move(params)};
+    load_user_models(models, params, a.limits);
+    return {backend, std::move(models), reference, std::move(params), a.limits};
 }
 
 int run_eval(const EvalArgs& a, const std::string& platform_name)
@@ -134,6 +135,7 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
     const platform::HeadlessContext context(platform_kind);
     EvalOptions options;
     options.user_params = job.params;
+    options.user_limits = job.limits;
     print_compare_report(compare_gl(context, library, job.models, job.reference, options),
                          a.backend);
     return 0;

@@ -6,17 +6,20 @@
 #include <vector>
 
 #include "brdf/models.h"
+#include "gl/user_shader.h"
 
 namespace onlab {
 
 struct EvalArgs {
     std::string backend = "cpu", models, glsl_dir, lut_size = "512";
     std::vector<std::string> params; // --param NAME=VALUE of user models
+    UserLimits limits;               // --max-source-size, --eval-timeout, ... of user models
 };
 
 struct CompareArgs {
     std::string models, reference = "on-full", backend = "cpu", glsl_dir;
     std::vector<std::string> params;
+    UserLimits limits;
 };
 
 // --backend cpu|gl of eval and compare.
@@ -29,6 +32,7 @@ struct EvalJob {
     std::vector<Model> models;
     int lut_size;
     UserParams params; // checked against the user models' files (loaded once, before any work)
+    UserLimits limits;
 };
 EvalJob eval_job(const EvalArgs& a);
 
@@ -37,6 +41,7 @@ struct CompareJob {
     std::vector<Model> models;
     Model reference;
     UserParams params;
+    UserLimits limits;
 };
 CompareJob compare_job(const CompareArgs& a);
 

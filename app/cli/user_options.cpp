@@ -1,10 +1,15 @@
 // --param and the loading of user models before any work.
 #include "cli/user_options.h"
 
+#include "cli/limit_options.h"
+
 namespace onlab {
 
-void add_user_options(CLI::App* sub, std::vector<std::string>& raw)
+void add_user_options(CLI::App* sub, std::vector<std::string>& raw, UserLimits& limits)
 {
+    add_limit_options(sub, limits);
+    // Memory is bounded where a child process runs the shader (onlab check), not in these.
+    sub->remove_option(sub->get_option("--memory-limit"));
     sub->add_option("--param", raw,
                     "NAME=VALUE: a user shader's @param uniform (file:PATH models; repeatable; "
                     "default: the declared one)")

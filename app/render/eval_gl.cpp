@@ -2,12 +2,23 @@
 #include "render/eval_gl.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <optional>
 
+#include "base/parse.h"
+#include "base/watchdog.h"
 #include "gl/lut_texture.h"
 
 namespace onlab {
 
 namespace {
+
+std::string seconds(double s)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", s);
+    return buf;
+}
 
 constexpr int kBatchWidth = 1024;
 constexpr int kMaxBatchHeight = 1024;
@@ -39,12 +50,19 @@ GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>&
             loaded.push_back(*user_shaders_.back());
     }
     check_user_params(loaded, options.user_params);
-    for (const auto& shader : user_shaders_) {
-        // TODO watchdog: compile + link within options.user_limits.compile_seconds
-        user_programs_.push_back(shader ? std::make_unique<gl::Program>(
-                                              library, "fullscreen.vert", "eval.frag",
-                                              options.defines, shader.get())
-                                        : nullptr);
+    for (size_t m = 0; m < models.size(); ++m) {
+        if (!user_shaders_[m]) {
+            user_programs_.push_back(nullptr);
+            continue;
+        }
+        // llvmpipe has no watchdog: a shader that compiles for ever ends the process in one line.
+        const Watchdog dog(options.user_limits.compile_seconds,
+                           printable(models[m].name()) + ": compiling and linking took over " +
+                               seconds(options.user_limits.compile_seconds) +
+                               " s (--compile-timeout)");
+        user_programs_.push_back(std::make_unique<gl::Program>(
+            library, "fullscreen.vert", "eval.frag", options.defines, user_shaders_[m].get()));
+        glFinish();
     }
     const auto any = [&](auto pred) { return std::any_of(models.begin(), models.end(), pred); };
     if (any([](const Model& m) { return !m.is_user(); }))
@@ -74,7 +92,6 @@ void GlEvaluator::draw_model(size_t m) const
     glUniform1i(program.uniform("onlab_view_rho"), 1);
     if (user_programs_[m]) {
         set_user_uniforms(program, *user_shaders_[m], user_params_);
-        // TODO watchdog: this draw and its read-back within eval_seconds_
     } else {
         glUniform1i(program.uniform("u_sin_tan_lut"), 2);
         glUniform1i(program.uniform("u_chapter_lut"), 3);
@@ -131,8 +148,17 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
 
         std::vector<float> out(4 * texels);
         for (size_t m = 0; m < models_.size(); ++m) {
-            draw_model(m);
-            glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data());
+            {
+                // The draw and its read-back (which waits for it) within --eval-timeout: a user's
+                // endless loop ends the process in one line instead of hanging it.
+                std::optional<Watchdog> dog;
+                if (user_programs_[m])
+                    dog.emplace(eval_seconds_, printable(models_[m].name()) +
+                                                   ": one evaluation took over " +
+                                                   seconds(eval_seconds_) + " s (--eval-timeout)");
+                draw_model(m);
+                glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data());
+            }
             for (size_t k = 0; k < count; ++k)
                 result[m][first + k] = out[4 * k];
         }
