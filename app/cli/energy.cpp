@@ -168,6 +168,9 @@ int run_albedo(const AlbedoArgs& a)
         }
     if (!a.markdown.empty())
         write_text_file(a.markdown, md);
+    for (const std::string& line :
+         user_report_lines(load_user_models(models, job.params, job.limits), job.params))
+        std::fprintf(stderr, "%s\n", line.c_str());
     std::fprintf(stderr,
                  "albedo: product Gauss-Legendre, 48^2 points on each of 4 smooth pieces; the "
                  "largest difference from 24^2 points is %.2g (%s)\n%s",

@@ -138,6 +138,10 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
     options.user_limits = job.limits;
     print_compare_report(compare_gl(context, library, job.models, job.reference, options),
                          a.backend);
+    // What a user model's figures were measured on: its files and its parameters' values.
+    const auto shaders = load_user_models(job.models, job.params, job.limits);
+    for (const std::string& line : user_report_lines(shaders, job.params))
+        std::printf("\n%s\n", line.c_str());
     return 0;
 }
 

@@ -7,9 +7,14 @@ namespace onlab {
 
 void add_user_options(CLI::App* sub, std::vector<std::string>& raw, UserLimits& limits)
 {
+    add_user_options(sub, raw);
     add_limit_options(sub, limits);
     // Memory is bounded where a child process runs the shader (onlab check), not in these.
     sub->remove_option(sub->get_option("--memory-limit"));
+}
+
+void add_user_options(CLI::App* sub, std::vector<std::string>& raw)
+{
     sub->add_option("--param", raw,
                     "NAME=VALUE: a user shader's @param uniform (file:PATH models; repeatable; "
                     "default: the declared one)")

@@ -12,8 +12,10 @@
 
 namespace onlab {
 
-// --param NAME=VALUE, repeatable, into `raw` (parsed by user_params()); and the bounds of
-// cli/limit_options.h (--max-source-size, --compile-timeout, --eval-timeout, ...) into `limits`.
+// --param NAME=VALUE, repeatable, into `raw` (parsed by user_params()).
+void add_user_options(CLI::App* sub, std::vector<std::string>& raw);
+// The same, and the bounds of cli/limit_options.h but --memory-limit (--max-source-size,
+// --max-include-depth, --compile-timeout, --eval-timeout) into `limits`.
 void add_user_options(CLI::App* sub, std::vector<std::string>& raw, UserLimits& limits);
 
 // The --param values; throws UsageError for a malformed one.

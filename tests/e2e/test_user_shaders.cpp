@@ -123,6 +123,9 @@ TEST_SUITE("user shaders")
         REQUIRE_MESSAGE(c.exit_code == 0, c.err);
         // Half of Lambert: the error in pi Lr/(rho E0) is half of cos(theta_i), 0.5 at most.
         CHECK(c.out.find("| " + model + " | 0.5 |") != std::string::npos);
+        // What the figures were measured on: the files read and the parameters' values.
+        CHECK(c.out.find("\n" + model + ": files " + (dir / "k.glsl").string() +
+                         "; params k=0.5\n") != std::string::npos);
         check_refusal(test::run_onlab({"compare", "--models", model}), "use --backend gl");
         check_refusal(test::run_onlab({"compare", "--backend", "gl", "--reference", model}),
                       "--reference model 'file:");
