@@ -104,6 +104,24 @@ bool is_inside(const fs::path& inner, const fs::path& folder)
     return true;
 }
 
+// `path` with every symbolic link resolved as far as the links lead: a dangling link's target
+// too, so that a link out is refused as one whether or not its target exists.
+fs::path resolve_links(fs::path path, std::error_code& error)
+{
+    for (int hops = 0; hops < 40; ++hops) {
+        const fs::path resolved = fs::weakly_canonical(path, error);
+        std::error_code missing; // a path that does not exist is no link: not an error here
+        if (error || !fs::is_symlink(fs::symlink_status(resolved, missing)))
+            return resolved;
+        const fs::path target = fs::read_symlink(resolved, error);
+        if (error)
+            return resolved;
+        path = target.is_absolute() ? target : resolved.parent_path() / target;
+    }
+    error = std::make_error_code(std::errc::too_many_symbolic_link_levels);
+    return path;
+}
+
 struct UserExpander {
     const UserLimits& limits;
     fs::path root;         // the canonical folder of the file given: includes stay inside it
@@ -163,11 +181,12 @@ struct UserExpander {
         if (inside.empty() || *inside.begin() == "..")
             throw UsageError(refused + "it climbs out of the shader's folder");
         std::error_code error;
-        const fs::path real = fs::weakly_canonical(root / inside, error);
+        const fs::path real = resolve_links(root / inside, error);
+        // Outside first: whether a file out there exists is none of the message's business.
+        if (!error && !is_inside(real, root))
+            throw UsageError(refused + "it resolves outside the shader's folder (a symbolic link)");
         if (error || !fs::exists(real))
             throw UsageError(refused + "no such file");
-        if (!is_inside(real, root))
-            throw UsageError(refused + "it resolves outside the shader's folder (a symbolic link)");
         for (size_t k = 0; k < canonical.size(); ++k)
             if (canonical[k] == real)
                 return k; // included once per program, like onlab's own
@@ -237,6 +256,10 @@ UserShader load_user_shader(const std::string& path, const UserLimits& limits)
     const fs::path folder = fs::canonical(fs::absolute(path).parent_path(), error);
     if (error)
         throw UsageError(shown + ": cannot open its folder (" + error.message() + ")");
+    // A link in a pull request (shader.glsl -> /etc/passwd) would have its target's lines quoted
+    // by compile errors: the file given stays in its folder too.
+    if (!is_inside(real, folder))
+        throw UsageError(shown + ": a symbolic link to a file outside its folder, refused");
     UserExpander expander{limits, folder, fs::path(path).parent_path(), shader, {}, {}, 0};
     expander.add_file(real, fs::path(path).filename(), shown, shown);
     shader.source.text = line_directive(1, 0);

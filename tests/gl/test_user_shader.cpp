@@ -148,6 +148,9 @@ TEST_SUITE("user shader")
         fs::create_symlink("/dev/zero", dir / "m/zero.glsl");
         CHECK(contains(refused_include("zero.glsl"), "outside the shader's folder"));
         CHECK(contains(refused_include("missing.glsl"), "no such file"));
+        // A dangling link out says it points out, not whether its target exists.
+        fs::create_symlink(dir / "no-such-secret", dir / "m/dangling.glsl");
+        CHECK(contains(refused_include("dangling.glsl"), "outside the shader's folder"));
         REQUIRE(mkfifo((dir / "m/fifo.glsl").c_str(), 0600) == 0);
         CHECK(contains(refused_include("fifo.glsl"), "not a regular file"));
         fs::create_directory(dir / "m/folder.glsl");
@@ -158,7 +161,7 @@ TEST_SUITE("user shader")
         CHECK(load_user_shader((dir / "m/ok.glsl").string()).source.files.size() == 2);
     }
 
-    TEST_CASE("the file given: missing, a device, a FIFO, /proc are refused in one line")
+    TEST_CASE("the file given: missing, a device, a FIFO, /proc, a link out are refused in one line")
     {
         const test::TempDir dir("user_given");
         CHECK(contains(refusal(dir / "none.glsl"), "none.glsl: cannot open"));
@@ -167,6 +170,16 @@ TEST_SUITE("user shader")
         REQUIRE(mkfifo((dir / "f.glsl").c_str(), 0600) == 0);
         CHECK(contains(refusal(dir / "f.glsl"), "not a regular file"));
         CHECK(contains(test::usage_error([] { load_user_shader(""); }), "needs a path"));
+        write(dir / "secret.txt", kSecret + "\n");
+        fs::create_directory(dir / "m");
+        fs::create_symlink(dir / "secret.txt", dir / "m/link.glsl");
+        CHECK(contains(refusal(dir / "m/link.glsl"), "a symbolic link to a file outside its folder"));
+        fs::create_symlink("missing-target", dir / "m/dangling.glsl");
+        CHECK(contains(refusal(dir / "m/dangling.glsl"), "cannot open"));
+        write(dir / "m/real.glsl", kBrdf);
+        fs::create_symlink("real.glsl", dir / "m/alias.glsl"); // inside: followed
+        CHECK(load_user_shader((dir / "m/alias.glsl").string()).source.files[0] ==
+              (dir / "m/alias.glsl").string());
     }
 
     TEST_CASE("the source size is bounded, includes counted, and a 100 MB file is not read whole")
