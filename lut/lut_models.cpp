@@ -5,8 +5,8 @@
 
 namespace onlab {
 
-float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
-               float rho, const LutTables& luts)
+float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v,
+               float sigma, float rho, const LutTables& luts)
 {
     if (m.uses_onlab_lut() && luts.onlab) {
         return clamp_nonnegative(brdf::on_simple_lut(n, l, v, brdf::on_roughness(sigma), rho,

@@ -18,7 +18,7 @@ struct LutTables {
 
 // A +lut model samples its table from `luts` (bilinear, clamped to the edge, as the GPU does) or,
 // if that table is not given, is its reference function; every other model is brdf's float path.
-float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
-               float rho, const LutTables& luts);
+float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v,
+               float sigma, float rho, const LutTables& luts);
 
 } // namespace onlab

@@ -104,9 +104,8 @@ Model parse_model(std::string_view name)
     for (const Model& m : all_models())
         names.push_back(m.name());
     const std::string hint = did_you_mean(std::string(name), names);
-    throw UsageError("unknown model '" + printable(std::string(name)) + "'" + hint +
-                     " (known: " + join_names(all_models()) +
-                     "; or file:PATH for a shader of your own)");
+    throw UsageError("unknown model '" + printable(std::string(name)) + "'" + hint + " (known: " +
+                     join_names(all_models()) + "; or file:PATH for a shader of your own)");
 }
 
 std::vector<Model> parse_model_list(std::string_view list)
@@ -149,8 +148,8 @@ double evaluate(const Model& m, const glm::dvec3& n, const glm::dvec3& l, const 
     return evaluate_t<double>(m, n, l, v, sigma, rho);
 }
 
-float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
-               float rho)
+float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v,
+               float sigma, float rho)
 {
     return evaluate_t<float>(m, n, l, v, sigma, rho);
 }

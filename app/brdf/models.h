@@ -92,8 +92,8 @@ double evaluate(const Model& m, const glm::dvec3& n, const glm::dvec3& l, const 
 
 // The C++ float path, mirroring the GLSL. A +lut model is its reference function here; its table
 // is sampled by the overload in lut/lut_models.h.
-float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v, float sigma,
-               float rho);
+float evaluate(const Model& m, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v,
+               float sigma, float rho);
 // Clamp the sum, not the terms: L1 goes negative at grazing back-scatter for sigma > 0.66.
 // A NaN stays a NaN (std::max would pass it or not by argument order), as in the GLSL.
 template <typename T> T clamp_nonnegative(T f) { return f < T(0) ? T(0) : f; }

@@ -35,11 +35,13 @@ CLI::App* add_albedo(CLI::App& app, AlbedoArgs& a)
         ->default_str("0 to 85 deg by 5, and 89 deg");
     albedo->add_option("--markdown", a.markdown, "write the white-furnace table as Markdown")
         ->type_name(kPath);
-    albedo->add_option("--backend", a.backend,
-                       "cpu (the double reference) or gl (the GLSL, headless: user models too)")
+    albedo
+        ->add_option("--backend", a.backend,
+                     "cpu (the double reference) or gl (the GLSL, headless: user models too)")
         ->type_name("cpu|gl")
         ->capture_default_str();
-    albedo->add_option("--glsl-dir", a.glsl_dir, "shader directory (--backend gl)")->type_name("DIR");
+    albedo->add_option("--glsl-dir", a.glsl_dir, "shader directory (--backend gl)")
+        ->type_name("DIR");
     albedo->add_option("--platform", a.platform, "headless GL of --backend gl: osmesa or egl")
         ->type_name("osmesa|egl");
     add_user_options(albedo, a.params, a.limits);

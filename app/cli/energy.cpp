@@ -61,8 +61,8 @@ class AlbedoIntegrator {
         options.user_params = job.params;
         options.user_limits = job.limits;
         for (const Model& m : job.models) // one each: only its own program compiled
-            evaluators_.push_back(std::make_unique<GlEvaluator>(*library_,
-                                                                std::vector<Model>{m}, options));
+            evaluators_.push_back(
+                std::make_unique<GlEvaluator>(*library_, std::vector<Model>{m}, options));
     }
 
     Albedo operator()(size_t m, const Model& model, double theta, double sigma, double rho) const

@@ -31,8 +31,8 @@ UserParams user_params(const std::vector<std::string>& raw)
     return params;
 }
 
-std::vector<UserShader> load_user_models(const std::vector<Model>& models,
-                                         const UserParams& params, const UserLimits& limits)
+std::vector<UserShader> load_user_models(const std::vector<Model>& models, const UserParams& params,
+                                         const UserLimits& limits)
 {
     std::vector<UserShader> shaders;
     for (const Model& m : models)

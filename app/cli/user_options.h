@@ -23,8 +23,8 @@ UserParams user_params(const std::vector<std::string>& raw);
 
 // Every user model of `models` loaded and checked, and the params checked against them (an
 // unknown name, a value out of its range): throws UsageError naming the file or the --param.
-std::vector<UserShader> load_user_models(const std::vector<Model>& models,
-                                         const UserParams& params, const UserLimits& limits = {});
+std::vector<UserShader> load_user_models(const std::vector<Model>& models, const UserParams& params,
+                                         const UserLimits& limits = {});
 
 // --report's lines for the user models: "file:PATH: files PATH, lib/a.glsl; params k=0.5".
 std::vector<std::string> user_report_lines(const std::vector<UserShader>& shaders,

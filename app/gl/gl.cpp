@@ -107,8 +107,8 @@ Program::Program(const ShaderLibrary& library, const std::string& vertex,
     glGetProgramiv(program_.get(), GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE && user) // one line: the log may span several
         throw UsageError(printable(user->path) + ": link failed (glsl/" + vertex + " + glsl/" +
-                         fragment + "): " +
-                         printable(info_log(program_.get(), true).substr(0, 300)));
+                         fragment +
+                         "): " + printable(info_log(program_.get(), true).substr(0, 300)));
     if (ok != GL_TRUE)
         throw UsageError("glsl/" + vertex + " + glsl/" + fragment +
                          ": link failed: " + info_log(program_.get(), true));

@@ -134,10 +134,11 @@ struct Expander {
                 splice(i + 2, id);
                 continue;
             }
-            const std::string child =
-                target == kVirtualBrdf
-                    ? std::string(kBuiltinBrdf)
-                    : (fs::path(relative).parent_path() / target).lexically_normal().generic_string();
+            const std::string child = target == kVirtualBrdf
+                                          ? std::string(kBuiltinBrdf)
+                                          : (fs::path(relative).parent_path() / target)
+                                                .lexically_normal()
+                                                .generic_string();
             if (file_id(child) >= 0) { // included once per program, like #pragma once
                 out.text += "\n";
                 continue;

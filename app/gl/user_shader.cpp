@@ -62,7 +62,8 @@ std::string read_bounded(const fs::path& file, size_t budget, const std::string&
     struct statfs sf {};
     if (fstat(f.fd, &st) != 0 || !S_ISREG(st.st_mode))
         throw UsageError(who + ": not a regular file");
-    if (fstatfs(f.fd, &sf) == 0 && (long(sf.f_type) == kProcMagic || long(sf.f_type) == kSysfsMagic))
+    if (fstatfs(f.fd, &sf) == 0 &&
+        (long(sf.f_type) == kProcMagic || long(sf.f_type) == kSysfsMagic))
         throw UsageError(who + ": a file of /proc or /sys, not a shader");
     std::string text;
     char buffer[65536];
@@ -157,8 +158,7 @@ struct UserExpander {
         canonical.push_back(real);
         inside_dir.push_back(inside.parent_path());
         if (shader.source.lines.back().size() >= kLineStride)
-            throw UsageError(who + ": longer than " + std::to_string(kLineStride - 1) +
-                             " lines");
+            throw UsageError(who + ": longer than " + std::to_string(kLineStride - 1) + " lines");
         return shader.source.files.size() - 1;
     }
 

@@ -19,11 +19,11 @@ class Program;
 // sits below brdf's model registry.
 using UserParams = std::map<std::string, double>;
 
-struct UserLimits {                        // every bound, with its default (issue 18)
-    size_t max_source_bytes = 1 << 20;     // the user's source, includes counted
+struct UserLimits {                    // every bound, with its default (issue 18)
+    size_t max_source_bytes = 1 << 20; // the user's source, includes counted
     int max_include_depth = 16;
-    double compile_seconds = 60;           // compile + link of one user program
-    double eval_seconds = 20;              // one draw or evaluation batch (llvmpipe has no watchdog)
+    double compile_seconds = 60; // compile + link of one user program
+    double eval_seconds = 20;    // one draw or evaluation batch (llvmpipe has no watchdog)
     size_t memory_bytes = size_t(4) << 30; // RLIMIT_AS of check's child process
 };
 
@@ -36,8 +36,9 @@ struct UserParam {
 };
 
 struct UserShader {
-    std::string path;      // as given on the command line
-    ExpandedSource source; // expanded, #line-mapped; translate_log names PATH:LINE in the user's file
+    std::string path; // as given on the command line
+    ExpandedSource
+        source; // expanded, #line-mapped; translate_log names PATH:LINE in the user's file
     std::vector<UserParam> params;
 };
 

@@ -147,12 +147,13 @@ UserParam parse_uniform(const UserShader& s, const std::vector<Token>& t, size_t
         R"(//\s*@param\s*\(\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*\))");
     std::smatch m;
     if (!std::regex_search(raw, m, param_re))
-        throw UsageError(at + ": uniform '" + p.name + "' has no annotation: write 'uniform float " +
-                         p.name + "; // @param(MIN, MAX, DEFAULT)'");
+        throw UsageError(at + ": uniform '" + p.name +
+                         "' has no annotation: write 'uniform float " + p.name +
+                         "; // @param(MIN, MAX, DEFAULT)'");
     if (!parse_finite(m[1].str(), p.min) || !parse_finite(m[2].str(), p.max) ||
         !parse_finite(m[3].str(), p.value))
-        throw UsageError(at + ": @param of '" + p.name + "' needs three finite numbers (MIN, MAX, " +
-                         "DEFAULT)");
+        throw UsageError(at + ": @param of '" + p.name +
+                         "' needs three finite numbers (MIN, MAX, " + "DEFAULT)");
     if (!(p.min <= p.value && p.value <= p.max))
         throw UsageError(at + ": @param(MIN, MAX, DEFAULT) of '" + p.name +
                          "' needs MIN <= DEFAULT <= MAX");

@@ -42,10 +42,9 @@ GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>&
 {
     std::vector<UserShader> loaded; // every file read and checked before any compiles
     for (const Model& m : models) {
-        user_shaders_.push_back(
-            m.is_user() ? std::make_unique<UserShader>(load_user_shader(m.user_file,
-                                                                        options.user_limits))
-                        : nullptr);
+        user_shaders_.push_back(m.is_user() ? std::make_unique<UserShader>(load_user_shader(
+                                                  m.user_file, options.user_limits))
+                                            : nullptr);
         if (m.is_user())
             loaded.push_back(*user_shaders_.back());
     }
@@ -66,8 +65,8 @@ GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>&
     }
     const auto any = [&](auto pred) { return std::any_of(models.begin(), models.end(), pred); };
     if (any([](const Model& m) { return !m.is_user(); }))
-        program_ = std::make_unique<gl::Program>(library, "fullscreen.vert", "eval.frag",
-                                                 options.defines);
+        program_ =
+            std::make_unique<gl::Program>(library, "fullscreen.vert", "eval.frag", options.defines);
     if (any([](const Model& m) { return m.uses_onlab_lut(); }))
         onlab_lut_ = upload_lut_texture(options.onlab_lut ? *options.onlab_lut
                                                           : make_onlab_lut(options.lut_size),

@@ -65,7 +65,8 @@ CompareReport compare_gl(const platform::HeadlessContext&, const ShaderLibrary& 
 {
     const std::vector<Angles> grid = dense_angle_grid();
     const std::vector<EvalPoint> points = eval_points(grid);
-    const std::vector<std::vector<float>> gl_values = GlEvaluator(library, models, options).evaluate(points);
+    const std::vector<std::vector<float>> gl_values =
+        GlEvaluator(library, models, options).evaluate(points);
     std::vector<std::vector<double>> values(models.size());
     for (size_t m = 0; m < models.size(); ++m)
         values[m].assign(gl_values[m].begin(), gl_values[m].end());

@@ -107,8 +107,8 @@ StabilityReport measure_stability(const platform::HeadlessContext& context,
                     evaluate(reference_model, n, p.l_ref, p.v_ref, p.sigma, p.rho));
                 cpu_values.push_back(user ? NAN
                                           : evaluate(models[m], glm::vec3(n), glm::vec3(p.l),
-                                                     glm::vec3(p.v), float(p.sigma),
-                                                     float(p.rho), tables));
+                                                     glm::vec3(p.v), float(p.sigma), float(p.rho),
+                                                     tables));
                 gl_region.push_back(gl_values[m][k++]);
             }
             CellErrors cpu[2], gpu[2];
@@ -159,9 +159,10 @@ std::string stability_markdown(const StabilityReport& r)
            "into 0.\n";
     for (const Model& m : r.models)
         if (m.is_user()) {
-            out += "\nA user model (" + m.name() + ") has no C++ path: its float columns say \"-\", "
-                   "and its GLSL is measured against " + r.user_reference.name() +
-                   "'s double reference.\n";
+            out += "\nA user model (" + m.name() +
+                   ") has no C++ path: its float columns say \"-\", "
+                   "and its GLSL is measured against " +
+                   r.user_reference.name() + "'s double reference.\n";
             break;
         }
     for (size_t g = 0; g < r.regions.size(); ++g) {
@@ -187,12 +188,13 @@ std::string stability_markdown(const StabilityReport& r)
                         std::snprintf(cell, sizeof cell, format, value);
                     return std::string(cell);
                 };
-                std::snprintf(buf, sizeof buf,
-                              "| %s | %s | %zu | %s | %s | %.3g | %.3g | %s / %zu | %s / %zu | %s |\n",
-                              r.models[m].name().c_str(), z == kAway ? "away" : "grazing", q.count,
-                              f("%.3g", c.max_abs).c_str(), f("%.3g", c.max_rel).c_str(), q.max_abs,
-                              q.max_rel, f("%zu", c.non_finite).c_str(), q.non_finite,
-                              f("%zu", c.negative).c_str(), q.negative, where(q.worst).c_str());
+                std::snprintf(
+                    buf, sizeof buf,
+                    "| %s | %s | %zu | %s | %s | %.3g | %.3g | %s / %zu | %s / %zu | %s |\n",
+                    r.models[m].name().c_str(), z == kAway ? "away" : "grazing", q.count,
+                    f("%.3g", c.max_abs).c_str(), f("%.3g", c.max_rel).c_str(), q.max_abs,
+                    q.max_rel, f("%zu", c.non_finite).c_str(), q.non_finite,
+                    f("%zu", c.negative).c_str(), q.negative, where(q.worst).c_str());
                 out += buf;
             }
         }

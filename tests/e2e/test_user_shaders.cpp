@@ -13,7 +13,8 @@ namespace {
 
 void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
-const std::string kInput = "theta_i,theta_r,phi,sigma,rho\n0.5,0.7,1.0,0.5,0.8\n1.2,0.3,3.0,1.0,0.5\n";
+const std::string kInput =
+    "theta_i,theta_r,phi,sigma,rho\n0.5,0.7,1.0,0.5,0.8\n1.2,0.3,3.0,1.0,0.5\n";
 
 const std::string kScaled = "#version 330 core\n"
                             "uniform float k; // @param(0, 2, 1)\n"
@@ -42,14 +43,14 @@ TEST_SUITE("user shaders")
 {
     TEST_CASE("eval --backend gl: a copy of on-full as a user file gives on-full's values")
     {
-        const test::RunResult r =
-            test::run_onlab({"eval", "--backend", "gl", "--models",
-                             "on-full,file:" + data_file("on-full.glsl")},
-                            kInput);
+        const test::RunResult r = test::run_onlab(
+            {"eval", "--backend", "gl", "--models", "on-full,file:" + data_file("on-full.glsl")},
+            kInput);
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         const std::vector<std::string> lines = test::lines_of(r.out);
         REQUIRE(lines.size() == 3);
-        CHECK(lines[0] == "theta_i,theta_r,phi,sigma,rho,on-full,file:" + data_file("on-full.glsl"));
+        CHECK(lines[0] ==
+              "theta_i,theta_r,phi,sigma,rho,on-full,file:" + data_file("on-full.glsl"));
         for (size_t i = 1; i < 3; ++i) {
             const size_t last = lines[i].rfind(',');
             const size_t before = lines[i].rfind(',', last - 1);
@@ -117,9 +118,8 @@ TEST_SUITE("user shaders")
         const test::TempDir dir("e2e_user_commands");
         write(dir / "k.glsl", kScaled);
         const std::string model = "file:" + (dir / "k.glsl").string();
-        const test::RunResult c =
-            test::run_onlab({"compare", "--backend", "gl", "--models", model, "--reference",
-                             "lambert", "--param", "k=0.5"});
+        const test::RunResult c = test::run_onlab({"compare", "--backend", "gl", "--models", model,
+                                                   "--reference", "lambert", "--param", "k=0.5"});
         REQUIRE_MESSAGE(c.exit_code == 0, c.err);
         // Half of Lambert: the error in pi Lr/(rho E0) is half of cos(theta_i), 0.5 at most.
         CHECK(c.out.find("| " + model + " | 0.5 |") != std::string::npos);
@@ -131,8 +131,8 @@ TEST_SUITE("user shaders")
                       "--reference model 'file:");
 
         const fs::path json = dir / "s.json", md = dir / "a.md";
-        const test::RunResult s = test::run_onlab({"stability", "--models", model, "--json",
-                                                   json.string()});
+        const test::RunResult s =
+            test::run_onlab({"stability", "--models", model, "--json", json.string()});
         REQUIRE_MESSAGE(s.exit_code == 0, s.err);
         CHECK(test::read_file(json).find("\"model\"") != std::string::npos);
         fs::remove(json);
@@ -140,18 +140,18 @@ TEST_SUITE("user shaders")
                                        json.string()}),
                       "outside [0, 2]");
         CHECK(!fs::exists(json));
-        check_refusal(test::run_onlab({"albedo", "--backend", "gl", "--models",
-                                       "file:" + (dir / "nope.glsl").string(), "--markdown",
-                                       md.string()}),
-                      "cannot open");
+        check_refusal(
+            test::run_onlab({"albedo", "--backend", "gl", "--models",
+                             "file:" + (dir / "nope.glsl").string(), "--markdown", md.string()}),
+            "cannot open");
         CHECK(!fs::exists(md));
         check_refusal(test::run_onlab({"albedo", "--models", model}), "use --backend gl");
     }
 
     TEST_CASE("albedo --backend gl agrees with the CPU on the built-in models, and takes a user's")
     {
-        const std::vector<std::string> common = {"albedo", "--models", "lambert,on-full,eon",
-                                                 "--sigmas", "0,1", "--angles", "0,1.2"};
+        const std::vector<std::string> common = {
+            "albedo", "--models", "lambert,on-full,eon", "--sigmas", "0,1", "--angles", "0,1.2"};
         const test::RunResult cpu = test::run_onlab(common);
         std::vector<std::string> gl_args = common;
         gl_args.insert(gl_args.end(), {"--backend", "gl"});
@@ -168,9 +168,9 @@ TEST_SUITE("user shaders")
             CHECK(std::stod(b[i].substr(b[i].rfind(',') + 1)) ==
                   doctest::Approx(std::stod(a[i].substr(a[i].rfind(',') + 1))).epsilon(1e-6));
         }
-        const test::RunResult user = test::run_onlab(
-            {"albedo", "--backend", "gl", "--models", "file:" + data_file("lambert.glsl"),
-             "--sigmas", "0", "--angles", "0"});
+        const test::RunResult user = test::run_onlab({"albedo", "--backend", "gl", "--models",
+                                                      "file:" + data_file("lambert.glsl"),
+                                                      "--sigmas", "0", "--angles", "0"});
         REQUIRE_MESSAGE(user.exit_code == 0, user.err);
         CHECK(test::lines_of(user.out).size() == 2);
         CHECK(std::stod(user.out.substr(user.out.rfind(',') + 1)) ==

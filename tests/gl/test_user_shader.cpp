@@ -106,17 +106,15 @@ TEST_SUITE("user shader")
     TEST_CASE("a user file expands with its includes: #version dropped, lines and names kept")
     {
         const test::TempDir dir("user_expand");
-        write(dir / "m/main.glsl",
-              "#version 330 core\n#include \"lib/a.glsl\"\n" + kBrdf);
+        write(dir / "m/main.glsl", "#version 330 core\n#include \"lib/a.glsl\"\n" + kBrdf);
         write(dir / "m/lib/a.glsl", "// a\n#include \"b.glsl\"\nfloat a() { return 1.0; }\n");
         write(dir / "m/lib/b.glsl", "float b() { return 2.0; }\n");
         const std::string path = (dir / "m/main.glsl").string();
         const UserShader s = load_user_shader(path);
         CHECK(s.path == path);
         // Includes are named beside PATH as given, relative to the file that includes them.
-        CHECK(s.source.files ==
-              std::vector<std::string>{path, (dir / "m/lib/a.glsl").string(),
-                                       (dir / "m/lib/b.glsl").string()});
+        CHECK(s.source.files == std::vector<std::string>{path, (dir / "m/lib/a.glsl").string(),
+                                                         (dir / "m/lib/b.glsl").string()});
         CHECK(s.source.text.rfind("#line 1 0\n\n#line 100001 1\n// a\n#line 200001 2\n", 0) == 0);
         CHECK(contains(s.source.text, "#line 100003 1\nfloat a()"));
         CHECK(contains(s.source.text, "#line 3 0\nvec3 user_brdf("));
@@ -161,7 +159,8 @@ TEST_SUITE("user shader")
         CHECK(load_user_shader((dir / "m/ok.glsl").string()).source.files.size() == 2);
     }
 
-    TEST_CASE("the file given: missing, a device, a FIFO, /proc, a link out are refused in one line")
+    TEST_CASE(
+        "the file given: missing, a device, a FIFO, /proc, a link out are refused in one line")
     {
         const test::TempDir dir("user_given");
         CHECK(contains(refusal(dir / "none.glsl"), "none.glsl: cannot open"));
@@ -173,7 +172,8 @@ TEST_SUITE("user shader")
         write(dir / "secret.txt", kSecret + "\n");
         fs::create_directory(dir / "m");
         fs::create_symlink(dir / "secret.txt", dir / "m/link.glsl");
-        CHECK(contains(refusal(dir / "m/link.glsl"), "a symbolic link to a file outside its folder"));
+        CHECK(
+            contains(refusal(dir / "m/link.glsl"), "a symbolic link to a file outside its folder"));
         fs::create_symlink("missing-target", dir / "m/dangling.glsl");
         CHECK(contains(refusal(dir / "m/dangling.glsl"), "cannot open"));
         write(dir / "m/real.glsl", kBrdf);
@@ -189,9 +189,11 @@ TEST_SUITE("user shader")
         small.max_source_bytes = 1000;
         write(dir / "big.glsl", kBrdf + "//" + std::string(1000, 'x') + "\n");
         CHECK(contains(refusal(dir / "big.glsl", small), "over 1000 bytes"));
-        write(dir / "a.glsl", "#include \"b.glsl\"\n" + kBrdf + "//" + std::string(500, 'a') + "\n");
+        write(dir / "a.glsl",
+              "#include \"b.glsl\"\n" + kBrdf + "//" + std::string(500, 'a') + "\n");
         write(dir / "b.glsl", "//" + std::string(500, 'b') + "\n");
-        CHECK(contains(refusal(dir / "a.glsl", small), "a.glsl:1: #include \"b.glsl\": the shader source is over 1000"));
+        CHECK(contains(refusal(dir / "a.glsl", small),
+                       "a.glsl:1: #include \"b.glsl\": the shader source is over 1000"));
         // Sparse: 100 MB that cost no disk; the default bound (1 MiB) stops the read.
         {
             std::ofstream(dir / "huge.glsl") << kBrdf << "//";
@@ -242,7 +244,8 @@ TEST_SUITE("user shader")
         const test::TempDir dir("user_signature");
         write(dir / "none.glsl", "vec3 other(vec3 n) { return n; }\n// user_brdf\n");
         CHECK(contains(refusal(dir / "none.glsl"), "none.glsl: no user_brdf"));
-        write(dir / "proto.glsl", "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho);\n");
+        write(dir / "proto.glsl",
+              "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho);\n");
         CHECK(contains(refusal(dir / "proto.glsl"), "no user_brdf"));
         const std::vector<std::pair<std::string, std::string>> wrong = {
             {"vec3 user_brdf(vec3 n, vec3 l, float sigma)", "'vec3 user_brdf(vec3, vec3, float)'"},
@@ -334,13 +337,18 @@ TEST_SUITE("user shader")
         const std::vector<UserShader> shaders{load_user_shader((dir / "p.glsl").string())};
         CHECK_NOTHROW(check_user_params(shaders, {{"k", 2}}));
         CHECK_NOTHROW(check_user_params(shaders, {}));
-        const std::string range = test::usage_error([&] { check_user_params(shaders, {{"k", 3}}); });
+        const std::string range = test::usage_error([&] {
+            check_user_params(shaders, {{"k", 3}});
+        });
         CHECK(contains(range, "--param k=3: outside [0, 2], the range declared at "));
         CHECK(contains(range, "p.glsl:1"));
-        const std::string unknown =
-            test::usage_error([&] { check_user_params(shaders, {{"kk", 1}}); });
+        const std::string unknown = test::usage_error([&] {
+            check_user_params(shaders, {{"kk", 1}});
+        });
         CHECK(contains(unknown, "--param kk: unknown (did you mean 'k'?) (declared: k)"));
-        CHECK(contains(test::usage_error([&] { check_user_params({}, {{"k", 1}}); }),
+        CHECK(contains(test::usage_error([&] {
+                           check_user_params({}, {{"k", 1}});
+                       }),
                        "no user model declares a parameter"));
     }
 
@@ -371,8 +379,8 @@ TEST_SUITE("user shader")
         CHECK(t.rfind((dir / "u/top.glsl").string() + ":7: ", 0) == 0);
 
         // A long line is quoted cut, with its control characters escaped.
-        write(dir / "u/long.glsl", kBrdf + "float g() { return bad_name" + std::string(500, ' ') +
-                                       "\x1b[31m; }\n");
+        write(dir / "u/long.glsl",
+              kBrdf + "float g() { return bad_name" + std::string(500, ' ') + "\x1b[31m; }\n");
         const UserShader longer = load_user_shader((dir / "u/long.glsl").string());
         const std::string l = test::usage_error(
             [&] { gl::Program(library, "fullscreen.vert", "eval.frag", {}, &longer); });
@@ -403,7 +411,8 @@ TEST_SUITE("user shader")
         const UserShader user = load_user_shader((dir / "names.glsl").string());
         const ShaderLibrary library(test::glsl_dir());
         const auto programs = {std::pair<const char*, const char*>{"fullscreen.vert", "eval.frag"},
-                               {"sphere.vert", "sphere.frag"}, {"impostor.vert", "sphere.frag"}};
+                               {"sphere.vert", "sphere.frag"},
+                               {"impostor.vert", "sphere.frag"}};
         for (const auto& [vertex, fragment] : programs) {
             if (!contains(test::read_file(test::glsl_dir() / fragment), "#include \"onlab:brdf\""))
                 continue; // not a program a user model is drawn with
@@ -424,8 +433,8 @@ TEST_SUITE("user shader")
             found += n + " ";
         CAPTURE(found);
         CHECK(onlab_globals(library.load("eval.frag", {}, &user)) ==
-              std::vector<std::string>{"onlab_light_sigma", "onlab_view_rho",
-                                       "onlab_model", "onlab_use_lut", "onlab_value", "main"});
+              std::vector<std::string>{"onlab_light_sigma", "onlab_view_rho", "onlab_model",
+                                       "onlab_use_lut", "onlab_value", "main"});
         // And it compiles: none of the user's names clashes with onlab's.
         platform::HeadlessContext context;
         CHECK_NOTHROW(gl::Program(library, "fullscreen.vert", "eval.frag", {}, &user));

@@ -57,7 +57,8 @@ TEST_SUITE("user models")
             for (size_t k = 0; k < grid.size(); ++k) {
                 non_finite += !std::isfinite(user[k]);
                 // pi Lr/(rho E0): Lambert at normal incidence is 1.
-                worst = std::max(worst, std::abs(double(user[k]) - builtin[k]) * M_PI / grid[k].rho);
+                worst =
+                    std::max(worst, std::abs(double(user[k]) - builtin[k]) * M_PI / grid[k].rho);
             }
             MESSAGE(pairs[p].second << ": max |user - built-in| = " << worst);
             CHECK(non_finite == 0);
@@ -72,12 +73,11 @@ TEST_SUITE("user models")
     {
         const test::TempDir dir("user_unclamped");
         // l.x < 0 gives -1, l.x > 0.5 gives +inf (1/0 of a uniform-free zero), otherwise NaN.
-        write(dir / "raw.glsl",
-              "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
-              "    float zero = sigma - sigma;\n"
-              "    if (l.x < 0.0) return vec3(-1.0);\n"
-              "    if (l.x > 0.5) return vec3(1.0 / zero);\n"
-              "    return vec3(sqrt(zero - 1.0));\n}\n");
+        write(dir / "raw.glsl", "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                                "    float zero = sigma - sigma;\n"
+                                "    if (l.x < 0.0) return vec3(-1.0);\n"
+                                "    if (l.x > 0.5) return vec3(1.0 / zero);\n"
+                                "    return vec3(sqrt(zero - 1.0));\n}\n");
         platform::HeadlessContext context;
         const ShaderLibrary library(test::glsl_dir());
         const GlEvaluator evaluator(library, {parse_model("file:" + (dir / "raw.glsl").string())});
@@ -105,8 +105,9 @@ TEST_SUITE("user models")
         options.user_params = {{"k", 3}};
         CHECK(GlEvaluator(library, {m}, options).evaluate(point)[0][0] == 1.5f);
         options.user_params = {{"k", 5}};
-        CHECK(test::usage_error([&] { GlEvaluator(library, {m}, options); }).find("outside [0, 4]") !=
-              std::string::npos);
+        CHECK(test::usage_error([&] {
+                  GlEvaluator(library, {m}, options);
+              }).find("outside [0, 4]") != std::string::npos);
         // Two user models, one program each: both evaluated beside a built-in.
         const auto both = GlEvaluator(library, {m, {ModelId::lambert}, user_model("lambert.glsl")})
                               .evaluate(point);
