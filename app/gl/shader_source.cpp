@@ -70,8 +70,8 @@ void splice_user(ExpandedSource& out, const ExpandedSource& user)
     static const std::regex line_re(R"(^#line (\d+) (\d+)$)");
     std::istringstream in(user.text);
     for (std::string line; std::getline(in, line);) {
-        std::smatch m;
-        if (std::regex_match(line, m, line_re)) {
+        std::smatch m; // the loader's own #line lines are short; a long line is none of them
+        if (line.size() < 64 && std::regex_match(line, m, line_re)) {
             const size_t id = std::stoul(m[2].str()) + offset;
             out.text += line_directive(std::stoul(m[1].str()) % kLineStride, id);
         } else {
@@ -237,6 +237,10 @@ std::string ExpandedSource::translate_log(const std::string& driver_log) const
     for (std::string line; std::getline(in, line);) {
         if (line.empty())
             continue;
+        // A driver's line may quote a user's megabyte-long name; std::regex recurses per
+        // character, so the pattern sees a bounded piece.
+        if (line.size() > 2048)
+            line = line.substr(0, 2048) + "...";
         std::smatch m;
         if (!std::regex_match(line, m, mesa_re)) {
             keep_unmapped(line);

@@ -2,6 +2,7 @@
 // expanded with #line mapping in the user's own names and line numbers.
 #include "gl/user_shader.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -93,6 +94,20 @@ std::vector<std::string> split_lines(const std::string& text)
         start = end + 1;
     }
     return lines;
+}
+
+// "include" of `  #  include "x"`, "" for a line that is no directive.
+std::string directive_name(const std::string& code)
+{
+    size_t i = code.find_first_not_of(" \t\r");
+    if (i == std::string::npos || code[i] != '#')
+        return "";
+    i = code.find_first_not_of(" \t", i + 1);
+    size_t end = i;
+    while (end < code.size() &&
+           (std::isalnum(static_cast<unsigned char>(code[end])) || code[end] == '_'))
+        ++end;
+    return i == std::string::npos ? "" : code.substr(i, end - i);
 }
 
 // Whether `inner` is `folder` or below it (both canonical).
@@ -199,12 +214,11 @@ struct UserExpander {
         const std::vector<std::string> lines = shader.source.lines[id]; // a copy: lines grows
         const std::vector<std::string> code = strip_comments(lines);
         int conditional_depth = 0;
-        static const std::regex include_re(R"(^\s*#\s*include\s*\"([^\"]*)\"\s*$)"),
-            directive_re(R"(^\s*#\s*(\w*).*)");
+        // std::regex recurses per character: only short lines go through it (kMaxRegexLine).
+        static const std::regex include_re(R"(^\s*#\s*include\s*\"([^\"]*)\"\s*$)");
         for (size_t i = 0; i < lines.size(); ++i) {
             std::smatch m;
-            const std::string directive =
-                std::regex_match(code[i], m, directive_re) ? m[1].str() : "";
+            const std::string directive = directive_name(code[i]);
             if (directive == "if" || directive == "ifdef" || directive == "ifndef")
                 ++conditional_depth;
             if (directive == "endif")
@@ -221,6 +235,9 @@ struct UserExpander {
                 shader.source.text += lines[i] + '\n';
                 continue;
             }
+            if (code[i].size() > kMaxRegexLine)
+                throw UsageError(where(id, i) + ": an #include line longer than " +
+                                 std::to_string(kMaxRegexLine) + " characters");
             if (!std::regex_match(code[i], m, include_re))
                 throw UsageError(where(id, i) + ": #include needs a quoted \"file\"");
             if (conditional_depth > 0)

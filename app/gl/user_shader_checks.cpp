@@ -144,9 +144,13 @@ UserParam parse_uniform(const UserShader& s, const std::vector<Token>& t, size_t
     UserParam p{t[j + 1].text, 0, 0, 0, static_cast<int>(t[k].line + 1), s.source.files[t[k].file]};
     const std::string& raw = s.source.lines[t[k].file][t[k].line];
     static const std::regex param_re(
-        R"(//\s*@param\s*\(\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*\))");
+        R"(^@param\s*\(\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*\))");
+    const size_t comment = raw.find("//", raw.find(';'));
+    const size_t pos = comment == std::string::npos ? comment : raw.find("@param", comment);
+    // The annotation itself is short: a bounded piece of the line goes to the regex.
+    const std::string annotation = pos == std::string::npos ? "" : raw.substr(pos, 256);
     std::smatch m;
-    if (!std::regex_search(raw, m, param_re))
+    if (!std::regex_search(annotation, m, param_re))
         throw UsageError(at + ": uniform '" + p.name +
                          "' has no annotation: write 'uniform float " + p.name +
                          "; // @param(MIN, MAX, DEFAULT)'");
@@ -221,7 +225,7 @@ void check_version(const std::string& code, const std::string& where, bool first
     if (!first_line)
         throw UsageError(where + ": #version belongs on line 1 of the file given, only");
     static const std::regex version_re(R"(^\s*#\s*version\s+330(\s+core)?\s*$)");
-    if (!std::regex_match(code, version_re))
+    if (code.size() > kMaxRegexLine || !std::regex_match(code, version_re))
         throw UsageError(where + ": only '#version 330 core' is supported (onlab compiles GLSL "
                                  "330)");
 }

@@ -13,6 +13,10 @@ namespace onlab {
 // code only; a quoted include name is kept as it is.
 std::vector<std::string> strip_comments(const std::vector<std::string>& lines);
 
+// The longest line a std::regex sees: libstdc++'s matcher recurses per character, so a long line
+// of a user's (a megabyte of #define) would overflow the stack.
+constexpr size_t kMaxRegexLine = 1024;
+
 // text cut to at most max bytes, "..." marking a cut.
 std::string cut_text(const std::string& text, size_t max);
 

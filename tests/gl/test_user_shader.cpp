@@ -439,4 +439,30 @@ TEST_SUITE("user shader")
         platform::HeadlessContext context;
         CHECK_NOTHROW(gl::Program(library, "fullscreen.vert", "eval.frag", {}, &user));
     }
+
+    TEST_CASE("megabyte-long lines are refused or compiled, never a crash (std::regex recurses)")
+    {
+        const test::TempDir dir("user_long_lines");
+        const std::string x(900000, 'x');
+        write(dir / "def.glsl", "#define X " + x + "\n");
+        CHECK(contains(refusal(dir / "def.glsl"), "no user_brdf"));
+        write(dir / "param.glsl", "uniform float k; // @param(" + x + ", 2, 1)\n" + kBrdf);
+        CHECK(contains(refusal(dir / "param.glsl"), "has no annotation"));
+        write(dir / "inc.glsl", "#include \"" + x + "\"\n" + kBrdf);
+        CHECK(contains(refusal(dir / "inc.glsl"), "an #include line longer than 1024"));
+        write(dir / "ver.glsl", "#version 330 " + x + "\n" + kBrdf);
+        CHECK(contains(refusal(dir / "ver.glsl"), "only '#version 330 core'"));
+        write(dir / "comment.glsl", "/*\n#line 1 " + std::string(900000, '1') + "\n*/\n" + kBrdf);
+        const UserShader commented = load_user_shader((dir / "comment.glsl").string());
+        // A long undeclared name: the driver's log quotes it, its translation cuts it.
+        write(dir / "name.glsl", kBrdf + "float f() { return a" + x + "; }\n");
+        const UserShader named = load_user_shader((dir / "name.glsl").string());
+        platform::HeadlessContext context;
+        const ShaderLibrary library(test::glsl_dir());
+        CHECK_NOTHROW(gl::Program(library, "fullscreen.vert", "eval.frag", {}, &commented));
+        const std::string m = test::usage_error(
+            [&] { gl::Program(library, "fullscreen.vert", "eval.frag", {}, &named); });
+        CHECK(m.rfind((dir / "name.glsl").string() + ":5: ", 0) == 0);
+        CHECK(m.size() < 600);
+    }
 }
