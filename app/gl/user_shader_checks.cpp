@@ -18,6 +18,17 @@ struct Token {
     bool directive;    // on a preprocessor line
 };
 
+// `# include ...`: the only line where GLSL has a quoted string (a stray quote elsewhere must
+// hide no name from the checks).
+bool is_include_line(const std::string& line)
+{
+    size_t i = line.find_first_not_of(" \t");
+    if (i == std::string::npos || line[i] != '#')
+        return false;
+    i = line.find_first_not_of(" \t", i + 1);
+    return i != std::string::npos && line.compare(i, 7, "include") == 0;
+}
+
 bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
@@ -27,10 +38,11 @@ void tokenize_line(const std::string& code, size_t file, size_t line, std::vecto
 {
     size_t i = code.find_first_not_of(" \t\r");
     const bool directive = i != std::string::npos && code[i] == '#';
+    const bool include = is_include_line(code);
     while (i < code.size()) {
         const char c = code[i];
         size_t end = i + 1;
-        if (c == '"') {
+        if (c == '"' && include) {
             end = code.find('"', i + 1);
             i = end == std::string::npos ? code.size() : end + 1;
             continue;
@@ -194,6 +206,7 @@ std::vector<std::string> strip_comments(const std::vector<std::string>& lines)
     for (const std::string& line : lines) {
         std::string code = line;
         bool in_quote = false;
+        const bool include = !in_block && is_include_line(line);
         for (size_t i = 0; i < code.size(); ++i) {
             const bool two = i + 1 < code.size();
             if (in_block) {
@@ -204,7 +217,7 @@ std::vector<std::string> strip_comments(const std::vector<std::string>& lines)
                 } else {
                     code[i] = ' ';
                 }
-            } else if (code[i] == '"') {
+            } else if (code[i] == '"' && include) {
                 in_quote = !in_quote;
             } else if (!in_quote && two && code[i] == '/' && code[i + 1] == '/') {
                 code.replace(i, std::string::npos, code.size() - i, ' ');

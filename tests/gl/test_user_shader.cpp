@@ -230,8 +230,9 @@ TEST_SUITE("user shader")
         CHECK_NOTHROW(load("// onlab_brdf in a comment\n/* ONLAB_USER_MODEL\n*/\n" + kBrdf));
         CHECK_NOTHROW(load("float my_onlab_x = 1.0; // the prefix only at the start\n" + kBrdf));
         for (const char* bad :
-             {"float onlab_x = 1.0;", "#define ONLAB_Y 1", "#ifdef ONLAB_USER_MODEL\n#endif",
-              "vec3 f() { return onlab_brdf(0); }", "float a; /* c */ float onlab_z;"}) {
+             {"float onlab_x = 1.0;", "#define ONLAB_Y 1", "#define Q \" onlab_q",
+              "#ifdef ONLAB_USER_MODEL\n#endif", "vec3 f() { return onlab_brdf(0); }",
+              "float a; /* c */ float onlab_z;"}) {
             write(dir / "p.glsl", "// one\n" + kBrdf + std::string(bad) + "\n");
             const std::string m = refusal(dir / "p.glsl");
             CHECK(contains(m, (dir / "p.glsl").string() + ":6: '"));
