@@ -18,7 +18,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <new>
 #include <stdexcept>
@@ -167,24 +166,6 @@ void write_all(int fd, const char* p, size_t left)
     ::_exit(0); // no atexit handlers, no static destructors: they belong to the parent
 }
 
-int other_threads()
-{
-#if defined(__SANITIZE_THREAD__)
-    return 0; // ThreadSanitizer's runtime has a thread of its own, and makes fork safe for it
-#endif
-    std::ifstream status("/proc/self/status");
-    std::string key;
-    while (status >> key) {
-        if (key == "Threads:") {
-            int n = 0;
-            status >> n;
-            return n - 1;
-        }
-        status.ignore(1 << 20, '\n');
-    }
-    return 0; // no /proc: nothing to check against
-}
-
 // The child until it is reaped: killed (with its group) and reaped if the parent leaves early.
 class Child {
   public:
@@ -321,9 +302,6 @@ std::string verdict(const std::string& bytes, int status, const CrashRecord& rec
 
 std::string run_isolated(const std::function<std::string()>& work, const IsolateLimits& limits)
 {
-    if (const int n = other_threads(); n > 0)
-        throw std::logic_error("run_isolated: the process has " + std::to_string(n) +
-                               " other threads (fork copies only the calling one)");
     void* page = ::mmap(nullptr, sizeof(CrashRecord), PROT_READ | PROT_WRITE,
                         MAP_SHARED | MAP_ANONYMOUS, -1, 0);
     if (page == MAP_FAILED)

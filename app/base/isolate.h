@@ -50,11 +50,13 @@ struct IsolateLimits {
 // its own line: that comes back as ReportedError (main adds nothing, exit code 2).
 // Another exception in the child comes back as std::runtime_error (main: internal error, 1).
 //
-// Caution: call it only from a single-threaded process that holds no GL context. fork copies
-// the calling thread only: a lock another thread held (malloc's, the driver's, stdio's) stays
-// locked forever in the child, and a context's driver threads do not exist there. work() makes
-// its own context. run_isolated throws std::logic_error if the process has other threads (not
-// under ThreadSanitizer, which has one of its own and makes fork safe for it).
+// Caution: call it with no GL context made, and from one thread. fork copies the calling thread
+// only: a lock another thread held (the driver's, a library's) stays locked in the child, and a
+// context's driver threads (llvmpipe's) do not exist there; work() makes its own context. Idle
+// threads that a library's static initialiser started are harmless, and onlab has some (log4cplus,
+// linked under OpenImageIO, starts a pool of 4 at load): they hold no lock while they wait, glibc
+// takes malloc's and stdio's own locks across fork, and the child never calls their library. So
+// other threads are not refused; a child that deadlocks on one anyway ends at the deadline.
 // Output the child prints (stdout, stderr) goes where the parent's does; what work returns is the
 // result. Not for valgrind: the suite's valgrind tests run commands that do not fork.
 std::string run_isolated(const std::function<std::string()>& work, const IsolateLimits& limits);

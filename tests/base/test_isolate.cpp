@@ -178,17 +178,14 @@ TEST_SUITE("isolate")
               }) == "checking file:x.glsl: ran out of memory (limit 1048576 MiB, --mem)");
     }
 
-    TEST_CASE("run_isolated refuses to fork a process that has other threads")
+    TEST_CASE("a parent with an idle thread, as log4cplus leaves onlab, still gets the result")
     {
-#if defined(__SANITIZE_THREAD__)
-        MESSAGE("skipped: ThreadSanitizer's own thread is always there (isolate.cpp)");
-        return;
-#endif
         std::mutex m;
         std::unique_lock<std::mutex> hold(m);
-        std::thread other([&] { std::lock_guard<std::mutex> wait(m); });
-        CHECK_THROWS_AS(run_isolated([] { return std::string(); }, limits()), std::logic_error);
+        std::thread idle([&] { std::lock_guard<std::mutex> wait(m); });
+        CHECK(run_isolated([] { return std::string(1 << 20, 'r'); }, limits()) ==
+              std::string(1 << 20, 'r'));
         hold.unlock();
-        other.join();
+        idle.join();
     }
 }

@@ -1,0 +1,254 @@
+// gl/user_shader.h read as an attacker would write a shader: every include that leaves the
+// folder of the file given, or names something that is not a plain file, is refused in one line
+// that names the include and never quotes the target; the bounds hold without reading past them.
+// Each load runs in a forked child (with a deadline), so that a crash or a hang in the loader
+// fails its check instead of taking the test executable down or hanging it.
+#include <doctest/doctest.h>
+
+#include <poll.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "base/errors.h"
+#include "gl/user_shader.h"
+#include "support.h"
+
+namespace fs = std::filesystem;
+using namespace onlab;
+
+namespace {
+
+// What no refusal may quote: it stands in for a secret in the files around the shader.
+const std::string kMarker = "XSECRETX_7f3a9c";
+
+const char* const kBrdf = "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+                          "{\n    return rho * max(dot(n, l), 0.0) / 3.14159265;\n}\n";
+
+void write(const fs::path& path, const std::string& text)
+{
+    fs::create_directories(path.parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+// The folder around the shader: a secret beside it, the shader's own folder below.
+struct Tree {
+    test::TempDir dir;
+    fs::path shaders;
+    explicit Tree(const std::string& name) : dir(name), shaders(dir / "shaders")
+    {
+        write(dir / "secret.txt", kMarker + " = 1;\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, "
+                                            "float sigma, vec3 rho) { return vec3(0); }\n");
+        fs::create_directories(shaders);
+    }
+    // shaders/NAME: #version, the lines given, user_brdf.
+    fs::path shader(const std::string& name, const std::string& lines) const
+    {
+        write(shaders / name, "#version 330 core\n" + lines + kBrdf);
+        return shaders / name;
+    }
+};
+
+// load_user_shader(path) in a child: "loaded", its UsageError's message, or how the child ended
+// (a signal, or no answer in 20 s). The message comes back through a pipe.
+std::string load_outcome(const fs::path& path, const UserLimits& limits = {})
+{
+    int fds[2];
+    REQUIRE(pipe(fds) == 0);
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        close(fds[0]);
+        for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGILL, SIGFPE})
+            signal(sig, SIG_DFL); // doctest's handlers belong to the parent's test run
+        std::string said = "loaded";
+        try {
+            load_user_shader(path.string(), limits);
+        } catch (const UsageError& e) {
+            said = e.what();
+        } catch (const std::exception& e) {
+            said = std::string("not a UsageError: ") + e.what();
+        }
+        (void)!::write(fds[1], said.data(), said.size());
+        _exit(0);
+    }
+    close(fds[1]);
+    std::string said;
+    const bool ended = test::wait_for(
+        [&] {
+            pollfd p{fds[0], POLLIN, 0};
+            if (poll(&p, 1, 0) <= 0)
+                return false; // nothing yet: wait_for polls again in 50 ms
+            char buf[4096];
+            const ssize_t n = read(fds[0], buf, sizeof buf);
+            if (n > 0)
+                said.append(buf, size_t(n));
+            return n <= 0;
+        },
+        20);
+    close(fds[0]);
+    if (!ended)
+        kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!ended)
+        return "no answer in 20 s";
+    if (WIFSIGNALED(status))
+        return "the loader crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
+    return said;
+}
+
+// A refusal: one line, naming `names`, quoting nothing of the secret.
+void check_refused(const std::string& said, const std::string& names)
+{
+    INFO("the loader said: " << said.substr(0, 300));
+    CHECK(said != "loaded");
+    CHECK(said.find('\n') == std::string::npos);
+    CHECK(said.find(names) != std::string::npos);
+    CHECK(said.find(kMarker) == std::string::npos);
+    CHECK(said.rfind("the loader crashed", 0) != 0);
+    CHECK(said.size() < 600);
+}
+
+} // namespace
+
+TEST_SUITE("user shader confinement")
+{
+    TEST_CASE("includes that climb out, absolute ones and escaping links are refused")
+    {
+        const Tree t("confine_paths");
+        check_refused(load_outcome(t.shader("up.glsl", "#include \"../secret.txt\"\n")),
+                      "#include \"../secret.txt\" refused");
+        check_refused(load_outcome(t.shader("deep_up.glsl", "#include \"a/../../secret.txt\"\n")),
+                      "refused");
+        const std::string absolute = (t.dir / "secret.txt").string();
+        check_refused(load_outcome(t.shader("abs.glsl", "#include \"" + absolute + "\"\n")),
+                      "refused: an absolute path");
+        fs::create_symlink("../secret.txt", t.shaders / "lib.glsl");
+        check_refused(load_outcome(t.shader("link.glsl", "#include \"lib.glsl\"\n")),
+                      "#include \"lib.glsl\" refused");
+        // A link to a folder outside, then ".." after it: resolved lexically inside the folder.
+        fs::create_directories(t.dir / "outside" / "sub");
+        fs::create_directory_symlink("../outside/sub", t.shaders / "out");
+        check_refused(load_outcome(t.shader("dotdot.glsl", "#include \"out/../secret.txt\"\n")),
+                      "refused");
+        check_refused(load_outcome(t.shader("dotdot2.glsl", "#include \"out/../../secret.txt\"\n")),
+                      "refused");
+    }
+
+    TEST_CASE("devices, /proc, FIFOs, folders and link loops are refused without a byte read")
+    {
+        const Tree t("confine_special");
+        check_refused(load_outcome(t.shader("zero.glsl", "#include \"/dev/zero\"\n")),
+                      "\"/dev/zero\" refused");
+        fs::create_symlink("/dev/zero", t.shaders / "zero_link.glsl");
+        check_refused(load_outcome(t.shader("zero2.glsl", "#include \"zero_link.glsl\"\n")),
+                      "\"zero_link.glsl\" refused");
+        check_refused(load_outcome(t.shader("env.glsl", "#include \"/proc/self/environ\"\n")),
+                      "refused");
+        fs::create_symlink("/proc/self/environ", t.shaders / "env_link.glsl");
+        check_refused(load_outcome(t.shader("env2.glsl", "#include \"env_link.glsl\"\n")),
+                      "refused");
+        check_refused(load_outcome("/proc/self/environ"), "/proc/self/environ");
+        check_refused(load_outcome("/dev/zero"), "/dev/zero");
+        REQUIRE(mkfifo((t.shaders / "fifo.glsl").c_str(), 0600) == 0);
+        check_refused(load_outcome(t.shader("fifo_inc.glsl", "#include \"fifo.glsl\"\n")),
+                      "fifo.glsl");
+        check_refused(load_outcome(t.shaders / "fifo.glsl"), "fifo.glsl");
+        fs::create_directories(t.shaders / "dir.glsl");
+        check_refused(load_outcome(t.shader("dir_inc.glsl", "#include \"dir.glsl\"\n")),
+                      "dir.glsl");
+        fs::create_symlink("loop_b.glsl", t.shaders / "loop_a.glsl");
+        fs::create_symlink("loop_a.glsl", t.shaders / "loop_b.glsl");
+        check_refused(load_outcome(t.shader("loop.glsl", "#include \"loop_a.glsl\"\n")),
+                      "loop_a.glsl");
+    }
+
+    TEST_CASE("a file that includes itself is read once, a 10 000-level chain stops at the depth")
+    {
+        const Tree t("confine_chain");
+        CHECK(load_outcome(t.shader("self.glsl", "#include \"self.glsl\"\n")) == "loaded");
+        for (int i = 0; i < 10000; ++i)
+            write(t.shaders / ("c" + std::to_string(i) + ".glsl"),
+                  "#include \"c" + std::to_string(i + 1) + ".glsl\"\n");
+        write(t.shaders / "c10000.glsl", kBrdf);
+        const auto start = std::chrono::steady_clock::now();
+        const std::string said = load_outcome(t.shader("chain.glsl", "#include \"c0.glsl\"\n"));
+        check_refused(said, "nested deeper than 16 (the include-depth limit)");
+        CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
+        UserLimits shallow;
+        shallow.max_include_depth = 2;
+        check_refused(load_outcome(t.shaders / "chain.glsl", shallow), "nested deeper than 2");
+    }
+
+    TEST_CASE("a 100 MB source is refused at the size bound without reading it all")
+    {
+        const Tree t("confine_size");
+        {
+            std::ofstream out(t.shaders / "huge.glsl", std::ios::binary);
+            out << "#version 330 core\n" << kBrdf;
+            const std::string line = "// " + std::string(1020, 'x') + "\n";
+            for (int i = 0; i < 100 * 1024; ++i)
+                out << line;
+        }
+        check_refused(load_outcome(t.shaders / "huge.glsl"), "(the source-size limit)");
+        // The bound counts includes: two files of 600 kB each pass alone, not together.
+        std::string half;
+        for (int i = 0; i < 600; ++i)
+            half += "// " + std::string(1020, 'x') + "\n";
+        write(t.shaders / "half.glsl", half);
+        write(t.shaders / "half2.glsl", half);
+        check_refused(
+            load_outcome(t.shader("two.glsl", "#include \"half.glsl\"\n#include \"half2.glsl\"\n")),
+            "(the source-size limit)");
+        fs::remove(t.shaders / "huge.glsl");
+    }
+
+    // HOLE (found in review, 2026-12-15): UserExpander::expand (gl/user_shader.cpp) matches every
+    // line against std::regex (directive_re, include_re), as do check_version and parse_uniform
+    // (gl/user_shader_checks.cpp); libstdc++'s regex executor recurses once per character, so a
+    // line of some 30 000 characters overflows the stack: SIGSEGV instead of a one-line refusal,
+    // well under the 1 MiB source bound. A long comment line is enough: strip_comments blanks
+    // it to spaces, and directive_re's ^\s* recurses over them. Expected: a refusal naming
+    // PATH:LINE (a bound on the line length, or a hand-written match). should_fail keeps the suite
+    // green until then: remove it with the fix, and this case must pass.
+    TEST_CASE("a very long line is refused in one line or loaded, never a crash" *
+              doctest::should_fail())
+    {
+        const Tree t("confine_long_lines");
+        const std::string many(200000, 'a');
+        for (const auto& [name, line] :
+             {std::pair<std::string, std::string>{"define.glsl", "#define X " + many + "\n"},
+              {"include.glsl", "#include \"" + many + "\"\n"},
+              {"spaces.glsl", std::string(200000, ' ') + "#define Y 1\n"},
+              {"comment.glsl", "// " + many + "\n"}, // blanked to spaces, then matched
+              {"param.glsl",
+               "uniform float k; // @param(" + std::string(200000, '1') + ", 2, 1)\n"}}) {
+            INFO(name);
+            const std::string said = load_outcome(t.shader(name, line));
+            CHECK(said.rfind("the loader crashed", 0) != 0);
+            CHECK(said.size() < 600);
+        }
+        write(t.shaders / "version.glsl", "#version 330" + std::string(200000, ' ') + "\n" + kBrdf);
+        CHECK(load_outcome(t.shaders / "version.glsl").rfind("the loader crashed", 0) != 0);
+    }
+
+    // HOLE (minor): a NUL byte is kept in the source, and the driver, given a C string, stops at
+    // it: the compile error then names the wrong line ("unexpected end of file" at line 1).
+    // should_fail as above.
+    TEST_CASE("a NUL byte is refused naming its line" * doctest::should_fail())
+    {
+        const Tree t("confine_nul");
+        const std::string said =
+            load_outcome(t.shader("nul.glsl", std::string("float a;\0\n", 10)));
+        CHECK(said.find("nul.glsl:2") != std::string::npos);
+    }
+}
