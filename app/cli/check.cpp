@@ -5,12 +5,16 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/isolate.h"
 #include "base/parse.h"
 #include "cli/command_line_parts.h"
 #include "cli/shared_options.h"
+#include "cli/limit_options.h"
+#include "cli/user_options.h"
 #include "gl/user_shader.h"
 #include "platform/headless.h"
 #include "render/image_output.h"
@@ -24,7 +28,7 @@ namespace {
 // The shader checked: file:PATH or PATH, or a built-in model's name (onlab's own GLSL, the
 // report's own check). A file is loaded here, so that a missing one, a bad include, a clash with
 // onlab's names or a bad --param is refused before any GL work.
-Model checked_model(const std::string& path, const UserParams& params)
+Model checked_model(const std::string& path, const UserParams& params, const UserLimits& limits)
 {
     if (path.empty())
         throw UsageError("check: a shader PATH is required");
@@ -41,7 +45,7 @@ Model checked_model(const std::string& path, const UserParams& params)
                              " has no parameters");
         return m;
     }
-    check_user_params({load_user_shader(m.user_file)}, params);
+    load_user_models({m}, params, limits);
     return m;
 }
 
@@ -80,10 +84,8 @@ std::string take(const std::string& in, size_t& at)
 
 CheckJob check_job(const CheckArgs& a)
 {
-    UserParams params;
-    for (const std::string& p : a.params)
-        for_option("--param", [&] { parse_user_param(p, params); });
-    CheckJob job{checked_model(a.path, params), against_model(a.against), std::nullopt, params,
+    const UserParams params = user_params(a.params);
+    CheckJob job{checked_model(a.path, params, a.limits), against_model(a.against), std::nullopt, params,
                  a.markdown, a.json, a.image, a.glsl_dir, a.platform, !a.no_cost};
     double tolerance = 0;
     if (!parse_finite(a.tolerance, tolerance) || tolerance < 0)
@@ -91,6 +93,8 @@ CheckJob check_job(const CheckArgs& a)
                          "': a number at least 0 expected (pi Lr/(rho E0))");
     if (job.against)
         job.tolerance = tolerance;
+    job.limits = a.limits;
+    job.timeout_seconds = a.timeout;
     headless_platform(a.platform); // refused here, before any work
     check_output_paths({a.markdown, a.json});
     if (!a.image.empty())
@@ -137,6 +141,7 @@ std::string check_work(const CheckJob& job)
         cost = CheckCostOptions{};
     EvalOptions options;
     options.user_params = job.params;
+    options.user_limits = job.limits;
     const CheckReport report = check_gl(context, library, job.model, options, cost);
     std::optional<bool> verdict;
     if (job.against)
@@ -155,8 +160,23 @@ std::string check_work(const CheckJob& job)
 int run_check(const CheckArgs& a)
 {
     const CheckJob job = check_job(a);
-    // TODO isolate: run_isolated(check_work) once base/isolate.h is on this branch.
-    const CheckResult r = deserialize_check(check_work(job));
+    // Every GL step in a child (the driver may crash, hang or blow up on a stranger's shader);
+    // this process made no GL context and writes the files.
+    IsolateLimits limits;
+    limits.memory_bytes = job.limits.memory_bytes;
+    limits.seconds = job.timeout_seconds;
+    limits.what = "checking " + job.model.name();
+    std::string bytes;
+    try {
+        bytes = run_isolated([&] { return check_work(job); }, limits);
+    } catch (const std::logic_error& e) {
+        // run_isolated refuses a process with threads: a library's static initialiser may have
+        // started some (log4cplus, under OpenImageIO, does). The work then runs here, its
+        // per-compile and per-draw watchdogs still on, unbounded in memory: said, not hidden.
+        std::fprintf(stderr, "onlab: note: check runs unisolated (%s)\n", e.what());
+        bytes = check_work(job);
+    }
+    const CheckResult r = deserialize_check(bytes);
     if (!job.json.empty())
         write_text_file(job.json, r.json);
     if (!job.markdown.empty())
@@ -193,9 +213,9 @@ CLI::App* add_check(CLI::App& app, CheckArgs& a)
                       "write the shader's row beside the closest model's, their |difference| "
                       "and the plane-of-incidence plot (.png or .exr)")
         ->type_name(kPath);
-    check->add_option("--param", a.params, "NAME=VALUE: a parameter the shader declares")
-        ->type_name("NAME=VALUE")
-        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    add_user_options(check, a.params);
+    add_limit_options(check, a.limits);
+    add_timeout_option(check, a.timeout);
     check->add_flag("--no-cost", a.no_cost,
                     "skip the timing (item 8): the report's bytes then repeat run to run");
     check->add_option("--glsl-dir", a.glsl_dir, "onlab's shader directory")->type_name("DIR");

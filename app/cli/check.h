@@ -10,12 +10,15 @@
 #include <CLI/CLI.hpp>
 
 #include "brdf/models.h"
+#include "gl/user_shader.h"
 
 namespace onlab {
 
 struct CheckArgs {
     std::string path, against, tolerance = "1e-3", markdown, json, image, glsl_dir;
     std::vector<std::string> params; // NAME=VALUE, repeatable
+    UserLimits limits;   // --max-source-size ... --memory-limit (cli/limit_options.h)
+    double timeout = 600; // --timeout: the whole measurement's wall clock, in its child
     bool no_cost = false;
     std::string platform; // this subcommand's --platform ("": the default)
 };
@@ -28,6 +31,8 @@ struct CheckJob {
     UserParams params; // --param, checked against the shader's declarations
     std::string markdown, json, image, glsl_dir, platform;
     bool cost = true;
+    UserLimits limits;
+    double timeout_seconds = 600;
 };
 CheckJob check_job(const CheckArgs& a);
 

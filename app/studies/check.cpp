@@ -75,7 +75,7 @@ void reciprocity(CheckReport& r, const std::vector<Angles>& grid, const std::vec
 }
 
 // Each region's breaks: counts, and the worst error against the closest model's reference.
-void regions(CheckReport& r, const BatchRadiance& shader)
+void regions(CheckReport& r, const ShaderBatch& shader)
 {
     const std::vector<Region> all = extreme_regions();
     std::vector<EvalPoint> points;
@@ -126,19 +126,22 @@ const ModelError* CheckReport::find(const Model& m) const
     return nullptr;
 }
 
-// The quadrature asks for its directions in a fixed order: a first pass records them, one batch
-// evaluates them, a second pass replays the values in the same order.
-std::vector<AlbedoCheck> furnace_albedo(const BatchRadiance& shader,
+// The quadrature of brdf/albedo.h (directional_albedo_batched) run twice per sigma and theta_i:
+// a first pass gathers its nodes, one batch evaluates every node of every sigma, a second pass
+// hands each call its values back.
+std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
                                         const std::vector<double>& sigmas)
 {
+    using Nodes = std::vector<std::pair<glm::dvec3, glm::dvec3>>;
     const double thetas_deg[] = {0, 15, 30, 45, 60, 70, 80, 85, 89};
     std::vector<EvalPoint> points;
     for (double s : sigmas)
         for (double t : thetas_deg)
-            directional_albedo(
-                [&](const glm::dvec3& l, const glm::dvec3& v) {
-                    points.push_back({l, v, s, 1.0});
-                    return 0.0;
+            directional_albedo_batched(
+                [&](const Nodes& nodes) {
+                    for (const auto& [l, v] : nodes)
+                        points.push_back({l, v, s, 1.0});
+                    return std::vector<double>(nodes.size(), 0.0);
                 },
                 t * M_PI / 180);
     const std::vector<double> u = shader(points);
@@ -148,8 +151,12 @@ std::vector<AlbedoCheck> furnace_albedo(const BatchRadiance& shader,
         AlbedoCheck a;
         a.sigma = s;
         for (double t : thetas_deg) {
-            const Albedo e = directional_albedo(
-                [&](const glm::dvec3&, const glm::dvec3&) { return u[k++]; }, t * M_PI / 180);
+            const Albedo e = directional_albedo_batched(
+                [&](const Nodes& nodes) {
+                    k += nodes.size();
+                    return std::vector<double>(u.begin() + (k - nodes.size()), u.begin() + k);
+                },
+                t * M_PI / 180);
             if (std::isfinite(a.max) && !(e.value <= a.max)) // a NaN, once met, stays
                 a.max = e.value, a.theta_i_deg = t, a.error = e.error;
         }
@@ -161,7 +168,7 @@ std::vector<AlbedoCheck> furnace_albedo(const BatchRadiance& shader,
     return out;
 }
 
-CheckReport measure_check(const BatchRadiance& shader, const std::string& name)
+CheckReport measure_check(const ShaderBatch& shader, const std::string& name)
 {
     const std::vector<Angles> grid = dense_angle_grid();
     const std::vector<double> u = shader(eval_points(grid));
@@ -216,7 +223,7 @@ CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibra
                      const std::optional<CheckCostOptions>& cost)
 {
     const GlEvaluator evaluator(library, {model}, options);
-    const BatchRadiance shader = [&](const std::vector<EvalPoint>& points) {
+    const ShaderBatch shader = [&](const std::vector<EvalPoint>& points) {
         const std::vector<float> v = evaluator.evaluate(points).front();
         return std::vector<double>(v.begin(), v.end());
     };

@@ -17,7 +17,7 @@
 namespace onlab {
 
 // The shader checked: Lr/E0 at each point (n = +z), however it is evaluated.
-using BatchRadiance = std::function<std::vector<double>(const std::vector<EvalPoint>&)>;
+using ShaderBatch = std::function<std::vector<double>(const std::vector<EvalPoint>&)>;
 
 // One model's error against the shader, off grazing (both theta <= kGrazingDeg) and at grazing.
 struct ModelError {
@@ -70,7 +70,7 @@ struct CheckReport {
 std::vector<Model> check_candidates();
 
 // Items 1-7 of the report (all but the cost and the image): the shader evaluated in batches.
-CheckReport measure_check(const BatchRadiance& shader, const std::string& name);
+CheckReport measure_check(const ShaderBatch& shader, const std::string& name);
 
 // The closest model's sigma mapping, its law and scale: filled into `report` from the shader's
 // values on the dense grid (values[k] at dense_angle_grid()[k]). Part of measure_check.
@@ -78,7 +78,7 @@ void fit_models(CheckReport& report, const std::vector<double>& values);
 
 // The white-furnace albedo per sigma through batches: the quadrature of brdf/albedo.h, its
 // directions gathered first and evaluated in one batch.
-std::vector<AlbedoCheck> furnace_albedo(const BatchRadiance& shader,
+std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
                                         const std::vector<double>& sigmas);
 
 // The verdict against `model`: pass when its off-grazing max is within `tolerance` and the shader

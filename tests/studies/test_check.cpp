@@ -16,7 +16,7 @@ namespace {
 const glm::dvec3 kN(0, 0, 1);
 
 // A model through evaluate(), its sigma and value changed by `sigma_of` and `scale`.
-BatchRadiance stand_in(ModelId id, double scale, double (*sigma_of)(double))
+ShaderBatch stand_in(ModelId id, double scale, double (*sigma_of)(double))
 {
     return [=](const std::vector<EvalPoint>& points) {
         std::vector<double> v;
@@ -117,8 +117,8 @@ TEST_SUITE("check")
 
     TEST_CASE("check: NaN where N.L exceeds 1 shows in that region and fails the verdict")
     {
-        const BatchRadiance base = stand_in(ModelId::on_simple, 1, same);
-        const BatchRadiance nan_above_1 = [&](const std::vector<EvalPoint>& points) {
+        const ShaderBatch base = stand_in(ModelId::on_simple, 1, same);
+        const ShaderBatch nan_above_1 = [&](const std::vector<EvalPoint>& points) {
             std::vector<double> v = base(points);
             for (size_t k = 0; k < points.size(); ++k)
                 if (points[k].l.z > 1 || points[k].v.z > 1) // acos(x > 1)

@@ -1,0 +1,255 @@
+// `onlab check` on the gallery of flawed shaders (tests/data/user/flawed) and on onlab's own models
+// as user files: for each, the closest model, the scale, the mapping law, the regions that break
+// and the verdict with its exit code. Every expected figure comes from the flaw itself (each
+// file's comment gives the reasoning), not from a run. Bad input: one line, exit 2, no file.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "support.h"
+
+using namespace onlab;
+using json = nlohmann::json;
+
+namespace {
+
+std::string gallery(const std::string& name)
+{
+    return (test::source_dir() / "tests/data/user/flawed" / (name + ".glsl")).string();
+}
+
+struct Checked {
+    test::RunResult run;
+    json report;
+};
+
+// onlab check PATH --json, the timing left out (--no-cost: the figures then repeat exactly).
+Checked check(const std::string& path, const std::vector<std::string>& more = {})
+{
+    test::TempDir dir("check");
+    std::vector<std::string> args{"check", path, "--no-cost", "--json", (dir / "r.json").string()};
+    args.insert(args.end(), more.begin(), more.end());
+    Checked c{test::run_onlab(args), {}};
+    if (std::filesystem::exists(dir / "r.json"))
+        c.report = json::parse(test::read_file(dir / "r.json"));
+    return c;
+}
+
+const json& region(const json& report, const std::string& name)
+{
+    for (const json& r : report["regions"])
+        if (r["region"] == name)
+            return r;
+    FAIL("no region " << name);
+    return report;
+}
+
+double against(const json& report, const std::string& model)
+{
+    for (const json& a : report["against"])
+        if (a["model"] == model)
+            return a["max"].get<double>();
+    FAIL("no model " << model);
+    return 0;
+}
+
+// The scale and the law of a shader with no mistake in either.
+void check_no_scale_or_mapping_mistake(const json& r)
+{
+    CHECK(r["scale"].get<double>() == doctest::Approx(1).epsilon(1e-3));
+    CHECK(r["mapping_law"]["p"].get<double>() == doctest::Approx(1).epsilon(0.01));
+    CHECK(r["mapping_law"]["c"].get<double>() == doctest::Approx(1).epsilon(0.01));
+}
+
+// stderr without run_check's note that the work ran unisolated (base/isolate.h refuses a
+// process that a library's initialiser gave threads).
+std::vector<std::string> error_lines(const std::string& err)
+{
+    std::vector<std::string> lines;
+    for (const std::string& line : test::lines_of(err))
+        if (line.rfind("onlab: note: check runs unisolated", 0) != 0)
+            lines.push_back(line);
+    return lines;
+}
+
+} // namespace
+
+TEST_SUITE("check")
+{
+    TEST_CASE("check: onlab's own models as user files pass against their built-ins at 1e-6")
+    {
+        for (const std::string model : {"lambert", "on-full", "on-simple", "eon"}) {
+            CAPTURE(model);
+            const std::string path = (test::source_dir() / "tests/data/user" / (model + ".glsl"));
+            const Checked c = check(path, {"--against", model, "--tolerance", "1e-6"});
+            CHECK(c.run.exit_code == 0);
+            CHECK(c.report["closest"] == model);
+            CHECK(c.report["verdict"] == "pass");
+            CHECK(against(c.report, model) <= 1e-6);
+            check_no_scale_or_mapping_mistake(c.report);
+        }
+    }
+
+    TEST_CASE("check: no 1/pi is on-simple at scale 1/pi, and fails against it")
+    {
+        const Checked c = check(gallery("no_inv_pi"), {"--against", "on-simple"});
+        CHECK(c.run.exit_code == 1);
+        CHECK(c.report["verdict"] == "fail");
+        CHECK(c.report["closest"] == "on-simple");
+        CHECK(c.report["scale"].get<double>() == doctest::Approx(1 / M_PI).epsilon(1e-3));
+        CHECK(c.report["mapping_law"]["p"].get<double>() == doctest::Approx(1).epsilon(0.01));
+        // At sigma = 0 and normal incidence: pi times Lambert's 1, so pi - 1 off.
+        CHECK(c.report["sigma0_vs_lambert_max"].get<double>() ==
+              doctest::Approx(M_PI - 1).epsilon(1e-4));
+        CHECK(c.report["albedo_max"].get<double>() > 3); // pi times an albedo of ~1
+        CHECK(c.report["nonfinite"] == 0);
+        CHECK(c.report["negative"] == 0);
+    }
+
+    TEST_CASE("check: sigma^2 for sigma is on-simple under sigma' = sigma^2")
+    {
+        const Checked c = check(gallery("sigma_squared"), {"--against", "on-simple"});
+        CHECK(c.run.exit_code == 1);
+        CHECK(c.report["closest"] == "on-simple");
+        CHECK(c.report["scale"].get<double>() == doctest::Approx(1).epsilon(1e-3));
+        CHECK(c.report["mapping_law"]["p"].get<double>() == doctest::Approx(2).epsilon(0.01));
+        CHECK(c.report["mapping_law"]["c"].get<double>() == doctest::Approx(1).epsilon(0.01));
+        for (const json& m : c.report["mapping"]) {
+            const double s = m["sigma"].get<double>();
+            if (s >= 0.1)
+                CHECK(m["best_sigma"].get<double>() == doctest::Approx(s * s).epsilon(1e-3));
+        }
+        CHECK(c.report["sigma0_vs_lambert_max"].get<double>() < 1e-6); // 0^2 is 0
+    }
+
+    TEST_CASE("check: the footnote's 0.57 is on-simple-057, and fails against on-simple")
+    {
+        const Checked c = check(gallery("footnote_057"), {"--against", "on-simple"});
+        CHECK(c.run.exit_code == 1);
+        CHECK(c.report["closest"] == "on-simple-057");
+        check_no_scale_or_mapping_mistake(c.report);
+        const Checked same = check(gallery("footnote_057"),
+                                   {"--against", "on-simple-057", "--tolerance", "1e-6"});
+        CHECK(same.run.exit_code == 0);
+        CHECK(same.report["verdict"] == "pass");
+    }
+
+    TEST_CASE("check: cos(phi) as dot(l, v) is off on-simple by B/4 at 45 deg, phi = 90 deg")
+    {
+        const Checked c = check(gallery("dot_lv"), {"--against", "on-simple"});
+        CHECK(c.run.exit_code == 1);
+        // The A term, the bulk, is eq. 47's: only B's cosine is wrong.
+        CHECK(c.report["closest"] == "on-simple");
+        // B at sigma = pi/2 is 0.45 * 2.467 / 2.557 = 0.4342; B/4 = 0.1085.
+        CHECK(against(c.report, "on-simple") >= 0.108);
+        // theta_i = 90 deg on the grid: N.L = cos(pi/2) = 6e-17 passes the N.L > 0 test, acos of
+        // it is float(pi/2), above pi/2, and tan of that is negative.
+        CHECK(c.report["negative"].get<int>() > 0);
+    }
+
+    TEST_CASE("check: no max(0, cos phi) goes negative in back-scatter")
+    {
+        const Checked c = check(gallery("no_max_cos_phi"), {"--against", "on-simple"});
+        CHECK(c.run.exit_code == 1);
+        // The model written, or the full model's L1, whose cos(phi) term keeps both signs as the
+        // flawed eq. 47 now does.
+        CHECK((c.report["closest"] == "on-simple" || c.report["closest"] == "on-full-l1"));
+        CHECK(c.report["mapping_law"]["p"].get<double>() == doctest::Approx(1).epsilon(0.01));
+        // sigma = pi/2, theta_i = theta_r = 60 deg, phi = pi: A = 0.56 < B sin(a) tan(b) = 0.65.
+        const json& l1 = region(c.report, "L1 negative (sigma > 0.66, grazing back-scatter)");
+        CHECK(l1["negative"].get<int>() > 0);
+        CHECK(c.report["negative"].get<int>() > 0);
+    }
+
+    TEST_CASE("check: acos of an unclamped dot breaks where N.L exceeds 1")
+    {
+        const Checked c = check(gallery("acos_unclamped"), {"--against", "on-full", "--tolerance",
+                                                            "1e-6"});
+        CHECK(c.report["closest"] == "on-full");
+        check_no_scale_or_mapping_mistake(c.report);
+        // acos(x > 1) is undefined: NaN on IEEE hardware, whatever the approximation gives on
+        // llvmpipe, where no angle of that cosine is right.
+        const json& ulp = region(c.report, "N.L, N.V a few ULP above 1");
+        CHECK((ulp["nan"].get<int>() > 0 ||
+               std::max(ulp["worst_away"].get<double>(), ulp["worst_grazing"].get<double>()) > 0.5));
+        // acos in float near 1: cos rounded to 2^-24 leaves theta uncertain by ~2^-24 / sin(theta)
+        // (6e-5 rad at theta = 1e-3, a grid point), far over the copies' 1e-6.
+        CHECK(c.run.exit_code == 1);
+        CHECK(c.report["verdict"] == "fail");
+    }
+
+    TEST_CASE("check: tan(beta) unbounded errs where both directions graze")
+    {
+        const Checked c = check(gallery("tan_beta_unbounded"),
+                                {"--against", "on-full", "--tolerance", "1e-6"});
+        CHECK(c.report["closest"] == "on-full");
+        check_no_scale_or_mapping_mistake(c.report);
+        // pi/2 - beta = 1e-7 rounds to float with ~30% error, tan(beta) with it: C2's term
+        // (0.43 at sigma = pi/2) then 0.3 * 0.43 = 0.13 off.
+        const json& both = region(c.report, "both grazing (beta -> pi/2)");
+        CHECK(both["worst_grazing"].get<double>() > 0.05);
+        CHECK(c.run.exit_code == 1); // acos near the normal, as above
+    }
+
+    TEST_CASE("check: the chapter's unnormalised gamma is chapter-full, not on-full-l1")
+    {
+        const Checked c = check(gallery("chapter_gamma"), {"--against", "on-full-l1"});
+        CHECK(c.run.exit_code == 1);
+        // chapter-full differs from this file only by pi = 3.14159 and its unclamped acos.
+        CHECK(c.report["closest"] == "chapter-full");
+        check_no_scale_or_mapping_mistake(c.report);
+        // theta_i = theta_r = 45, phi = 0, sigma = pi/2: gamma = 1/2 for cos(phi) = 1 halves
+        // C2's term (0.707 * 0.307 * 1 / 2 = 0.108) and adds C3's (0.003).
+        CHECK(against(c.report, "on-full-l1") >= 0.1);
+    }
+
+    TEST_CASE("check: a built-in model by name, and its report's keys")
+    {
+        const Checked c = check("on-simple-057");
+        CHECK(c.run.exit_code == 0);
+        for (const char* key : {"closest", "scale", "sigma0_vs_lambert_max", "against", "mapping",
+                                "mapping_law", "reciprocity_max", "nonfinite", "negative",
+                                "albedo_max", "cost_ratio_to_lambert", "verdict"})
+            CHECK_MESSAGE(c.report.contains(key), key);
+        CHECK(c.report["verdict"].is_null());
+        CHECK(c.report["closest"] == "on-simple-057");
+    }
+
+    TEST_CASE("check: bad input is one line, exit 2, and nothing written")
+    {
+        test::TempDir dir("check-bad");
+        const std::string out = (dir / "r.json").string(), md = (dir / "r.md").string();
+        const std::string broken = (dir / "broken.glsl").string();
+        {
+            std::FILE* f = std::fopen(broken.c_str(), "w");
+            std::fputs("vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                       "    return rho * undeclared;\n}\n",
+                       f);
+            std::fclose(f);
+        }
+        const std::vector<std::vector<std::string>> cases = {
+            {"check", (dir / "missing.glsl").string()},
+            {"check", broken},
+            {"check", gallery("no_inv_pi"), "--param", "nope=1"},
+            {"check", gallery("no_inv_pi"), "--against", "on-simple+lut"},
+            {"check", gallery("no_inv_pi"), "--against", "on-simple", "--tolerance", "-1"},
+            {"check", "on-full", "--param", "k=1"},
+        };
+        for (std::vector<std::string> args : cases) {
+            CAPTURE(args[1]);
+            args.insert(args.end(), {"--no-cost", "--json", out, "--markdown", md});
+            const test::RunResult r = test::run_onlab(args);
+            CHECK(r.exit_code == 2);
+            CHECK(error_lines(r.err).size() == 1);
+            CHECK_FALSE(std::filesystem::exists(out));
+            CHECK_FALSE(std::filesystem::exists(md));
+        }
+        const test::RunResult r = test::run_onlab({"check", broken, "--no-cost"});
+        CHECK(r.err.find(broken + ":3:") != std::string::npos); // the user's file and line
+    }
+}
