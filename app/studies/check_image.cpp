@@ -106,7 +106,11 @@ Image plot(const GlEvaluator& evaluator, const Model& shader, const Model& close
         mine.samples[i].value = M_PI * v[i];
     PlotPicture p;
     p.curves = {reference, mine};
-    p.names = {closest.name() + " (C++ reference)", shader.name() + " (GLSL)"};
+    // The legend has a third of the width: a user file by its name alone.
+    const std::string name = shader.is_user()
+                                 ? shader.user_file.substr(shader.user_file.find_last_of('/') + 1)
+                                 : shader.name();
+    p.names = {closest.name() + " (C++ reference)", name + " (GLSL)"};
     p.light_deg = kPlotLightDeg;
     p.title = "Plane of incidence at theta_i = 45 deg, sigma = 0.5, rho = 0.8";
     p.x_label = "theta_r (deg); negative: past the normal from the light (phi = 180)";

@@ -223,7 +223,7 @@ def check_layers(block, root):
 def scratch(root, build):
     d = Path(tempfile.mkdtemp(prefix="onlab-docs."))
     os.symlink(build, d / "build")
-    for name in ("glsl", "scenes", "scripts"):
+    for name in ("glsl", "scenes", "scripts", "tests"):
         os.symlink(root / name, d / name)
     for name in ("docs", "screenshots"):
         shutil.copytree(root / name, d / name)
