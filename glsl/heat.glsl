@@ -1,6 +1,6 @@
 // A heat map for the difference view, black -> purple -> red -> yellow -> white over t in [0, 1]
-// (linear RGB). Mirrored in app/render/heat.h for the colour bars.
-vec3 heat(float t)
+// (linear RGB). Mirrored in app/render/heat.h (heat()) for the colour bars.
+vec3 onlab_heat(float t)
 {
     t = clamp(t, 0.0, 1.0);
     const vec3 c0 = vec3(0.0, 0.0, 0.0);

@@ -15,52 +15,53 @@
 #include "heat.glsl"
 
 #ifdef ONLAB_MODEL
-const int c_model = ONLAB_MODEL;
+const int onlab_model = ONLAB_MODEL;
 #else
-uniform int u_model;
+uniform int onlab_model;
 #endif
 #ifdef ONLAB_USE_LUT // the LUT switch as a constant too: for instruction counts (see bench)
-const bool u_use_lut = ONLAB_USE_LUT != 0;
+const bool onlab_use_lut = ONLAB_USE_LUT != 0;
 #else
-uniform bool u_use_lut;
+uniform bool onlab_use_lut;
 #endif
 #ifdef ONLAB_IMPOSTOR
-flat in vec3 v_center_radius_px; // from the bottom-left corner, in pixels
-flat in vec4 v_material;         // sigma, rho.rgb
-flat in vec4 v_roughness_a;      // on_roughness(sigma), computed once per material on the CPU
-flat in vec2 v_roughness_b;
+flat in vec3 onlab_v_center_radius_px; // from the bottom-left corner, in pixels
+flat in vec4 onlab_v_material;         // sigma, rho.rgb
+flat in vec4 onlab_v_roughness_a; // on_roughness(sigma), computed once per material on the CPU
+flat in vec2 onlab_v_roughness_b;
 #else
-uniform float u_sigma;
-uniform Roughness u_roughness; // on_roughness(u_sigma), computed once per material on the CPU
-uniform vec3 u_rho;
-in vec3 v_normal;
+uniform float onlab_sigma;
+uniform Roughness onlab_roughness; // on_roughness(onlab_sigma), once per material on the CPU
+uniform vec3 onlab_rho;
+in vec3 onlab_v_normal;
 #endif
-uniform vec3 u_light_dir;   // unit, towards the light
-uniform vec3 u_view_dir;    // unit, towards the viewer
-uniform float u_irradiance; // E0
+uniform vec3 onlab_light_dir;   // unit, towards the light
+uniform vec3 onlab_view_dir;    // unit, towards the viewer
+uniform float onlab_irradiance; // E0
 #ifdef ONLAB_IMPOSTOR
 // Where no two spheres' quads overlap (the grid), a silhouette pixel is composited over the
 // background here, and blending stays off (a blended float target costs every pixel a read);
 // otherwise the coverage goes out as alpha, blended over what was drawn before.
-uniform bool u_over_background;
-uniform float u_background;
+uniform bool onlab_over_background;
+uniform float onlab_background;
 #endif
 #ifdef ONLAB_REFERENCE_MODEL // the difference view: |model - reference| as a heat map
-uniform float u_difference_scale; // the heat map's top, in pi Lr/(rho E0)
+uniform float onlab_difference_scale; // the heat map's top, in pi Lr/(rho E0)
 #endif
 
-layout(location = 0) out vec4 o_color;  // linear radiance
-layout(location = 1) out vec4 o_inputs; // the normal and sigma shaded with, for accuracy checks
+layout(location = 0) out vec4 onlab_o_color; // linear radiance
+// The normal and sigma shaded with, for accuracy checks.
+layout(location = 1) out vec4 onlab_o_inputs;
 
 #ifdef ONLAB_IMPOSTOR
 // The fraction of this pixel inside the circle: the silhouette taken as straight across the
 // pixel, at the distance of the pixel centre (0 outside r + 1/2, 1 inside r - 1/2).
-float coverage_at(float dist, float r) { return clamp(r - dist + 0.5, 0.0, 1.0); }
+float onlab_coverage_at(float dist, float r) { return clamp(r - dist + 0.5, 0.0, 1.0); }
 
 // The unit normal the pixel is shaded with: exact at the pixel centre where the pixel is fully
 // covered; in a silhouette pixel, at the centroid of its covered strip (r - coverage/2 from the
 // centre), which is continuous with the inside and stays on the sphere.
-vec3 impostor_normal(vec2 d, float dist, float r, float coverage)
+vec3 onlab_impostor_normal(vec2 d, float dist, float r, float coverage)
 {
     vec2 xy = coverage < 1.0 ? d * ((r - 0.5 * coverage) / (dist * r)) : d / r;
     return vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));
@@ -70,46 +71,45 @@ vec3 impostor_normal(vec2 d, float dist, float r, float coverage)
 void main()
 {
 #ifdef ONLAB_IMPOSTOR
-    vec2 d = gl_FragCoord.xy - v_center_radius_px.xy;
+    vec2 d = gl_FragCoord.xy - onlab_v_center_radius_px.xy;
     float dist = length(d);
-    float coverage = coverage_at(dist, v_center_radius_px.z);
+    float coverage = onlab_coverage_at(dist, onlab_v_center_radius_px.z);
     if (coverage <= 0.0)
         discard;
-    vec3 n = impostor_normal(d, dist, v_center_radius_px.z, coverage);
-    float sigma = v_material.x;
-    vec3 rho = v_material.yzw;
-    Roughness rough = Roughness(v_roughness_a.x, v_roughness_a.y, v_roughness_a.z,
-                                v_roughness_a.w, v_roughness_b.x, v_roughness_b.y);
+    vec3 n = onlab_impostor_normal(d, dist, onlab_v_center_radius_px.z, coverage);
+    float sigma = onlab_v_material.x;
+    vec3 rho = onlab_v_material.yzw;
+    Roughness rough = Roughness(onlab_v_roughness_a.x, onlab_v_roughness_a.y,
+                                onlab_v_roughness_a.z, onlab_v_roughness_a.w,
+                                onlab_v_roughness_b.x, onlab_v_roughness_b.y);
 #else
-    vec3 n = normalize(v_normal);
-    float sigma = u_sigma;
-    vec3 rho = u_rho;
-    Roughness rough = u_roughness;
+    vec3 n = normalize(onlab_v_normal);
+    float sigma = onlab_sigma;
+    vec3 rho = onlab_rho;
+    Roughness rough = onlab_roughness;
     const float coverage = 1.0; // the multisampling's
 #endif
-#ifdef ONLAB_MODEL
-    vec3 f = onlab_brdf(c_model, u_use_lut, n, u_light_dir, u_view_dir, sigma, rough, rho);
-#else
-    vec3 f = onlab_brdf(u_model, u_use_lut, n, u_light_dir, u_view_dir, sigma, rough, rho);
-#endif
+    vec3 f = onlab_brdf(onlab_model, onlab_use_lut, n, onlab_light_dir, onlab_view_dir, sigma,
+                        rough, rho);
 #ifdef ONLAB_REFERENCE_MODEL
-    vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, u_light_dir, u_view_dir, sigma, rough,
-                        rho);
+    vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, onlab_light_dir, onlab_view_dir, sigma,
+                        rough, rho);
     // The green channel (luminance's largest share), in the units of app/brdf/extremes.h's
     // error_units: pi Lr/(rho E0), or pi Lr/E0 below rho = 1e-3.
     float e = abs(f.g - r.g) * PI / (rho.g >= 1e-3 ? rho.g : 1.0);
-    vec3 color = heat(e / u_difference_scale);
+    vec3 color = onlab_heat(e / onlab_difference_scale);
 #else
-    vec3 color = f * u_irradiance;
+    vec3 color = f * onlab_irradiance;
 #endif
 #ifdef ONLAB_IMPOSTOR
-    if (u_over_background)
-        o_color = vec4(coverage < 1.0 ? mix(vec3(u_background), color, coverage) : color, 1.0);
+    if (onlab_over_background)
+        onlab_o_color =
+            vec4(coverage < 1.0 ? mix(vec3(onlab_background), color, coverage) : color, 1.0);
     else
-        o_color = vec4(color, coverage);
+        onlab_o_color = vec4(color, coverage);
 #else
-    o_color = vec4(color, 1.0);
+    onlab_o_color = vec4(color, 1.0);
 #endif
     // A silhouette pixel's colour is a blend with the background: no one shading to check.
-    o_inputs = coverage >= 1.0 ? vec4(n, sigma) : vec4(0.0);
+    onlab_o_inputs = coverage >= 1.0 ? vec4(n, sigma) : vec4(0.0);
 }

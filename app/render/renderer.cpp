@@ -45,27 +45,27 @@ Renderer::SphereProgram Renderer::build_program(int key) const
     const char* vertex = options_.geometry == Geometry::impostor ? "impostor.vert" : "sphere.vert";
     SphereProgram s{gl::Program(library_, vertex, "sphere.frag", defines_for(key))};
     const auto at = [&](const char* name) { return s.program.uniform(name); };
-    s.viewport_px = at("u_viewport_px");
-    s.light_dir = at("u_light_dir");
-    s.view_dir = at("u_view_dir");
-    s.difference_scale = at("u_difference_scale");
-    s.irradiance = at("u_irradiance");
-    s.model = at("u_model");
-    s.use_lut = at("u_use_lut");
-    s.sigma = at("u_sigma");
-    s.r09 = at("u_roughness.r09");
-    s.r13 = at("u_roughness.r13");
-    s.r33 = at("u_roughness.r33");
-    s.r57 = at("u_roughness.r57");
-    s.fon_r = at("u_roughness.fon_r");
-    s.fon_a = at("u_roughness.fon_a");
-    s.rho = at("u_rho");
-    s.center_px = at("u_center_px");
-    s.radius_px = at("u_radius_px");
-    s.over_background = at("u_over_background");
+    s.viewport_px = at("onlab_viewport_px");
+    s.light_dir = at("onlab_light_dir");
+    s.view_dir = at("onlab_view_dir");
+    s.difference_scale = at("onlab_difference_scale");
+    s.irradiance = at("onlab_irradiance");
+    s.model = at("onlab_model");
+    s.use_lut = at("onlab_use_lut");
+    s.sigma = at("onlab_sigma");
+    s.r09 = at("onlab_roughness.r09");
+    s.r13 = at("onlab_roughness.r13");
+    s.r33 = at("onlab_roughness.r33");
+    s.r57 = at("onlab_roughness.r57");
+    s.fon_r = at("onlab_roughness.fon_r");
+    s.fon_a = at("onlab_roughness.fon_a");
+    s.rho = at("onlab_rho");
+    s.center_px = at("onlab_center_px");
+    s.radius_px = at("onlab_radius_px");
+    s.over_background = at("onlab_over_background");
     // The samplers' texture units and the background never change: set once.
     glUseProgram(s.program.get());
-    glUniform1f(at("u_background"), kBackground); // -1, ignored, in the mesh's programs
+    glUniform1f(at("onlab_background"), kBackground); // -1, ignored, in the mesh's programs
     glUniform1i(at("u_sin_tan_lut"), 0);
     glUniform1i(at("u_chapter_lut"), 1);
     glUniform1i(at("u_full_lut"), 2);
