@@ -61,6 +61,8 @@ option(ONLAB_COVERAGE "Build with --coverage (gcov), for scripts/coverage" OFF)
 if(ONLAB_COVERAGE)
   add_compile_options(--coverage -fprofile-update=atomic)
   add_link_options(--coverage)
+  # base/isolate.cpp's child and base/watchdog.cpp end with _exit: they write their counts first.
+  add_compile_definitions(ONLAB_COVERAGE_BUILD)
 endif()
 
 # GLM's types are shared across every layer's interface: one configuration for all of them.

@@ -15,6 +15,8 @@ int main(int argc, char** argv)
     } catch (const onlab::EnvironmentError& e) {
         std::fprintf(stderr, "onlab: %s\n", e.what());
         return 2;
+    } catch (const onlab::ReportedError&) {
+        return 2; // its one line is on stderr already (base/isolate.h)
     } catch (const std::exception& e) {
         std::fprintf(stderr, "onlab: internal error: %s\n", e.what());
         return 1;

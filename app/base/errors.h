@@ -17,6 +17,12 @@ struct EnvironmentError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// An error that is already on stderr: a Watchdog that fired in run_isolated's child printed its
+// line there and exited with code 2 (base/watchdog.h). main prints nothing more, exit code 2.
+struct ReportedError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 // Runs f(), naming `option` in any UsageError it raises: the layers below say what is wrong with a
 // value ("'x.jpg': the extension must be .png or .exr"), the command line says which option it
 // came from ("--screenshot 'x.jpg': ..."), so the same check serves --out and --screenshot.

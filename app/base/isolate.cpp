@@ -1,0 +1,375 @@
+// base/isolate.h: fork, limits in the child, a pipe for the result, a shared page for the
+// child's last words (which signal, how much address space, whether operator new failed).
+#include "base/isolate.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <new>
+#include <stdexcept>
+#include <thread>
+
+#include "base/errors.h"
+
+#ifdef ONLAB_COVERAGE_BUILD
+extern "C" void __gcov_dump(); // gcov's counters out now: _exit skips the atexit handler that would
+#endif
+
+namespace onlab {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Written by the child's fatal-signal and operator-new handlers into a page shared with the
+// parent, which reads it after the child is gone: a pipe could hold half a result by then.
+struct CrashRecord {
+    volatile std::sig_atomic_t signal;
+    volatile long peak_kib;                // the child's VmPeak when the signal came
+    volatile std::sig_atomic_t new_failed; // operator new found no memory at least once
+};
+
+// The one global: a signal handler can reach nothing else. Set in the child only.
+CrashRecord* g_record = nullptr;
+
+// VmPeak from /proc/self/status with system calls only (async-signal-safe: no malloc, no stdio,
+// as the signal may have come inside either); -1 if it cannot be read.
+long peak_kib_now()
+{
+    char buf[8192];
+    const int fd = ::open("/proc/self/status", O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return -1;
+    const ssize_t n = ::read(fd, buf, sizeof buf - 1);
+    ::close(fd);
+    if (n <= 0)
+        return -1;
+    buf[n] = '\0';
+    const char* p = std::strstr(buf, "VmPeak:");
+    if (!p)
+        return -1;
+    p += 7;
+    while (*p == ' ' || *p == '\t')
+        ++p;
+    long kib = 0;
+    for (; *p >= '0' && *p <= '9'; ++p)
+        kib = kib * 10 + (*p - '0');
+    return kib;
+}
+
+void on_fatal_signal(int sig)
+{
+    if (g_record) {
+        g_record->peak_kib = peak_kib_now();
+        g_record->signal = sig;
+    }
+    // SA_RESETHAND made the action the default again: the raised signal, delivered when this
+    // returns, ends the child with it, so the parent sees the real signal.
+    ::raise(sig);
+}
+
+void on_new_failure()
+{
+    if (g_record)
+        g_record->new_failed = 1;
+    throw std::bad_alloc();
+}
+
+// The handlers run on a stack of their own: a driver that overflows its stack (a compiler
+// recursing through a deeply nested shader) leaves none for them.
+void install_child_handlers()
+{
+    constexpr size_t kStack = 64 * 1024;
+    void* stack =
+        ::mmap(nullptr, kStack, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (stack != MAP_FAILED) {
+        stack_t ss{};
+        ss.ss_sp = stack;
+        ss.ss_size = kStack;
+        ::sigaltstack(&ss, nullptr);
+    }
+    struct sigaction sa {};
+    sa.sa_handler = on_fatal_signal;
+    sa.sa_flags = SA_RESETHAND | SA_ONSTACK;
+    sigemptyset(&sa.sa_mask);
+    for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGILL, SIGFPE})
+        ::sigaction(sig, &sa, nullptr);
+    std::set_new_handler(on_new_failure);
+}
+
+void write_all(int fd, const char* p, size_t left)
+{
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            return; // the parent is gone or gave up: nothing to tell
+        p += n;
+        left -= static_cast<size_t>(n);
+    }
+}
+
+// The child: limits, then work, then one tag byte and the payload on the pipe.
+// R result, U UsageError, E EnvironmentError, M out of memory, X another exception.
+[[noreturn]] void run_child(const std::function<std::string()>& work, const IsolateLimits& limits,
+                            int fd, CrashRecord* record, pid_t parent)
+{
+    ::setpgid(0, 0);                    // killed as a group on timeout
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL); // and with the parent (Ctrl-C reaches the parent's group)
+    if (::getppid() != parent)
+        ::_exit(1); // the parent died before prctl: nobody waits for a result
+    errno = 0;
+    (void)!::nice(10);
+    g_record = record;
+    install_child_handlers();
+    if (kIsolateBoundsMemory && limits.memory_bytes > 0) {
+        const rlimit rl{limits.memory_bytes, limits.memory_bytes}; // the hard one too: no way back
+        ::setrlimit(RLIMIT_AS, &rl);
+    }
+    char tag = 'R';
+    std::string payload;
+    try {
+        payload = work();
+    } catch (const UsageError& e) {
+        tag = 'U', payload = e.what();
+    } catch (const EnvironmentError& e) {
+        tag = 'E', payload = e.what();
+    } catch (const std::bad_alloc&) {
+        tag = 'M', payload.clear();
+    } catch (const std::exception& e) {
+        tag = 'X', payload = e.what();
+    } catch (...) {
+        tag = 'X', payload = "an exception that is not a std::exception";
+    }
+    std::cout.flush(); // what work printed; the parent flushed its own before the fork
+    std::fflush(nullptr);
+    write_all(fd, &tag, 1);
+    write_all(fd, payload.data(), payload.size());
+#ifdef ONLAB_COVERAGE_BUILD
+    __gcov_dump();
+#endif
+    ::_exit(0); // no atexit handlers, no static destructors: they belong to the parent
+}
+
+int other_threads()
+{
+#if defined(__SANITIZE_THREAD__)
+    return 0; // ThreadSanitizer's runtime has a thread of its own, and makes fork safe for it
+#endif
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    while (status >> key) {
+        if (key == "Threads:") {
+            int n = 0;
+            status >> n;
+            return n - 1;
+        }
+        status.ignore(1 << 20, '\n');
+    }
+    return 0; // no /proc: nothing to check against
+}
+
+// The child until it is reaped: killed (with its group) and reaped if the parent leaves early.
+class Child {
+  public:
+    explicit Child(pid_t pid) : pid_(pid) {}
+    ~Child()
+    {
+        if (pid_ > 0)
+            kill_and_reap();
+    }
+    Child(const Child&) = delete;
+    Child& operator=(const Child&) = delete;
+
+    // Its wait status if it has exited, without blocking.
+    bool exited(int& status)
+    {
+        const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+        if (r == pid_ || (r < 0 && errno != EINTR)) { // ECHILD: reaped elsewhere, status unknown
+            pid_ = -1;
+            return true;
+        }
+        return false;
+    }
+    void kill_and_reap()
+    {
+        ::kill(-pid_, SIGKILL); // the group, in case it made processes of its own
+        ::kill(pid_, SIGKILL);  // and itself, in case it had not made its group yet
+        int status = 0;
+        while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+        }
+        pid_ = -1;
+    }
+
+  private:
+    pid_t pid_;
+};
+
+// Reads the pipe to its end, or until the deadline: whether the end came first.
+bool read_to_end(int fd, std::string& bytes, bool bounded, Clock::time_point deadline)
+{
+    for (;;) {
+        int wait_ms = -1;
+        if (bounded) {
+            const auto left = std::chrono::duration<double, std::milli>(deadline - Clock::now());
+            if (left.count() <= 0)
+                return false;
+            wait_ms = static_cast<int>(std::min(std::ceil(left.count()), double(INT_MAX)));
+        }
+        pollfd p{fd, POLLIN, 0};
+        const int r = ::poll(&p, 1, wait_ms);
+        if (r < 0 && errno != EINTR)
+            throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+        if (r <= 0)
+            continue;
+        char buf[1 << 16];
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0 && (errno == EINTR || errno == EAGAIN))
+            continue;
+        if (n <= 0)
+            return true; // end of file (or an error that is one): the child closed its end
+        bytes.append(buf, static_cast<size_t>(n));
+    }
+}
+
+// The pipe's end comes at the child's exit, a moment before waitpid can see it.
+bool wait_exit(Child& child, int& status, bool bounded, Clock::time_point deadline)
+{
+    while (!child.exited(status)) {
+        if (bounded && Clock::now() >= deadline)
+            return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return true;
+}
+
+std::string number(double x)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
+}
+
+[[noreturn]] void out_of_memory(const IsolateLimits& limits)
+{
+    const double mib = double(limits.memory_bytes) / (1 << 20);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, mib >= 100 ? "%.0f" : "%.3g", mib); // no 1.04858e+06
+    throw UsageError(limits.what + ": ran out of memory (limit " + buf + " MiB, " +
+                     limits.memory_option + ")");
+}
+
+bool memory_ran_out(const CrashRecord& record, const IsolateLimits& limits)
+{
+    if (record.new_failed)
+        return true;
+    // A driver's malloc that finds no memory returns null, and the driver may crash on it
+    // rather than report it: a crash with the peak near the limit is taken for that.
+    const double limit_kib = double(limits.memory_bytes) / 1024;
+    return kIsolateBoundsMemory && limits.memory_bytes > 0 && record.peak_kib >= 0 &&
+           double(record.peak_kib) >= limit_kib * 7 / 8;
+}
+
+// What the child's end says: its result, or the error it stands for.
+std::string verdict(const std::string& bytes, int status, const CrashRecord& record,
+                    const IsolateLimits& limits)
+{
+    if (WIFSIGNALED(status)) {
+        if (memory_ran_out(record, limits))
+            out_of_memory(limits);
+        const int sig = WTERMSIG(status);
+        const char* name = ::strsignal(sig);
+        throw UsageError(limits.what + ": the driver crashed (signal " + std::to_string(sig) +
+                         (name ? std::string(", ") + name : std::string()) + ")");
+    }
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (code == 2 && bytes.empty())
+        throw ReportedError(limits.what + ": the child reported its error on stderr");
+    if (code != 0 || bytes.empty()) {
+        if (record.new_failed)
+            out_of_memory(limits);
+        throw UsageError(limits.what + ": the driver crashed (exit code " + std::to_string(code) +
+                         ")");
+    }
+    const std::string payload = bytes.substr(1);
+    switch (bytes[0]) {
+    case 'R': return payload;
+    case 'U': throw UsageError(payload);
+    case 'E': throw EnvironmentError(payload);
+    case 'M': out_of_memory(limits);
+    default: throw std::runtime_error(limits.what + ": " + payload);
+    }
+}
+
+} // namespace
+
+std::string run_isolated(const std::function<std::string()>& work, const IsolateLimits& limits)
+{
+    if (const int n = other_threads(); n > 0)
+        throw std::logic_error("run_isolated: the process has " + std::to_string(n) +
+                               " other threads (fork copies only the calling one)");
+    void* page = ::mmap(nullptr, sizeof(CrashRecord), PROT_READ | PROT_WRITE,
+                        MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (page == MAP_FAILED)
+        throw EnvironmentError(limits.what + ": no memory to start a child process");
+    auto* record = new (page) CrashRecord{0, -1, 0};
+    struct Unmap {
+        void* p;
+        ~Unmap() { ::munmap(p, sizeof(CrashRecord)); }
+    } unmap{page};
+
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0)
+        throw EnvironmentError(limits.what + ": cannot make a pipe: " + std::strerror(errno));
+    std::cout.flush(); // else the child's copy of the buffers would print them twice
+    std::fflush(nullptr);
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        ::close(fds[0]), ::close(fds[1]);
+        throw EnvironmentError(limits.what + ": cannot fork: " + std::strerror(errno));
+    }
+    if (pid == 0) {
+        ::close(fds[0]);
+        run_child(work, limits, fds[1], record, parent);
+    }
+    ::close(fds[1]);
+    ::setpgid(pid, pid); // as the child does: whichever runs first, the group exists for kill
+    Child child(pid);
+    struct Close {
+        int fd;
+        ~Close() { ::close(fd); }
+    } close_read{fds[0]};
+
+    const bool bounded = limits.seconds > 0 && std::isfinite(limits.seconds);
+    const auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(std::min(limits.seconds, 1e9)));
+    std::string bytes;
+    int status = 0;
+    if (!read_to_end(fds[0], bytes, bounded, deadline) ||
+        !wait_exit(child, status, bounded, deadline)) {
+        child.kill_and_reap();
+        throw UsageError(limits.what + ": no result after " + number(limits.seconds) + " s (" +
+                         limits.time_option + ")");
+    }
+    return verdict(bytes, status, *record, limits);
+}
+
+} // namespace onlab

@@ -1,0 +1,62 @@
+// Work that may crash, hang or exhaust memory (a stranger's shader in the GL driver), run in a
+// child process so that the parent survives it and reports it in one line.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace onlab {
+
+// Whether run_isolated bounds the child's memory: not in an AddressSanitizer (or ThreadSanitizer)
+// build, whose runtime reserves terabytes of address space at start (shadow memory, its
+// allocator's regions), so any RLIMIT_AS a user would set is below what the process already has
+// and every later mapping would fail. There the limit is skipped (and its tests with it); time and
+// signals still hold.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define ONLAB_ISOLATE_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define ONLAB_ISOLATE_SANITIZED 1
+#endif
+#endif
+#ifdef ONLAB_ISOLATE_SANITIZED
+constexpr bool kIsolateBoundsMemory = false;
+#else
+constexpr bool kIsolateBoundsMemory = true;
+#endif
+
+struct IsolateLimits {
+    std::size_t memory_bytes = 0; // the child's RLIMIT_AS (its whole address space); 0: none
+    double seconds = 0;           // wall clock from the fork to the result; <= 0: none
+    std::string what;             // the noun that opens each message: "checking file:x.glsl"
+    // The options that change the bounds, named in the messages so the user knows what to raise.
+    std::string memory_option = "--memory-limit";
+    std::string time_option = "--timeout";
+};
+
+// Runs work() in a forked child and returns the bytes it returned. In the child, before work:
+// its own process group, death with the parent (PR_SET_PDEATHSIG), nice +10 so that a runaway
+// compile leaves the machine responsive, RLIMIT_AS = memory_bytes (see kIsolateBoundsMemory).
+// A UsageError or EnvironmentError thrown in the child is thrown again here with its message.
+// Everything else becomes one UsageError "WHAT: ..." (main prints it, exit code 2):
+//   no result after N s (TIME_OPTION)          the child's process group is killed
+//   ran out of memory (limit N MiB, MEMORY_OPTION)   std::bad_alloc, or operator new failing
+//                                                    before a crash, or a fatal signal with the
+//                                                    address space's peak within 1/8 of the limit
+//   the driver crashed (signal N, NAME)       any other fatal signal
+//   the driver crashed (exit code N)          exit() or a sanitizer's report inside work
+// Exit code 2 with no result is a Watchdog (base/watchdog.h) that fired in the child and printed
+// its own line: that comes back as ReportedError (main adds nothing, exit code 2).
+// Another exception in the child comes back as std::runtime_error (main: internal error, 1).
+//
+// Caution: call it only from a single-threaded process that holds no GL context. fork copies
+// the calling thread only: a lock another thread held (malloc's, the driver's, stdio's) stays
+// locked forever in the child, and a context's driver threads do not exist there. work() makes
+// its own context. run_isolated throws std::logic_error if the process has other threads (not
+// under ThreadSanitizer, which has one of its own and makes fork safe for it).
+// Output the child prints (stdout, stderr) goes where the parent's does; what work returns is the
+// result. Not for valgrind: the suite's valgrind tests run commands that do not fork.
+std::string run_isolated(const std::function<std::string()>& work, const IsolateLimits& limits);
+
+} // namespace onlab

@@ -1,0 +1,72 @@
+// base/watchdog.h: a thread that waits for the scope's end or the deadline, whichever is first.
+#include "base/watchdog.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#ifdef ONLAB_COVERAGE_BUILD
+extern "C" void __gcov_dump(); // gcov's counters out now: _exit skips the atexit handler that would
+#endif
+
+namespace onlab {
+
+namespace {
+
+// write(2) until all of `text` is out: async-signal-safe and lock-free, unlike stdio, whose lock
+// the stuck thread might hold.
+void write_all(int fd, const std::string& text)
+{
+    const char* p = text.data();
+    size_t left = text.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n <= 0)
+            return; // stderr closed or full: exit anyway
+        p += n;
+        left -= static_cast<size_t>(n);
+    }
+}
+
+} // namespace
+
+Watchdog::Watchdog(double seconds, std::string message)
+    : line_("onlab: " + std::move(message) + "\n")
+{
+    if (seconds > 0 && std::isfinite(seconds))
+        thread_ = std::thread([this, seconds] { watch(seconds); });
+}
+
+Watchdog::~Watchdog()
+{
+    if (!thread_.joinable())
+        return;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        done_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+}
+
+void Watchdog::watch(double seconds)
+{
+    // steady_clock: a wall-clock change (NTP, a suspended laptop's resume) must not fire it.
+    // At most 1e9 s (31 years): a larger double would overflow the clock's integer ticks.
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(std::min(seconds, 1e9)));
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (wake_.wait_until(lock, deadline, [this] { return done_; }))
+        return;
+    write_all(STDERR_FILENO, line_);
+#ifdef ONLAB_COVERAGE_BUILD
+    __gcov_dump();
+#endif
+    ::_exit(2);
+}
+
+} // namespace onlab

@@ -1,0 +1,194 @@
+// base/isolate.h: the child's result comes back whole; its hang, crash, exhausted memory or
+// UsageError comes back as one line, and the parent (this test) goes on.
+#include <doctest/doctest.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "base/errors.h"
+#include "base/isolate.h"
+#include "base/watchdog.h"
+#include "usage_error.h"
+
+using onlab::test::usage_error;
+
+using namespace onlab;
+
+namespace {
+
+IsolateLimits limits(double seconds = 30, size_t memory = 0)
+{
+    IsolateLimits l;
+    l.seconds = seconds;
+    l.memory_bytes = memory;
+    l.what = "checking file:x.glsl";
+    return l;
+}
+
+// This process's address space now: the child starts with as much, so a limit is set above it.
+size_t address_space_bytes()
+{
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    while (status >> key) {
+        if (key == "VmSize:") {
+            size_t kib = 0;
+            status >> kib;
+            return kib * 1024;
+        }
+        status.ignore(1 << 20, '\n');
+    }
+    FAIL("no VmSize in /proc/self/status");
+    return 0;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+TEST_SUITE("isolate")
+{
+    TEST_CASE("the child's result comes back byte for byte, a large one included")
+    {
+        CHECK(run_isolated([] { return std::string("report\n"); }, limits()) == "report\n");
+        CHECK(run_isolated([] { return std::string(); }, limits()).empty());
+        std::string big(48 << 20, '\0'); // past any pipe's buffer: the parent reads as it comes
+        for (size_t i = 0; i < big.size(); ++i)
+            big[i] = char(i * 2654435761u >> 24);
+        CHECK(run_isolated([&] { return big; }, limits()) == big);
+    }
+
+    TEST_CASE("a UsageError in the child comes back with its own message")
+    {
+        CHECK(usage_error([] {
+                  run_isolated([]() -> std::string { throw UsageError("x.glsl:3: no user_brdf"); },
+                               limits());
+              }) == "x.glsl:3: no user_brdf");
+        CHECK_THROWS_WITH_AS(
+            run_isolated([]() -> std::string { throw EnvironmentError("no GL 3.3 context"); },
+                         limits()),
+            "no GL 3.3 context", EnvironmentError);
+        CHECK_THROWS_WITH_AS(
+            run_isolated([]() -> std::string { throw std::logic_error("a bug"); }, limits()),
+            "checking file:x.glsl: a bug", std::runtime_error);
+    }
+
+    TEST_CASE("a child that never finishes is killed at the deadline")
+    {
+        const auto start = std::chrono::steady_clock::now();
+        CHECK(usage_error([] {
+                  run_isolated(
+                      [] {
+                          std::this_thread::sleep_for(std::chrono::hours(1));
+                          return std::string();
+                      },
+                      limits(0.3));
+              }) == "checking file:x.glsl: no result after 0.3 s (--timeout)");
+        CHECK(seconds_since(start) < 30); // generous: the point is that it did not wait an hour
+        IsolateLimits l = limits(0.3);
+        l.time_option = "--compile-timeout";
+        CHECK(usage_error([&] {
+                  run_isolated(
+                      []() -> std::string {
+                          for (;;)
+                              std::this_thread::yield();
+                      },
+                      l);
+              }) == "checking file:x.glsl: no result after 0.3 s (--compile-timeout)");
+    }
+
+    TEST_CASE("a child that crashes is named with its signal, and the parent goes on")
+    {
+        CHECK(usage_error([] {
+                  run_isolated(
+                      []() -> std::string {
+                          std::raise(SIGSEGV);
+                          return "";
+                      },
+                      limits());
+              }) == "checking file:x.glsl: the driver crashed (signal 11, Segmentation fault)");
+        CHECK(usage_error([] { run_isolated([]() -> std::string { std::abort(); }, limits()); }) ==
+              "checking file:x.glsl: the driver crashed (signal 6, Aborted)");
+        CHECK(usage_error([] { run_isolated([]() -> std::string { std::_Exit(3); }, limits()); }) ==
+              "checking file:x.glsl: the driver crashed (exit code 3)");
+        CHECK(run_isolated([] { return std::string("still here"); }, limits()) == "still here");
+    }
+
+    TEST_CASE("a watchdog that fires in the child has printed its line: ReportedError, no second")
+    {
+        CHECK_THROWS_AS(run_isolated(
+                            [] {
+                                Watchdog dog(0.1, "file:x.glsl: no result after 0.1 s");
+                                std::this_thread::sleep_for(std::chrono::seconds(60));
+                                return std::string();
+                            },
+                            limits()),
+                        ReportedError);
+    }
+
+    TEST_CASE("a child past its memory limit runs out of memory, by bad_alloc or by a crash")
+    {
+        if (!kIsolateBoundsMemory) {
+            MESSAGE("skipped: the sanitizer reserves terabytes of address space (isolate.h)");
+            return;
+        }
+        const size_t mib = address_space_bytes() / (1 << 20) + 257; // 256 MiB to spare, or so
+        const size_t limit = mib << 20;
+        const std::string message = "checking file:x.glsl: ran out of memory (limit " +
+                                    std::to_string(mib) + " MiB, --memory-limit)";
+        const auto grab = [] {
+            std::vector<std::unique_ptr<char[]>> blocks;
+            for (;;) {
+                blocks.emplace_back(new char[16 << 20]);
+                blocks.back()[0] = 1;
+            }
+            return std::string();
+        };
+        CHECK(usage_error([&] { run_isolated(grab, limits(30, limit)); }) == message);
+        // A driver's malloc returns null, and the driver crashes on it rather than say so.
+        const auto crash_on_null = []() -> std::string {
+            for (;;) {
+                void* p = std::malloc(1 << 20);
+                if (!p)
+                    std::raise(SIGSEGV);
+                static_cast<volatile char*>(p)[0] = 1;
+            }
+        };
+        CHECK(usage_error([&] { run_isolated(crash_on_null, limits(30, limit)); }) == message);
+        // Under the limit, the same work that allocates a little succeeds.
+        CHECK(run_isolated([] { return std::string(64 << 20, 'x'); }, limits(30, limit)).size() ==
+              (64u << 20));
+    }
+
+    TEST_CASE("the memory limit is given in MiB in the message, with the option that sets it")
+    {
+        IsolateLimits l = limits(30, size_t(1) << 40); // 1 TiB: above any start
+        l.memory_option = "--mem";
+        CHECK(usage_error([&] {
+                  run_isolated([]() -> std::string { throw std::bad_alloc(); }, l);
+              }) == "checking file:x.glsl: ran out of memory (limit 1048576 MiB, --mem)");
+    }
+
+    TEST_CASE("run_isolated refuses to fork a process that has other threads")
+    {
+#if defined(__SANITIZE_THREAD__)
+        MESSAGE("skipped: ThreadSanitizer's own thread is always there (isolate.cpp)");
+        return;
+#endif
+        std::mutex m;
+        std::unique_lock<std::mutex> hold(m);
+        std::thread other([&] { std::lock_guard<std::mutex> wait(m); });
+        CHECK_THROWS_AS(run_isolated([] { return std::string(); }, limits()), std::logic_error);
+        hold.unlock();
+        other.join();
+    }
+}
