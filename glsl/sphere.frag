@@ -11,9 +11,15 @@
 //   coverage at the silhouette as alpha (blended over the background).
 // - not defined: the tessellated sphere of sphere.vert, the material as uniforms, the normal
 //   interpolated between the facets' vertices (multisampled for its silhouette).
-#include "brdf/dispatch.glsl"
+// A user model (file:PATH): "onlab:brdf" is the user's file alone and ONLAB_USER_MODEL is defined;
+// main calls user_brdf, and no onlab BRDF code is in the program. So every global name here
+// carries the reserved prefix onlab_ (docs/user-shaders.md), and the library's (Roughness, PI)
+// appear only outside ONLAB_USER_MODEL. A user program has no difference view (the reference
+// would be onlab code in it): the renderer refuses one.
+#include "onlab:brdf"
 #include "heat.glsl"
 
+#ifndef ONLAB_USER_MODEL
 #ifdef ONLAB_MODEL
 const int onlab_model = ONLAB_MODEL;
 #else
@@ -24,6 +30,7 @@ const bool onlab_use_lut = ONLAB_USE_LUT != 0;
 #else
 uniform bool onlab_use_lut;
 #endif
+#endif
 #ifdef ONLAB_IMPOSTOR
 flat in vec3 onlab_v_center_radius_px; // from the bottom-left corner, in pixels
 flat in vec4 onlab_v_material;         // sigma, rho.rgb
@@ -31,7 +38,9 @@ flat in vec4 onlab_v_roughness_a; // on_roughness(sigma), computed once per mate
 flat in vec2 onlab_v_roughness_b;
 #else
 uniform float onlab_sigma;
+#ifndef ONLAB_USER_MODEL
 uniform Roughness onlab_roughness; // on_roughness(onlab_sigma), once per material on the CPU
+#endif
 uniform vec3 onlab_rho;
 in vec3 onlab_v_normal;
 #endif
@@ -79,18 +88,29 @@ void main()
     vec3 n = onlab_impostor_normal(d, dist, onlab_v_center_radius_px.z, coverage);
     float sigma = onlab_v_material.x;
     vec3 rho = onlab_v_material.yzw;
+#ifndef ONLAB_USER_MODEL
     Roughness rough = Roughness(onlab_v_roughness_a.x, onlab_v_roughness_a.y,
                                 onlab_v_roughness_a.z, onlab_v_roughness_a.w,
                                 onlab_v_roughness_b.x, onlab_v_roughness_b.y);
+#endif
 #else
     vec3 n = normalize(onlab_v_normal);
     float sigma = onlab_sigma;
     vec3 rho = onlab_rho;
+#ifndef ONLAB_USER_MODEL
     Roughness rough = onlab_roughness;
+#endif
     const float coverage = 1.0; // the multisampling's
 #endif
+#ifdef ONLAB_USER_MODEL
+    // Clamped at 0 for display, as onlab_brdf() clamps the built-ins (a NaN stays a NaN);
+    // eval.frag keeps a user's negative values for check.
+    vec3 f = user_brdf(n, onlab_light_dir, onlab_view_dir, sigma, rho);
+    f = mix(f, vec3(0.0), lessThan(f, vec3(0.0)));
+#else
     vec3 f = onlab_brdf(onlab_model, onlab_use_lut, n, onlab_light_dir, onlab_view_dir, sigma,
                         rough, rho);
+#endif
 #ifdef ONLAB_REFERENCE_MODEL
     vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, onlab_light_dir, onlab_view_dir, sigma,
                         rough, rho);

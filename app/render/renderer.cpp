@@ -1,12 +1,14 @@
-// The renderer's sphere programs (one per model and difference reference, compiled on first use)
-// and the frame it draws: the tables in use, the per-program and per-sphere uniforms, and what was
-// drawn, for --report. Its framebuffers are in renderer_framebuffers.cpp.
+// The renderer's frame: the tables in use, the per-program and per-sphere uniforms, and what was
+// drawn, for --report. Its programs are in renderer_programs.cpp, its framebuffers in
+// renderer_framebuffers.cpp.
 #include "render/renderer.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
+#include "base/parse.h"
 #include "brdf/oren_nayar.h"
 #include "gl/lut_texture.h"
 
@@ -22,16 +24,6 @@ std::string join(const std::vector<double>& v)
     return s.str();
 }
 
-// A program's name in --report: its model, and the difference view's reference.
-std::string program_name(int key)
-{
-    const int model = key % 100, reference = key / 100 - 1;
-    std::string name = model == 99 ? "uniform switch" : Model{ModelId(model)}.name();
-    if (reference >= 0)
-        name += " - " + Model{ModelId(reference)}.name();
-    return name;
-}
-
 RenderInfo::Texture texture_info(const std::string& description, int size, GLenum format)
 {
     return RenderInfo::Texture{description, size, format_name(format),
@@ -39,80 +31,6 @@ RenderInfo::Texture texture_info(const std::string& description, int size, GLenu
 }
 
 } // namespace
-
-Renderer::SphereProgram Renderer::build_program(int key) const
-{
-    const char* vertex = options_.geometry == Geometry::impostor ? "impostor.vert" : "sphere.vert";
-    SphereProgram s{gl::Program(library_, vertex, "sphere.frag", defines_for(key))};
-    const auto at = [&](const char* name) { return s.program.uniform(name); };
-    s.viewport_px = at("onlab_viewport_px");
-    s.light_dir = at("onlab_light_dir");
-    s.view_dir = at("onlab_view_dir");
-    s.difference_scale = at("onlab_difference_scale");
-    s.irradiance = at("onlab_irradiance");
-    s.model = at("onlab_model");
-    s.use_lut = at("onlab_use_lut");
-    s.sigma = at("onlab_sigma");
-    s.r09 = at("onlab_roughness.r09");
-    s.r13 = at("onlab_roughness.r13");
-    s.r33 = at("onlab_roughness.r33");
-    s.r57 = at("onlab_roughness.r57");
-    s.fon_r = at("onlab_roughness.fon_r");
-    s.fon_a = at("onlab_roughness.fon_a");
-    s.rho = at("onlab_rho");
-    s.center_px = at("onlab_center_px");
-    s.radius_px = at("onlab_radius_px");
-    s.over_background = at("onlab_over_background");
-    // The samplers' texture units and the background never change: set once.
-    glUseProgram(s.program.get());
-    glUniform1f(at("onlab_background"), kBackground); // -1, ignored, in the mesh's programs
-    glUniform1i(at("u_sin_tan_lut"), 0);
-    glUniform1i(at("u_chapter_lut"), 1);
-    glUniform1i(at("u_full_lut"), 2);
-    glUniform1i(at("u_full_lut_3d"), 3); // -1, ignored, without ONLAB_FULL_LUT_3D
-    glUseProgram(0);
-    return s;
-}
-
-int Renderer::program_key(const Model& model, const Model* reference) const
-{
-    int key = options_.dispatch == Dispatch::per_model ? static_cast<int>(model.id) : 99;
-    if (reference)
-        key += 100 * (static_cast<int>(reference->id) + 1);
-    return key;
-}
-
-const Renderer::SphereProgram& Renderer::program_for(int key)
-{
-    auto it = programs_.find(key);
-    if (it == programs_.end())
-        it = programs_.emplace(key, build_program(key)).first;
-    return it->second;
-}
-
-void Renderer::reload_programs()
-{
-    std::map<int, SphereProgram> fresh;
-    for (const auto& entry : programs_)
-        fresh.emplace(entry.first, build_program(entry.first)); // throws: keep the old ones
-    if (present_program_)
-        present_program_ =
-            std::make_unique<gl::Program>(library_, "fullscreen.vert", "present.frag");
-    programs_ = std::move(fresh);
-}
-
-std::vector<std::string> Renderer::defines_for(int key) const
-{
-    std::vector<std::string> defines = options_.defines;
-    if (options_.geometry == Geometry::impostor)
-        defines.push_back("ONLAB_IMPOSTOR");
-    const int model = key % 100, reference = key / 100 - 1;
-    if (model != 99 && options_.dispatch == Dispatch::per_model)
-        defines.push_back("ONLAB_MODEL " + std::to_string(model));
-    if (reference >= 0)
-        defines.push_back("ONLAB_REFERENCE_MODEL " + std::to_string(reference));
-    return defines;
-}
 
 void Renderer::draw(const GridScene& scene, RenderInfo* info)
 {
@@ -122,14 +40,42 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     begin_frame(luts);
     const glm::dvec3 light = grid_light_direction(scene);
     FrameUse use;
+    std::optional<Watchdog> dog = user_frame_watchdog(scene, draws);
     if (options_.geometry == Geometry::impostor)
         draw_impostors(scene, draws, light, use);
     else
         draw_meshes(scene, draws, light, use);
+    if (dog)
+        glFinish(); // the frame's end is where a user shader that never returns would hang
+    dog.reset();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     gl::check_error("drawing the sphere grid");
     if (info)
         fill_info(*info, scene, draws, luts, use);
+}
+
+std::optional<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
+                                                      const std::vector<SphereDraw>& draws)
+{
+    // Every program compiled first (under its own compile limit), so that the frame's limit
+    // bounds the drawing alone.
+    std::string users;
+    for (const SphereDraw& d : draws) {
+        const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
+        program_for(key);
+        const std::string name = program_name(key);
+        if (is_user_key(key) && users.find(name) == std::string::npos)
+            users += (users.empty() ? "" : ", ") + name;
+    }
+    if (users.empty())
+        return std::nullopt;
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g s", options_.user_limits.eval_seconds);
+    return std::make_optional<Watchdog>(
+        options_.user_limits.eval_seconds,
+        printable(users.substr(0, 300)) + ": a frame took over " + limit +
+            " (the user-shader draw limit: llvmpipe has no GPU watchdog, so a shader that never "
+            "ends is stopped here)");
 }
 
 void Renderer::draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,
@@ -144,7 +90,7 @@ void Renderer::draw_meshes(const GridScene& scene, const std::vector<SphereDraw>
         if (p.program.get() != current) { // per-frame uniforms, once per program switch
             current = p.program.get();
             glUseProgram(current);
-            set_frame_uniforms(p, scene, light);
+            set_frame_uniforms(p, key, scene, light);
         }
         draw_sphere(p, d, use);
     }
@@ -225,9 +171,11 @@ void Renderer::begin_frame(const LutUse& luts)
     glBindTexture(GL_TEXTURE_3D, luts.full ? volume_lut_.get() : 0);
 }
 
-void Renderer::set_frame_uniforms(const SphereProgram& p, const GridScene& scene,
+void Renderer::set_frame_uniforms(const SphereProgram& p, int key, const GridScene& scene,
                                   const glm::dvec3& light) const
 {
+    if (const UserShader* user = user_of(key)) // its @params: the scene's values, else defaults
+        set_user_uniforms(p.program, *user, scene.user_params);
     glUniform2f(p.viewport_px, float(width_), float(height_));
     glUniform3f(p.light_dir, float(light.x), float(light.y), float(light.z));
     glUniform3f(p.view_dir, 0.0f, 0.0f, 1.0f);
@@ -300,6 +248,7 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
     info.programs.clear();
     for (int key : use.keys)
         info.programs.push_back({program_name(key), defines_for(key)});
+    fill_user_info(info, scene, use.keys);
     info.meshes.clear();
     for (const auto& [segments, count] : use.meshes)
         info.meshes.push_back({segments, count.first, count.second});

@@ -4,13 +4,17 @@
 // at the silhouette, single-sampled); the tessellated mesh under MSAA stays selectable.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "base/watchdog.h"
 #include "gl/gl.h"
 #include "gl/shader_source.h"
+#include "gl/user_shader.h"
 #include "render/sphere_mesh.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
@@ -54,6 +58,15 @@ struct RenderInfo {
     size_t instance_bytes = 0;         // the per-instance buffer's
     size_t framebuffer_bytes = 0;      // every colour target's, resolve included
     std::vector<SphereDraw> materials; // every sphere's resolved material, and why
+    // A user model's program (file:PATH): the files in it and the @param values it drew with.
+    struct UserProgram {
+        std::string model;              // file:PATH
+        std::vector<std::string> files; // the user's file, then its includes, as messages name them
+        std::vector<UserParam> params;  // value: the one drawn with (--param's, else the default)
+        std::vector<bool> given;        // per param: set by --param (or a slider), not its default
+        std::string note; // how it was compiled (its own program whatever the dispatch)
+    };
+    std::vector<UserProgram> user_programs;
 };
 
 struct SinTanLut;
@@ -92,7 +105,16 @@ struct RenderOptions {
     // the EXR output and the float read-back (radiometry, bench's accuracy) need. The mesh
     // geometry is always RGBA32F.
     GLenum color_format = GL_RGBA32F;
+    // User models' bounds: their programs' compile + link (compile_seconds) and each draw of
+    // theirs, finished (eval_seconds), run under a Watchdog (base/watchdog.h).
+    UserLimits user_limits;
 };
+
+// Throws the one-line UsageError the renderer would for a user model (file:PATH) in one of the
+// scene's difference rows or as their reference: the difference view compiles the reference into
+// the row's program, and a user model's program holds no onlab BRDF code. For a refusal before
+// any work.
+void check_user_difference(const GridScene& scene);
 
 class Renderer {
   public:
@@ -118,9 +140,18 @@ class Renderer {
     // lower-left corner: how the window shows what the renderer drew.
     void present();
 
-    // Compiles every program in use anew from the glsl directory; on a compile error throws
-    // UsageError (glsl/<file>:<line>: ...) and keeps the programs it had.
+    // Compiles every program in use anew from the glsl directory, and the user models' files read
+    // anew; on an error throws UsageError (glsl/<file>:<line>: ..., PATH:LINE: ... in a user's
+    // file) and keeps the programs and the user shaders it had.
     void reload_programs();
+
+    // The user models (file:PATH rows) drawn so far, loaded on first use: their @params for the
+    // window's sliders. A user model is refused (UsageError) in a difference row or as the
+    // difference view's reference: the reference is compiled into the row's program, which would
+    // put onlab's BRDF code beside the user's.
+    const std::vector<UserShader>& user_shaders() const { return user_shaders_; }
+    // Every file of those shaders (the user's, and its includes), for hot reload to watch.
+    std::vector<std::filesystem::path> user_files() const;
 
     // Reallocates the framebuffers; keeps the programs and tables (a window's resize).
     void resize(int width, int height);
@@ -146,9 +177,18 @@ class Renderer {
             r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background;
     };
     const SphereProgram& program_for(int key); // compiled on first use
-    SphereProgram build_program(int key) const;
-    int program_key(const Model& model, const Model* reference) const;
+    SphereProgram build_program(int key, const std::vector<UserShader>& users) const;
+    // Loads a user model's file on its first use.
+    int program_key(const Model& model, const Model* reference);
     std::vector<std::string> defines_for(int key) const;
+    std::string program_name(int key) const;
+    // A user model's program key: kUserKey + its index in user_shaders_.
+    static constexpr int kUserKey = 1 << 20;
+    static bool is_user_key(int key) { return key >= kUserKey; }
+    const UserShader* user_of(int key) const
+    {
+        return is_user_key(key) ? &user_shaders_[size_t(key - kUserKey)] : nullptr;
+    }
     void allocate();
 
     // Which tables this frame's spheres sample.
@@ -171,8 +211,14 @@ class Renderer {
     LutUse prepare_luts(const GridScene& scene, const std::vector<SphereDraw>& draws);
     void prepare_full_lut();
     void begin_frame(const LutUse& luts);
-    void set_frame_uniforms(const SphereProgram& p, const GridScene& scene,
+    void set_frame_uniforms(const SphereProgram& p, int key, const GridScene& scene,
                             const glm::dvec3& light) const;
+    // With a user model among the draws: a Watchdog on the frame (options_.user_limits's
+    // eval_seconds), started once every program is compiled.
+    std::optional<Watchdog> user_frame_watchdog(const GridScene& scene,
+                                                const std::vector<SphereDraw>& draws);
+    void fill_user_info(RenderInfo& info, const GridScene& scene,
+                        const std::vector<int>& keys) const;
     void draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,
                      const glm::dvec3& light, FrameUse& use);
     void draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse& use);
@@ -188,8 +234,9 @@ class Renderer {
     double left_inset_px_ = 0;
     RenderOptions options_;
     // By key: model id (or 99, the uniform-switch program), plus 100 * (reference id + 1) for the
-    // difference view's programs.
+    // difference view's programs; a user model's, kUserKey + its index in user_shaders_.
     std::map<int, SphereProgram> programs_;
+    std::vector<UserShader> user_shaders_; // in first-use order; each file loaded once
     gl::Object draw_fbo_, draw_color_, inputs_color_, resolve_fbo_, resolve_texture_;
     std::unique_ptr<gl::Program> present_program_;
     gl::Object present_vao_;

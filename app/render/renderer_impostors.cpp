@@ -114,7 +114,7 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
         if (p.program.get() != current) { // per-frame uniforms, once per program switch
             current = p.program.get();
             glUseProgram(current);
-            set_frame_uniforms(p, scene, light);
+            set_frame_uniforms(p, run.key, scene, light);
             glUniform1i(p.over_background, over_background ? 1 : 0);
         }
         set_material_switches(p, run.model);

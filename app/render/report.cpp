@@ -32,21 +32,32 @@ std::string render_report_json(const RenderInfo& info)
                              {"rho", {d.rho.x, d.rho.y, d.rho.z}},
                              {"radius_px", d.radius_px},
                              {"why", d.why}});
-    return json{{"renderer", info.renderer},
-                {"programs", programs},
-                {"textures", textures},
-                {"geometry", info.geometry},
-                {"draws", draws},
-                {"meshes", meshes},
-                {"vertices_drawn", info.vertices_drawn},
-                {"bytes",
-                 {{"instances", info.instance_bytes},
-                  {"textures", texture_bytes},
-                  {"framebuffers", info.framebuffer_bytes}}},
-                {"spheres", info.materials.size()},
-                {"materials", materials}}
-               .dump(2) +
-           "\n";
+    json users = json::array();
+    for (const auto& u : info.user_programs) {
+        json params = json::array();
+        for (size_t k = 0; k < u.params.size(); ++k)
+            params.push_back({{"name", u.params[k].name},
+                              {"value", u.params[k].value},
+                              {"given", bool(u.given[k])},
+                              {"range", {u.params[k].min, u.params[k].max}},
+                              {"declared", u.params[k].file + ":" + std::to_string(u.params[k].line)}});
+        users.push_back(
+            {{"model", u.model}, {"files", u.files}, {"params", params}, {"program", u.note}});
+    }
+    json out{{"renderer", info.renderer}, {"programs", programs}};
+    if (!users.empty()) // only where a user model was drawn: built-in reports stay as they were
+        out["user_programs"] = users;
+    out["textures"] = textures;
+    out["geometry"] = info.geometry;
+    out["draws"] = draws;
+    out["meshes"] = meshes;
+    out["vertices_drawn"] = info.vertices_drawn;
+    out["bytes"] = {{"instances", info.instance_bytes},
+                    {"textures", texture_bytes},
+                    {"framebuffers", info.framebuffer_bytes}};
+    out["spheres"] = info.materials.size();
+    out["materials"] = materials;
+    return out.dump(2) + "\n";
 }
 
 } // namespace onlab

@@ -7,7 +7,8 @@
 
 namespace onlab {
 
-// {"programs": [{name, defines}], "textures": [{description, size, bytes}], "meshes": [...],
+// {"programs": [{name, defines}], "user_programs" (where a file:PATH model was drawn): [{model,
+//  files, params: [{name, value, given, range, declared}], program}], "textures": [{description, size, bytes}], "meshes": [...],
 //  "vertices_drawn", "spheres", "materials": [{model, sigma, rho, why}]}
 std::string render_report_json(const RenderInfo& info);
 

@@ -50,6 +50,9 @@ struct GridScene {
     std::string rows_origin = "the default rows"; // for --report: where the rows came from
     // The error budget's choice per grid cell (row, column), replacing the row's model there.
     std::map<std::pair<int, int>, std::pair<Model, std::string>> cell_models;
+    // The user models' @param values (--param, the window's sliders); a parameter not here takes
+    // the default its annotation declares.
+    UserParams user_params;
 
     bool shows_difference(int row) const;
 };
