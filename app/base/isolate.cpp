@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <climits>
@@ -135,6 +136,11 @@ void write_all(int fd, const char* p, size_t left)
         ::_exit(1); // the parent died before prctl: nobody waits for a result
     errno = 0;
     (void)!::nice(10);
+    // llvmpipe starts a thread a core, each with an 8 MiB stack counted in RLIMIT_AS: at most 8,
+    // so that the address space a check needs does not grow with the machine (a user's own
+    // LP_NUM_THREADS stays). Its images do not depend on the count.
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    ::setenv("LP_NUM_THREADS", std::to_string(std::min(cores, 8u)).c_str(), 0);
     g_record = record;
     install_child_handlers();
     if (kIsolateBoundsMemory && limits.memory_bytes > 0) {

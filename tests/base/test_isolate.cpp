@@ -188,4 +188,24 @@ TEST_SUITE("isolate")
         hold.unlock();
         idle.join();
     }
+
+    TEST_CASE("the child's llvmpipe has at most 8 threads, or the LP_NUM_THREADS given")
+    {
+        const char* given = std::getenv("LP_NUM_THREADS");
+        const std::string saved = given ? given : "";
+        const auto childs = [] {
+            const char* v = std::getenv("LP_NUM_THREADS");
+            return std::string(v ? v : "unset");
+        };
+        ::unsetenv("LP_NUM_THREADS");
+        const std::string chosen = run_isolated(childs, limits());
+        CHECK((chosen >= "1" && chosen <= "8" && chosen.size() == 1));
+        CHECK(std::getenv("LP_NUM_THREADS") == nullptr); // the parent's environment untouched
+        ::setenv("LP_NUM_THREADS", "3", 1);
+        CHECK(run_isolated(childs, limits()) == "3");
+        if (given)
+            ::setenv("LP_NUM_THREADS", saved.c_str(), 1);
+        else
+            ::unsetenv("LP_NUM_THREADS");
+    }
 }

@@ -171,14 +171,14 @@ TEST_SUITE("untrusted shaders")
               "    return rho * x;\n}\n");
         const auto start = std::chrono::steady_clock::now();
         const test::RunResult r =
-            t.check(t.shaders / "loop.glsl", {"--eval-timeout", "2", "--timeout", "60"});
+            t.check(t.shaders / "loop.glsl", {"--eval-timeout", "2", "--timeout", "20"});
         const double seconds = seconds_since(start);
         check_refused(t, r, "no result after");
         const bool eval = r.err.find("after 2 s (--eval-timeout)") != std::string::npos;
-        const bool whole = r.err.find("after 60 s (--timeout)") != std::string::npos;
+        const bool whole = r.err.find("after 20 s (--timeout)") != std::string::npos;
         CHECK((eval || whole));
-        MESSAGE("the endless loop was stopped after " << seconds << " s by "
-                                                      << (eval ? "--eval-timeout" : "--timeout"));
+        MESSAGE("the endless loop was stopped after "
+                << seconds << " s by " << std::string(eval ? "--eval-timeout" : "--timeout"));
         CHECK(seconds < 240); // generous: the point is that it ends
     }
 
@@ -191,7 +191,9 @@ TEST_SUITE("untrusted shaders")
         }
         const Tree t("untrusted_unroll");
         // The preprocessor writes out 2^24 statements: a loop unrolled by hand, as a shader
-        // generator would, too large for any driver to compile in memory or in time.
+        // generator would, too large for any driver to compile in memory or in time. 2 GiB:
+        // onlab's libraries and llvmpipe's threads take about 1 GiB of address space before any
+        // shader (a lambert check needs more than 1G, and fits in 2G).
         std::string lines = "#define S0 x = x * 0.999 + sigma;\n";
         for (int i = 1; i <= 24; ++i)
             lines += "#define S" + std::to_string(i) + " S" + std::to_string(i - 1) + " S" +
@@ -203,15 +205,44 @@ TEST_SUITE("untrusted shaders")
         const auto start = std::chrono::steady_clock::now();
         const test::RunResult r =
             t.check(t.shaders / "unroll.glsl",
-                    {"--memory-limit", "1G", "--compile-timeout", "30", "--timeout", "90"});
+                    {"--memory-limit", "2G", "--compile-timeout", "30", "--timeout", "90"});
         const double seconds = seconds_since(start);
         check_refused(t, r, "check");
         const bool memory =
-            r.err.find("ran out of memory (limit 1024 MiB, --memory-limit)") != std::string::npos;
+            r.err.find("ran out of memory (limit 2048 MiB, --memory-limit)") != std::string::npos;
         const bool time = r.err.find("(--compile-timeout)") != std::string::npos ||
                           r.err.find("(--timeout)") != std::string::npos;
         CHECK((memory || time));
+        // Not the limit alone: the same bounds let a plain shader through.
+        const test::RunResult plain =
+            t.check(t.shader("plain.glsl", ""), {"--memory-limit", "2G", "--timeout", "300"});
+        CHECK_MESSAGE(plain.exit_code == 0, plain.err);
         MESSAGE("the unrolled loop was stopped after " << seconds << " s: " << r.err);
         CHECK(seconds < 300); // generous: the point is that the parent comes back
+    }
+
+    // HOLE (found in review): a line of some 30 000 characters crashes onlab (SIGSEGV, exit 139)
+    // instead of one line and exit 2. libstdc++'s std::regex recurses once per character: in the
+    // loader (gl/user_shader.cpp UserExpander::expand, directive_re over a comment line blanked
+    // to spaces) before any fork, and in ExpandedSource::translate_log (gl/shader_source.cpp,
+    // mesa_re) over a driver message that quotes a long identifier. should_fail keeps the suite
+    // green until the fix: remove it then, and this case must pass.
+    TEST_CASE("a long comment line or a long identifier is one line and exit 2, not a crash" *
+              doctest::should_fail())
+    {
+        const Tree t("untrusted_long_line");
+        const test::RunResult comment =
+            t.check(t.shader("comment.glsl", "// " + std::string(50000, 'x') + "\n"));
+        CHECK(comment.exit_code != 139);
+        CHECK(test::lines_of(comment.err).size() <= 1);
+        write(t.shaders / "ident.glsl",
+              "#version 330 core\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+              "{\n    return rho * " +
+                  std::string(200000, 'a') + ";\n}\n");
+        const test::RunResult ident = test::run_onlab(
+            {"eval", "--backend", "gl", "--models", "file:" + (t.shaders / "ident.glsl").string()},
+            "theta_i,theta_r,phi,sigma,rho\n0.5,0.3,0.2,0.1,0.8\n");
+        CHECK(ident.exit_code == 2);
+        CHECK(test::lines_of(ident.err).size() == 1);
     }
 }
