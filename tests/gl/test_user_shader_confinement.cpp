@@ -234,11 +234,13 @@ TEST_SUITE("user shader confinement")
                "uniform float k; // @param(" + std::string(200000, '1') + ", 2, 1)\n"}}) {
             INFO(name);
             const std::string said = load_outcome(t.shader(name, line));
-            CHECK(said.rfind("the loader crashed", 0) != 0);
+            // Loaded, or refused naming the file: not a crash, nor a sanitizer's report instead.
+            CHECK((said == "loaded" || said.find(name + ":") != std::string::npos));
             CHECK(said.size() < 600);
         }
         write(t.shaders / "version.glsl", "#version 330" + std::string(200000, ' ') + "\n" + kBrdf);
-        CHECK(load_outcome(t.shaders / "version.glsl").rfind("the loader crashed", 0) != 0);
+        const std::string said = load_outcome(t.shaders / "version.glsl");
+        CHECK((said == "loaded" || said.find("version.glsl:1") != std::string::npos));
     }
 
     // HOLE (minor): a NUL byte is kept in the source, and the driver, given a C string, stops at
