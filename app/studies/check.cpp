@@ -231,15 +231,11 @@ CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibra
     r.renderer = context.description();
     if (!cost)
         return r;
-    if (model.is_user()) { // TODO user-render: time user rows once the renderer draws them
-        r.cost_note = "the renderer of this build draws no user rows";
-        return r;
-    }
     try {
         measure_cost(r, context, library, model, *cost);
     } catch (const std::exception& e) {
-        // The renderer draws no user rows yet (the bench frame's cost needs them): the report
-        // says so rather than fail on the figure it cannot time.
+        // A frame the bench cannot draw (the renderer refusing a model): the report says so
+        // rather than lose every other figure.
         r.cost_note = e.what();
     }
     return r;

@@ -251,7 +251,7 @@ TEST_SUITE("command_line")
     {
         CHECK(usage_error([] { parse_words({}); }) ==
               "a subcommand is required, one of: render, window, eval, compare, bench, "
-              "stability, lut, albedo, truth, plot (onlab --help says what each does)");
+              "stability, lut, albedo, truth, plot, check (onlab --help says what each does)");
         CHECK(test::starts_with(usage_error([] {
                                     parse_words({"--sigmas", "1"});
                                 }),
@@ -297,7 +297,7 @@ TEST_SUITE("command_line")
     {
         CHECK(usage_error([] { parse_words({"rendr"}); }) ==
               "unknown subcommand 'rendr' (did you mean 'render'?) (known: render, window, eval, "
-              "compare, bench, stability, lut, albedo, truth, plot)");
+              "compare, bench, stability, lut, albedo, truth, plot, check)");
         CHECK(usage_error([] { parse_words({"graph"}); }).find("did you mean") ==
               std::string::npos);
         CHECK(test::starts_with(usage_error([] { parse_words({"a\x1b[31mb"}); }),

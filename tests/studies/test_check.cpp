@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "brdf/albedo.h"
 #include "brdf/models.h"
 #include "studies/check.h"
 #include "usage_error.h"
@@ -164,6 +165,22 @@ TEST_SUITE("check")
         const CheckReport r = measure_check(written, "x");
         CHECK(r.closest_model().model == Model{ModelId::on_simple});
         CHECK(row(r, ModelId::on_simple).max < 1e-9);
+    }
+
+    TEST_CASE("check: the furnace albedo from one batch is the per-point quadrature's")
+    {
+        const std::vector<AlbedoCheck> a =
+            furnace_albedo(stand_in(ModelId::on_full, 1, same), {0.0, 0.3, 1.0});
+        REQUIRE(a.size() == 3);
+        CHECK(a[0].max == doctest::Approx(1).epsilon(1e-9)); // Lambert's, at every theta_i
+        for (const AlbedoCheck& c : a) {
+            const Albedo direct = directional_albedo(Model{ModelId::on_full},
+                                                     c.theta_i_deg * M_PI / 180, c.sigma, 1.0);
+            CHECK(c.max == doctest::Approx(direct.value).epsilon(1e-12));
+            for (double t : {0.0, 30.0, 60.0, 85.0}) // the largest is the largest
+                CHECK(directional_albedo(Model{ModelId::on_full}, t * M_PI / 180, c.sigma, 1.0)
+                          .value <= c.max + 1e-12);
+        }
     }
 
     TEST_CASE("check: the verdict names a model check does not measure")
