@@ -208,9 +208,14 @@ TEST_SUITE("check")
         CHECK(against(c.report, "on-full-l1") >= 0.1);
     }
 
-    TEST_CASE("check: a built-in model by name, and its report's keys")
+    TEST_CASE("check: a built-in model by name, and its report's keys, Markdown and image")
     {
-        const Checked c = check("on-simple-057");
+        test::TempDir dir("check-files");
+        const std::string md = (dir / "r.md").string(), png = (dir / "r.png").string();
+        const Checked c = check("on-simple-057", {"--markdown", md, "--image", png});
+        CHECK(test::read_file(md).rfind("# onlab check on-simple-057\n", 0) == 0);
+        CHECK(test::read_file(md) == c.run.out); // the same report, to stdout and to the file
+        CHECK(test::subimages_of(png) == 1);
         CHECK(c.run.exit_code == 0);
         for (const char* key : {"closest", "scale", "sigma0_vs_lambert_max", "against", "mapping",
                                 "mapping_law", "reciprocity_max", "nonfinite", "negative",
