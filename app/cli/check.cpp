@@ -12,8 +12,8 @@
 #include "base/isolate.h"
 #include "base/parse.h"
 #include "cli/command_line_parts.h"
-#include "cli/shared_options.h"
 #include "cli/limit_options.h"
+#include "cli/shared_options.h"
 #include "cli/user_options.h"
 #include "gl/user_shader.h"
 #include "platform/headless.h"
@@ -85,8 +85,16 @@ std::string take(const std::string& in, size_t& at)
 CheckJob check_job(const CheckArgs& a)
 {
     const UserParams params = user_params(a.params);
-    CheckJob job{checked_model(a.path, params, a.limits), against_model(a.against), std::nullopt, params,
-                 a.markdown, a.json, a.image, a.glsl_dir, a.platform, !a.no_cost};
+    CheckJob job{checked_model(a.path, params, a.limits),
+                 against_model(a.against),
+                 std::nullopt,
+                 params,
+                 a.markdown,
+                 a.json,
+                 a.image,
+                 a.glsl_dir,
+                 a.platform,
+                 !a.no_cost};
     double tolerance = 0;
     if (!parse_finite(a.tolerance, tolerance) || tolerance < 0)
         throw UsageError("--tolerance '" + printable(a.tolerance) +
@@ -200,18 +208,20 @@ CLI::App* add_check(CLI::App& app, CheckArgs& a)
     check->add_option("PATH", a.path, "the shader: a user file, or a built-in model's name")
         ->type_name(kPath)
         ->required();
-    check->add_option("--against", a.against,
-                      "the model the verdict is against: exit 1 when farther than --tolerance "
-                      "off grazing, or any NaN, Inf or negative value")
+    check
+        ->add_option("--against", a.against,
+                     "the model the verdict is against: exit 1 when farther than --tolerance "
+                     "off grazing, or any NaN, Inf or negative value")
         ->type_name(kModel);
     check->add_option("--tolerance", a.tolerance, "the verdict's bound, in pi Lr/(rho E0)")
         ->type_name(kNumber)
         ->capture_default_str();
     check->add_option("--markdown", a.markdown, "write the report as Markdown")->type_name(kPath);
     check->add_option("--json", a.json, "write every figure as JSON")->type_name(kPath);
-    check->add_option("--image", a.image,
-                      "write the shader's row beside the closest model's, their |difference| "
-                      "and the plane-of-incidence plot (.png or .exr)")
+    check
+        ->add_option("--image", a.image,
+                     "write the shader's row beside the closest model's, their |difference| "
+                     "and the plane-of-incidence plot (.png or .exr)")
         ->type_name(kPath);
     add_user_options(check, a.params);
     add_limit_options(check, a.limits);

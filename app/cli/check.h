@@ -17,8 +17,8 @@ namespace onlab {
 struct CheckArgs {
     std::string path, against, tolerance = "1e-3", markdown, json, image, glsl_dir;
     std::vector<std::string> params; // NAME=VALUE, repeatable
-    UserLimits limits;   // --max-source-size ... --memory-limit (cli/limit_options.h)
-    double timeout = 600; // --timeout: the whole measurement's wall clock, in its child
+    UserLimits limits;               // --max-source-size ... --memory-limit (cli/limit_options.h)
+    double timeout = 600;            // --timeout: the whole measurement's wall clock, in its child
     bool no_cost = false;
     std::string platform; // this subcommand's --platform ("": the default)
 };
@@ -28,7 +28,7 @@ struct CheckJob {
     Model model;
     std::optional<Model> against;
     std::optional<double> tolerance; // with against only
-    UserParams params; // --param, checked against the shader's declarations
+    UserParams params;               // --param, checked against the shader's declarations
     std::string markdown, json, image, glsl_dir, platform;
     bool cost = true;
     UserLimits limits;

@@ -49,8 +49,8 @@ void sigma0_and_counts(CheckReport& r, const std::vector<Angles>& grid,
         // Lambert: rho cos(theta_i) / pi, the light's cosine being l.z in eval's convention.
         const double lambert = grid[k].rho * std::max(0.0, std::cos(grid[k].theta_i)) / M_PI;
         const double e = error_units(u[k], lambert, grid[k].rho);
-        double& max = near_grazing(grid[k]) ? r.sigma0_vs_lambert_max_grazing
-                                            : r.sigma0_vs_lambert_max;
+        double& max =
+            near_grazing(grid[k]) ? r.sigma0_vs_lambert_max_grazing : r.sigma0_vs_lambert_max;
         max = std::max(max, e);
     }
     r.sigma0_vs_lambert_max_grazing =
@@ -198,8 +198,7 @@ bool check_passes(const CheckReport& r, const Model& model, double tolerance)
 
 // The frame time of the shader's rows over lambert's and the closest model's, in one bench run.
 void measure_cost(CheckReport& r, const platform::HeadlessContext& context,
-                  const ShaderLibrary& library, const Model& model,
-                  const CheckCostOptions& cost)
+                  const ShaderLibrary& library, const Model& model, const CheckCostOptions& cost)
 {
     BenchOptions o;
     o.width = cost.width;

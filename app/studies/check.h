@@ -28,8 +28,8 @@ struct ModelError {
     std::vector<double> sigma_rms;
     // After the best scale and sigma mapping for this model (how `closest` is chosen).
     double corrected_rms = 0, corrected_max = 0;
-    double scale = 1;                 // the user's values times this match the model best
-    std::vector<double> best_sigmas;  // per sigma of CheckReport::sigmas
+    double scale = 1;                // the user's values times this match the model best
+    std::vector<double> best_sigmas; // per sigma of CheckReport::sigmas
 };
 
 // Where a region breaks: counts over its probes, and the worst error against the closest model.

@@ -125,7 +125,8 @@ void raw_errors(ModelError& e, const GridView& g, const std::vector<double>& u, 
     for (size_t k = 0; k < g.grid.size(); ++k) {
         if (!std::isfinite(u[k]))
             continue;
-        const double err = error_units(u[k], model_at(e.model, g, k, g.grid[k].sigma), g.grid[k].rho);
+        const double err =
+            error_units(u[k], model_at(e.model, g, k, g.grid[k].sigma), g.grid[k].rho);
         if (near_grazing(g.grid[k])) {
             e.max_grazing = std::max(e.max_grazing, err);
             continue;

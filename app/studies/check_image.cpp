@@ -43,9 +43,8 @@ std::vector<EvalPoint> row_points(std::vector<size_t>& pixels)
             if (dx * dx + dy * dy >= 1)
                 continue;
             const glm::dvec3 n(dx, dy, std::sqrt(1 - dx * dx - dy * dy));
-            const glm::dvec3 t = glm::normalize(glm::cross(std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0)
-                                                                                : glm::dvec3(0, 1, 0),
-                                                           n));
+            const glm::dvec3 t = glm::normalize(
+                glm::cross(std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0), n));
             const glm::dvec3 b = glm::cross(n, t);
             const auto local = [&](const glm::dvec3& d) {
                 return glm::dvec3(glm::dot(d, t), glm::dot(d, b), glm::dot(d, n));

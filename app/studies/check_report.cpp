@@ -40,7 +40,8 @@ void markdown_models(std::string& out, const CheckReport& r)
                num(e.max_grazing) + " | " + num(e.corrected_rms) + " | " + num(e.scale) + " |\n";
     const ModelError& c = r.closest_model();
     out += "\nclosest: " + c.model.name() + " (least RMS after its best scale and sigma mapping)\n";
-    out += "\nPer sigma against " + c.model.name() + ":\n\n| sigma | max | RMS | best sigma' |\n"
+    out += "\nPer sigma against " + c.model.name() +
+           ":\n\n| sigma | max | RMS | best sigma' |\n"
            "|---|---|---|---|\n";
     for (size_t s = 0; s < r.sigmas.size(); ++s)
         out += "| " + num(r.sigmas[s]) + " | " + num(c.sigma_max[s]) + " | " + num(c.sigma_rms[s]) +
@@ -60,8 +61,9 @@ void markdown_regions(std::string& out, const CheckReport& r)
 
 void markdown_albedo(std::string& out, const CheckReport& r)
 {
-    out += "\n## 7. White-furnace albedo (rho = 1), max over theta_i\n\n"
-           "| sigma | max | at theta_i (deg) | quadrature bound | above 1 |\n|---|---|---|---|---|\n";
+    out +=
+        "\n## 7. White-furnace albedo (rho = 1), max over theta_i\n\n"
+        "| sigma | max | at theta_i (deg) | quadrature bound | above 1 |\n|---|---|---|---|---|\n";
     for (const AlbedoCheck& a : r.albedo)
         out += "| " + num(a.sigma) + " | " + num(a.max) + " | " + num(a.theta_i_deg) + " | " +
                num(a.error) + " | " + (a.exceeds ? "yes" : "no") + " |\n";
@@ -78,15 +80,16 @@ std::string check_markdown(const CheckReport& r, const std::optional<Model>& aga
                       (r.renderer.empty() ? "" : ", evaluated by " + r.renderer) + ".\n\n";
     out += "- 1. at sigma = 0, max error against lambert: " + num(r.sigma0_vs_lambert_max) +
            " off grazing, " + num(r.sigma0_vs_lambert_max_grazing) + " with grazing\n";
-    out += "- 2. closest model: " + c.model.name() + " (max " + num(c.max) + ", RMS " +
-           num(c.rms) + " off grazing)\n";
+    out += "- 2. closest model: " + c.model.name() + " (max " + num(c.max) + ", RMS " + num(c.rms) +
+           " off grazing)\n";
     out += "- 3. best scale against " + c.model.name() + ": " + num(c.scale) +
            " (1/pi = 0.3183, pi = 3.142)\n";
     out += "- 4. roughness mapping: sigma' = " + num(r.law_c) + " sigma^" + num(r.law_p) +
            " (over " + std::to_string(r.law_points) + " sigmas)\n";
-    out += "- 5. reciprocity: max " + num(r.reciprocity_max) + " (pi |f_r(l,v) - f_r(v,l)| / rho)\n";
-    out += "- 6. NaN " + std::to_string(r.nan) + ", Inf " + std::to_string(r.inf) +
-           ", negative " + std::to_string(r.negative) + " (grid and extreme regions)\n";
+    out +=
+        "- 5. reciprocity: max " + num(r.reciprocity_max) + " (pi |f_r(l,v) - f_r(v,l)| / rho)\n";
+    out += "- 6. NaN " + std::to_string(r.nan) + ", Inf " + std::to_string(r.inf) + ", negative " +
+           std::to_string(r.negative) + " (grid and extreme regions)\n";
     out += "- 7. white-furnace albedo: max " + num(r.albedo_max) + "\n";
     if (r.cost_ratio_to_lambert)
         out += "- 8. cost: " + num(*r.cost_ratio_to_lambert) + "x lambert, " +
@@ -114,40 +117,58 @@ std::string check_json(const CheckReport& r, const std::optional<Model>& against
                                  {"max", value(e.sigma_max[s])},
                                  {"rms", value(e.sigma_rms[s])},
                                  {"best_sigma", e.best_sigmas[s]}});
-        models.push_back({{"model", e.model.name()}, {"max", value(e.max)}, {"rms", value(e.rms)},
+        models.push_back({{"model", e.model.name()},
+                          {"max", value(e.max)},
+                          {"rms", value(e.rms)},
                           {"max_grazing", value(e.max_grazing)},
                           {"corrected_rms", value(e.corrected_rms)},
                           {"corrected_max", value(e.corrected_max)},
-                          {"scale", value(e.scale)}, {"per_sigma", per_sigma}});
+                          {"scale", value(e.scale)},
+                          {"per_sigma", per_sigma}});
     }
     const ModelError& c = r.closest_model();
     for (size_t s = 0; s < r.sigmas.size(); ++s)
         mapping.push_back({{"sigma", r.sigmas[s]}, {"best_sigma", c.best_sigmas[s]}});
     for (const RegionCheck& g : r.regions)
-        regions.push_back({{"region", g.name}, {"probes", g.probes}, {"nan", g.nan},
-                           {"inf", g.inf}, {"negative", g.negative},
+        regions.push_back({{"region", g.name},
+                           {"probes", g.probes},
+                           {"nan", g.nan},
+                           {"inf", g.inf},
+                           {"negative", g.negative},
                            {"worst_away", value(g.worst_away)},
                            {"worst_grazing", value(g.worst_grazing)}});
     for (const AlbedoCheck& a : r.albedo)
-        albedo.push_back({{"sigma", a.sigma}, {"max", value(a.max)},
-                          {"theta_i_deg", a.theta_i_deg}, {"error", value(a.error)},
+        albedo.push_back({{"sigma", a.sigma},
+                          {"max", value(a.max)},
+                          {"theta_i_deg", a.theta_i_deg},
+                          {"error", value(a.error)},
                           {"exceeds_1", a.exceeds}});
-    json out = {{"shader", r.name}, {"renderer", r.renderer}, {"units", "pi Lr/(rho E0)"},
-                {"grazing_deg", kGrazingDeg}, {"closest", c.model.name()},
-                {"scale", value(c.scale)}, {"sigma0_vs_lambert_max", value(r.sigma0_vs_lambert_max)},
-                {"sigma0_vs_lambert_max_grazing", value(r.sigma0_vs_lambert_max_grazing)},
-                {"against", models}, {"mapping", mapping},
-                {"mapping_law", {{"c", value(r.law_c)}, {"p", value(r.law_p)},
-                                 {"points", r.law_points}}},
-                {"reciprocity_max", value(r.reciprocity_max)}, {"nonfinite", r.nan + r.inf},
-                {"nan", r.nan}, {"inf", r.inf}, {"negative", r.negative}, {"regions", regions},
-                {"albedo", albedo}, {"albedo_max", value(r.albedo_max)},
-                {"cost_ratio_to_lambert", optional_value(r.cost_ratio_to_lambert)},
-                {"cost_ratio_to_closest", optional_value(r.cost_ratio_to_closest)},
-                {"cost_note", r.cost_note.empty() ? json(nullptr) : json(r.cost_note)},
-                {"against_model", against ? json(against->name()) : json(nullptr)},
-                {"tolerance", tolerance ? json(*tolerance) : json(nullptr)},
-                {"verdict", verdict ? json(*verdict ? "pass" : "fail") : json(nullptr)}};
+    json out = {
+        {"shader", r.name},
+        {"renderer", r.renderer},
+        {"units", "pi Lr/(rho E0)"},
+        {"grazing_deg", kGrazingDeg},
+        {"closest", c.model.name()},
+        {"scale", value(c.scale)},
+        {"sigma0_vs_lambert_max", value(r.sigma0_vs_lambert_max)},
+        {"sigma0_vs_lambert_max_grazing", value(r.sigma0_vs_lambert_max_grazing)},
+        {"against", models},
+        {"mapping", mapping},
+        {"mapping_law", {{"c", value(r.law_c)}, {"p", value(r.law_p)}, {"points", r.law_points}}},
+        {"reciprocity_max", value(r.reciprocity_max)},
+        {"nonfinite", r.nan + r.inf},
+        {"nan", r.nan},
+        {"inf", r.inf},
+        {"negative", r.negative},
+        {"regions", regions},
+        {"albedo", albedo},
+        {"albedo_max", value(r.albedo_max)},
+        {"cost_ratio_to_lambert", optional_value(r.cost_ratio_to_lambert)},
+        {"cost_ratio_to_closest", optional_value(r.cost_ratio_to_closest)},
+        {"cost_note", r.cost_note.empty() ? json(nullptr) : json(r.cost_note)},
+        {"against_model", against ? json(against->name()) : json(nullptr)},
+        {"tolerance", tolerance ? json(*tolerance) : json(nullptr)},
+        {"verdict", verdict ? json(*verdict ? "pass" : "fail") : json(nullptr)}};
     return out.dump(2) + "\n";
 }
 

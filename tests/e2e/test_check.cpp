@@ -133,8 +133,8 @@ TEST_SUITE("check")
         CHECK(c.run.exit_code == 1);
         CHECK(c.report["closest"] == "on-simple-057");
         check_no_scale_or_mapping_mistake(c.report);
-        const Checked same = check(gallery("footnote_057"),
-                                   {"--against", "on-simple-057", "--tolerance", "1e-6"});
+        const Checked same =
+            check(gallery("footnote_057"), {"--against", "on-simple-057", "--tolerance", "1e-6"});
         CHECK(same.run.exit_code == 0);
         CHECK(same.report["verdict"] == "pass");
     }
@@ -168,15 +168,15 @@ TEST_SUITE("check")
 
     TEST_CASE("check: acos of an unclamped dot breaks where N.L exceeds 1")
     {
-        const Checked c = check(gallery("acos_unclamped"), {"--against", "on-full", "--tolerance",
-                                                            "1e-6"});
+        const Checked c =
+            check(gallery("acos_unclamped"), {"--against", "on-full", "--tolerance", "1e-6"});
         CHECK(c.report["closest"] == "on-full");
         check_no_scale_or_mapping_mistake(c.report);
         // acos(x > 1) is undefined: NaN on IEEE hardware, whatever the approximation gives on
         // llvmpipe, where no angle of that cosine is right.
         const json& ulp = region(c.report, "N.L, N.V a few ULP above 1");
-        CHECK((ulp["nan"].get<int>() > 0 ||
-               std::max(ulp["worst_away"].get<double>(), ulp["worst_grazing"].get<double>()) > 0.5));
+        CHECK((ulp["nan"].get<int>() > 0 || std::max(ulp["worst_away"].get<double>(),
+                                                     ulp["worst_grazing"].get<double>()) > 0.5));
         // acos in float near 1: cos rounded to 2^-24 leaves theta uncertain by ~2^-24 / sin(theta)
         // (6e-5 rad at theta = 1e-3, a grid point), far over the copies' 1e-6.
         CHECK(c.run.exit_code == 1);
@@ -185,8 +185,8 @@ TEST_SUITE("check")
 
     TEST_CASE("check: tan(beta) unbounded errs where both directions graze")
     {
-        const Checked c = check(gallery("tan_beta_unbounded"),
-                                {"--against", "on-full", "--tolerance", "1e-6"});
+        const Checked c =
+            check(gallery("tan_beta_unbounded"), {"--against", "on-full", "--tolerance", "1e-6"});
         CHECK(c.report["closest"] == "on-full");
         check_no_scale_or_mapping_mistake(c.report);
         // pi/2 - beta = 1e-7 rounds to float with ~30% error, tan(beta) with it: C2's term

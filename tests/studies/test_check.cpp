@@ -40,8 +40,7 @@ double simple_on(const EvalPoint& p, bool clamp_phi)
     const double s2 = p.sigma * p.sigma;
     const double a = 1 - 0.5 * s2 / (s2 + 0.33), b = 0.45 * s2 / (s2 + 0.09);
     const double lx = std::hypot(p.l.x, p.l.y), vx = std::hypot(p.v.x, p.v.y);
-    const double cos_phi =
-        lx > 0 && vx > 0 ? (p.l.x * p.v.x + p.l.y * p.v.y) / (lx * vx) : 0.0;
+    const double cos_phi = lx > 0 && vx > 0 ? (p.l.x * p.v.x + p.l.y * p.v.y) / (lx * vx) : 0.0;
     const double c = clamp_phi ? std::max(0.0, cos_phi) : cos_phi;
     const double alpha = std::max(ti, tr), beta = std::min(ti, tr);
     return p.rho / M_PI * ci * (a + b * c * std::sin(alpha) * std::tan(beta));
@@ -186,8 +185,9 @@ TEST_SUITE("check")
     TEST_CASE("check: the verdict names a model check does not measure")
     {
         const CheckReport r = measure_check(stand_in(ModelId::lambert, 1, same), "x");
-        const std::string message =
-            test::usage_error([&] { check_passes(r, Model{ModelId::on_simple, true}, 1); });
+        const std::string message = test::usage_error([&] {
+            check_passes(r, Model{ModelId::on_simple, true}, 1);
+        });
         CHECK(message.find("on-simple+lut") != std::string::npos);
     }
 }
