@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <climits>
@@ -18,7 +19,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <new>
 #include <stdexcept>
@@ -136,6 +136,11 @@ void write_all(int fd, const char* p, size_t left)
         ::_exit(1); // the parent died before prctl: nobody waits for a result
     errno = 0;
     (void)!::nice(10);
+    // llvmpipe starts a thread a core, each with an 8 MiB stack counted in RLIMIT_AS: at most 8,
+    // so that the address space a check needs does not grow with the machine (a user's own
+    // LP_NUM_THREADS stays). Its images do not depend on the count.
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    ::setenv("LP_NUM_THREADS", std::to_string(std::min(cores, 8u)).c_str(), 0);
     g_record = record;
     install_child_handlers();
     if (kIsolateBoundsMemory && limits.memory_bytes > 0) {
@@ -165,24 +170,6 @@ void write_all(int fd, const char* p, size_t left)
     __gcov_dump();
 #endif
     ::_exit(0); // no atexit handlers, no static destructors: they belong to the parent
-}
-
-int other_threads()
-{
-#if defined(__SANITIZE_THREAD__)
-    return 0; // ThreadSanitizer's runtime has a thread of its own, and makes fork safe for it
-#endif
-    std::ifstream status("/proc/self/status");
-    std::string key;
-    while (status >> key) {
-        if (key == "Threads:") {
-            int n = 0;
-            status >> n;
-            return n - 1;
-        }
-        status.ignore(1 << 20, '\n');
-    }
-    return 0; // no /proc: nothing to check against
 }
 
 // The child until it is reaped: killed (with its group) and reaped if the parent leaves early.
@@ -321,9 +308,6 @@ std::string verdict(const std::string& bytes, int status, const CrashRecord& rec
 
 std::string run_isolated(const std::function<std::string()>& work, const IsolateLimits& limits)
 {
-    if (const int n = other_threads(); n > 0)
-        throw std::logic_error("run_isolated: the process has " + std::to_string(n) +
-                               " other threads (fork copies only the calling one)");
     void* page = ::mmap(nullptr, sizeof(CrashRecord), PROT_READ | PROT_WRITE,
                         MAP_SHARED | MAP_ANONYMOUS, -1, 0);
     if (page == MAP_FAILED)

@@ -178,17 +178,34 @@ TEST_SUITE("isolate")
               }) == "checking file:x.glsl: ran out of memory (limit 1048576 MiB, --mem)");
     }
 
-    TEST_CASE("run_isolated refuses to fork a process that has other threads")
+    TEST_CASE("a parent with an idle thread, as log4cplus leaves onlab, still gets the result")
     {
-#if defined(__SANITIZE_THREAD__)
-        MESSAGE("skipped: ThreadSanitizer's own thread is always there (isolate.cpp)");
-        return;
-#endif
         std::mutex m;
         std::unique_lock<std::mutex> hold(m);
-        std::thread other([&] { std::lock_guard<std::mutex> wait(m); });
-        CHECK_THROWS_AS(run_isolated([] { return std::string(); }, limits()), std::logic_error);
+        std::thread idle([&] { std::lock_guard<std::mutex> wait(m); });
+        CHECK(run_isolated([] { return std::string(1 << 20, 'r'); }, limits()) ==
+              std::string(1 << 20, 'r'));
         hold.unlock();
-        other.join();
+        idle.join();
+    }
+
+    TEST_CASE("the child's llvmpipe has at most 8 threads, or the LP_NUM_THREADS given")
+    {
+        const char* given = std::getenv("LP_NUM_THREADS");
+        const std::string saved = given ? given : "";
+        const auto childs = [] {
+            const char* v = std::getenv("LP_NUM_THREADS");
+            return std::string(v ? v : "unset");
+        };
+        ::unsetenv("LP_NUM_THREADS");
+        const std::string chosen = run_isolated(childs, limits());
+        CHECK((chosen >= "1" && chosen <= "8" && chosen.size() == 1));
+        CHECK(std::getenv("LP_NUM_THREADS") == nullptr); // the parent's environment untouched
+        ::setenv("LP_NUM_THREADS", "3", 1);
+        CHECK(run_isolated(childs, limits()) == "3");
+        if (given)
+            ::setenv("LP_NUM_THREADS", saved.c_str(), 1);
+        else
+            ::unsetenv("LP_NUM_THREADS");
     }
 }
