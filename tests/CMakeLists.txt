@@ -54,7 +54,7 @@ onlab_layer_tests(truth onlab_truth)
 onlab_layer_tests(studies onlab_studies EGL)
 onlab_layer_tests(cli onlab_cli)
 onlab_layer_tests(e2e nlohmann_json::nlohmann_json EGL)
-onlab_layer_tests(ui onlab_ui PkgConfig::IMGUI NO_DISCOVERY)
+onlab_layer_tests(ui onlab_ui onlab_gl PkgConfig::IMGUI NO_DISCOVERY)
 # A real window on a virtual X server (Debian's xvfb; scripts/setup installs it): the whole
 # executable under one server.
 add_test(NAME "ui: window" COMMAND xvfb-run -a -s "-screen 0 1600x1200x24"

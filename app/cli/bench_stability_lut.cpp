@@ -63,6 +63,8 @@ BenchOptions bench_options(const BenchArgs& a)
     o.frames = parse_positive_int("--frames", a.frames, 100000);
     o.samples = parse_positive_int("--samples", a.samples, 16);
     o.models = models_or_all(a.models);
+    o.user_params = user_params(a.params);
+    load_user_models(o.models, o.user_params); // a bad file or --param refused before any work
     if (a.dispatch == "uniform")
         o.dispatch = Dispatch::uniform_switch;
     else if (a.dispatch == "both")

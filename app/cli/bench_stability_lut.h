@@ -13,6 +13,7 @@ struct BenchArgs {
                 glsl_dir, samples = "4", geometry = "impostor", format = "rgba16f";
     bool scaling = false, lut_study = false;
     std::string error_table;
+    std::vector<std::string> params; // --param of user models
 };
 
 struct StabilityArgs {

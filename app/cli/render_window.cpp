@@ -2,6 +2,7 @@
 // live window.
 #include "cli/render_window.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "base/files.h"
 #include "cli/shared_options.h"
 #include "cli/sweep.h"
+#include "cli/user_options.h"
 #include "platform/headless.h"
 #include "render/image_output.h"
 #include "render/labels.h"
@@ -103,6 +105,24 @@ void add_difference_metadata(const GridScene& scene, const std::map<int, Differe
     }
 }
 
+// The scene's user models (rows, free spheres) loaded once each and checked with --param's
+// values, which the scene then carries; and refused in the difference view.
+void check_user_models(GridScene& scene, const std::vector<std::string>& raw)
+{
+    std::vector<Model> users;
+    const auto add = [&](const Model& m) {
+        if (m.is_user() && std::find(users.begin(), users.end(), m) == users.end())
+            users.push_back(m);
+    };
+    for (const Model& m : scene.rows)
+        add(m);
+    for (const FreeSphere& s : scene.spheres)
+        add(s.model);
+    scene.user_params = user_params(raw);
+    load_user_models(users, scene.user_params);
+    check_user_difference(scene);
+}
+
 } // namespace
 
 std::string max_error_note(const RenderArgs& a)
@@ -141,6 +161,7 @@ GridScene scene_from(const RenderArgs& a)
     scene.difference_scale = scale;
     if (!a.max_error.empty())
         apply_max_error(a, scene);
+    check_user_models(scene, a.params);
     return scene;
 }
 

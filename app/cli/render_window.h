@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "base/parse.h"
 #include "scene/scene.h"
@@ -22,6 +23,7 @@ struct RenderArgs {
     std::string sweep;     // --sweep PARAM=FROM:TO:N (render only)
     bool labels = false;   // --labels: the default since labels are drawn unless --no-labels
     bool no_labels = false;
+    std::vector<std::string> params; // --param NAME=VALUE of user models (file:PATH rows)
 };
 
 // Window's options, as given: the grid's and its own.
@@ -32,7 +34,9 @@ struct WindowCliArgs {
 };
 
 // The scene the grid options describe: a scene file (--scene) or the grid options, then the
-// difference view and the error budget (--max-error). Throws UsageError naming the option.
+// difference view and the error budget (--max-error), and the user models' --param values. Throws
+// UsageError naming the option; every user model's file is loaded and checked with its --param
+// values, and refused in the difference view (render/renderer.h), before any work.
 GridScene scene_from(const RenderArgs& a);
 
 // The note that render and window print on stderr ("onlab: note: ...") when --max-error and

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "base/parse.h"
+#include "base/watchdog.h"
 #include "brdf/oren_nayar.h"
 #include "gl/lut_texture.h"
 
@@ -40,7 +41,7 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     begin_frame(luts);
     const glm::dvec3 light = grid_light_direction(scene);
     FrameUse use;
-    std::optional<Watchdog> dog = user_frame_watchdog(scene, draws);
+    std::unique_ptr<Watchdog> dog = user_frame_watchdog(scene, draws);
     if (options_.geometry == Geometry::impostor)
         draw_impostors(scene, draws, light, use);
     else
@@ -54,8 +55,8 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
         fill_info(*info, scene, draws, luts, use);
 }
 
-std::optional<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
-                                                      const std::vector<SphereDraw>& draws)
+std::unique_ptr<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
+                                                        const std::vector<SphereDraw>& draws)
 {
     // Every program compiled first (under its own compile limit), so that the frame's limit
     // bounds the drawing alone.
@@ -68,10 +69,10 @@ std::optional<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
             users += (users.empty() ? "" : ", ") + name;
     }
     if (users.empty())
-        return std::nullopt;
+        return nullptr;
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g s", options_.user_limits.eval_seconds);
-    return std::make_optional<Watchdog>(
+    return std::make_unique<Watchdog>(
         options_.user_limits.eval_seconds,
         printable(users.substr(0, 300)) + ": a frame took over " + limit +
             " (the user-shader draw limit: llvmpipe has no GPU watchdog, so a shader that never "

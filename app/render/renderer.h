@@ -7,11 +7,9 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "base/watchdog.h"
 #include "gl/gl.h"
 #include "gl/shader_source.h"
 #include "gl/user_shader.h"
@@ -20,6 +18,8 @@
 #include "scene/scene.h"
 
 namespace onlab {
+
+class Watchdog;
 
 // Linear RGB radiance (E0 = pi, so a Lambert surface facing the light shows rho), top row first.
 struct Image {
@@ -215,7 +215,7 @@ class Renderer {
                             const glm::dvec3& light) const;
     // With a user model among the draws: a Watchdog on the frame (options_.user_limits's
     // eval_seconds), started once every program is compiled.
-    std::optional<Watchdog> user_frame_watchdog(const GridScene& scene,
+    std::unique_ptr<Watchdog> user_frame_watchdog(const GridScene& scene,
                                                 const std::vector<SphereDraw>& draws);
     void fill_user_info(RenderInfo& info, const GridScene& scene,
                         const std::vector<int>& keys) const;

@@ -174,26 +174,36 @@ void time_rows(const ShaderLibrary& library, const BenchOptions& o,
 // Accuracy over the dense grid, through the GLSL. The grid figures come from eval.frag, which
 // dispatches by uniform: they hold for both designs, and are copied to the uniform-switch rows.
 void measure_grid(const ShaderLibrary& library, const std::vector<Model>& models,
-                  BenchReport& report)
+                  const UserParams& user_params, BenchReport& report)
 {
     const std::vector<Angles> grid = dense_angle_grid();
     const std::vector<EvalPoint> points = eval_points(grid);
-    const auto values = GlEvaluator(library, models).evaluate(points);
+    EvalOptions eval;
+    eval.user_params = user_params;
+    const auto values = GlEvaluator(library, models, eval).evaluate(points);
     const Model on_full{ModelId::on_full};
     const glm::dvec3 n(0, 0, 1);
     const auto describe = [&](size_t k) { return angles_text(grid[k]); };
     for (size_t m = 0; m < models.size(); ++m) {
         ErrorAccumulator vs_full, vs_own;
         const Model own{models[m].id, false};
+        const bool user = models[m].is_user(); // no double reference of its own
         for (size_t k = 0; k < grid.size(); ++k) {
             const EvalPoint& p = points[k];
+            // The evaluator keeps a user's negative values; the frame shows them clamped at 0,
+            // as the built-ins are (sphere.frag), and so are they measured here.
+            const float value = user ? clamp_nonnegative(values[m][k]) : values[m][k];
             const double full = evaluate(on_full, n, p.l, p.v, grid[k].sigma, grid[k].rho);
-            const double self = evaluate(own, n, p.l, p.v, grid[k].sigma, grid[k].rho);
-            vs_full.add(error_or_infinity(values[m][k], full, grid[k].rho), k);
-            vs_own.add(error_or_infinity(values[m][k], self, grid[k].rho), k);
+            vs_full.add(error_or_infinity(value, full, grid[k].rho), k);
+            if (!user)
+                vs_own.add(error_or_infinity(
+                               value, evaluate(own, n, p.l, p.v, grid[k].sigma, grid[k].rho),
+                               grid[k].rho),
+                           k);
         }
         report.rows[m].grid_vs_on_full = figures(vs_full, describe);
-        report.rows[m].grid_vs_own = figures(vs_own, describe);
+        if (!user)
+            report.rows[m].grid_vs_own = figures(vs_own, describe);
         std::fprintf(stderr, "bench: accuracy over the grid, %s (%zu of %zu)\n",
                      models[m].name().c_str(), m + 1, models.size());
     }
@@ -201,6 +211,15 @@ void measure_grid(const ShaderLibrary& library, const std::vector<Model>& models
         report.rows[k].grid_vs_on_full = report.rows[k - models.size()].grid_vs_on_full;
         report.rows[k].grid_vs_own = report.rows[k - models.size()].grid_vs_own;
     }
+}
+
+// The loaded shader of a user model that `renderer` has drawn, or nullptr for a built-in one.
+const UserShader* user_shader_of(const Renderer& renderer, const Model& model)
+{
+    for (const UserShader& u : renderer.user_shaders())
+        if (model.is_user() && u.path == model.user_file)
+            return &u;
+    return nullptr;
 }
 
 // Accuracy over the benchmark frame's pixels, single-sampled so that each pixel is one shading,
@@ -225,6 +244,7 @@ void measure_frame(const ShaderLibrary& library, const BenchOptions& o,
         const double rho = scenes[m].rho.y;
         ErrorAccumulator vs_full, vs_own;
         const Model own{models[m].id, false};
+        const bool user = models[m].is_user();
         for (size_t pixel = 0; pixel < size_t(o.width) * o.height; ++pixel) {
             const float* in = input_at(pixel);
             if (in[0] == 0 && in[1] == 0 && in[2] == 0)
@@ -233,9 +253,11 @@ void measure_frame(const ShaderLibrary& library, const BenchOptions& o,
             const double sigma = in[3];
             const double value = color.rgb[pixel * 3] / M_PI;
             const double full = evaluate(on_full, normal, light, {0, 0, 1}, sigma, rho);
-            const double self = evaluate(own, normal, light, {0, 0, 1}, sigma, rho);
             vs_full.add(error_or_infinity(value, full, rho), pixel);
-            vs_own.add(error_or_infinity(value, self, rho), pixel);
+            if (!user)
+                vs_own.add(error_or_infinity(
+                               value, evaluate(own, normal, light, {0, 0, 1}, sigma, rho), rho),
+                           pixel);
         }
         const auto describe = [&](size_t pixel) {
             const float* in = input_at(pixel);
@@ -245,11 +267,15 @@ void measure_frame(const ShaderLibrary& library, const BenchOptions& o,
             return std::string(buf);
         };
         report.rows[m].frame_vs_on_full = figures(vs_full, describe);
-        report.rows[m].frame_vs_own = figures(vs_own, describe);
-        report.rows[m].instructions = spirv_instruction_count(library, models[m]);
+        if (!user)
+            report.rows[m].frame_vs_own = figures(vs_own, describe);
+        // A user model's program is its own in either design (the switch holds no user code).
+        const UserShader* shader = user_shader_of(probe, models[m]);
+        report.rows[m].instructions = spirv_instruction_count(library, models[m], false, shader);
         if (o.also_uniform_switch)
             report.rows[models.size() + m].instructions =
-                spirv_instruction_count(library, models[m], /*uniform_switch=*/true);
+                shader ? report.rows[m].instructions
+                       : spirv_instruction_count(library, models[m], /*uniform_switch=*/true);
         std::fprintf(stderr, "bench: accuracy over the frame and SPIR-V size, %s (%zu of %zu)\n",
                      models[m].name().c_str(), m + 1, models.size());
     }
@@ -264,7 +290,7 @@ void measure_quality(const ShaderLibrary& library, const BenchOptions& o,
     const glm::dvec3 light = grid_light_direction(scenes[0]);
     for (size_t k = 0; k < report.rows.size(); ++k) {
         BenchRow& row = report.rows[k];
-        if (row.uniform_switch)
+        if (row.uniform_switch || row.model.is_user()) // a user model: no CPU frame to compare
             continue;
         auto& renderer = renderers[row.geometry];
         if (!renderer)
@@ -290,12 +316,14 @@ BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibr
     const std::vector<Model> models = bench_models(o);
     BenchReport report = report_header(context, o, models);
     std::vector<GridScene> scenes;
-    for (const Model& m : models)
+    for (const Model& m : models) {
         scenes.push_back(bench_scene(m));
+        scenes.back().user_params = o.user_params;
+    }
     time_rows(library, o, scenes, report);
     if (o.timing_only)
         return report;
-    measure_grid(library, models, report);
+    measure_grid(library, models, o.user_params, report);
     measure_frame(library, o, models, scenes, report);
     measure_quality(library, o, scenes, report);
     return report;

@@ -37,7 +37,10 @@ std::string error_cells(const std::optional<ErrorFigures>& e, bool with_rms)
 
 std::string markdown_row(const BenchRow& row)
 {
-    return "| " + row.model.name() + (row.uniform_switch ? " [uniform switch]" : "") +
+    // A user model's program is its own in either design: the switch holds no user code.
+    const char* design = row.model.is_user() ? " [uniform switch: its own program]"
+                                             : " [uniform switch]";
+    return "| " + row.model.name() + (row.uniform_switch ? design : "") +
            (row.geometry == Geometry::mesh ? " [mesh]" : "") + " | " +
            number(row.ms_median, "%.2f") + " | " + number(row.ms_min, "%.2f") + " | " +
            number(row.ms_max, "%.2f") + " | " + number(row.ratio_to_lambert, "%.2f") + " | " +
@@ -121,7 +124,9 @@ std::string bench_markdown(const BenchReport& r)
          "tell its shading from the floor's frame-to-frame noise (sign test over the interleaved "
          "pairs at the 5% level; fewer than 6 frames can never show it): more frames or a larger "
          "size may. \""
-      << kNotMeasured << "\": not measured (the frame pass reads back the main design only).\n\n"
+      << kNotMeasured
+      << "\": not measured (the frame pass reads back the main design only; a user model, "
+         "file:PATH, has no double reference of its own and no CPU frame).\n\n"
       << "| model | ms median | min | max | x lambert | shading ms | shading x lambert | grid vs "
          "on-full max | RMS | grid vs own max | RMS | frame vs on-full max | RMS | frame vs own "
          "max | SPIR-V instructions |\n"

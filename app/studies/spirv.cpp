@@ -41,19 +41,23 @@ int count_function_instructions(std::istream& in)
 } // namespace
 
 std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model,
-                                           bool uniform_switch)
+                                           bool uniform_switch, const UserShader* user)
 {
     static const bool tools =
         have_tool("glslangValidator") && have_tool("spirv-opt") && have_tool("spirv-dis");
     if (!tools)
         return std::nullopt;
-    std::vector<std::string> defines = {std::string("ONLAB_USE_LUT ") + (model.lut ? "1" : "0")};
-    if (!uniform_switch)
+    std::vector<std::string> defines;
+    if (!user) // a user program has neither switch: only the user's code and the frame's
+        defines.push_back(std::string("ONLAB_USE_LUT ") + (model.lut ? "1" : "0"));
+    if (!uniform_switch && !user)
         defines.push_back("ONLAB_MODEL " + std::to_string(int(model.id)));
-    const ExpandedSource source = library.load("sphere.frag", defines);
+    const ExpandedSource source = library.load("sphere.frag", defines, user);
+    // One folder per call: a user model's name is a path, so the folder is named by a counter.
+    static int calls = 0;
     const fs::path dir =
         fs::temp_directory_path() / ("onlab-spirv-" + std::to_string(getpid()) + "-" +
-                                     model.name() + (uniform_switch ? "-uniform" : ""));
+                                     std::to_string(++calls) + (uniform_switch ? "-uniform" : ""));
     fs::create_directories(dir);
     std::ofstream(dir / "s.frag") << source.text;
     const std::string d = "'" + dir.string() + "'";

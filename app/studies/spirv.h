@@ -5,6 +5,7 @@
 
 #include "brdf/models.h"
 #include "gl/shader_source.h"
+#include "gl/user_shader.h"
 
 namespace onlab {
 
@@ -12,7 +13,9 @@ namespace onlab {
 // glslangValidator or spirv-opt is missing. Counts the instructions of the optimised module's
 // function bodies (labels excluded).
 // With uniform_switch, the chapter's one program (every model, the LUT switch a constant).
+// A user model (`user`, its loaded shader): its own program's, the user's file spliced in.
 std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model,
-                                           bool uniform_switch = false);
+                                           bool uniform_switch = false,
+                                           const UserShader* user = nullptr);
 
 } // namespace onlab

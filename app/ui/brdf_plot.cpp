@@ -18,12 +18,13 @@ namespace {
 
 const int kSamples = int(plot_angles_deg().size()); // theta_r from -89 to 89 deg
 
-// The rows' models, each once, in the order they first appear.
+// The rows' models, each once, in the order they first appear; not a user model (file:PATH),
+// whose code has no C++ path for the plot's CPU curves.
 std::vector<Model> distinct_models(const GridScene& scene)
 {
     std::vector<Model> models;
     for (const Model& m : scene.rows)
-        if (std::find(models.begin(), models.end(), m) == models.end())
+        if (!m.is_user() && std::find(models.begin(), models.end(), m) == models.end())
             models.push_back(m);
     return models;
 }
@@ -79,6 +80,8 @@ void brdf_plot(const GridScene& scene, Controls& controls)
     ImGui::TextWrapped("pi Lr/(rho E0) against theta_r in the plane of incidence (theta_i = %.0f "
                        "deg; negative theta_r: the far side, phi = 180 deg)",
                        scene.light_theta_deg);
+    if (std::any_of(scene.rows.begin(), scene.rows.end(), [](const Model& m) { return m.is_user(); }))
+        ImGui::TextDisabled("file: rows are not plotted (the plot is the C++ reference's)");
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const ImVec2 size(std::max(100.0f, ImGui::GetContentRegionAvail().x),
                       std::max(80.0f, ImGui::GetContentRegionAvail().y - 4));

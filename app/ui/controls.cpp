@@ -10,6 +10,7 @@
 
 #include "base/errors.h"
 #include "brdf/models.h"
+#include "gl/user_shader.h"
 #include "scene/label_layout.h"
 #include "scene/scene_file.h"
 #include "ui/demo.h"
@@ -23,6 +24,10 @@ Controls controls_for(const GridScene& scene)
     c.sigma_hi = float(in_unit(scene.sigmas.back(), scene.roughness_unit));
     c.columns = int(scene.sigmas.size());
     c.lut = std::any_of(scene.rows.begin(), scene.rows.end(), [](auto& m) { return m.lut; });
+    for (const Model& m : scene.rows)
+        if (m.is_user() && std::find(c.user_models.begin(), c.user_models.end(), m) ==
+                               c.user_models.end())
+            c.user_models.push_back(m);
     return c;
 }
 
@@ -66,10 +71,9 @@ std::vector<double> even_sigmas(double lo, double hi, int n)
     return v;
 }
 
-// The index of `model` in all_models(); 0 if it is not there.
-int model_index(const Model& model)
+// The index of `model` in `all`; 0 if it is not there.
+int model_index(const Model& model, const std::vector<Model>& all = all_models())
 {
-    const std::vector<Model>& all = all_models();
     int current = 0;
     for (size_t k = 0; k < all.size(); ++k)
         if (all[k] == model)
@@ -101,11 +105,11 @@ Requests panel_header(GridScene& scene, Controls& c, double frame_ms)
 }
 
 // One row: its model, its difference switch and its remove button. False once the row is removed
-// (the rows after it have moved up, so the caller stops for this frame).
-bool row_controls(GridScene& scene, size_t r)
+// (the rows after it have moved up, so the caller stops for this frame). `all`: onlab's models,
+// then the user's.
+bool row_controls(GridScene& scene, size_t r, const std::vector<Model>& all)
 {
-    const std::vector<Model>& all = all_models();
-    int current = model_index(scene.rows[r]);
+    int current = model_index(scene.rows[r], all);
     ImGui::SetNextItemWidth(170);
     if (ImGui::Combo(
             "##model", &current,
@@ -119,7 +123,19 @@ bool row_controls(GridScene& scene, size_t r)
         scene.rows[r] = all[current], scene.cell_models.clear(); // an edit ends the budget's choice
     ImGui::SameLine();
     bool diff = scene.shows_difference(int(r));
-    if (ImGui::Checkbox("difference", &diff)) {
+    // A user model's program holds no onlab BRDF code, so no reference beside it: no difference
+    // view for its row (render/renderer.h).
+    const bool user = scene.rows[r].is_user();
+    if (user)
+        ImGui::BeginDisabled();
+    const bool toggled = ImGui::Checkbox("difference", &diff);
+    if (user) {
+        ImGui::EndDisabled();
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("a user model has no difference view (its program holds no onlab "
+                              "BRDF code): compare it with onlab compare --backend gl");
+    }
+    if (toggled && !user) {
         auto& d = scene.difference_rows;
         if (diff)
             d.push_back(int(r));
@@ -136,13 +152,15 @@ bool row_controls(GridScene& scene, size_t r)
     return true;
 }
 
-void rows_section(GridScene& scene)
+void rows_section(GridScene& scene, const Controls& c)
 {
     if (!ImGui::CollapsingHeader("rows", ImGuiTreeNodeFlags_DefaultOpen))
         return;
+    std::vector<Model> all = all_models();
+    all.insert(all.end(), c.user_models.begin(), c.user_models.end());
     for (size_t r = 0; r < scene.rows.size(); ++r) {
         ImGui::PushID(int(r));
-        const bool kept = row_controls(scene, r);
+        const bool kept = row_controls(scene, r, all);
         ImGui::PopID();
         if (!kept)
             break;
@@ -281,6 +299,28 @@ Requests panel_footer(Controls& c, const PanelStatus& status, const std::string&
 
 } // namespace
 
+void user_params_section(GridScene& scene, const std::vector<UserShader>& shaders)
+{
+    std::vector<const UserParam*> params; // each name once: a name sets every model declaring it
+    for (const UserShader& u : shaders)
+        for (const UserParam& p : u.params)
+            if (std::none_of(params.begin(), params.end(),
+                             [&](const UserParam* q) { return q->name == p.name; }))
+                params.push_back(&p);
+    if (params.empty() || !ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    for (const UserParam* p : params) {
+        const auto given = scene.user_params.find(p->name);
+        float value = float(given == scene.user_params.end() ? p->value : given->second);
+        // The range of the annotation, @param(MIN, MAX, DEFAULT), of the first file declaring it.
+        if (ImGui::SliderFloat(p->name.c_str(), &value, float(p->min), float(p->max), "%.4g"))
+            scene.user_params[p->name] = std::clamp(double(value), p->min, p->max);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s:%d: @param(%g, %g), default %g", p->file.c_str(), p->line,
+                              p->min, p->max, p->value);
+    }
+}
+
 void begin_panel_width(bool start_collapsed, bool collapsed)
 {
     if (start_collapsed)
@@ -304,7 +344,9 @@ Requests control_panel(GridScene& scene, Controls& controls, const PanelStatus& 
         return {};
     }
     Requests r = panel_header(scene, controls, status.frame_ms);
-    rows_section(scene);
+    rows_section(scene, controls);
+    if (status.user_shaders)
+        user_params_section(scene, *status.user_shaders);
     roughness_section(scene, controls);
     light_section(scene);
     lut_section(scene, controls);

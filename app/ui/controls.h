@@ -3,8 +3,13 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
+
+namespace onlab {
+struct UserShader; // gl/user_shader.h
+}
 
 namespace onlab::ui {
 
@@ -23,6 +28,9 @@ struct Controls {
     // in scene/label_layout.h), so that they leave the grid its room; what ImGui last drew.
     bool start_collapsed = false;
     bool panel_collapsed = false, plot_collapsed = false;
+    // The user models (file:PATH) given on the command line: the rows' model combo offers them
+    // after onlab's own.
+    std::vector<Model> user_models;
 };
 
 // The controls that start from the scene given on the command line.
@@ -45,6 +53,9 @@ struct PanelStatus {
     const std::string& description;  // the window's GL and GLFW
     const std::string& shader_error; // the last reload's, or a program that did not compile
     const std::string& preset_error; // the last preset that did not load
+    // The user models' loaded shaders (the renderer's): a slider for each @param, its range the
+    // annotation's, into GridScene::user_params.
+    const std::vector<UserShader>* user_shaders = nullptr;
 };
 
 // The presets are the scene files scenes/default.json, moon.json (the chapter's opening example:
@@ -59,8 +70,14 @@ void apply_lut_switch(GridScene& scene, bool lut);
 // `collapsed`; collapsed from the start if `start_collapsed`. Call before ImGui::Begin.
 void begin_panel_width(bool start_collapsed, bool collapsed);
 
-// The control panel: models, rows, roughness and albedo, light and camera, LUT, difference view.
+// The control panel: models, rows, roughness and albedo, light and camera, LUT, difference view,
+// and the user models' parameters (one slider per @param, where a user model is drawn).
 Requests control_panel(GridScene& scene, Controls& controls, const PanelStatus& status);
+
+// The parameters section of the control panel: a slider per @param of the user models' shaders
+// (each name once), its range the annotation's, its value GridScene::user_params' (the default
+// until moved).
+void user_params_section(GridScene& scene, const std::vector<UserShader>& shaders);
 
 // The shortcuts, in a window of their own; `open` goes false when its close button is pressed.
 void help_window(bool& open);

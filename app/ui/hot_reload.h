@@ -1,10 +1,12 @@
-// Hot reload: the glsl directory watched while the window runs, its programs rebuilt on a change.
+// Hot reload: the glsl directory and the user models' files (file:PATH, their includes) watched
+// while the window runs, the programs rebuilt on a change.
 #pragma once
 
 #include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace onlab {
 class Renderer;
@@ -12,16 +14,21 @@ class Renderer;
 
 namespace onlab::ui {
 
-// Modification times of every file under a directory, to tell that one changed.
+// Modification times of every file under a directory, and of files named beside it (a user
+// model's, anywhere), to tell that one changed.
 class FileWatch {
   public:
     explicit FileWatch(std::filesystem::path root);
-    // Whether any file was added, removed or rewritten since the last call (or construction).
-    bool changed();
+    // Whether any file under the root was added, removed or rewritten since the last call (or
+    // construction), or one of `files` that the last call was given too was rewritten or removed.
+    // A file first given in this call is only noted: a user model's file, loaded by the frame
+    // that first draws it, is no change.
+    bool changed(const std::vector<std::filesystem::path>& files = {});
 
   private:
     std::filesystem::path root_;
-    std::map<std::string, std::filesystem::file_time_type> times_;
+    std::map<std::string, std::filesystem::file_time_type> times_, file_times_;
+    std::vector<std::filesystem::path> files_;
 };
 
 // What a look at the glsl directory did.
@@ -34,8 +41,9 @@ struct ReloadResult {
 class HotReload {
   public:
     explicit HotReload(const std::filesystem::path& glsl_root);
-    // At most every 250 ms: if a file changed, the renderer's programs are rebuilt; each outcome
-    // is printed as one line on stderr.
+    // At most every 250 ms: if a file changed (glsl/, or a user model's file the renderer has
+    // loaded), the renderer's programs are rebuilt; each outcome is printed as one line on stderr
+    // (a failure as PATH:LINE: ..., the last good programs kept).
     ReloadResult poll(Renderer& renderer, std::chrono::steady_clock::time_point now);
 
   private:

@@ -169,8 +169,7 @@ class Demo {
                 break;
             const bool last = draw_now && frame();
             if (draw_now && frame_ == 1)
-                std::fprintf(stderr, "onlab window: %s; watching %s for changes\n",
-                             description_.c_str(), watched_.c_str());
+                print_watching();
             if (last)
                 break;
         }
@@ -187,6 +186,14 @@ class Demo {
     }
 
   private:
+    void print_watching() const
+    {
+        std::string files = watched_.string();
+        for (const std::filesystem::path& f : renderer_->user_files())
+            files += ", " + f.string();
+        std::fprintf(stderr, "onlab window: %s; watching %s for changes\n", description_.c_str(),
+                     files.c_str());
+    }
     bool should_draw();
     bool frame();
     bool reload_and_resize(Clock::time_point now);
@@ -342,7 +349,8 @@ ui::Requests Demo::ui_frame()
     renderer_->set_left_inset(controls_.hidden ? 0 : window_left_inset(collapsed));
     if (!controls_.hidden) {
         asked |= ui::control_panel(scene_, controls_,
-                                   {frame_ms_, description_, shader_error_, preset_error_});
+                                   {frame_ms_, description_, shader_error_, preset_error_,
+                                    &renderer_->user_shaders()});
         ui::brdf_plot(scene_, controls_);
     }
     if (!asked.preset_error.empty())
