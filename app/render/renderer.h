@@ -216,7 +216,7 @@ class Renderer {
     // With a user model among the draws: a Watchdog on the frame (options_.user_limits's
     // eval_seconds), started once every program is compiled.
     std::unique_ptr<Watchdog> user_frame_watchdog(const GridScene& scene,
-                                                const std::vector<SphereDraw>& draws);
+                                                  const std::vector<SphereDraw>& draws);
     void fill_user_info(RenderInfo& info, const GridScene& scene,
                         const std::vector<int>& keys) const;
     void draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,

@@ -36,11 +36,12 @@ std::string render_report_json(const RenderInfo& info)
     for (const auto& u : info.user_programs) {
         json params = json::array();
         for (size_t k = 0; k < u.params.size(); ++k)
-            params.push_back({{"name", u.params[k].name},
-                              {"value", u.params[k].value},
-                              {"given", bool(u.given[k])},
-                              {"range", {u.params[k].min, u.params[k].max}},
-                              {"declared", u.params[k].file + ":" + std::to_string(u.params[k].line)}});
+            params.push_back(
+                {{"name", u.params[k].name},
+                 {"value", u.params[k].value},
+                 {"given", bool(u.given[k])},
+                 {"range", {u.params[k].min, u.params[k].max}},
+                 {"declared", u.params[k].file + ":" + std::to_string(u.params[k].line)}});
         users.push_back(
             {{"model", u.model}, {"files", u.files}, {"params", params}, {"program", u.note}});
     }

@@ -196,9 +196,9 @@ void measure_grid(const ShaderLibrary& library, const std::vector<Model>& models
             const double full = evaluate(on_full, n, p.l, p.v, grid[k].sigma, grid[k].rho);
             vs_full.add(error_or_infinity(value, full, grid[k].rho), k);
             if (!user)
-                vs_own.add(error_or_infinity(
-                               value, evaluate(own, n, p.l, p.v, grid[k].sigma, grid[k].rho),
-                               grid[k].rho),
+                vs_own.add(error_or_infinity(value,
+                                             evaluate(own, n, p.l, p.v, grid[k].sigma, grid[k].rho),
+                                             grid[k].rho),
                            k);
         }
         report.rows[m].grid_vs_on_full = figures(vs_full, describe);

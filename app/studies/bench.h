@@ -24,8 +24,9 @@ struct BenchOptions {
     int samples = 4; // the mesh geometry's MSAA; 1 leaves less fixed cost around the shading
     Geometry geometry = Geometry::impostor;
     GLenum color_format = GL_RGBA16F; // the impostors': the PNG and window path's (RGBA32F: EXR's)
-    bool also_mesh = false; // time every model through the mesh (the earlier renderer)
-                            // as well, and measure both geometries against the supersampled frame
+    // Time every model through the mesh (the earlier renderer) as well, and measure both
+    // geometries against the supersampled frame.
+    bool also_mesh = false;
     // User models (file:PATH rows): their @param values. Such a row has no double reference of
     // its own: its "own" and supersampled figures stay empty; its error against on-full comes
     // from the GL evaluator (grid) and the read-back frame, its SPIR-V from its own program.

@@ -38,8 +38,8 @@ std::string error_cells(const std::optional<ErrorFigures>& e, bool with_rms)
 std::string markdown_row(const BenchRow& row)
 {
     // A user model's program is its own in either design: the switch holds no user code.
-    const char* design = row.model.is_user() ? " [uniform switch: its own program]"
-                                             : " [uniform switch]";
+    const char* design =
+        row.model.is_user() ? " [uniform switch: its own program]" : " [uniform switch]";
     return "| " + row.model.name() + (row.uniform_switch ? design : "") +
            (row.geometry == Geometry::mesh ? " [mesh]" : "") + " | " +
            number(row.ms_median, "%.2f") + " | " + number(row.ms_min, "%.2f") + " | " +

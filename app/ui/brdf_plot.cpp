@@ -80,7 +80,8 @@ void brdf_plot(const GridScene& scene, Controls& controls)
     ImGui::TextWrapped("pi Lr/(rho E0) against theta_r in the plane of incidence (theta_i = %.0f "
                        "deg; negative theta_r: the far side, phi = 180 deg)",
                        scene.light_theta_deg);
-    if (std::any_of(scene.rows.begin(), scene.rows.end(), [](const Model& m) { return m.is_user(); }))
+    if (std::any_of(scene.rows.begin(), scene.rows.end(),
+                    [](const Model& m) { return m.is_user(); }))
         ImGui::TextDisabled("file: rows are not plotted (the plot is the C++ reference's)");
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const ImVec2 size(std::max(100.0f, ImGui::GetContentRegionAvail().x),

@@ -25,8 +25,8 @@ Controls controls_for(const GridScene& scene)
     c.columns = int(scene.sigmas.size());
     c.lut = std::any_of(scene.rows.begin(), scene.rows.end(), [](auto& m) { return m.lut; });
     for (const Model& m : scene.rows)
-        if (m.is_user() && std::find(c.user_models.begin(), c.user_models.end(), m) ==
-                               c.user_models.end())
+        if (m.is_user() &&
+            std::find(c.user_models.begin(), c.user_models.end(), m) == c.user_models.end())
             c.user_models.push_back(m);
     return c;
 }
@@ -316,8 +316,8 @@ void user_params_section(GridScene& scene, const std::vector<UserShader>& shader
         if (ImGui::SliderFloat(p->name.c_str(), &value, float(p->min), float(p->max), "%.4g"))
             scene.user_params[p->name] = std::clamp(double(value), p->min, p->max);
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%s:%d: @param(%g, %g), default %g", p->file.c_str(), p->line,
-                              p->min, p->max, p->value);
+            ImGui::SetTooltip("%s:%d: @param(%g, %g), default %g", p->file.c_str(), p->line, p->min,
+                              p->max, p->value);
     }
 }
 

@@ -50,8 +50,16 @@ bool FileWatch::changed(const std::vector<fs::path>& files)
 }
 
 HotReload::HotReload(const fs::path& glsl_root)
-    : watch_(glsl_root), last_check_(std::chrono::steady_clock::now())
+    : root_(glsl_root), watch_(glsl_root), last_check_(std::chrono::steady_clock::now())
 {
+}
+
+std::string HotReload::watched(const Renderer& renderer) const
+{
+    std::string text = root_.string();
+    for (const fs::path& f : renderer.user_files())
+        text += ", " + f.string();
+    return text;
 }
 
 ReloadResult HotReload::poll(Renderer& renderer, std::chrono::steady_clock::time_point now)

@@ -45,8 +45,12 @@ class HotReload {
     // loaded), the renderer's programs are rebuilt; each outcome is printed as one line on stderr
     // (a failure as PATH:LINE: ..., the last good programs kept).
     ReloadResult poll(Renderer& renderer, std::chrono::steady_clock::time_point now);
+    // What is watched, for the window's "watching" line: the glsl directory, then the user
+    // models' files that `renderer` has loaded.
+    std::string watched(const Renderer& renderer) const;
 
   private:
+    std::filesystem::path root_;
     FileWatch watch_;
     std::chrono::steady_clock::time_point last_check_;
 };

@@ -148,7 +148,7 @@ class Demo {
         : args_(args), window_(args.width, args.height, "onlab: Oren-Nayar laboratory"),
           imgui_(args.no_ui ? std::nullopt : std::make_optional<ImGuiSession>(window_)),
           renderer_(renderer_for(library, window_)), description_(window_.description()),
-          watched_(library.root()), reload_(library.root()), scene_(args.scene), last_good_(scene_),
+          reload_(library.root()), scene_(args.scene), last_good_(scene_),
           controls_(ui::controls_for(scene_))
     {
         window_.framebuffer_size(fb_w_, fb_h_);
@@ -169,7 +169,8 @@ class Demo {
                 break;
             const bool last = draw_now && frame();
             if (draw_now && frame_ == 1)
-                print_watching();
+                std::fprintf(stderr, "onlab window: %s; watching %s for changes\n",
+                             description_.c_str(), reload_.watched(*renderer_).c_str());
             if (last)
                 break;
         }
@@ -186,14 +187,6 @@ class Demo {
     }
 
   private:
-    void print_watching() const
-    {
-        std::string files = watched_.string();
-        for (const std::filesystem::path& f : renderer_->user_files())
-            files += ", " + f.string();
-        std::fprintf(stderr, "onlab window: %s; watching %s for changes\n", description_.c_str(),
-                     files.c_str());
-    }
     bool should_draw();
     bool frame();
     bool reload_and_resize(Clock::time_point now);
@@ -213,7 +206,6 @@ class Demo {
     std::optional<ImGuiSession> imgui_; // none with --no-ui
     std::unique_ptr<Renderer> renderer_;
     const std::string description_;
-    const std::filesystem::path watched_; // the glsl directory, for the "watching" line
     ui::HotReload reload_;
     GridScene scene_, last_good_; // last_good_: the last scene whose programs all compiled
     ui::Controls controls_;
@@ -348,9 +340,9 @@ ui::Requests Demo::ui_frame()
     const bool collapsed = controls_.panel_collapsed && controls_.plot_collapsed;
     renderer_->set_left_inset(controls_.hidden ? 0 : window_left_inset(collapsed));
     if (!controls_.hidden) {
-        asked |= ui::control_panel(scene_, controls_,
-                                   {frame_ms_, description_, shader_error_, preset_error_,
-                                    &renderer_->user_shaders()});
+        asked |= ui::control_panel(
+            scene_, controls_,
+            {frame_ms_, description_, shader_error_, preset_error_, &renderer_->user_shaders()});
         ui::brdf_plot(scene_, controls_);
     }
     if (!asked.preset_error.empty())

@@ -47,8 +47,8 @@ double worst_against(const Image& image, const GridScene& scene,
 {
     const glm::dvec3 light = grid_light_direction(scene);
     double worst = 0;
-    for (const SpherePlacement& s : layout_grid(int(scene.rows.size()), int(scene.sigmas.size()),
-                                                image.width, image.height)) {
+    for (const SpherePlacement& s :
+         layout_grid(int(scene.rows.size()), int(scene.sigmas.size()), image.width, image.height)) {
         for (int y = 0; y < image.height; ++y)
             for (int x = 0; x < image.width; ++x) {
                 const double nx = (x + 0.5 - s.center_px.x) / s.radius_px;
@@ -81,16 +81,15 @@ TEST_SUITE("render")
         // must pass it against the built-in model's C++ reference.
         platform::HeadlessContext context;
         const std::vector<Model> builtin = parse_model_list("lambert,on-full,on-simple,eon");
-        const GridScene scene =
-            scene_of({user_model("lambert.glsl"), user_model("on-full.glsl"),
-                      user_model("on-simple.glsl"), user_model("eon.glsl")});
+        const GridScene scene = scene_of({user_model("lambert.glsl"), user_model("on-full.glsl"),
+                                          user_model("on-simple.glsl"), user_model("eon.glsl")});
         Renderer renderer(ShaderLibrary(test::glsl_dir()), 600, 400);
         RenderInfo info;
         const Image image = renderer.render(scene, &info);
         int checked = 0;
         const double worst = worst_against(image, scene, builtin, 1.0, &checked);
         MESSAGE("user copies: max |pixel - pi * reference| = " << worst << " over " << checked
-                                                                << " pixels");
+                                                               << " pixels");
         CHECK(checked > 30000);
         CHECK(worst <= 1e-5);
         // ... and the same pixels as the built-in rows, to float rounding.
@@ -188,8 +187,8 @@ TEST_SUITE("render")
         scene.difference_reference = user_model("on-full.glsl");
         CHECK(test::usage_error([&] { renderer.render(scene); }).find("as the reference") !=
               std::string::npos);
-        CHECK(test::usage_error([&] { check_user_difference(scene); })
-                  .find("as the reference") != std::string::npos);
+        CHECK(test::usage_error([&] { check_user_difference(scene); }).find("as the reference") !=
+              std::string::npos);
         scene.difference_rows.clear(); // an unused reference is no refusal
         CHECK_NOTHROW(check_user_difference(scene));
         CHECK_NOTHROW(renderer.render(scene));
