@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "scene/label_fitter.h"
 
@@ -181,7 +182,10 @@ void fit_rows(Fitter& f, const GridScene& scene, const std::vector<SpherePlaceme
             continue;
         const double y = f.frame.height - s.center_px.y;
         // A difference row's names its reference: "|a - b|", or without the bars for room.
-        std::vector<std::string> names{scene.rows[s.row].name()};
+        const Model& model = scene.rows[s.row];
+        std::vector<std::string> names{model.name()};
+        if (model.is_user()) // file:PATH's shorter form: the file's name alone
+            names.push_back("file:" + std::filesystem::path(model.user_file).filename().string());
         if (scene.shows_difference(s.row)) {
             names = {names[0] + " - " + scene.difference_reference.name()};
             names.insert(names.begin(), "|" + names[0] + "|");

@@ -57,8 +57,8 @@ class Panels {
         ImGui::NewFrame();
         if (mouse) // as the run loop does: drags outside the panels turn the camera or the light
             ui::handle_mouse(scene);
-        ui::Requests r =
-            ui::control_panel(scene, controls, {16.7, description, shader_error, preset_error});
+        ui::Requests r = ui::control_panel(
+            scene, controls, {16.7, description, shader_error, preset_error, user_shaders});
         if (plot) // drawn only where a test needs it: its curves cost each frame ~180 evaluations
             ui::brdf_plot(scene, controls);
         if (controls.help)
@@ -191,6 +191,8 @@ class Panels {
     ui::Controls controls;
     bool plot = false, mouse = false;
     std::string description = "a scripted test", shader_error, preset_error;
+    // The user models' shaders whose @params get sliders (the renderer's, in the window).
+    const std::vector<UserShader>* user_shaders = nullptr;
 
   private:
     ImGuiContext* context_ = nullptr;
