@@ -63,6 +63,8 @@ BenchOptions bench_options(const BenchArgs& a)
     o.frames = parse_positive_int("--frames", a.frames, 100000);
     o.samples = parse_positive_int("--samples", a.samples, 16);
     o.models = models_or_all(a.models);
+    o.user_params = user_params(a.params);
+    load_user_models(o.models, o.user_params); // a bad file or --param refused before any work
     if (a.dispatch == "uniform")
         o.dispatch = Dispatch::uniform_switch;
     else if (a.dispatch == "both")
@@ -109,7 +111,8 @@ int run_stability(const StabilityArgs& a, const std::string& platform_name)
     const std::vector<Model> models = models_or_all(a.models);
     StabilityOptions options;
     options.eval.user_params = user_params(a.params);
-    load_user_models(models, options.eval.user_params);
+    options.eval.user_limits = a.limits;
+    load_user_models(models, options.eval.user_params, a.limits);
     check_output_paths({a.json, a.markdown});
     const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
     const platform::HeadlessContext context(platform_kind);

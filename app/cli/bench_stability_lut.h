@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "gl/user_shader.h"
 #include "studies/bench.h"
 
 namespace onlab {
@@ -13,11 +14,13 @@ struct BenchArgs {
                 glsl_dir, samples = "4", geometry = "impostor", format = "rgba16f";
     bool scaling = false, lut_study = false;
     std::string error_table;
+    std::vector<std::string> params; // --param of user models
 };
 
 struct StabilityArgs {
     std::string models, json, markdown, glsl_dir;
     std::vector<std::string> params; // --param of user models
+    UserLimits limits;
 };
 
 struct LutArgs {

@@ -84,6 +84,7 @@ void add_grid_options(CLI::App* sub, RenderArgs& r)
                     "the heat map's top, in pi Lr/(rho E0)")
         ->type_name(kNumber)
         ->capture_default_str();
+    add_user_options(sub, r.params);
 }
 
 CLI::App* add_render(CLI::App& app, CommandLine& cl)
@@ -158,7 +159,7 @@ CLI::App* add_eval(CLI::App& app, CommandLine& cl)
         ->type_name(kCount)
         ->capture_default_str();
     eval->add_option("--glsl-dir", e.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(eval, e.params);
+    add_user_options(eval, e.params, e.limits);
     eval->footer("Input: the header theta_i,theta_r,phi,sigma,rho, then one row a line, in "
                  "radians:\n  theta_i, theta_r within [0, pi] (light below the horizon gives 0)\n"
                  "  phi within [-2 pi, 2 pi]\n  sigma within [0, 1e6]\n  rho within [0, 1]\n"
@@ -181,7 +182,7 @@ CLI::App* add_compare(CLI::App& app, CommandLine& cl)
         ->type_name("cpu|gl")
         ->capture_default_str();
     compare->add_option("--glsl-dir", c.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(compare, c.params);
+    add_user_options(compare, c.params, c.limits);
     add_platform(compare, cl.platform);
     return compare;
 }
@@ -235,6 +236,7 @@ CLI::App* add_bench(CLI::App& app, CommandLine& cl)
     bench->add_option("--json", b.json, "write every figure as JSON")->type_name(kPath);
     bench->add_option("--markdown", b.markdown, "write the table as Markdown")->type_name(kPath);
     bench->add_option("--glsl-dir", b.glsl_dir, kGlslDirHelp)->type_name("DIR");
+    add_user_options(bench, b.params);
     add_platform(bench, cl.platform);
     return bench;
 }
@@ -249,7 +251,7 @@ CLI::App* add_stability(CLI::App& app, CommandLine& cl)
     stability->add_option("--markdown", s.markdown, "write the report as Markdown")
         ->type_name(kPath);
     stability->add_option("--glsl-dir", s.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(stability, s.params);
+    add_user_options(stability, s.params, s.limits);
     add_platform(stability, cl.platform);
     return stability;
 }

@@ -49,8 +49,8 @@ void sigma0_and_counts(CheckReport& r, const std::vector<Angles>& grid,
         // Lambert: rho cos(theta_i) / pi, the light's cosine being l.z in eval's convention.
         const double lambert = grid[k].rho * std::max(0.0, std::cos(grid[k].theta_i)) / M_PI;
         const double e = error_units(u[k], lambert, grid[k].rho);
-        double& max = near_grazing(grid[k]) ? r.sigma0_vs_lambert_max_grazing
-                                            : r.sigma0_vs_lambert_max;
+        double& max =
+            near_grazing(grid[k]) ? r.sigma0_vs_lambert_max_grazing : r.sigma0_vs_lambert_max;
         max = std::max(max, e);
     }
     r.sigma0_vs_lambert_max_grazing =
@@ -198,8 +198,7 @@ bool check_passes(const CheckReport& r, const Model& model, double tolerance)
 
 // The frame time of the shader's rows over lambert's and the closest model's, in one bench run.
 void measure_cost(CheckReport& r, const platform::HeadlessContext& context,
-                  const ShaderLibrary& library, const Model& model,
-                  const CheckCostOptions& cost)
+                  const ShaderLibrary& library, const Model& model, const CheckCostOptions& cost)
 {
     BenchOptions o;
     o.width = cost.width;
@@ -231,15 +230,11 @@ CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibra
     r.renderer = context.description();
     if (!cost)
         return r;
-    if (model.is_user()) { // TODO user-render: time user rows once the renderer draws them
-        r.cost_note = "the renderer of this build draws no user rows";
-        return r;
-    }
     try {
         measure_cost(r, context, library, model, *cost);
     } catch (const std::exception& e) {
-        // The renderer draws no user rows yet (the bench frame's cost needs them): the report
-        // says so rather than fail on the figure it cannot time.
+        // A frame the bench cannot draw (the renderer refusing a model): the report says so
+        // rather than lose every other figure.
         r.cost_note = e.what();
     }
     return r;
