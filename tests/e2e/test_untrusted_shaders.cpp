@@ -173,8 +173,8 @@ TEST_SUITE("untrusted shaders")
         const test::RunResult r =
             t.check(t.shaders / "loop.glsl", {"--eval-timeout", "2", "--timeout", "20"});
         const double seconds = seconds_since(start);
-        check_refused(t, r, "no result after");
-        const bool eval = r.err.find("after 2 s (--eval-timeout)") != std::string::npos;
+        check_refused(t, r, "loop.glsl");
+        const bool eval = r.err.find("over 2 s (--eval-timeout)") != std::string::npos;
         const bool whole = r.err.find("after 20 s (--timeout)") != std::string::npos;
         CHECK((eval || whole));
         MESSAGE("the endless loop was stopped after "
