@@ -1,11 +1,10 @@
-// onlab check: options checked here, the GL work in check_work (forked off by run_isolated once
-// base/isolate.h exists), the files written by this process, the verdict as the exit code.
+// onlab check: options checked here, the GL work in check_work run in a child by run_isolated
+// (base/isolate.h), the files written by this process, the verdict as the exit code.
 #include "cli/check.h"
 
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <stdexcept>
 
 #include "base/errors.h"
 #include "base/files.h"
@@ -174,17 +173,8 @@ int run_check(const CheckArgs& a)
     limits.memory_bytes = job.limits.memory_bytes;
     limits.seconds = job.timeout_seconds;
     limits.what = "checking " + job.model.name();
-    std::string bytes;
-    try {
-        bytes = run_isolated([&] { return check_work(job); }, limits);
-    } catch (const std::logic_error& e) {
-        // run_isolated refuses a process with threads: a library's static initialiser may have
-        // started some (log4cplus, under OpenImageIO, does). The work then runs here, its
-        // per-compile and per-draw watchdogs still on, unbounded in memory: said, not hidden.
-        std::fprintf(stderr, "onlab: note: check runs unisolated (%s)\n", e.what());
-        bytes = check_work(job);
-    }
-    const CheckResult r = deserialize_check(bytes);
+    const CheckResult r =
+        deserialize_check(run_isolated([&] { return check_work(job); }, limits));
     if (!job.json.empty())
         write_text_file(job.json, r.json);
     if (!job.markdown.empty())

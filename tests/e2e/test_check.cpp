@@ -66,17 +66,6 @@ void check_no_scale_or_mapping_mistake(const json& r)
     CHECK(r["mapping_law"]["c"].get<double>() == doctest::Approx(1).epsilon(0.01));
 }
 
-// stderr without run_check's note that the work ran unisolated (base/isolate.h refuses a
-// process that a library's initialiser gave threads).
-std::vector<std::string> error_lines(const std::string& err)
-{
-    std::vector<std::string> lines;
-    for (const std::string& line : test::lines_of(err))
-        if (line.rfind("onlab: note: check runs unisolated", 0) != 0)
-            lines.push_back(line);
-    return lines;
-}
-
 } // namespace
 
 TEST_SUITE("check")
@@ -250,7 +239,7 @@ TEST_SUITE("check")
             args.insert(args.end(), {"--no-cost", "--json", out, "--markdown", md});
             const test::RunResult r = test::run_onlab(args);
             CHECK(r.exit_code == 2);
-            CHECK(error_lines(r.err).size() == 1);
+            CHECK(test::lines_of(r.err).size() == 1);
             CHECK_FALSE(std::filesystem::exists(out));
             CHECK_FALSE(std::filesystem::exists(md));
         }
