@@ -214,6 +214,27 @@ TEST_SUITE("check")
         CHECK(c.report["closest"] == "on-simple-057");
     }
 
+    TEST_CASE("check: the cost is frame-time ratios from one bench run")
+    {
+        test::TempDir dir("check-cost");
+        const test::RunResult r =
+            test::run_onlab({"check", "lambert", "--json", (dir / "r.json").string()});
+        REQUIRE(r.exit_code == 0);
+        const json report = json::parse(test::read_file(dir / "r.json"));
+        // lambert is its own closest model and the ratios' unit: one bench row, both ratios 1.
+        CHECK(report["closest"] == "lambert");
+        CHECK(report["cost_ratio_to_lambert"].get<double>() == 1);
+        CHECK(report["cost_ratio_to_closest"].get<double>() == 1);
+        // A user file's rows are timed too (no bound on the figure: a timing, not a test).
+        const test::RunResult u = test::run_onlab(
+            {"check", (test::source_dir() / "tests/data/user/on-full.glsl").string(), "--json",
+             (dir / "u.json").string()});
+        REQUIRE(u.exit_code == 0);
+        const json user = json::parse(test::read_file(dir / "u.json"));
+        CHECK(user["cost_ratio_to_lambert"].is_number());
+        CHECK(user["cost_note"].is_null());
+    }
+
     TEST_CASE("check: bad input is one line, exit 2, and nothing written")
     {
         test::TempDir dir("check-bad");
