@@ -66,17 +66,6 @@ void check_no_scale_or_mapping_mistake(const json& r)
     CHECK(r["mapping_law"]["c"].get<double>() == doctest::Approx(1).epsilon(0.01));
 }
 
-// stderr without run_check's note that the work ran unisolated (base/isolate.h refuses a
-// process that a library's initialiser gave threads).
-std::vector<std::string> error_lines(const std::string& err)
-{
-    std::vector<std::string> lines;
-    for (const std::string& line : test::lines_of(err))
-        if (line.rfind("onlab: note: check runs unisolated", 0) != 0)
-            lines.push_back(line);
-    return lines;
-}
-
 } // namespace
 
 TEST_SUITE("check")
@@ -225,6 +214,27 @@ TEST_SUITE("check")
         CHECK(c.report["closest"] == "on-simple-057");
     }
 
+    TEST_CASE("check: the cost is frame-time ratios from one bench run")
+    {
+        test::TempDir dir("check-cost");
+        const test::RunResult r =
+            test::run_onlab({"check", "lambert", "--json", (dir / "r.json").string()});
+        REQUIRE(r.exit_code == 0);
+        const json report = json::parse(test::read_file(dir / "r.json"));
+        // lambert is its own closest model and the ratios' unit: one bench row, both ratios 1.
+        CHECK(report["closest"] == "lambert");
+        CHECK(report["cost_ratio_to_lambert"].get<double>() == 1);
+        CHECK(report["cost_ratio_to_closest"].get<double>() == 1);
+        // A user file's rows are timed too (no bound on the figure: a timing, not a test).
+        const test::RunResult u = test::run_onlab(
+            {"check", (test::source_dir() / "tests/data/user/on-full.glsl").string(), "--json",
+             (dir / "u.json").string()});
+        REQUIRE(u.exit_code == 0);
+        const json user = json::parse(test::read_file(dir / "u.json"));
+        CHECK(user["cost_ratio_to_lambert"].is_number());
+        CHECK(user["cost_note"].is_null());
+    }
+
     TEST_CASE("check: bad input is one line, exit 2, and nothing written")
     {
         test::TempDir dir("check-bad");
@@ -250,7 +260,7 @@ TEST_SUITE("check")
             args.insert(args.end(), {"--no-cost", "--json", out, "--markdown", md});
             const test::RunResult r = test::run_onlab(args);
             CHECK(r.exit_code == 2);
-            CHECK(error_lines(r.err).size() == 1);
+            CHECK(test::lines_of(r.err).size() == 1);
             CHECK_FALSE(std::filesystem::exists(out));
             CHECK_FALSE(std::filesystem::exists(md));
         }
