@@ -159,7 +159,7 @@ CLI::App* add_eval(CLI::App& app, CommandLine& cl)
         ->type_name(kCount)
         ->capture_default_str();
     eval->add_option("--glsl-dir", e.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(eval, e.params);
+    add_user_options(eval, e.params, e.limits);
     eval->footer("Input: the header theta_i,theta_r,phi,sigma,rho, then one row a line, in "
                  "radians:\n  theta_i, theta_r within [0, pi] (light below the horizon gives 0)\n"
                  "  phi within [-2 pi, 2 pi]\n  sigma within [0, 1e6]\n  rho within [0, 1]\n"
@@ -182,7 +182,7 @@ CLI::App* add_compare(CLI::App& app, CommandLine& cl)
         ->type_name("cpu|gl")
         ->capture_default_str();
     compare->add_option("--glsl-dir", c.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(compare, c.params);
+    add_user_options(compare, c.params, c.limits);
     add_platform(compare, cl.platform);
     return compare;
 }
@@ -251,7 +251,7 @@ CLI::App* add_stability(CLI::App& app, CommandLine& cl)
     stability->add_option("--markdown", s.markdown, "write the report as Markdown")
         ->type_name(kPath);
     stability->add_option("--glsl-dir", s.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(stability, s.params);
+    add_user_options(stability, s.params, s.limits);
     add_platform(stability, cl.platform);
     return stability;
 }
@@ -283,7 +283,8 @@ Subcommands add_subcommands(CLI::App& app, CommandLine& cl)
         {Command::eval, add_eval(app, cl)},         {Command::compare, add_compare(app, cl)},
         {Command::bench, add_bench(app, cl)},       {Command::stability, add_stability(app, cl)},
         {Command::lut, add_lut(app, cl.lut)},       {Command::albedo, add_albedo(app, cl.albedo)},
-        {Command::truth, add_truth(app, cl.truth)}, {Command::plot, add_plot(app, cl.plot)}};
+        {Command::truth, add_truth(app, cl.truth)}, {Command::plot, add_plot(app, cl.plot)},
+        {Command::check, add_check(app, cl.check)}};
 }
 
 } // namespace

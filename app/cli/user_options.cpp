@@ -1,7 +1,17 @@
 // --param and the loading of user models before any work.
 #include "cli/user_options.h"
 
+#include "cli/limit_options.h"
+
 namespace onlab {
+
+void add_user_options(CLI::App* sub, std::vector<std::string>& raw, UserLimits& limits)
+{
+    add_user_options(sub, raw);
+    add_limit_options(sub, limits);
+    // Memory is bounded where a child process runs the shader (onlab check), not in these.
+    sub->remove_option(sub->get_option("--memory-limit"));
+}
 
 void add_user_options(CLI::App* sub, std::vector<std::string>& raw)
 {
