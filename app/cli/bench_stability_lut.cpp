@@ -64,7 +64,8 @@ BenchOptions bench_options(const BenchArgs& a)
     o.samples = parse_positive_int("--samples", a.samples, 16);
     o.models = models_or_all(a.models);
     o.user_params = user_params(a.params);
-    load_user_models(o.models, o.user_params); // a bad file or --param refused before any work
+    o.user_limits = a.limits;
+    load_user_models(o.models, o.user_params, a.limits); // refused before any work
     if (a.dispatch == "uniform")
         o.dispatch = Dispatch::uniform_switch;
     else if (a.dispatch == "both")

@@ -15,6 +15,7 @@ struct BenchArgs {
     bool scaling = false, lut_study = false;
     std::string error_table;
     std::vector<std::string> params; // --param of user models
+    UserLimits limits;               // their bounds (--compile-timeout, --eval-timeout, ...)
 };
 
 struct StabilityArgs {

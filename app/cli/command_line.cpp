@@ -84,7 +84,7 @@ void add_grid_options(CLI::App* sub, RenderArgs& r)
                     "the heat map's top, in pi Lr/(rho E0)")
         ->type_name(kNumber)
         ->capture_default_str();
-    add_user_options(sub, r.params);
+    add_user_options(sub, r.params, r.limits);
 }
 
 CLI::App* add_render(CLI::App& app, CommandLine& cl)
@@ -236,7 +236,7 @@ CLI::App* add_bench(CLI::App& app, CommandLine& cl)
     bench->add_option("--json", b.json, "write every figure as JSON")->type_name(kPath);
     bench->add_option("--markdown", b.markdown, "write the table as Markdown")->type_name(kPath);
     bench->add_option("--glsl-dir", b.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(bench, b.params);
+    add_user_options(bench, b.params, b.limits);
     add_platform(bench, cl.platform);
     return bench;
 }

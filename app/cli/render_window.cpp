@@ -107,7 +107,8 @@ void add_difference_metadata(const GridScene& scene, const std::map<int, Differe
 
 // The scene's user models (rows, free spheres) loaded once each and checked with --param's
 // values, which the scene then carries; and refused in the difference view.
-void check_user_models(GridScene& scene, const std::vector<std::string>& raw)
+void check_user_models(GridScene& scene, const std::vector<std::string>& raw,
+                       const UserLimits& limits)
 {
     std::vector<Model> users;
     const auto add = [&](const Model& m) {
@@ -119,7 +120,7 @@ void check_user_models(GridScene& scene, const std::vector<std::string>& raw)
     for (const FreeSphere& s : scene.spheres)
         add(s.model);
     scene.user_params = user_params(raw);
-    load_user_models(users, scene.user_params);
+    load_user_models(users, scene.user_params, limits);
     check_user_difference(scene);
 }
 
@@ -161,7 +162,7 @@ GridScene scene_from(const RenderArgs& a)
     scene.difference_scale = scale;
     if (!a.max_error.empty())
         apply_max_error(a, scene);
-    check_user_models(scene, a.params);
+    check_user_models(scene, a.params, a.limits);
     return scene;
 }
 
@@ -272,6 +273,7 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
     // 8-bit output (PNG, GIF) needs no more than RGBA16F; an EXR keeps RGBA32F's floats
     // (render/renderer.h).
     RenderOptions options;
+    options.user_limits = a.limits;
     if (const std::string ext = lower_extension(job.out); ext == ".png" || ext == ".gif")
         options.color_format = GL_RGBA16F;
     Renderer renderer = for_option(
@@ -301,6 +303,7 @@ WindowArgs window_args_from(const WindowCliArgs& a)
     w.width = size.width;
     w.height = size.height;
     w.glsl_dir = a.grid.glsl_dir;
+    w.user_limits = a.grid.limits;
     w.report = a.grid.report;
     if (!w.report.empty())
         check_output_path(w.report);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "base/parse.h"
+#include "gl/user_shader.h"
 #include "scene/scene.h"
 #include "ui/demo.h"
 
@@ -24,6 +25,7 @@ struct RenderArgs {
     bool labels = false;   // --labels: the default since labels are drawn unless --no-labels
     bool no_labels = false;
     std::vector<std::string> params; // --param NAME=VALUE of user models (file:PATH rows)
+    UserLimits limits; // --max-source-size, --compile-timeout, --eval-timeout, ... of user models
 };
 
 // Window's options, as given: the grid's and its own.

@@ -124,10 +124,11 @@ void shading_costs(BenchReport& report)
     }
 }
 
-RenderOptions render_options(Dispatch dispatch, int samples, bool with_inputs, Geometry geometry,
-                             GLenum color_format = GL_RGBA32F)
+RenderOptions render_options(const UserLimits& limits, Dispatch dispatch, int samples,
+                             bool with_inputs, Geometry geometry, GLenum color_format = GL_RGBA32F)
 {
     RenderOptions r{dispatch, samples, with_inputs};
+    r.user_limits = limits;
     r.geometry = geometry;
     r.color_format = color_format;
     return r;
@@ -143,7 +144,7 @@ void time_rows(const ShaderLibrary& library, const BenchOptions& o,
     const auto add = [&](Dispatch dispatch, Geometry geometry) {
         renderers.push_back(std::make_unique<Renderer>(
             library, o.width, o.height,
-            render_options(dispatch, o.samples, false, geometry, o.color_format)));
+            render_options(o.user_limits, dispatch, o.samples, false, geometry, o.color_format)));
     };
     add(o.dispatch, o.geometry);
     if (o.also_uniform_switch)
@@ -174,12 +175,13 @@ void time_rows(const ShaderLibrary& library, const BenchOptions& o,
 // Accuracy over the dense grid, through the GLSL. The grid figures come from eval.frag, which
 // dispatches by uniform: they hold for both designs, and are copied to the uniform-switch rows.
 void measure_grid(const ShaderLibrary& library, const std::vector<Model>& models,
-                  const UserParams& user_params, BenchReport& report)
+                  const BenchOptions& o, BenchReport& report)
 {
     const std::vector<Angles> grid = dense_angle_grid();
     const std::vector<EvalPoint> points = eval_points(grid);
     EvalOptions eval;
-    eval.user_params = user_params;
+    eval.user_params = o.user_params;
+    eval.user_limits = o.user_limits;
     const auto values = GlEvaluator(library, models, eval).evaluate(points);
     const Model on_full{ModelId::on_full};
     const glm::dvec3 n(0, 0, 1);
@@ -229,7 +231,8 @@ void measure_frame(const ShaderLibrary& library, const BenchOptions& o,
                    const std::vector<Model>& models, const std::vector<GridScene>& scenes,
                    BenchReport& report)
 {
-    Renderer probe(library, o.width, o.height, render_options(o.dispatch, 1, true, o.geometry));
+    Renderer probe(library, o.width, o.height,
+                   render_options(o.user_limits, o.dispatch, 1, true, o.geometry));
     const glm::dvec3 light = grid_light_direction(scenes[0]);
     const Model on_full{ModelId::on_full};
     for (size_t m = 0; m < models.size(); ++m) {
@@ -294,10 +297,10 @@ void measure_quality(const ShaderLibrary& library, const BenchOptions& o,
             continue;
         auto& renderer = renderers[row.geometry];
         if (!renderer)
-            renderer =
-                std::make_unique<Renderer>(library, o.width, o.height,
-                                           render_options(Dispatch::per_model, o.samples, false,
-                                                          row.geometry, o.color_format));
+            renderer = std::make_unique<Renderer>(library, o.width, o.height,
+                                                  render_options(o.user_limits, Dispatch::per_model,
+                                                                 o.samples, false, row.geometry,
+                                                                 o.color_format));
         const GridScene& scene = scenes[k - block_start(report, k)];
         const std::vector<SphereDraw> draws = scene_draws(scene, {o.width, o.height});
         const Image reference = supersampled_reference(draws, light, o.width, o.height);
@@ -323,7 +326,7 @@ BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibr
     time_rows(library, o, scenes, report);
     if (o.timing_only)
         return report;
-    measure_grid(library, models, o.user_params, report);
+    measure_grid(library, models, o, report);
     measure_frame(library, o, models, scenes, report);
     measure_quality(library, o, scenes, report);
     return report;

@@ -31,6 +31,7 @@ struct BenchOptions {
     // its own: its "own" and supersampled figures stay empty; its error against on-full comes
     // from the GL evaluator (grid) and the read-back frame, its SPIR-V from its own program.
     UserParams user_params;
+    UserLimits user_limits;
 };
 
 struct ErrorFigures {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "gl/user_shader.h"
 #include "scene/scene.h"
 
 namespace onlab {
@@ -21,6 +22,7 @@ struct WindowArgs {
     bool move_light = false;    // turn the light a little every frame; print the frame times
     double idle_seconds = 0;    // > 0: once settled, measure this long at rest, print the CPU, exit
     bool resources = false;     // print the live GL objects and the RSS at the first and last frame
+    UserLimits user_limits;     // the user models' bounds (their compile, each frame's draw)
 };
 
 // The keyboard shortcuts, for --help and the on-screen help.

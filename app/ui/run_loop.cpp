@@ -131,12 +131,14 @@ class ImGuiSession {
     platform::Window& window_;
 };
 
-std::unique_ptr<Renderer> renderer_for(const ShaderLibrary& library, const platform::Window& w)
+std::unique_ptr<Renderer> renderer_for(const ShaderLibrary& library, const platform::Window& w,
+                                       const UserLimits& limits)
 {
     int width = 0, height = 0;
     w.framebuffer_size(width, height);
     RenderOptions options; // an 8-bit window: RGBA16F is enough (render/renderer.h)
     options.color_format = GL_RGBA16F;
+    options.user_limits = limits;
     return std::make_unique<Renderer>(library, width, height, options);
 }
 
@@ -147,9 +149,9 @@ class Demo {
     Demo(const WindowArgs& args, const ShaderLibrary& library)
         : args_(args), window_(args.width, args.height, "onlab: Oren-Nayar laboratory"),
           imgui_(args.no_ui ? std::nullopt : std::make_optional<ImGuiSession>(window_)),
-          renderer_(renderer_for(library, window_)), description_(window_.description()),
-          reload_(library.root()), scene_(args.scene), last_good_(scene_),
-          controls_(ui::controls_for(scene_))
+          renderer_(renderer_for(library, window_, args.user_limits)),
+          description_(window_.description()), reload_(library.root()), scene_(args.scene),
+          last_good_(scene_), controls_(ui::controls_for(scene_))
     {
         window_.framebuffer_size(fb_w_, fb_h_);
         controls_.start_collapsed = window_starts_collapsed(fb_w_, fb_h_);

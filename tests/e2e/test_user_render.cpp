@@ -138,4 +138,22 @@ TEST_SUITE("user shaders")
                       "--param gain=-1: outside [0, 2]");
         CHECK_FALSE(fs::exists(dir / "b.json"));
     }
+
+    TEST_CASE("a user program past --compile-timeout or a frame past --eval-timeout: one line, "
+              "exit 2, nothing written")
+    {
+        // The bounds set far below what the work takes (compiling a program on llvmpipe takes
+        // milliseconds; a 2048x2048 frame of on-full tens of them), so the Watchdog must fire:
+        // the way a shader that never ends is stopped (llvmpipe has no GPU watchdog).
+        const test::TempDir dir("e2e_user_watchdog");
+        const std::string out = (dir / "x.png").string();
+        const std::string copy = "file:" + data_file("on-full.glsl");
+        check_refusal(test::run_onlab({"render", "--size", "2048x2048", "--models", copy,
+                                       "--eval-timeout", "0.0005", "--out", out}),
+                      copy + ": a frame took over 0.0005 s (the user-shader draw limit");
+        check_refusal(test::run_onlab({"render", "--size", "64x64", "--models", copy,
+                                       "--compile-timeout", "0.0001", "--out", out}),
+                      data_file("on-full.glsl") + ": compile + link took over 0.0001 s");
+        CHECK_FALSE(fs::exists(out));
+    }
 }
