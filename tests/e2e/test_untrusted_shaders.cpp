@@ -116,6 +116,14 @@ TEST_SUITE("untrusted shaders")
                       "#include \"lib.glsl\" refused: it resolves outside the shader's folder");
     }
 
+    TEST_CASE("the file given, a symbolic link out of its folder, is refused too")
+    {
+        const Tree t("untrusted_given_link");
+        fs::create_symlink("../secret.txt", t.shaders / "given.glsl");
+        check_refused(t, t.check(t.shaders / "given.glsl"),
+                      "a symbolic link to a file outside its folder, refused");
+    }
+
     TEST_CASE("/dev/zero, named or through a link, is refused without reading it")
     {
         const Tree t("untrusted_zero");
