@@ -14,6 +14,8 @@ struct BenchArgs {
                 glsl_dir, samples = "4", geometry = "impostor", format = "rgba16f";
     bool scaling = false, lut_study = false;
     std::string error_table;
+    std::vector<std::string> params; // --param of user models
+    UserLimits limits;               // their bounds (--compile-timeout, --eval-timeout, ...)
 };
 
 struct StabilityArgs {

@@ -43,9 +43,8 @@ std::vector<EvalPoint> row_points(std::vector<size_t>& pixels)
             if (dx * dx + dy * dy >= 1)
                 continue;
             const glm::dvec3 n(dx, dy, std::sqrt(1 - dx * dx - dy * dy));
-            const glm::dvec3 t = glm::normalize(glm::cross(std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0)
-                                                                                : glm::dvec3(0, 1, 0),
-                                                           n));
+            const glm::dvec3 t = glm::normalize(
+                glm::cross(std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0), n));
             const glm::dvec3 b = glm::cross(n, t);
             const auto local = [&](const glm::dvec3& d) {
                 return glm::dvec3(glm::dot(d, t), glm::dot(d, b), glm::dot(d, n));
@@ -106,7 +105,11 @@ Image plot(const GlEvaluator& evaluator, const Model& shader, const Model& close
         mine.samples[i].value = M_PI * v[i];
     PlotPicture p;
     p.curves = {reference, mine};
-    p.names = {closest.name() + " (C++ reference)", shader.name() + " (GLSL)"};
+    // The legend has a third of the width: a user file by its name alone.
+    const std::string name = shader.is_user()
+                                 ? shader.user_file.substr(shader.user_file.find_last_of('/') + 1)
+                                 : shader.name();
+    p.names = {closest.name() + " (C++ reference)", name + " (GLSL)"};
     p.light_deg = kPlotLightDeg;
     p.title = "Plane of incidence at theta_i = 45 deg, sigma = 0.5, rho = 0.8";
     p.x_label = "theta_r (deg); negative: past the normal from the light (phi = 180)";

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "brdf/albedo.h"
 #include "brdf/models.h"
 #include "studies/check.h"
 #include "usage_error.h"
@@ -16,7 +17,7 @@ namespace {
 const glm::dvec3 kN(0, 0, 1);
 
 // A model through evaluate(), its sigma and value changed by `sigma_of` and `scale`.
-BatchRadiance stand_in(ModelId id, double scale, double (*sigma_of)(double))
+ShaderBatch stand_in(ModelId id, double scale, double (*sigma_of)(double))
 {
     return [=](const std::vector<EvalPoint>& points) {
         std::vector<double> v;
@@ -39,8 +40,7 @@ double simple_on(const EvalPoint& p, bool clamp_phi)
     const double s2 = p.sigma * p.sigma;
     const double a = 1 - 0.5 * s2 / (s2 + 0.33), b = 0.45 * s2 / (s2 + 0.09);
     const double lx = std::hypot(p.l.x, p.l.y), vx = std::hypot(p.v.x, p.v.y);
-    const double cos_phi =
-        lx > 0 && vx > 0 ? (p.l.x * p.v.x + p.l.y * p.v.y) / (lx * vx) : 0.0;
+    const double cos_phi = lx > 0 && vx > 0 ? (p.l.x * p.v.x + p.l.y * p.v.y) / (lx * vx) : 0.0;
     const double c = clamp_phi ? std::max(0.0, cos_phi) : cos_phi;
     const double alpha = std::max(ti, tr), beta = std::min(ti, tr);
     return p.rho / M_PI * ci * (a + b * c * std::sin(alpha) * std::tan(beta));
@@ -117,8 +117,8 @@ TEST_SUITE("check")
 
     TEST_CASE("check: NaN where N.L exceeds 1 shows in that region and fails the verdict")
     {
-        const BatchRadiance base = stand_in(ModelId::on_simple, 1, same);
-        const BatchRadiance nan_above_1 = [&](const std::vector<EvalPoint>& points) {
+        const ShaderBatch base = stand_in(ModelId::on_simple, 1, same);
+        const ShaderBatch nan_above_1 = [&](const std::vector<EvalPoint>& points) {
             std::vector<double> v = base(points);
             for (size_t k = 0; k < points.size(); ++k)
                 if (points[k].l.z > 1 || points[k].v.z > 1) // acos(x > 1)
@@ -166,11 +166,28 @@ TEST_SUITE("check")
         CHECK(row(r, ModelId::on_simple).max < 1e-9);
     }
 
+    TEST_CASE("check: the furnace albedo from one batch is the per-point quadrature's")
+    {
+        const std::vector<AlbedoCheck> a =
+            furnace_albedo(stand_in(ModelId::on_full, 1, same), {0.0, 0.3, 1.0});
+        REQUIRE(a.size() == 3);
+        CHECK(a[0].max == doctest::Approx(1).epsilon(1e-9)); // Lambert's, at every theta_i
+        for (const AlbedoCheck& c : a) {
+            const Albedo direct = directional_albedo(Model{ModelId::on_full},
+                                                     c.theta_i_deg * M_PI / 180, c.sigma, 1.0);
+            CHECK(c.max == doctest::Approx(direct.value).epsilon(1e-12));
+            for (double t : {0.0, 30.0, 60.0, 85.0}) // the largest is the largest
+                CHECK(directional_albedo(Model{ModelId::on_full}, t * M_PI / 180, c.sigma, 1.0)
+                          .value <= c.max + 1e-12);
+        }
+    }
+
     TEST_CASE("check: the verdict names a model check does not measure")
     {
         const CheckReport r = measure_check(stand_in(ModelId::lambert, 1, same), "x");
-        const std::string message =
-            test::usage_error([&] { check_passes(r, Model{ModelId::on_simple, true}, 1); });
+        const std::string message = test::usage_error([&] {
+            check_passes(r, Model{ModelId::on_simple, true}, 1);
+        });
         CHECK(message.find("on-simple+lut") != std::string::npos);
     }
 }
