@@ -2,6 +2,7 @@
 // expanded with #line mapping in the user's own names and line numbers.
 #include "gl/user_shader.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -62,7 +63,8 @@ std::string read_bounded(const fs::path& file, size_t budget, const std::string&
     struct statfs sf {};
     if (fstat(f.fd, &st) != 0 || !S_ISREG(st.st_mode))
         throw UsageError(who + ": not a regular file");
-    if (fstatfs(f.fd, &sf) == 0 && (long(sf.f_type) == kProcMagic || long(sf.f_type) == kSysfsMagic))
+    if (fstatfs(f.fd, &sf) == 0 &&
+        (long(sf.f_type) == kProcMagic || long(sf.f_type) == kSysfsMagic))
         throw UsageError(who + ": a file of /proc or /sys, not a shader");
     std::string text;
     char buffer[65536];
@@ -94,6 +96,20 @@ std::vector<std::string> split_lines(const std::string& text)
     return lines;
 }
 
+// "include" of `  #  include "x"`, "" for a line that is no directive.
+std::string directive_name(const std::string& code)
+{
+    size_t i = code.find_first_not_of(" \t\r");
+    if (i == std::string::npos || code[i] != '#')
+        return "";
+    i = code.find_first_not_of(" \t", i + 1);
+    size_t end = i;
+    while (end < code.size() &&
+           (std::isalnum(static_cast<unsigned char>(code[end])) || code[end] == '_'))
+        ++end;
+    return i == std::string::npos ? "" : code.substr(i, end - i);
+}
+
 // Whether `inner` is `folder` or below it (both canonical).
 bool is_inside(const fs::path& inner, const fs::path& folder)
 {
@@ -102,6 +118,24 @@ bool is_inside(const fs::path& inner, const fs::path& folder)
         if (i == inner.end() || *i != *f)
             return false;
     return true;
+}
+
+// `path` with every symbolic link resolved as far as the links lead: a dangling link's target
+// too, so that a link out is refused as one whether or not its target exists.
+fs::path resolve_links(fs::path path, std::error_code& error)
+{
+    for (int hops = 0; hops < 40; ++hops) {
+        const fs::path resolved = fs::weakly_canonical(path, error);
+        std::error_code missing; // a path that does not exist is no link: not an error here
+        if (error || !fs::is_symlink(fs::symlink_status(resolved, missing)))
+            return resolved;
+        const fs::path target = fs::read_symlink(resolved, error);
+        if (error)
+            return resolved;
+        path = target.is_absolute() ? target : resolved.parent_path() / target;
+    }
+    error = std::make_error_code(std::errc::too_many_symbolic_link_levels);
+    return path;
 }
 
 struct UserExpander {
@@ -139,8 +173,7 @@ struct UserExpander {
         canonical.push_back(real);
         inside_dir.push_back(inside.parent_path());
         if (shader.source.lines.back().size() >= kLineStride)
-            throw UsageError(who + ": longer than " + std::to_string(kLineStride - 1) +
-                             " lines");
+            throw UsageError(who + ": longer than " + std::to_string(kLineStride - 1) + " lines");
         return shader.source.files.size() - 1;
     }
 
@@ -163,11 +196,12 @@ struct UserExpander {
         if (inside.empty() || *inside.begin() == "..")
             throw UsageError(refused + "it climbs out of the shader's folder");
         std::error_code error;
-        const fs::path real = fs::weakly_canonical(root / inside, error);
+        const fs::path real = resolve_links(root / inside, error);
+        // Outside first: whether a file out there exists is none of the message's business.
+        if (!error && !is_inside(real, root))
+            throw UsageError(refused + "it resolves outside the shader's folder (a symbolic link)");
         if (error || !fs::exists(real))
             throw UsageError(refused + "no such file");
-        if (!is_inside(real, root))
-            throw UsageError(refused + "it resolves outside the shader's folder (a symbolic link)");
         for (size_t k = 0; k < canonical.size(); ++k)
             if (canonical[k] == real)
                 return k; // included once per program, like onlab's own
@@ -180,12 +214,11 @@ struct UserExpander {
         const std::vector<std::string> lines = shader.source.lines[id]; // a copy: lines grows
         const std::vector<std::string> code = strip_comments(lines);
         int conditional_depth = 0;
-        static const std::regex include_re(R"(^\s*#\s*include\s*\"([^\"]*)\"\s*$)"),
-            directive_re(R"(^\s*#\s*(\w*).*)");
+        // std::regex recurses per character: only short lines go through it (kMaxRegexLine).
+        static const std::regex include_re(R"(^\s*#\s*include\s*\"([^\"]*)\"\s*$)");
         for (size_t i = 0; i < lines.size(); ++i) {
             std::smatch m;
-            const std::string directive =
-                std::regex_match(code[i], m, directive_re) ? m[1].str() : "";
+            const std::string directive = directive_name(code[i]);
             if (directive == "if" || directive == "ifdef" || directive == "ifndef")
                 ++conditional_depth;
             if (directive == "endif")
@@ -202,6 +235,9 @@ struct UserExpander {
                 shader.source.text += lines[i] + '\n';
                 continue;
             }
+            if (code[i].size() > kMaxRegexLine)
+                throw UsageError(where(id, i) + ": an #include line longer than " +
+                                 std::to_string(kMaxRegexLine) + " characters");
             if (!std::regex_match(code[i], m, include_re))
                 throw UsageError(where(id, i) + ": #include needs a quoted \"file\"");
             if (conditional_depth > 0)
@@ -237,6 +273,10 @@ UserShader load_user_shader(const std::string& path, const UserLimits& limits)
     const fs::path folder = fs::canonical(fs::absolute(path).parent_path(), error);
     if (error)
         throw UsageError(shown + ": cannot open its folder (" + error.message() + ")");
+    // A link in a pull request (shader.glsl -> /etc/passwd) would have its target's lines quoted
+    // by compile errors: the file given stays in its folder too.
+    if (!is_inside(real, folder))
+        throw UsageError(shown + ": a symbolic link to a file outside its folder, refused");
     UserExpander expander{limits, folder, fs::path(path).parent_path(), shader, {}, {}, 0};
     expander.add_file(real, fs::path(path).filename(), shown, shown);
     shader.source.text = line_directive(1, 0);
