@@ -2,6 +2,7 @@
 // expanded with #line mapping in the user's own names and line numbers.
 #include "gl/user_shader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -166,6 +167,12 @@ struct UserExpander {
             throw UsageError(who + ": the shader source is over " +
                              std::to_string(limits.max_source_bytes) +
                              " bytes, includes counted (the source-size limit)");
+        // The driver takes the source as a C string and would stop at a NUL: the error then
+        // names the wrong line ("unexpected end of file"), so it is refused where it is.
+        if (const size_t nul = text.find('\0'); nul != std::string::npos)
+            throw UsageError(shown + ":" +
+                             std::to_string(1 + std::count(text.begin(), text.begin() + nul, '\n')) +
+                             ": a NUL byte, not GLSL text");
         bytes += text.size();
         shader.source.files.push_back(shown);
         shader.source.lines.push_back(split_lines(text));
@@ -195,6 +202,12 @@ struct UserExpander {
         const fs::path inside = (inside_dir[id] / target).lexically_normal();
         if (inside.empty() || *inside.begin() == "..")
             throw UsageError(refused + "it climbs out of the shader's folder");
+        // A shader's folder may be a repository's root, whose .git/config can hold a checkout
+        // token: hidden files and folders are never a shader's, and their lines would be quoted.
+        for (const fs::path& part : inside)
+            if (part.native().size() > 1 && part.native()[0] == '.')
+                throw UsageError(refused + "a hidden file or folder (" +
+                                 printable(cut_text(part.string(), 40)) + ")");
         std::error_code error;
         const fs::path real = resolve_links(root / inside, error);
         // Outside first: whether a file out there exists is none of the message's business.

@@ -229,14 +229,10 @@ TEST_SUITE("untrusted shaders")
         CHECK(seconds < 300); // generous: the point is that the parent comes back
     }
 
-    // HOLE (found in review): a line of some 30 000 characters crashes onlab (SIGSEGV, exit 139)
-    // instead of one line and exit 2. libstdc++'s std::regex recurses once per character: in the
-    // loader (gl/user_shader.cpp UserExpander::expand, directive_re over a comment line blanked
-    // to spaces) before any fork, and in ExpandedSource::translate_log (gl/shader_source.cpp,
-    // mesa_re) over a driver message that quotes a long identifier. should_fail keeps the suite
-    // green until the fix: remove it then, and this case must pass.
-    TEST_CASE("a long comment line or a long identifier is one line and exit 2, not a crash" *
-              doctest::should_fail())
+    // std::regex recurses once per character: a line of some 30 000 characters once crashed
+    // onlab (SIGSEGV, exit 139) in the loader, before any fork, and in translate_log over a driver
+    // message quoting a long identifier. Both now bound what a regex sees.
+    TEST_CASE("a long comment line or a long identifier is one line and exit 2, not a crash")
     {
         const Tree t("untrusted_long_line");
         const test::RunResult comment =

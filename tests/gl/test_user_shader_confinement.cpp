@@ -212,16 +212,10 @@ TEST_SUITE("user shader confinement")
         fs::remove(t.shaders / "huge.glsl");
     }
 
-    // HOLE (found in review, 2026-12-15): UserExpander::expand (gl/user_shader.cpp) matches every
-    // line against std::regex (directive_re, include_re), as do check_version and parse_uniform
-    // (gl/user_shader_checks.cpp); libstdc++'s regex executor recurses once per character, so a
-    // line of some 30 000 characters overflows the stack: SIGSEGV instead of a one-line refusal,
-    // well under the 1 MiB source bound. A long comment line is enough: strip_comments blanks
-    // it to spaces, and directive_re's ^\s* recurses over them. Expected: a refusal naming
-    // PATH:LINE (a bound on the line length, or a hand-written match). should_fail keeps the suite
-    // green until then: remove it with the fix, and this case must pass.
-    TEST_CASE("a very long line is refused in one line or loaded, never a crash" *
-              doctest::should_fail())
+    // libstdc++'s std::regex recurses once per character: a line of some 30 000 characters
+    // overflowed the stack (SIGSEGV) in the loader's directive and @param matching, well under
+    // the source bound. Directives are now matched by hand and regexes see only bounded lines.
+    TEST_CASE("a very long line is refused in one line or loaded, never a crash")
     {
         const Tree t("confine_long_lines");
         const std::string many(200000, 'a');
@@ -243,14 +237,27 @@ TEST_SUITE("user shader confinement")
         CHECK((said == "loaded" || said.find("version.glsl:1") != std::string::npos));
     }
 
-    // HOLE (minor): a NUL byte is kept in the source, and the driver, given a C string, stops at
-    // it: the compile error then names the wrong line ("unexpected end of file" at line 1).
-    // should_fail as above.
-    TEST_CASE("a NUL byte is refused naming its line" * doctest::should_fail())
+    // The driver, given a C string, would stop at a NUL byte, and its error would name the wrong
+    // line ("unexpected end of file" at line 1): the loader refuses it at its own line.
+    TEST_CASE("a NUL byte is refused naming its line")
     {
         const Tree t("confine_nul");
         const std::string said =
             load_outcome(t.shader("nul.glsl", std::string("float a;\0\n", 10)));
         CHECK(said.find("nul.glsl:2") != std::string::npos);
+    }
+
+    // A shader's folder may be a repository's root: .git/config can hold a checkout token.
+    TEST_CASE("hidden files and folders are refused as includes, their contents never shown")
+    {
+        const Tree t("confine_hidden");
+        write(t.shaders / ".git" / "config", kMarker + "\n");
+        write(t.shaders / ".env", kMarker + "\n");
+        check_refused(load_outcome(t.shader("git.glsl", "#include \".git/config\"\n")),
+                      "a hidden file or folder (.git)");
+        check_refused(load_outcome(t.shader("env.glsl", "#include \"sub/../.env\"\n")),
+                      "a hidden file or folder (.env)");
+        write(t.shaders / "sub" / "part.glsl", "const float kPart = 1.0;\n");
+        CHECK(load_outcome(t.shader("plain.glsl", "#include \"./sub/part.glsl\"\n")) == "loaded");
     }
 }
