@@ -186,9 +186,13 @@ void fit_rows(Fitter& f, const GridScene& scene, const std::vector<SpherePlaceme
         std::vector<std::string> names{model.name()};
         if (model.is_user()) // file:PATH's shorter form: the file's name alone
             names.push_back("file:" + std::filesystem::path(model.user_file).filename().string());
-        if (scene.shows_difference(s.row)) {
-            names = {names[0] + " - " + scene.difference_reference.name()};
-            names.insert(names.begin(), "|" + names[0] + "|");
+        if (scene.shows_difference(s.row)) { // each form with the bars, then without
+            std::vector<std::string> differences;
+            for (const std::string& name : names) {
+                const std::string d = name + " - " + scene.difference_reference.name();
+                differences.insert(differences.end(), {"|" + d + "|", d});
+            }
+            names = differences;
         }
         std::vector<FittedLabel> tries;
         for (const std::string& name : names)

@@ -1,6 +1,7 @@
-// onlab check's picture. The rows are shaded through the GL evaluator at each pixel's normal and
-// the difference is composed here from the two float rows, so that it needs nothing of the
-// renderer's sphere programs or of its in-shader difference view.
+// onlab check's picture. The spheres are shaded through the GL evaluator at each pixel's normal
+// and the difference is composed here from the two models' float values, so that it needs nothing
+// of the renderer's sphere programs or of its in-shader difference view. The grid is laid out and
+// labelled as `onlab render` lays out and labels a grid with a difference row.
 #include "studies/check_image.h"
 
 #include <algorithm>
@@ -8,85 +9,91 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/stats.h"
+#include "brdf/error_units.h"
 #include "render/heat.h"
+#include "render/labels.h"
 #include "render/plot_image.h"
+#include "scene/layout.h"
 
 namespace onlab {
 
 namespace {
 
-constexpr int kWidth = 960, kRowHeight = 170, kPlotHeight = 480, kColumns = 6;
+constexpr int kPlotHeight = 480;
 constexpr double kPlotSigma = 0.5, kPlotLightDeg = 45, kRho = 0.8;
-constexpr double kRowSigmas[kColumns] = {0, 0.2, 0.4, 0.6, 0.8, 1.0};
 
-// The render command's default light (45 deg from the view axis, 135 about it) and the view
-// along +z, both in the camera frame.
-glm::dvec3 row_light()
-{
-    const double t = 45 * M_PI / 180, p = 135 * M_PI / 180;
-    return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
-}
-
-// One row of spheres, sigma by column: eval's points (n = +z) for each pixel inside a sphere,
-// with the pixel's index; the light and view turned into the frame of its normal (the models
-// are isotropic, so any tangent serves).
-std::vector<EvalPoint> row_points(std::vector<size_t>& pixels)
-{
+// The pixels inside the grid's spheres, each with its row and eval's point (n = +z): the light and
+// view turned into the frame of the pixel's normal (the models are isotropic, so any tangent
+// serves).
+struct SpherePixels {
     std::vector<EvalPoint> points;
-    const double cell = double(kWidth) / kColumns, radius = 0.42 * std::min(cell, 1.0 * kRowHeight);
-    const glm::dvec3 light = row_light(), view(0, 0, 1);
-    for (int y = 0; y < kRowHeight; ++y)
-        for (int x = 0; x < kWidth; ++x) {
-            const int column = std::min(kColumns - 1, int(x / cell));
-            const double dx = (x + 0.5 - (column + 0.5) * cell) / radius;
-            const double dy = -(y + 0.5 - 0.5 * kRowHeight) / radius;
-            if (dx * dx + dy * dy >= 1)
-                continue;
-            const glm::dvec3 n(dx, dy, std::sqrt(1 - dx * dx - dy * dy));
-            const glm::dvec3 t = glm::normalize(
-                glm::cross(std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0), n));
-            const glm::dvec3 b = glm::cross(n, t);
-            const auto local = [&](const glm::dvec3& d) {
-                return glm::dvec3(glm::dot(d, t), glm::dot(d, b), glm::dot(d, n));
-            };
-            points.push_back({local(light), local(view), kRowSigmas[column], kRho});
-            pixels.push_back(size_t(y) * kWidth + x);
-        }
-    return points;
+    std::vector<size_t> pixels; // y * width + x, from the top-left
+    std::vector<int> rows;
+};
+
+SpherePixels sphere_pixels(const GridScene& scene, const Frame& frame)
+{
+    SpherePixels out;
+    const glm::dvec3 light = grid_light_direction(scene), view(0, 0, 1);
+    for (const SpherePlacement& s : layout_grid(scene, frame)) {
+        const double cx = s.center_px.x, cy = frame.height - s.center_px.y, r = s.radius_px;
+        const int y0 = std::max(0, int(std::floor(cy - r))),
+                  y1 = std::min(frame.height, int(std::ceil(cy + r)));
+        const int x0 = std::max(0, int(std::floor(cx - r))),
+                  x1 = std::min(frame.width, int(std::ceil(cx + r)));
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+                const double dx = (x + 0.5 - cx) / r, dy = -(y + 0.5 - cy) / r;
+                if (dx * dx + dy * dy >= 1)
+                    continue;
+                const glm::dvec3 n(dx, dy, std::sqrt(1 - dx * dx - dy * dy));
+                const glm::dvec3 t = glm::normalize(
+                    glm::cross(std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0), n));
+                const glm::dvec3 b = glm::cross(n, t);
+                const auto local = [&](const glm::dvec3& d) {
+                    return glm::dvec3(glm::dot(d, t), glm::dot(d, b), glm::dot(d, n));
+                };
+                out.points.push_back({local(light), local(view), scene.sigmas[s.column], kRho});
+                out.pixels.push_back(size_t(y) * frame.width + x);
+                out.rows.push_back(s.row);
+            }
+    }
+    return out;
 }
 
-// pi Lr/E0 (the image's radiance at E0 = pi) of each model, on the background's grey.
-std::vector<Image> shade_rows(const GlEvaluator& evaluator, size_t models)
-{
-    std::vector<size_t> pixels;
-    const std::vector<EvalPoint> points = row_points(pixels);
-    const std::vector<std::vector<float>> values = evaluator.evaluate(points);
-    std::vector<Image> rows;
-    for (size_t m = 0; m < models; ++m) {
-        Image row{kWidth, kRowHeight,
-                  std::vector<float>(size_t(kWidth) * kRowHeight * 3, Renderer::kBackground)};
-        for (size_t i = 0; i < pixels.size(); ++i)
-            for (int c = 0; c < 3; ++c)
-                row.rgb[pixels[i] * 3 + c] = float(M_PI * values[m][i]);
-        rows.push_back(row);
-    }
-    return rows;
-}
+struct ShadedGrid {
+    Image image;
+    DifferenceStats difference;
+};
 
-// |a - b| / rho in pi Lr/(rho E0) through the heat map; a non-finite value shows at its top.
-Image difference(const Image& a, const Image& b)
+// The shader's row and the closest model's in pi Lr/E0 (the image's radiance at E0 = pi), the
+// difference row's |shader - closest| through the heat map (a non-finite value at its top), on
+// the background's grey; with the difference row's max and RMS over its discs (ErrorAccumulator's,
+// as render's figures: a NaN is left out of them, the report counts it).
+ShadedGrid shade_grid(const GlEvaluator& evaluator, const GridScene& scene, const Frame& frame)
 {
-    Image d{a.width, a.height, std::vector<float>(a.rgb.size())};
-    for (size_t p = 0; p + 2 < a.rgb.size(); p += 3) {
-        double e = 0;
-        for (int c = 0; c < 3; ++c) {
-            const double x = std::abs(double(a.rgb[p + c]) - b.rgb[p + c]) / kRho;
-            e = std::isfinite(x) ? std::max(e, x) : kCheckHeatTop;
+    const SpherePixels s = sphere_pixels(scene, frame);
+    const std::vector<std::vector<float>> values = evaluator.evaluate(s.points);
+    ShadedGrid out{
+        {frame.width, frame.height,
+         std::vector<float>(size_t(frame.width) * frame.height * 3, Renderer::kBackground)},
+        {}};
+    ErrorAccumulator e;
+    for (size_t i = 0; i < s.pixels.size(); ++i) {
+        glm::vec3 colour;
+        if (s.rows[i] == kCheckDifferenceRow) {
+            const double d = error_units(values[0][i], values[1][i], kRho);
+            e.add(d);
+            colour = heat(std::isfinite(d) ? float(d / scene.difference_scale) : 1.0f);
+        } else {
+            colour = glm::vec3(float(M_PI * values[s.rows[i] == 0 ? 0 : 1][i]));
         }
-        const glm::vec3 h = heat(float(e / kCheckHeatTop));
-        d.rgb[p] = h.x, d.rgb[p + 1] = h.y, d.rgb[p + 2] = h.z;
+        for (int c = 0; c < 3; ++c)
+            out.image.rgb[s.pixels[i] * 3 + c] = colour[c];
     }
-    return d;
+    out.difference = {e.max, e.rms()};
+    return out;
 }
 
 // The closest model's curve from the double reference, the shader's at the same inputs through
@@ -114,7 +121,7 @@ Image plot(const GlEvaluator& evaluator, const Model& shader, const Model& close
     p.title = "Plane of incidence at theta_i = 45 deg, sigma = 0.5, rho = 0.8";
     p.x_label = "theta_r (deg); negative: past the normal from the light (phi = 180)";
     p.y_label = "pi Lr/E0";
-    return draw_plot(p, kWidth, kPlotHeight);
+    return draw_plot(p, kCheckWidth, kPlotHeight);
 }
 
 void append(Image& to, const Image& part)
@@ -125,17 +132,42 @@ void append(Image& to, const Image& part)
 
 } // namespace
 
+GridScene check_scene(const Model& shader, const Model& closest)
+{
+    GridScene scene;
+    scene.rows = {shader, closest, shader};
+    scene.difference_rows = {kCheckDifferenceRow};
+    scene.difference_reference = closest;
+    scene.difference_scale = kCheckHeatTop;
+    scene.sigmas = {0, 0.2, 0.4, 0.6, 0.8, 1.0};
+    scene.rho = glm::dvec3(kRho);
+    scene.labels = true;
+    scene.rows_origin = "onlab check";
+    return scene; // render's default light: 45 deg from the view axis, from the upper left
+}
+
+CheckPicture check_picture(const ShaderLibrary& library, const Model& shader, const Model& closest,
+                           const EvalOptions& options)
+{
+    const GlEvaluator evaluator(library, {shader, closest}, options);
+    CheckPicture p{{}, check_scene(shader, closest), {kCheckWidth, kCheckGridHeight}, {}, {}};
+    ShadedGrid grid = shade_grid(evaluator, p.scene, p.grid);
+    p.difference = grid.difference;
+    // The figures from the values just shaded: difference_stats would call the C++ reference,
+    // which a user model has not.
+    p.labels =
+        render_labels(p.scene, p.grid.width, p.grid.height, [&](int) { return p.difference; });
+    draw_labels(grid.image, p.labels);
+    p.image = {kCheckWidth, 0, {}};
+    append(p.image, grid.image);
+    append(p.image, plot(evaluator, shader, closest));
+    return p;
+}
+
 Image check_image(const ShaderLibrary& library, const Model& shader, const Model& closest,
                   const EvalOptions& options)
 {
-    const GlEvaluator evaluator(library, {shader, closest}, options);
-    const std::vector<Image> rows = shade_rows(evaluator, 2);
-    Image out{kWidth, 0, {}};
-    append(out, rows[0]);
-    append(out, rows[1]);
-    append(out, difference(rows[0], rows[1]));
-    append(out, plot(evaluator, shader, closest));
-    return out;
+    return check_picture(library, shader, closest, options).image;
 }
 
 } // namespace onlab
