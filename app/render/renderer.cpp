@@ -72,11 +72,12 @@ std::unique_ptr<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
         return nullptr;
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g s", options_.user_limits.eval_seconds);
-    return std::make_unique<Watchdog>(
-        options_.user_limits.eval_seconds,
-        printable(users.substr(0, 300)) + ": a frame took over " + limit +
-            " (the user-shader draw limit: llvmpipe has no GPU watchdog, so a shader that never "
-            "ends is stopped here)");
+    // Worded as eval_gl's (docs/check-safety.md), naming the option that sets the bound; the
+    // frame's user models are named, since one frame draws them all. llvmpipe has no GPU
+    // watchdog: a shader that never ends is stopped here.
+    return std::make_unique<Watchdog>(options_.user_limits.eval_seconds,
+                                      printable(users.substr(0, 300)) +
+                                          ": one frame took over " + limit + " (--eval-timeout)");
 }
 
 void Renderer::draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,

@@ -102,9 +102,9 @@ Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserS
     std::optional<Watchdog> dog; // llvmpipe's compiler on a user's source: bounded too
     if (user)
         dog.emplace(options_.user_limits.compile_seconds,
-                    printable(user->path) + ": compile + link took over " +
+                    printable("file:" + user->path) + ": compiling and linking took over " +
                         seconds_text(options_.user_limits.compile_seconds) +
-                        " (the user-shader compile limit)");
+                        " (--compile-timeout)");
     SphereProgram s{gl::Program(library_, vertex, "sphere.frag", defines_for(key), user)};
     dog.reset();
     const auto at = [&](const char* name) { return s.program.uniform(name); };

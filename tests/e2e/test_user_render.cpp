@@ -5,39 +5,24 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+
 #include "support.h"
+#include "user_shader_support.h"
 
 using namespace onlab;
 namespace fs = std::filesystem;
+using test::check_refusal;
+using test::user_data_file;
 using json = nlohmann::json;
-
-namespace {
-
-std::string data_file(const std::string& name)
-{
-    return (test::source_dir() / "tests/data/user" / name).string();
-}
-
-// Exit code 2, one line on stderr starting "onlab: " and containing `what`, nothing on stdout.
-void check_refusal(const test::RunResult& r, const std::string& what)
-{
-    CAPTURE(r.err);
-    CHECK(r.exit_code == 2);
-    CHECK(test::lines_of(r.err).size() == 1);
-    CHECK(r.err.rfind("onlab: ", 0) == 0);
-    CHECK(r.err.find(what) != std::string::npos);
-    CHECK(r.out.empty());
-}
-
-} // namespace
 
 TEST_SUITE("user shaders")
 {
     TEST_CASE("render --models with file: rows and --param: --report lists each user program")
     {
         const test::TempDir dir("e2e_user_render");
-        const std::string gain = "file:" + data_file("render/gain.glsl");
-        const std::string copy = "file:" + data_file("on-full.glsl");
+        const std::string gain = "file:" + user_data_file("render/gain.glsl");
+        const std::string copy = "file:" + user_data_file("on-full.glsl");
         const test::RunResult r = test::run_onlab(
             {"render", "--size", "320x200", "--models", "on-full," + copy + "," + gain, "--param",
              "gain=0.5", "--out", (dir / "u.png").string(), "--report", (dir / "r.json").string()});
@@ -50,13 +35,13 @@ TEST_SUITE("user shaders")
         REQUIRE(j["user_programs"].size() == 2);
         const json& g = j["user_programs"][1];
         CHECK(g["model"] == gain);
-        CHECK(g["files"] == json::array({data_file("render/gain.glsl")}));
+        CHECK(g["files"] == json::array({user_data_file("render/gain.glsl")}));
         REQUIRE(g["params"].size() == 1);
         CHECK(g["params"][0]["name"] == "gain");
         CHECK(g["params"][0]["value"] == 0.5);
         CHECK(g["params"][0]["given"] == true);
         CHECK(g["params"][0]["range"] == json::array({0.0, 2.0}));
-        CHECK(g["params"][0]["declared"] == data_file("render/gain.glsl") + ":4");
+        CHECK(g["params"][0]["declared"] == user_data_file("render/gain.glsl") + ":4");
         CHECK(j["user_programs"][0]["params"].empty());
         CHECK(j["user_programs"][0]["files"].size() == 2); // on-full.glsl and lib/oren_nayar.glsl
         // Draws and instances as for the built-ins: one instanced draw of six spheres each.
@@ -74,7 +59,7 @@ TEST_SUITE("user shaders")
     TEST_CASE("bench with a user row: its cost, SPIR-V and error against on-full")
     {
         const test::TempDir dir("e2e_user_bench");
-        const std::string copy = "file:" + data_file("on-full.glsl");
+        const std::string copy = "file:" + user_data_file("on-full.glsl");
         const test::RunResult r =
             test::run_onlab({"bench", "--size", "160x90", "--frames", "2", "--models",
                              "on-full," + copy, "--dispatch", "both", "--json",
@@ -110,8 +95,8 @@ TEST_SUITE("user shaders")
     {
         const test::TempDir dir("e2e_user_refusals");
         const std::string out = (dir / "x.png").string();
-        const std::string copy = "file:" + data_file("on-full.glsl");
-        const std::string gain = "file:" + data_file("render/gain.glsl");
+        const std::string copy = "file:" + user_data_file("on-full.glsl");
+        const std::string gain = "file:" + user_data_file("render/gain.glsl");
         check_refusal(test::run_onlab({"render", "--out", out, "--models", "lambert," + copy,
                                        "--difference", "1"}),
                       "difference row 1: " + copy +
@@ -142,18 +127,35 @@ TEST_SUITE("user shaders")
     TEST_CASE("a user program past --compile-timeout or a frame past --eval-timeout: one line, "
               "exit 2, nothing written")
     {
-        // The bounds set far below what the work takes (compiling a program on llvmpipe takes
-        // milliseconds; a 2048x2048 frame of on-full tens of them), so the Watchdog must fire:
-        // the way a shader that never ends is stopped (llvmpipe has no GPU watchdog).
+        // Each trigger is work that cannot finish within its bound, whatever the machine: the
+        // Watchdog is how a shader that never ends is stopped (llvmpipe has no GPU watchdog).
         const test::TempDir dir("e2e_user_watchdog");
         const std::string out = (dir / "x.png").string();
-        const std::string copy = "file:" + data_file("on-full.glsl");
-        check_refusal(test::run_onlab({"render", "--size", "2048x2048", "--models", copy,
-                                       "--eval-timeout", "0.0005", "--out", out}),
-                      copy + ": a frame took over 0.0005 s (the user-shader draw limit");
-        check_refusal(test::run_onlab({"render", "--size", "64x64", "--models", copy,
-                                       "--compile-timeout", "0.0001", "--out", out}),
-                      data_file("on-full.glsl") + ": compile + link took over 0.0001 s");
+        // The frame: a loop that never ends (untrusted/loop.glsl), drawn under a 1 s bound.
+        const std::string loop = "file:" + user_data_file("untrusted/loop.glsl");
+        check_refusal(test::run_onlab({"render", "--size", "64x64", "--models", loop,
+                                       "--eval-timeout", "1", "--out", out}),
+                      loop + ": one frame took over 1 s (--eval-timeout)");
+        // The compile: the preprocessor writes out 2^14 statements (a loop unrolled by hand).
+        // Measured on the 2-core llvmpipe machine: `onlab render --size 16x16` of this file took
+        // 29 s against 2 s for tests/data/user/on-full.glsl, so its compile and link take some
+        // 27 s, over 50 times the 0.5 s bound. (2^15 statements crashed llvmpipe's compiler.)
+        std::ofstream unroll(dir / "unroll.glsl");
+        unroll << "#version 330 core\n#define S0 x = x * 0.999 + sigma;\n";
+        for (int i = 1; i <= 14; ++i)
+            unroll << "#define S" << i << " S" << i - 1 << " S" << i - 1 << "\n";
+        unroll << "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                  "    float x = 0.0;\n    S14\n    return rho * x;\n}\n";
+        unroll.close();
+        const std::string big = "file:" + (dir / "unroll.glsl").string();
+        check_refusal(test::run_onlab({"render", "--size", "16x16", "--models", big,
+                                       "--compile-timeout", "0.5", "--out", out}),
+                      big + ": compiling and linking took over 0.5 s (--compile-timeout)");
         CHECK_FALSE(fs::exists(out));
+        // Not the bounds alone: the defaults let a plain user model through.
+        const test::RunResult plain = test::run_onlab(
+            {"render", "--size", "16x16", "--models", "file:" + user_data_file("on-full.glsl"),
+             "--compile-timeout", "60", "--eval-timeout", "20", "--out", out});
+        CHECK_MESSAGE(plain.exit_code == 0, plain.err);
     }
 }

@@ -5,9 +5,12 @@
 #include <fstream>
 
 #include "support.h"
+#include "user_shader_support.h"
 
 using namespace onlab;
 namespace fs = std::filesystem;
+using test::check_refusal;
+using test::user_data_file;
 
 namespace {
 
@@ -21,36 +24,21 @@ const std::string kScaled = "#version 330 core\n"
                             "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
                             "{\n    return k * rho / 3.14159265358979 * max(dot(n, l), 0.0);\n}\n";
 
-std::string data_file(const std::string& name)
-{
-    return (test::source_dir() / "tests/data/user" / name).string();
-}
-
-// Exit code 2, one line on stderr starting "onlab: " and containing `what`, nothing on stdout.
-void check_refusal(const test::RunResult& r, const std::string& what)
-{
-    CAPTURE(r.err);
-    CHECK(r.exit_code == 2);
-    CHECK(test::lines_of(r.err).size() == 1);
-    CHECK(r.err.rfind("onlab: ", 0) == 0);
-    CHECK(r.err.find(what) != std::string::npos);
-    CHECK(r.out.empty());
-}
-
 } // namespace
 
 TEST_SUITE("user shaders")
 {
     TEST_CASE("eval --backend gl: a copy of on-full as a user file gives on-full's values")
     {
-        const test::RunResult r = test::run_onlab(
-            {"eval", "--backend", "gl", "--models", "on-full,file:" + data_file("on-full.glsl")},
-            kInput);
+        const test::RunResult r =
+            test::run_onlab({"eval", "--backend", "gl", "--models",
+                             "on-full,file:" + user_data_file("on-full.glsl")},
+                            kInput);
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         const std::vector<std::string> lines = test::lines_of(r.out);
         REQUIRE(lines.size() == 3);
         CHECK(lines[0] ==
-              "theta_i,theta_r,phi,sigma,rho,on-full,file:" + data_file("on-full.glsl"));
+              "theta_i,theta_r,phi,sigma,rho,on-full,file:" + user_data_file("on-full.glsl"));
         for (size_t i = 1; i < 3; ++i) {
             const size_t last = lines[i].rfind(',');
             const size_t before = lines[i].rfind(',', last - 1);
@@ -169,7 +157,7 @@ TEST_SUITE("user shaders")
                   doctest::Approx(std::stod(a[i].substr(a[i].rfind(',') + 1))).epsilon(1e-6));
         }
         const test::RunResult user = test::run_onlab({"albedo", "--backend", "gl", "--models",
-                                                      "file:" + data_file("lambert.glsl"),
+                                                      "file:" + user_data_file("lambert.glsl"),
                                                       "--sigmas", "0", "--angles", "0"});
         REQUIRE_MESSAGE(user.exit_code == 0, user.err);
         CHECK(test::lines_of(user.out).size() == 2);

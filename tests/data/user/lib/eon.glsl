@@ -1,5 +1,11 @@
-// A copy of onlab's glsl/brdf/eon.glsl as a user's library. Fujii's improved Oren-Nayar model and
-// the energy-preserving Oren-Nayar model, function for function with app/brdf/eon.h (which gives the sources and the derivations). Lr/E0 =
+// A verbatim copy of onlab's glsl/brdf/eon.glsl as a user's library, but for this header. Why a
+// copy: the tests that load onlab's own code as a user file and expect the built-in's values
+// (within 1e-6) test the user path (the loader, the isolation, the program per model), not the
+// maths, which the built-ins' own tests against the double C++ reference cover. Keep it in step
+// with the original.
+//
+// Fujii's improved Oren-Nayar model and the energy-preserving Oren-Nayar model, function for
+// function with app/brdf/eon.h (which gives the sources and the derivations). Lr/E0 =
 // f_r * cos(theta_i) in 1/sr, unclamped. Needs oren_nayar.glsl (Roughness, Geometry).
 
 // 2/3 - 28/(15 pi): the average albedo of FON is A (1 + c2 r).

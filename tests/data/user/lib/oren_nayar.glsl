@@ -1,6 +1,9 @@
-// A copy of onlab's glsl/brdf/oren_nayar.glsl as a user's library, its lookup-table functions
-// left out (a user shader takes no sampler): the test that onlab's own models, loaded as user
-// files, come within 1e-6 of the built-ins. Every function returns Lr/E0, unclamped.
+// A verbatim copy of onlab's glsl/brdf/oren_nayar.glsl as a user's library, but for this header
+// and the lookup-table functions, left out (a user shader takes no sampler). Why a copy: the tests
+// that load onlab's own code as a user file and expect the built-in's values (within 1e-6) test
+// the user path (the loader, the isolation, the program per model), not the maths, which the
+// built-ins' own tests against the double C++ reference cover. Keep it in step with the original.
+// Every function returns Lr/E0, unclamped.
 
 const float PI = 3.14159265358979323846;
 
