@@ -16,6 +16,23 @@ using test::check_refusal;
 using test::user_data_file;
 using json = nlohmann::json;
 
+namespace {
+
+void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+// "#version 330 core" and macros S0..Sk, Sk expanding to 2^k statements (x = x * 0.999 + sigma;):
+// a loop unrolled by hand, as a shader generator would write it.
+std::string unrolled(int k)
+{
+    std::string text = "#version 330 core\n#define S0 x = x * 0.999 + sigma;\n";
+    for (int i = 1; i <= k; ++i)
+        text += "#define S" + std::to_string(i) + " S" + std::to_string(i - 1) + " S" +
+                std::to_string(i - 1) + "\n";
+    return text;
+}
+
+} // namespace
+
 TEST_SUITE("user shaders")
 {
     TEST_CASE("render --models with file: rows and --param: --report lists each user program")
@@ -127,32 +144,37 @@ TEST_SUITE("user shaders")
     TEST_CASE("a user program past --compile-timeout or a frame past --eval-timeout: one line, "
               "exit 2, nothing written")
     {
-        // Each trigger is work that cannot finish within its bound, whatever the machine: the
-        // Watchdog is how a shader that never ends is stopped (llvmpipe has no GPU watchdog).
+        // Each trigger is work that cannot finish within its bound by a wide margin: the
+        // Watchdog is how a shader that runs for ever is stopped (llvmpipe has no GPU watchdog).
+        // Figures measured with build/onlab on the 2-core machine (llvmpipe, LLVM 15, load ~9).
         const test::TempDir dir("e2e_user_watchdog");
         const std::string out = (dir / "x.png").string();
-        // The frame: a loop that never ends (untrusted/loop.glsl), drawn under a 1 s bound.
-        const std::string loop = "file:" + user_data_file("untrusted/loop.glsl");
-        check_refusal(test::run_onlab({"render", "--size", "64x64", "--models", loop,
+        // The frame: llvmpipe ends every loop after 65535 iterations (untrusted/loop.glsl's
+        // endless loop returns (sigma + 1 + 65535) rho), so each iteration does 2^10 statements.
+        // `onlab render --size 128x128 --eval-timeout 300` of this file took 31 s (a plain user
+        // model 2 s); 256x256 has four times its pixels: well over 100 times the 1 s bound.
+        write(dir / "heavy.glsl",
+              unrolled(10) + "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                             "    float x = sigma + 1.0;\n    while (x > 0.0) {\n        S10\n"
+                             "    }\n    return rho * x;\n}\n");
+        const std::string heavy = "file:" + (dir / "heavy.glsl").string();
+        check_refusal(test::run_onlab({"render", "--size", "256x256", "--models", heavy,
                                        "--eval-timeout", "1", "--out", out}),
-                      loop + ": one frame took over 1 s (--eval-timeout)");
-        // The compile: the preprocessor writes out 2^14 statements (a loop unrolled by hand).
-        // Measured on the 2-core llvmpipe machine: `onlab render --size 16x16` of this file took
-        // 29 s against 2 s for tests/data/user/on-full.glsl, so its compile and link take some
-        // 27 s, over 50 times the 0.5 s bound. (2^15 statements crashed llvmpipe's compiler.)
-        std::ofstream unroll(dir / "unroll.glsl");
-        unroll << "#version 330 core\n#define S0 x = x * 0.999 + sigma;\n";
-        for (int i = 1; i <= 14; ++i)
-            unroll << "#define S" << i << " S" << i - 1 << " S" << i - 1 << "\n";
-        unroll << "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
-                  "    float x = 0.0;\n    S14\n    return rho * x;\n}\n";
-        unroll.close();
+                      heavy + ": one frame took over 1 s (--eval-timeout)");
+        // The compile: 2^16 statements written out by the preprocessor. llvmpipe's front end
+        // (glCompileShader, glLinkProgram: its LLVM code generation waits for the first draw,
+        // under --eval-timeout) takes about 0.5 s on 2^14; on 2^16 it ran 34 s without finishing
+        // and then crashed (SIGSEGV): over 60 times the 0.5 s bound, which ends it first.
+        write(dir / "unroll.glsl",
+              unrolled(16) + "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                             "    float x = 0.0;\n    S16\n    return rho * x;\n}\n");
         const std::string big = "file:" + (dir / "unroll.glsl").string();
         check_refusal(test::run_onlab({"render", "--size", "16x16", "--models", big,
                                        "--compile-timeout", "0.5", "--out", out}),
                       big + ": compiling and linking took over 0.5 s (--compile-timeout)");
         CHECK_FALSE(fs::exists(out));
-        // Not the bounds alone: the defaults let a plain user model through.
+        // Not the options alone: they let a plain user model through (bounds far above its
+        // milliseconds, not to time it).
         const test::RunResult plain = test::run_onlab(
             {"render", "--size", "16x16", "--models", "file:" + user_data_file("on-full.glsl"),
              "--compile-timeout", "60", "--eval-timeout", "20", "--out", out});
