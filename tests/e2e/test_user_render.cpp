@@ -151,8 +151,8 @@ TEST_SUITE("user shaders")
         const std::string out = (dir / "x.png").string();
         // The frame: llvmpipe ends every loop after 65535 iterations (untrusted/loop.glsl's
         // endless loop returns (sigma + 1 + 65535) rho), so each iteration does 2^10 statements.
-        // `onlab render --size 128x128 --eval-timeout 300` of this file took 31 s (a plain user
-        // model 2 s); 256x256 has four times its pixels: well over 100 times the 1 s bound.
+        // `onlab render --size 128x128 --eval-timeout 300` of this file took 31 s (on-full.glsl
+        // at 16x16: 2 s); 256x256 has four times its pixels: well over 100 times the 1 s bound.
         write(dir / "heavy.glsl",
               unrolled(10) + "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
                              "    float x = sigma + 1.0;\n    while (x > 0.0) {\n        S10\n"
