@@ -94,9 +94,13 @@ CheckJob check_job(const CheckArgs& a)
                  a.glsl_dir,
                  a.platform,
                  !a.no_cost};
-    double tolerance = 0;
-    if (!parse_finite(a.tolerance, tolerance) || tolerance < 0)
+    if (!a.tolerance.empty() && a.against.empty())
         throw UsageError("--tolerance '" + printable(a.tolerance) +
+                         "': given without --against MODEL, it bounds nothing");
+    double tolerance = 0;
+    const std::string given = a.tolerance.empty() ? std::string(kDefaultTolerance) : a.tolerance;
+    if (!parse_finite(given, tolerance) || tolerance < 0)
+        throw UsageError("--tolerance '" + printable(given) +
                          "': a number at least 0 expected (pi Lr/(rho E0))");
     if (job.against)
         job.tolerance = tolerance;
@@ -195,22 +199,25 @@ CLI::App* add_check(CLI::App& app, CheckArgs& a)
     CLI::App* check = app.add_subcommand(
         "check", "measure a shader against the paper's models: error, scale, roughness mapping, "
                  "reciprocity, breakdowns, energy, cost (docs/check.md)");
+    // No type_name: CLI11 prints a positional's name, and PATH again as its type.
     check->add_option("PATH", a.path, "the shader: a user file, or a built-in model's name")
-        ->type_name(kPath)
         ->required();
     check
         ->add_option("--against", a.against,
                      "the model the verdict is against: exit 1 when farther than --tolerance "
                      "off grazing, or any NaN, Inf or negative value")
         ->type_name(kModel);
-    check->add_option("--tolerance", a.tolerance, "the verdict's bound, in pi Lr/(rho E0)")
-        ->type_name(kNumber)
-        ->capture_default_str();
+    check
+        ->add_option("--tolerance", a.tolerance,
+                     std::string("the verdict's bound, in pi Lr/(rho E0), with --against only "
+                                 "(default ") +
+                         kDefaultTolerance + ")")
+        ->type_name(kNumber);
     check->add_option("--markdown", a.markdown, "write the report as Markdown")->type_name(kPath);
     check->add_option("--json", a.json, "write every figure as JSON")->type_name(kPath);
     check
         ->add_option("--image", a.image,
-                     "write the shader's row beside the closest model's, their |difference| "
+                     "write the shader's row above the closest model's, their |difference| "
                      "and the plane-of-incidence plot (.png or .exr)")
         ->type_name(kPath);
     add_user_options(check, a.params);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <new>
 #include <tuple>
 
 #include "base/errors.h"
@@ -74,7 +75,8 @@ void reciprocity(CheckReport& r, const std::vector<Angles>& grid, const std::vec
     }
 }
 
-// Each region's breaks: counts, and the worst error against the closest model's reference.
+// Each region's breaks: counts, the worst error against the closest model's reference, and
+// every model's worst off-grazing error (the verdict's, whichever model it is against).
 void regions(CheckReport& r, const ShaderBatch& shader)
 {
     const std::vector<Region> all = extreme_regions();
@@ -83,7 +85,6 @@ void regions(CheckReport& r, const ShaderBatch& shader)
         for (const Probe& p : region.probes)
             points.push_back({p.l, p.v, p.sigma, p.rho});
     const std::vector<double> u = shader(points);
-    const Model closest = r.closest_model().model;
     size_t k = 0;
     for (const Region& region : all) {
         RegionCheck c;
@@ -96,9 +97,18 @@ void regions(CheckReport& r, const ShaderBatch& shader)
             c.negative += v < 0;
             if (!std::isfinite(v))
                 continue;
-            const double ref = evaluate(closest, kNormal, p.l_ref, p.v_ref, p.sigma, p.rho);
-            double& worst = zone_of(p) == kAway ? c.worst_away : c.worst_grazing;
-            worst = std::max(worst, error_units(v, ref, p.rho));
+            const bool away = zone_of(p) == kAway;
+            for (size_t m = 0; m < r.against.size(); ++m) {
+                ModelError& e = r.against[m];
+                const double ref = evaluate(e.model, kNormal, p.l_ref, p.v_ref, p.sigma, p.rho);
+                const double err = error_units(v, ref, p.rho);
+                if (away)
+                    e.region_max = std::max(e.region_max, err);
+                if (m == r.closest) {
+                    double& worst = away ? c.worst_away : c.worst_grazing;
+                    worst = std::max(worst, err);
+                }
+            }
         }
         r.nan += c.nan;
         r.inf += c.inf;
@@ -154,9 +164,13 @@ std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
             const Albedo e = directional_albedo_batched(
                 [&](const Nodes& nodes) {
                     k += nodes.size();
+                    for (size_t j = k - nodes.size(); j < k; ++j) // the verdict counts them too
+                        a.nan += std::isnan(u[j]), a.inf += std::isinf(u[j]), a.negative += u[j] < 0;
                     return std::vector<double>(u.begin() + (k - nodes.size()), u.begin() + k);
                 },
                 t * M_PI / 180);
+            if (!(e.value - e.error <= 1 + kAlbedoSlack))
+                a.exceeds_at_deg.push_back(t);
             if (std::isfinite(a.max) && !(e.value <= a.max)) // a NaN, once met, stays
                 a.max = e.value, a.theta_i_deg = t, a.error = e.error;
         }
@@ -181,9 +195,13 @@ CheckReport measure_check(const ShaderBatch& shader, const std::string& name)
     reciprocity(r, grid, u);
     regions(r, shader);
     r.albedo = furnace_albedo(shader, r.sigmas);
-    for (const AlbedoCheck& a : r.albedo)
+    for (const AlbedoCheck& a : r.albedo) {
+        r.nan += a.nan;
+        r.inf += a.inf;
+        r.negative += a.negative;
         if (std::isfinite(r.albedo_max) && !(a.max <= r.albedo_max))
             r.albedo_max = a.max;
+    }
     return r;
 }
 
@@ -193,7 +211,7 @@ bool check_passes(const CheckReport& r, const Model& model, double tolerance)
     if (!e)
         throw UsageError("--against '" + model.name() + "': not a model check compares with (" +
                          join_names(check_candidates()) + ")");
-    return e->max <= tolerance && r.nan == 0 && r.inf == 0 && r.negative == 0;
+    return std::max(e->max, e->region_max) <= tolerance && r.nan == 0 && r.inf == 0 && r.negative == 0;
 }
 
 // The frame time of the shader's rows over lambert's and the closest model's, in one bench run.
@@ -207,14 +225,17 @@ void measure_cost(CheckReport& r, const platform::HeadlessContext& context,
     o.timing_only = true;
     o.models = {model, r.closest_model().model};
     const BenchReport bench = run_bench(context, library, o);
-    const auto ms = [&](const Model& m) -> double {
+    const auto row_of = [&](const Model& m) -> const BenchRow* {
         for (const BenchRow& row : bench.rows)
             if (row.model == m)
-                return row.ms_median;
-        return NAN;
+                return &row;
+        return nullptr;
     };
+    const auto ms = [&](const Model& m) { return row_of(m) ? row_of(m)->ms_median : NAN; };
     r.cost_ratio_to_lambert = ms(model) / ms({ModelId::lambert});
     r.cost_ratio_to_closest = ms(model) / ms(r.closest_model().model);
+    if (const BenchRow* row = row_of(model))
+        r.cost_shading_ratio_to_lambert = row->shading_ratio_to_lambert;
 }
 
 CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibrary& library,
@@ -232,6 +253,8 @@ CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibra
         return r;
     try {
         measure_cost(r, context, library, model, *cost);
+    } catch (const std::bad_alloc&) {
+        throw; // out of memory is the whole check's failure, not a cost the report leaves out
     } catch (const std::exception& e) {
         // A frame the bench cannot draw (the renderer refusing a model): the report says so
         // rather than lose every other figure.

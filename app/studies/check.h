@@ -30,6 +30,9 @@ struct ModelError {
     double corrected_rms = 0, corrected_max = 0;
     double scale = 1;                // the user's values times this match the model best
     std::vector<double> best_sigmas; // per sigma of CheckReport::sigmas
+    // The extreme regions' worst error against this model off grazing (finite values only): the
+    // verdict's bound covers them as well as the grid.
+    double region_max = 0;
 };
 
 // Where a region breaks: counts over its probes, and the worst error against the closest model.
@@ -43,6 +46,8 @@ struct AlbedoCheck {
     double sigma = 0, max = 0, theta_i_deg = 0; // the largest over theta_i, and where
     double error = 0;                           // the quadrature's bound at that theta_i
     bool exceeds = false;                       // max - error > 1
+    std::vector<double> exceeds_at_deg;         // every theta_i where value - error > 1
+    size_t nan = 0, inf = 0, negative = 0;      // over the quadrature's nodes, this sigma
 };
 
 struct CheckReport {
@@ -54,11 +59,14 @@ struct CheckReport {
     double law_c = 1, law_p = 1;     // sigma' = c sigma^p for the closest model
     size_t law_points = 0;           // the sweep's sigmas the law was fitted over
     double reciprocity_max = 0;      // pi |f_r(l, v) - f_r(v, l)| / rho, off grazing
-    size_t grid_points = 0, nan = 0, inf = 0, negative = 0; // grid and regions together
+    size_t grid_points = 0, nan = 0, inf = 0, negative = 0; // grid, regions and furnace
     std::vector<RegionCheck> regions;
     std::vector<AlbedoCheck> albedo;
     double albedo_max = 0;
+    // Whole-frame median times over lambert's and the closest model's (the unlit floor
+    // included), and the shading's own ratio (frame above the floor) where the bench shows it.
     std::optional<double> cost_ratio_to_lambert, cost_ratio_to_closest;
+    std::optional<double> cost_shading_ratio_to_lambert;
     std::string cost_note; // why the cost is missing, where it was asked for
 
     const ModelError& closest_model() const { return against[closest]; }
@@ -81,8 +89,8 @@ void fit_models(CheckReport& report, const std::vector<double>& values);
 std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
                                         const std::vector<double>& sigmas);
 
-// The verdict against `model`: pass when its off-grazing max is within `tolerance` and the shader
-// gave no NaN, Inf or negative value anywhere. Throws UsageError if `model` is not measured.
+// The verdict against `model`: pass when its off-grazing max, over the grid and the extreme
+// regions, is within `tolerance` and the shader gave no NaN, Inf or negative value anywhere. Throws UsageError if `model` is not measured.
 bool check_passes(const CheckReport& report, const Model& model, double tolerance);
 
 struct CheckCostOptions {

@@ -33,11 +33,12 @@ std::string verdict_text(std::optional<bool> verdict)
 void markdown_models(std::string& out, const CheckReport& r)
 {
     out += "\n## 2. Error against every built-in model (off grazing: both theta <= 80 deg)\n\n"
-           "| model | max | RMS | max with grazing | after scale and sigma mapping: RMS | scale |\n"
-           "|---|---|---|---|---|---|\n";
+           "| model | max | RMS | max with grazing | max in regions | after scale and "
+           "sigma mapping: RMS | scale |\n|---|---|---|---|---|---|---|\n";
     for (const ModelError& e : r.against)
         out += "| " + e.model.name() + " | " + num(e.max) + " | " + num(e.rms) + " | " +
-               num(e.max_grazing) + " | " + num(e.corrected_rms) + " | " + num(e.scale) + " |\n";
+               num(e.max_grazing) + " | " + num(e.region_max) + " | " + num(e.corrected_rms) +
+               " | " + num(e.scale) + " |\n";
     const ModelError& c = r.closest_model();
     out += "\nclosest: " + c.model.name() + " (least RMS after its best scale and sigma mapping)\n";
     out += "\nPer sigma against " + c.model.name() +
@@ -63,10 +64,16 @@ void markdown_albedo(std::string& out, const CheckReport& r)
 {
     out +=
         "\n## 7. White-furnace albedo (rho = 1), max over theta_i\n\n"
-        "| sigma | max | at theta_i (deg) | quadrature bound | above 1 |\n|---|---|---|---|---|\n";
-    for (const AlbedoCheck& a : r.albedo)
+        "| sigma | max | at theta_i (deg) | quadrature bound | above 1 | above 1 at theta_i "
+        "(deg) |\n|---|---|---|---|---|---|\n";
+    for (const AlbedoCheck& a : r.albedo) {
+        std::string where;
+        for (double t : a.exceeds_at_deg) // at most the 9 theta_i of the furnace
+            where += (where.empty() ? "" : ", ") + num(t);
         out += "| " + num(a.sigma) + " | " + num(a.max) + " | " + num(a.theta_i_deg) + " | " +
-               num(a.error) + " | " + (a.exceeds ? "yes" : "no") + " |\n";
+               num(a.error) + " | " + (a.exceeds ? "yes" : "no") + " | " +
+               (where.empty() ? "-" : where) + " |\n";
+    }
 }
 
 } // namespace
@@ -89,12 +96,16 @@ std::string check_markdown(const CheckReport& r, const std::optional<Model>& aga
     out +=
         "- 5. reciprocity: max " + num(r.reciprocity_max) + " (pi |f_r(l,v) - f_r(v,l)| / rho)\n";
     out += "- 6. NaN " + std::to_string(r.nan) + ", Inf " + std::to_string(r.inf) + ", negative " +
-           std::to_string(r.negative) + " (grid and extreme regions)\n";
+           std::to_string(r.negative) + " (grid, extreme regions and white furnace)\n";
     out += "- 7. white-furnace albedo: max " + num(r.albedo_max) + "\n";
     if (r.cost_ratio_to_lambert)
         out += "- 8. cost: " + num(*r.cost_ratio_to_lambert) + "x lambert, " +
                num(*r.cost_ratio_to_closest) + "x " + c.model.name() +
-               " (median frame times, bench frame)\n";
+               " (whole-frame median times, the unlit floor included, bench frame); shading "
+               "above the floor: " +
+               (r.cost_shading_ratio_to_lambert ? num(*r.cost_shading_ratio_to_lambert) + "x lambert"
+                                                : std::string("not shown beyond the floor's noise")) +
+               "\n";
     else if (!r.cost_note.empty())
         out += "- 8. cost: not measured (" + r.cost_note + ")\n";
     if (against)
@@ -124,6 +135,7 @@ std::string check_json(const CheckReport& r, const std::optional<Model>& against
                           {"corrected_rms", value(e.corrected_rms)},
                           {"corrected_max", value(e.corrected_max)},
                           {"scale", value(e.scale)},
+                          {"region_max", value(e.region_max)},
                           {"per_sigma", per_sigma}});
     }
     const ModelError& c = r.closest_model();
@@ -142,7 +154,11 @@ std::string check_json(const CheckReport& r, const std::optional<Model>& against
                           {"max", value(a.max)},
                           {"theta_i_deg", a.theta_i_deg},
                           {"error", value(a.error)},
-                          {"exceeds_1", a.exceeds}});
+                          {"exceeds_1", a.exceeds},
+                          {"exceeds_1_at_theta_i_deg", a.exceeds_at_deg},
+                          {"nan", a.nan},
+                          {"inf", a.inf},
+                          {"negative", a.negative}});
     json out = {
         {"shader", r.name},
         {"renderer", r.renderer},
@@ -165,6 +181,7 @@ std::string check_json(const CheckReport& r, const std::optional<Model>& against
         {"albedo_max", value(r.albedo_max)},
         {"cost_ratio_to_lambert", optional_value(r.cost_ratio_to_lambert)},
         {"cost_ratio_to_closest", optional_value(r.cost_ratio_to_closest)},
+        {"cost_shading_ratio_to_lambert", optional_value(r.cost_shading_ratio_to_lambert)},
         {"cost_note", r.cost_note.empty() ? json(nullptr) : json(r.cost_note)},
         {"against_model", against ? json(against->name()) : json(nullptr)},
         {"tolerance", tolerance ? json(*tolerance) : json(nullptr)},

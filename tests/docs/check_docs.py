@@ -18,7 +18,8 @@ Markup (HTML comments, invisible on GitHub; docs/testing-docs.md describes it):
                                 those columns over the rows whose first cell matches the regular
                                 expression ROWS; `min` the smallest), or `regex` (the first group)
 
-A figure is compared to the digits given: the measured value rounded to the figure's significant
+A figure is compared to the digits given (a figure that is not a number, such as a model's name,
+to the exact text `table` or `regex` finds): the measured value rounded to the figure's significant
 digits must equal it. The figure must also appear in the text of its section, so that a check
 cannot drift away from the sentence it backs. Commands run from a scratch directory holding links
 to the build tree, glsl/ and scenes/, and a copy of docs/ and screenshots/: nothing is written
@@ -157,21 +158,26 @@ def table_extreme(output, rows, columns, pick=max):
     return pick(values)
 
 
+def extract_cell(output, where):
+    """The text a `table` or `regex` figure check points at."""
+    kind, _, arg = where.partition(" ")
+    if kind == "table":
+        row, column = shlex.split(arg)
+        return table_cell(output, row, column)
+    if kind == "regex":
+        m = re.search(arg, output)
+        if not m:
+            raise LookupError(f"no match for /{arg}/")
+        return m.group(1)
+    raise LookupError(f"unknown extractor '{kind}' (table or regex)")
+
+
 def extract(output, where):
     kind, _, arg = where.partition(" ")
     if kind in ("max", "min"):
         rows, *columns = shlex.split(arg)
         return table_extreme(output, rows, columns, max if kind == "max" else min)
-    if kind == "table":
-        row, column = shlex.split(arg)
-        cell = table_cell(output, row, column)
-    elif kind == "regex":
-        m = re.search(arg, output)
-        if not m:
-            raise LookupError(f"no match for /{arg}/")
-        cell = m.group(1)
-    else:
-        raise LookupError(f"unknown extractor '{kind}' (table or regex)")
+    cell = extract_cell(output, where)
     m = NUMBER.search(cell)
     if not m:
         raise LookupError(f"no number in '{cell}'")
@@ -278,6 +284,11 @@ def main():
                 try:
                     if code != 0:
                         raise LookupError(f"exited {code}:\n{out[-2000:]}")
+                    if not NUMBER.fullmatch(value):  # a word (a model's name): the same text
+                        text = extract_cell(out, spec)
+                        if text != value:
+                            failures.append(f"{where}: the text says {value}; `{cmd}` gives {text}")
+                        continue
                     measured = extract(out, spec)
                     if not same_to_digits(measured, value):
                         failures.append(f"{where}: the text says {value}; `{cmd}` gives {measured:.6g}")

@@ -70,16 +70,22 @@ void check_no_scale_or_mapping_mistake(const json& r)
 
 TEST_SUITE("check")
 {
-    TEST_CASE("check: onlab's own models as user files pass against their built-ins at 1e-6")
+    TEST_CASE("check: onlab's own models as user files are within 1e-6 of their built-ins")
     {
         for (const std::string model : {"lambert", "on-full", "on-simple", "eon"}) {
             CAPTURE(model);
             const std::string path = (test::source_dir() / "tests/data/user" / (model + ".glsl"));
-            const Checked c = check(path, {"--against", model, "--tolerance", "1e-6"});
+            // The verdict covers the extreme regions, where "N.L, N.V a few ULP above 1" gives the
+            // shader vectors a few 2^-24 longer than the reference's: a value that much off, ~1e-6
+            // (docs/check.md, the verdict). The dense grid is within 1e-6.
+            const Checked c = check(path, {"--against", model, "--tolerance", "2e-6"});
             CHECK(c.run.exit_code == 0);
             CHECK(c.report["closest"] == model);
             CHECK(c.report["verdict"] == "pass");
             CHECK(against(c.report, model) <= 1e-6);
+            for (const json& a : c.report["against"])
+                if (a["model"] == model)
+                    CHECK(a["region_max"].get<double>() <= 2e-6);
             check_no_scale_or_mapping_mistake(c.report);
         }
     }
@@ -123,7 +129,7 @@ TEST_SUITE("check")
         CHECK(c.report["closest"] == "on-simple-057");
         check_no_scale_or_mapping_mistake(c.report);
         const Checked same =
-            check(gallery("footnote_057"), {"--against", "on-simple-057", "--tolerance", "1e-6"});
+            check(gallery("footnote_057"), {"--against", "on-simple-057", "--tolerance", "2e-6"});
         CHECK(same.run.exit_code == 0);
         CHECK(same.report["verdict"] == "pass");
     }
@@ -253,6 +259,7 @@ TEST_SUITE("check")
             {"check", gallery("no_inv_pi"), "--param", "nope=1"},
             {"check", gallery("no_inv_pi"), "--against", "on-simple+lut"},
             {"check", gallery("no_inv_pi"), "--against", "on-simple", "--tolerance", "-1"},
+            {"check", gallery("no_inv_pi"), "--tolerance", "1e-3"}, // no --against: bounds nothing
             {"check", "on-full", "--param", "k=1"},
         };
         for (std::vector<std::string> args : cases) {
@@ -266,5 +273,19 @@ TEST_SUITE("check")
         }
         const test::RunResult r = test::run_onlab({"check", broken, "--no-cost"});
         CHECK(r.err.find(broken + ":3:") != std::string::npos); // the user's file and line
+        const test::RunResult alone =
+            test::run_onlab({"check", gallery("no_inv_pi"), "--tolerance", "1"});
+        CHECK(alone.err.find("--tolerance '1'") != std::string::npos);
+        CHECK(alone.err.find("--against") != std::string::npos);
+    }
+
+    TEST_CASE("check: its help names the positional once, and the rows above one another")
+    {
+        const test::RunResult r = test::run_onlab({"check", "--help"});
+        CHECK(r.exit_code == 0);
+        CHECK(r.out.find("PATH PATH") == std::string::npos);
+        CHECK(r.out.find("PATH") != std::string::npos);
+        CHECK(r.out.find("row above the closest model's") != std::string::npos);
+        CHECK(r.out.find("row beside the closest") == std::string::npos);
     }
 }

@@ -4,8 +4,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <set>
 
 #include "brdf/albedo.h"
+#include "brdf/angle_grid.h"
+#include "brdf/extreme_regions.h"
 #include "brdf/models.h"
 #include "studies/check.h"
 #include "usage_error.h"
@@ -189,5 +192,109 @@ TEST_SUITE("check")
             check_passes(r, Model{ModelId::on_simple, true}, 1);
         });
         CHECK(message.find("on-simple+lut") != std::string::npos);
+    }
+    TEST_CASE("check: a shader off only in a region off grazing fails the verdict there")
+    {
+        // on-simple's values, half as high again at sigma >= 10: the grid (sigma <= pi/2) sees
+        // nothing, the "sigma extremes" region does, at theta of 0 too (off grazing).
+        const ShaderBatch base = stand_in(ModelId::on_simple, 1, same);
+        const ShaderBatch off = [&](const std::vector<EvalPoint>& points) {
+            std::vector<double> v = base(points);
+            for (size_t k = 0; k < points.size(); ++k)
+                if (points[k].sigma >= 10)
+                    v[k] *= 1.5;
+            return v;
+        };
+        const CheckReport r = measure_check(off, "x");
+        CHECK(row(r, ModelId::on_simple).max < 1e-12);
+        // Facing the light at sigma -> inf, A = 1/2: the value is 1/2 in pi Lr/(rho E0), so the
+        // region is at least 1/4 off.
+        CHECK(row(r, ModelId::on_simple).region_max >= 0.25 - 1e-9);
+        CHECK_FALSE(check_passes(r, {ModelId::on_simple}, 1e-3));
+        // Against another model than the closest, the regions count as well.
+        CHECK(row(r, ModelId::on_full).region_max > 0);
+        const CheckReport exact = measure_check(base, "x");
+        CHECK(row(exact, ModelId::on_simple).region_max < 1e-12);
+        CHECK(check_passes(exact, {ModelId::on_simple}, 1e-6));
+    }
+
+    TEST_CASE("check: NaN only at the furnace's grazing nodes is counted and fails the verdict")
+    {
+        // The view cosines the furnace evaluates off grazing (theta_r > 80 deg) that neither the
+        // grid nor any region probe has: the stand-in breaks there alone.
+        std::set<double> furnace, seen;
+        const ShaderBatch record = [&](const std::vector<EvalPoint>& points) {
+            for (const EvalPoint& p : points)
+                if (p.v.z > 0 && p.v.z < std::cos(80 * M_PI / 180))
+                    furnace.insert(p.v.z);
+            return std::vector<double>(points.size(), 0.0);
+        };
+        furnace_albedo(record, {0.0});
+        for (const EvalPoint& p : eval_points(dense_angle_grid()))
+            seen.insert(p.v.z);
+        for (const Region& region : extreme_regions())
+            for (const Probe& p : region.probes)
+                seen.insert(p.v.z);
+        std::set<double> only;
+        for (double z : furnace)
+            if (!seen.count(z))
+                only.insert(z);
+        REQUIRE_FALSE(only.empty());
+        const ShaderBatch base = stand_in(ModelId::on_full, 1, same);
+        const ShaderBatch broken = [&](const std::vector<EvalPoint>& points) {
+            std::vector<double> v = base(points);
+            for (size_t k = 0; k < points.size(); ++k)
+                if (only.count(points[k].v.z))
+                    v[k] = NAN;
+            return v;
+        };
+        const CheckReport r = measure_check(broken, "x");
+        size_t in_regions = 0, in_furnace = 0;
+        for (const RegionCheck& g : r.regions)
+            in_regions += g.nan;
+        for (const AlbedoCheck& a : r.albedo)
+            in_furnace += a.nan;
+        CHECK(in_regions == 0);
+        CHECK(in_furnace > 0);
+        CHECK(r.nan == in_furnace); // the grid has none either
+        CHECK(row(r, ModelId::on_full).max < 1e-12);
+        CHECK_FALSE(check_passes(r, {ModelId::on_full}, 1));
+    }
+
+    TEST_CASE("check: reciprocity of f_r proportional to cos(theta_r)")
+    {
+        // u = rho/pi l.z v.z^2: f_r(l, v) = rho/pi cos^2(theta_r), f_r(v, l) = rho/pi
+        // cos^2(theta_i). pi |difference| / rho = |cos^2 theta_r - cos^2 theta_i|, largest off
+        // grazing at theta 0 against 80 deg (both on the grid): 1 - cos^2(80) = sin^2(80).
+        const ShaderBatch shader = [](const std::vector<EvalPoint>& points) {
+            std::vector<double> v;
+            for (const EvalPoint& p : points)
+                v.push_back(p.l.z > 0 && p.v.z > 0 ? p.rho / M_PI * p.l.z * p.v.z * p.v.z : 0.0);
+            return v;
+        };
+        const CheckReport r = measure_check(shader, "x");
+        const double s80 = std::sin(80 * M_PI / 180);
+        CHECK(r.reciprocity_max == doctest::Approx(s80 * s80).epsilon(1e-9));
+        // onlab's models are reciprocal (exactly, in double).
+        CHECK(measure_check(stand_in(ModelId::on_full, 1, same), "x").reciprocity_max < 1e-12);
+    }
+
+    TEST_CASE("check: the albedo exceeds 1 at every theta_i with no 1/pi, and nowhere for Lambert")
+    {
+        // pi times an albedo of ~1 (on-simple's, at least ~0.8 at every sigma of the sweep).
+        const std::vector<AlbedoCheck> over =
+            furnace_albedo(stand_in(ModelId::on_simple, M_PI, same), {0.0, 0.3, M_PI / 2});
+        for (const AlbedoCheck& a : over) {
+            CHECK(a.exceeds);
+            CHECK(a.exceeds_at_deg ==
+                  std::vector<double>{0, 15, 30, 45, 60, 70, 80, 85, 89}); // every theta_i
+        }
+        // Lambert's albedo is 1 at every theta_i, within the quadrature's bound.
+        for (const AlbedoCheck& a :
+             furnace_albedo(stand_in(ModelId::lambert, 1, same), {0.0, 1.0})) {
+            CHECK_FALSE(a.exceeds);
+            CHECK(a.exceeds_at_deg.empty());
+            CHECK(a.nan + a.inf + a.negative == 0);
+        }
     }
 }
