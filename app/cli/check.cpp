@@ -199,8 +199,10 @@ CLI::App* add_check(CLI::App& app, CheckArgs& a)
     CLI::App* check = app.add_subcommand(
         "check", "measure a shader against the paper's models: error, scale, roughness mapping, "
                  "reciprocity, breakdowns, energy, cost (docs/check.md)");
-    // No type_name: CLI11 prints a positional's name, and PATH again as its type.
+    // An empty type name: CLI11 prints a positional's name before it, so kPath would say PATH
+    // twice (and the default, TEXT, says nothing).
     check->add_option("PATH", a.path, "the shader: a user file, or a built-in model's name")
+        ->type_name("")
         ->required();
     check
         ->add_option("--against", a.against,

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,34 @@ double against(const json& report, const std::string& model)
     return 0;
 }
 
+// The regions that break (any NaN, Inf or negative value) are exactly `breaking`.
+void check_breaking_regions(const json& report, const std::set<std::string>& breaking)
+{
+    REQUIRE(report["regions"].size() > 0);
+    for (const json& r : report["regions"]) {
+        const std::string name = r["region"];
+        CAPTURE(name);
+        const bool breaks = r["nan"].get<int>() + r["inf"].get<int>() + r["negative"].get<int>() > 0;
+        CHECK(breaks == (breaking.count(name) > 0));
+    }
+}
+
+// Each region of `breaking` has a NaN, Inf or negative value, each of `clean` none.
+void check_regions(const json& report, const std::set<std::string>& breaking,
+                   const std::set<std::string>& clean)
+{
+    for (const std::string& name : breaking) {
+        CAPTURE(name);
+        const json& r = region(report, name);
+        CHECK(r["nan"].get<int>() + r["inf"].get<int>() + r["negative"].get<int>() > 0);
+    }
+    for (const std::string& name : clean) {
+        CAPTURE(name);
+        const json& r = region(report, name);
+        CHECK(r["nan"].get<int>() + r["inf"].get<int>() + r["negative"].get<int>() == 0);
+    }
+}
+
 // The scale and the law of a shader with no mistake in either.
 void check_no_scale_or_mapping_mistake(const json& r)
 {
@@ -97,7 +126,12 @@ TEST_SUITE("check")
         CHECK(c.report["verdict"] == "fail");
         CHECK(c.report["closest"] == "on-simple");
         CHECK(c.report["scale"].get<double>() == doctest::Approx(1 / M_PI).epsilon(1e-3));
+        // pi times on-simple at every sigma: after the scale, sigma itself fits exactly.
         CHECK(c.report["mapping_law"]["p"].get<double>() == doctest::Approx(1).epsilon(0.01));
+        CHECK(c.report["mapping_law"]["c"].get<double>() == doctest::Approx(1).epsilon(0.01));
+        // Stable where on-simple's eq. 47 is: cosines clamped, max(s, 0), cos(beta) >= N.L > 0
+        // in the one division (a denormal N.L is 0 on llvmpipe, which flushes them).
+        check_breaking_regions(c.report, {});
         // At sigma = 0 and normal incidence: pi times Lambert's 1, so pi - 1 off.
         CHECK(c.report["sigma0_vs_lambert_max"].get<double>() ==
               doctest::Approx(M_PI - 1).epsilon(1e-4));
@@ -120,6 +154,9 @@ TEST_SUITE("check")
                 CHECK(m["best_sigma"].get<double>() == doctest::Approx(s * s).epsilon(1e-3));
         }
         CHECK(c.report["sigma0_vs_lambert_max"].get<double>() < 1e-6); // 0^2 is 0
+        // no_inv_pi's eq. 47 at sigma^2 (sigma^2 past float's range is clamped by min(., 1e30)
+        // after it overflows to inf): every region clean.
+        check_breaking_regions(c.report, {});
     }
 
     TEST_CASE("check: the footnote's 0.57 is on-simple-057, and fails against on-simple")
@@ -128,6 +165,8 @@ TEST_SUITE("check")
         CHECK(c.run.exit_code == 1);
         CHECK(c.report["closest"] == "on-simple-057");
         check_no_scale_or_mapping_mistake(c.report);
+        check_breaking_regions(c.report, {}); // eq. 47's form: as no_inv_pi
+        // The extreme regions bound the verdict too (docs/check.md: the copies' 2e-6).
         const Checked same =
             check(gallery("footnote_057"), {"--against", "on-simple-057", "--tolerance", "2e-6"});
         CHECK(same.run.exit_code == 0);
@@ -145,6 +184,20 @@ TEST_SUITE("check")
         // theta_i = 90 deg on the grid: N.L = cos(pi/2) = 6e-17 passes the N.L > 0 test, acos of
         // it is float(pi/2), above pi/2, and tan of that is negative.
         CHECK(c.report["negative"].get<int>() > 0);
+        // The flaw only adds (cos theta_i cos theta_r >= 0 inside max(0, .), B >= 0): the values
+        // are at least on-simple's, so the best scale is at most 1, and near it (A, the bulk, is
+        // right; the extra term is at most B/4 relative at half the points).
+        const double scale = c.report["scale"].get<double>();
+        CHECK(scale <= 1);
+        CHECK(scale > 0.95);
+        // Not a roughness mistake: no sigma' fits better than sigma itself, which competes.
+        CHECK(c.report["mapping_law"]["p"].get<double>() == doctest::Approx(1).epsilon(0.01));
+        CHECK(c.report["mapping_law"]["c"].get<double>() == doctest::Approx(1).epsilon(0.01));
+        // Every region clean: theta = 90 deg there is N.L = 0 exactly (refused by the N.L <= 0
+        // test), and the acos is of clamped cosines. The flaw shows as error there: the rho
+        // region holds theta_i = theta_r = 45 deg, phi = 90 deg, sigma = pi/2, so B/4 = 0.1085.
+        check_breaking_regions(c.report, {});
+        CHECK(region(c.report, "rho = 0 and rho = 1")["worst_away"].get<double>() >= 0.108);
     }
 
     TEST_CASE("check: no max(0, cos phi) goes negative in back-scatter")
@@ -156,9 +209,25 @@ TEST_SUITE("check")
         CHECK((c.report["closest"] == "on-simple" || c.report["closest"] == "on-full-l1"));
         CHECK(c.report["mapping_law"]["p"].get<double>() == doctest::Approx(1).epsilon(0.01));
         // sigma = pi/2, theta_i = theta_r = 60 deg, phi = pi: A = 0.56 < B sin(a) tan(b) = 0.65.
+        // Every probe of the L1 < 0 region: there cos(phi) < 0, and eq. 47's A + B cos(phi)
+        // sin(alpha) tan(beta) is at most L1 = C1 + cos(phi) C2 tan(beta) + (1 - |cos phi|) C3
+        // tan((alpha + beta)/2) < 0 (C1 = A, C2 = B (sin(alpha) - (2 beta/pi)^3) <= B sin(alpha),
+        // C3's term >= 0).
         const json& l1 = region(c.report, "L1 negative (sigma > 0.66, grazing back-scatter)");
-        CHECK(l1["negative"].get<int>() > 0);
+        CHECK(l1["negative"] == l1["probes"]);
         CHECK(c.report["negative"].get<int>() > 0);
+        // Back-scatter at sigma = pi/2 (or 10), theta 60/60, phi = pi is in the sigma, phi and
+        // rho regions; where both graze, B cos(phi) tan(beta) runs to -inf. A direction along the
+        // normal makes sin(theta) and so the cos(phi) term 0: those regions stay clean.
+        check_regions(c.report,
+                      {"L1 negative (sigma > 0.66, grazing back-scatter)", "sigma extremes",
+                       "phi = 0, pi and outside [0, 2 pi]", "rho = 0 and rho = 1",
+                       "both grazing (beta -> pi/2)"},
+                      {"view along the normal", "light along the normal", "both along the normal"});
+        // Not a scale or roughness mistake: the closest models share A and the cos(phi) term
+        // (on-full-l1 differs by its C3 and (2 beta/pi)^3 alone), and sigma itself competes.
+        CHECK(c.report["scale"].get<double>() == doctest::Approx(1).epsilon(0.01));
+        CHECK(c.report["mapping_law"]["c"].get<double>() == doctest::Approx(1).epsilon(0.01));
     }
 
     TEST_CASE("check: acos of an unclamped dot breaks where N.L exceeds 1")
@@ -201,6 +270,8 @@ TEST_SUITE("check")
         // theta_i = theta_r = 45, phi = 0, sigma = pi/2: gamma = 1/2 for cos(phi) = 1 halves
         // C2's term (0.707 * 0.307 * 1 / 2 = 0.108) and adds C3's (0.003).
         CHECK(against(c.report, "on-full-l1") >= 0.1);
+        // Clamped cosines, |gamma| <= 1 and the sum clamped at 0: every region clean.
+        check_breaking_regions(c.report, {});
     }
 
     TEST_CASE("check: a built-in model by name, and its report's keys, Markdown and image")
@@ -284,6 +355,7 @@ TEST_SUITE("check")
         const test::RunResult r = test::run_onlab({"check", "--help"});
         CHECK(r.exit_code == 0);
         CHECK(r.out.find("PATH PATH") == std::string::npos);
+        CHECK(r.out.find("PATH TEXT") == std::string::npos);
         CHECK(r.out.find("PATH") != std::string::npos);
         CHECK(r.out.find("row above the closest model's") != std::string::npos);
         CHECK(r.out.find("row beside the closest") == std::string::npos);
