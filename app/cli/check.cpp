@@ -177,8 +177,7 @@ int run_check(const CheckArgs& a)
     limits.memory_bytes = job.limits.memory_bytes;
     limits.seconds = job.timeout_seconds;
     limits.what = "checking " + job.model.name();
-    const CheckResult r =
-        deserialize_check(run_isolated([&] { return check_work(job); }, limits));
+    const CheckResult r = deserialize_check(run_isolated([&] { return check_work(job); }, limits));
     if (!job.json.empty())
         write_text_file(job.json, r.json);
     if (!job.markdown.empty())

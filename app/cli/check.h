@@ -18,7 +18,7 @@ constexpr const char* kDefaultTolerance = "1e-3"; // --tolerance's, with --again
 
 struct CheckArgs {
     std::string path, against, markdown, json, image, glsl_dir;
-    std::string tolerance; // empty: not given (kDefaultTolerance with --against)
+    std::string tolerance;           // empty: not given (kDefaultTolerance with --against)
     std::vector<std::string> params; // NAME=VALUE, repeatable
     UserLimits limits;               // --max-source-size ... --memory-limit (cli/limit_options.h)
     double timeout = 600;            // --timeout: the whole measurement's wall clock, in its child

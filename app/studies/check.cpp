@@ -165,7 +165,8 @@ std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
                 [&](const Nodes& nodes) {
                     k += nodes.size();
                     for (size_t j = k - nodes.size(); j < k; ++j) // the verdict counts them too
-                        a.nan += std::isnan(u[j]), a.inf += std::isinf(u[j]), a.negative += u[j] < 0;
+                        a.nan += std::isnan(u[j]), a.inf += std::isinf(u[j]),
+                            a.negative += u[j] < 0;
                     return std::vector<double>(u.begin() + (k - nodes.size()), u.begin() + k);
                 },
                 t * M_PI / 180);
@@ -211,7 +212,8 @@ bool check_passes(const CheckReport& r, const Model& model, double tolerance)
     if (!e)
         throw UsageError("--against '" + model.name() + "': not a model check compares with (" +
                          join_names(check_candidates()) + ")");
-    return std::max(e->max, e->region_max) <= tolerance && r.nan == 0 && r.inf == 0 && r.negative == 0;
+    return std::max(e->max, e->region_max) <= tolerance && r.nan == 0 && r.inf == 0 &&
+           r.negative == 0;
 }
 
 // The frame time of the shader's rows over lambert's and the closest model's, in one bench run.

@@ -90,7 +90,8 @@ std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
                                         const std::vector<double>& sigmas);
 
 // The verdict against `model`: pass when its off-grazing max, over the grid and the extreme
-// regions, is within `tolerance` and the shader gave no NaN, Inf or negative value anywhere. Throws UsageError if `model` is not measured.
+// regions, is within `tolerance` and the shader gave no NaN, Inf or negative value anywhere. Throws
+// UsageError if `model` is not measured.
 bool check_passes(const CheckReport& report, const Model& model, double tolerance);
 
 struct CheckCostOptions {

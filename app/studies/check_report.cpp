@@ -62,10 +62,9 @@ void markdown_regions(std::string& out, const CheckReport& r)
 
 void markdown_albedo(std::string& out, const CheckReport& r)
 {
-    out +=
-        "\n## 7. White-furnace albedo (rho = 1), max over theta_i\n\n"
-        "| sigma | max | at theta_i (deg) | quadrature bound | above 1 | above 1 at theta_i "
-        "(deg) |\n|---|---|---|---|---|---|\n";
+    out += "\n## 7. White-furnace albedo (rho = 1), max over theta_i\n\n"
+           "| sigma | max | at theta_i (deg) | quadrature bound | above 1 | above 1 at theta_i "
+           "(deg) |\n|---|---|---|---|---|---|\n";
     for (const AlbedoCheck& a : r.albedo) {
         std::string where;
         for (double t : a.exceeds_at_deg) // at most the 9 theta_i of the furnace
@@ -99,13 +98,14 @@ std::string check_markdown(const CheckReport& r, const std::optional<Model>& aga
            std::to_string(r.negative) + " (grid, extreme regions and white furnace)\n";
     out += "- 7. white-furnace albedo: max " + num(r.albedo_max) + "\n";
     if (r.cost_ratio_to_lambert)
-        out += "- 8. cost: " + num(*r.cost_ratio_to_lambert) + "x lambert, " +
-               num(*r.cost_ratio_to_closest) + "x " + c.model.name() +
-               " (whole-frame median times, the unlit floor included, bench frame); shading "
-               "above the floor: " +
-               (r.cost_shading_ratio_to_lambert ? num(*r.cost_shading_ratio_to_lambert) + "x lambert"
-                                                : std::string("not shown beyond the floor's noise")) +
-               "\n";
+        out +=
+            "- 8. cost: " + num(*r.cost_ratio_to_lambert) + "x lambert, " +
+            num(*r.cost_ratio_to_closest) + "x " + c.model.name() +
+            " (whole-frame median times, the unlit floor included, bench frame); shading "
+            "above the floor: " +
+            (r.cost_shading_ratio_to_lambert ? num(*r.cost_shading_ratio_to_lambert) + "x lambert"
+                                             : std::string("not shown beyond the floor's noise")) +
+            "\n";
     else if (!r.cost_note.empty())
         out += "- 8. cost: not measured (" + r.cost_note + ")\n";
     if (against)

@@ -66,7 +66,8 @@ void check_breaking_regions(const json& report, const std::set<std::string>& bre
     for (const json& r : report["regions"]) {
         const std::string name = r["region"];
         CAPTURE(name);
-        const bool breaks = r["nan"].get<int>() + r["inf"].get<int>() + r["negative"].get<int>() > 0;
+        const bool breaks =
+            r["nan"].get<int>() + r["inf"].get<int>() + r["negative"].get<int>() > 0;
         CHECK(breaks == (breaking.count(name) > 0));
     }
 }
@@ -136,6 +137,8 @@ TEST_SUITE("check")
         CHECK(c.report["sigma0_vs_lambert_max"].get<double>() ==
               doctest::Approx(M_PI - 1).epsilon(1e-4));
         CHECK(c.report["albedo_max"].get<double>() > 3); // pi times an albedo of ~1
+        for (const json& a : c.report["albedo"])         // above 1 (by ~2) at every theta_i
+            CHECK(a["exceeds_1_at_theta_i_deg"].size() == 9);
         CHECK(c.report["nonfinite"] == 0);
         CHECK(c.report["negative"] == 0);
     }
@@ -302,6 +305,11 @@ TEST_SUITE("check")
         CHECK(report["closest"] == "lambert");
         CHECK(report["cost_ratio_to_lambert"].get<double>() == 1);
         CHECK(report["cost_ratio_to_closest"].get<double>() == 1);
+        // The shading's own ratio (above the unlit floor): lambert's over lambert's, where the
+        // frames show it beyond the floor's noise.
+        CHECK((report["cost_shading_ratio_to_lambert"].is_null() ||
+               report["cost_shading_ratio_to_lambert"].get<double>() == 1));
+        CHECK(r.out.find("the unlit floor included") != std::string::npos);
         // A user file's rows are timed too (no bound on the figure: a timing, not a test).
         const test::RunResult u = test::run_onlab(
             {"check", (test::source_dir() / "tests/data/user/on-full.glsl").string(), "--json",
