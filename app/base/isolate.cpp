@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "base/errors.h"
+#include "base/fd.h"
 
 #ifdef ONLAB_COVERAGE_BUILD
 extern "C" void __gcov_dump(); // gcov's counters out now: _exit skips the atexit handler that would
@@ -40,7 +41,8 @@ using Clock = std::chrono::steady_clock;
 // parent, which reads it after the child is gone: a pipe could hold half a result by then.
 struct CrashRecord {
     volatile std::sig_atomic_t signal;
-    volatile long peak_kib;                // the child's VmPeak when the signal came
+    volatile long peak_kib;      // the child's VmPeak when the signal came
+    volatile long fork_peak_kib; // its VmPeak at the fork: the parent's, which fork copies
     volatile std::sig_atomic_t new_failed; // operator new found no memory at least once
 };
 
@@ -112,25 +114,17 @@ void install_child_handlers()
     std::set_new_handler(on_new_failure);
 }
 
-void write_all(int fd, const char* p, size_t left)
-{
-    while (left > 0) {
-        const ssize_t n = ::write(fd, p, left);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            return; // the parent is gone or gave up: nothing to tell
-        p += n;
-        left -= static_cast<size_t>(n);
-    }
-}
-
 // The child: limits, then work, then one tag byte and the payload on the pipe.
 // R result, U UsageError, E EnvironmentError, M out of memory, X another exception.
 [[noreturn]] void run_child(const std::function<std::string()>& work, const IsolateLimits& limits,
                             int fd, CrashRecord* record, pid_t parent)
 {
-    ::setpgid(0, 0);                    // killed as a group on timeout
+    record->fork_peak_kib = peak_kib_now(); // before the child's own work
+    ::setpgid(0, 0);                        // killed as a group on timeout
+    // A group of its own is a background one: on a terminal with tostop, its output (or a read)
+    // would stop it until the deadline.
+    ::signal(SIGTTOU, SIG_IGN);
+    ::signal(SIGTTIN, SIG_IGN);
     ::prctl(PR_SET_PDEATHSIG, SIGKILL); // and with the parent (Ctrl-C reaches the parent's group)
     if (::getppid() != parent)
         ::_exit(1); // the parent died before prctl: nobody waits for a result
@@ -189,6 +183,7 @@ class Child {
     {
         const pid_t r = ::waitpid(pid_, &status, WNOHANG);
         if (r == pid_ || (r < 0 && errno != EINTR)) { // ECHILD: reaped elsewhere, status unknown
+            known_ = r == pid_;
             pid_ = -1;
             return true;
         }
@@ -196,6 +191,8 @@ class Child {
     }
     void kill_and_reap()
     {
+        if (pid_ <= 0)
+            return;             // reaped already: kill(-(-1)) would signal every process we may
         ::kill(-pid_, SIGKILL); // the group, in case it made processes of its own
         ::kill(pid_, SIGKILL);  // and itself, in case it had not made its group yet
         int status = 0;
@@ -204,8 +201,12 @@ class Child {
         pid_ = -1;
     }
 
+    // False after ECHILD: the kernel reaped it (SIGCHLD ignored) and its status is lost.
+    bool status_known() const { return known_; }
+
   private:
     pid_t pid_;
+    bool known_ = true;
 };
 
 // Reads the pipe to its end, or until the deadline: whether the end came first.
@@ -269,14 +270,18 @@ bool memory_ran_out(const CrashRecord& record, const IsolateLimits& limits)
     // A driver's malloc that finds no memory returns null, and the driver may crash on it
     // rather than report it: a crash with the peak near the limit is taken for that.
     const double limit_kib = double(limits.memory_bytes) / 1024;
+    // VmPeak starts at the parent's: the child's own peak is known only where it rose above it.
     return kIsolateBoundsMemory && limits.memory_bytes > 0 && record.peak_kib >= 0 &&
-           double(record.peak_kib) >= limit_kib * 7 / 8;
+           record.peak_kib > record.fork_peak_kib && double(record.peak_kib) >= limit_kib * 7 / 8;
 }
 
 // What the child's end says: its result, or the error it stands for.
-std::string verdict(const std::string& bytes, int status, const CrashRecord& record,
+std::string verdict(const std::string& bytes, int status, bool known, const CrashRecord& record,
                     const IsolateLimits& limits)
 {
+    if (!known && bytes.empty())
+        throw UsageError(limits.what + ": no result, and its exit status is unknown (SIGCHLD "
+                                       "ignored?)");
     if (WIFSIGNALED(status)) {
         if (memory_ran_out(record, limits))
             out_of_memory(limits);
@@ -312,7 +317,7 @@ std::string run_isolated(const std::function<std::string()>& work, const Isolate
                         MAP_SHARED | MAP_ANONYMOUS, -1, 0);
     if (page == MAP_FAILED)
         throw EnvironmentError(limits.what + ": no memory to start a child process");
-    auto* record = new (page) CrashRecord{0, -1, 0};
+    auto* record = new (page) CrashRecord{0, -1, -1, 0};
     struct Unmap {
         void* p;
         ~Unmap() { ::munmap(p, sizeof(CrashRecord)); }
@@ -336,10 +341,7 @@ std::string run_isolated(const std::function<std::string()>& work, const Isolate
     ::close(fds[1]);
     ::setpgid(pid, pid); // as the child does: whichever runs first, the group exists for kill
     Child child(pid);
-    struct Close {
-        int fd;
-        ~Close() { ::close(fd); }
-    } close_read{fds[0]};
+    const UniqueFd close_read(fds[0]);
 
     const bool bounded = limits.seconds > 0 && std::isfinite(limits.seconds);
     const auto deadline =
@@ -353,7 +355,7 @@ std::string run_isolated(const std::function<std::string()>& work, const Isolate
         throw UsageError(limits.what + ": no result after " + number(limits.seconds) + " s (" +
                          limits.time_option + ")");
     }
-    return verdict(bytes, status, *record, limits);
+    return verdict(bytes, status, child.status_known(), *record, limits);
 }
 
 } // namespace onlab

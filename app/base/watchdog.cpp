@@ -1,6 +1,8 @@
 // base/watchdog.h: a thread that waits for the scope's end or the deadline, whichever is first.
 #include "base/watchdog.h"
 
+#include "base/fd.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,21 +17,6 @@ extern "C" void __gcov_dump(); // gcov's counters out now: _exit skips the atexi
 namespace onlab {
 
 namespace {
-
-// write(2) until all of `text` is out: async-signal-safe and lock-free, unlike stdio, whose lock
-// the stuck thread might hold.
-void write_all(int fd, const std::string& text)
-{
-    const char* p = text.data();
-    size_t left = text.size();
-    while (left > 0) {
-        const ssize_t n = ::write(fd, p, left);
-        if (n <= 0)
-            return; // stderr closed or full: exit anyway
-        p += n;
-        left -= static_cast<size_t>(n);
-    }
-}
 
 } // namespace
 
@@ -62,7 +49,8 @@ void Watchdog::watch(double seconds)
     std::unique_lock<std::mutex> lock(mutex_);
     if (wake_.wait_until(lock, deadline, [this] { return done_; }))
         return;
-    write_all(STDERR_FILENO, line_);
+    // write(2), not stdio: the stuck thread may hold stdio's lock.
+    write_all(STDERR_FILENO, line_.data(), line_.size());
 #ifdef ONLAB_COVERAGE_BUILD
     __gcov_dump();
 #endif

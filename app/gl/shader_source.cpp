@@ -97,6 +97,9 @@ struct Expander {
     void splice(size_t resume_line, int id)
     {
         splice_user(out, user->source);
+        // A user macro must not rewrite onlab's code after it (#define p 2.0, #define main x).
+        for (const std::string& name : user->macros)
+            out.text += "#undef " + name + "\n";
         out.text += line_directive(resume_line, id);
     }
 

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "base/errors.h"
+#include "base/fd.h"
 #include "base/parse.h"
 #include "gl/gl.h"
 #include "gl/user_shader_checks.h"
@@ -42,28 +43,30 @@ std::string join(const std::vector<std::string>& names)
 constexpr size_t kMaxUserFiles = 1000; // ids * kLineStride must stay a GLSL int
 constexpr long kProcMagic = 0x9fa0, kSysfsMagic = 0x62656572;
 
-// Closes the descriptor on every path out.
-struct Fd {
-    int fd;
-    ~Fd()
-    {
-        if (fd >= 0)
-            close(fd);
-    }
-};
-
 // At most `budget` + 1 bytes of a regular file (so that "too large" is known without reading the
 // rest). Opened without blocking, so a FIFO cannot hang the open; a device, a directory or a file
-// of /proc or /sys is refused before a byte is read. `who` names the file in messages.
-std::string read_bounded(const fs::path& file, size_t budget, const std::string& who)
+// of /proc or /sys is refused before a byte is read. `who` names the file in messages. `seen`:
+// the file's stat when it was resolved: the file opened must be that one (no link or rename
+// swapped in between), and have no other name (a hard link's may be outside the folder).
+std::string read_bounded(const fs::path& file, size_t budget, const std::string& who,
+                         const struct stat& seen)
 {
-    const Fd f{open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
+    const UniqueFd f(open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY | O_NOFOLLOW));
     if (f.fd < 0)
         throw UsageError(who + ": cannot open (" + std::strerror(errno) + ")");
     struct stat st {};
     struct statfs sf {};
     if (fstat(f.fd, &st) != 0 || !S_ISREG(st.st_mode))
         throw UsageError(who + ": not a regular file");
+    // A folder on the way swapped for a link would fool both stats alike: where the descriptor
+    // really is (/proc's name for it) must be the path resolved.
+    std::error_code error;
+    const fs::path opened = fs::read_symlink("/proc/self/fd/" + std::to_string(f.fd), error);
+    if (st.st_dev != seen.st_dev || st.st_ino != seen.st_ino || (!error && opened != file))
+        throw UsageError(who + ": changed between its check and its opening, refused");
+    if (st.st_nlink > 1)
+        throw UsageError(who + ": a hard link, refused (its other name may be outside the "
+                               "folder)");
     if (fstatfs(f.fd, &sf) == 0 &&
         (long(sf.f_type) == kProcMagic || long(sf.f_type) == kSysfsMagic))
         throw UsageError(who + ": a file of /proc or /sys, not a shader");
@@ -139,6 +142,17 @@ fs::path resolve_links(fs::path path, std::error_code& error)
     return path;
 }
 
+// A shader's folder may be a repository's root, whose .git/config can hold a checkout token:
+// hidden files and folders are never a shader's, and their lines would be quoted. `relative`:
+// a path below the folder, as written or as resolved; `refused` starts the message.
+void check_not_hidden(const fs::path& relative, const std::string& refused)
+{
+    for (const fs::path& part : relative)
+        if (part.native().size() > 1 && part.native()[0] == '.' && part != "..")
+            throw UsageError(refused + "a hidden file or folder (" +
+                             printable(cut_text(part.string(), 40)) + ")");
+}
+
 struct UserExpander {
     const UserLimits& limits;
     fs::path root;         // the canonical folder of the file given: includes stay inside it
@@ -158,11 +172,14 @@ struct UserExpander {
     size_t add_file(const fs::path& real, const fs::path& inside, const std::string& shown,
                     const std::string& who)
     {
+        struct stat seen {}; // where `real` led when it was resolved, just now
+        if (stat(real.c_str(), &seen) != 0)
+            throw UsageError(who + ": cannot open (" + std::strerror(errno) + ")");
         if (shader.source.files.size() >= kMaxUserFiles)
             throw UsageError(who + ": more than " + std::to_string(kMaxUserFiles) +
                              " files included");
         const size_t left = limits.max_source_bytes - bytes;
-        const std::string text = read_bounded(real, left, who);
+        const std::string text = read_bounded(real, left, who, seen);
         if (text.size() > left)
             throw UsageError(who + ": the shader source is over " +
                              std::to_string(limits.max_source_bytes) +
@@ -170,9 +187,10 @@ struct UserExpander {
         // The driver takes the source as a C string and would stop at a NUL: the error then
         // names the wrong line ("unexpected end of file"), so it is refused where it is.
         if (const size_t nul = text.find('\0'); nul != std::string::npos)
-            throw UsageError(shown + ":" +
-                             std::to_string(1 + std::count(text.begin(), text.begin() + nul, '\n')) +
-                             ": a NUL byte, not GLSL text");
+            throw UsageError(
+                shown + ":" +
+                std::to_string(1 + std::count(text.begin(), text.begin() + nul, '\n')) +
+                ": a NUL byte, not GLSL text");
         bytes += text.size();
         shader.source.files.push_back(shown);
         shader.source.lines.push_back(split_lines(text));
@@ -202,17 +220,15 @@ struct UserExpander {
         const fs::path inside = (inside_dir[id] / target).lexically_normal();
         if (inside.empty() || *inside.begin() == "..")
             throw UsageError(refused + "it climbs out of the shader's folder");
-        // A shader's folder may be a repository's root, whose .git/config can hold a checkout
-        // token: hidden files and folders are never a shader's, and their lines would be quoted.
-        for (const fs::path& part : inside)
-            if (part.native().size() > 1 && part.native()[0] == '.')
-                throw UsageError(refused + "a hidden file or folder (" +
-                                 printable(cut_text(part.string(), 40)) + ")");
+        check_not_hidden(inside, refused);
         std::error_code error;
         const fs::path real = resolve_links(root / inside, error);
         // Outside first: whether a file out there exists is none of the message's business.
         if (!error && !is_inside(real, root))
             throw UsageError(refused + "it resolves outside the shader's folder (a symbolic link)");
+        // A link inside the folder (cfg.glsl -> .git/config) is judged by where it leads.
+        if (!error)
+            check_not_hidden(real.lexically_relative(root), refused);
         if (error || !fs::exists(real))
             throw UsageError(refused + "no such file");
         for (size_t k = 0; k < canonical.size(); ++k)
@@ -290,6 +306,7 @@ UserShader load_user_shader(const std::string& path, const UserLimits& limits)
     // by compile errors: the file given stays in its folder too.
     if (!is_inside(real, folder))
         throw UsageError(shown + ": a symbolic link to a file outside its folder, refused");
+    check_not_hidden(real.lexically_relative(folder), shown + ": refused: ");
     UserExpander expander{limits, folder, fs::path(path).parent_path(), shader, {}, {}, 0};
     expander.add_file(real, fs::path(path).filename(), shown, shown);
     shader.source.text = line_directive(1, 0);

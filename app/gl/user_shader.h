@@ -40,6 +40,7 @@ struct UserShader {
     ExpandedSource
         source; // expanded, #line-mapped; translate_log names PATH:LINE in the user's file
     std::vector<UserParam> params;
+    std::vector<std::string> macros; // every name the user #defines: #undef'd after the splice
 };
 
 // The signature every user file defines (quoted in messages and docs).

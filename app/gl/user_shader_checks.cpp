@@ -2,6 +2,7 @@
 // every uniform a float parameter with its range and default.
 #include "gl/user_shader_checks.h"
 
+#include <algorithm>
 #include <cctype>
 #include <regex>
 
@@ -28,6 +29,8 @@ bool is_include_line(const std::string& line)
     i = line.find_first_not_of(" \t", i + 1);
     return i != std::string::npos && line.compare(i, 7, "include") == 0;
 }
+
+constexpr size_t kMaxAnnotation = 256; // what of an @param line the regex sees
 
 bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
@@ -79,6 +82,58 @@ void check_reserved_prefix(const UserShader& s, const std::vector<Token>& tokens
             throw UsageError(where(s, t) + ": '" + cut_text(t.text, 64) +
                              "' starts with onlab_ or ONLAB_, the prefix reserved for onlab's "
                              "own GLSL: rename it");
+}
+
+// `##` builds a name from pieces (C(onlab,_x)) and a line ending in `\` joins two lines (onl\ +
+// ab_x; a `//` comment's too): either would take a name past the reserved-prefix check.
+void check_no_splicing(const UserShader& s, size_t id, const std::vector<std::string>& code)
+{
+    const std::vector<std::string>& raw = s.source.lines[id];
+    for (size_t line = 0; line < raw.size(); ++line) {
+        const std::string at = s.source.files[id] + ":" + std::to_string(line + 1);
+        const size_t last = raw[line].find_last_not_of("\r");
+        if (last != std::string::npos && raw[line][last] == '\\')
+            throw UsageError(at + ": a line ending in '\\' (a line continuation) is not "
+                                  "allowed: it could splice a name past the onlab_ check");
+        if (code[line].find("##") != std::string::npos)
+            throw UsageError(at + ": '##' (token pasting) is not allowed: it could build a name "
+                                  "past the onlab_ check");
+    }
+}
+
+// A user file is spliced before onlab's main: one that ends inside a block comment or an #if
+// would swallow it. Each file must close what it opens (includes inside #if are refused).
+void check_closed(const UserShader& s, const std::vector<Token>& t)
+{
+    std::vector<const Token*> open; // the #if lines not yet closed, of the current file
+    for (size_t k = 0; k <= t.size(); ++k) {
+        if (!open.empty() && (k == t.size() || t[k].file != open.back()->file))
+            throw UsageError(where(s, *open.back()) + ": this #if has no #endif in its file");
+        if (k == t.size())
+            break;
+        if (!t[k].directive || t[k].text != "#" || k + 1 == t.size() ||
+            t[k + 1].line != t[k].line || t[k + 1].file != t[k].file)
+            continue;
+        const std::string& d = t[k + 1].text;
+        if (d == "if" || d == "ifdef" || d == "ifndef")
+            open.push_back(&t[k]);
+        else if (d == "endif" && open.empty())
+            throw UsageError(where(s, t[k]) + ": an #endif with no #if in its file");
+        else if (d == "endif")
+            open.pop_back();
+    }
+}
+
+// Every name the user #defines: the splice #undefs them after the user's text, so that no user
+// macro rewrites onlab's main (#define p 2.0).
+void collect_macros(UserShader& s, const std::vector<Token>& t)
+{
+    for (size_t k = 0; k + 2 < t.size(); ++k)
+        if (t[k].directive && t[k].text == "#" && t[k + 1].text == "define" &&
+            t[k + 2].line == t[k].line && t[k + 2].file == t[k].file &&
+            is_ident_start(t[k + 2].text[0]) &&
+            std::find(s.macros.begin(), s.macros.end(), t[k + 2].text) == s.macros.end())
+            s.macros.push_back(t[k + 2].text);
 }
 
 bool is_qualifier(const std::string& w)
@@ -160,9 +215,13 @@ UserParam parse_uniform(const UserShader& s, const std::vector<Token>& t, size_t
     const size_t comment = raw.find("//", raw.find(';'));
     const size_t pos = comment == std::string::npos ? comment : raw.find("@param", comment);
     // The annotation itself is short: a bounded piece of the line goes to the regex.
-    const std::string annotation = pos == std::string::npos ? "" : raw.substr(pos, 256);
+    const std::string annotation = pos == std::string::npos ? "" : raw.substr(pos, kMaxAnnotation);
     std::smatch m;
-    if (!std::regex_search(annotation, m, param_re))
+    const bool matched = std::regex_search(annotation, m, param_re);
+    if (!matched && pos != std::string::npos && raw.size() - pos > kMaxAnnotation)
+        throw UsageError(at + ": the @param annotation of '" + p.name + "' is longer than " +
+                         std::to_string(kMaxAnnotation) + " characters: write it shorter");
+    if (!matched)
         throw UsageError(at + ": uniform '" + p.name +
                          "' has no annotation: write 'uniform float " + p.name +
                          "; // @param(MIN, MAX, DEFAULT)'");
@@ -198,8 +257,9 @@ std::string cut_text(const std::string& text, size_t max)
     return text.size() <= max ? text : text.substr(0, max) + "...";
 }
 
-std::vector<std::string> strip_comments(const std::vector<std::string>& lines)
+std::vector<std::string> strip_comments(const std::vector<std::string>& lines, size_t* open_line)
 {
+    size_t opened = 0;
     std::vector<std::string> out;
     out.reserve(lines.size());
     bool in_block = false;
@@ -225,11 +285,14 @@ std::vector<std::string> strip_comments(const std::vector<std::string>& lines)
             } else if (!in_quote && two && code[i] == '/' && code[i + 1] == '*') {
                 code[i] = code[i + 1] = ' ';
                 in_block = true;
+                opened = out.size();
                 ++i;
             }
         }
         out.push_back(std::move(code));
     }
+    if (open_line)
+        *open_line = in_block ? opened : std::string::npos;
     return out;
 }
 
@@ -247,11 +310,18 @@ void check_user_source(UserShader& s)
 {
     std::vector<Token> tokens;
     for (size_t id = 0; id < s.source.lines.size(); ++id) {
-        const std::vector<std::string> code = strip_comments(s.source.lines[id]);
+        size_t open_comment = 0;
+        const std::vector<std::string> code = strip_comments(s.source.lines[id], &open_comment);
+        if (open_comment != std::string::npos)
+            throw UsageError(s.source.files[id] + ":" + std::to_string(open_comment + 1) +
+                             ": this /* comment is not closed in its file");
+        check_no_splicing(s, id, code);
         for (size_t line = 0; line < code.size(); ++line)
             tokenize_line(code[line], id, line, tokens);
     }
     check_reserved_prefix(s, tokens);
+    check_closed(s, tokens);
+    collect_macros(s, tokens);
     collect_params(s, tokens);
     check_user_brdf(s, tokens);
 }

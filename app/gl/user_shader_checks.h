@@ -10,8 +10,10 @@
 namespace onlab {
 
 // Each line with its comments blanked out (block comments across lines too), so that checks see
-// code only; a quoted include name is kept as it is.
-std::vector<std::string> strip_comments(const std::vector<std::string>& lines);
+// code only; a quoted include name is kept as it is. `open_line`, if given: the 0-based line of a
+// block comment still open at the end, npos if none.
+std::vector<std::string> strip_comments(const std::vector<std::string>& lines,
+                                        size_t* open_line = nullptr);
 
 // The longest line a std::regex sees: libstdc++'s matcher recurses per character, so a long line
 // of a user's (a megabyte of #define) would overflow the stack.

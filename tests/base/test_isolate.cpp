@@ -2,6 +2,12 @@
 // UsageError comes back as one line, and the parent (this test) goes on.
 #include <doctest/doctest.h>
 
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
@@ -121,6 +127,66 @@ TEST_SUITE("isolate")
         CHECK(usage_error([] { run_isolated([]() -> std::string { std::_Exit(3); }, limits()); }) ==
               "checking file:x.glsl: the driver crashed (exit code 3)");
         CHECK(run_isolated([] { return std::string("still here"); }, limits()) == "still here");
+    }
+
+    TEST_CASE("the child runs at nice +10 and ignores SIGTTOU and SIGTTIN (a background group)")
+    {
+        errno = 0;
+        const int parent = ::getpriority(PRIO_PROCESS, 0);
+        const std::string child = run_isolated(
+            [] {
+                errno = 0;
+                return std::to_string(::getpriority(PRIO_PROCESS, 0));
+            },
+            limits());
+        CHECK(child == std::to_string(std::min(parent + 10, 19)));
+        const auto ignored = [] {
+            std::string said;
+            for (const int sig : {SIGTTOU, SIGTTIN}) {
+                struct sigaction sa {};
+                ::sigaction(sig, nullptr, &sa);
+                said += sa.sa_handler == SIG_IGN ? "ignored " : "default ";
+            }
+            return said;
+        };
+        CHECK(run_isolated(ignored, limits()) == "ignored ignored ");
+    }
+
+    TEST_CASE("with SIGCHLD ignored a child's lost status is said to be unknown, not exit code 0")
+    {
+        struct sigaction old {};
+        struct sigaction ign {};
+        ign.sa_handler = SIG_IGN;
+        ::sigaction(SIGCHLD, &ign, &old);
+        const std::string silent =
+            usage_error([] { run_isolated([]() -> std::string { std::_Exit(0); }, limits()); });
+        const std::string result = run_isolated([] { return std::string("fine"); }, limits());
+        ::sigaction(SIGCHLD, &old, nullptr);
+        CHECK(silent == "checking file:x.glsl: no result, and its exit status is unknown "
+                        "(SIGCHLD ignored?)");
+        CHECK(result == "fine"); // a whole result needs no status
+    }
+
+    TEST_CASE("a crash far below the limit is a crash, though the parent's peak was near it")
+    {
+        if (!kIsolateBoundsMemory) {
+            MESSAGE("skipped: the sanitizer reserves terabytes of address space (isolate.h)");
+            return;
+        }
+        const size_t limit = (address_space_bytes() / (1 << 20) + 257) << 20;
+        // The parent's VmPeak raised past the limit, then its memory given back: fork copies the
+        // peak into the child, whose own use stays far below.
+        void* big = ::mmap(nullptr, limit, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        REQUIRE(big != MAP_FAILED);
+        ::munmap(big, limit);
+        CHECK(usage_error([&] {
+                  run_isolated(
+                      []() -> std::string {
+                          std::raise(SIGSEGV);
+                          return "";
+                      },
+                      limits(30, limit));
+              }) == "checking file:x.glsl: the driver crashed (signal 11, Segmentation fault)");
     }
 
     TEST_CASE("a watchdog that fires in the child has printed its line: ReportedError, no second")

@@ -116,6 +116,16 @@ TEST_SUITE("untrusted shaders")
                       "#include \"lib.glsl\" refused: it resolves outside the shader's folder");
     }
 
+    TEST_CASE("a symbolic link inside the folder to a hidden file is refused, never quoted")
+    {
+        const Tree t("untrusted_hidden_link");
+        write(t.shaders / ".git" / "config", kMarker + " = 1;\n");
+        fs::create_symlink(".git/config", t.shaders / "cfg.glsl");
+        check_refused(t, t.check(t.shader("cfg_user.glsl", "#include \"cfg.glsl\"\n")),
+                      "#include \"cfg.glsl\" refused: a hidden file or folder (.git)");
+        check_refused(t, t.check(t.shaders / "cfg.glsl"), "a hidden file or folder (.git)");
+    }
+
     TEST_CASE("the file given, a symbolic link out of its folder, is refused too")
     {
         const Tree t("untrusted_given_link");
@@ -237,8 +247,11 @@ TEST_SUITE("untrusted shaders")
         const Tree t("untrusted_long_line");
         const test::RunResult comment =
             t.check(t.shader("comment.glsl", "// " + std::string(50000, 'x') + "\n"));
-        CHECK(comment.exit_code != 139);
+        INFO("stderr: " << comment.err.substr(0, 300));
+        CHECK((comment.exit_code == 0 || comment.exit_code == 2));
         CHECK(test::lines_of(comment.err).size() <= 1);
+        if (comment.exit_code == 2)
+            CHECK(comment.err.find("comment.glsl") != std::string::npos);
         write(t.shaders / "ident.glsl",
               "#version 330 core\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
               "{\n    return rho * " +

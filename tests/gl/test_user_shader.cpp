@@ -240,6 +240,46 @@ TEST_SUITE("user shader")
         }
     }
 
+    TEST_CASE("token pasting and line continuations, ways around the onlab_ check, are refused")
+    {
+        const test::TempDir dir("user_splicing");
+        const std::vector<std::pair<std::string, std::string>> cases = {
+            {"#define C(a, b) a##b\nfloat C(onlab, _value) = 1.0;", "'##' (token pasting)"},
+            {"float onl\\\nab_x = 1.0;", "a line ending in '\\' (a line continuation)"},
+            {"// a comment \\\r\nfloat x = 1.0;", "a line ending in '\\'"}};
+        for (const auto& [bad, says] : cases) {
+            write(dir / "s.glsl", "// one\n" + bad + "\n" + kBrdf);
+            const std::string m = refusal(dir / "s.glsl");
+            CHECK(contains(m, (dir / "s.glsl").string() + ":2: "));
+            CHECK(contains(m, says));
+        }
+        write(dir / "ok.glsl", "// a # and a \\ inside\nfloat x = 1.0; // #\n" + kBrdf);
+        CHECK_NOTHROW(load_user_shader((dir / "ok.glsl").string()));
+    }
+
+    TEST_CASE("a file that ends inside a block comment or an #if is refused at the opening")
+    {
+        const test::TempDir dir("user_unclosed");
+        const std::vector<std::pair<std::string, std::string>> cases = {
+            {"/* never closed\n", ":6: this /* comment is not closed"},
+            {"#if 1\n", ":6: this #if has no #endif"},
+            {"#ifdef X\n#if 1\n#endif\n", ":6: this #if has no #endif"},
+            {"#endif\n", ":6: an #endif with no #if"}};
+        for (const auto& [bad, says] : cases) { // after user_brdf, which a comment would hide
+            write(dir / "u.glsl", "// one\n" + kBrdf + bad);
+            const std::string m = refusal(dir / "u.glsl");
+            CAPTURE(bad);
+            CHECK(contains(m, (dir / "u.glsl").string() + says));
+        }
+        // In an included file: it must close what it opens itself.
+        write(dir / "lib.glsl", "#if 1\n");
+        write(dir / "top.glsl", "#include \"lib.glsl\"\n" + kBrdf);
+        CHECK(contains(refusal(dir / "top.glsl"), "lib.glsl:1: this #if has no #endif"));
+        write(dir / "closed.glsl", "#if 1\n/* a\n b */\n#endif\n" + kBrdf);
+        const UserShader closed = load_user_shader((dir / "closed.glsl").string());
+        CHECK(closed.macros.empty());
+    }
+
     TEST_CASE("user_brdf: missing, or with another signature, is refused before the driver")
     {
         const test::TempDir dir("user_signature");
@@ -306,6 +346,8 @@ TEST_SUITE("user shader")
         const std::vector<std::pair<std::string, std::string>> bad = {
             {"uniform float k;", "uniform 'k' has no annotation"},
             {"uniform float k; // @param(0, 2)", "has no annotation"},
+            {"uniform float k; // @param(0, 2,   " + std::string(300, ' ') + "1)",
+             "the @param annotation of 'k' is longer than 256 characters"},
             {"uniform float k; // @param(0, 2, 3)", "MIN <= DEFAULT <= MAX"},
             {"uniform float k; // @param(2, 0, 1)", "MIN <= DEFAULT <= MAX"},
             {"uniform float k; // @param(0, inf, 1)", "three finite numbers"},
@@ -448,7 +490,8 @@ TEST_SUITE("user shader")
         write(dir / "def.glsl", "#define X " + x + "\n");
         CHECK(contains(refusal(dir / "def.glsl"), "no user_brdf"));
         write(dir / "param.glsl", "uniform float k; // @param(" + x + ", 2, 1)\n" + kBrdf);
-        CHECK(contains(refusal(dir / "param.glsl"), "has no annotation"));
+        CHECK(contains(refusal(dir / "param.glsl"),
+                       "the @param annotation of 'k' is longer than 256 characters"));
         write(dir / "inc.glsl", "#include \"" + x + "\"\n" + kBrdf);
         CHECK(contains(refusal(dir / "inc.glsl"), "an #include line longer than 1024"));
         write(dir / "ver.glsl", "#version 330 " + x + "\n" + kBrdf);

@@ -259,5 +259,24 @@ TEST_SUITE("user shader confinement")
                       "a hidden file or folder (.env)");
         write(t.shaders / "sub" / "part.glsl", "const float kPart = 1.0;\n");
         CHECK(load_outcome(t.shader("plain.glsl", "#include \"./sub/part.glsl\"\n")) == "loaded");
+        // A link inside the folder is judged by where it leads, not by its own name.
+        fs::create_symlink(".git/config", t.shaders / "cfg.glsl");
+        check_refused(load_outcome(t.shader("link.glsl", "#include \"cfg.glsl\"\n")),
+                      "a hidden file or folder (.git)");
+        fs::create_symlink("sub/../.env", t.shaders / "sub" / "env.glsl");
+        check_refused(load_outcome(t.shader("link2.glsl", "#include \"sub/env.glsl\"\n")),
+                      "a hidden file or folder (.env)");
+        check_refused(load_outcome(t.shaders / "cfg.glsl"), "a hidden file or folder (.git)");
+    }
+
+    TEST_CASE("a hard link is refused: its other name may be outside the folder")
+    {
+        const Tree t("confine_hard_link");
+        fs::create_hard_link(t.dir / "secret.txt", t.shaders / "hard.glsl");
+        check_refused(load_outcome(t.shader("uses.glsl", "#include \"hard.glsl\"\n")),
+                      "#include \"hard.glsl\": a hard link, refused");
+        check_refused(load_outcome(t.shaders / "hard.glsl"), "a hard link, refused");
+        write(t.shaders / "single.glsl", "const float kSingle = 1.0;\n");
+        CHECK(load_outcome(t.shader("ok.glsl", "#include \"single.glsl\"\n")) == "loaded");
     }
 }

@@ -69,6 +69,31 @@ TEST_SUITE("user models")
         CHECK(evaluator.user_shader(1)->source.files.size() == 2); // lambert.glsl, lib/oren_nayar
     }
 
+    TEST_CASE("a user's macros end with the user's text: onlab's main is not rewritten")
+    {
+        const test::TempDir dir("user_macros");
+        // Each name is one of eval.frag's (its locals, main, a builtin it calls, an old output).
+        write(dir / "macros.glsl",
+              "#define p 2.0\n#define a x\n#define b y\n#define f z\n#define main nothing\n"
+              "#define o_value y\n#define texelFetch(s, q, l) vec4(0.0)\n#define PI_ 3.14159265\n"
+              "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+              "{\n    return rho / PI_ * max(dot(n, l), 0.0);\n}\n");
+        platform::HeadlessContext context;
+        const ShaderLibrary library(test::glsl_dir());
+        const GlEvaluator evaluator(
+            library, {{ModelId::lambert}, parse_model("file:" + (dir / "macros.glsl").string())});
+        REQUIRE(evaluator.user_shader(1) != nullptr);
+        CHECK(evaluator.user_shader(1)->macros ==
+              std::vector<std::string>{"p", "a", "b", "f", "main", "o_value", "texelFetch", "PI_"});
+        const auto v = evaluator.evaluate(
+            {{{0.6, 0, 0.8}, {0, 0, 1}, 0.5, 0.8}, {{0, 0.28, 0.96}, {0.6, 0, 0.8}, 1.0, 0.4}});
+        for (size_t k = 0; k < 2; ++k) {
+            CHECK(v[0][k] > 0.0f); // lambert: rho cos(theta_i) / pi, an independent figure
+            CHECK(v[1][k] == doctest::Approx(v[0][k]).epsilon(1e-6));
+        }
+        CHECK(v[0][0] == doctest::Approx(0.8 * 0.8 / M_PI).epsilon(1e-6));
+    }
+
     TEST_CASE("a user model's values are its own: negative, infinite and NaN kept, not clamped")
     {
         const test::TempDir dir("user_unclamped");
