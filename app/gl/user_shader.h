@@ -50,10 +50,13 @@ constexpr const char* kUserBrdfSignature =
 // Throws UsageError, one line naming PATH or PATH:LINE (an include as written), for: a file that
 // cannot be read or is not a regular file; an include that is absolute, climbs out of the folder
 // of `path` (.., or a symbolic link resolved), names onlab's library, or is nested too deep; a
-// source over limits.max_source_bytes (never read past it); #version other than `#version 330`
-// on line 1 of `path`; #line; an identifier starting with onlab_ or ONLAB_; no user_brdf or one
-// with another signature; a uniform without its @param annotation or with MIN <= DEFAULT <= MAX
-// broken. Never quotes more than one line of the user's source, cut and made printable.
+// source over limits.max_source_bytes (never read past it); a hidden file or folder (as written
+// or as resolved); a hard link, or a file swapped between its check and its opening; #version
+// other than `#version 330` on line 1 of `path`; #line; `##` or a line ending in `\`; a file
+// ending inside a block comment or an #if; an identifier starting with onlab_ or ONLAB_; no
+// user_brdf or one with another signature; a uniform without its @param annotation or with MIN <=
+// DEFAULT <= MAX broken. Never quotes more than one line of the user's source, cut and made
+// printable.
 UserShader load_user_shader(const std::string& path, const UserLimits& limits = {});
 
 // Throws UsageError for a name no shader declares, or a value outside a declaring shader's range.
