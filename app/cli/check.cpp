@@ -137,7 +137,8 @@ CheckResult deserialize_check(const std::string& bytes)
     std::memcpy(h, head.data(), sizeof h);
     r.verdict = h[0], r.image_width = h[1], r.image_height = h[2];
     r.image_rgb.resize(rgb.size() / sizeof(float));
-    std::memcpy(r.image_rgb.data(), rgb.data(), rgb.size());
+    if (!rgb.empty()) // no --image: memcpy's pointers must not be null, even for 0 bytes
+        std::memcpy(r.image_rgb.data(), rgb.data(), rgb.size());
     if (r.image_rgb.size() != size_t(r.image_width) * size_t(r.image_height) * 3)
         throw EnvironmentError("check: the measurement's image came back malformed");
     return r;
