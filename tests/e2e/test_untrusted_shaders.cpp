@@ -181,7 +181,9 @@ TEST_SUITE("untrusted shaders")
     {
         const Tree t("untrusted_loop");
         // float x + 1 stops growing at 2^24: the condition never fails, and no compiler can
-        // drop the loop without knowing that.
+        // drop the loop without knowing that. llvmpipe ends every loop after 65 535 iterations,
+        // so a point does finish; a batch then takes seconds, and the whole check far over 20 s
+        // (some 10^7 points at 65 535 iterations each): one of the two deadlines must stop it.
         write(t.shaders / "loop.glsl",
               "#version 330 core\n"
               "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"

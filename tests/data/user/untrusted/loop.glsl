@@ -1,7 +1,8 @@
 #version 330 core
-// A shader that never finishes (llvmpipe has no GPU watchdog): float x + 1 stops growing at 2^24,
-// so the condition never fails, and no compiler can drop the loop without knowing that. Stopped
-// by the eval or the whole-check deadline (docs/check-safety.md).
+// A loop whose condition never fails: float x + 1 stops growing at 2^24, and no compiler can drop
+// the loop without knowing that. llvmpipe (no GPU watchdog) ends every loop after 65 535
+// iterations, so each point finishes, but a batch of check's points takes far longer than the
+// eval deadline, which stops it (docs/check-safety.md).
 
 vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
 {
