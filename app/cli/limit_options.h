@@ -1,4 +1,4 @@
-// The bounds on a user's shader (issue 18) as options: source size, include depth, compile time,
+// The bounds on a user's shader as options: source size, include depth, compile time,
 // evaluation time, memory, and the whole check's deadline; each with its default in --help.
 #pragma once
 

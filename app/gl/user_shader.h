@@ -19,7 +19,7 @@ class Program;
 // sits below brdf's model registry.
 using UserParams = std::map<std::string, double>;
 
-struct UserLimits {                    // every bound, with its default (issue 18)
+struct UserLimits {                    // every bound on a user shader, with its default
     size_t max_source_bytes = 1 << 20; // the user's source, includes counted
     int max_include_depth = 16;
     double compile_seconds = 60; // compile + link of one user program

@@ -1,4 +1,4 @@
-// `onlab check` on shaders from strangers (issue 18): each threat gets exit code 2 and one line,
+// `onlab check` on shaders from strangers: each threat gets exit code 2 and one line,
 // and a secret marker in the file it aims at appears nowhere: not in stdout, not in stderr, not
 // in any file written. The bounds (size, depth, time, memory) hold, and the parent comes back.
 #include <doctest/doctest.h>
