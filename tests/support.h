@@ -58,6 +58,8 @@ bool wait_for(const std::function<bool()>& done, int seconds);
 std::filesystem::path source_dir(); // the repository root
 std::filesystem::path glsl_dir();   // <root>/glsl
 std::string read_file(const std::filesystem::path& path);
+// Writes text as its bytes (a NUL included), making the folders on the way.
+void write_file(const std::filesystem::path& path, const std::string& text);
 std::vector<std::string> lines_of(const std::string& text);
 
 } // namespace onlab::test

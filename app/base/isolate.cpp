@@ -26,6 +26,7 @@
 
 #include "base/errors.h"
 #include "base/fd.h"
+#include "base/parse.h"
 
 #ifdef ONLAB_COVERAGE_BUILD
 extern "C" void __gcov_dump(); // gcov's counters out now: _exit skips the atexit handler that would
@@ -247,13 +248,6 @@ bool wait_exit(Child& child, int& status, bool bounded, Clock::time_point deadli
     return true;
 }
 
-std::string number(double x)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return buf;
-}
-
 [[noreturn]] void out_of_memory(const IsolateLimits& limits)
 {
     const double mib = double(limits.memory_bytes) / (1 << 20);
@@ -352,7 +346,7 @@ std::string run_isolated(const std::function<std::string()>& work, const Isolate
     if (!read_to_end(fds[0], bytes, bounded, deadline) ||
         !wait_exit(child, status, bounded, deadline)) {
         child.kill_and_reap();
-        throw UsageError(limits.what + ": no result after " + number(limits.seconds) + " s (" +
+        throw UsageError(limits.what + ": no result after " + format_number(limits.seconds) + " s (" +
                          limits.time_option + ")");
     }
     return verdict(bytes, status, child.status_known(), *record, limits);

@@ -53,6 +53,18 @@ std::string printable(const std::string& text)
     return out;
 }
 
+std::string cut_text(const std::string& text, size_t max)
+{
+    return text.size() <= max ? text : text.substr(0, max) + "...";
+}
+
+std::string format_number(double x)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
+}
+
 bool parse_finite(const std::string& text, double& value)
 {
     // Decimal or scientific notation only: std::from_chars takes no hex floats, signs other than

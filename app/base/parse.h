@@ -37,6 +37,10 @@ constexpr double kMaxSigma = 1e6;
 // JSON writes them ("\n", "\u001b"), so that a newline or an escape in a file never splits or
 // garbles the error line.
 std::string printable(const std::string& text);
+// text cut to at most max bytes, "..." marking a cut: what a message may quote of a user's text.
+std::string cut_text(const std::string& text, size_t max);
+// A number as a message writes it: "%g" (0.5, 20, 1e-06).
+std::string format_number(double x);
 
 // Strict number parsing: the whole text, finite. Returns false otherwise.
 bool parse_finite(const std::string& text, double& value);

@@ -3,7 +3,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <utility>
 
 #include "base/errors.h"
@@ -14,13 +13,6 @@ namespace onlab {
 namespace {
 
 constexpr std::size_t kKiB = 1024, kMiB = kKiB << 10, kGiB = kMiB << 10, kTiB = kGiB << 10;
-
-std::string seconds_text(double s)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", s);
-    return buf;
-}
 
 [[noreturn]] void bad(const std::string& option, const std::string& text, const std::string& why)
 {
@@ -113,7 +105,7 @@ void add_limit_options(CLI::App* sub, UserLimits& limits)
                limits.compile_seconds = parse_seconds("--compile-timeout", t);
            },
            "seconds one user program may take to compile and link (default " +
-               seconds_text(d.compile_seconds) + ")")
+               format_number(d.compile_seconds) + ")")
         ->type_name("SECONDS");
     sub->add_option_function<std::string>(
            "--eval-timeout",
@@ -122,7 +114,7 @@ void add_limit_options(CLI::App* sub, UserLimits& limits)
            },
            "seconds one draw or evaluation of a user's shader may take: llvmpipe has no GPU "
            "watchdog (default " +
-               seconds_text(d.eval_seconds) + ")")
+               format_number(d.eval_seconds) + ")")
         ->type_name("SECONDS");
     sub->add_option_function<std::string>(
            "--memory-limit",
@@ -140,7 +132,7 @@ void add_timeout_option(CLI::App* sub, double& seconds)
            "--timeout",
            [&seconds](const std::string& t) { seconds = parse_seconds("--timeout", t); },
            "seconds for the whole run with a user's shader, in a child process (default " +
-               seconds_text(kDefaultTimeoutSeconds) + ")")
+               format_number(kDefaultTimeoutSeconds) + ")")
         ->type_name("SECONDS");
 }
 

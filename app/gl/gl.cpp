@@ -1,9 +1,11 @@
 // GL object owners, program building with mapped compile errors, and error checks.
 #include <stdexcept>
+#include <optional>
 #include <vector>
 
 #include "base/errors.h"
 #include "base/parse.h"
+#include "base/watchdog.h"
 #include "gl/gl.h"
 #include "gl/user_shader.h"
 
@@ -97,6 +99,14 @@ Program::Program(const ShaderLibrary& library, const std::string& vertex,
                  const std::string& fragment, const std::vector<std::string>& defines,
                  const UserShader* user)
 {
+    // A user's source through llvmpipe's compiler, which has no watchdog: bounded here, where
+    // every user program is compiled, so that no caller can forget it.
+    std::optional<Watchdog> dog;
+    if (user)
+        dog.emplace(user->compile_seconds, printable("file:" + user->path) +
+                                               ": compiling and linking took over " +
+                                               format_number(user->compile_seconds) +
+                                               " s (--compile-timeout)");
     const Object vs = compile(library, GL_VERTEX_SHADER, vertex, defines, user);
     const Object fs = compile(library, GL_FRAGMENT_SHADER, fragment, defines, user);
     program_ = Object(glCreateProgram(), delete_program);

@@ -214,15 +214,6 @@ bool ExpandedSource::has_user_file() const
     return false;
 }
 
-namespace {
-
-std::string cut(const std::string& text, size_t max)
-{
-    return text.size() <= max ? text : text.substr(0, max) + "...";
-}
-
-} // namespace
-
 std::string ExpandedSource::translate_log(const std::string& driver_log) const
 {
     // Mesa writes "SOURCE:LINE(COLUMN): error: ..."; others "SOURCE:LINE: ..." or
@@ -235,7 +226,7 @@ std::string ExpandedSource::translate_log(const std::string& driver_log) const
         if (!has_user_file())
             result += line + '\n';
         else if (result.empty())
-            result = printable(cut(line, 2 * kMaxQuote)) + '\n';
+            result = printable(cut_text(line, 2 * kMaxQuote)) + '\n';
     };
     for (std::string line; std::getline(in, line);) {
         if (line.empty())
@@ -259,9 +250,9 @@ std::string ExpandedSource::translate_log(const std::string& driver_log) const
         const bool quotable = number >= 1 && number <= lines[id].size();
         if (has_user_file()) { // one line, and only the user's own source quoted
             std::string one = display_name(id) + ":" + std::to_string(number) + ": " +
-                              printable(cut(m[4].str(), 2 * kMaxQuote));
+                              printable(cut_text(m[4].str(), 2 * kMaxQuote));
             if (quotable && is_user_file(id))
-                one += " (in: " + printable(cut(lines[id][number - 1], kMaxQuote)) + ")";
+                one += " (in: " + printable(cut_text(lines[id][number - 1], kMaxQuote)) + ")";
             return one;
         }
         result += display_path(files[id]) + ":" + std::to_string(number) + ": " + m[4].str() + '\n';

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <regex>
@@ -24,13 +23,6 @@ namespace fs = std::filesystem;
 namespace onlab {
 
 namespace {
-
-std::string format_number(double x)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return buf;
-}
 
 std::string join(const std::vector<std::string>& names)
 {
@@ -291,6 +283,7 @@ UserShader load_user_shader(const std::string& path, const UserLimits& limits)
 {
     UserShader shader;
     shader.path = path;
+    shader.compile_seconds = limits.compile_seconds;
     const std::string shown = printable(cut_text(path, 200));
     if (path.empty())
         throw UsageError("file:: the user shader needs a path");

@@ -252,11 +252,6 @@ void collect_params(UserShader& s, const std::vector<Token>& t)
 
 } // namespace
 
-std::string cut_text(const std::string& text, size_t max)
-{
-    return text.size() <= max ? text : text.substr(0, max) + "...";
-}
-
 std::vector<std::string> strip_comments(const std::vector<std::string>& lines, size_t* open_line)
 {
     size_t opened = 0;

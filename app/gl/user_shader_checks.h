@@ -19,9 +19,6 @@ std::vector<std::string> strip_comments(const std::vector<std::string>& lines,
 // of a user's (a megabyte of #define) would overflow the stack.
 constexpr size_t kMaxRegexLine = 1024;
 
-// text cut to at most max bytes, "..." marking a cut.
-std::string cut_text(const std::string& text, size_t max);
-
 // `code`: a #version line, comments stripped. Throws unless it is `#version 330 [core]` and on
 // the first line of the file given.
 void check_version(const std::string& code, const std::string& where, bool first_line);

@@ -2,7 +2,6 @@
 #include "render/eval_gl.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <optional>
 
 #include "base/parse.h"
@@ -12,13 +11,6 @@
 namespace onlab {
 
 namespace {
-
-std::string seconds(double s)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", s);
-    return buf;
-}
 
 constexpr int kBatchWidth = 1024;
 constexpr int kMaxBatchHeight = 1024;
@@ -54,14 +46,9 @@ GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>&
             user_programs_.push_back(nullptr);
             continue;
         }
-        // llvmpipe has no watchdog: a shader that compiles for ever ends the process in one line.
-        const Watchdog dog(options.user_limits.compile_seconds,
-                           printable(models[m].name()) + ": compiling and linking took over " +
-                               seconds(options.user_limits.compile_seconds) +
-                               " s (--compile-timeout)");
+        // Under its compile limit (gl::Program's watchdog).
         user_programs_.push_back(std::make_unique<gl::Program>(
             library, "fullscreen.vert", "eval.frag", options.defines, user_shaders_[m].get()));
-        glFinish();
     }
     const auto any = [&](auto pred) { return std::any_of(models.begin(), models.end(), pred); };
     if (any([](const Model& m) { return !m.is_user(); }))
@@ -154,7 +141,7 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
                 if (user_programs_[m])
                     dog.emplace(eval_seconds_, printable(models_[m].name()) +
                                                    ": one evaluation took over " +
-                                                   seconds(eval_seconds_) + " s (--eval-timeout)");
+                                                   format_number(eval_seconds_) + " s (--eval-timeout)");
                 draw_model(m);
                 glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data());
             }

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "base/parse.h"
@@ -58,26 +57,29 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
 std::unique_ptr<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
                                                         const std::vector<SphereDraw>& draws)
 {
-    // Every program compiled first (under its own compile limit), so that the frame's limit
-    // bounds the drawing alone.
-    std::string users;
+    // The frame's programs, each once: a frame of onlab's own models costs this scan and no more.
+    std::vector<int> keys;
     for (const SphereDraw& d : draws) {
         const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
-        program_for(key);
-        const std::string name = program_name(key);
-        if (is_user_key(key) && users.find(name) == std::string::npos)
-            users += (users.empty() ? "" : ", ") + name;
+        if (std::find(keys.begin(), keys.end(), key) == keys.end())
+            keys.push_back(key);
     }
-    if (users.empty())
+    if (std::none_of(keys.begin(), keys.end(), is_user_key))
         return nullptr;
-    char limit[32];
-    std::snprintf(limit, sizeof limit, "%g s", options_.user_limits.eval_seconds);
-    // Worded as eval_gl's (docs/check-safety.md), naming the option that sets the bound; the
-    // frame's user models are named, since one frame draws them all. llvmpipe has no GPU
-    // watchdog: a shader that never ends is stopped here.
-    return std::make_unique<Watchdog>(options_.user_limits.eval_seconds,
-                                      printable(users.substr(0, 300)) +
-                                          ": one frame took over " + limit + " (--eval-timeout)");
+    // Every program compiled first (under its own compile limit), so that the frame's limit
+    // bounds the drawing alone; the frame's user models are named, since it draws them all.
+    std::string users;
+    for (int key : keys) {
+        program_for(key);
+        if (is_user_key(key))
+            users += (users.empty() ? "" : ", ") + program_name(key);
+    }
+    // Worded as eval_gl's (docs/check-safety.md), naming the option that sets the bound. llvmpipe
+    // has no GPU watchdog: a shader that never ends is stopped here.
+    return std::make_unique<Watchdog>(
+        options_.user_limits.eval_seconds,
+        printable(cut_text(users, 300)) + ": one frame took over " +
+            format_number(options_.user_limits.eval_seconds) + " s (--eval-timeout)");
 }
 
 void Renderer::draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,

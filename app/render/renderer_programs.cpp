@@ -4,12 +4,9 @@
 #include "render/renderer.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <optional>
 
 #include "base/errors.h"
 #include "base/parse.h"
-#include "base/watchdog.h"
 
 namespace onlab {
 
@@ -23,13 +20,6 @@ std::string difference_refusal(const Model& user, const char* role)
            "model's program holds no onlab BRDF code (isolation, docs/user-shaders.md); compare "
            "it with `onlab compare --backend gl --models " +
            user.name() + "`";
-}
-
-std::string seconds_text(double s)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%g s", s);
-    return text;
 }
 
 } // namespace
@@ -99,14 +89,8 @@ Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserS
 {
     const char* vertex = options_.geometry == Geometry::impostor ? "impostor.vert" : "sphere.vert";
     const UserShader* user = is_user_key(key) ? &users[size_t(key - kUserKey)] : nullptr;
-    std::optional<Watchdog> dog; // llvmpipe's compiler on a user's source: bounded too
-    if (user)
-        dog.emplace(options_.user_limits.compile_seconds,
-                    printable("file:" + user->path) + ": compiling and linking took over " +
-                        seconds_text(options_.user_limits.compile_seconds) +
-                        " (--compile-timeout)");
+    // A user's program compiles under its limit (gl::Program's watchdog).
     SphereProgram s{gl::Program(library_, vertex, "sphere.frag", defines_for(key), user)};
-    dog.reset();
     const auto at = [&](const char* name) { return s.program.uniform(name); };
     s.viewport_px = at("onlab_viewport_px");
     s.light_dir = at("onlab_light_dir");

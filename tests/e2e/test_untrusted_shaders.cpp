@@ -29,12 +29,6 @@ const std::string kMarker = "XSECRETX_7f3a9c"; // stands in for a secret near th
 const char* const kBrdf = "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
                           "{\n    return rho * max(dot(n, l), 0.0) / 3.14159265;\n}\n";
 
-void write(const fs::path& path, const std::string& text)
-{
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-}
-
 double seconds_since(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -48,13 +42,13 @@ struct Tree {
         : dir(name), shaders(dir / "shaders"), json(dir / "out" / "r.json"),
           markdown(dir / "out" / "r.md"), image(dir / "out" / "r.png")
     {
-        write(dir / "secret.txt", kMarker + " = 1;\n" + kMarker + "_line2\n");
+        test::write_file(dir / "secret.txt", kMarker + " = 1;\n" + kMarker + "_line2\n");
         fs::create_directories(shaders);
         fs::create_directories(dir / "out");
     }
     fs::path shader(const std::string& name, const std::string& lines) const
     {
-        write(shaders / name, "#version 330 core\n" + lines + kBrdf);
+        test::write_file(shaders / name, "#version 330 core\n" + lines + kBrdf);
         return shaders / name;
     }
     // onlab check SHADER with every output asked for, and `extra` options.
@@ -119,7 +113,7 @@ TEST_SUITE("untrusted shaders")
     TEST_CASE("a symbolic link inside the folder to a hidden file is refused, never quoted")
     {
         const Tree t("untrusted_hidden_link");
-        write(t.shaders / ".git" / "config", kMarker + " = 1;\n");
+        test::write_file(t.shaders / ".git" / "config", kMarker + " = 1;\n");
         fs::create_symlink(".git/config", t.shaders / "cfg.glsl");
         check_refused(t, t.check(t.shader("cfg_user.glsl", "#include \"cfg.glsl\"\n")),
                       "#include \"cfg.glsl\" refused: a hidden file or folder (.git)");
@@ -169,9 +163,9 @@ TEST_SUITE("untrusted shaders")
     {
         const Tree t("untrusted_chain");
         for (int i = 0; i < 10000; ++i)
-            write(t.shaders / ("c" + std::to_string(i) + ".glsl"),
+            test::write_file(t.shaders / ("c" + std::to_string(i) + ".glsl"),
                   "#include \"c" + std::to_string(i + 1) + ".glsl\"\n");
-        write(t.shaders / "c10000.glsl", "#include \"../secret.txt\"\n");
+        test::write_file(t.shaders / "c10000.glsl", "#include \"../secret.txt\"\n");
         const fs::path chain = t.shader("chain.glsl", "#include \"c0.glsl\"\n");
         check_refused(t, t.check(chain), "nested deeper than 16 (the include-depth limit)");
         check_refused(t, t.check(chain, {"--max-include-depth", "3"}), "nested deeper than 3");
@@ -184,7 +178,7 @@ TEST_SUITE("untrusted shaders")
         // drop the loop without knowing that. llvmpipe ends every loop after 65 535 iterations,
         // so a point does finish; a batch then takes seconds, and the whole check far over 20 s
         // (some 10^7 points at 65 535 iterations each): one of the two deadlines must stop it.
-        write(t.shaders / "loop.glsl",
+        test::write_file(t.shaders / "loop.glsl",
               "#version 330 core\n"
               "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
               "    float x = sigma + 1.0;\n    while (x > 0.0)\n        x += 1.0;\n"
@@ -218,7 +212,7 @@ TEST_SUITE("untrusted shaders")
         for (int i = 1; i <= 24; ++i)
             lines += "#define S" + std::to_string(i) + " S" + std::to_string(i - 1) + " S" +
                      std::to_string(i - 1) + "\n";
-        write(t.shaders / "unroll.glsl",
+        test::write_file(t.shaders / "unroll.glsl",
               "#version 330 core\n" + lines +
                   "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
                   "    float x = 0.0;\n    S24\n    return rho * x;\n}\n");
@@ -254,7 +248,7 @@ TEST_SUITE("untrusted shaders")
         CHECK(test::lines_of(comment.err).size() <= 1);
         if (comment.exit_code == 2)
             CHECK(comment.err.find("comment.glsl") != std::string::npos);
-        write(t.shaders / "ident.glsl",
+        test::write_file(t.shaders / "ident.glsl",
               "#version 330 core\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
               "{\n    return rho * " +
                   std::string(200000, 'a') + ";\n}\n");

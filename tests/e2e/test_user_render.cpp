@@ -18,8 +18,6 @@ using json = nlohmann::json;
 
 namespace {
 
-void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
-
 // "#version 330 core" and macros S0..Sk, Sk expanding to 2^k statements (x = x * 0.999 + sigma;):
 // a loop unrolled by hand, as a shader generator would write it.
 std::string unrolled(int k)
@@ -153,7 +151,7 @@ TEST_SUITE("user shaders")
         // endless loop returns (sigma + 1 + 65535) rho), so each iteration does 2^10 statements.
         // `onlab render --size 128x128 --eval-timeout 300` of this file took 31 s (on-full.glsl
         // at 16x16: 2 s); 256x256 has four times its pixels: well over 100 times the 1 s bound.
-        write(dir / "heavy.glsl",
+        test::write_file(dir / "heavy.glsl",
               unrolled(10) + "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
                              "    float x = sigma + 1.0;\n    while (x > 0.0) {\n        S10\n"
                              "    }\n    return rho * x;\n}\n");
@@ -165,7 +163,7 @@ TEST_SUITE("user shaders")
         // (glCompileShader, glLinkProgram: its LLVM code generation waits for the first draw,
         // under --eval-timeout) takes about 0.5 s on 2^14; on 2^16 it ran 34 s without finishing
         // and then crashed (SIGSEGV): over 60 times the 0.5 s bound, which ends it first.
-        write(dir / "unroll.glsl",
+        test::write_file(dir / "unroll.glsl",
               unrolled(16) + "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
                              "    float x = 0.0;\n    S16\n    return rho * x;\n}\n");
         const std::string big = "file:" + (dir / "unroll.glsl").string();

@@ -14,8 +14,6 @@ using test::user_data_file;
 
 namespace {
 
-void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
-
 const std::string kInput =
     "theta_i,theta_r,phi,sigma,rho\n0.5,0.7,1.0,0.5,0.8\n1.2,0.3,3.0,1.0,0.5\n";
 
@@ -49,7 +47,7 @@ TEST_SUITE("user shaders")
     TEST_CASE("--param sets a user uniform, and its default applies otherwise")
     {
         const test::TempDir dir("e2e_user_param");
-        write(dir / "k.glsl", kScaled);
+        test::write_file(dir / "k.glsl", kScaled);
         const std::string model = "file:" + (dir / "k.glsl").string();
         const auto value = [&](const std::vector<std::string>& extra) {
             std::vector<std::string> args = {"eval", "--backend", "gl", "--models",
@@ -71,13 +69,13 @@ TEST_SUITE("user shaders")
     TEST_CASE("bad input to eval: one line, exit 2, nothing on stdout")
     {
         const test::TempDir dir("e2e_user_bad");
-        write(dir / "k.glsl", kScaled);
-        write(dir / "broken.glsl", "#version 330 core\n\n"
+        test::write_file(dir / "k.glsl", kScaled);
+        test::write_file(dir / "broken.glsl", "#version 330 core\n\n"
                                    "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
                                    "{\n    return rho * not_declared;\n}\n");
-        write(dir / "none.glsl", "vec3 f(vec3 n) { return n; }\n");
-        write(dir / "sig.glsl", "vec3 user_brdf(vec3 n, vec3 l, float sigma) { return n; }\n");
-        write(dir / "prefix.glsl", "const float onlab_pi = 3.14;\n"
+        test::write_file(dir / "none.glsl", "vec3 f(vec3 n) { return n; }\n");
+        test::write_file(dir / "sig.glsl", "vec3 user_brdf(vec3 n, vec3 l, float sigma) { return n; }\n");
+        test::write_file(dir / "prefix.glsl", "const float onlab_pi = 3.14;\n"
                                    "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
                                    "{ return rho; }\n");
         const auto eval = [&](const std::string& file, std::vector<std::string> extra = {},
@@ -104,7 +102,7 @@ TEST_SUITE("user shaders")
     TEST_CASE("compare, stability and albedo take user models, and a bad one writes nothing")
     {
         const test::TempDir dir("e2e_user_commands");
-        write(dir / "k.glsl", kScaled);
+        test::write_file(dir / "k.glsl", kScaled);
         const std::string model = "file:" + (dir / "k.glsl").string();
         const test::RunResult c = test::run_onlab({"compare", "--backend", "gl", "--models", model,
                                                    "--reference", "lambert", "--param", "k=0.5"});

@@ -14,12 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write(const fs::path& path, const std::string& text)
-{
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-}
-
 void copy_glsl(const fs::path& to) { fs::copy(test::glsl_dir(), to, fs::copy_options::recursive); }
 
 } // namespace
@@ -29,10 +23,10 @@ TEST_SUITE("shader_source")
     TEST_CASE("includes expand in place with #line, defines go right after #version")
     {
         const test::TempDir dir("glsl_expand");
-        write(dir / "top.frag",
+        test::write_file(dir / "top.frag",
               "#version 330 core\n// a comment\n#include \"lib/a.glsl\"\nvoid main() {}\n");
-        write(dir / "lib/a.glsl", "float a() { return 1.0; }\n#include \"b.glsl\"\n");
-        write(dir / "lib/b.glsl", "float b() { return 2.0; }\n");
+        test::write_file(dir / "lib/a.glsl", "float a() { return 1.0; }\n#include \"b.glsl\"\n");
+        test::write_file(dir / "lib/b.glsl", "float b() { return 2.0; }\n");
         const ShaderLibrary library(dir.path());
         const ExpandedSource s = library.load("top.frag", {"ONLAB_TEST 1"});
         CHECK(s.text == "#version 330 core\n#define ONLAB_TEST 1\n#line 2 0\n// a comment\n"
@@ -45,10 +39,10 @@ TEST_SUITE("shader_source")
     TEST_CASE("an #include inside a comment is left alone, and a second #include of a file is skipped")
     {
         const test::TempDir dir("glsl_comments");
-        write(dir / "top.frag",
+        test::write_file(dir / "top.frag",
               "#version 330 core\n/* #include \"missing.glsl\"\n#include \"missing.glsl\"\n*/\n"
               "// #include \"missing.glsl\"\n#include \"a.glsl\"\n#include \"a.glsl\"\n");
-        write(dir / "a.glsl", "float a;\n");
+        test::write_file(dir / "a.glsl", "float a;\n");
         const ExpandedSource s = ShaderLibrary(dir.path()).load("top.frag");
         CHECK(s.files.size() == 2);
         CHECK(s.text.find("float a;") == s.text.rfind("float a;"));
@@ -57,7 +51,7 @@ TEST_SUITE("shader_source")
     TEST_CASE("a missing include and a cycle name the file and line")
     {
         const test::TempDir dir("glsl_bad_include");
-        write(dir / "missing.frag", "#version 330 core\n\n#include \"nope.glsl\"\n");
+        test::write_file(dir / "missing.frag", "#version 330 core\n\n#include \"nope.glsl\"\n");
         const ShaderLibrary library(dir.path());
         CHECK_THROWS_WITH_AS(
             library.load("missing.frag"),
@@ -65,14 +59,14 @@ TEST_SUITE("shader_source")
             UsageError);
         // Include-once by path stops a plain cycle; a path that keeps growing (here through a
         // directory link to itself) is caught by the depth limit.
-        write(dir / "deep.frag", "#version 330 core\n#include \"d/x.glsl\"\n");
-        write(dir / "d/x.glsl", "#include \"d/x.glsl\"\n");
+        test::write_file(dir / "deep.frag", "#version 330 core\n#include \"d/x.glsl\"\n");
+        test::write_file(dir / "d/x.glsl", "#include \"d/x.glsl\"\n");
         fs::create_directory_symlink(".", dir / "d/d");
         CHECK_THROWS_WITH_AS(library.load("deep.frag"), doctest::Contains("nested deeper than 16"),
                              UsageError);
         CHECK_THROWS_AS(ShaderLibrary(dir / "no-such-dir"), UsageError);
-        write(dir / "cond.frag", "#version 330 core\n#ifdef X\n#include \"a.glsl\"\n#endif\n");
-        write(dir / "a.glsl", "float a;\n");
+        test::write_file(dir / "cond.frag", "#version 330 core\n#ifdef X\n#include \"a.glsl\"\n#endif\n");
+        test::write_file(dir / "a.glsl", "float a;\n");
         CHECK_THROWS_WITH_AS(library.load("cond.frag"),
                              doctest::Contains("glsl/cond.frag:3: #include inside #if"),
                              UsageError);
@@ -95,7 +89,7 @@ TEST_SUITE("shader_source")
         std::string text;
         for (const auto& l : lines)
             text += l + "\n";
-        write(brdf, text);
+        test::write_file(brdf, text);
 
         platform::HeadlessContext context;
         const ShaderLibrary library(dir / "glsl");

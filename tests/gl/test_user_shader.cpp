@@ -20,12 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write(const fs::path& path, const std::string& text)
-{
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-}
-
 const std::string kBrdf = "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
                           "{\n    return rho / 3.14159265 * max(dot(n, l), 0.0);\n}\n";
 
@@ -106,9 +100,9 @@ TEST_SUITE("user shader")
     TEST_CASE("a user file expands with its includes: #version dropped, lines and names kept")
     {
         const test::TempDir dir("user_expand");
-        write(dir / "m/main.glsl", "#version 330 core\n#include \"lib/a.glsl\"\n" + kBrdf);
-        write(dir / "m/lib/a.glsl", "// a\n#include \"b.glsl\"\nfloat a() { return 1.0; }\n");
-        write(dir / "m/lib/b.glsl", "float b() { return 2.0; }\n");
+        test::write_file(dir / "m/main.glsl", "#version 330 core\n#include \"lib/a.glsl\"\n" + kBrdf);
+        test::write_file(dir / "m/lib/a.glsl", "// a\n#include \"b.glsl\"\nfloat a() { return 1.0; }\n");
+        test::write_file(dir / "m/lib/b.glsl", "float b() { return 2.0; }\n");
         const std::string path = (dir / "m/main.glsl").string();
         const UserShader s = load_user_shader(path);
         CHECK(s.path == path);
@@ -125,10 +119,10 @@ TEST_SUITE("user shader")
     TEST_CASE("includes stay in the file's folder: absolute, .., a symbolic link out, a device")
     {
         const test::TempDir dir("user_confined");
-        write(dir / "secret.txt", kSecret + "\n");
-        write(dir / "m/sub/x.glsl", "float x() { return 1.0; }\n");
+        test::write_file(dir / "secret.txt", kSecret + "\n");
+        test::write_file(dir / "m/sub/x.glsl", "float x() { return 1.0; }\n");
         const auto refused_include = [&](const std::string& target) {
-            write(dir / "m/t.glsl", "// t\n#include \"" + target + "\"\n" + kBrdf);
+            test::write_file(dir / "m/t.glsl", "// t\n#include \"" + target + "\"\n" + kBrdf);
             const std::string m = refusal(dir / "m/t.glsl");
             // The include as written, and where.
             CHECK(contains(m, (dir / "m/t.glsl").string() + ":2: #include \"" + target + "\""));
@@ -155,7 +149,7 @@ TEST_SUITE("user shader")
         CHECK(contains(refused_include("folder.glsl"), "not a regular file"));
         // A link that stays inside is followed.
         fs::create_symlink(dir / "m/sub/x.glsl", dir / "m/inside.glsl");
-        write(dir / "m/ok.glsl", "#include \"inside.glsl\"\n#include \"sub/x.glsl\"\n" + kBrdf);
+        test::write_file(dir / "m/ok.glsl", "#include \"inside.glsl\"\n#include \"sub/x.glsl\"\n" + kBrdf);
         CHECK(load_user_shader((dir / "m/ok.glsl").string()).source.files.size() == 2);
     }
 
@@ -169,14 +163,14 @@ TEST_SUITE("user shader")
         REQUIRE(mkfifo((dir / "f.glsl").c_str(), 0600) == 0);
         CHECK(contains(refusal(dir / "f.glsl"), "not a regular file"));
         CHECK(contains(test::usage_error([] { load_user_shader(""); }), "needs a path"));
-        write(dir / "secret.txt", kSecret + "\n");
+        test::write_file(dir / "secret.txt", kSecret + "\n");
         fs::create_directory(dir / "m");
         fs::create_symlink(dir / "secret.txt", dir / "m/link.glsl");
         CHECK(
             contains(refusal(dir / "m/link.glsl"), "a symbolic link to a file outside its folder"));
         fs::create_symlink("missing-target", dir / "m/dangling.glsl");
         CHECK(contains(refusal(dir / "m/dangling.glsl"), "cannot open"));
-        write(dir / "m/real.glsl", kBrdf);
+        test::write_file(dir / "m/real.glsl", kBrdf);
         fs::create_symlink("real.glsl", dir / "m/alias.glsl"); // inside: followed
         CHECK(load_user_shader((dir / "m/alias.glsl").string()).source.files[0] ==
               (dir / "m/alias.glsl").string());
@@ -187,11 +181,11 @@ TEST_SUITE("user shader")
         const test::TempDir dir("user_size");
         UserLimits small;
         small.max_source_bytes = 1000;
-        write(dir / "big.glsl", kBrdf + "//" + std::string(1000, 'x') + "\n");
+        test::write_file(dir / "big.glsl", kBrdf + "//" + std::string(1000, 'x') + "\n");
         CHECK(contains(refusal(dir / "big.glsl", small), "over 1000 bytes"));
-        write(dir / "a.glsl",
+        test::write_file(dir / "a.glsl",
               "#include \"b.glsl\"\n" + kBrdf + "//" + std::string(500, 'a') + "\n");
-        write(dir / "b.glsl", "//" + std::string(500, 'b') + "\n");
+        test::write_file(dir / "b.glsl", "//" + std::string(500, 'b') + "\n");
         CHECK(contains(refusal(dir / "a.glsl", small),
                        "a.glsl:1: #include \"b.glsl\": the shader source is over 1000"));
         // Sparse: 100 MB that cost no disk; the default bound (1 MiB) stops the read.
@@ -208,15 +202,15 @@ TEST_SUITE("user shader")
         for (int i = 0; i < 10000; ++i)
             std::ofstream(dir / ("c" + std::to_string(i) + ".glsl"))
                 << "#include \"c" << i + 1 << ".glsl\"\n";
-        write(dir / "top.glsl", "#include \"c0.glsl\"\n" + kBrdf);
+        test::write_file(dir / "top.glsl", "#include \"c0.glsl\"\n" + kBrdf);
         const std::string m = refusal(dir / "top.glsl");
         CHECK(contains(m, "c15.glsl:1: #include \"c16.glsl\" refused: nested deeper than 16"));
         UserLimits deep;
         deep.max_include_depth = 3;
         CHECK(contains(refusal(dir / "top.glsl", deep), "c2.glsl:1: #include \"c3.glsl\""));
         // An include cycle is no cycle: a file is included once.
-        write(dir / "p.glsl", "#include \"q.glsl\"\n" + kBrdf);
-        write(dir / "q.glsl", "#include \"p.glsl\"\n");
+        test::write_file(dir / "p.glsl", "#include \"q.glsl\"\n" + kBrdf);
+        test::write_file(dir / "q.glsl", "#include \"p.glsl\"\n");
         CHECK(load_user_shader((dir / "p.glsl").string()).source.files.size() == 2);
     }
 
@@ -224,7 +218,7 @@ TEST_SUITE("user shader")
     {
         const test::TempDir dir("user_prefix");
         const auto load = [&](const std::string& text) {
-            write(dir / "p.glsl", text);
+            test::write_file(dir / "p.glsl", text);
             return load_user_shader((dir / "p.glsl").string());
         };
         CHECK_NOTHROW(load("// onlab_brdf in a comment\n/* ONLAB_USER_MODEL\n*/\n" + kBrdf));
@@ -233,7 +227,7 @@ TEST_SUITE("user shader")
              {"float onlab_x = 1.0;", "#define ONLAB_Y 1", "#define Q \" onlab_q",
               "#ifdef ONLAB_USER_MODEL\n#endif", "vec3 f() { return onlab_brdf(0); }",
               "float a; /* c */ float onlab_z;"}) {
-            write(dir / "p.glsl", "// one\n" + kBrdf + std::string(bad) + "\n");
+            test::write_file(dir / "p.glsl", "// one\n" + kBrdf + std::string(bad) + "\n");
             const std::string m = refusal(dir / "p.glsl");
             CHECK(contains(m, (dir / "p.glsl").string() + ":6: '"));
             CHECK(contains(m, "reserved"));
@@ -248,12 +242,12 @@ TEST_SUITE("user shader")
             {"float onl\\\nab_x = 1.0;", "a line ending in '\\' (a line continuation)"},
             {"// a comment \\\r\nfloat x = 1.0;", "a line ending in '\\'"}};
         for (const auto& [bad, says] : cases) {
-            write(dir / "s.glsl", "// one\n" + bad + "\n" + kBrdf);
+            test::write_file(dir / "s.glsl", "// one\n" + bad + "\n" + kBrdf);
             const std::string m = refusal(dir / "s.glsl");
             CHECK(contains(m, (dir / "s.glsl").string() + ":2: "));
             CHECK(contains(m, says));
         }
-        write(dir / "ok.glsl", "// a # and a \\ inside\nfloat x = 1.0; // #\n" + kBrdf);
+        test::write_file(dir / "ok.glsl", "// a # and a \\ inside\nfloat x = 1.0; // #\n" + kBrdf);
         CHECK_NOTHROW(load_user_shader((dir / "ok.glsl").string()));
     }
 
@@ -266,16 +260,16 @@ TEST_SUITE("user shader")
             {"#ifdef X\n#if 1\n#endif\n", ":6: this #if has no #endif"},
             {"#endif\n", ":6: an #endif with no #if"}};
         for (const auto& [bad, says] : cases) { // after user_brdf, which a comment would hide
-            write(dir / "u.glsl", "// one\n" + kBrdf + bad);
+            test::write_file(dir / "u.glsl", "// one\n" + kBrdf + bad);
             const std::string m = refusal(dir / "u.glsl");
             CAPTURE(bad);
             CHECK(contains(m, (dir / "u.glsl").string() + says));
         }
         // In an included file: it must close what it opens itself.
-        write(dir / "lib.glsl", "#if 1\n");
-        write(dir / "top.glsl", "#include \"lib.glsl\"\n" + kBrdf);
+        test::write_file(dir / "lib.glsl", "#if 1\n");
+        test::write_file(dir / "top.glsl", "#include \"lib.glsl\"\n" + kBrdf);
         CHECK(contains(refusal(dir / "top.glsl"), "lib.glsl:1: this #if has no #endif"));
-        write(dir / "closed.glsl", "#if 1\n/* a\n b */\n#endif\n" + kBrdf);
+        test::write_file(dir / "closed.glsl", "#if 1\n/* a\n b */\n#endif\n" + kBrdf);
         const UserShader closed = load_user_shader((dir / "closed.glsl").string());
         CHECK(closed.macros.empty());
     }
@@ -283,9 +277,9 @@ TEST_SUITE("user shader")
     TEST_CASE("user_brdf: missing, or with another signature, is refused before the driver")
     {
         const test::TempDir dir("user_signature");
-        write(dir / "none.glsl", "vec3 other(vec3 n) { return n; }\n// user_brdf\n");
+        test::write_file(dir / "none.glsl", "vec3 other(vec3 n) { return n; }\n// user_brdf\n");
         CHECK(contains(refusal(dir / "none.glsl"), "none.glsl: no user_brdf"));
-        write(dir / "proto.glsl",
+        test::write_file(dir / "proto.glsl",
               "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho);\n");
         CHECK(contains(refusal(dir / "proto.glsl"), "no user_brdf"));
         const std::vector<std::pair<std::string, std::string>> wrong = {
@@ -296,14 +290,14 @@ TEST_SUITE("user shader")
             {"vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, out vec3 rho)", "out"},
             {"vec3 user_brdf()", "'vec3 user_brdf()'"}};
         for (const auto& [declaration, shown] : wrong) {
-            write(dir / "w.glsl", "// w\n" + declaration + "\n{\n    return vec3(0.0);\n}\n");
+            test::write_file(dir / "w.glsl", "// w\n" + declaration + "\n{\n    return vec3(0.0);\n}\n");
             const std::string m = refusal(dir / "w.glsl");
             CHECK(contains(m, "w.glsl:2: user_brdf must be declared 'vec3 user_brdf(vec3 n, vec3 "
                               "l, vec3 v, float sigma, vec3 rho)'"));
             CHECK(contains(m, shown));
         }
         // Qualifiers that change nothing are taken; a prototype before the definition too.
-        write(dir / "q.glsl", "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho);\n"
+        test::write_file(dir / "q.glsl", "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho);\n"
                               "vec3 user_brdf(in vec3 n, const vec3 l, highp vec3 v,\n"
                               "               in float sigma, vec3 rho) { return rho; }\n");
         CHECK_NOTHROW(load_user_shader((dir / "q.glsl").string()));
@@ -312,23 +306,23 @@ TEST_SUITE("user shader")
     TEST_CASE("#version only as #version 330 on line 1 of the file given, and no #line")
     {
         const test::TempDir dir("user_version");
-        write(dir / "v.glsl", "#version 450 core\n" + kBrdf);
+        test::write_file(dir / "v.glsl", "#version 450 core\n" + kBrdf);
         CHECK(contains(refusal(dir / "v.glsl"), "v.glsl:1: only '#version 330 core'"));
-        write(dir / "v.glsl", "// x\n#version 330 core\n" + kBrdf);
+        test::write_file(dir / "v.glsl", "// x\n#version 330 core\n" + kBrdf);
         CHECK(contains(refusal(dir / "v.glsl"), "v.glsl:2: #version belongs on line 1"));
-        write(dir / "i.glsl", "#version 330\n");
-        write(dir / "v.glsl", "#version 330\n#include \"i.glsl\"\n" + kBrdf);
+        test::write_file(dir / "i.glsl", "#version 330\n");
+        test::write_file(dir / "v.glsl", "#version 330\n#include \"i.glsl\"\n" + kBrdf);
         CHECK(contains(refusal(dir / "v.glsl"), "i.glsl:1: #version belongs on line 1"));
-        write(dir / "v.glsl", kBrdf + "#line 1 0\n");
+        test::write_file(dir / "v.glsl", kBrdf + "#line 1 0\n");
         CHECK(contains(refusal(dir / "v.glsl"), "v.glsl:5: #line is not allowed"));
-        write(dir / "v.glsl", "#version 330 // GLSL 3.30\n" + kBrdf);
+        test::write_file(dir / "v.glsl", "#version 330 // GLSL 3.30\n" + kBrdf);
         CHECK_NOTHROW(load_user_shader((dir / "v.glsl").string()));
     }
 
     TEST_CASE("@param: annotated float uniforms become parameters, any other uniform is refused")
     {
         const test::TempDir dir("user_params");
-        write(dir / "p.glsl", "#version 330 core\nuniform float k; // @param(0, 2, 0.5)\n"
+        test::write_file(dir / "p.glsl", "#version 330 core\nuniform float k; // @param(0, 2, 0.5)\n"
                               "uniform highp float s;//@param( -1e-3 ,1e3,1 ) the scale\n" +
                                   kBrdf);
         const UserShader s = load_user_shader((dir / "p.glsl").string());
@@ -358,7 +352,7 @@ TEST_SUITE("user shader")
             {"uniform float k; // @param(0, 1, 1)\nuniform float k; // @param(0, 1, 1)",
              "declared twice"}};
         for (const auto& [declaration, what] : bad) {
-            write(dir / "b.glsl", "// b\n" + declaration + "\n" + kBrdf);
+            test::write_file(dir / "b.glsl", "// b\n" + declaration + "\n" + kBrdf);
             const std::string m = refusal(dir / "b.glsl");
             CHECK(contains(m, "b.glsl:"));
             CHECK(contains(m, what));
@@ -376,7 +370,7 @@ TEST_SUITE("user shader")
             CHECK(contains(test::usage_error([&] { parse_user_param(bad, values); }), "--param '"));
 
         const test::TempDir dir("user_param_check");
-        write(dir / "p.glsl", "uniform float k; // @param(0, 2, 0.5)\n" + kBrdf);
+        test::write_file(dir / "p.glsl", "uniform float k; // @param(0, 2, 0.5)\n" + kBrdf);
         const std::vector<UserShader> shaders{load_user_shader((dir / "p.glsl").string())};
         CHECK_NOTHROW(check_user_params(shaders, {{"k", 2}}));
         CHECK_NOTHROW(check_user_params(shaders, {}));
@@ -398,10 +392,10 @@ TEST_SUITE("user shader")
     TEST_CASE("a compile error in an included user file is named PATH:LINE in one line")
     {
         const test::TempDir dir("user_compile");
-        write(dir / "u/main.glsl", "#version 330 core\n#include \"lib/helper.glsl\"\n"
+        test::write_file(dir / "u/main.glsl", "#version 330 core\n#include \"lib/helper.glsl\"\n"
                                    "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
                                    "{\n    return helper(rho);\n}\n");
-        write(dir / "u/lib/helper.glsl",
+        test::write_file(dir / "u/lib/helper.glsl",
               "// helper\nvec3 helper(vec3 r)\n{\n    return r * undeclared_thing;\n}\n");
         const UserShader user = load_user_shader((dir / "u/main.glsl").string());
         platform::HeadlessContext context;
@@ -415,14 +409,14 @@ TEST_SUITE("user shader")
         CHECK(m.find('\n') == std::string::npos);
 
         // In the file given, after a #version line: the numbering is the user's own.
-        write(dir / "u/top.glsl", "#version 330 core\n\n" + kBrdf + "float f() { return 1.0 }\n");
+        test::write_file(dir / "u/top.glsl", "#version 330 core\n\n" + kBrdf + "float f() { return 1.0 }\n");
         const UserShader top = load_user_shader((dir / "u/top.glsl").string());
         const std::string t = test::usage_error(
             [&] { gl::Program(library, "fullscreen.vert", "eval.frag", {}, &top); });
         CHECK(t.rfind((dir / "u/top.glsl").string() + ":7: ", 0) == 0);
 
         // A long line is quoted cut, with its control characters escaped.
-        write(dir / "u/long.glsl",
+        test::write_file(dir / "u/long.glsl",
               kBrdf + "float g() { return bad_name" + std::string(500, ' ') + "\x1b[31m; }\n");
         const UserShader longer = load_user_shader((dir / "u/long.glsl").string());
         const std::string l = test::usage_error(
@@ -445,7 +439,7 @@ TEST_SUITE("user shader")
     {
         const test::TempDir dir("user_isolation");
         // The names onlab's eval.frag and library used before the prefix, all the user's now.
-        write(dir / "names.glsl",
+        test::write_file(dir / "names.glsl",
               "uniform float u_model; // @param(0, 1, 0)\n"
               "uniform float u_light_sigma; // @param(0, 1, 0)\n"
               "const float PI = 3.0;\nconst int MODEL_LAMBERT = 0;\nfloat o_value;\n"
@@ -487,19 +481,19 @@ TEST_SUITE("user shader")
     {
         const test::TempDir dir("user_long_lines");
         const std::string x(900000, 'x');
-        write(dir / "def.glsl", "#define X " + x + "\n");
+        test::write_file(dir / "def.glsl", "#define X " + x + "\n");
         CHECK(contains(refusal(dir / "def.glsl"), "no user_brdf"));
-        write(dir / "param.glsl", "uniform float k; // @param(" + x + ", 2, 1)\n" + kBrdf);
+        test::write_file(dir / "param.glsl", "uniform float k; // @param(" + x + ", 2, 1)\n" + kBrdf);
         CHECK(contains(refusal(dir / "param.glsl"),
                        "the @param annotation of 'k' is longer than 256 characters"));
-        write(dir / "inc.glsl", "#include \"" + x + "\"\n" + kBrdf);
+        test::write_file(dir / "inc.glsl", "#include \"" + x + "\"\n" + kBrdf);
         CHECK(contains(refusal(dir / "inc.glsl"), "an #include line longer than 1024"));
-        write(dir / "ver.glsl", "#version 330 " + x + "\n" + kBrdf);
+        test::write_file(dir / "ver.glsl", "#version 330 " + x + "\n" + kBrdf);
         CHECK(contains(refusal(dir / "ver.glsl"), "only '#version 330 core'"));
-        write(dir / "comment.glsl", "/*\n#line 1 " + std::string(900000, '1') + "\n*/\n" + kBrdf);
+        test::write_file(dir / "comment.glsl", "/*\n#line 1 " + std::string(900000, '1') + "\n*/\n" + kBrdf);
         const UserShader commented = load_user_shader((dir / "comment.glsl").string());
         // A long undeclared name: the driver's log quotes it, its translation cuts it.
-        write(dir / "name.glsl", kBrdf + "float f() { return a" + x + "; }\n");
+        test::write_file(dir / "name.glsl", kBrdf + "float f() { return a" + x + "; }\n");
         const UserShader named = load_user_shader((dir / "name.glsl").string());
         platform::HeadlessContext context;
         const ShaderLibrary library(test::glsl_dir());

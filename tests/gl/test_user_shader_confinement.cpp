@@ -32,26 +32,20 @@ const std::string kMarker = "XSECRETX_7f3a9c";
 const char* const kBrdf = "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
                           "{\n    return rho * max(dot(n, l), 0.0) / 3.14159265;\n}\n";
 
-void write(const fs::path& path, const std::string& text)
-{
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-}
-
 // The folder around the shader: a secret beside it, the shader's own folder below.
 struct Tree {
     test::TempDir dir;
     fs::path shaders;
     explicit Tree(const std::string& name) : dir(name), shaders(dir / "shaders")
     {
-        write(dir / "secret.txt", kMarker + " = 1;\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, "
+        test::write_file(dir / "secret.txt", kMarker + " = 1;\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, "
                                             "float sigma, vec3 rho) { return vec3(0); }\n");
         fs::create_directories(shaders);
     }
     // shaders/NAME: #version, the lines given, user_brdf.
     fs::path shader(const std::string& name, const std::string& lines) const
     {
-        write(shaders / name, "#version 330 core\n" + lines + kBrdf);
+        test::write_file(shaders / name, "#version 330 core\n" + lines + kBrdf);
         return shaders / name;
     }
 };
@@ -177,9 +171,9 @@ TEST_SUITE("user shader confinement")
         const Tree t("confine_chain");
         CHECK(load_outcome(t.shader("self.glsl", "#include \"self.glsl\"\n")) == "loaded");
         for (int i = 0; i < 10000; ++i)
-            write(t.shaders / ("c" + std::to_string(i) + ".glsl"),
+            test::write_file(t.shaders / ("c" + std::to_string(i) + ".glsl"),
                   "#include \"c" + std::to_string(i + 1) + ".glsl\"\n");
-        write(t.shaders / "c10000.glsl", kBrdf);
+        test::write_file(t.shaders / "c10000.glsl", kBrdf);
         const auto start = std::chrono::steady_clock::now();
         const std::string said = load_outcome(t.shader("chain.glsl", "#include \"c0.glsl\"\n"));
         check_refused(said, "nested deeper than 16 (the include-depth limit)");
@@ -204,8 +198,8 @@ TEST_SUITE("user shader confinement")
         std::string half;
         for (int i = 0; i < 600; ++i)
             half += "// " + std::string(1020, 'x') + "\n";
-        write(t.shaders / "half.glsl", half);
-        write(t.shaders / "half2.glsl", half);
+        test::write_file(t.shaders / "half.glsl", half);
+        test::write_file(t.shaders / "half2.glsl", half);
         check_refused(
             load_outcome(t.shader("two.glsl", "#include \"half.glsl\"\n#include \"half2.glsl\"\n")),
             "(the source-size limit)");
@@ -232,7 +226,7 @@ TEST_SUITE("user shader confinement")
             CHECK((said == "loaded" || said.find(name + ":") != std::string::npos));
             CHECK(said.size() < 600);
         }
-        write(t.shaders / "version.glsl", "#version 330" + std::string(200000, ' ') + "\n" + kBrdf);
+        test::write_file(t.shaders / "version.glsl", "#version 330" + std::string(200000, ' ') + "\n" + kBrdf);
         const std::string said = load_outcome(t.shaders / "version.glsl");
         CHECK((said == "loaded" || said.find("version.glsl:1") != std::string::npos));
     }
@@ -251,13 +245,13 @@ TEST_SUITE("user shader confinement")
     TEST_CASE("hidden files and folders are refused as includes, their contents never shown")
     {
         const Tree t("confine_hidden");
-        write(t.shaders / ".git" / "config", kMarker + "\n");
-        write(t.shaders / ".env", kMarker + "\n");
+        test::write_file(t.shaders / ".git" / "config", kMarker + "\n");
+        test::write_file(t.shaders / ".env", kMarker + "\n");
         check_refused(load_outcome(t.shader("git.glsl", "#include \".git/config\"\n")),
                       "a hidden file or folder (.git)");
         check_refused(load_outcome(t.shader("env.glsl", "#include \"sub/../.env\"\n")),
                       "a hidden file or folder (.env)");
-        write(t.shaders / "sub" / "part.glsl", "const float kPart = 1.0;\n");
+        test::write_file(t.shaders / "sub" / "part.glsl", "const float kPart = 1.0;\n");
         CHECK(load_outcome(t.shader("plain.glsl", "#include \"./sub/part.glsl\"\n")) == "loaded");
         // A link inside the folder is judged by where it leads, not by its own name.
         fs::create_symlink(".git/config", t.shaders / "cfg.glsl");
@@ -276,7 +270,7 @@ TEST_SUITE("user shader confinement")
         check_refused(load_outcome(t.shader("uses.glsl", "#include \"hard.glsl\"\n")),
                       "#include \"hard.glsl\": a hard link, refused");
         check_refused(load_outcome(t.shaders / "hard.glsl"), "a hard link, refused");
-        write(t.shaders / "single.glsl", "const float kSingle = 1.0;\n");
+        test::write_file(t.shaders / "single.glsl", "const float kSingle = 1.0;\n");
         CHECK(load_outcome(t.shader("ok.glsl", "#include \"single.glsl\"\n")) == "loaded");
     }
 }

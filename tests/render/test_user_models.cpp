@@ -24,8 +24,6 @@ Model user_model(const std::string& name)
     return parse_model("file:" + (test::source_dir() / "tests/data/user" / name).string());
 }
 
-void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
-
 } // namespace
 
 TEST_SUITE("user models")
@@ -73,7 +71,7 @@ TEST_SUITE("user models")
     {
         const test::TempDir dir("user_macros");
         // Each name is one of eval.frag's (its locals, main, a builtin it calls, an old output).
-        write(dir / "macros.glsl",
+        test::write_file(dir / "macros.glsl",
               "#define p 2.0\n#define a x\n#define b y\n#define f z\n#define main nothing\n"
               "#define o_value y\n#define texelFetch(s, q, l) vec4(0.0)\n#define PI_ 3.14159265\n"
               "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
@@ -98,7 +96,7 @@ TEST_SUITE("user models")
     {
         const test::TempDir dir("user_unclamped");
         // l.x < 0 gives -1, l.x > 0.5 gives +inf (1/0 of a uniform-free zero), otherwise NaN.
-        write(dir / "raw.glsl", "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+        test::write_file(dir / "raw.glsl", "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
                                 "    float zero = sigma - sigma;\n"
                                 "    if (l.x < 0.0) return vec3(-1.0);\n"
                                 "    if (l.x > 0.5) return vec3(1.0 / zero);\n"
@@ -117,7 +115,7 @@ TEST_SUITE("user models")
     TEST_CASE("@param uniforms: the declared default, or the --param value, reach the shader")
     {
         const test::TempDir dir("user_param_values");
-        write(dir / "k.glsl", "uniform float k; // @param(0, 4, 0.5)\n"
+        test::write_file(dir / "k.glsl", "uniform float k; // @param(0, 4, 0.5)\n"
                               "uniform float unused; // @param(0, 1, 1) optimised out: harmless\n"
                               "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
                               "{\n    return vec3(k) * rho;\n}\n");
