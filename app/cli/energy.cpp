@@ -105,7 +105,7 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
         for_option("--models", [&] { require_builtin(job.models); });
     job.params = user_params(a.params);
     job.limits = a.limits;
-    load_user_models(job.models, job.params, job.limits);
+    job.users = load_user_models(job.models, job.params, job.limits);
     if (!a.markdown.empty())
         check_output_path(a.markdown);
     return job;
@@ -168,8 +168,7 @@ int run_albedo(const AlbedoArgs& a)
         }
     if (!a.markdown.empty())
         write_text_file(a.markdown, md);
-    for (const std::string& line :
-         user_report_lines(load_user_models(models, job.params, job.limits), job.params))
+    for (const std::string& line : user_report_lines(job.users, job.params))
         std::fprintf(stderr, "%s\n", line.c_str());
     std::fprintf(stderr,
                  "albedo: product Gauss-Legendre, 48^2 points on each of 4 smooth pieces; the "

@@ -37,6 +37,7 @@ struct AlbedoJob {
     bool gl = false;            // --backend gl: the models' GLSL, one batch per quadrature
     UserParams params;
     UserLimits limits;
+    std::vector<UserShader> users; // the user models, loaded and checked before any work
 };
 AlbedoJob albedo_job(const AlbedoArgs& a);
 

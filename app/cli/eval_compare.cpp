@@ -98,8 +98,8 @@ CompareJob compare_job(const CompareArgs& a)
     const Model reference = parse_model(a.reference);
     for_option("--reference", [&] { require_builtin({reference}); }); // it is the C++ double
     UserParams params = user_params(a.params);
-    load_user_models(models, params, a.limits);
-    return {backend, std::move(models), reference, std::move(params), a.limits};
+    std::vector<UserShader> users = load_user_models(models, params, a.limits);
+    return {backend, std::move(models), reference, std::move(params), a.limits, std::move(users)};
 }
 
 int run_eval(const EvalArgs& a, const std::string& platform_name)
@@ -139,8 +139,7 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
     print_compare_report(compare_gl(context, library, job.models, job.reference, options),
                          a.backend);
     // What a user model's figures were measured on: its files and its parameters' values.
-    const auto shaders = load_user_models(job.models, job.params, job.limits);
-    for (const std::string& line : user_report_lines(shaders, job.params))
+    for (const std::string& line : user_report_lines(job.users, job.params))
         std::printf("\n%s\n", line.c_str());
     return 0;
 }

@@ -42,6 +42,7 @@ struct CompareJob {
     Model reference;
     UserParams params;
     UserLimits limits;
+    std::vector<UserShader> users; // the user models, loaded and checked before any work
 };
 CompareJob compare_job(const CompareArgs& a);
 
