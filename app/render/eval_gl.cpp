@@ -25,11 +25,30 @@ gl::Object float_texture(int width, int height, const std::vector<float>& rgba)
     return t;
 }
 
+// What never changes in an evaluator's program: its samplers' texture units and, in a user's, the
+// @param values. Set once, at construction.
+void set_constant_uniforms(const gl::Program& program, const UserShader* user,
+                           const UserParams& params)
+{
+    glUseProgram(program.get());
+    glUniform1i(program.uniform("onlab_light_sigma"), 0);
+    glUniform1i(program.uniform("onlab_view_rho"), 1);
+    if (user) {
+        set_user_uniforms(program, *user, params);
+    } else {
+        glUniform1i(program.uniform("u_sin_tan_lut"), 2);
+        glUniform1i(program.uniform("u_chapter_lut"), 3);
+        glUniform1i(program.uniform("u_full_lut"), 4);
+        glUniform1i(program.uniform("u_full_lut_3d"), 5); // -1, ignored, without ONLAB_FULL_LUT_3D
+    }
+    glUseProgram(0);
+}
+
 } // namespace
 
 GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>& models,
                          const EvalOptions& options)
-    : models_(models), user_params_(options.user_params),
+    : models_(models),
       eval_seconds_(options.user_limits.eval_seconds), vao_(gl::make_vertex_array())
 {
     std::vector<UserShader> loaded; // every file read and checked before any compiles
@@ -49,11 +68,16 @@ GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>&
         // Under its compile limit (gl::Program's watchdog).
         user_programs_.push_back(std::make_unique<gl::Program>(
             library, "fullscreen.vert", "eval.frag", options.defines, user_shaders_[m].get()));
+        set_constant_uniforms(*user_programs_.back(), user_shaders_[m].get(), options.user_params);
     }
     const auto any = [&](auto pred) { return std::any_of(models.begin(), models.end(), pred); };
-    if (any([](const Model& m) { return !m.is_user(); }))
+    if (any([](const Model& m) { return !m.is_user(); })) {
         program_ =
             std::make_unique<gl::Program>(library, "fullscreen.vert", "eval.frag", options.defines);
+        set_constant_uniforms(*program_, nullptr, {});
+        model_at_ = program_->uniform("onlab_model");
+        use_lut_at_ = program_->uniform("onlab_use_lut");
+    }
     if (any([](const Model& m) { return m.uses_onlab_lut(); }))
         onlab_lut_ = upload_lut_texture(options.onlab_lut ? *options.onlab_lut
                                                           : make_onlab_lut(options.lut_size),
@@ -69,22 +93,15 @@ GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>&
 
 const UserShader* GlEvaluator::user_shader(size_t m) const { return user_shaders_.at(m).get(); }
 
-// Model m into the bound framebuffer: its program, its uniforms, one triangle.
+// Model m into the bound framebuffer: its program (the built-ins' with its model switch), one
+// triangle.
 void GlEvaluator::draw_model(size_t m) const
 {
     const gl::Program& program = user_programs_[m] ? *user_programs_[m] : *program_;
     glUseProgram(program.get());
-    glUniform1i(program.uniform("onlab_light_sigma"), 0);
-    glUniform1i(program.uniform("onlab_view_rho"), 1);
-    if (user_programs_[m]) {
-        set_user_uniforms(program, *user_shaders_[m], user_params_);
-    } else {
-        glUniform1i(program.uniform("u_sin_tan_lut"), 2);
-        glUniform1i(program.uniform("u_chapter_lut"), 3);
-        glUniform1i(program.uniform("u_full_lut"), 4);
-        glUniform1i(program.uniform("u_full_lut_3d"), 5); // -1, ignored, without ONLAB_FULL_LUT_3D
-        glUniform1i(program.uniform("onlab_model"), static_cast<int>(models_[m].id));
-        glUniform1i(program.uniform("onlab_use_lut"), models_[m].lut ? 1 : 0);
+    if (!user_programs_[m]) {
+        glUniform1i(model_at_, static_cast<int>(models_[m].id));
+        glUniform1i(use_lut_at_, models_[m].lut ? 1 : 0);
     }
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }

@@ -77,7 +77,7 @@ class GlEvaluator {
     std::unique_ptr<gl::Program> program_; // the built-in models', if any is asked for
     std::vector<std::unique_ptr<UserShader>> user_shaders_; // model index -> or nullptr
     std::vector<std::unique_ptr<gl::Program>> user_programs_;
-    UserParams user_params_;
+    GLint model_at_ = -1, use_lut_at_ = -1; // the built-in program's model switch
     double eval_seconds_ = 0;
     gl::Object vao_;
     gl::Object onlab_lut_;
