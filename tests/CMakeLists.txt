@@ -65,6 +65,10 @@ add_test(NAME "ui: window" COMMAND xvfb-run -a -s "-screen 0 1600x1200x24"
 # (tests/docs/check_docs.py says how they are marked).
 add_test(NAME "docs: commands and figures" COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
          --root ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR})
+# The longest test by far (every documented command, one after another; about ten minutes in the
+# coverage build): started first, so that the other core runs the rest beside it, not after it.
+# COST orders a fresh checkout's run, which has no timings of an earlier one.
+set_tests_properties("docs: commands and figures" PROPERTIES COST 10000)
 
 # valgrind memcheck of one render and one GL eval (about 20 s each): any error, or a definite leak
 # that is not Mesa's own (valgrind/mesa.supp), fails. Not in the sanitizer build, whose ASan

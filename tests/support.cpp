@@ -16,6 +16,10 @@
 
 namespace fs = std::filesystem;
 
+#ifdef ONLAB_COVERAGE_BUILD
+extern "C" void __gcov_dump();
+#endif
+
 namespace onlab::test {
 
 namespace {
@@ -152,6 +156,14 @@ std::string read_file(const fs::path& path)
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+void exit_child(int status)
+{
+#ifdef ONLAB_COVERAGE_BUILD
+    __gcov_dump();
+#endif
+    ::_exit(status);
 }
 
 void write_file(const fs::path& path, const std::string& text)

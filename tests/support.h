@@ -62,4 +62,9 @@ std::string read_file(const std::filesystem::path& path);
 void write_file(const std::filesystem::path& path, const std::string& text);
 std::vector<std::string> lines_of(const std::string& text);
 
+// Ends a test's forked child at once (_exit: the parent's atexit handlers and static destructors
+// are not the child's to run), with its gcov counters written first in the coverage build, so
+// that what the child ran counts.
+[[noreturn]] void exit_child(int status);
+
 } // namespace onlab::test

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "base/watchdog.h"
+#include "support.h"
 
 using namespace onlab;
 
@@ -51,7 +52,7 @@ template <typename F> Ended in_child(F&& body)
         ::dup2(fds[1], STDERR_FILENO);
         ::close(fds[0]);
         body();
-        ::_exit(0);
+        test::exit_child(0);
     }
     ::close(fds[1]);
     Ended e{0, ""};

@@ -72,7 +72,7 @@ std::string load_outcome(const fs::path& path, const UserLimits& limits = {})
             said = std::string("not a UsageError: ") + e.what();
         }
         (void)!::write(fds[1], said.data(), said.size());
-        _exit(0);
+        test::exit_child(0);
     }
     close(fds[1]);
     std::string said;
