@@ -10,7 +10,9 @@ target_link_libraries(onlab_studies PUBLIC onlab_render onlab_platform onlab_sce
   onlab_lut onlab_brdf onlab_base PRIVATE nlohmann_json::nlohmann_json)
 # The 16x-supersampled CPU frame evaluates the double reference ~15 million times a model at
 # 1280x720: at the coverage build's -O0 (GLM uninlined) that alone took bench's tests minutes.
-# Optimised in that build too; its lines and branches are still counted.
+# check's fit (check_fit.cpp) searches sigma over the reference's values the same way: 45 s a
+# documented check at -O0. Both optimised in that build too; their lines and branches are still
+# counted.
 if(ONLAB_COVERAGE)
-  set_source_files_properties(supersample.cpp PROPERTIES COMPILE_OPTIONS -O2)
+  set_source_files_properties(supersample.cpp check_fit.cpp PROPERTIES COMPILE_OPTIONS -O2)
 endif()
