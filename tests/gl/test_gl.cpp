@@ -1,0 +1,78 @@
+// gl/gl.h: a program whose link fails, onlab's or a user's, and a pending GL error, each named in
+// the message it throws.
+#include <doctest/doctest.h>
+
+#include "base/errors.h"
+#include "gl/gl.h"
+#include "gl/user_shader.h"
+#include "platform/headless.h"
+#include "support.h"
+#include "usage_error.h"
+
+using namespace onlab;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& part)
+{
+    return text.find(part) != std::string::npos;
+}
+
+// Each stage compiles alone; the link fails: the fragment stage's input has another type than
+// the vertex stage's output of its name. (An input that no output feeds is no link error to
+// Mesa 22's GLSL 3.30: it links, the input undefined.)
+const char* const kVertex = "#version 330 core\nout vec2 shared_v;\n"
+                            "void main() { shared_v = vec2(1.0); gl_Position = vec4(0.0); }\n";
+const char* const kFragment = "#version 330 core\nin vec3 shared_v;\nout vec4 color;\n"
+                              "void main() { color = vec4(shared_v, 1.0); }\n";
+
+} // namespace
+
+TEST_SUITE("gl")
+{
+    TEST_CASE("a built-in program whose link fails names both files and the driver's log")
+    {
+        const test::TempDir dir("gl_link");
+        test::write_file(dir / "a.vert", kVertex);
+        test::write_file(dir / "b.frag", kFragment);
+        platform::HeadlessContext context;
+        const ShaderLibrary library(dir.path());
+        const std::string m = test::usage_error([&] { gl::Program(library, "a.vert", "b.frag"); });
+        CAPTURE(m);
+        CHECK(m.rfind("glsl/a.vert + glsl/b.frag: link failed: ", 0) == 0);
+        CHECK(contains(m, "shared_v")); // the driver's log, which names the variable
+    }
+
+    TEST_CASE("a user program whose link fails is named by its PATH, in one line")
+    {
+        const test::TempDir dir("gl_user_link");
+        // Compiles (a prototype is enough for the compiler), but the linker finds no definition.
+        test::write_file(dir / "u.glsl",
+                         "#version 330 core\nvec3 helper(vec3 r);\n"
+                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+                         "{\n    return helper(rho);\n}\n");
+        const UserShader user = load_user_shader((dir / "u.glsl").string());
+        platform::HeadlessContext context;
+        const ShaderLibrary library(test::glsl_dir());
+        const std::string m = test::usage_error(
+            [&] { gl::Program(library, "fullscreen.vert", "eval.frag", {}, &user); });
+        CAPTURE(m);
+        CHECK(m.rfind((dir / "u.glsl").string() +
+                          ": link failed (glsl/fullscreen.vert + glsl/eval.frag): ",
+                      0) == 0);
+        CHECK(contains(m, "helper"));
+        CHECK(m.find('\n') == std::string::npos);
+    }
+
+    TEST_CASE("check_error names what failed and the pending GL error, and clears it")
+    {
+        platform::HeadlessContext context;
+        CHECK_NOTHROW(gl::check_error("nothing pending"));
+        glBindTexture(0x1234, 0); // no such target: GL_INVALID_ENUM
+        CHECK_THROWS_WITH_AS(gl::check_error("bind"), "bind: GL error 0x0500", std::runtime_error);
+        CHECK_NOTHROW(gl::check_error("read once")); // glGetError cleared it
+        GLuint name = 0;
+        glGenTextures(-1, &name); // a negative count: GL_INVALID_VALUE
+        CHECK_THROWS_WITH_AS(gl::check_error("gen"), "gen: GL error 0x0501", std::runtime_error);
+    }
+}
