@@ -72,6 +72,57 @@ TEST_SUITE("shader_source")
                              UsageError);
     }
 
+    TEST_CASE("a missing or empty top file, one without #version, an include too long: refused")
+    {
+        const test::TempDir dir("glsl_refused");
+        const ShaderLibrary library(dir.path());
+        CHECK_THROWS_WITH_AS(library.load("none.frag"),
+                             ("cannot read shader '" + (dir / "none.frag").string() + "'").c_str(),
+                             UsageError);
+        test::write_file(dir / "empty.frag", "");
+        CHECK_THROWS_WITH_AS(library.load("empty.frag"), doctest::Contains("cannot read shader"),
+                             UsageError);
+        test::write_file(dir / "bare.frag", "// no version\n#version 330 core\n");
+        CHECK_THROWS_WITH_AS(library.load("bare.frag"),
+                             "glsl/bare.frag:1: the first line must be #version", UsageError);
+        // Line numbers are id * kLineStride + line: a file of kLineStride lines would run into
+        // the next file's numbers.
+        test::write_file(dir / "long.glsl", std::string(kLineStride, '\n'));
+        test::write_file(dir / "fits.glsl", std::string(kLineStride - 1, '\n'));
+        test::write_file(dir / "top.frag", "#version 330 core\n#include \"long.glsl\"\n");
+        CHECK_THROWS_WITH_AS(
+            library.load("top.frag"),
+            ("glsl/long.glsl: longer than " + std::to_string(kLineStride - 1) + " lines").c_str(),
+            UsageError);
+        test::write_file(dir / "top.frag", "#version 330 core\n#include \"fits.glsl\"\n");
+        CHECK(library.load("top.frag").lines.at(1).size() == kLineStride - 1);
+    }
+
+    TEST_CASE("driver log lines that name no known file:line are kept, in a user program the first")
+    {
+        ExpandedSource s;
+        s.files = {"top.frag"};
+        s.lines = {{"#version 330 core", "float x = y;"}};
+        s.from_user = {false};
+        // A line of no pattern, a mapped one, one naming a source string that is none of ours.
+        CHECK(s.translate_log("warning: a note\n0:2(11): error: `y' undeclared\n\n"
+                              "9:4(1): error: elsewhere\n") ==
+              "warning: a note\nglsl/top.frag:2: error: `y' undeclared\n    float x = y;\n"
+              "9:4(1): error: elsewhere");
+        CHECK(s.translate_log("just words\n") == "just words");
+
+        s.files.push_back("u.glsl");
+        s.lines.push_back({"vec3 a;", "vec3 b;"});
+        s.from_user.push_back(true);
+        // One line: the first unmapped line only, cut and made printable.
+        CHECK(s.translate_log("first \x01 note\nsecond note\n9:4(1): error: elsewhere\n") ==
+              "first \\u0001 note");
+        CHECK(s.translate_log(std::string(400, 'x') + "\n") == std::string(320, 'x') + "...");
+        // A line that maps wins over the unmapped ones before it.
+        CHECK(s.translate_log("a note\n1:100002(3): error: z\n") ==
+              "u.glsl:2: error: z (in: vec3 b;)");
+    }
+
     TEST_CASE("a compile error in an included file is reported as glsl/<file>:<line> with the line")
     {
         const test::TempDir dir("glsl_broken");
