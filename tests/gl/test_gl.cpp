@@ -26,6 +26,16 @@ const char* const kVertex = "#version 330 core\nout vec2 shared_v;\n"
 const char* const kFragment = "#version 330 core\nin vec3 shared_v;\nout vec4 color;\n"
                               "void main() { color = vec4(shared_v, 1.0); }\n";
 
+void dummy_entry() {}
+
+// A platform that gives every GL 1.1 entry but glViewport (a stand-in, never called), and one
+// that gives none.
+void (*all_but_viewport(const char* name))()
+{
+    return std::string(name) == "glViewport" ? nullptr : &dummy_entry;
+}
+void (*nothing(const char*))() { return nullptr; }
+
 } // namespace
 
 TEST_SUITE("gl")
@@ -74,5 +84,20 @@ TEST_SUITE("gl")
         GLuint name = 0;
         glGenTextures(-1, &name); // a negative count: GL_INVALID_VALUE
         CHECK_THROWS_WITH_AS(gl::check_error("gen"), "gen: GL error 0x0501", std::runtime_error);
+    }
+
+    TEST_CASE("gl11::load names the first entry the platform does not give, the table kept")
+    {
+        platform::HeadlessContext context;
+        const gl11::Table before = gl11::table;
+        CHECK_THROWS_WITH_AS(gl11::load(&all_but_viewport), "the GL platform gives no glViewport",
+                             EnvironmentError);
+        CHECK_THROWS_WITH_AS(gl11::load(&nothing), "the GL platform gives no glBindTexture",
+                             EnvironmentError);
+        // Nothing half-loaded: the context's entries still answer.
+        CHECK((gl11::table.Viewport == before.Viewport));
+        CHECK((gl11::table.BindTexture == before.BindTexture));
+        glViewport(0, 0, 1, 1);
+        CHECK_NOTHROW(gl::check_error("after a failed load"));
     }
 }
