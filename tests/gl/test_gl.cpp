@@ -2,8 +2,14 @@
 // the message it throws.
 #include <doctest/doctest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+
 #include "base/errors.h"
 #include "gl/gl.h"
+#include "gl/glew_routing.h"
 #include "gl/user_shader.h"
 #include "platform/headless.h"
 #include "support.h"
@@ -35,6 +41,32 @@ void (*all_but_viewport(const char* name))()
     return std::string(name) == "glViewport" ? nullptr : &dummy_entry;
 }
 void (*nothing(const char*))() { return nullptr; }
+
+// What f() says, run in a forked child: process-wide state it spoils (GLEW's pointers, the GL
+// 1.1 table) dies with the child. "crashed" if the child ends by a signal.
+template <typename F> std::string in_child(F&& f)
+{
+    int fds[2];
+    REQUIRE(pipe(fds) == 0);
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        close(fds[0]);
+        const std::string said = f();
+        (void)!::write(fds[1], said.data(), said.size());
+        test::exit_child(0);
+    }
+    close(fds[1]);
+    std::string said;
+    char buf[4096];
+    for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;)
+        said.append(buf, size_t(n));
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFSIGNALED(status) ? "crashed" : said;
+}
 
 } // namespace
 
@@ -99,5 +131,20 @@ TEST_SUITE("gl")
         CHECK((gl11::table.BindTexture == before.BindTexture));
         glViewport(0, 0, 1, 1);
         CHECK_NOTHROW(gl::check_error("after a failed load"));
+    }
+
+    TEST_CASE("init_glew throws GLEW's message when glewInit fails")
+    {
+        // No loader and no GLX context (none here: OSMesa's and EGL's are invisible to GLX):
+        // GLX's lookup gives GLEW a glGetString that answers nothing.
+        const std::string said = in_child([] {
+            try {
+                gl::init_glew(nullptr);
+                return std::string("no error");
+            } catch (const EnvironmentError& e) {
+                return std::string(e.what());
+            }
+        });
+        CHECK(said == "glewInit failed: Missing GL version");
     }
 }
