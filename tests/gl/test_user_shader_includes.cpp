@@ -54,6 +54,11 @@ void make_socket(const fs::path& path)
     REQUIRE(bound == 0);
 }
 
+bool contains(const std::string& text, const std::string& part)
+{
+    return text.find(part) != std::string::npos;
+}
+
 } // namespace
 
 TEST_SUITE("user shader includes")
@@ -118,6 +123,43 @@ TEST_SUITE("user shader includes")
         fs::create_symlink("hop1.glsl", dir / "m/hop2.glsl");
         test::write_file(file, "#include \"hop2.glsl\"\n" + kBrdf);
         CHECK(load_user_shader(file.string()).source.files.size() == 2);
+    }
+
+    TEST_CASE("a chain of dangling links is followed 40 links deep, no further")
+    {
+        const test::TempDir dir("user_link_chain");
+        fs::create_directory(dir / "m");
+        // Links m/cN/l0 -> l1 -> ... -> l(N-1) -> an absolute path outside, which is missing.
+        const auto chain = [&](int n) {
+            const fs::path folder = dir / "m" / ("c" + std::to_string(n));
+            fs::create_directory(folder);
+            for (int i = 0; i + 1 < n; ++i)
+                fs::create_symlink("l" + std::to_string(i + 1) + ".glsl",
+                                   folder / ("l" + std::to_string(i) + ".glsl"));
+            fs::create_symlink(dir / "outside.glsl",
+                               folder / ("l" + std::to_string(n - 1) + ".glsl"));
+            const std::string target = "c" + std::to_string(n) + "/l0.glsl";
+            return refusal_of(dir / "m/top.glsl", "#include \"" + target + "\"");
+        };
+        // Within the bound the chain's end is found, outside; at 40 links the resolution stops
+        // short of it (too many levels), and the include is refused as missing.
+        CHECK(contains(chain(39), "refused: it resolves outside the shader's folder"));
+        CHECK(contains(chain(40), "refused: no such file"));
+    }
+
+    TEST_CASE("a file whose last line has no newline keeps that line, and a call is no declaration")
+    {
+        const test::TempDir dir("user_last_line");
+        // The call's first ')' is followed by ',': not a declaration of user_brdf, passed over.
+        test::write_file(dir / "u.glsl",
+                         kBrdf + "vec3 twice(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+                                 "{\n    if (sigma > 1.0) return rho;\n"
+                                 "    else user_brdf(normalize(n), l, v, sigma, rho);\n"
+                                 "    return rho;\n}");
+        const UserShader u = load_user_shader((dir / "u.glsl").string());
+        REQUIRE(u.source.lines.size() == 1);
+        CHECK(u.source.lines[0].size() == 10);
+        CHECK(u.source.lines[0].back() == "}");
     }
 
     TEST_CASE("a socket is a file stat sees but open refuses: cannot open, in one line")
