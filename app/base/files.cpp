@@ -23,7 +23,9 @@ void commit_temporary(const fs::path& tmp, const fs::path& path)
     std::error_code ec;
     fs::rename(tmp, path, ec);
     if (ec) {
-        fs::remove(tmp, ec);
+        // The removal's own code apart: it would overwrite the rename's reason with "Success".
+        std::error_code removed;
+        fs::remove(tmp, removed);
         throw UsageError("cannot write '" + path.string() + "': " + ec.message());
     }
 }

@@ -8,6 +8,7 @@
 
 #include "brdf/models.h"
 #include "brdf/oren_nayar.h"
+#include "usage_error.h"
 
 using namespace onlab;
 
@@ -211,5 +212,24 @@ TEST_SUITE("reference")
         CHECK(!parse_model("on-full+lut").uses_onlab_lut());
         CHECK_THROWS_WITH_AS(parse_model("on-ful"), doctest::Contains("unknown model 'on-ful'"),
                              std::runtime_error);
+    }
+
+    TEST_CASE("a user model has no C++ reference: both evaluate()s name it and the GL backend")
+    {
+        const Model user = parse_model("file:shaders/my model.glsl");
+        const std::string expected =
+            "model 'file:shaders/my model.glsl' has no C++ reference: use --backend gl";
+        CHECK(test::usage_error([&] {
+                  evaluate(user, glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1), 0.3,
+                           0.8);
+              }) == expected);
+        CHECK(test::usage_error([&] {
+                  evaluate(user, glm::vec3(0, 0, 1), glm::vec3(0, 0, 1), glm::vec3(0, 0, 1), 0.3f,
+                           0.8f);
+              }) == expected);
+        CHECK(test::usage_error([&] {
+                  require_builtin({Model{ModelId::lambert}, user});
+              }) == expected);
+        require_builtin(all_models()); // every built-in model has one: no throw
     }
 }

@@ -91,6 +91,20 @@ TEST_SUITE("limit options")
               }) == "--max-include-depth '1e9': expected a whole number from 0 to 256");
     }
 
+    TEST_CASE("a byte count is written in the largest binary unit that divides it, else in B")
+    {
+        CHECK(byte_size_text(0) == "0 B");
+        CHECK(byte_size_text(1) == "1 B");
+        CHECK(byte_size_text(1000) == "1000 B"); // decimal thousands are not KiB
+        CHECK(byte_size_text(1025) == "1025 B");
+        CHECK(byte_size_text(1024) == "1 KiB");
+        CHECK(byte_size_text(1536) == "1536 B");              // 1.5 KiB
+        CHECK(byte_size_text(size_t(3) << 19) == "1536 KiB"); // 1.5 MiB: whole KiB, not MiB
+        CHECK(byte_size_text(size_t(64) << 20) == "64 MiB");
+        CHECK(byte_size_text(size_t(4) << 30) == "4 GiB");
+        CHECK(byte_size_text(size_t(1) << 40) == "1 TiB");
+    }
+
     TEST_CASE("--help states every default")
     {
         UserLimits limits;

@@ -173,6 +173,23 @@ TEST_SUITE("render_window")
               }) == "--screenshot needs --frames N (the frame to capture)");
     }
 
+    TEST_CASE("window --idle-seconds: above 0 and at most 3600 seconds, and never with --frames")
+    {
+        CHECK(window_args_from(window_args({"--idle-seconds", "0.5"})).idle_seconds == 0.5);
+        CHECK(window_args_from(window_args({"--idle-seconds", "3600"})).idle_seconds == 3600);
+        for (const char* value : {"abc", "0", "-1", "inf", "nan", "3600.5", "1e9", "0x10"}) {
+            CAPTURE(value);
+            CHECK(usage_error([&] {
+                      window_args_from(window_args({"--idle-seconds", value}));
+                  }) == std::string("--idle-seconds '") + value +
+                            "': expected seconds, more than 0 and at most 3600");
+        }
+        // The one waits for input and draws nothing, the other draws N frames and exits.
+        CHECK(usage_error([] {
+                  window_args_from(window_args({"--idle-seconds", "2", "--frames", "3"}));
+              }) == "--idle-seconds and --frames: the one rests, the other draws");
+    }
+
     TEST_CASE("window --screenshot: .png in any case, and nothing else (the help says PNG)")
     {
         for (const char* name : {"w.png", "w.PNG", "dir/w.Png"}) {
