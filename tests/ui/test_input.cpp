@@ -1,7 +1,9 @@
 // The window's shortcuts pressed on a real keyboard: X key events from the XTest extension of the
 // virtual X server (CTest runs this suite under xvfb-run) travel through GLFW and its key codes'
 // translation into onlab's keys, and come out as screenshots, a moved light, the LUT switch and
-// quitting; a key pressed while ImGui holds the mouse (WantCaptureKeyboard) is no shortcut.
+// quitting, the presets, the help, the hidden controls and the difference rows; a key pressed while
+// ImGui holds the mouse (WantCaptureKeyboard) is no shortcut; a key whose new programs do not
+// compile (a shader broken while the window runs) is undone, the last good scene drawn on.
 #include <doctest/doctest.h>
 
 #include <dlfcn.h>
@@ -11,6 +13,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <thread>
@@ -136,6 +139,59 @@ class StopOnExit {
     fs::path dir_;
 };
 
+// onlab window started in `dir` in the background (no --frames: Esc ends it), with the source
+// tree's glsl/ copied there, so that the test can break and mend a shader while it runs.
+void start_window(const fs::path& dir)
+{
+    fs::copy(test::glsl_dir(), dir / "glsl", fs::copy_options::recursive);
+    const std::string cmd = "cd '" + dir.string() +
+                            "' && (sh -c 'echo $$ > pid; exec timeout 150 \"$0\" window "
+                            "--size 800x450 --glsl-dir glsl' '" ONLAB_EXE
+                            "' >out 2>err; echo $? > rc) &";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+}
+
+// A screenshot's onlab: attribute (the scene it was drawn from).
+std::string attribute(const fs::path& png, const std::string& key)
+{
+    const OIIO::ImageBuf image(png.string());
+    return image.spec().get_string_attribute("onlab:" + key);
+}
+
+// The largest difference between two screenshots' pixels.
+float max_difference(const fs::path& a, const fs::path& b)
+{
+    OIIO::ImageBuf x(a.string()), y(b.string());
+    REQUIRE(x.read());
+    REQUIRE(y.read());
+    return OIIO::ImageBufAlgo::compare(x, y, 0.05f, 0.05f).maxerror;
+}
+
+// Each S a screenshot in order: shot(n) taps S and waits for onlab-window-N.png.
+struct Shots {
+    FakeInput& input;
+    fs::path dir;
+    int taken = 0;
+
+    std::string err() const { return test::read_file(dir / "err"); }
+    bool err_has(const std::string& what, size_t times = 1) const
+    {
+        const std::string e = err();
+        size_t n = 0;
+        for (size_t at = e.find(what); at != std::string::npos; at = e.find(what, at + 1))
+            ++n;
+        return n >= times;
+    }
+    fs::path shot()
+    {
+        sleep_ms(300); // a frame or two for the key before to take effect
+        input.tap(XK_s);
+        const std::string name = "onlab-window-" + std::to_string(++taken) + ".png";
+        REQUIRE_MESSAGE(wait_for([&] { return err_has("wrote " + name); }, 30), err());
+        return dir / name;
+    }
+};
+
 } // namespace
 
 TEST_SUITE("window input")
@@ -212,5 +268,57 @@ TEST_SUITE("window input")
 
         const nlohmann::json report = nlohmann::json::parse(test::read_file(dir / "r.json"));
         CHECK(report["textures"].empty());
+    }
+    TEST_CASE("presets 1, 2 and 3, D's difference rows, H and U typed, and a broken shader undoing "
+              "the D that needed a new program")
+    {
+        REQUIRE_MESSAGE(std::getenv("DISPLAY"), "run under xvfb-run (ctest does)");
+        FakeInput input;
+        REQUIRE(input.ok());
+        const test::TempDir dir("window_presets");
+        start_window(dir.path());
+        const StopOnExit stop(dir.path());
+        Shots shots{input, dir.path()};
+        REQUIRE_MESSAGE(wait_for([&] { return shots.err_has("watching"); }, 60), shots.err());
+        input.move(600, 300); // over the grid, clear of the panels
+        const fs::path first = shots.shot();
+        input.tap(XK_2);
+        const fs::path moon = shots.shot();
+        CHECK(attribute(moon, "models") == "on-full");
+        CHECK(attribute(moon, "sigmas") == "0,1");
+        CHECK(attribute(moon, "light") == "theta=0deg phi=0deg from the view axis");
+        input.tap(XK_3);
+        CHECK(attribute(shots.shot(), "light") == "theta=80deg phi=180deg from the view axis");
+        input.tap(XK_1);
+        const fs::path back = shots.shot();
+        CHECK(attribute(back, "light") == "theta=45deg phi=135deg from the view axis");
+        CHECK(attribute(back, "models") == attribute(first, "models"));
+        CHECK(max_difference(first, back) < 0.01f);
+        for (unsigned long key : {XK_h, XK_h, XK_v, XK_v, XK_r}) // help, vsync: on and off
+            input.tap(key);
+        input.tap(XK_u); // the controls hidden: the grid as `render --no-labels` draws it
+        CHECK(max_difference(back, shots.shot()) > 0.1f);
+        input.tap(XK_u);
+        CHECK(max_difference(back, shots.shot()) < 0.01f);
+
+        // A broken shader: the programs drawn so far stay, but D's rows need programs of their
+        // own, which do not compile: the window puts the last good scene back and draws on.
+        const fs::path brdf = dir / "glsl/brdf/oren_nayar.glsl";
+        const std::string good = test::read_file(brdf);
+        std::ofstream(brdf, std::ios::app) << "this is not glsl\n";
+        REQUIRE_MESSAGE(wait_for([&] { return shots.err_has("glsl/brdf/oren_nayar.glsl:"); }, 30),
+                        shots.err());
+        input.tap(XK_d);
+        CHECK(max_difference(back, shots.shot()) < 0.01f); // no difference rows
+        test::write_file(brdf, good);
+        REQUIRE_MESSAGE(wait_for([&] { return shots.err_has("shaders reloaded"); }, 30),
+                        shots.err());
+        input.tap(XK_d); // every row against the reference, then none again
+        CHECK(max_difference(back, shots.shot()) > 0.1f);
+        input.tap(XK_d);
+        CHECK(max_difference(back, shots.shot()) < 0.01f);
+        input.tap(XK_Escape);
+        REQUIRE_MESSAGE(wait_for([&] { return fs::exists(dir / "rc"); }, 30), shots.err());
+        CHECK(test::read_file(dir / "rc") == "0\n");
     }
 }
