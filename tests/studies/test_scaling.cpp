@@ -1,0 +1,44 @@
+// studies/scaling.h through the mesh geometry (bench --scaling --geometry mesh): one draw a sphere,
+// each sphere tessellated more coarsely as the spheres shrink, and the framebuffer named as the
+// mesh's; the impostor run is bench's own end-to-end test.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "platform/headless.h"
+#include "studies/scaling.h"
+#include "support.h"
+
+using namespace onlab;
+
+TEST_SUITE("bench")
+{
+    TEST_CASE("bench --scaling through the mesh: a draw a sphere, coarser as they shrink")
+    {
+        platform::HeadlessContext context;
+        const ShaderLibrary library(test::glsl_dir());
+        const auto [markdown, text] = run_scaling(context, library, 1, 1, Geometry::mesh);
+        CHECK(markdown.find("; tessellated mesh, one draw per sphere, RGBA32F, 1x MSAA; ") !=
+              std::string::npos);
+        CHECK(markdown.find("(impostor)") == std::string::npos);
+        const nlohmann::json j = nlohmann::json::parse(text);
+        const nlohmann::json& rows = j["sphere_count"];
+        REQUIRE(rows.size() == 5);
+        int last_segments = 1 << 30;
+        for (const nlohmann::json& row : rows) {
+            const int spheres = row["spheres"], segments = row["segments"], draws = row["draws"];
+            CAPTURE(spheres);
+            CHECK(draws == spheres);
+            CHECK(segments > 0);
+            CHECK(segments < last_segments); // smaller spheres, fewer segments
+            last_segments = segments;
+            // The Markdown row says the same: spheres, segments each, draws.
+            const std::string cells = "\n| " + std::to_string(spheres) + " | " +
+                                      std::to_string(segments) + " | " + std::to_string(draws) +
+                                      " | ";
+            CHECK(markdown.find(cells) != std::string::npos);
+        }
+    }
+}
