@@ -285,6 +285,17 @@ TEST_SUITE("cli")
         CHECK(help.out.find("--size WxH") != std::string::npos);
     }
 
+    TEST_CASE("--version names a platform it cannot start as unavailable, and still exits 0")
+    {
+        // glvnd's libEGL (Debian's) finds no EGL driver where its vendor list names none.
+        const test::RunResult version = test::run_onlab(
+            {"--version"}, "", {"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json"});
+        CHECK(version.exit_code == 0);
+        CHECK(version.out.find("\n  OSMesa: ") != std::string::npos);
+        CHECK(version.out.find("\n  EGL: unavailable: EGL: ") != std::string::npos);
+        CHECK(version.err.empty());
+    }
+
     TEST_CASE("a misspelt option or model gets the name most likely meant")
     {
         check_refused(test::run_onlab({"render", "--sigma", "0.5"}),
