@@ -140,14 +140,15 @@ class StopOnExit {
 };
 
 // onlab window started in `dir` in the background (no --frames: Esc ends it), with the source
-// tree's glsl/ copied there, so that the test can break and mend a shader while it runs.
-void start_window(const fs::path& dir)
+// tree's glsl/ copied there, so that the test can break and mend a shader while it runs. `exe`:
+// build/onlab, or a copy of it in an install tree of the test's own.
+void start_window(const fs::path& dir, const std::string& exe = ONLAB_EXE)
 {
     fs::copy(test::glsl_dir(), dir / "glsl", fs::copy_options::recursive);
     const std::string cmd = "cd '" + dir.string() +
                             "' && (sh -c 'echo $$ > pid; exec timeout 150 \"$0\" window "
-                            "--size 800x450 --glsl-dir glsl' '" ONLAB_EXE
-                            "' >out 2>err; echo $? > rc) &";
+                            "--size 800x450 --glsl-dir glsl' '" +
+                            exe + "' >out 2>err; echo $? > rc) &";
     REQUIRE(std::system(cmd.c_str()) == 0);
 }
 
@@ -317,6 +318,36 @@ TEST_SUITE("window input")
         CHECK(max_difference(back, shots.shot()) > 0.1f);
         input.tap(XK_d);
         CHECK(max_difference(back, shots.shot()) < 0.01f);
+        input.tap(XK_Escape);
+        REQUIRE_MESSAGE(wait_for([&] { return fs::exists(dir / "rc"); }, 30), shots.err());
+        CHECK(test::read_file(dir / "rc") == "0\n");
+    }
+    TEST_CASE("a preset key whose scene does not load leaves the scene as it was")
+    {
+        REQUIRE_MESSAGE(std::getenv("DISPLAY"), "run under xvfb-run (ctest does)");
+        FakeInput input;
+        REQUIRE(input.ok());
+        const test::TempDir dir("window_preset_missing");
+        // An install tree whose scenes/ holds the default preset alone: onlab finds its presets
+        // beside the executable (base/files.h installed_or_source), and moon.json is not there.
+        fs::create_directories(dir / "prefix/bin");
+        fs::create_directories(dir / "prefix/share/onlab/scenes");
+        fs::copy_file(ONLAB_EXE, dir / "prefix/bin/onlab");
+        fs::copy_file(test::source_dir() / "scenes/default.json",
+                      dir / "prefix/share/onlab/scenes/default.json");
+        start_window(dir.path(), (dir / "prefix/bin/onlab").string());
+        const StopOnExit stop(dir.path());
+        Shots shots{input, dir.path()};
+        REQUIRE_MESSAGE(wait_for([&] { return shots.err_has("watching"); }, 60), shots.err());
+        input.move(600, 300);
+        const fs::path before = shots.shot();
+        input.tap(XK_2); // moon.json: no such file, said in the panel
+        const fs::path after = shots.shot();
+        CHECK(attribute(after, "light") == "theta=45deg phi=135deg from the view axis");
+        CHECK(attribute(after, "models") == attribute(before, "models"));
+        CHECK(max_difference(before, after) < 0.01f);
+        input.tap(XK_3); // grazing.json neither
+        CHECK(max_difference(before, shots.shot()) < 0.01f);
         input.tap(XK_Escape);
         REQUIRE_MESSAGE(wait_for([&] { return fs::exists(dir / "rc"); }, 30), shots.err());
         CHECK(test::read_file(dir / "rc") == "0\n");
