@@ -36,6 +36,16 @@ std::string info_log(GLuint object, bool is_program)
     return std::string(log.data());
 }
 
+// The log's first `max` bytes without the newline the driver ends it with (printable would show
+// it as "\n").
+std::string trimmed(const std::string& log, size_t max)
+{
+    std::string text = log.substr(0, max);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+        text.pop_back();
+    return text;
+}
+
 Object compile(const ShaderLibrary& library, GLenum stage, const std::string& path,
                const std::vector<std::string>& defines, const UserShader* user)
 {
@@ -117,8 +127,7 @@ Program::Program(const ShaderLibrary& library, const std::string& vertex,
     glGetProgramiv(program_.get(), GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE && user) // one line: the log may span several
         throw UsageError(printable(user->path) + ": link failed (glsl/" + vertex + " + glsl/" +
-                         fragment +
-                         "): " + printable(info_log(program_.get(), true).substr(0, 300)));
+                         fragment + "): " + printable(trimmed(info_log(program_.get(), true), 300)));
     if (ok != GL_TRUE)
         throw UsageError("glsl/" + vertex + " + glsl/" + fragment +
                          ": link failed: " + info_log(program_.get(), true));

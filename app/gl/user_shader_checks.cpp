@@ -174,8 +174,11 @@ void check_user_brdf(const UserShader& s, const std::vector<Token>& t)
     const std::vector<std::string> expected = {"vec3", "vec3", "vec3", "float", "vec3"};
     bool defined = false;
     for (size_t k = 1; k + 1 < t.size(); ++k) {
+        // A word before `user_brdf(` is a declaration's type, unless it is a statement's keyword
+        // (`return user_brdf(...)`, `else user_brdf(...);`): a call.
+        const std::string& before = t[k - 1].text;
         if (t[k].text != "user_brdf" || t[k].directive || t[k + 1].text != "(" ||
-            !is_ident_start(t[k - 1].text[0]) || t[k - 1].text == "return")
+            !is_ident_start(before[0]) || before == "return" || before == "else" || before == "do")
             continue;
         size_t close = k + 2;
         while (close < t.size() && t[close].text != ")" && t[close].text != "{" &&

@@ -104,6 +104,7 @@ TEST_SUITE("gl")
                       0) == 0);
         CHECK(contains(m, "helper"));
         CHECK(m.find('\n') == std::string::npos);
+        CHECK(m.substr(m.size() - 2) != "\\n"); // the driver's closing newline, not escaped
     }
 
     TEST_CASE("check_error names what failed and the pending GL error, and clears it")

@@ -162,6 +162,25 @@ TEST_SUITE("user shader includes")
         CHECK(u.source.lines[0].back() == "}");
     }
 
+    TEST_CASE("a call after else or do is a call, not a declaration of user_brdf")
+    {
+        const test::TempDir dir("user_else_call");
+        for (const char* statement :
+             {"if (sigma > 1.0) return rho; else user_brdf(n, l, v, sigma, rho);",
+              "do user_brdf(n, l, v, sigma, rho); while (false);"}) {
+            CAPTURE(statement);
+            test::write_file(dir / "u.glsl",
+                             kBrdf + "vec3 twice(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+                                     "{\n    " + std::string(statement) + "\n    return rho;\n}\n");
+            CHECK_NOTHROW(load_user_shader((dir / "u.glsl").string()));
+        }
+        // A declaration with the wrong type before it is still refused.
+        test::write_file(dir / "u.glsl", kBrdf + "float user_brdf(vec3 n, vec3 l, vec3 v, float "
+                                                 "sigma, vec3 rho);\n");
+        CHECK_THROWS_WITH_AS(load_user_shader((dir / "u.glsl").string()),
+                             doctest::Contains("user_brdf must be declared"), UsageError);
+    }
+
     TEST_CASE("a socket is a file stat sees but open refuses: cannot open, in one line")
     {
         const test::TempDir dir("user_socket");
