@@ -287,11 +287,6 @@ TEST_SUITE("window input")
         Shots shots{input, dir.path()};
         REQUIRE_MESSAGE(wait_for([&] { return shots.err_has("watching"); }, 60), shots.err());
         input.move(600, 300); // over the grid, clear of the panels
-        // The grid sits right of the panels' column, as wide as the panels drew the frame
-        // before: in the first frames it is still settling (a slow build, ASan's, can take the
-        // first shot there). Two shots first, so that `first` is one of a settled window.
-        shots.shot();
-        shots.shot();
         const fs::path first = shots.shot();
         input.tap(XK_2);
         const fs::path moon = shots.shot();
