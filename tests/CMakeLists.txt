@@ -26,6 +26,18 @@ function(onlab_layer_tests layer)
     if(bad)
       message(FATAL_ERROR "${source}: a TEST_CASE name with ';' (CTest would split it): ${bad}")
     endif()
+    # An unmatched '[' or ']' in a name ("(0, 3600]") breaks CMake's list of the executable's
+    # cases, and with it the discovery of every case in it. Counted over the file's TEST_CASE
+    # lines as one string: a list of them would itself be split wrongly.
+    file(STRINGS ${source} names REGEX "TEST_CASE\\(\"")
+    string(REGEX REPLACE "[^[]" "" opened "${names}")
+    string(REGEX REPLACE "[^]]" "" closed "${names}")
+    string(LENGTH "${opened}" n_opened)
+    string(LENGTH "${closed}" n_closed)
+    if(NOT n_opened EQUAL n_closed)
+      message(FATAL_ERROR "${source}: a TEST_CASE name with an unmatched '[' or ']' (it would "
+                          "break CTest's discovery of the whole executable)")
+    endif()
   endforeach()
   set(target onlab_tests_${layer})
   add_executable(${target} ${sources})
