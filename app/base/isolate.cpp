@@ -346,8 +346,8 @@ std::string run_isolated(const std::function<std::string()>& work, const Isolate
     if (!read_to_end(fds[0], bytes, bounded, deadline) ||
         !wait_exit(child, status, bounded, deadline)) {
         child.kill_and_reap();
-        throw UsageError(limits.what + ": no result after " + format_number(limits.seconds) + " s (" +
-                         limits.time_option + ")");
+        throw UsageError(limits.what + ": no result after " + format_number(limits.seconds) +
+                         " s (" + limits.time_option + ")");
     }
     return verdict(bytes, status, child.status_known(), *record, limits);
 }

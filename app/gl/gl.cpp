@@ -1,6 +1,6 @@
 // GL object owners, program building with mapped compile errors, and error checks.
-#include <stdexcept>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "base/errors.h"
@@ -113,10 +113,9 @@ Program::Program(const ShaderLibrary& library, const std::string& vertex,
     // every user program is compiled, so that no caller can forget it.
     std::optional<Watchdog> dog;
     if (user)
-        dog.emplace(user->compile_seconds, printable("file:" + user->path) +
-                                               ": compiling and linking took over " +
-                                               format_number(user->compile_seconds) +
-                                               " s (--compile-timeout)");
+        dog.emplace(user->compile_seconds,
+                    printable("file:" + user->path) + ": compiling and linking took over " +
+                        format_number(user->compile_seconds) + " s (--compile-timeout)");
     const Object vs = compile(library, GL_VERTEX_SHADER, vertex, defines, user);
     const Object fs = compile(library, GL_FRAGMENT_SHADER, fragment, defines, user);
     program_ = Object(glCreateProgram(), delete_program);
@@ -127,7 +126,8 @@ Program::Program(const ShaderLibrary& library, const std::string& vertex,
     glGetProgramiv(program_.get(), GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE && user) // one line: the log may span several
         throw UsageError(printable(user->path) + ": link failed (glsl/" + vertex + " + glsl/" +
-                         fragment + "): " + printable(trimmed(info_log(program_.get(), true), 300)));
+                         fragment +
+                         "): " + printable(trimmed(info_log(program_.get(), true), 300)));
     if (ok != GL_TRUE)
         throw UsageError("glsl/" + vertex + " + glsl/" + fragment +
                          ": link failed: " + info_log(program_.get(), true));

@@ -48,8 +48,8 @@ void set_constant_uniforms(const gl::Program& program, const UserShader* user,
 
 GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>& models,
                          const EvalOptions& options)
-    : models_(models),
-      eval_seconds_(options.user_limits.eval_seconds), vao_(gl::make_vertex_array())
+    : models_(models), eval_seconds_(options.user_limits.eval_seconds),
+      vao_(gl::make_vertex_array())
 {
     std::vector<UserShader> loaded; // every file read and checked before any compiles
     for (const Model& m : models) {
@@ -156,9 +156,9 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
                 // endless loop ends the process in one line instead of hanging it.
                 std::optional<Watchdog> dog;
                 if (user_programs_[m])
-                    dog.emplace(eval_seconds_, printable(models_[m].name()) +
-                                                   ": one evaluation took over " +
-                                                   format_number(eval_seconds_) + " s (--eval-timeout)");
+                    dog.emplace(eval_seconds_,
+                                printable(models_[m].name()) + ": one evaluation took over " +
+                                    format_number(eval_seconds_) + " s (--eval-timeout)");
                 draw_model(m);
                 glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data());
             }

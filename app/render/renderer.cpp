@@ -76,10 +76,10 @@ std::unique_ptr<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
     }
     // Worded as eval_gl's (docs/check-safety.md), naming the option that sets the bound. llvmpipe
     // has no GPU watchdog: a shader that never ends is stopped here.
-    return std::make_unique<Watchdog>(
-        options_.user_limits.eval_seconds,
-        printable(cut_text(users, 300)) + ": one frame took over " +
-            format_number(options_.user_limits.eval_seconds) + " s (--eval-timeout)");
+    return std::make_unique<Watchdog>(options_.user_limits.eval_seconds,
+                                      printable(cut_text(users, 300)) + ": one frame took over " +
+                                          format_number(options_.user_limits.eval_seconds) +
+                                          " s (--eval-timeout)");
 }
 
 void Renderer::draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,

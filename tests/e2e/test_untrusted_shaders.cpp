@@ -164,7 +164,7 @@ TEST_SUITE("untrusted shaders")
         const Tree t("untrusted_chain");
         for (int i = 0; i < 10000; ++i)
             test::write_file(t.shaders / ("c" + std::to_string(i) + ".glsl"),
-                  "#include \"c" + std::to_string(i + 1) + ".glsl\"\n");
+                             "#include \"c" + std::to_string(i + 1) + ".glsl\"\n");
         test::write_file(t.shaders / "c10000.glsl", "#include \"../secret.txt\"\n");
         const fs::path chain = t.shader("chain.glsl", "#include \"c0.glsl\"\n");
         check_refused(t, t.check(chain), "nested deeper than 16 (the include-depth limit)");
@@ -179,10 +179,10 @@ TEST_SUITE("untrusted shaders")
         // so a point does finish; a batch then takes seconds, and the whole check far over 20 s
         // (some 10^7 points at 65 535 iterations each): one of the two deadlines must stop it.
         test::write_file(t.shaders / "loop.glsl",
-              "#version 330 core\n"
-              "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
-              "    float x = sigma + 1.0;\n    while (x > 0.0)\n        x += 1.0;\n"
-              "    return rho * x;\n}\n");
+                         "#version 330 core\n"
+                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                         "    float x = sigma + 1.0;\n    while (x > 0.0)\n        x += 1.0;\n"
+                         "    return rho * x;\n}\n");
         const auto start = std::chrono::steady_clock::now();
         const test::RunResult r =
             t.check(t.shaders / "loop.glsl", {"--eval-timeout", "2", "--timeout", "20"});
@@ -213,9 +213,9 @@ TEST_SUITE("untrusted shaders")
             lines += "#define S" + std::to_string(i) + " S" + std::to_string(i - 1) + " S" +
                      std::to_string(i - 1) + "\n";
         test::write_file(t.shaders / "unroll.glsl",
-              "#version 330 core\n" + lines +
-                  "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
-                  "    float x = 0.0;\n    S24\n    return rho * x;\n}\n");
+                         "#version 330 core\n" + lines +
+                             "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                             "    float x = 0.0;\n    S24\n    return rho * x;\n}\n");
         const auto start = std::chrono::steady_clock::now();
         const test::RunResult r =
             t.check(t.shaders / "unroll.glsl",
@@ -248,10 +248,11 @@ TEST_SUITE("untrusted shaders")
         CHECK(test::lines_of(comment.err).size() <= 1);
         if (comment.exit_code == 2)
             CHECK(comment.err.find("comment.glsl") != std::string::npos);
-        test::write_file(t.shaders / "ident.glsl",
-              "#version 330 core\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
-              "{\n    return rho * " +
-                  std::string(200000, 'a') + ";\n}\n");
+        test::write_file(
+            t.shaders / "ident.glsl",
+            "#version 330 core\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+            "{\n    return rho * " +
+                std::string(200000, 'a') + ";\n}\n");
         const test::RunResult ident = test::run_onlab(
             {"eval", "--backend", "gl", "--models", "file:" + (t.shaders / "ident.glsl").string()},
             "theta_i,theta_r,phi,sigma,rho\n0.5,0.3,0.2,0.1,0.8\n");

@@ -152,7 +152,8 @@ TEST_SUITE("user shaders")
         // `onlab render --size 128x128 --eval-timeout 300` of this file took 31 s (on-full.glsl
         // at 16x16: 2 s); 256x256 has four times its pixels: well over 100 times the 1 s bound.
         test::write_file(dir / "heavy.glsl",
-              unrolled(10) + "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                         unrolled(10) +
+                             "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
                              "    float x = sigma + 1.0;\n    while (x > 0.0) {\n        S10\n"
                              "    }\n    return rho * x;\n}\n");
         const std::string heavy = "file:" + (dir / "heavy.glsl").string();
@@ -164,7 +165,8 @@ TEST_SUITE("user shaders")
         // under --eval-timeout) takes about 0.5 s on 2^14; on 2^16 it ran 34 s without finishing
         // and then crashed (SIGSEGV): over 60 times the 0.5 s bound, which ends it first.
         test::write_file(dir / "unroll.glsl",
-              unrolled(16) + "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                         unrolled(16) +
+                             "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
                              "    float x = 0.0;\n    S16\n    return rho * x;\n}\n");
         const std::string big = "file:" + (dir / "unroll.glsl").string();
         check_refusal(test::run_onlab({"render", "--size", "16x16", "--models", big,

@@ -70,14 +70,17 @@ TEST_SUITE("user shaders")
     {
         const test::TempDir dir("e2e_user_bad");
         test::write_file(dir / "k.glsl", kScaled);
-        test::write_file(dir / "broken.glsl", "#version 330 core\n\n"
-                                   "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
-                                   "{\n    return rho * not_declared;\n}\n");
+        test::write_file(dir / "broken.glsl",
+                         "#version 330 core\n\n"
+                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+                         "{\n    return rho * not_declared;\n}\n");
         test::write_file(dir / "none.glsl", "vec3 f(vec3 n) { return n; }\n");
-        test::write_file(dir / "sig.glsl", "vec3 user_brdf(vec3 n, vec3 l, float sigma) { return n; }\n");
-        test::write_file(dir / "prefix.glsl", "const float onlab_pi = 3.14;\n"
-                                   "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
-                                   "{ return rho; }\n");
+        test::write_file(dir / "sig.glsl",
+                         "vec3 user_brdf(vec3 n, vec3 l, float sigma) { return n; }\n");
+        test::write_file(dir / "prefix.glsl",
+                         "const float onlab_pi = 3.14;\n"
+                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+                         "{ return rho; }\n");
         const auto eval = [&](const std::string& file, std::vector<std::string> extra = {},
                               const std::string& backend = "gl") {
             std::vector<std::string> args = {"eval", "--backend", backend, "--models",

@@ -23,8 +23,9 @@ TEST_SUITE("shader_source")
     TEST_CASE("includes expand in place with #line, defines go right after #version")
     {
         const test::TempDir dir("glsl_expand");
-        test::write_file(dir / "top.frag",
-              "#version 330 core\n// a comment\n#include \"lib/a.glsl\"\nvoid main() {}\n");
+        test::write_file(
+            dir / "top.frag",
+            "#version 330 core\n// a comment\n#include \"lib/a.glsl\"\nvoid main() {}\n");
         test::write_file(dir / "lib/a.glsl", "float a() { return 1.0; }\n#include \"b.glsl\"\n");
         test::write_file(dir / "lib/b.glsl", "float b() { return 2.0; }\n");
         const ShaderLibrary library(dir.path());
@@ -39,9 +40,10 @@ TEST_SUITE("shader_source")
     TEST_CASE("an #include inside a comment is left alone, and a second #include of a file is skipped")
     {
         const test::TempDir dir("glsl_comments");
-        test::write_file(dir / "top.frag",
-              "#version 330 core\n/* #include \"missing.glsl\"\n#include \"missing.glsl\"\n*/\n"
-              "// #include \"missing.glsl\"\n#include \"a.glsl\"\n#include \"a.glsl\"\n");
+        test::write_file(
+            dir / "top.frag",
+            "#version 330 core\n/* #include \"missing.glsl\"\n#include \"missing.glsl\"\n*/\n"
+            "// #include \"missing.glsl\"\n#include \"a.glsl\"\n#include \"a.glsl\"\n");
         test::write_file(dir / "a.glsl", "float a;\n");
         const ExpandedSource s = ShaderLibrary(dir.path()).load("top.frag");
         CHECK(s.files.size() == 2);
@@ -65,7 +67,8 @@ TEST_SUITE("shader_source")
         CHECK_THROWS_WITH_AS(library.load("deep.frag"), doctest::Contains("nested deeper than 16"),
                              UsageError);
         CHECK_THROWS_AS(ShaderLibrary(dir / "no-such-dir"), UsageError);
-        test::write_file(dir / "cond.frag", "#version 330 core\n#ifdef X\n#include \"a.glsl\"\n#endif\n");
+        test::write_file(dir / "cond.frag",
+                         "#version 330 core\n#ifdef X\n#include \"a.glsl\"\n#endif\n");
         test::write_file(dir / "a.glsl", "float a;\n");
         CHECK_THROWS_WITH_AS(library.load("cond.frag"),
                              doctest::Contains("glsl/cond.frag:3: #include inside #if"),

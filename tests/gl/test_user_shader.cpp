@@ -100,8 +100,10 @@ TEST_SUITE("user shader")
     TEST_CASE("a user file expands with its includes: #version dropped, lines and names kept")
     {
         const test::TempDir dir("user_expand");
-        test::write_file(dir / "m/main.glsl", "#version 330 core\n#include \"lib/a.glsl\"\n" + kBrdf);
-        test::write_file(dir / "m/lib/a.glsl", "// a\n#include \"b.glsl\"\nfloat a() { return 1.0; }\n");
+        test::write_file(dir / "m/main.glsl",
+                         "#version 330 core\n#include \"lib/a.glsl\"\n" + kBrdf);
+        test::write_file(dir / "m/lib/a.glsl",
+                         "// a\n#include \"b.glsl\"\nfloat a() { return 1.0; }\n");
         test::write_file(dir / "m/lib/b.glsl", "float b() { return 2.0; }\n");
         const std::string path = (dir / "m/main.glsl").string();
         const UserShader s = load_user_shader(path);
@@ -149,7 +151,8 @@ TEST_SUITE("user shader")
         CHECK(contains(refused_include("folder.glsl"), "not a regular file"));
         // A link that stays inside is followed.
         fs::create_symlink(dir / "m/sub/x.glsl", dir / "m/inside.glsl");
-        test::write_file(dir / "m/ok.glsl", "#include \"inside.glsl\"\n#include \"sub/x.glsl\"\n" + kBrdf);
+        test::write_file(dir / "m/ok.glsl",
+                         "#include \"inside.glsl\"\n#include \"sub/x.glsl\"\n" + kBrdf);
         CHECK(load_user_shader((dir / "m/ok.glsl").string()).source.files.size() == 2);
     }
 
@@ -184,7 +187,7 @@ TEST_SUITE("user shader")
         test::write_file(dir / "big.glsl", kBrdf + "//" + std::string(1000, 'x') + "\n");
         CHECK(contains(refusal(dir / "big.glsl", small), "over 1000 bytes"));
         test::write_file(dir / "a.glsl",
-              "#include \"b.glsl\"\n" + kBrdf + "//" + std::string(500, 'a') + "\n");
+                         "#include \"b.glsl\"\n" + kBrdf + "//" + std::string(500, 'a') + "\n");
         test::write_file(dir / "b.glsl", "//" + std::string(500, 'b') + "\n");
         CHECK(contains(refusal(dir / "a.glsl", small),
                        "a.glsl:1: #include \"b.glsl\": the shader source is over 1000"));
@@ -280,7 +283,7 @@ TEST_SUITE("user shader")
         test::write_file(dir / "none.glsl", "vec3 other(vec3 n) { return n; }\n// user_brdf\n");
         CHECK(contains(refusal(dir / "none.glsl"), "none.glsl: no user_brdf"));
         test::write_file(dir / "proto.glsl",
-              "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho);\n");
+                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho);\n");
         CHECK(contains(refusal(dir / "proto.glsl"), "no user_brdf"));
         const std::vector<std::pair<std::string, std::string>> wrong = {
             {"vec3 user_brdf(vec3 n, vec3 l, float sigma)", "'vec3 user_brdf(vec3, vec3, float)'"},
@@ -290,16 +293,18 @@ TEST_SUITE("user shader")
             {"vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, out vec3 rho)", "out"},
             {"vec3 user_brdf()", "'vec3 user_brdf()'"}};
         for (const auto& [declaration, shown] : wrong) {
-            test::write_file(dir / "w.glsl", "// w\n" + declaration + "\n{\n    return vec3(0.0);\n}\n");
+            test::write_file(dir / "w.glsl",
+                             "// w\n" + declaration + "\n{\n    return vec3(0.0);\n}\n");
             const std::string m = refusal(dir / "w.glsl");
             CHECK(contains(m, "w.glsl:2: user_brdf must be declared 'vec3 user_brdf(vec3 n, vec3 "
                               "l, vec3 v, float sigma, vec3 rho)'"));
             CHECK(contains(m, shown));
         }
         // Qualifiers that change nothing are taken; a prototype before the definition too.
-        test::write_file(dir / "q.glsl", "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho);\n"
-                              "vec3 user_brdf(in vec3 n, const vec3 l, highp vec3 v,\n"
-                              "               in float sigma, vec3 rho) { return rho; }\n");
+        test::write_file(dir / "q.glsl",
+                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho);\n"
+                         "vec3 user_brdf(in vec3 n, const vec3 l, highp vec3 v,\n"
+                         "               in float sigma, vec3 rho) { return rho; }\n");
         CHECK_NOTHROW(load_user_shader((dir / "q.glsl").string()));
     }
 
@@ -322,9 +327,10 @@ TEST_SUITE("user shader")
     TEST_CASE("@param: annotated float uniforms become parameters, any other uniform is refused")
     {
         const test::TempDir dir("user_params");
-        test::write_file(dir / "p.glsl", "#version 330 core\nuniform float k; // @param(0, 2, 0.5)\n"
-                              "uniform highp float s;//@param( -1e-3 ,1e3,1 ) the scale\n" +
-                                  kBrdf);
+        test::write_file(dir / "p.glsl",
+                         "#version 330 core\nuniform float k; // @param(0, 2, 0.5)\n"
+                         "uniform highp float s;//@param( -1e-3 ,1e3,1 ) the scale\n" +
+                             kBrdf);
         const UserShader s = load_user_shader((dir / "p.glsl").string());
         REQUIRE(s.params.size() == 2);
         CHECK(s.params[0].name == "k");
@@ -392,11 +398,13 @@ TEST_SUITE("user shader")
     TEST_CASE("a compile error in an included user file is named PATH:LINE in one line")
     {
         const test::TempDir dir("user_compile");
-        test::write_file(dir / "u/main.glsl", "#version 330 core\n#include \"lib/helper.glsl\"\n"
-                                   "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
-                                   "{\n    return helper(rho);\n}\n");
-        test::write_file(dir / "u/lib/helper.glsl",
-              "// helper\nvec3 helper(vec3 r)\n{\n    return r * undeclared_thing;\n}\n");
+        test::write_file(dir / "u/main.glsl",
+                         "#version 330 core\n#include \"lib/helper.glsl\"\n"
+                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+                         "{\n    return helper(rho);\n}\n");
+        test::write_file(
+            dir / "u/lib/helper.glsl",
+            "// helper\nvec3 helper(vec3 r)\n{\n    return r * undeclared_thing;\n}\n");
         const UserShader user = load_user_shader((dir / "u/main.glsl").string());
         platform::HeadlessContext context;
         const ShaderLibrary library(test::glsl_dir());
@@ -409,15 +417,16 @@ TEST_SUITE("user shader")
         CHECK(m.find('\n') == std::string::npos);
 
         // In the file given, after a #version line: the numbering is the user's own.
-        test::write_file(dir / "u/top.glsl", "#version 330 core\n\n" + kBrdf + "float f() { return 1.0 }\n");
+        test::write_file(dir / "u/top.glsl",
+                         "#version 330 core\n\n" + kBrdf + "float f() { return 1.0 }\n");
         const UserShader top = load_user_shader((dir / "u/top.glsl").string());
         const std::string t = test::usage_error(
             [&] { gl::Program(library, "fullscreen.vert", "eval.frag", {}, &top); });
         CHECK(t.rfind((dir / "u/top.glsl").string() + ":7: ", 0) == 0);
 
         // A long line is quoted cut, with its control characters escaped.
-        test::write_file(dir / "u/long.glsl",
-              kBrdf + "float g() { return bad_name" + std::string(500, ' ') + "\x1b[31m; }\n");
+        test::write_file(dir / "u/long.glsl", kBrdf + "float g() { return bad_name" +
+                                                  std::string(500, ' ') + "\x1b[31m; }\n");
         const UserShader longer = load_user_shader((dir / "u/long.glsl").string());
         const std::string l = test::usage_error(
             [&] { gl::Program(library, "fullscreen.vert", "eval.frag", {}, &longer); });
@@ -440,11 +449,11 @@ TEST_SUITE("user shader")
         const test::TempDir dir("user_isolation");
         // The names onlab's eval.frag and library used before the prefix, all the user's now.
         test::write_file(dir / "names.glsl",
-              "uniform float u_model; // @param(0, 1, 0)\n"
-              "uniform float u_light_sigma; // @param(0, 1, 0)\n"
-              "const float PI = 3.0;\nconst int MODEL_LAMBERT = 0;\nfloat o_value;\n"
-              "struct Roughness { float r; };\nvec3 lambert(vec3 n) { return n; }\n" +
-                  kBrdf);
+                         "uniform float u_model; // @param(0, 1, 0)\n"
+                         "uniform float u_light_sigma; // @param(0, 1, 0)\n"
+                         "const float PI = 3.0;\nconst int MODEL_LAMBERT = 0;\nfloat o_value;\n"
+                         "struct Roughness { float r; };\nvec3 lambert(vec3 n) { return n; }\n" +
+                             kBrdf);
         const UserShader user = load_user_shader((dir / "names.glsl").string());
         const ShaderLibrary library(test::glsl_dir());
         const auto programs = {std::pair<const char*, const char*>{"fullscreen.vert", "eval.frag"},
@@ -483,14 +492,16 @@ TEST_SUITE("user shader")
         const std::string x(900000, 'x');
         test::write_file(dir / "def.glsl", "#define X " + x + "\n");
         CHECK(contains(refusal(dir / "def.glsl"), "no user_brdf"));
-        test::write_file(dir / "param.glsl", "uniform float k; // @param(" + x + ", 2, 1)\n" + kBrdf);
+        test::write_file(dir / "param.glsl",
+                         "uniform float k; // @param(" + x + ", 2, 1)\n" + kBrdf);
         CHECK(contains(refusal(dir / "param.glsl"),
                        "the @param annotation of 'k' is longer than 256 characters"));
         test::write_file(dir / "inc.glsl", "#include \"" + x + "\"\n" + kBrdf);
         CHECK(contains(refusal(dir / "inc.glsl"), "an #include line longer than 1024"));
         test::write_file(dir / "ver.glsl", "#version 330 " + x + "\n" + kBrdf);
         CHECK(contains(refusal(dir / "ver.glsl"), "only '#version 330 core'"));
-        test::write_file(dir / "comment.glsl", "/*\n#line 1 " + std::string(900000, '1') + "\n*/\n" + kBrdf);
+        test::write_file(dir / "comment.glsl",
+                         "/*\n#line 1 " + std::string(900000, '1') + "\n*/\n" + kBrdf);
         const UserShader commented = load_user_shader((dir / "comment.glsl").string());
         // A long undeclared name: the driver's log quotes it, its translation cuts it.
         test::write_file(dir / "name.glsl", kBrdf + "float f() { return a" + x + "; }\n");

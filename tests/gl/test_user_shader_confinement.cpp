@@ -38,8 +38,9 @@ struct Tree {
     fs::path shaders;
     explicit Tree(const std::string& name) : dir(name), shaders(dir / "shaders")
     {
-        test::write_file(dir / "secret.txt", kMarker + " = 1;\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, "
-                                            "float sigma, vec3 rho) { return vec3(0); }\n");
+        test::write_file(dir / "secret.txt", kMarker +
+                                                 " = 1;\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, "
+                                                 "float sigma, vec3 rho) { return vec3(0); }\n");
         fs::create_directories(shaders);
     }
     // shaders/NAME: #version, the lines given, user_brdf.
@@ -172,7 +173,7 @@ TEST_SUITE("user shader confinement")
         CHECK(load_outcome(t.shader("self.glsl", "#include \"self.glsl\"\n")) == "loaded");
         for (int i = 0; i < 10000; ++i)
             test::write_file(t.shaders / ("c" + std::to_string(i) + ".glsl"),
-                  "#include \"c" + std::to_string(i + 1) + ".glsl\"\n");
+                             "#include \"c" + std::to_string(i + 1) + ".glsl\"\n");
         test::write_file(t.shaders / "c10000.glsl", kBrdf);
         const auto start = std::chrono::steady_clock::now();
         const std::string said = load_outcome(t.shader("chain.glsl", "#include \"c0.glsl\"\n"));
@@ -226,7 +227,8 @@ TEST_SUITE("user shader confinement")
             CHECK((said == "loaded" || said.find(name + ":") != std::string::npos));
             CHECK(said.size() < 600);
         }
-        test::write_file(t.shaders / "version.glsl", "#version 330" + std::string(200000, ' ') + "\n" + kBrdf);
+        test::write_file(t.shaders / "version.glsl",
+                         "#version 330" + std::string(200000, ' ') + "\n" + kBrdf);
         const std::string said = load_outcome(t.shaders / "version.glsl");
         CHECK((said == "loaded" || said.find("version.glsl:1") != std::string::npos));
     }

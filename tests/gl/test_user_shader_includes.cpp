@@ -170,8 +170,10 @@ TEST_SUITE("user shader includes")
               "do user_brdf(n, l, v, sigma, rho); while (false);"}) {
             CAPTURE(statement);
             test::write_file(dir / "u.glsl",
-                             kBrdf + "vec3 twice(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
-                                     "{\n    " + std::string(statement) + "\n    return rho;\n}\n");
+                             kBrdf +
+                                 "vec3 twice(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+                                 "{\n    " +
+                                 std::string(statement) + "\n    return rho;\n}\n");
             CHECK_NOTHROW(load_user_shader((dir / "u.glsl").string()));
         }
         // A declaration with the wrong type before it is still refused.

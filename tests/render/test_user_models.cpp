@@ -71,11 +71,12 @@ TEST_SUITE("user models")
     {
         const test::TempDir dir("user_macros");
         // Each name is one of eval.frag's (its locals, main, a builtin it calls, an old output).
-        test::write_file(dir / "macros.glsl",
-              "#define p 2.0\n#define a x\n#define b y\n#define f z\n#define main nothing\n"
-              "#define o_value y\n#define texelFetch(s, q, l) vec4(0.0)\n#define PI_ 3.14159265\n"
-              "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
-              "{\n    return rho / PI_ * max(dot(n, l), 0.0);\n}\n");
+        test::write_file(
+            dir / "macros.glsl",
+            "#define p 2.0\n#define a x\n#define b y\n#define f z\n#define main nothing\n"
+            "#define o_value y\n#define texelFetch(s, q, l) vec4(0.0)\n#define PI_ 3.14159265\n"
+            "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+            "{\n    return rho / PI_ * max(dot(n, l), 0.0);\n}\n");
         platform::HeadlessContext context;
         const ShaderLibrary library(test::glsl_dir());
         const GlEvaluator evaluator(
@@ -96,11 +97,12 @@ TEST_SUITE("user models")
     {
         const test::TempDir dir("user_unclamped");
         // l.x < 0 gives -1, l.x > 0.5 gives +inf (1/0 of a uniform-free zero), otherwise NaN.
-        test::write_file(dir / "raw.glsl", "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
-                                "    float zero = sigma - sigma;\n"
-                                "    if (l.x < 0.0) return vec3(-1.0);\n"
-                                "    if (l.x > 0.5) return vec3(1.0 / zero);\n"
-                                "    return vec3(sqrt(zero - 1.0));\n}\n");
+        test::write_file(dir / "raw.glsl",
+                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
+                         "    float zero = sigma - sigma;\n"
+                         "    if (l.x < 0.0) return vec3(-1.0);\n"
+                         "    if (l.x > 0.5) return vec3(1.0 / zero);\n"
+                         "    return vec3(sqrt(zero - 1.0));\n}\n");
         platform::HeadlessContext context;
         const ShaderLibrary library(test::glsl_dir());
         const GlEvaluator evaluator(library, {parse_model("file:" + (dir / "raw.glsl").string())});
@@ -115,10 +117,11 @@ TEST_SUITE("user models")
     TEST_CASE("@param uniforms: the declared default, or the --param value, reach the shader")
     {
         const test::TempDir dir("user_param_values");
-        test::write_file(dir / "k.glsl", "uniform float k; // @param(0, 4, 0.5)\n"
-                              "uniform float unused; // @param(0, 1, 1) optimised out: harmless\n"
-                              "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
-                              "{\n    return vec3(k) * rho;\n}\n");
+        test::write_file(dir / "k.glsl",
+                         "uniform float k; // @param(0, 4, 0.5)\n"
+                         "uniform float unused; // @param(0, 1, 1) optimised out: harmless\n"
+                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
+                         "{\n    return vec3(k) * rho;\n}\n");
         platform::HeadlessContext context;
         const ShaderLibrary library(test::glsl_dir());
         const Model m = parse_model("file:" + (dir / "k.glsl").string());
