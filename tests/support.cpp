@@ -1,10 +1,12 @@
 // Test helpers.
 #include "support.h"
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <fstream>
 #include <thread>
 
@@ -164,6 +166,49 @@ void exit_child(int status)
     __gcov_dump();
 #endif
     ::_exit(status);
+}
+
+std::string said_in_child(const std::function<std::string()>& f, int seconds)
+{
+    int fds[2];
+    if (::pipe(fds) != 0)
+        throw std::runtime_error("said_in_child: no pipe");
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0)
+        throw std::runtime_error("said_in_child: no fork");
+    if (pid == 0) {
+        ::close(fds[0]);
+        for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGILL, SIGFPE})
+            std::signal(sig, SIG_DFL); // doctest's handlers belong to the parent's test run
+        const std::string said = f();
+        (void)!::write(fds[1], said.data(), said.size());
+        exit_child(0);
+    }
+    ::close(fds[1]);
+    std::string said;
+    const bool ended = wait_for(
+        [&] {
+            pollfd p{fds[0], POLLIN, 0};
+            if (::poll(&p, 1, 0) <= 0)
+                return false; // nothing yet: wait_for polls again in 50 ms
+            char buf[4096];
+            const ssize_t n = ::read(fds[0], buf, sizeof buf);
+            if (n > 0)
+                said.append(buf, size_t(n));
+            return n <= 0;
+        },
+        seconds);
+    ::close(fds[0]);
+    if (!ended)
+        ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (!ended)
+        return "no answer in " + std::to_string(seconds) + " s";
+    if (WIFSIGNALED(status))
+        return "crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
+    return said;
 }
 
 void write_file(const fs::path& path, const std::string& text)

@@ -67,4 +67,9 @@ std::vector<std::string> lines_of(const std::string& text);
 // that what the child ran counts.
 [[noreturn]] void exit_child(int status);
 
+// What f() returns, run in a forked child (with the default fatal-signal handlers, not
+// doctest's), so that process-wide state it spoils or a crash dies with the child: the text, or
+// "crashed (signal N)", or "no answer in N s" (the child then killed).
+std::string said_in_child(const std::function<std::string()>& f, int seconds = 20);
+
 } // namespace onlab::test

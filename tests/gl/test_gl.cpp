@@ -2,7 +2,6 @@
 // the message it throws.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -41,32 +40,6 @@ void (*all_but_viewport(const char* name))()
     return std::string(name) == "glViewport" ? nullptr : &dummy_entry;
 }
 void (*nothing(const char*))() { return nullptr; }
-
-// What f() says, run in a forked child: process-wide state it spoils (GLEW's pointers, the GL
-// 1.1 table) dies with the child. "crashed" if the child ends by a signal.
-template <typename F> std::string in_child(F&& f)
-{
-    int fds[2];
-    REQUIRE(pipe(fds) == 0);
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-        close(fds[0]);
-        const std::string said = f();
-        (void)!::write(fds[1], said.data(), said.size());
-        test::exit_child(0);
-    }
-    close(fds[1]);
-    std::string said;
-    char buf[4096];
-    for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;)
-        said.append(buf, size_t(n));
-    close(fds[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return WIFSIGNALED(status) ? "crashed" : said;
-}
 
 } // namespace
 
@@ -138,7 +111,7 @@ TEST_SUITE("gl")
     {
         // No loader and no GLX context (none here: OSMesa's and EGL's are invisible to GLX):
         // GLX's lookup gives GLEW a glGetString that answers nothing.
-        const std::string said = in_child([] {
+        const std::string said = test::said_in_child([] {
             try {
                 gl::init_glew(nullptr);
                 return std::string("no error");

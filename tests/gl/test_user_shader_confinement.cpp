@@ -5,13 +5,10 @@
 // fails its check instead of taking the test executable down or hanging it.
 #include <doctest/doctest.h>
 
-#include <poll.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -52,53 +49,19 @@ struct Tree {
 };
 
 // load_user_shader(path) in a child: "loaded", its UsageError's message, or how the child ended
-// (a signal, or no answer in 20 s). The message comes back through a pipe.
+// (a signal, or no answer in 20 s).
 std::string load_outcome(const fs::path& path, const UserLimits& limits = {})
 {
-    int fds[2];
-    REQUIRE(pipe(fds) == 0);
-    std::fflush(nullptr);
-    const pid_t pid = fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-        close(fds[0]);
-        for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGILL, SIGFPE})
-            signal(sig, SIG_DFL); // doctest's handlers belong to the parent's test run
-        std::string said = "loaded";
+    return test::said_in_child([&]() -> std::string {
         try {
             load_user_shader(path.string(), limits);
+            return "loaded";
         } catch (const UsageError& e) {
-            said = e.what();
+            return e.what();
         } catch (const std::exception& e) {
-            said = std::string("not a UsageError: ") + e.what();
+            return std::string("not a UsageError: ") + e.what();
         }
-        (void)!::write(fds[1], said.data(), said.size());
-        test::exit_child(0);
-    }
-    close(fds[1]);
-    std::string said;
-    const bool ended = test::wait_for(
-        [&] {
-            pollfd p{fds[0], POLLIN, 0};
-            if (poll(&p, 1, 0) <= 0)
-                return false; // nothing yet: wait_for polls again in 50 ms
-            char buf[4096];
-            const ssize_t n = read(fds[0], buf, sizeof buf);
-            if (n > 0)
-                said.append(buf, size_t(n));
-            return n <= 0;
-        },
-        20);
-    close(fds[0]);
-    if (!ended)
-        kill(pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!ended)
-        return "no answer in 20 s";
-    if (WIFSIGNALED(status))
-        return "the loader crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
-    return said;
+    });
 }
 
 // A refusal: one line, naming `names`, quoting nothing of the secret.
@@ -109,7 +72,7 @@ void check_refused(const std::string& said, const std::string& names)
     CHECK(said.find('\n') == std::string::npos);
     CHECK(said.find(names) != std::string::npos);
     CHECK(said.find(kMarker) == std::string::npos);
-    CHECK(said.rfind("the loader crashed", 0) != 0);
+    CHECK(said.rfind("crashed (signal", 0) != 0);
     CHECK(said.size() < 600);
 }
 
