@@ -82,9 +82,9 @@ void main()
 #ifdef ONLAB_IMPOSTOR
     vec2 d = gl_FragCoord.xy - onlab_v_center_radius_px.xy;
     float dist = length(d);
+    // No discard outside the circle: a shader that can discard costs llvmpipe about a fifth of
+    // the unlit floor (docs/tradeoff.md); such a pixel writes what is behind it instead (below).
     float coverage = onlab_coverage_at(dist, onlab_v_center_radius_px.z);
-    if (coverage <= 0.0)
-        discard;
     vec3 n = onlab_impostor_normal(d, dist, onlab_v_center_radius_px.z, coverage);
     float sigma = onlab_v_material.x;
     vec3 rho = onlab_v_material.yzw;
@@ -122,7 +122,12 @@ void main()
     vec3 color = f * onlab_irradiance;
 #endif
 #ifdef ONLAB_IMPOSTOR
-    if (onlab_over_background)
+    // Outside the circle the pixel keeps what is behind it: the background where no quads
+    // overlap (the value the clear wrote), else alpha 0 under blending; selected, not blended,
+    // so that a NaN shaded there cannot reach it.
+    if (coverage <= 0.0)
+        onlab_o_color = onlab_over_background ? vec4(vec3(onlab_background), 1.0) : vec4(0.0);
+    else if (onlab_over_background)
         onlab_o_color =
             vec4(coverage < 1.0 ? mix(vec3(onlab_background), color, coverage) : color, 1.0);
     else

@@ -32,6 +32,8 @@ bench = split_dispatch(json.loads((data / "bench.json").read_text()))
 bench1 = split_dispatch(json.loads((data / "bench-1x.json").read_text()))
 scaling = json.loads((data / "scaling.json").read_text())
 machine = (data / "machine.txt").read_text().strip()
+instructions_path = data / "instructions.json"  # ./scripts/instructions (callgrind)
+instructions = json.loads(instructions_path.read_text()) if instructions_path.exists() else None
 
 # Matplotlib writes its version and a creation date into PNG metadata unless told not to:
 # the same data must give the same bytes.
@@ -357,8 +359,70 @@ def shading_analysis(report):
                    "So the trig-free forms do save the trigonometry, but what they keep (square "
                    "roots, divisions, the extra terms of `on-full`) costs nearly as much on a CPU "
                    "rasterizer, and the saving stays far from the 1.5x to 1.7x the chapter "
-                   "reports for GPUs. Instruction counts of llvmpipe's JIT code under callgrind "
-                   "were not taken for this run.")
+                   "reports for GPUs.")
+    out += ["", instruction_analysis(instructions, report)]
+    return "\n".join(out)
+
+
+def instruction_analysis(counts, report):
+    """The same frames counted by callgrind (./scripts/instructions): what each costs in executed
+    instructions, JIT shader code and llvmpipe's C code apart, against the bench's time."""
+    if not counts:
+        return "Instruction counts of llvmpipe's code under callgrind were not taken for this run."
+    rows = [r for r in counts["rows"] if r["geometry"] == "impostor" and not r["uniform_switch"]]
+    mesh = {r["model"]: r for r in counts["rows"] if r["geometry"] == "mesh"}
+    c = {r["model"]: r for r in rows}
+    t = by_name(report)
+    out = ["### Instructions a frame (callgrind)", "",
+           "Counted by `./scripts/instructions` (docs/data/instructions.json): the bench's frame, "
+           "one of each model after the warm-up, under callgrind with llvmpipe on the calling "
+           "thread (LP_NUM_THREADS=0) and no shader cache; only the instructions run inside the "
+           "timed frame. Unlike time, the counts are the same run after run on one machine "
+           "(CTest's valgrind_instructions checks that); another CPU may get other JIT code. "
+           "\"JIT\": llvmpipe's compiled shaders (and its per-state fragment pipeline); \"C "
+           "code\": libOSMesa (binning, rasterization, clears). Time from the bench run above.",
+           "",
+           "| model | M instructions | JIT | C code | shading M (above unlit) | shading x lambert "
+           "| shading ms | ns per shading instruction | mesh M instructions |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        tm = t.get(r["model"], {})
+        sh = tm.get("shading_ms")
+        per = "%.3f" % (1e6 * sh / r["shading"]) if sh and r["shading"] > 0 else "-"
+        sx = r["shading_x_lambert"]
+        out.append("| %s | %.2f | %.2f | %.2f | %.2f | %s | %s | %s | %s |" % (
+            r["model"], r["total"] / 1e6, r["jit"] / 1e6, r["llvmpipe_c"] / 1e6, r["shading"] / 1e6,
+            "-" if sx is None else "%.2f" % sx, NOT_MEASURABLE if sh is None else "%.2f" % sh, per,
+            "%.1f" % (mesh[r["model"]]["total"] / 1e6) if r["model"] in mesh else "-"))
+    out.append("")
+    words = []
+    if "unlit" in c and "on-full" in c:
+        words.append("The unlit floor is %.0f%% of an `on-full` frame's instructions (%.0f%% of its "
+                     "time above), %.0f%% of them JIT code: the floor is the fragment work of the "
+                     "quads (the coverage, the compositing, the RGBA16F write), the clear and the "
+                     "binning are the rest." % (
+                         100 * c["unlit"]["total"] / c["on-full"]["total"],
+                         100 * t["unlit"]["ms_median"] / t["on-full"]["ms_median"],
+                         100 * c["unlit"]["jit"] / c["unlit"]["total"]))
+    for a, b, target in (("on-simple", "chapter-simple", 1 / 1.7), ("on-full", "chapter-full", 1 / 1.5),
+                         ("on-simple", "lambert", 1.5)):
+        if a in c and b in c and c[b]["shading"] > 0:
+            ta, tb = t.get(a, {}).get("shading_ms"), t.get(b, {}).get("shading_ms")
+            words.append("`%s` shades in %.2fx `%s`'s instructions%s (target %.2g)" % (
+                a, c[a]["shading"] / c[b]["shading"], b,
+                " and %.2fx its time" % (ta / tb) if ta and tb else "", target))
+    if len(words) > 1:
+        words = [words[0], "; ".join(words[1:]) + "."]
+    out.append(" ".join(words))
+    if "chapter-full" in c and "on-full" in c:
+        out.append("")
+        out.append("So the instruction counts follow the time: the trig-free forms are not shorter "
+                   "on llvmpipe. `on-full` executes %.1f M instructions of shading against "
+                   "`chapter-full`'s %.1f M: llvmpipe's `acos`, `sin` and `tan` are polynomials of "
+                   "about the length of `on-full`'s two `atan`, its divisions and its selects; and "
+                   "llvmpipe runs both sides of a branch under a lane mask, so that a guard costs "
+                   "its whole branch." % (c["on-full"]["shading"] / 1e6,
+                                             c["chapter-full"]["shading"] / 1e6))
     return "\n".join(out)
 
 

@@ -94,7 +94,15 @@ if(VALGRIND AND NOT ONLAB_SANITIZE)
            render --size 64x64 --out valgrind_render.png)
   add_test(NAME valgrind_eval COMMAND ${valgrind_run} ${CMAKE_CURRENT_SOURCE_DIR}/valgrind/eval.csv
            $<TARGET_FILE:onlab> eval --backend gl)
-  set_tests_properties(valgrind_render valgrind_eval PROPERTIES LABELS valgrind)
+  # scripts/instructions.py at a small frame: callgrind's counts of each model's frame, the same
+  # in two runs, with lambert's shading above the unlit floor (tests/valgrind/instructions.py).
+  add_test(NAME valgrind_instructions
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/valgrind/instructions.py
+                   ${PROJECT_SOURCE_DIR}/scripts/instructions.py $<TARGET_FILE:onlab>)
+  set_tests_properties(valgrind_instructions PROPERTIES ENVIRONMENT
+                       "ONLAB_VALGRIND_SHIM=$<TARGET_FILE:onlab_hwy_timer_shim>")
+  set_tests_properties(valgrind_render valgrind_eval valgrind_instructions PROPERTIES
+                       LABELS valgrind)
   add_dependencies(onlab_tests_ui onlab_hwy_timer_shim)
 elseif(NOT ONLAB_SANITIZE)
   message(STATUS "valgrind not found: the valgrind_* tests are left out")

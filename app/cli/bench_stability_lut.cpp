@@ -63,6 +63,7 @@ BenchOptions bench_options(const BenchArgs& a)
     o.frames = parse_positive_int("--frames", a.frames, 100000);
     o.samples = parse_positive_int("--samples", a.samples, 16);
     o.models = models_or_all(a.models);
+    o.timing_only = a.timing_only;
     o.user_params = user_params(a.params);
     o.user_limits = a.limits;
     load_user_models(o.models, o.user_params, a.limits); // refused before any work

@@ -223,6 +223,9 @@ CLI::App* add_bench(CLI::App& app, CommandLine& cl)
     bench->add_option("--samples", b.samples, "MSAA samples of the mesh geometry's framebuffer")
         ->type_name(kCount)
         ->capture_default_str();
+    bench->add_flag("--timing-only", b.timing_only,
+                    "only the timed frames: no accuracy, frame, quality or SPIR-V pass (what "
+                    "scripts/instructions runs under callgrind)");
     bench->add_flag("--scaling", b.scaling,
                     "instead: frame time against resolution and sphere count (lambert, on-simple, "
                     "on-full)");

@@ -4,10 +4,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 
 #include <sys/resource.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
+#endif
+#if __has_include(<valgrind/callgrind.h>) // the valgrind package, which scripts/setup installs
+#include <valgrind/callgrind.h>
 #endif
 
 #include "gl/gl.h"
@@ -35,6 +39,26 @@ long minor_page_faults()
     return usage.ru_minflt;
 }
 
+// One timed frame. Not inlined: scripts/instructions counts the instructions run inside it under
+// callgrind (--toggle-collect), llvmpipe's rasterizer and JIT shaders included where it runs them
+// on this thread (LP_NUM_THREADS=0); each call ends a callgrind dump named after its first
+// row's model (no effect outside valgrind).
+__attribute__((noinline)) double timed_frame(const TimedDraw& item)
+{
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    item.renderer->draw(*item.scene);
+    glFinish();
+    const double ms = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+#ifdef CALLGRIND_DUMP_STATS_AT
+    if (RUNNING_ON_VALGRIND && !item.scene->rows.empty()) {
+        const std::string name = item.scene->rows[0].name(); // outlives the request
+        CALLGRIND_DUMP_STATS_AT(name.c_str());
+    }
+#endif
+    return ms;
+}
+
 } // namespace
 
 GridScene bench_scene(const Model& model, int rows, int columns)
@@ -60,17 +84,11 @@ std::vector<std::vector<double>> time_interleaved(const std::vector<TimedDraw>& 
             item.renderer->draw(*item.scene);
         glFinish();
     }
-    using clock = std::chrono::steady_clock;
     std::vector<std::vector<double>> ms(items.size());
     const long faults_before = minor_page_faults();
     for (int f = 0; f < frames; ++f) {
-        for (size_t k = 0; k < items.size(); ++k) {
-            const auto start = clock::now();
-            items[k].renderer->draw(*items[k].scene);
-            glFinish();
-            ms[k].push_back(
-                std::chrono::duration<double, std::milli>(clock::now() - start).count());
-        }
+        for (size_t k = 0; k < items.size(); ++k)
+            ms[k].push_back(timed_frame(items[k]));
         if (progress)
             progress(f + 1);
     }

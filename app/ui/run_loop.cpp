@@ -44,13 +44,31 @@ using Clock = std::chrono::steady_clock;
 constexpr int kSettleFrames = 3;
 constexpr double kRestWaitS = 0.25; // the longest sleep at rest: the shader files' look-up period
 
-// The resident set, from /proc/self/statm (0 if unknown).
-double resident_mib()
+// The resident set from /proc/self/status, in MiB: the anonymous part (the heap, what a leak
+// grows), the file-backed part (mapped files: libraries, and Mesa's shader cache, whose pages
+// the kernel may drop at will) and shared memory (the X server's images). 0 where unknown.
+struct Resident {
+    double anonymous = 0, file = 0, shared = 0;
+};
+
+Resident resident_mib()
 {
-    std::ifstream statm("/proc/self/statm");
-    long pages = 0, resident = 0;
-    statm >> pages >> resident;
-    return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1 << 20);
+    std::ifstream status("/proc/self/status");
+    Resident r;
+    std::string key;
+    double kib = 0;
+    std::string unit;
+    while (status >> key) {
+        if (key == "RssAnon:" && status >> kib >> unit)
+            r.anonymous = kib / 1024;
+        else if (key == "RssFile:" && status >> kib >> unit)
+            r.file = kib / 1024;
+        else if (key == "RssShmem:" && status >> kib >> unit)
+            r.shared = kib / 1024;
+        else
+            status.ignore(1 << 20, '\n');
+    }
+    return r;
 }
 
 double cpu_seconds()
@@ -325,8 +343,12 @@ void Demo::print_frame_times() const
 
 void Demo::print_resources() const
 {
-    std::fprintf(stderr, "onlab window: frame %d: %ld live GL objects, RSS %.1f MiB\n", frame_,
-                 gl::Object::live(), resident_mib());
+    const Resident r = resident_mib();
+    std::fprintf(stderr,
+                 "onlab window: frame %d: %ld live GL objects, RSS %.1f MiB (anonymous %.1f, "
+                 "file-backed %.1f, shared %.1f)\n",
+                 frame_, gl::Object::live(), r.anonymous + r.file + r.shared, r.anonymous, r.file,
+                 r.shared);
 }
 
 // ImGui's frame: the shortcuts and drags, then the panels (which leave a column on the left).

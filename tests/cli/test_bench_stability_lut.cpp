@@ -33,6 +33,7 @@ TEST_SUITE("bench_stability_lut")
         // both: per model, and again through the chapter's one program
         CHECK(o.dispatch == Dispatch::per_model);
         CHECK(o.also_uniform_switch);
+        CHECK_FALSE(o.timing_only); // the accuracy passes run unless --timing-only
     }
 
     TEST_CASE("bench: each option reaches its field")
@@ -44,6 +45,7 @@ TEST_SUITE("bench_stability_lut")
         CHECK(o.frames == 2);
         CHECK(o.samples == 1);
         CHECK(o.models == std::vector<Model>{parse_model("eon")});
+        CHECK(bench_options(bench_args({"--timing-only"})).timing_only);
 
         const BenchOptions uniform = bench_options(bench_args({"--dispatch", "uniform"}));
         CHECK(uniform.dispatch == Dispatch::uniform_switch);

@@ -350,8 +350,9 @@ TEST_SUITE("command_line")
                 const std::string opt = line.substr(2, line.find(' ', 2) - 2);
                 const bool flag = opt == "--labels" || opt == "--no-labels" || opt == "--no-ui" ||
                                   opt == "--scaling" || opt == "--lut-study" ||
-                                  opt == "--chapter" || opt == "--two-bounce" ||
-                                  opt == "--move-light" || opt == "--resources";
+                                  opt == "--timing-only" || opt == "--chapter" ||
+                                  opt == "--two-bounce" || opt == "--move-light" ||
+                                  opt == "--resources";
                 // "--size WxH   ...": a kind right after the name; a flag's name is padded.
                 const bool kind = line.size() > opt.size() + 3 && line[opt.size() + 3] != ' ';
                 CHECK(kind != flag);

@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""Instructions per benchmark frame, counted by callgrind: deterministic where time is not.
+
+Runs `onlab bench --timing-only --frames 1` under callgrind with llvmpipe on the calling thread
+(LP_NUM_THREADS=0), collecting inside the timed frames only, one dump per frame named after its
+model (app/studies/timing.cpp). Each frame's instructions are split into llvmpipe's JIT code (the
+shaders: callgrind's object "???"), llvmpipe's C code (libOSMesa: binning, rasterization, clears)
+and the rest, with each model's shading above the unlit floor's. Writes OUT/instructions.json and
+OUT/instructions.md. Usage: instructions.py ONLAB OUT [BENCH OPTIONS...]; scripts/instructions
+runs it for docs/data with every model and both geometries. Where the CPU has no RDTSCP,
+ONLAB_VALGRIND_SHIM names tests/valgrind/hwy_timer_shim.cpp's library (tests/valgrind/run says
+why).
+"""
+
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def object_costs(path):
+    """(trigger name, {object: exclusive Ir}) of one callgrind dump."""
+    names = {}  # name compression: "(id) name" defines, "(id)" refers
+    costs = {}
+    trigger = ""
+    current = "?"
+    skip_next = False  # the cost line after calls= is the call's inclusive cost
+    with open(path, encoding="utf-8", errors="replace") as f:
+        for line in f:
+            if line.startswith("desc: Trigger:"):
+                trigger = line.split("Trigger:", 1)[1].strip()
+                continue
+            if line.startswith("ob="):
+                m = re.match(r"ob=\((\d+)\)(?: (.*))?", line.strip())
+                if m:
+                    if m.group(2) is not None:
+                        names[m.group(1)] = m.group(2)
+                    current = names.get(m.group(1), "?")
+                else:
+                    current = line[3:].strip()
+                continue
+            if line.startswith("calls="):
+                skip_next = True
+                continue
+            if line and (line[0].isdigit() or line[0] in "+-*"):
+                fields = line.split()
+                if skip_next:
+                    skip_next = False
+                    continue
+                if len(fields) >= 2 and fields[-1].isdigit():
+                    costs[current] = costs.get(current, 0) + int(fields[-1])
+    return trigger, costs
+
+
+def count(onlab, bench_args, tmp):
+    """Runs the bench under callgrind into tmp: (the bench's JSON, the dump paths)."""
+    bench_json = os.path.join(tmp, "bench.json")
+    cmd = ["valgrind", "--tool=callgrind", "--compress-strings=no", "--collect-atstart=no",
+           "--toggle-collect=*timed_frame*", "--callgrind-out-file=" + os.path.join(tmp, "frame"),
+           onlab, "bench", "--timing-only", "--frames", "1", "--dispatch", "per-model",
+           "--json", bench_json, *bench_args]
+    # No shader cache: its writer thread would run, and be counted, inside a frame of the first run
+    # and not of the next.
+    env = dict(os.environ, LP_NUM_THREADS="0", MESA_SHADER_CACHE_DISABLE="true")
+    with open("/proc/cpuinfo") as f:
+        if not re.search(r"\brdtscp\b", f.read()):
+            env["LD_PRELOAD"] = os.environ.get("ONLAB_VALGRIND_SHIM", "")
+    p = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        sys.exit(p.stderr[-4000:] +
+                 f"\ninstructions.py: the bench under callgrind exited {p.returncode}")
+    dumps = [os.path.join(tmp, f) for f in os.listdir(tmp) if f.startswith("frame.")]
+    with open(bench_json) as f:
+        return json.load(f), dumps
+
+
+def frames(bench, dumps):
+    """One row a timed frame: its instructions by object, matched to the bench's row."""
+    rows = []
+    # frame.1, frame.2, ...: callgrind numbers its dumps in the order they were taken.
+    dumps = sorted(dumps, key=lambda p: int(p.rsplit(".", 1)[1]))
+    for path in dumps:
+        trigger, costs = object_costs(path)
+        prefix = "Client Request: "
+        if not trigger.startswith(prefix):
+            continue  # the end-of-program dump: nothing collected outside the frames
+        jit = costs.get("???", 0)
+        llvmpipe = sum(v for k, v in costs.items() if "OSMesa" in k or "gallium" in k)
+        rows.append({"model": trigger[len(prefix):], "total": sum(costs.values()),
+                     "jit": jit, "llvmpipe_c": llvmpipe,
+                     "other": sum(costs.values()) - jit - llvmpipe})
+    # Dumps come in the bench's timing order; the bench JSON's rows are in that order too.
+    timed = bench["models"]
+    if len(timed) != len(rows):
+        sys.exit(f"instructions.py: {len(rows)} frame dumps for {len(timed)} bench rows")
+    for row, b in zip(rows, timed):
+        if b["name"] != row["model"]:
+            sys.exit(f"instructions.py: dump of {row['model']} where the bench timed {b['name']}")
+        row["geometry"] = b["geometry"]
+        row["uniform_switch"] = b["dispatch"] != "per-model program"
+    return rows
+
+
+def shading(rows):
+    """Each row's instructions above its block's unlit floor, and the ratios to lambert."""
+    blocks = {}
+    for row in rows:
+        blocks.setdefault((row["geometry"], row["uniform_switch"]), []).append(row)
+    for block in blocks.values():
+        floor = next(r for r in block if r["model"] == "unlit")
+        lambert = next(r for r in block if r["model"] == "lambert")
+        for r in block:
+            r["shading"] = r["total"] - floor["total"]
+            r["shading_jit"] = r["jit"] - floor["jit"]
+        for r in block:
+            r["shading_x_lambert"] = r["shading"] / lambert["shading"] if lambert["shading"] else None
+            r["frame_x_lambert"] = r["total"] / lambert["total"]
+    return blocks
+
+
+def markdown(blocks):
+    lines = []
+    for (geometry, switch), block in blocks.items():
+        lines += [f"### {geometry}{', uniform switch' if switch else ''}", "",
+                  "| model | M instructions a frame | JIT shader code | llvmpipe C code | other | "
+                  "x lambert | shading M (above unlit) | shading x lambert | floor share |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        floor = next(r for r in block if r["model"] == "unlit")
+        for r in block:
+            sx = r["shading_x_lambert"]
+            lines.append(
+                f"| {r['model']} | {r['total'] / 1e6:.2f} | {r['jit'] / 1e6:.2f} | "
+                f"{r['llvmpipe_c'] / 1e6:.2f} | {r['other'] / 1e6:.2f} | {r['frame_x_lambert']:.2f} | "
+                f"{r['shading'] / 1e6:.2f} | {'-' if sx is None else f'{sx:.2f}'} | "
+                f"{floor['total'] / r['total']:.2f} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    onlab, out, *bench_args = sys.argv[1:]
+    with tempfile.TemporaryDirectory() as tmp:
+        bench, dumps = count(onlab, bench_args, tmp)
+        rows = frames(bench, dumps)
+    blocks = shading(rows)
+    os.makedirs(out, exist_ok=True)
+    for name, text in (("instructions.json", json.dumps({"renderer": bench["renderer"],
+                                                         "size": bench["size"], "rows": rows},
+                                                        indent=1) + "\n"),
+                       ("instructions.md", markdown(blocks))):
+        with open(os.path.join(out, name + ".tmp"), "w") as f:
+            f.write(text)
+        os.replace(os.path.join(out, name + ".tmp"), os.path.join(out, name))
+    sys.stdout.write(markdown(blocks))
+
+
+if __name__ == "__main__":
+    main()
