@@ -6,8 +6,15 @@ Runs `onlab bench --timing-only --frames 1` under callgrind with llvmpipe on the
 model (app/studies/timing.cpp). Each frame's instructions are split into llvmpipe's JIT code (the
 shaders: callgrind's object "???"), llvmpipe's C code (libOSMesa: binning, rasterization, clears)
 and the rest, with each model's shading above the unlit floor's. Writes OUT/instructions.json and
-OUT/instructions.md. Usage: instructions.py ONLAB OUT [BENCH OPTIONS...]; scripts/instructions
-runs it for docs/data with every model and both geometries. Where the CPU has no RDTSCP,
+OUT/instructions.md. Usage: instructions.py [--floor] ONLAB OUT [BENCH OPTIONS...];
+scripts/instructions runs it for docs/data with every model and both geometries, and --floor.
+
+With --floor, the unlit floor taken apart as well (its "floor_steps" in the JSON): the same frame with sphere.frag's main()
+replaced, in a copy of GLSL_DIR (the bench's --glsl-dir, default glsl/), by a constant colour
+written over every fragment of the quads, then that with the coverage computed and written as
+alpha; the full unlit frame is the third. And the frames of lambert and on-full again with 6144
+spheres covering the same screen (bench --grid 64x96; "fine_grid" in the JSON), where the
+frame time grows (docs/tradeoff.md, Scaling). Where the CPU has no RDTSCP,
 ONLAB_VALGRIND_SHIM names tests/valgrind/hwy_timer_shim.cpp's library (tests/valgrind/run says
 why).
 """
@@ -15,6 +22,7 @@ why).
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -139,17 +147,86 @@ def markdown(blocks):
     return "\n".join(lines)
 
 
+# sphere.frag's main() for each step of the floor: what every model's frame pays before shading.
+FLOOR_STEPS = [
+    ("quads", "a constant colour over every fragment of the quads: rasterization and the write",
+     """{
+    onlab_o_color = vec4(0.5, 0.5, 0.5, 1.0);
+    onlab_o_inputs = vec4(0.0);
+}
+"""),
+    ("coverage", "and the analytic coverage, written as alpha",
+     """{
+    vec2 d = gl_FragCoord.xy - onlab_v_center_radius_px.xy;
+    float coverage = onlab_coverage_at(length(d), onlab_v_center_radius_px.z);
+    onlab_o_color = vec4(0.5, 0.5, 0.5, coverage);
+    onlab_o_inputs = vec4(0.0);
+}
+"""),
+]
+
+
+def floor_steps(onlab, glsl, tmp):
+    """The unlit frame's instructions at each step of FLOOR_STEPS, the shader otherwise glsl's."""
+    steps = []
+    for name, what, body in FLOOR_STEPS:
+        tree = os.path.join(tmp, "glsl-" + name)
+        shutil.copytree(glsl, tree)
+        path = os.path.join(tree, "sphere.frag")
+        with open(path) as f:
+            text = f.read()
+        if text.count("\nvoid main()\n") != 1:
+            sys.exit(f"instructions.py: no one 'void main()' in {path} to replace")
+        with open(path, "w") as f:
+            f.write(text[:text.index("\nvoid main()\n")] + "\nvoid main()\n" + body)
+        run = os.path.join(tmp, "run-" + name)
+        os.mkdir(run)
+        bench, dumps = count(onlab, ["--models", "lambert", "--geometry", "impostor",
+                                     "--glsl-dir", tree], run)
+        unlit = next(r for r in frames(bench, dumps) if r["model"] == "unlit")
+        steps.append({"step": name, "what": what, "total": unlit["total"], "jit": unlit["jit"],
+                      "llvmpipe_c": unlit["llvmpipe_c"]})
+    return steps
+
+
+def glsl_dir(bench_args):
+    for k, a in enumerate(bench_args[:-1]):
+        if a == "--glsl-dir":
+            return bench_args[k + 1]
+    return os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "glsl")
+
+
 def main():
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    floor_study = args[:1] == ["--floor"]
+    args = args[1:] if floor_study else args
+    if len(args) < 2:
         sys.exit(__doc__)
-    onlab, out, *bench_args = sys.argv[1:]
+    onlab, out, *bench_args = args
     with tempfile.TemporaryDirectory() as tmp:
         bench, dumps = count(onlab, bench_args, tmp)
         rows = frames(bench, dumps)
+        steps = floor_steps(onlab, glsl_dir(bench_args), tmp) if floor_study else None
+        fine = None
+        if floor_study:
+            run = os.path.join(tmp, "run-fine-grid")
+            os.mkdir(run)
+            # The bench takes an option's last value: these override the caller's.
+            fine_bench, fine_dumps = count(onlab, bench_args + ["--grid", "64x96", "--models",
+                                                                "on-full", "--geometry", "impostor"],
+                                           run)
+            fine = {"grid": fine_bench["grid"], "rows": frames(fine_bench, fine_dumps)}
     blocks = shading(rows)
     os.makedirs(out, exist_ok=True)
+    floor = next((r for r in rows if r["model"] == "unlit" and r["geometry"] == "impostor"), None)
+    if steps and floor:
+        steps.append({"step": "unlit", "what": "and the unlit model's colour composited over the "
+                      "background: the floor", "total": floor["total"], "jit": floor["jit"],
+                      "llvmpipe_c": floor["llvmpipe_c"]})
     for name, text in (("instructions.json", json.dumps({"renderer": bench["renderer"],
-                                                         "size": bench["size"], "rows": rows},
+                                                         "size": bench["size"], "rows": rows,
+                                                         "floor_steps": steps,
+                                                         "fine_grid": fine},
                                                         indent=1) + "\n"),
                        ("instructions.md", markdown(blocks))):
         with open(os.path.join(out, name + ".tmp"), "w") as f:

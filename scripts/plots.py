@@ -28,7 +28,14 @@ def split_dispatch(report):
     return report
 
 
+# The production path, each model through its own program: the figures of every section but two.
 bench = split_dispatch(json.loads((data / "bench.json").read_text()))
+# Those two compare designs in one run, frames interleaved: the uniform switch beside the per-model
+# programs, and the mesh beside the impostors. Interleaved with costlier frames, a cheap frame
+# takes longer than in a run of its own (the unlit floor most: docs/tradeoff.md), so neither run
+# gives the production figures.
+bench_uniform = split_dispatch(json.loads((data / "bench-uniform.json").read_text()))
+bench_mesh = split_dispatch(json.loads((data / "bench-mesh.json").read_text()))
 bench1 = split_dispatch(json.loads((data / "bench-1x.json").read_text()))
 scaling = json.loads((data / "scaling.json").read_text())
 machine = (data / "machine.txt").read_text().strip()
@@ -276,14 +283,22 @@ def targets(report):
     return "\n".join(out)
 
 
-def geometry_section(report):
+def geometry_section(report, production):
     """The impostors against the mesh (the earlier renderer), measured in one run: frame
-    ratios, the floor's share, each path's shading, the issue's targets, and the image quality
-    against the 16x-supersampled CPU frame."""
+    ratios and each path's shading; then the floor's share and the shading targets in the
+    production run (the impostors alone); and the image quality against the 16x-supersampled
+    CPU frame."""
     if not report.get("mesh"):
         return "Not measured in this run (`bench --geometry both` measures it)."
     new, old = by_name(report), {m["name"]: m for m in report["mesh"]}
-    out = ["Both geometries timed in the same run, frames interleaved: %s." % report["geometry"], "",
+    out = ["Both geometries timed in the same run (`bench --geometry both`, "
+           "docs/data/bench-mesh.json), frames interleaved: %s. The floor and shading targets "
+           "below are the production run's (each model through its own impostor program, "
+           "docs/data/bench.json, as in the sections after this one): interleaved with costlier "
+           "frames, a cheap frame takes longer than in a run of its own (unlit %.2f ms here "
+           "against %.2f ms there), so that this run's floor share is not the renderer's." % (
+               report["geometry"], new["unlit"]["ms_median"],
+               by_name(production)["unlit"]["ms_median"]), "",
            "| model | mesh ms | impostor ms | mesh / impostor | impostor shading ms | mesh shading ms |",
            "|---|---|---|---|---|---|"]
     cell = lambda v: NOT_MEASURABLE if v is None else "%.2f" % v
@@ -293,15 +308,17 @@ def geometry_section(report):
                 name, old[name]["ms_median"], m["ms_median"], old[name]["ms_median"] / m["ms_median"],
                 cell(m["shading_ms"]), cell(old[name]["shading_ms"])))
     ms = {k: v["ms_median"] for k, v in new.items()}
-    shade = {k: v["shading_ms"] for k, v in new.items()}
+    prod = by_name(production)
+    shade = {k: v["shading_ms"] for k, v in prod.items()}
     rows = [("lambert frame >= 5x faster than the mesh", old["lambert"]["ms_median"] / ms["lambert"], ">=", 5),
             ("on-full frame >= 5x faster than the mesh", old["on-full"]["ms_median"] / ms["on-full"], ">=", 5),
-            ("unlit floor <= 30% of an on-full frame", ms["unlit"] / ms["on-full"], "<=", 0.3)]
+            ("unlit floor <= 30% of an on-full frame (production run)",
+             prod["unlit"]["ms_median"] / prod["on-full"]["ms_median"], "<=", 0.3)]
     # Shading is frame time above the unlit floor; a ratio needs both shadings measurable.
     ratio = lambda a, b: shade[a] / shade[b] if shade.get(a) and shade.get(b) else None
-    rows += [("on-simple shading <= 1/1.7 (0.588) of chapter-simple's", ratio("on-simple", "chapter-simple"), "<=", 1 / 1.7),
-             ("on-simple shading <= 1.5x lambert's", ratio("on-simple", "lambert"), "<=", 1.5),
-             ("on-full shading <= 1/1.5 (0.667) of chapter-full's", ratio("on-full", "chapter-full"), "<=", 1 / 1.5)]
+    rows += [("on-simple shading <= 1/1.7 (0.588) of chapter-simple's (production run)", ratio("on-simple", "chapter-simple"), "<=", 1 / 1.7),
+             ("on-simple shading <= 1.5x lambert's (production run)", ratio("on-simple", "lambert"), "<=", 1.5),
+             ("on-full shading <= 1/1.5 (0.667) of chapter-full's (production run)", ratio("on-full", "chapter-full"), "<=", 1 / 1.5)]
     out += ["", "| target | measured | met |", "|---|---|---|"]
     for name, value, op, limit in rows:
         if value is None:
@@ -398,12 +415,8 @@ def instruction_analysis(counts, report):
     words = []
     if "unlit" in c and "on-full" in c:
         words.append("The unlit floor is %.0f%% of an `on-full` frame's instructions (%.0f%% of its "
-                     "time above), %.0f%% of them JIT code: the floor is the fragment work of the "
-                     "quads (the coverage, the compositing, the RGBA16F write), the clear and the "
-                     "binning are the rest." % (
-                         100 * c["unlit"]["total"] / c["on-full"]["total"],
-                         100 * t["unlit"]["ms_median"] / t["on-full"]["ms_median"],
-                         100 * c["unlit"]["jit"] / c["unlit"]["total"]))
+                     "time above)." % (100 * c["unlit"]["total"] / c["on-full"]["total"],
+                                       100 * t["unlit"]["ms_median"] / t["on-full"]["ms_median"]))
     for a, b, target in (("on-simple", "chapter-simple", 1 / 1.7), ("on-full", "chapter-full", 1 / 1.5),
                          ("on-simple", "lambert", 1.5)):
         if a in c and b in c and c[b]["shading"] > 0:
@@ -414,15 +427,66 @@ def instruction_analysis(counts, report):
     if len(words) > 1:
         words = [words[0], "; ".join(words[1:]) + "."]
     out.append(" ".join(words))
-    if "chapter-full" in c and "on-full" in c:
+    steps = counts.get("floor_steps")
+    if steps:
+        out += ["", "The floor taken apart (`./scripts/instructions` again: the unlit frame with "
+                "sphere.frag's main() replaced, step by step, in a copy of glsl/):", "",
+                "| step | M instructions | JIT | C code | JIT added |", "|---|---|---|---|---|"]
+        before = 0
+        for st in steps:
+            out.append("| %s | %.2f | %.2f | %.2f | %.2f |" % (
+                st["what"], st["total"] / 1e6, st["jit"] / 1e6, st["llvmpipe_c"] / 1e6,
+                (st["jit"] - before) / 1e6))
+            before = st["jit"]
+        last = steps[-1]
+        out += ["", "Of the floor's %.1f M instructions, %.0f%% are llvmpipe's C code (binning, "
+                "rasterization, the clear of the RGBA16F target), the same for every model; %.0f%% "
+                "run the quads' fragments with a constant colour, %.0f%% the coverage and %.0f%% "
+                "the colour and its compositing over the background." % (
+                    last["total"] / 1e6, 100 * last["llvmpipe_c"] / last["total"],
+                    100 * steps[0]["jit"] / last["total"],
+                    100 * (steps[1]["jit"] - steps[0]["jit"]) / last["total"],
+                    100 * (last["jit"] - steps[1]["jit"]) / last["total"])]
+    fine = counts.get("fine_grid")
+    if fine:
+        f = {r["model"]: r for r in fine["rows"]}
+        n = fine["grid"][0] * fine["grid"][1]
+        parts = []
+        for name in ("unlit", "on-full"):
+            if name in f and name in c:
+                parts.append("%s %.1f M against %.1f M (JIT code %.2fx, C code %.2fx)" % (
+                    "the unlit floor" if name == "unlit" else "`on-full`", f[name]["total"] / 1e6,
+                    c[name]["total"] / 1e6, f[name]["jit"] / c[name]["jit"],
+                    f[name]["llvmpipe_c"] / c[name]["llvmpipe_c"]))
+        if parts:
+            out += ["", "The same frame with %d spheres covering the same screen (`bench --grid "
+                    "%dx%d`, counted by `./scripts/instructions` too): %s. The pixels are the same; "
+                    "the C code grows with the triangles set up and binned, the JIT code with the "
+                    "4x4 blocks shaded whole along the quads' edges (Scaling, below)." % (
+                        n, fine["grid"][0], fine["grid"][1], "; ".join(parts))]
+    def ns_per_instruction(name):
+        sh = t.get(name, {}).get("shading_ms")
+        return 1e6 * sh / c[name]["shading"] if name in c and sh and c[name]["shading"] > 0 else None
+
+    pairs = [(a, b, ns_per_instruction(a), ns_per_instruction(b))
+             for a, b in (("on-simple", "chapter-simple"), ("on-full", "chapter-full"))]
+    pairs = [p for p in pairs if p[2] and p[3]]
+    if pairs:
+        slower = [p for p in pairs if p[2] > 1.15 * p[3]]
+        figures = "; ".join("`%s` %.3f ns a shading instruction against `%s`'s %.3f" % (a, na, b, nb)
+                            for a, b, na, nb in pairs)
         out.append("")
-        out.append("So the instruction counts follow the time: the trig-free forms are not shorter "
-                   "on llvmpipe. `on-full` executes %.1f M instructions of shading against "
-                   "`chapter-full`'s %.1f M: llvmpipe's `acos`, `sin` and `tan` are polynomials of "
-                   "about the length of `on-full`'s two `atan`, its divisions and its selects; and "
-                   "llvmpipe runs both sides of a branch under a lane mask, so that a guard costs "
-                   "its whole branch." % (c["on-full"]["shading"] / 1e6,
-                                             c["chapter-full"]["shading"] / 1e6))
+        if slower:
+            out.append("Time does not follow the instruction count between onlab's forms and the "
+                       "chapter's: %s. onlab's trig-free forms run fewer or as many instructions, "
+                       "but slower ones. Which ones a count of the whole frame cannot say "
+                       "(callgrind sees llvmpipe's JIT code as one anonymous function a shader)." %
+                       figures)
+        else:
+            out.append("Time follows the instruction count: %s. The trig-free forms are not "
+                       "shorter on llvmpipe, whose `acos`, `sin` and `tan` are polynomials of "
+                       "multiply-adds about as long as what the trig-free forms do instead." %
+                       figures)
     return "\n".join(out)
 
 
@@ -461,7 +525,8 @@ def robustness(report):
 def uniform_table(report):
     per = by_name(report)
     out = ["The same frames through the uniform-switch program (every model's code in one shader, "
-           "the model chosen by a uniform), interleaved with the rows above in the same run:", "",
+           "the model chosen by a uniform), interleaved in one run (docs/data/bench-uniform.json) "
+           "with each model through its own program:", "",
            "| model | ms median, uniform switch | ms median, its own program | uniform / own | SPIR-V (uniform) |",
            "|---|---|---|---|---|"]
     for m in report["uniform"]:
@@ -647,15 +712,20 @@ def scaling_commentary(report):
     per_draw = ((counts[-1]["lambert"] - counts[0]["lambert"]) /
                 (counts[-1]["spheres"] - counts[0]["spheres"]))  # ms a sphere
     shading = counts[0]["on-full"] - counts[0]["lambert"]
+    instanced = all(c["draws"] == 1 for c in counts)
+    why = (": with one instanced draw a frame the cost is not the draws' but the spheres' own: "
+           "llvmpipe sets up and bins two triangles a sphere, and shades every 4x4 block a quad "
+           "touches whole (under a mask), so that a sphere a few pixels across pays for a block "
+           "several times its size." if instanced else
+           ": every sphere is one draw call with its uniforms, and llvmpipe sets up and bins "
+           "each draw separately.")
     para = ["Against sphere count the pixel count is held constant, yet the frame time %s by about "
-            "%.0f us a sphere%s" % (
-                "grows" if per_draw > 0 else "changes", 1e3 * per_draw,
-                ": every sphere is one draw call with its uniforms, and llvmpipe sets up and bins "
-                "each draw separately." if per_draw > 0 else ".")]
+            "%.1f us a sphere%s" % ("grows" if per_draw > 0 else "changes", 1e3 * per_draw,
+                                    why if per_draw > 0 else ".")]
     if per_draw > 0 and shading > 0:
-        para.append("That per-draw cost exceeds `on-full`'s shading over `lambert` (%.2f ms at %d "
-                    "spheres) from about %.0f spheres on." % (shading, counts[0]["spheres"],
-                                                               shading / per_draw))
+        para.append("That per-sphere cost exceeds `on-full`'s shading over `lambert` (%.2f ms at "
+                    "%d spheres) from about %.0f spheres on." % (shading, counts[0]["spheres"],
+                                                                shading / per_draw))
     last = counts[-1]
     d = difference(frames(last, "on-full"), frames(last, "lambert"))
     para.append("At %d spheres (%.1f, %.1f and %.1f ms for lambert, on-simple and on-full) %s." % (
@@ -666,8 +736,9 @@ def scaling_commentary(report):
         if d.verdict == 0 else
         "`on-full` still differs from `lambert`, by %.0f%% (%s)" % (
             100 * (last["on-full"] / last["lambert"] - 1), d.frames_text())))
-    para.append("Instancing would remove the per-draw cost. onlab's grids are small, so it draws one "
-                "sphere a call.")
+    if not instanced:
+        para.append("Instancing removes the per-draw cost: the impostors draw every sphere of a "
+                    "program in one call.")
     return " ".join(text) + "\n\n" + " ".join(para)
 
 
@@ -857,7 +928,7 @@ md = [
     "",
     "## The renderer: impostors against the mesh",
     "",
-    geometry_section(bench),
+    geometry_section(bench_mesh, bench),
     "",
     "## Where the shading time goes",
     "",
@@ -873,7 +944,7 @@ md = [
     "",
     "## The chapter's design: one program, the model a uniform",
     "",
-    uniform_table(bench),
+    uniform_table(bench_uniform),
     "",
     "## The mesh single-sampled (its fixed cost without MSAA)",
     "",

@@ -152,6 +152,19 @@ int parse_positive_int(const std::string& option, const std::string& text, int m
     return parse_whole(option, text, 1, max);
 }
 
+std::pair<int, int> parse_whole_pair(const std::string& option, const std::string& text, int min,
+                                     int max, const std::string& form)
+{
+    const std::vector<std::string> parts = split(text, 'x');
+    double a = 0, b = 0;
+    if (parts.size() != 2 || !parse_finite(parts[0], a) || !parse_finite(parts[1], b) ||
+        a != std::floor(a) || b != std::floor(b) || a < min || b < min || a > max || b > max)
+        bad(option, text,
+            "expected " + form + ", whole numbers from " + std::to_string(min) + " to " +
+                std::to_string(max));
+    return {static_cast<int>(a), static_cast<int>(b)};
+}
+
 Size parse_size(const std::string& option, const std::string& text)
 {
     const std::vector<std::string> parts = split(text, 'x');

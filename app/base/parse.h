@@ -24,6 +24,10 @@ void parse_light(const std::string& option, const std::string& text, double& the
                  double& phi_deg); // "45,135"
 double parse_rho(const std::string& option, const std::string& text);
 int parse_whole(const std::string& option, const std::string& text, int min, int max);
+// "AxB", two whole numbers from min to max each (bench --grid's ROWSxCOLUMNS); refused naming
+// the option, the value and the form expected.
+std::pair<int, int> parse_whole_pair(const std::string& option, const std::string& text, int min,
+                                     int max, const std::string& form);
 int parse_positive_int(const std::string& option, const std::string& text, int max); // min 1
 // A lookup table's texels a side: a table needs 2 to interpolate.
 constexpr int kMinLutSize = 2, kMaxLutSize = 8192;

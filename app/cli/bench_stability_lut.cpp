@@ -61,6 +61,7 @@ BenchOptions bench_options(const BenchArgs& a)
     o.width = size.width;
     o.height = size.height;
     o.frames = parse_positive_int("--frames", a.frames, 100000);
+    std::tie(o.rows, o.columns) = parse_whole_pair("--grid", a.grid, 1, 128, "ROWSxCOLUMNS");
     o.samples = parse_positive_int("--samples", a.samples, 16);
     o.models = models_or_all(a.models);
     o.timing_only = a.timing_only;

@@ -10,8 +10,9 @@
 namespace onlab {
 
 struct BenchArgs {
-    std::string size = "1280x720", frames = "30", models, json, markdown, dispatch = "both",
-                glsl_dir, samples = "4", geometry = "impostor", format = "rgba16f";
+    std::string size = "1280x720", grid = "4x6", frames = "30", models, json, markdown,
+                dispatch = "both", glsl_dir, samples = "4", geometry = "impostor",
+                format = "rgba16f";
     bool scaling = false, lut_study = false, timing_only = false;
     std::string error_table;
     std::vector<std::string> params; // --param of user models

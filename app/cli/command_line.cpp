@@ -195,6 +195,12 @@ CLI::App* add_bench(CLI::App& app, CommandLine& cl)
     bench->add_option("--size", b.size, "the benchmark frame's size in pixels")
         ->type_name(kSize)
         ->capture_default_str();
+    bench
+        ->add_option("--grid", b.grid,
+                     "each model's frame: ROWSxCOLUMNS spheres (1 to 128 each), the same screen "
+                     "covered")
+        ->type_name("RxC")
+        ->capture_default_str();
     bench->add_option("--frames", b.frames, "timed frames per model, after a warm-up")
         ->type_name(kCount)
         ->capture_default_str();

@@ -67,6 +67,8 @@ BenchReport report_header(const platform::HeadlessContext& context, const BenchO
     report.height = o.height;
     report.frames = o.frames;
     report.warmup = o.warmup;
+    report.grid_rows = o.rows;
+    report.grid_columns = o.columns;
     report.samples = o.samples;
     report.dispatch = o.dispatch == Dispatch::per_model ? "per-model programs" : "uniform switch";
     if (o.also_uniform_switch)
@@ -320,7 +322,7 @@ BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibr
     BenchReport report = report_header(context, o, models);
     std::vector<GridScene> scenes;
     for (const Model& m : models) {
-        scenes.push_back(bench_scene(m));
+        scenes.push_back(bench_scene(m, o.rows, o.columns));
         scenes.back().user_params = o.user_params;
     }
     time_rows(library, o, scenes, report);

@@ -17,6 +17,7 @@ namespace onlab {
 struct BenchOptions {
     int width = 1280, height = 720;
     int frames = 30, warmup = kWarmupFrames;
+    int rows = 4, columns = 6; // the grid of spheres, each model's frame (scripts/instructions)
     std::vector<Model> models; // timed and measured; lambert and unlit are added if missing
     Dispatch dispatch = Dispatch::per_model;
     bool also_uniform_switch = false; // time every model through the chapter's design as well
@@ -68,6 +69,7 @@ struct BenchReport {
     int cpus = 0;
     std::string lp_num_threads; // as set in the environment, or "" (llvmpipe's default)
     int width = 0, height = 0, frames = 0, warmup = 0, samples = 0;
+    int grid_rows = 0, grid_columns = 0; // the spheres of each model's frame
     std::string dispatch, geometry; // the main rows' geometry, and the mesh's too if compared
     TimingWindow window;            // the timed frames' page faults
     std::vector<BenchRow> rows;

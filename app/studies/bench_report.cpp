@@ -110,9 +110,10 @@ std::string bench_markdown(const BenchReport& r)
     std::ostringstream s;
     s << "Renderer: " << r.renderer << "; " << r.cpus
       << " CPUs; LP_NUM_THREADS=" << (r.lp_num_threads.empty() ? "(default)" : r.lp_num_threads)
-      << "; " << r.width << "x" << r.height << ", 24 spheres of one model, " << r.geometry << "; "
-      << r.frames << " timed frames per model, interleaved, after " << r.warmup
-      << " warm-up frames; " << r.dispatch << "; " << number(r.window.page_faults_per_frame, "%.0f")
+      << "; " << r.width << "x" << r.height << ", " << r.grid_rows * r.grid_columns
+      << " spheres of one model, " << r.geometry << "; " << r.frames
+      << " timed frames per model, interleaved, after " << r.warmup << " warm-up frames; "
+      << r.dispatch << "; " << number(r.window.page_faults_per_frame, "%.0f")
       << " page faults per timed frame.\n\n"
       << "Errors in pi Lr/(rho E0): against the double `on-full` and against the model's own "
          "double reference (isolates float and table error), over the dense angle grid (371 800 "
@@ -196,6 +197,7 @@ std::string bench_json(const BenchReport& r)
                 {"cpus", r.cpus},
                 {"lp_num_threads", r.lp_num_threads.empty() ? json() : json(r.lp_num_threads)},
                 {"size", {r.width, r.height}},
+                {"grid", {r.grid_rows, r.grid_columns}},
                 {"frames", r.frames},
                 {"warmup", r.warmup},
                 {"samples", r.samples},

@@ -58,6 +58,18 @@ TEST_SUITE("parse")
         }
     }
 
+    TEST_CASE("parse_whole_pair: AxB, each whole and within the bounds, or one line naming both")
+    {
+        CHECK(parse_whole_pair("--grid", "4x6", 1, 128, "ROWSxCOLUMNS") == std::pair(4, 6));
+        CHECK(parse_whole_pair("--grid", "1x128", 1, 128, "ROWSxCOLUMNS") == std::pair(1, 128));
+        CHECK(usage_error([] { parse_whole_pair("--grid", "0x6", 1, 128, "ROWSxCOLUMNS"); }) ==
+              "--grid '0x6': expected ROWSxCOLUMNS, whole numbers from 1 to 128");
+        for (const char* text : {"4", "4x", "x6", "4x6x1", "4x1.5", "4x129", "axb", "4x6 ", ""}) {
+            CAPTURE(text);
+            CHECK_THROWS_AS(parse_whole_pair("--grid", text, 1, 128, "ROWSxCOLUMNS"), UsageError);
+        }
+    }
+
     TEST_CASE("parse_whole: whole numbers from min to max, the bounds included")
     {
         CHECK(parse_whole("--n", "3", 1, 5) == 3);

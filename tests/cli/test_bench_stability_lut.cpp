@@ -34,6 +34,8 @@ TEST_SUITE("bench_stability_lut")
         CHECK(o.dispatch == Dispatch::per_model);
         CHECK(o.also_uniform_switch);
         CHECK_FALSE(o.timing_only); // the accuracy passes run unless --timing-only
+        CHECK(o.rows == 4);
+        CHECK(o.columns == 6);
     }
 
     TEST_CASE("bench: each option reaches its field")
@@ -46,6 +48,9 @@ TEST_SUITE("bench_stability_lut")
         CHECK(o.samples == 1);
         CHECK(o.models == std::vector<Model>{parse_model("eon")});
         CHECK(bench_options(bench_args({"--timing-only"})).timing_only);
+        const BenchOptions grid = bench_options(bench_args({"--grid", "64x96"}));
+        CHECK(grid.rows == 64);
+        CHECK(grid.columns == 96);
 
         const BenchOptions uniform = bench_options(bench_args({"--dispatch", "uniform"}));
         CHECK(uniform.dispatch == Dispatch::uniform_switch);
@@ -58,9 +63,10 @@ TEST_SUITE("bench_stability_lut")
     TEST_CASE("bench: a bad value is refused naming its option and the value")
     {
         const std::vector<std::pair<std::string, std::string>> cases = {
-            {"--size", "abc"},     {"--size", "0x0"},   {"--frames", "abc"},
-            {"--frames", "0"},     {"--frames", "1.5"}, {"--samples", "abc"},
-            {"--samples", "1000"}, {"--dispatch", "x"}, {"--models", "nope"}};
+            {"--size", "abc"},    {"--size", "0x0"},    {"--frames", "abc"},   {"--frames", "0"},
+            {"--frames", "1.5"},  {"--samples", "abc"}, {"--samples", "1000"}, {"--dispatch", "x"},
+            {"--models", "nope"}, {"--grid", "4"},      {"--grid", "0x6"},     {"--grid", "4x129"},
+            {"--grid", "4x6x2"},  {"--grid", "4x1.5"}};
         for (const auto& [option, value] : cases) {
             CAPTURE(option);
             CAPTURE(value);

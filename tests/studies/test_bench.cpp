@@ -15,6 +15,26 @@ using json = nlohmann::json;
 
 TEST_SUITE("bench")
 {
+    TEST_CASE("bench --grid draws that many spheres, and --timing-only skips every accuracy pass")
+    {
+        const test::TempDir dir("bench_grid");
+        const test::RunResult r =
+            test::run_onlab({"bench", "--size", "160x90", "--frames", "2", "--grid", "2x3",
+                             "--timing-only", "--dispatch", "per-model", "--models", "lambert",
+                             "--json", (dir / "b.json").string()});
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        CHECK(r.out.find("160x90, 6 spheres of one model") != std::string::npos);
+        CHECK(r.err.find("bench: accuracy") == std::string::npos); // no accuracy pass ran
+        const json j = json::parse(test::read_file(dir / "b.json"));
+        CHECK(j["grid"] == json::array({2, 3}));
+        REQUIRE(j["models"].size() == 2); // unlit and lambert
+        for (const json& m : j["models"]) {
+            CHECK(m["ms"].size() == 2);
+            CHECK(m["grid_vs_own"].is_null());
+            CHECK(m["vs_supersampled"].is_null());
+        }
+    }
+
     TEST_CASE("bench --json has every field, lambert's ratio is 1, on-full keeps its bound")
     {
         const test::TempDir dir("bench");
@@ -28,6 +48,7 @@ TEST_SUITE("bench")
         for (const char* key : {"renderer", "cpus", "lp_num_threads", "size", "frames", "models"})
             CHECK_MESSAGE(j.contains(key), key);
         CHECK(j["frames"] == 3);
+        CHECK(j["grid"] == json::array({4, 6})); // the default: 24 spheres
         // unlit, lambert and the three asked for, through per-model programs and then through
         // the chapter's uniform switch (the default --dispatch both)
         REQUIRE(j["models"].size() == 10);
