@@ -82,8 +82,9 @@ void main()
 #ifdef ONLAB_IMPOSTOR
     vec2 d = gl_FragCoord.xy - onlab_v_center_radius_px.xy;
     float dist = length(d);
-    // No discard outside the circle: a shader that can discard costs llvmpipe about a fifth of
-    // the unlit floor (docs/tradeoff.md); such a pixel writes what is behind it instead (below).
+    // No discard outside the circle: with one, llvmpipe ran 36.9 M instructions for the unlit
+    // bench frame, without 28.7 M (scripts/instructions, the shaders before as --glsl-dir). Such
+    // a pixel writes what is behind it instead (below).
     float coverage = onlab_coverage_at(dist, onlab_v_center_radius_px.z);
     vec3 n = onlab_impostor_normal(d, dist, onlab_v_center_radius_px.z, coverage);
     float sigma = onlab_v_material.x;

@@ -9,14 +9,15 @@ and the rest, with each model's shading above the unlit floor's. Writes OUT/inst
 OUT/instructions.md. Usage: instructions.py [--floor] ONLAB OUT [BENCH OPTIONS...];
 scripts/instructions runs it for docs/data with every model and both geometries, and --floor.
 
-With --floor, the unlit floor taken apart as well (its "floor_steps" in the JSON): the same frame with sphere.frag's main()
-replaced, in a copy of GLSL_DIR (the bench's --glsl-dir, default glsl/), by a constant colour
-written over every fragment of the quads, then that with the coverage computed and written as
-alpha; the full unlit frame is the third. And the frames of lambert and on-full again with 6144
-spheres covering the same screen (bench --grid 64x96; "fine_grid" in the JSON), where the
-frame time grows (docs/tradeoff.md, Scaling). Where the CPU has no RDTSCP,
-ONLAB_VALGRIND_SHIM names tests/valgrind/hwy_timer_shim.cpp's library (tests/valgrind/run says
-why).
+With --floor, the unlit floor is taken apart as well ("floor_steps" in the JSON): the same frame
+with sphere.frag's main() replaced, in a copy of the bench's --glsl-dir (default glsl/), first by
+a constant colour written over every fragment of the quads, then by that with the coverage
+computed and written as alpha; the full unlit frame is the third step. And the frames of lambert
+and on-full are counted again with 6144 spheres covering the same screen (bench --grid 64x96;
+"fine_grid" in the JSON), where the frame time grows (docs/tradeoff.md, Scaling).
+
+Where the CPU has no RDTSCP, ONLAB_VALGRIND_SHIM names tests/valgrind/hwy_timer_shim.cpp's library
+(tests/valgrind/run says why).
 """
 
 import json
@@ -123,7 +124,8 @@ def shading(rows):
             r["shading"] = r["total"] - floor["total"]
             r["shading_jit"] = r["jit"] - floor["jit"]
         for r in block:
-            r["shading_x_lambert"] = r["shading"] / lambert["shading"] if lambert["shading"] else None
+            r["shading_x_lambert"] = (r["shading"] / lambert["shading"]
+                                      if lambert["shading"] else None)
             r["frame_x_lambert"] = r["total"] / lambert["total"]
     return blocks
 
@@ -140,7 +142,8 @@ def markdown(blocks):
             sx = r["shading_x_lambert"]
             lines.append(
                 f"| {r['model']} | {r['total'] / 1e6:.2f} | {r['jit'] / 1e6:.2f} | "
-                f"{r['llvmpipe_c'] / 1e6:.2f} | {r['other'] / 1e6:.2f} | {r['frame_x_lambert']:.2f} | "
+                f"{r['llvmpipe_c'] / 1e6:.2f} | {r['other'] / 1e6:.2f} | "
+                f"{r['frame_x_lambert']:.2f} | "
                 f"{r['shading'] / 1e6:.2f} | {'-' if sx is None else f'{sx:.2f}'} | "
                 f"{floor['total'] / r['total']:.2f} |")
         lines.append("")
@@ -212,9 +215,9 @@ def main():
             run = os.path.join(tmp, "run-fine-grid")
             os.mkdir(run)
             # The bench takes an option's last value: these override the caller's.
-            fine_bench, fine_dumps = count(onlab, bench_args + ["--grid", "64x96", "--models",
-                                                                "on-full", "--geometry", "impostor"],
-                                           run)
+            fine_args = bench_args + ["--grid", "64x96", "--models", "on-full",
+                                      "--geometry", "impostor"]
+            fine_bench, fine_dumps = count(onlab, fine_args, run)
             fine = {"grid": fine_bench["grid"], "rows": frames(fine_bench, fine_dumps)}
     blocks = shading(rows)
     os.makedirs(out, exist_ok=True)

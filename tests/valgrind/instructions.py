@@ -29,10 +29,13 @@ else:
             failures.append(f"{name}: {r}: no JIT or C instructions, or more than the total")
     lam, floor = rows["lambert"], rows["unlit"]
     if not lam["shading"] > 0 or lam["shading"] != lam["total"] - floor["total"]:
-        failures.append(f"lambert's shading {lam['shading']}: not above the floor, or not the difference")
+        failures.append(f"lambert's shading {lam['shading']}: not above the floor, "
+                        "or not the difference")
     # The same quads and target: the C code's counts within 1% of each other.
     if abs(lam["llvmpipe_c"] - floor["llvmpipe_c"]) > 0.01 * floor["llvmpipe_c"]:
-        failures.append(f"llvmpipe's C code: {lam['llvmpipe_c']} for lambert, {floor['llvmpipe_c']} unlit")
+        failures.append(f"llvmpipe's C code: {lam['llvmpipe_c']} for lambert, "
+                        f"{floor['llvmpipe_c']} unlit")
 if failures:
     sys.exit("\n".join(failures))
-print(f"instructions: unlit {floor['total']}, lambert {lam['total']} (shading {lam['shading']}), same twice")
+print(f"instructions: unlit {floor['total']}, lambert {lam['total']} "
+      f"(shading {lam['shading']}), the same twice")
