@@ -7,17 +7,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <vector>
 
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <sys/resource.h>
-#include <unistd.h>
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/process_usage.h"
 #include "gl/gl.h"
 #include "gl/shader_source.h"
 #include "platform/window.h"
@@ -43,41 +41,6 @@ using Clock = std::chrono::steady_clock;
 // over a frame or two after the input that changed them.
 constexpr int kSettleFrames = 3;
 constexpr double kRestWaitS = 0.25; // the longest sleep at rest: the shader files' look-up period
-
-// The resident set from /proc/self/status, in MiB: the anonymous part (the heap, what a leak
-// grows), the file-backed part (mapped files: libraries, and Mesa's shader cache, whose pages
-// the kernel may drop at will) and shared memory (the X server's images). 0 where unknown.
-struct Resident {
-    double anonymous = 0, file = 0, shared = 0;
-};
-
-Resident resident_mib()
-{
-    std::ifstream status("/proc/self/status");
-    Resident r;
-    std::string key;
-    double kib = 0;
-    std::string unit;
-    while (status >> key) {
-        if (key == "RssAnon:" && status >> kib >> unit)
-            r.anonymous = kib / 1024;
-        else if (key == "RssFile:" && status >> kib >> unit)
-            r.file = kib / 1024;
-        else if (key == "RssShmem:" && status >> kib >> unit)
-            r.shared = kib / 1024;
-        else
-            status.ignore(1 << 20, '\n');
-    }
-    return r;
-}
-
-double cpu_seconds()
-{
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 // --idle-seconds: the process's own CPU time (getrusage, every thread) over a stretch at rest,
 // once the first frames have settled; true when the stretch is over and the figure printed.
@@ -343,12 +306,11 @@ void Demo::print_frame_times() const
 
 void Demo::print_resources() const
 {
-    const Resident r = resident_mib();
+    const ResidentMemory r = resident_memory();
     std::fprintf(stderr,
                  "onlab window: frame %d: %ld live GL objects, RSS %.1f MiB (anonymous %.1f, "
                  "file-backed %.1f, shared %.1f)\n",
-                 frame_, gl::Object::live(), r.anonymous + r.file + r.shared, r.anonymous, r.file,
-                 r.shared);
+                 frame_, gl::Object::live(), r.total(), r.anonymous, r.file, r.shared);
 }
 
 // ImGui's frame: the shortcuts and drags, then the panels (which leave a column on the left).
