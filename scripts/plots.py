@@ -397,7 +397,8 @@ def instruction_analysis(counts, report):
            "timed frame. Unlike time, the counts are the same run after run on one machine "
            "(CTest's valgrind_instructions checks that); another CPU may get other JIT code. "
            "\"JIT\": llvmpipe's compiled shaders (and its per-state fragment pipeline); \"C "
-           "code\": libOSMesa (binning, rasterization, clears). Time from the bench run above.",
+           "code\": libOSMesa (binning, rasterization, clears). Time: the production run's "
+           "(docs/data/bench.json).",
            "",
            "| model | M instructions | JIT | C code | shading M (above unlit) | shading x lambert "
            "| shading ms | ns per shading instruction | mesh M instructions |",
