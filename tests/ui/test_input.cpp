@@ -142,13 +142,15 @@ class StopOnExit {
 // onlab window started in `dir` in the background (no --frames: Esc ends it), with the source
 // tree's glsl/ copied there, so that the test can break and mend a shader while it runs. `exe`:
 // build/onlab, or a copy of it in an install tree of the test's own.
+// The window's exit code lands in `rc` whole: written to rc.tmp, then renamed, since a test
+// that sees `rc` exist reads it at once (a plain `> rc` is empty for a moment).
 void start_window(const fs::path& dir, const std::string& exe = ONLAB_EXE)
 {
     fs::copy(test::glsl_dir(), dir / "glsl", fs::copy_options::recursive);
     const std::string cmd = "cd '" + dir.string() +
                             "' && (sh -c 'echo $$ > pid; exec timeout 150 \"$0\" window "
                             "--size 800x450 --glsl-dir glsl' '" +
-                            exe + "' >out 2>err; echo $? > rc) &";
+                            exe + "' >out 2>err; echo $? > rc.tmp; mv rc.tmp rc) &";
     REQUIRE(std::system(cmd.c_str()) == 0);
 }
 
@@ -216,7 +218,7 @@ TEST_SUITE("window input")
         const std::string cmd = "cd '" + dir.path().string() +
                                 "' && (sh -c 'echo $$ > pid; exec timeout 120 \"$0\" window "
                                 "--size 800x450 --report r.json' '" ONLAB_EXE
-                                "' >out 2>err; echo $? > rc) &";
+                                "' >out 2>err; echo $? > rc.tmp; mv rc.tmp rc) &";
         REQUIRE(std::system(cmd.c_str()) == 0);
         const StopOnExit stop(dir.path());
         const auto err_has = [&](const std::string& what) {

@@ -92,7 +92,8 @@ TEST_SUITE("window")
         const std::string cmd = "cd '" + dir.path().string() +
                                 "' && (timeout 120 '" ONLAB_EXE
                                 "' window --size 800x450 --glsl-dir glsl --exit-after-reload 10 "
-                                "--screenshot shot.png >out 2>err; echo $? > rc) &";
+                                "--screenshot shot.png >out 2>err; echo $? > rc.tmp; "
+                                "mv rc.tmp rc) &"; // whole when it appears
         REQUIRE(std::system(cmd.c_str()) == 0);
         REQUIRE_MESSAGE(
             wait_for(

@@ -37,7 +37,7 @@ std::string start_window(const fs::path& dir)
                             "' && (timeout 120 '" ONLAB_EXE
                             "' window --size 480x320 --no-ui --models on-full,file:user.glsl "
                             "--exit-after-reload 6 --screenshot shot.png >out 2>err; "
-                            "echo $? > rc) &";
+                            "echo $? > rc.tmp; mv rc.tmp rc) &"; // whole when it appears
     REQUIRE(std::system(cmd.c_str()) == 0);
     REQUIRE_MESSAGE(
         wait_for([&] { return test::read_file(dir / "err").find("watching") != std::string::npos; },
