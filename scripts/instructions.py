@@ -12,7 +12,7 @@ scripts/instructions runs it for docs/data with every model and both geometries,
 With --floor, the unlit floor is taken apart as well ("floor_steps" in the JSON): the same frame
 with sphere.frag's main() replaced, in a copy of the bench's --glsl-dir (default glsl/), first by
 a constant colour written over every fragment of the quads, then by that with the coverage
-computed and written as alpha; the full unlit frame is the third step. And the frames of lambert
+computed and written as alpha; the full unlit frame, counted the same way, is the third step. And the frames of lambert
 and on-full are counted again with 6144 spheres covering the same screen (bench --grid 64x96;
 "fine_grid" in the JSON), where the frame time grows (docs/tradeoff.md, Scaling).
 
@@ -30,8 +30,8 @@ import tempfile
 
 
 def object_costs(path):
-    """(trigger name, {object: exclusive Ir}) of one callgrind dump."""
-    names = {}  # name compression: "(id) name" defines, "(id)" refers
+    """(trigger name, {object: exclusive Ir}) of one callgrind dump, written with
+    --compress-strings=no (every ob= line names its object in full)."""
     costs = {}
     trigger = ""
     current = "?"
@@ -42,13 +42,7 @@ def object_costs(path):
                 trigger = line.split("Trigger:", 1)[1].strip()
                 continue
             if line.startswith("ob="):
-                m = re.match(r"ob=\((\d+)\)(?: (.*))?", line.strip())
-                if m:
-                    if m.group(2) is not None:
-                        names[m.group(1)] = m.group(2)
-                    current = names.get(m.group(1), "?")
-                else:
-                    current = line[3:].strip()
+                current = line[3:].strip()
                 continue
             if line.startswith("calls="):
                 skip_next = True
@@ -96,7 +90,8 @@ def frames(bench, dumps):
         if not trigger.startswith(prefix):
             continue  # the end-of-program dump: nothing collected outside the frames
         jit = costs.get("???", 0)
-        llvmpipe = sum(v for k, v in costs.items() if "OSMesa" in k or "gallium" in k)
+        # llvmpipe's C code: in libOSMesa under OSMesa, in the DRI driver under EGL.
+        llvmpipe = sum(v for k, v in costs.items() if "OSMesa" in k or "_dri.so" in k)
         rows.append({"model": trigger[len(prefix):], "total": sum(costs.values()),
                      "jit": jit, "llvmpipe_c": llvmpipe,
                      "other": sum(costs.values()) - jit - llvmpipe})
@@ -122,7 +117,6 @@ def shading(rows):
         lambert = next(r for r in block if r["model"] == "lambert")
         for r in block:
             r["shading"] = r["total"] - floor["total"]
-            r["shading_jit"] = r["jit"] - floor["jit"]
         for r in block:
             r["shading_x_lambert"] = (r["shading"] / lambert["shading"]
                                       if lambert["shading"] else None)
@@ -169,8 +163,21 @@ FLOOR_STEPS = [
 ]
 
 
-def floor_steps(onlab, glsl, tmp):
-    """The unlit frame's instructions at each step of FLOOR_STEPS, the shader otherwise glsl's."""
+def impostor_frames(onlab, bench_args, extra, tmp, name):
+    """The frames of unlit, lambert and on-full through the impostors alone, with the caller's
+    bench options and then `extra` (the bench takes an option's last value)."""
+    run = os.path.join(tmp, "run-" + name)
+    os.mkdir(run)
+    bench, dumps = count(onlab, bench_args + ["--models", "on-full", "--geometry", "impostor",
+                                              "--dispatch", "per-model"] + extra, run)
+    return bench, {r["model"]: r for r in frames(bench, dumps)}
+
+
+def floor_steps(onlab, bench_args, tmp):
+    """The unlit frame's instructions at each step of FLOOR_STEPS, the shader otherwise that of
+    the bench's --glsl-dir; then the frame itself, counted the same way. And the same frames
+    with 6144 spheres, against the 24 of that last run."""
+    glsl = glsl_dir(bench_args)
     steps = []
     for name, what, body in FLOOR_STEPS:
         tree = os.path.join(tmp, "glsl-" + name)
@@ -182,14 +189,16 @@ def floor_steps(onlab, glsl, tmp):
             sys.exit(f"instructions.py: no one 'void main()' in {path} to replace")
         with open(path, "w") as f:
             f.write(text[:text.index("\nvoid main()\n")] + "\nvoid main()\n" + body)
-        run = os.path.join(tmp, "run-" + name)
-        os.mkdir(run)
-        bench, dumps = count(onlab, ["--models", "lambert", "--geometry", "impostor",
-                                     "--glsl-dir", tree], run)
-        unlit = next(r for r in frames(bench, dumps) if r["model"] == "unlit")
+        unlit = impostor_frames(onlab, bench_args, ["--glsl-dir", tree], tmp, name)[1]["unlit"]
         steps.append({"step": name, "what": what, "total": unlit["total"], "jit": unlit["jit"],
                       "llvmpipe_c": unlit["llvmpipe_c"]})
-    return steps
+    coarse = impostor_frames(onlab, bench_args, [], tmp, "floor")[1]
+    steps.append({"step": "unlit", "what": "and the unlit model's colour composited over the "
+                  "background: the floor", "total": coarse["unlit"]["total"],
+                  "jit": coarse["unlit"]["jit"], "llvmpipe_c": coarse["unlit"]["llvmpipe_c"]})
+    fine_bench, fine = impostor_frames(onlab, bench_args, ["--grid", "64x96"], tmp, "fine-grid")
+    return steps, {"grid": fine_bench["grid"], "rows": list(fine.values()),
+                   "coarse_rows": list(coarse.values())}
 
 
 def glsl_dir(bench_args):
@@ -209,23 +218,9 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         bench, dumps = count(onlab, bench_args, tmp)
         rows = frames(bench, dumps)
-        steps = floor_steps(onlab, glsl_dir(bench_args), tmp) if floor_study else None
-        fine = None
-        if floor_study:
-            run = os.path.join(tmp, "run-fine-grid")
-            os.mkdir(run)
-            # The bench takes an option's last value: these override the caller's.
-            fine_args = bench_args + ["--grid", "64x96", "--models", "on-full",
-                                      "--geometry", "impostor"]
-            fine_bench, fine_dumps = count(onlab, fine_args, run)
-            fine = {"grid": fine_bench["grid"], "rows": frames(fine_bench, fine_dumps)}
+        steps, fine = floor_steps(onlab, bench_args, tmp) if floor_study else (None, None)
     blocks = shading(rows)
     os.makedirs(out, exist_ok=True)
-    floor = next((r for r in rows if r["model"] == "unlit" and r["geometry"] == "impostor"), None)
-    if steps and floor:
-        steps.append({"step": "unlit", "what": "and the unlit model's colour composited over the "
-                      "background: the floor", "total": floor["total"], "jit": floor["jit"],
-                      "llvmpipe_c": floor["llvmpipe_c"]})
     for name, text in (("instructions.json", json.dumps({"renderer": bench["renderer"],
                                                          "size": bench["size"], "rows": rows,
                                                          "floor_steps": steps,

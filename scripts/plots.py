@@ -451,14 +451,15 @@ def instruction_analysis(counts, report):
     fine = counts.get("fine_grid")
     if fine:
         f = {r["model"]: r for r in fine["rows"]}
+        coarse = {r["model"]: r for r in fine["coarse_rows"]}  # the same run, 24 spheres
         n = fine["grid"][0] * fine["grid"][1]
         parts = []
         for name in ("unlit", "on-full"):
-            if name in f and name in c:
+            if name in f and name in coarse:
                 parts.append("%s %.1f M against %.1f M (JIT code %.2fx, C code %.2fx)" % (
                     "the unlit floor" if name == "unlit" else "`on-full`", f[name]["total"] / 1e6,
-                    c[name]["total"] / 1e6, f[name]["jit"] / c[name]["jit"],
-                    f[name]["llvmpipe_c"] / c[name]["llvmpipe_c"]))
+                    coarse[name]["total"] / 1e6, f[name]["jit"] / coarse[name]["jit"],
+                    f[name]["llvmpipe_c"] / coarse[name]["llvmpipe_c"]))
         if parts:
             out += ["", "The same frame with %d spheres covering the same screen (`bench --grid "
                     "%dx%d`, counted by `./scripts/instructions` too): %s. The pixels are the same; "

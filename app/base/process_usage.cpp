@@ -26,12 +26,24 @@ ResidentMemory resident_memory()
     return r;
 }
 
-double cpu_seconds()
+namespace {
+
+rusage self_usage()
 {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
+    return u;
+}
+
+} // namespace
+
+double cpu_seconds()
+{
+    const rusage u = self_usage();
     return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
            1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
+
+long minor_page_faults() { return self_usage().ru_minflt; }
 
 } // namespace onlab

@@ -1,5 +1,6 @@
 // What this process uses of the machine, as the kernel counts it: its resident memory by kind,
-// and its CPU time (every thread). The window's --resources and --idle-seconds print them.
+// its CPU time and its minor page faults (every thread). The window's --resources and
+// --idle-seconds print the first two; the bench's timing window counts the faults.
 #pragma once
 
 namespace onlab {
@@ -15,5 +16,8 @@ ResidentMemory resident_memory();
 
 // User and system CPU seconds of every thread so far (getrusage).
 double cpu_seconds();
+
+// Minor page faults of every thread so far (getrusage): memory the kernel mapped in on first use.
+long minor_page_faults();
 
 } // namespace onlab

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <string>
 
-#include <sys/resource.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -14,6 +13,7 @@
 #include <valgrind/callgrind.h>
 #endif
 
+#include "base/process_usage.h"
 #include "gl/gl.h"
 
 namespace onlab {
@@ -30,13 +30,6 @@ void keep_freed_heap()
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
-}
-
-long minor_page_faults()
-{
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return usage.ru_minflt;
 }
 
 // One timed frame. Not inlined: scripts/instructions counts the instructions run inside it under

@@ -11,8 +11,8 @@ using namespace onlab;
 
 TEST_SUITE("process_usage")
 {
-    TEST_CASE("resident_memory: 64 MiB written on the heap show as that much more anonymous "
-              "memory, and the parts add up to the total")
+    TEST_CASE("resident_memory and minor_page_faults: 64 MiB written on the heap show as that "
+              "much more anonymous memory, faulted in page by page; the parts add up to the total")
     {
         const ResidentMemory before = resident_memory();
         CHECK(before.anonymous > 0);
@@ -20,7 +20,12 @@ TEST_SUITE("process_usage")
         CHECK(before.total() == doctest::Approx(before.anonymous + before.file + before.shared));
         const size_t bytes = size_t(64) << 20;
         const std::unique_ptr<char[]> block(new char[bytes]);
+        const long faults = minor_page_faults();
         std::memset(block.get(), 1, bytes); // touched: resident, not just reserved
+        // One fault a page on first touch: 16384 of 4 KiB, or 32 where the kernel gives 2 MiB.
+        const long faulted = minor_page_faults() - faults;
+        CHECK(faulted >= 32);
+        CHECK(faulted <= 16384 + 1024);
         const ResidentMemory after = resident_memory();
         CHECK(after.anonymous - before.anonymous >= 60);
         CHECK(after.anonymous - before.anonymous <= 80);

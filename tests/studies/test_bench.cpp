@@ -35,6 +35,27 @@ TEST_SUITE("bench")
         }
     }
 
+    TEST_CASE("bench --grid: the frame measured holds that many spheres, not the default's")
+    {
+        // The silhouette pixels of the quality pass: the rims of the spheres drawn. At a fixed
+        // screen, 8x8 spheres have 8 times the rim of one (radius an eighth, 64 of them).
+        const auto silhouette = [](const std::string& grid) {
+            const test::TempDir dir("bench_grid_" + grid);
+            const test::RunResult r = test::run_onlab(
+                {"bench", "--size", "160x160", "--frames", "1", "--grid", grid, "--dispatch",
+                 "per-model", "--models", "lambert", "--json", (dir / "b.json").string()});
+            REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+            const json j = json::parse(test::read_file(dir / "b.json"));
+            return j["models"][1]["vs_supersampled"]["silhouette_pixels"].get<double>();
+        };
+        const double one = silhouette("1x1"), many = silhouette("8x8");
+        CAPTURE(one);
+        CAPTURE(many);
+        CHECK(one > 0);
+        CHECK(many > 4 * one);
+        CHECK(many < 12 * one);
+    }
+
     TEST_CASE("bench --json has every field, lambert's ratio is 1, on-full keeps its bound")
     {
         const test::TempDir dir("bench");
