@@ -394,8 +394,10 @@ def instruction_analysis(counts, report):
            "Counted by `./scripts/instructions` (docs/data/instructions.json): the bench's frame, "
            "one of each model after the warm-up, under callgrind with llvmpipe on the calling "
            "thread (LP_NUM_THREADS=0) and no shader cache; only the instructions run inside the "
-           "timed frame. Unlike time, the counts are the same run after run on one machine "
-           "(CTest's valgrind_instructions checks that); another CPU may get other JIT code. "
+           "timed frame. Unlike time, the counts repeat on one machine: to the instruction on "
+           "CTest's valgrind_instructions frame (96x54), within 0.01% on the bench's (two runs "
+           "of `./scripts/instructions` differed by 0.001% at most); another CPU "
+           "may get other JIT code. "
            "\"JIT\": llvmpipe's compiled shaders (and its per-state fragment pipeline); \"C "
            "code\": libOSMesa (binning, rasterization, clears). Time: the production run's "
            "(docs/data/bench.json).",
