@@ -68,8 +68,9 @@ onlab_layer_tests(cli onlab_cli)
 onlab_layer_tests(e2e nlohmann_json::nlohmann_json EGL)
 onlab_layer_tests(ui onlab_ui onlab_gl PkgConfig::IMGUI NO_DISCOVERY)
 # A real window on a virtual X server (Debian's xvfb; scripts/setup installs it): the whole
-# executable under one server.
-add_test(NAME "ui: window" COMMAND xvfb-run -a -s "-screen 0 1600x1200x24"
+# executable under one server. -noreset: Xvfb otherwise resets when its last client leaves, and
+# a test that connects during the reset (the next test case's XTest connection) is refused.
+add_test(NAME "ui: window" COMMAND xvfb-run -a -s "-screen 0 1600x1200x24 -noreset"
          $<TARGET_FILE:onlab_tests_ui>)
 
 # The docs test: every command example marked runnable in README.md, scenes/README.md and docs/
