@@ -140,8 +140,8 @@ CLI::App* add_window(CLI::App& app, WindowCliArgs& w)
                      "meanwhile (getrusage), and exit")
         ->type_name("S");
     window->add_flag("--resources", w.resources,
-                     "print the live GL objects and the resident memory at the first and last "
-                     "frame (the soak test's figures)");
+                     "print the live GL objects and the resident memory at the first frame, "
+                     "after each 20 shader reloads, and at the last (the soak's figures)");
     window->footer(std::string("Keyboard and mouse:\n") + window_shortcuts());
     return window;
 }

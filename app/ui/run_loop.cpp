@@ -40,6 +40,7 @@ using Clock = std::chrono::steady_clock;
 // Frames drawn after a change before the window rests: Dear ImGui settles hover and layout
 // over a frame or two after the input that changed them.
 constexpr int kSettleFrames = 3;
+constexpr int kResourcesEvery = 20; // --resources: a line after each this many reloads
 constexpr double kRestWaitS = 0.25; // the longest sleep at rest: the shader files' look-up period
 
 // --idle-seconds: the process's own CPU time (getrusage, every thread) over a stretch at rest,
@@ -197,6 +198,7 @@ class Demo {
     int fb_w_ = 0, fb_h_ = 0;
     double frame_ms_ = 0; // smoothed
     int frame_ = 0, screenshots_ = 0;
+    int reloads_ = 0, reloads_printed_ = 0; // the last count --resources printed at
     int frames_since_reload_ = -1; // -1 until the first reload (--exit-after-reload counts these)
     int settle_frames_ = kSettleFrames; // frames still to draw after the last change
     std::vector<double> frame_gaps_ms_; // --move-light: from each frame's start to the next's
@@ -261,8 +263,13 @@ bool Demo::frame()
     }
     gl::check_error("the window's frame");
     window_.swap_buffers();
-    if (args_.resources && (frame_ == 1 || last))
-        print_resources(); // after the first frame has made what every frame uses
+    // After the first frame has made what every frame uses, at the first frame after each
+    // kResourcesEvery reloads (a soak's growth after the first reloads' step), and at the last.
+    const bool reload_mark = reloads_ % kResourcesEvery == 0 && reloads_ != reloads_printed_;
+    if (args_.resources && (frame_ == 1 || reload_mark || last)) {
+        print_resources();
+        reloads_printed_ = reloads_;
+    }
     if (!last) {
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         frame_ms_ = frame_ == 1 ? ms : 0.9 * frame_ms_ + 0.1 * ms;
@@ -275,6 +282,7 @@ bool Demo::reload_and_resize(Clock::time_point now)
     const ui::ReloadResult reload = reload_.poll(*renderer_, now);
     bool changed = reload.reloaded;
     if (reload.reloaded) {
+        ++reloads_;
         shader_error_ = reload.error;
         if (frames_since_reload_ < 0)
             frames_since_reload_ = 0;
@@ -308,9 +316,9 @@ void Demo::print_resources() const
 {
     const ResidentMemory r = resident_memory();
     std::fprintf(stderr,
-                 "onlab window: frame %d: %ld live GL objects, RSS %.1f MiB (anonymous %.1f, "
-                 "file-backed %.1f, shared %.1f)\n",
-                 frame_, gl::Object::live(), r.total(), r.anonymous, r.file, r.shared);
+                 "onlab window: frame %d (%d reloads): %ld live GL objects, RSS %.1f MiB "
+                 "(anonymous %.1f, file-backed %.1f, shared %.1f)\n",
+                 frame_, reloads_, gl::Object::live(), r.total(), r.anonymous, r.file, r.shared);
 }
 
 // ImGui's frame: the shortcuts and drags, then the panels (which leave a column on the left).
