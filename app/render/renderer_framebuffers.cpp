@@ -106,6 +106,12 @@ gl::Object framebuffer(std::initializer_list<GLuint> colors, bool texture_first,
     return fbo;
 }
 
+// Waits for every queued draw before a read-back. glReadPixels should, but llvmpipe (Mesa 22.3)
+// asks its queued scenes in order whether they use the texture and takes the first answer: where
+// the present pass sampled it before the last draw wrote it, "read" hides "written", and the read
+// does not wait (tiles read only cleared: the test "a frame read back after the present pass").
+void finish_before_reading() { glFinish(); }
+
 } // namespace
 
 Renderer::Renderer(const ShaderLibrary& library, int width, int height, RenderOptions options)
@@ -206,6 +212,7 @@ Image Renderer::read_color()
         glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
     }
     glReadBuffer(GL_COLOR_ATTACHMENT0);
+    finish_before_reading();
     std::vector<float> rgba(static_cast<size_t>(width_) * height_ * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
@@ -232,6 +239,7 @@ std::vector<float> Renderer::read_inputs()
         throw std::logic_error("Renderer: read_inputs without with_inputs");
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
     glReadBuffer(GL_COLOR_ATTACHMENT1);
+    finish_before_reading();
     std::vector<float> rgba(static_cast<size_t>(width_) * height_ * 4);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data()); // bottom-up rows
     glReadBuffer(GL_COLOR_ATTACHMENT0);

@@ -263,6 +263,26 @@ TEST_SUITE("render")
         }
     }
 
+    TEST_CASE("a frame read back after the present pass sampled its texture is the finished frame")
+    {
+        // The window's screenshot: present() samples the colour texture, the next draw writes
+        // it, and the read must wait for that draw. llvmpipe (Mesa 22.3) finds the earlier scene's
+        // read of the texture first and does not wait for the later one's writes, so without the
+        // renderer's own wait some reads held tiles only cleared (the window's stray pixels).
+        // OSMesa in both suites: present() draws to the default framebuffer, which an EGL
+        // surfaceless context has none of.
+        platform::HeadlessContext context(platform::HeadlessPlatform::osmesa);
+        Renderer renderer(ShaderLibrary(test::glsl_dir()), 800, 450);
+        const GridScene scene;
+        const std::vector<float> finished = renderer.render(scene).rgb;
+        int torn = 0;
+        for (int k = 0; k < 40; ++k) {
+            renderer.present();
+            torn += renderer.render(scene).rgb != finished;
+        }
+        CHECK(torn == 0);
+    }
+
     TEST_CASE("a lookup texture is built only when a row uses one, and the right one")
     {
         platform::HeadlessContext context;

@@ -161,11 +161,10 @@ std::string attribute(const fs::path& png, const std::string& key)
     return image.spec().get_string_attribute("onlab:" + key);
 }
 
-// The largest difference between two screenshots' pixels.
-// The share of pixels that differ by more than 0.05 in a channel. A share, not the largest
-// difference: now and then a window screenshot holds up to 0.7% of stray pixels at the grid's
-// bottom-left, in the normal build and under ASan (not explained yet), while the keys tested
-// change a third of the picture or more: U moves the whole grid, D lays it out again.
+// The share of pixels that differ by more than 0.05 in a channel: 0 for the same scene (the
+// renderer's image, read after its draw has finished: the test "a frame read back after the
+// present pass"), while the keys tested change a third of the picture or more: U moves the whole
+// grid, D lays it out again.
 float changed_share(const fs::path& a, const fs::path& b)
 {
     OIIO::ImageBuf x(a.string()), y(b.string());
@@ -301,13 +300,13 @@ TEST_SUITE("window input")
         const fs::path back = shots.shot();
         CHECK(attribute(back, "light") == "theta=45deg phi=135deg from the view axis");
         CHECK(attribute(back, "models") == attribute(first, "models"));
-        CHECK(changed_share(first, back) < 0.02f);
+        CHECK(changed_share(first, back) == 0.0f);
         for (unsigned long key : {XK_h, XK_h, XK_v, XK_v, XK_r}) // help, vsync: on and off
             input.tap(key);
         input.tap(XK_u); // the controls hidden: the grid as `render --no-labels` draws it
         CHECK(changed_share(back, shots.shot()) > 0.2f);
         input.tap(XK_u);
-        CHECK(changed_share(back, shots.shot()) < 0.02f);
+        CHECK(changed_share(back, shots.shot()) == 0.0f);
 
         // A broken shader: the programs drawn so far stay, but D's rows need programs of their
         // own, which do not compile: the window puts the last good scene back and draws on.
@@ -317,14 +316,14 @@ TEST_SUITE("window input")
         REQUIRE_MESSAGE(wait_for([&] { return shots.err_has("glsl/brdf/oren_nayar.glsl:"); }, 30),
                         shots.err());
         input.tap(XK_d);
-        CHECK(changed_share(back, shots.shot()) < 0.02f); // no difference rows
+        CHECK(changed_share(back, shots.shot()) == 0.0f); // no difference rows
         test::write_file(brdf, good);
         REQUIRE_MESSAGE(wait_for([&] { return shots.err_has("shaders reloaded"); }, 30),
                         shots.err());
         input.tap(XK_d); // every row against the reference, then none again
         CHECK(changed_share(back, shots.shot()) > 0.2f);
         input.tap(XK_d);
-        CHECK(changed_share(back, shots.shot()) < 0.02f);
+        CHECK(changed_share(back, shots.shot()) == 0.0f);
         input.tap(XK_Escape);
         REQUIRE_MESSAGE(wait_for([&] { return fs::exists(dir / "rc"); }, 30), shots.err());
         CHECK(test::read_file(dir / "rc") == "0\n");
@@ -352,9 +351,9 @@ TEST_SUITE("window input")
         const fs::path after = shots.shot();
         CHECK(attribute(after, "light") == "theta=45deg phi=135deg from the view axis");
         CHECK(attribute(after, "models") == attribute(before, "models"));
-        CHECK(changed_share(before, after) < 0.02f);
+        CHECK(changed_share(before, after) == 0.0f);
         input.tap(XK_3); // grazing.json neither
-        CHECK(changed_share(before, shots.shot()) < 0.02f);
+        CHECK(changed_share(before, shots.shot()) == 0.0f);
         input.tap(XK_Escape);
         REQUIRE_MESSAGE(wait_for([&] { return fs::exists(dir / "rc"); }, 30), shots.err());
         CHECK(test::read_file(dir / "rc") == "0\n");
