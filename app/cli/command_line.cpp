@@ -216,7 +216,7 @@ CLI::App* add_bench(CLI::App& app, CommandLine& cl)
         ->capture_default_str();
     bench
         ->add_option("--geometry", b.geometry,
-                     "impostor (instanced ray-cast quads, the renderer's), mesh (the tessellated "
+                     "impostor (instanced ray-cast points, the renderer's), mesh (the tessellated "
                      "spheres under MSAA: the earlier renderer), or both, timed side by side")
         ->type_name("impostor|mesh|both")
         ->capture_default_str();

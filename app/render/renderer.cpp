@@ -263,7 +263,8 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
     info.instance_bytes = use.instance_bytes;
     info.framebuffer_bytes = framebuffer_bytes();
     info.geometry = options_.geometry == Geometry::impostor
-                        ? std::string("impostor quads, instanced, analytic coverage, 1 sample ") +
+                        ? std::string("impostor ") + (use.points ? "points" : "quads") +
+                              ", instanced, analytic coverage, 1 sample " +
                               (color_format() == GL_RGBA16F ? "RGBA16F" : "RGBA32F")
                         : "tessellated mesh, one draw per sphere, " +
                               std::to_string(options_.samples) + "x MSAA RGBA32F";

@@ -1,7 +1,8 @@
 // The forward renderer: draws a GridScene into its own float framebuffer and reads back linear
 // radiance. Takes a current GL context and a size, never a window. By default every sphere is a
-// ray-cast impostor (one instanced quad per sphere, the exact normal per pixel, analytic coverage
-// at the silhouette, single-sampled); the tessellated mesh under MSAA stays selectable.
+// ray-cast impostor (one instanced point per sphere, or quad where a sphere is wider than a point
+// can be, the exact normal per pixel, analytic coverage at the silhouette, single-sampled); the
+// tessellated mesh under MSAA stays selectable.
 #pragma once
 
 #include <filesystem>
@@ -174,7 +175,7 @@ class Renderer {
     struct SphereProgram {
         gl::Program program;
         GLint viewport_px, light_dir, view_dir, difference_scale, irradiance, model, use_lut, sigma,
-            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background;
+            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background, points;
     };
     const SphereProgram& program_for(int key); // compiled on first use
     SphereProgram build_program(int key, const std::vector<UserShader>& users) const;
@@ -206,6 +207,7 @@ class Renderer {
             int instances;
         };
         std::vector<Draw> draws; // the impostors': one per instanced call
+        bool points = false;     // the impostors drawn as points, not quads
         size_t instance_bytes = 0;
     };
     LutUse prepare_luts(const GridScene& scene, const std::vector<SphereDraw>& draws);

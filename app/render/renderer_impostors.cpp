@@ -1,5 +1,6 @@
-// The impostor geometry's frame: every sphere one instance of a 4-vertex quad, the consecutive
-// spheres of one program (and one LUT switch) drawn by one instanced call.
+// The impostor geometry's frame: every sphere one instance of a point (or of a 4-vertex quad where
+// one is too wide for a point), the consecutive spheres of one program (and one LUT switch) drawn
+// by one instanced call.
 #include "render/renderer.h"
 
 #include <algorithm>
@@ -72,6 +73,19 @@ bool quads_overlap(const std::vector<SphereDraw>& draws)
     return false;
 }
 
+// Whether every sphere can be drawn as a point: its square, 2 (r + 1/2) pixels wide, within the
+// GL's largest point, and its centre inside the viewport (GL clips a point whole by its centre).
+bool points_fit(const std::vector<SphereDraw>& draws, int width, int height)
+{
+    GLfloat range[2] = {1, 1};
+    glGetFloatv(GL_POINT_SIZE_RANGE, range);
+    return std::all_of(draws.begin(), draws.end(), [&](const SphereDraw& d) {
+        const glm::dvec2 c = d.center_px;
+        return 2 * (d.radius_px + 0.5) <= range[1] && c.x > 0 && c.x < width && c.y > 0 &&
+               c.y < height;
+    });
+}
+
 } // namespace
 
 void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
@@ -106,6 +120,9 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
     const bool over_background = !quads_overlap(draws);
     if (over_background)
         glDisable(GL_BLEND);
+    use.points = points_fit(draws, width_, height_);
+    if (use.points)
+        glEnable(GL_PROGRAM_POINT_SIZE);
     GLuint current = 0;
     for (const Run& run : runs) {
         const SphereProgram& p = program_for(run.key);
@@ -116,15 +133,18 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
             glUseProgram(current);
             set_frame_uniforms(p, run.key, scene, light);
             glUniform1i(p.over_background, over_background ? 1 : 0);
+            glUniform1i(p.points, use.points ? 1 : 0);
         }
         set_material_switches(p, run.model);
         point_attributes(run.first);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(run.count));
+        glDrawArraysInstanced(use.points ? GL_POINTS : GL_TRIANGLE_STRIP, 0, use.points ? 1 : 4,
+                              GLsizei(run.count));
         use.draws.push_back({run.key, run.model.lut, int(run.count)});
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glDisable(GL_BLEND); // the window's present pass and its controls set their own
+    glDisable(GL_PROGRAM_POINT_SIZE);
 }
 
 } // namespace onlab

@@ -110,6 +110,7 @@ Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserS
     s.center_px = at("onlab_center_px");
     s.radius_px = at("onlab_radius_px");
     s.over_background = at("onlab_over_background");
+    s.points = at("onlab_points");
     // The samplers' texture units and the background never change: set once. -1 (absent: the
     // mesh's programs, a user's, one without ONLAB_FULL_LUT_3D) is ignored by GL.
     glUseProgram(s.program.get());

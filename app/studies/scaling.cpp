@@ -131,7 +131,8 @@ std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext&
             ? "tessellated mesh, one draw per sphere, RGBA32F, " + std::to_string(samples) +
                   "x MSAA"
             : std::string(
-                  "impostor quads, one instanced draw, analytic coverage, 1 sample RGBA16F");
+                  "impostor points (quads for spheres wider than the largest point), one "
+                  "instanced draw, analytic coverage, 1 sample RGBA16F");
     const std::vector<Model> models = parse_model_list("lambert,on-simple,on-full");
     std::ostringstream md;
     md << "Frame time (ms, median of " << frames << " after " << kWarmupFrames

@@ -106,30 +106,43 @@ void for_each_inner_pixel(const GridScene& scene, int width, int height, double 
 
 TEST_SUITE("render")
 {
-    TEST_CASE("every fully covered impostor pixel is pi * the reference at its exact normal")
+    TEST_CASE("every fully covered impostor pixel is pi * the reference at its exact normal, as "
+              "points and as quads")
     {
         // An independent check of the whole pipeline: light direction convention, E0 = pi,
         // albedo, the model of each row, the sigma of each column, linear output. The impostor's
         // normal is exact at the pixel centre, so every pixel the sphere covers wholly (centre at
         // most r - 1/2 from the sphere's) is the double reference there, to float rounding.
+        // The grid's spheres are points; one sphere wider than llvmpipe's largest point (255
+        // pixels) is a quad.
         const int width = 600, height = 400;
-        const GridScene scene = radiometry_scene();
-        platform::HeadlessContext context;
-        Renderer renderer(ShaderLibrary(test::glsl_dir()), width, height);
-        REQUIRE(renderer.geometry() == Geometry::impostor);
-        const Image image = renderer.render(scene);
-        REQUIRE(image.width == width);
-        REQUIRE(image.height == height);
-        double worst = 0;
-        int checked = 0;
-        for_each_inner_pixel(scene, width, height, 0.5, [&](const Pixel& p) {
-            for (int c = 0; c < 3; ++c)
-                worst = std::max(worst, std::abs(image.rgb[p.index + c] - p.expected));
-            ++checked;
-        });
-        MESSAGE("max |pixel - pi * reference| = " << worst << " over " << checked << " pixels");
-        CHECK(checked > 40000);
-        CHECK(worst <= 1e-5);
+        GridScene one = radiometry_scene();
+        one.rows.resize(1);
+        one.sigmas = {0.7};
+        for (const auto& [scene, primitive, least] :
+             {std::tuple{radiometry_scene(), std::string("impostor points"), 40000},
+              std::tuple{one, std::string("impostor quads"), 60000}}) {
+            CAPTURE(primitive);
+            platform::HeadlessContext context;
+            Renderer renderer(ShaderLibrary(test::glsl_dir()), width, height);
+            REQUIRE(renderer.geometry() == Geometry::impostor);
+            RenderInfo info;
+            const Image image = renderer.render(scene, &info);
+            REQUIRE(image.width == width);
+            REQUIRE(image.height == height);
+            CHECK(info.geometry.rfind(primitive, 0) == 0);
+            double worst = 0;
+            int checked = 0;
+            for_each_inner_pixel(scene, width, height, 0.5, [&](const Pixel& p) {
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(worst, std::abs(image.rgb[p.index + c] - p.expected));
+                ++checked;
+            });
+            MESSAGE(primitive << ": max |pixel - pi * reference| = " << worst << " over "
+                              << checked << " pixels");
+            CHECK(checked > least);
+            CHECK(worst <= 1e-5);
+        }
     }
 
     TEST_CASE("the mesh geometry's pixels stay within its facets' bound of the reference")
