@@ -11,7 +11,7 @@ scripts/instructions runs it for docs/data with every model and both geometries,
 
 With --floor, the unlit floor is taken apart as well ("floor_steps" in the JSON): the same frame
 with sphere.frag's main() replaced, in a copy of the bench's --glsl-dir (default glsl/), first by
-a constant colour written over every fragment of the quads, then by that with the coverage
+a constant colour written over every fragment of the impostors, then by that with the coverage
 computed and written as alpha; the full unlit frame, counted the same way, is the third step. And the frames of lambert
 and on-full are counted again with 6144 spheres covering the same screen (bench --grid 64x96;
 "fine_grid" in the JSON), where the frame time grows (docs/tradeoff.md, Scaling).
@@ -146,7 +146,8 @@ def markdown(blocks):
 
 # sphere.frag's main() for each step of the floor: what every model's frame pays before shading.
 FLOOR_STEPS = [
-    ("quads", "a constant colour over every fragment of the quads: rasterization and the write",
+    ("constant", "a constant colour over every fragment of the impostors: rasterization and the "
+     "write",
      """{
     onlab_o_color = vec4(0.5, 0.5, 0.5, 1.0);
     onlab_o_inputs = vec4(0.0);

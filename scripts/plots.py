@@ -444,7 +444,7 @@ def instruction_analysis(counts, report):
         last = steps[-1]
         out += ["", "Of the floor's %.1f M instructions, %.0f%% are llvmpipe's C code (binning, "
                 "rasterization, the clear of the RGBA16F target), the same for every model; %.0f%% "
-                "run the quads' fragments with a constant colour, %.0f%% the coverage and %.0f%% "
+                "run the impostors' fragments with a constant colour, %.0f%% the coverage and %.0f%% "
                 "the colour and its compositing over the background." % (
                     last["total"] / 1e6, 100 * last["llvmpipe_c"] / last["total"],
                     100 * steps[0]["jit"] / last["total"],
@@ -465,8 +465,8 @@ def instruction_analysis(counts, report):
         if parts:
             out += ["", "The same frame with %d spheres covering the same screen (`bench --grid "
                     "%dx%d`, counted by `./scripts/instructions` too): %s. The pixels are the same; "
-                    "the C code grows with the triangles set up and binned, the JIT code with the "
-                    "4x4 blocks shaded whole along the quads' edges (Scaling, below)." % (
+                    "the C code grows with the points set up and binned, the JIT code with the "
+                    "4x4 blocks shaded whole along the points' edges (Scaling, below)." % (
                         n, fine["grid"][0], fine["grid"][1], "; ".join(parts))]
     def ns_per_instruction(name):
         sh = t.get(name, {}).get("shading_ms")

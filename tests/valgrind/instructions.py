@@ -31,7 +31,7 @@ else:
     if not lam["shading"] > 0 or lam["shading"] != lam["total"] - floor["total"]:
         failures.append(f"lambert's shading {lam['shading']}: not above the floor, "
                         "or not the difference")
-    # The same quads and target: the C code's counts within 1% of each other.
+    # The same impostors and target: the C code's counts within 1% of each other.
     if abs(lam["llvmpipe_c"] - floor["llvmpipe_c"]) > 0.01 * floor["llvmpipe_c"]:
         failures.append(f"llvmpipe's C code: {lam['llvmpipe_c']} for lambert, "
                         f"{floor['llvmpipe_c']} unlit")
