@@ -718,7 +718,7 @@ def scaling_commentary(report):
     shading = counts[0]["on-full"] - counts[0]["lambert"]
     instanced = all(c["draws"] == 1 for c in counts)
     why = (": with one instanced draw a frame the cost is not the draws' but the spheres' own: "
-           "llvmpipe sets up and bins two triangles a sphere, and shades every 4x4 block a quad "
+           "llvmpipe sets up and bins a point a sphere, and shades every 4x4 block a point "
            "touches whole (under a mask), so that a sphere a few pixels across pays for a block "
            "several times its size." if instanced else
            ": every sphere is one draw call with its uniforms, and llvmpipe sets up and bins "

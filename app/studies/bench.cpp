@@ -337,9 +337,9 @@ BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibr
 std::string geometry_name(Geometry g, int samples, GLenum color_format)
 {
     return g == Geometry::impostor
-               ? std::string("impostor points (quads where wider than a point; instanced, "
-                             "analytic coverage, 1 sample ") +
-                     (color_format == GL_RGBA16F ? "RGBA16F" : "RGBA32F") + ")"
+               ? std::string("impostor points (instanced, analytic coverage, 1 sample ") +
+                     (color_format == GL_RGBA16F ? "RGBA16F" : "RGBA32F") +
+                     ", quads where wider than a point)"
                : "tessellated mesh (one draw per sphere, " + std::to_string(samples) +
                      "x MSAA RGBA32F)";
 }
