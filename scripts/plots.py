@@ -444,8 +444,8 @@ def instruction_analysis(counts, report):
         last = steps[-1]
         out += ["", "Of the floor's %.1f M instructions, %.0f%% are llvmpipe's C code (binning, "
                 "rasterization, the clear of the RGBA16F target), the same for every model; %.0f%% "
-                "run the impostors' fragments with a constant colour, %.0f%% the coverage and %.0f%% "
-                "the colour and its compositing over the background." % (
+                "run the impostors' fragments with a constant colour, %.0f%% the coverage and "
+                "%.0f%% the colour and its compositing over the background." % (
                     last["total"] / 1e6, 100 * last["llvmpipe_c"] / last["total"],
                     100 * steps[0]["jit"] / last["total"],
                     100 * (steps[1]["jit"] - steps[0]["jit"]) / last["total"],
