@@ -244,6 +244,7 @@ class Renderer {
     gl::Object present_vao_;
     std::map<int, std::unique_ptr<SphereMesh>> meshes_; // by segment count
     gl::Object impostor_vao_, instance_buffer_;         // the impostors' (made on first use)
+    float largest_point_px_ = 1;                        // GL_POINT_SIZE_RANGE's top, with them
     gl::Object onlab_lut_, chapter_lut_;
     int onlab_lut_size_ = 0, chapter_lut_size_ = 0;
     GLenum onlab_lut_format_ = GL_R32F;

@@ -75,13 +75,11 @@ bool quads_overlap(const std::vector<SphereDraw>& draws)
 
 // Whether every sphere can be drawn as a point: its square, 2 (r + 1/2) pixels wide, within the
 // GL's largest point, and its centre inside the viewport (GL clips a point whole by its centre).
-bool points_fit(const std::vector<SphereDraw>& draws, int width, int height)
+bool points_fit(const std::vector<SphereDraw>& draws, int width, int height, float largest_point)
 {
-    GLfloat range[2] = {1, 1};
-    glGetFloatv(GL_POINT_SIZE_RANGE, range);
     return std::all_of(draws.begin(), draws.end(), [&](const SphereDraw& d) {
         const glm::dvec2 c = d.center_px;
-        return 2 * (d.radius_px + 0.5) <= range[1] && c.x > 0 && c.x < width && c.y > 0 &&
+        return 2 * (d.radius_px + 0.5) <= largest_point && c.x > 0 && c.x < width && c.y > 0 &&
                c.y < height;
     });
 }
@@ -105,6 +103,9 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
         instances.push_back(instance_of(d));
     }
     if (!impostor_vao_) {
+        GLfloat range[2] = {1, 1};
+        glGetFloatv(GL_POINT_SIZE_RANGE, range); // the context's: asked once
+        largest_point_px_ = range[1];
         impostor_vao_ = gl::make_vertex_array();
         instance_buffer_ = gl::make_buffer();
         glBindVertexArray(impostor_vao_.get());
@@ -120,7 +121,7 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
     const bool over_background = !quads_overlap(draws);
     if (over_background)
         glDisable(GL_BLEND);
-    use.points = points_fit(draws, width_, height_);
+    use.points = points_fit(draws, width_, height_, largest_point_px_);
     if (use.points)
         glEnable(GL_PROGRAM_POINT_SIZE);
     GLuint current = 0;
