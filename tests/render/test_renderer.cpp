@@ -113,19 +113,25 @@ TEST_SUITE("render")
         // albedo, the model of each row, the sigma of each column, linear output. The impostor's
         // normal is exact at the pixel centre, so every pixel the sphere covers wholly (centre at
         // most r - 1/2 from the sphere's) is the double reference there, to float rounding.
-        // The grid's spheres are points; one sphere wider than llvmpipe's largest point (255
-        // pixels) is a quad.
+        // Twice: the grid's spheres, and one sphere wider than llvmpipe's largest point (255
+        // pixels), which the renderer draws as a quad. Which primitive is due is worked out here,
+        // from the GL's point range and the layout (a GPU's points may be wide enough for both).
         const int width = 600, height = 400;
         GridScene one = radiometry_scene();
         one.rows.resize(1);
         one.sigmas = {0.7};
-        for (const auto& [scene, primitive, least] :
-             {std::tuple{radiometry_scene(), std::string("impostor points"), 40000},
-              std::tuple{one, std::string("impostor quads"), 60000}}) {
-            CAPTURE(primitive);
+        for (const auto& [scene, least] : {std::pair{radiometry_scene(), 40000}, {one, 60000}}) {
             platform::HeadlessContext context;
             Renderer renderer(ShaderLibrary(test::glsl_dir()), width, height);
             REQUIRE(renderer.geometry() == Geometry::impostor);
+            GLfloat range[2] = {0, 0};
+            glGetFloatv(GL_POINT_SIZE_RANGE, range);
+            double widest = 0;
+            for (const SpherePlacement& s :
+                 layout_grid(int(scene.rows.size()), int(scene.sigmas.size()), width, height))
+                widest = std::max(widest, 2 * (s.radius_px + 0.5));
+            const std::string primitive = widest <= range[1] ? "impostor points" : "impostor quads";
+            CAPTURE(primitive);
             RenderInfo info;
             const Image image = renderer.render(scene, &info);
             REQUIRE(image.width == width);
