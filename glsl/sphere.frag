@@ -1,10 +1,11 @@
 #version 330 core
 // Forward shading of one sphere by one model. Two dispatch designs:
-// - ONLAB_MODEL defined (the default): the model is a compile-time constant, so only its code
-//   remains; the LUT switch stays a uniform, as in the chapter's shader.
+// - ONLAB_MODEL defined (the default): the model is a compile-time constant, and so is the LUT
+//   switch (ONLAB_USE_LUT 0 or 1, where the model has a LUT mode): only the code that the draw
+//   runs remains. llvmpipe runs both sides of a branch, even of one on a uniform, so a program
+//   holding both sides of the switch shades slower (docs/tradeoff.md).
 // - not defined: the chapter's design of one program for every model, the model and the LUT
 //   chosen by uniforms.
-// ONLAB_USE_LUT 0 or 1 makes the LUT switch a constant as well (SPIR-V has no bool uniforms).
 // Two geometries:
 // - ONLAB_IMPOSTOR defined (the default renderer): a quad per sphere from impostor.vert, the
 //   material per instance; the exact normal at the pixel centre, and the pixel's analytic
@@ -25,7 +26,7 @@ const int onlab_model = ONLAB_MODEL;
 #else
 uniform int onlab_model;
 #endif
-#ifdef ONLAB_USE_LUT // the LUT switch as a constant too: for instruction counts (see bench)
+#ifdef ONLAB_USE_LUT // per-model programs (and SPIR-V, which has no bool uniforms)
 const bool onlab_use_lut = ONLAB_USE_LUT != 0;
 #else
 uniform bool onlab_use_lut;

@@ -12,9 +12,11 @@ scripts/instructions runs it for docs/data with every model and both geometries,
 With --floor, the unlit floor is taken apart as well ("floor_steps" in the JSON): the same frame
 with sphere.frag's main() replaced, in a copy of the bench's --glsl-dir (default glsl/), first by
 a constant colour written over every fragment of the impostors, then by that with the coverage
-computed and written as alpha; the full unlit frame, counted the same way, is the third step. And the frames of lambert
-and on-full are counted again with 6144 spheres covering the same screen (bench --grid 64x96;
-"fine_grid" in the JSON), where the frame time grows (docs/tradeoff.md, Scaling).
+computed and written as alpha; the full unlit frame, counted the same way, is the third step.
+And the frames of lambert and on-full are counted again with 6144 spheres covering the same
+screen (bench --grid 64x96; "fine_grid" in the JSON), where the frame time grows
+(docs/tradeoff.md, Scaling). And some models' frames are counted with the forms that the shaders
+replaced patched back in ("variants": VARIANTS below).
 
 Where the CPU has no RDTSCP, ONLAB_VALGRIND_SHIM names tests/valgrind/hwy_timer_shim.cpp's library
 (tests/valgrind/run says why).
@@ -164,6 +166,41 @@ FLOOR_STEPS = [
 ]
 
 
+# The shader forms that production replaced, each patched back into a copy of glsl/ (name, what,
+# file, text, its replacement): what the per-model program's compiled-in LUT switch and on_angle's
+# polynomial save over the GL's uniform branch and atan.
+VARIANTS = [
+    ("lut_uniform", "the LUT switch a uniform in each model's program (both sides compiled)",
+     "sphere.frag", "#ifdef ONLAB_USE_LUT", "#if 0 // ONLAB_USE_LUT ignored"),
+    ("gl_atan", "on_angle as the GL's atan(y, x)", os.path.join("brdf", "oren_nayar.glsl"),
+     "float on_angle(float sin_t, float cos_t)\n{\n",
+     "float on_angle(float sin_t, float cos_t)\n{\n    return atan(sin_t, cos_t);\n"),
+]
+VARIANT_MODELS = "on-simple,chapter-simple,on-full,eon"
+
+
+def variants(onlab, bench_args, tmp):
+    """The frames of VARIANT_MODELS (and the floor) with each of VARIANTS patched in."""
+    glsl = glsl_dir(bench_args)
+    out = []
+    for name, what, file, text, replacement in VARIANTS:
+        tree = os.path.join(tmp, "glsl-" + name)
+        shutil.copytree(glsl, tree)
+        path = os.path.join(tree, file)
+        with open(path) as f:
+            source = f.read()
+        if source.count(text) != 1:
+            sys.exit(f"instructions.py: no one {text!r} in {path} to replace")
+        with open(path, "w") as f:
+            f.write(source.replace(text, replacement))
+        run = os.path.join(tmp, "run-" + name)
+        os.mkdir(run)
+        bench, dumps = count(onlab, bench_args + ["--models", VARIANT_MODELS, "--geometry",
+                                                  "impostor", "--glsl-dir", tree], run)
+        out.append({"variant": name, "what": what, "rows": frames(bench, dumps)})
+    return out
+
+
 def impostor_frames(onlab, bench_args, extra, tmp, name):
     """The frames of unlit, lambert and on-full through the impostors alone, with the caller's
     bench options and then `extra` (the bench takes an option's last value)."""
@@ -220,12 +257,14 @@ def main():
         bench, dumps = count(onlab, bench_args, tmp)
         rows = frames(bench, dumps)
         steps, fine = floor_steps(onlab, bench_args, tmp) if floor_study else (None, None)
+        replaced = variants(onlab, bench_args, tmp) if floor_study else None
     blocks = shading(rows)
     os.makedirs(out, exist_ok=True)
     for name, text in (("instructions.json", json.dumps({"renderer": bench["renderer"],
                                                          "size": bench["size"], "rows": rows,
                                                          "floor_steps": steps,
-                                                         "fine_grid": fine},
+                                                         "fine_grid": fine,
+                                                         "variants": replaced},
                                                         indent=1) + "\n"),
                        ("instructions.md", markdown(blocks))):
         with open(os.path.join(out, name + ".tmp"), "w") as f:

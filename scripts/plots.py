@@ -371,13 +371,79 @@ def shading_analysis(report):
                    "instruction, while llvmpipe expands the trigonometric ones into inline "
                    "polynomial code: " + "; ".join(words) + ". " +
                    ("Per SPIR-V instruction the chapter's shaders cost %.0f to %.0f us against "
-                    "onlab's %.0f to %.0f: their trig built-ins carry the difference. " %
-                    (min(trig), max(trig), min(free), max(free)) if trig and free else "") +
-                   "So the trig-free forms do save the trigonometry, but what they keep (square "
-                   "roots, divisions, the extra terms of `on-full`) costs nearly as much on a CPU "
-                   "rasterizer, and the saving stays far from the 1.5x to 1.7x the chapter "
-                   "reports for GPUs.")
-    out += ["", instruction_analysis(instructions, report)]
+                    "onlab's %.0f to %.0f. " % (min(trig), max(trig), min(free), max(free))
+                    if trig and free else "") + speedup_verdict(m))
+    out += ["", instruction_analysis(instructions, report), "", replaced_forms(instructions)]
+    return "\n".join(out)
+
+
+def speedup_verdict(m):
+    """Whether onlab's forms reach the chapter's claimed speed-ups in shading time, from the
+    figures: the conclusion of the paragraph above."""
+    met, unmet = [], []
+    for a, b, claim in (("on-simple", "chapter-simple", 1.7), ("on-full", "chapter-full", 1.5)):
+        if a in m and b in m and m[a]["shading_ms"] and m[b]["shading_ms"]:
+            speedup = m[b]["shading_ms"] / m[a]["shading_ms"]
+            (met if speedup >= claim else unmet).append(
+                "`%s` shades %.2fx as fast as `%s` (the chapter claims %.1fx)" % (a, speedup, b,
+                                                                                 claim))
+    parts = []
+    if met:
+        parts.append("; ".join(met) + ": the claim holds on llvmpipe")
+    if unmet:
+        parts.append("; ".join(unmet) + ": short of the claim here")
+    return ". ".join(parts) + "." if parts else ""
+
+
+def replaced_forms(counts):
+    """What the production shaders' forms save: the frames counted again with the forms they
+    replaced patched back in (scripts/instructions.py, VARIANTS)."""
+    found = counts.get("variants") if counts else None
+    if not found:
+        return ""
+    base = {r["model"]: r for r in counts["rows"]
+            if r["geometry"] == "impostor" and not r["uniform_switch"]}
+
+    def shading_of(rows):
+        floor = next(r["total"] for r in rows if r["model"] == "unlit")
+        return {r["model"]: r["total"] - floor for r in rows}
+
+    cols = [(v["what"], shading_of(v["rows"])) for v in found]
+    names = [n for n in found[0]["rows"] if n["model"] not in ("unlit", "lambert")]
+    out = ["The forms the shaders replaced, patched back into a copy of glsl/ one at a time "
+           "(`./scripts/instructions`, docs/data/instructions.json \"variants\"): the shading "
+           "instructions of each model's frame, in M above the unlit floor.", "",
+           "| model | production | " + " | ".join(w for w, _ in cols) + " |",
+           "|---|---|" + "---|" * len(cols)]
+    for row in names:
+        name = row["model"]
+        out.append("| %s | %.2f | %s |" % (name, base[name]["shading"] / 1e6, " | ".join(
+            "%.2f (%+.0f%%)" % (c[name] / 1e6, 100 * (c[name] / base[name]["shading"] - 1))
+            for _, c in cols)))
+    out.append("")
+
+    def most(variant):
+        c = next((c for v, (_, c) in zip(found, cols) if v["variant"] == variant), None)
+        if not c:
+            return None
+        name = max((r["model"] for r in names), key=lambda n: c[n] / base[n]["shading"])
+        return name, 100 * (c[name] / base[name]["shading"] - 1)
+
+    words = []
+    lut = most("lut_uniform")
+    if lut:
+        words.append(("With the LUT switch a uniform, `%s` runs %.0f%% more shading instructions: "
+                      "llvmpipe runs at least part of the side of a uniform's branch that no "
+                      "pixel takes, so each model's program is compiled with the switch a "
+                      "constant (glsl/sphere.frag); the chapter's one program keeps it a "
+                      "uniform." if lut[1] > 5 else "The LUT switch as a uniform costs at most "
+                      "`%s`'s %+.0f%%.") % lut)
+    atan = most("gl_atan")
+    if atan:
+        words.append(("With the GL's atan, `%s` runs %.0f%% more: on_angle's polynomial "
+                      "(glsl/brdf/oren_nayar.glsl) replaces it." if atan[1] > 5 else
+                      "The GL's atan would cost at most `%s`'s %+.0f%%.") % atan)
+    out.append(" ".join(words))
     return "\n".join(out)
 
 

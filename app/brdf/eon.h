@@ -48,7 +48,7 @@ template <typename T> T fon_albedo_deficit_exact(T mu)
     const T si = safe_sqrt((T(1) - mu) * (T(1) + mu));
     // (si / mu) (1 - si^3) is inf * 0 at mu = 0; equal to si mu (1 + si + si^2) / (1 + si),
     // since 1 - si = mu^2 / (1 + si). acos(mu) as atan2(si, mu): accurate near mu = 1.
-    const T g = si * (std::atan2(si, mu) - si * mu) +
+    const T g = si * (on_angle(si, mu) - si * mu) +
                 T(2) / T(3) * (si * mu * (T(1) + si + si * si) / (T(1) + si) - si);
     return kFonC1<T> - g / kPi<T>;
 }

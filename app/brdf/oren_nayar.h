@@ -70,6 +70,10 @@ template <typename T> Roughness<T> fon_roughness(T fon_r)
     return r;
 }
 
+// theta in [0, pi/2] from its sine and cosine. The GLSL evaluates it by a polynomial (the GL's
+// atan is slower on llvmpipe and less exact, glsl/brdf/oren_nayar.glsl); here it is std::atan2.
+template <typename T> T on_angle(T sin_t, T cos_t) { return std::atan2(sin_t, cos_t); }
+
 // The angles of the 1994 paper, from vectors, robustly: theta_i and theta_r from the tangent-plane
 // projections (accurate near the normal, where acos(dot) loses half its digits), cos(phi_r - phi_i)
 // from the normalised projections.
@@ -119,8 +123,8 @@ void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const R
         l1 = l2 = T(0);
         return;
     }
-    const T theta_i = std::atan2(g.sin_i, g.cos_i);
-    const T theta_r = std::atan2(g.sin_r, g.cos_r);
+    const T theta_i = on_angle(g.sin_i, g.cos_i);
+    const T theta_r = on_angle(g.sin_r, g.cos_r);
     const bool light_is_alpha = theta_i >= theta_r;
     const T alpha = light_is_alpha ? theta_i : theta_r;
     const T beta = light_is_alpha ? theta_r : theta_i;
@@ -195,13 +199,16 @@ template <typename T>
 T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho,
             bool footnote)
 {
-    const Geometry<T> g = on_geometry(n, l, v);
-    if (!(g.cos_i > T(0)))
+    // s = L.V - (N.L)(N.V): the projections' product for a unit N, as the GLSL computes it.
+    const T n_l = glm::dot(n, l), n_v = glm::dot(n, v);
+    const T cos_i = std::clamp(n_l, T(0), T(1)), cos_r = std::clamp(n_v, T(0), T(1));
+    if (!(cos_i > T(0)))
         return T(0);
+    const T s = glm::dot(l, v) - n_l * n_v;
     const T a = T(1) - T(0.5) * (footnote ? r.r57 : r.r33);
     const T b = T(0.45) * r.r09;
-    const T cos_b = std::max(g.cos_i, g.cos_r); // > 0 here
-    return rho / kPi<T> * (g.cos_i * a + b * std::max(g.s, T(0)) * (g.cos_i / cos_b));
+    const T cos_b = std::max(cos_i, cos_r); // > 0 here
+    return rho / kPi<T> * (cos_i * a + b * std::max(s, T(0)) * (cos_i / cos_b));
 }
 
 // The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.h) through

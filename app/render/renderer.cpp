@@ -191,7 +191,7 @@ void Renderer::set_material_switches(const SphereProgram& p, const Model& model)
 {
     if (options_.dispatch == Dispatch::uniform_switch)
         glUniform1i(p.model, static_cast<int>(model.id));
-    glUniform1i(p.use_lut, model.lut ? 1 : 0);
+    glUniform1i(p.use_lut, model.lut ? 1 : 0); // -1, ignored, where the program has it constant
 }
 
 void Renderer::draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse& use)
@@ -258,8 +258,11 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
         info.meshes.push_back({segments, count.first, count.second});
     info.vertices_drawn = use.vertices_drawn;
     info.draws.clear();
-    for (const FrameUse::Draw& d : use.draws)
-        info.draws.push_back({program_name(d.key) + (d.lut ? ", LUT switch on" : ""), d.instances});
+    for (const FrameUse::Draw& d : use.draws) // a per-model program's name says its LUT switch
+        info.draws.push_back(
+            {program_name(d.key) +
+                 (d.lut && options_.dispatch == Dispatch::uniform_switch ? ", LUT switch on" : ""),
+             d.instances});
     info.instance_bytes = use.instance_bytes;
     info.framebuffer_bytes = framebuffer_bytes();
     info.geometry = options_.geometry == Geometry::impostor

@@ -74,9 +74,9 @@ struct SinTanLut;
 struct FullLut;
 struct VolumeLut;
 
-// How the sphere shader picks its model: one program per model with the model a compile-time
-// constant (only its code is compiled), or the chapter's one program with the model a uniform.
-// Either way the LUT switch is a uniform.
+// How the sphere shader picks its model: one program per model and LUT switch, both compile-time
+// constants (only the code a draw runs is compiled), or the chapter's one program with the model
+// and the LUT switch uniforms.
 enum class Dispatch { per_model, uniform_switch };
 
 // How a sphere reaches the pixels: a screen-aligned quad per sphere ray-cast in the fragment
@@ -183,8 +183,10 @@ class Renderer {
     int program_key(const Model& model, const Model* reference);
     std::vector<std::string> defines_for(int key) const;
     std::string program_name(int key) const;
-    // A user model's program key: kUserKey + its index in user_shaders_.
+    // A user model's program key: kUserKey + its index in user_shaders_. Added to onlab's own
+    // keys, kLutKey marks a per-model program compiled with the LUT switch on.
     static constexpr int kUserKey = 1 << 20;
+    static constexpr int kLutKey = 10000;
     static bool is_user_key(int key) { return key >= kUserKey; }
     const UserShader* user_of(int key) const
     {
@@ -236,7 +238,8 @@ class Renderer {
     double left_inset_px_ = 0;
     RenderOptions options_;
     // By key: model id (or 99, the uniform-switch program), plus 100 * (reference id + 1) for the
-    // difference view's programs; a user model's, kUserKey + its index in user_shaders_.
+    // difference view's programs, plus kLutKey for a per-model program with the LUT switch on; a
+    // user model's, kUserKey + its index in user_shaders_.
     std::map<int, SphereProgram> programs_;
     std::vector<UserShader> user_shaders_; // in first-use order; each file loaded once
     gl::Object draw_fbo_, draw_color_, inputs_color_, resolve_fbo_, resolve_texture_;

@@ -50,9 +50,12 @@ int Renderer::program_key(const Model& model, const Model* reference)
         }
         return kUserKey + int(it - user_shaders_.begin());
     }
-    int key = options_.dispatch == Dispatch::per_model ? static_cast<int>(model.id) : 99;
+    const bool per_model = options_.dispatch == Dispatch::per_model;
+    int key = per_model ? static_cast<int>(model.id) : 99;
     if (reference)
         key += 100 * (static_cast<int>(reference->id) + 1);
+    if (per_model && model.lut)
+        key += kLutKey;
     return key;
 }
 
@@ -60,8 +63,9 @@ std::string Renderer::program_name(int key) const
 {
     if (const UserShader* user = user_of(key))
         return "file:" + user->path;
-    const int model = key % 100, reference = key / 100 - 1;
-    std::string name = model == 99 ? "uniform switch" : Model{ModelId(model)}.name();
+    const int model = key % 100, reference = key % kLutKey / 100 - 1;
+    std::string name =
+        model == 99 ? "uniform switch" : Model{ModelId(model), key >= kLutKey}.name();
     if (reference >= 0)
         name += " - " + Model{ModelId(reference)}.name();
     return name;
@@ -77,9 +81,12 @@ std::vector<std::string> Renderer::defines_for(int key) const
         defines.push_back("ONLAB_IMPOSTOR");
     if (is_user_key(key))
         return defines;
-    const int model = key % 100, reference = key / 100 - 1;
-    if (model != 99 && options_.dispatch == Dispatch::per_model)
+    const int model = key % 100, reference = key % kLutKey / 100 - 1;
+    if (model != 99 && options_.dispatch == Dispatch::per_model) {
         defines.push_back("ONLAB_MODEL " + std::to_string(model));
+        if (Model{ModelId(model)}.has_lut_mode()) // the switch a constant too: one side compiled
+            defines.push_back(std::string("ONLAB_USE_LUT ") + (key >= kLutKey ? "1" : "0"));
+    }
     if (reference >= 0)
         defines.push_back("ONLAB_REFERENCE_MODEL " + std::to_string(reference));
     return defines;

@@ -31,7 +31,7 @@ float fon_albedo_deficit_exact(float mu)
     mu = clamp(mu, 0.0, 1.0);
     float si = safe_sqrt((1.0 - mu) * (1.0 + mu));
     // (si / mu) (1 - si^3) = si mu (1 + si + si^2) / (1 + si): no inf * 0 at mu = 0.
-    float g = si * (atan(si, mu) - si * mu) +
+    float g = si * (on_angle(si, mu) - si * mu) +
               2.0 / 3.0 * (si * mu * (1.0 + si + si * si) / (1.0 + si) - si);
     return FON_C1 - g / PI;
 }

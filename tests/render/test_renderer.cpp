@@ -329,6 +329,29 @@ TEST_SUITE("render")
         CHECK(info.textures[1].bytes == size_t(kFullLutSize) * kFullLutSize * 16);
     }
 
+    TEST_CASE("per-model programs, the LUT switch compiled in, draw what the uniform switch draws")
+    {
+        // A per-model program holds one side of the LUT switch (llvmpipe would run both sides of
+        // a uniform's branch); the chapter's one program holds every model and both sides.
+        platform::HeadlessContext context;
+        const ShaderLibrary library(test::glsl_dir());
+        GridScene scene;
+        scene.rows = parse_model_list("on-simple,on-simple+lut,chapter-simple+lut,on-full+lut,"
+                                      "on-full-l1,on-full-l1+lut");
+        Renderer own(library, 320, 180), uniform(library, 320, 180, {Dispatch::uniform_switch});
+        RenderInfo info;
+        const Image a = own.render(scene, &info), b = uniform.render(scene);
+        REQUIRE(info.programs.size() == scene.rows.size());
+        CHECK(info.programs[1].name == "on-simple+lut");
+        CHECK(info.programs[1].defines.back() == "ONLAB_USE_LUT 1");
+        CHECK(info.programs[4].defines.back() == "ONLAB_USE_LUT 0");
+        double worst = 0;
+        for (size_t i = 0; i < a.rgb.size(); ++i)
+            worst = std::max(worst, double(std::abs(a.rgb[i] - b.rgb[i])));
+        MESSAGE("max |per-model - uniform switch| " << worst);
+        CHECK(worst <= 1e-6); // a table's own error is up to 5e-4 (docs/tradeoff.md)
+    }
+
     TEST_CASE("the difference view shows the full model's table error, and no error without it")
     {
         // on-full+lut against on-full: the heat map is the table's error, > 0 somewhere and within

@@ -78,11 +78,14 @@ TEST_SUITE("scene")
         REQUIRE(b["textures"].size() == 1);
         CHECK(b["textures"][0]["bytes"] == 512 * 512 * 4);
         CHECK(b["spheres"] == 3);
-        // One instanced draw per run of a program and LUT switch: both Lambert spheres in one.
+        // One instanced draw per run of a program: both Lambert spheres in one. The LUT sphere's
+        // program has the switch compiled in as a constant: none of on-simple's other side.
         REQUIRE(b["draws"].size() == 2);
         CHECK(b["draws"][0]["program"] == "lambert");
         CHECK(b["draws"][0]["instances"] == 2);
-        CHECK(b["draws"][1]["program"] == "on-simple, LUT switch on");
+        CHECK(b["programs"][1]["defines"] ==
+              json::array({"ONLAB_IMPOSTOR", "ONLAB_MODEL 3", "ONLAB_USE_LUT 1"}));
+        CHECK(b["draws"][1]["program"] == "on-simple+lut");
         CHECK(b["draws"][1]["instances"] == 1);
         CHECK(b["bytes"]["instances"] == 3 * 13 * 4); // 13 floats a sphere
         CHECK(b["bytes"]["textures"] == 512 * 512 * 4);
@@ -99,20 +102,23 @@ TEST_SUITE("scene")
               512 * 512 * 4);
     }
 
-    TEST_CASE("the report of every preset lists one program per model and one table per LUT kind")
+    TEST_CASE("the report of every preset lists one program per model and LUT switch, and one "
+              "table per LUT kind")
     {
         const test::TempDir dir("scene_presets");
         for (const char* name : {"default.json", "moon.json", "grazing.json"}) {
             CAPTURE(name);
             const GridScene s = load_scene(scene(name));
             const json r = report_of({"--scene", scene(name).string()}, dir);
-            std::set<int> ids;
+            std::set<std::string> names; // "on-simple" and "on-simple+lut" are two programs
             bool lut = false;
             for (const Model& m : s.rows) {
-                ids.insert(int(m.id));
+                names.insert(m.name());
                 lut |= m.uses_onlab_lut() || m.uses_full_lut();
             }
-            CHECK(r["programs"].size() == ids.size());
+            REQUIRE(r["programs"].size() == names.size());
+            for (const json& p : r["programs"])
+                CHECK(names.count(p["name"].get<std::string>()) == 1);
             CHECK(r["textures"].size() == (lut ? 1u : 0u));
             CHECK(r["spheres"] == s.rows.size() * s.sigmas.size());
         }

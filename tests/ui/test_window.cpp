@@ -187,7 +187,7 @@ TEST_SUITE("window")
         const nlohmann::json report = nlohmann::json::parse(test::read_file(dir / "r.json"));
         REQUIRE(report["programs"].size() == 1); // the moon scene is on-full only
         CHECK(report["programs"][0]["defines"] ==
-              nlohmann::json::array({"ONLAB_IMPOSTOR", "ONLAB_MODEL 1"}));
+              nlohmann::json::array({"ONLAB_IMPOSTOR", "ONLAB_MODEL 1", "ONLAB_USE_LUT 0"}));
         CHECK(report["textures"].empty());
     }
 

@@ -44,6 +44,23 @@ Roughness on_roughness(float sigma)
     return r;
 }
 
+// theta in [0, pi/2] from sin(theta), cos(theta) >= 0 (unit up to rounding): atan2 to 2.2e-7 rad
+// in float. The GL's atan(y, x), with its two reciprocals and range fixes, cost llvmpipe more and
+// was less exact (docs/tradeoff.md); app/brdf/oren_nayar.h's on_angle is std::atan2. The smaller
+// of the two folds theta into [0, pi/4], whose half-angle tangent t = lo / (1 + hi) is at most
+// tan(pi/8); 2 atan(t) is there an odd polynomial of degree 9 (a minimax fit, 7e-9 rad in exact
+// arithmetic), evaluated in Estrin's order for a shorter chain.
+float on_angle(float sin_t, float cos_t)
+{
+    float t = min(sin_t, cos_t) / (1.0 + max(sin_t, cos_t));
+    float u = t * t;
+    float u2 = u * u;
+    float p = (0.999999906 - 0.333322041 * u) +
+              u2 * ((0.199619662 - 0.137548151 * u) + u2 * 0.0773456403);
+    float a = 2.0 * t * p;
+    return sin_t <= cos_t ? a : 0.5 * PI - a;
+}
+
 // The angles of the 1994 paper, from vectors (see app/brdf/oren_nayar.h).
 struct Geometry {
     float cos_i, sin_i;
@@ -85,8 +102,8 @@ void on_full_terms(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, out vec3 l1, o
         l1 = l2 = vec3(0.0);
         return;
     }
-    float theta_i = atan(g.sin_i, g.cos_i);
-    float theta_r = atan(g.sin_r, g.cos_r);
+    float theta_i = on_angle(g.sin_i, g.cos_i);
+    float theta_r = on_angle(g.sin_r, g.cos_r);
     bool light_is_alpha = theta_i >= theta_r;
     float alpha = light_is_alpha ? theta_i : theta_r;
     float beta = light_is_alpha ? theta_r : theta_i;
@@ -128,14 +145,19 @@ vec3 on_full_l1(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho)
 }
 
 // Oren & Nayar 1994, eq. 47 (A with 0.33, or the footnote's 0.57), without trigonometry:
-// max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r).
+// max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r), with s = L.V - (N.L)(N.V)
+// (the projections' product for a unit N, in two operations). The unlit case is selected at the
+// end: no branch, and 0/0 where cos_i = cos_r = 0 is discarded.
 vec3 on_simple(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote)
 {
-    Geometry g = on_geometry(n, l, v);
-    if (!(g.cos_i > 0.0))
-        return vec3(0.0);
+    float n_l = dot(n, l);
+    float n_v = dot(n, v);
+    float cos_i = clamp(n_l, 0.0, 1.0);
+    float cos_r = clamp(n_v, 0.0, 1.0);
+    float s = dot(l, v) - n_l * n_v;
     float a = 1.0 - 0.5 * (footnote ? r.r57 : r.r33);
     float b = 0.45 * r.r09;
-    float cos_b = max(g.cos_i, g.cos_r);
-    return rho / PI * (g.cos_i * a + b * max(g.s, 0.0) * (g.cos_i / cos_b));
+    float cos_b = max(cos_i, cos_r);
+    vec3 f = rho / PI * (cos_i * a + b * max(s, 0.0) * (cos_i / cos_b));
+    return cos_i > 0.0 ? f : vec3(0.0);
 }
