@@ -41,12 +41,12 @@ Roughness on_roughness(float sigma)
     return r;
 }
 
-// theta in [0, pi/2] from sin(theta), cos(theta) >= 0 (unit up to rounding): atan2 to 2.2e-7 rad
-// in float. The GL's atan(y, x), with its two reciprocals and range fixes, cost llvmpipe more and
-// was less exact (docs/tradeoff.md); app/brdf/oren_nayar.h's on_angle is std::atan2. The smaller
-// of the two folds theta into [0, pi/4], whose half-angle tangent t = lo / (1 + hi) is at most
-// tan(pi/8); 2 atan(t) is there an odd polynomial of degree 9 (a minimax fit, 7e-9 rad in exact
-// arithmetic), evaluated in Estrin's order for a shorter chain.
+// theta in [0, pi/2] from sin(theta), cos(theta) >= 0 (unit up to rounding): atan2 to 2.5e-7 rad
+// in float (tests/render/test_eval_gl.cpp). The GL's atan(y, x), with its two reciprocals and
+// range fixes, cost llvmpipe more and was less exact (docs/tradeoff.md); app/brdf/oren_nayar.h's
+// on_angle is std::atan2. The smaller of the two folds theta into [0, pi/4], whose half-angle
+// tangent t = lo / (1 + hi) is at most tan(pi/8); 2 atan(t) is there an odd polynomial of degree
+// 9 (scripts/angle_fit.py: near minimax, 7e-9 rad in exact arithmetic), in Estrin's order.
 float on_angle(float sin_t, float cos_t)
 {
     float t = min(sin_t, cos_t) / (1.0 + max(sin_t, cos_t));

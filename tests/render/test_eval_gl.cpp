@@ -9,6 +9,7 @@
 
 #include "brdf/models.h"
 #include "brdf/angle_grid.h"
+#include "gl/gl.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
 #include "support.h"
@@ -135,5 +136,48 @@ TEST_SUITE("glsl_vs_reference")
             CHECK(bad == 0);
             CHECK(worst <= 1e-5);
         }
+    }
+
+    TEST_CASE("the GLSL's on_angle is atan2 of its float inputs to 2.5e-7 rad over [0, pi/2]")
+    {
+        // The real glsl/brdf/oren_nayar.glsl, with a fragment shader beside it that writes
+        // on_angle(sin, cos) of 65536 angles, and the sine and cosine it used; the reference is
+        // double atan2 of those floats, so the GL's own sin and cos do not matter.
+        const test::TempDir dir("glsl_angle");
+        std::filesystem::copy(test::glsl_dir(), dir.path(),
+                              std::filesystem::copy_options::recursive);
+        test::write_file(dir / "angle.frag",
+                         "#version 330 core\n#include \"brdf/oren_nayar.glsl\"\nout vec4 o;\n"
+                         "void main() {\n  ivec2 p = ivec2(gl_FragCoord.xy);\n"
+                         "  float t = float(p.y * 256 + p.x) / 65535.0 * (0.5 * PI);\n"
+                         "  float s = max(sin(t), 0.0), c = max(cos(t), 0.0);\n"
+                         "  if (p.x + p.y == 0) { s = 0.0; c = 1.0; }\n"
+                         "  if (p.x == 255 && p.y == 255) { s = 1.0; c = 0.0; }\n"
+                         "  o = vec4(on_angle(s, c), s, c, 1.0);\n}\n");
+        platform::HeadlessContext context;
+        const gl::Program program(ShaderLibrary(dir.path()), "fullscreen.vert", "angle.frag");
+        const gl::Object texture = gl::make_texture(), fbo = gl::make_framebuffer(),
+                         vao = gl::make_vertex_array();
+        glBindTexture(GL_TEXTURE_2D, texture.get());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 256, 256, 0, GL_RGBA, GL_FLOAT, nullptr);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                               texture.get(), 0);
+        glViewport(0, 0, 256, 256);
+        glUseProgram(program.get());
+        glBindVertexArray(vao.get());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        std::vector<float> out(256 * 256 * 4);
+        glReadPixels(0, 0, 256, 256, GL_RGBA, GL_FLOAT, out.data());
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        gl::check_error("on_angle's frame");
+        double worst = 0;
+        for (size_t i = 0; i < out.size(); i += 4)
+            worst = std::max(worst, std::abs(out[i] - std::atan2(double(out[i + 1]),
+                                                                 double(out[i + 2]))));
+        MESSAGE("max |on_angle - atan2| = " << worst << " rad");
+        CHECK(worst <= 2.5e-7); // 2.1e-7 on llvmpipe
+        CHECK(out[0] == 0.0f);                                 // theta = 0 exactly
+        CHECK(out.end()[-4] == doctest::Approx(M_PI / 2).epsilon(1e-7)); // and pi/2
     }
 }
