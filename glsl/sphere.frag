@@ -2,8 +2,9 @@
 // Forward shading of one sphere by one model. Two dispatch designs:
 // - ONLAB_MODEL defined (the default): the model is a compile-time constant, and so is the LUT
 //   switch (ONLAB_USE_LUT 0 or 1, where the model has a LUT mode): only the code that the draw
-//   runs remains. llvmpipe runs both sides of a branch, even of one on a uniform, so a program
-//   holding both sides of the switch shades slower (docs/tradeoff.md).
+//   runs remains. llvmpipe runs at least part of a branch's untaken side even where the
+//   condition is a uniform, so a program holding both sides of the switch shades slower
+//   (docs/tradeoff.md: on-simple's shading ran 77% more instructions).
 // - not defined: the chapter's design of one program for every model, the model and the LUT
 //   chosen by uniforms.
 // Two geometries:

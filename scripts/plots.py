@@ -746,7 +746,7 @@ def scaling_commentary(report):
     text = []
     # A per-frame cost of a tenth of the smallest frame or more is what "affine" is taken to mean.
     text.append("Against resolution the cost is %s: a per-frame cost of about %.1f ms (%.0f%% of "
-                "the smallest frame; clearing the float framebuffer, 24 draws, llvmpipe's thread "
+                "the smallest frame; clearing the float framebuffer, the draws, llvmpipe's thread "
                 "hand-off)." % ("affine rather than linear" if share >= 0.1 else "close to linear",
                                 fixed, 100 * share))
     trend = ("falls" if marginal[-1] < 0.9 * marginal[0] else
@@ -754,9 +754,9 @@ def scaling_commentary(report):
     text.append("The marginal cost of a `lambert` pixel %s from %.0f ns between the two smallest "
                 "sizes to %.0f ns between the two largest%s" % (
                     trend, marginal[0], marginal[-1],
-                    ": a sphere's triangle count grows with its radius but its pixel count with the "
-                    "square, so each triangle covers more pixels and its setup and binning are "
-                    "shared among more of them." if trend == "falls" else "."))
+                    ": a sphere's point is set up and binned once whatever its size, and the "
+                    "4x4 blocks only partly inside it, shaded whole along its edge, grow with its "
+                    "radius while its pixels grow with the square." if trend == "falls" else "."))
     at_1280 = [r for r in res if r["width"] == 1280][0]
     big = res[-1]
     ratio = lambda r: r["on-full"] / r["lambert"]  # noqa: E731

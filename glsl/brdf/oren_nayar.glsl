@@ -180,7 +180,7 @@ void on_full_lut_terms(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, sampler2D 
 // Oren & Nayar 1994, eq. 47 (A with 0.33, or the footnote's 0.57), without trigonometry:
 // max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r), with s = L.V - (N.L)(N.V)
 // (the projections' product for a unit N, in two operations). The unlit case is selected at the
-// end: no branch, and 0/0 where cos_i = cos_r = 0 is discarded.
+// end, without a branch; the 0/0 where cos_i = cos_r = 0 is never selected.
 vec3 on_simple(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote)
 {
     float n_l = dot(n, l);
