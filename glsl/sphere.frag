@@ -4,7 +4,7 @@
 //   switch (ONLAB_USE_LUT 0 or 1, where the model has a LUT mode): only the code that the draw
 //   runs remains. llvmpipe runs at least part of a branch's untaken side even where the
 //   condition is a uniform, so a program holding both sides of the switch shades slower
-//   (docs/tradeoff.md: on-simple's shading ran 77% more instructions).
+//   (docs/tradeoff.md counts how much slower: the forms the shaders replaced).
 // - not defined: the chapter's design of one program for every model, the model and the LUT
 //   chosen by uniforms.
 // Two geometries:

@@ -548,10 +548,11 @@ def instruction_analysis(counts, report):
         out.append("")
         if slower:
             out.append("Time does not follow the instruction count between onlab's forms and the "
-                       "chapter's: %s. %s runs fewer or as many instructions, but slower ones. "
+                       "chapter's: %s. %s %s fewer or as many instructions, but slower ones. "
                        "Which ones a count of the whole frame cannot say (callgrind sees "
                        "llvmpipe's JIT code as one anonymous function a shader)." % (
-                           figures, " and ".join("`%s`" % p[0] for p in slower)))
+                           figures, " and ".join("`%s`" % p[0] for p in slower),
+                           "runs" if len(slower) == 1 else "run"))
         else:
             out.append("Time follows the instruction count: %s. The trig-free forms are not "
                        "shorter on llvmpipe, whose `acos`, `sin` and `tan` are polynomials of "

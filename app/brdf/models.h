@@ -33,7 +33,7 @@ enum class ModelId : int {
 using UserParams = std::map<std::string, double>;
 
 // A model as a row of the grid or a column of eval: which function, and whether its sin*tan
-// factor comes from a lookup texture (the sphere shader's uniform switch).
+// factor comes from a lookup texture (the sphere shader's LUT switch).
 struct Model {
     ModelId id;
     bool lut = false;

@@ -70,8 +70,10 @@ template <typename T> Roughness<T> fon_roughness(T fon_r)
     return r;
 }
 
-// theta in [0, pi/2] from its sine and cosine. The GLSL evaluates it by a polynomial (the GL's
-// atan is slower on llvmpipe and less exact, glsl/brdf/oren_nayar.glsl); here it is std::atan2.
+// theta in [0, pi/2] from its sine and cosine, a unit pair up to rounding. The GLSL evaluates it
+// by a polynomial (the GL's atan is slower on llvmpipe, glsl/brdf/oren_nayar.glsl), within
+// 2.5e-7 rad of this on unit pairs; here, in float as in double, it is std::atan2, which is
+// scale-free where the polynomial is not.
 template <typename T> T on_angle(T sin_t, T cos_t) { return std::atan2(sin_t, cos_t); }
 
 // The angles of the 1994 paper, from vectors, robustly: theta_i and theta_r from the tangent-plane

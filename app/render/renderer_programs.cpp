@@ -1,5 +1,5 @@
-// The renderer's sphere programs: one per model (or the uniform switch's one) and difference
-// reference, compiled on first use; a user model's (file:PATH) in a program of its own, its file
+// The renderer's sphere programs: one per model and LUT switch (or the uniform switch's one) and
+// difference reference, compiled on first use; a user model's (file:PATH) in a program of its own, its file
 // loaded on first use and read anew by a reload.
 #include "render/renderer.h"
 
@@ -63,7 +63,7 @@ std::string Renderer::program_name(int key) const
 {
     if (const UserShader* user = user_of(key))
         return "file:" + user->path;
-    const int model = key % 100, reference = key % kLutKey / 100 - 1;
+    const int model = key % 100, reference = (key % kLutKey) / 100 - 1;
     std::string name =
         model == 99 ? "uniform switch" : Model{ModelId(model), key >= kLutKey}.name();
     if (reference >= 0)
@@ -81,7 +81,7 @@ std::vector<std::string> Renderer::defines_for(int key) const
         defines.push_back("ONLAB_IMPOSTOR");
     if (is_user_key(key))
         return defines;
-    const int model = key % 100, reference = key % kLutKey / 100 - 1;
+    const int model = key % 100, reference = (key % kLutKey) / 100 - 1;
     if (model != 99 && options_.dispatch == Dispatch::per_model) {
         defines.push_back("ONLAB_MODEL " + std::to_string(model));
         if (Model{ModelId(model)}.has_lut_mode()) // the switch a constant too: one side compiled

@@ -1,5 +1,5 @@
-// One entry point for every model, chosen at run time by uniforms: the chapter's design of one
-// program whose model and lookup-texture switch are uniforms. Clamps every model at 0.
+// One entry point for every model: the model and the LUT switch are uniforms in the chapter's
+// design of one program, constants in each model's own (sphere.frag). Clamps every model at 0.
 #include "oren_nayar.glsl"
 #include "chapter.glsl"
 #include "eon.glsl"

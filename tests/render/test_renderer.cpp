@@ -339,12 +339,20 @@ TEST_SUITE("render")
         scene.rows = parse_model_list("on-simple,on-simple+lut,chapter-simple+lut,on-full+lut,"
                                       "on-full-l1,on-full-l1+lut");
         Renderer own(library, 320, 180), uniform(library, 320, 180, {Dispatch::uniform_switch});
-        RenderInfo info;
-        const Image a = own.render(scene, &info), b = uniform.render(scene);
+        RenderInfo info, one;
+        const Image a = own.render(scene, &info), b = uniform.render(scene, &one);
         REQUIRE(info.programs.size() == scene.rows.size());
         CHECK(info.programs[1].name == "on-simple+lut");
-        CHECK(info.programs[1].defines.back() == "ONLAB_USE_LUT 1");
-        CHECK(info.programs[4].defines.back() == "ONLAB_USE_LUT 0");
+        CHECK(info.programs[1].defines ==
+              std::vector<std::string>{"ONLAB_IMPOSTOR", "ONLAB_MODEL 3", "ONLAB_USE_LUT 1"});
+        CHECK(info.programs[4].defines ==
+              std::vector<std::string>{"ONLAB_IMPOSTOR", "ONLAB_MODEL 2", "ONLAB_USE_LUT 0"});
+        // The chapter's one program: the switch a uniform, so the draws name it.
+        REQUIRE(one.programs.size() == 1);
+        CHECK(one.programs[0].defines == std::vector<std::string>{"ONLAB_IMPOSTOR"});
+        REQUIRE(one.draws.size() == scene.rows.size());
+        CHECK(one.draws[0].program == "uniform switch");
+        CHECK(one.draws[1].program == "uniform switch, LUT switch on");
         double worst = 0;
         for (size_t i = 0; i < a.rgb.size(); ++i)
             worst = std::max(worst, double(std::abs(a.rgb[i] - b.rgb[i])));
