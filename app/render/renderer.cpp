@@ -191,7 +191,9 @@ void Renderer::set_material_switches(const SphereProgram& p, const Model& model)
 {
     if (options_.dispatch == Dispatch::uniform_switch)
         glUniform1i(p.model, static_cast<int>(model.id));
-    glUniform1i(p.use_lut, model.lut ? 1 : 0); // -1, ignored, where the program has it constant
+    // -1, ignored, where the program has the switch constant; set anyway, so that a glsl/ whose
+    // sphere.frag keeps it a uniform (scripts/instructions.py's lut_uniform) draws right.
+    glUniform1i(p.use_lut, model.lut ? 1 : 0);
 }
 
 void Renderer::draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse& use)

@@ -1,6 +1,6 @@
 // The renderer's sphere programs: one per model and LUT switch (or the uniform switch's one) and
-// difference reference, compiled on first use; a user model's (file:PATH) in a program of its own, its file
-// loaded on first use and read anew by a reload.
+// difference reference, compiled on first use; a user model's (file:PATH) in a program of its
+// own, its file loaded on first use and read anew by a reload.
 #include "render/renderer.h"
 
 #include <algorithm>
