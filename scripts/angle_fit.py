@@ -2,8 +2,9 @@
 """The coefficients of on_angle (glsl/brdf/oren_nayar.glsl): atan(t) for the half-angle tangent
 t in [0, tan(pi/8)] as t * P(t^2), P of degree 4 (the GLSL doubles it), fitted near minimax by
 iteratively reweighted least squares over Chebyshev nodes. Prints P's coefficients from t^0 up
-and the largest error of 2 t P(t^2) in exact arithmetic (the GLSL's own, in float, is the test "the GLSL's on_angle is
-atan2 ..."). Usage: /usr/bin/python3 scripts/angle_fit.py (numpy: Debian's python3-numpy)."""
+and the largest error of 2 t P(t^2) in exact arithmetic (the GLSL's own, in float, is the test
+"the GLSL's on_angle is atan2 ..."). Usage: /usr/bin/python3 scripts/angle_fit.py (numpy:
+Debian's python3-numpy)."""
 
 import numpy as np
 
