@@ -6,7 +6,7 @@
 // that size (onlab_points: one vertex, and one primitive to set up instead of two triangles that
 // each shade the blocks along their shared diagonal), or a quad whose corners come from
 // gl_VertexID (a 4-vertex strip) where a sphere is wider than the GL's largest point. Everything
-// else is per instance.
+// else is per instance, or the frame's.
 // The centre from the bottom-left corner, and the radius, in pixels.
 layout(location = 0) in vec3 onlab_i_center_radius_px;
 layout(location = 1) in vec4 onlab_i_material;    // sigma, rho.rgb
@@ -15,11 +15,18 @@ layout(location = 3) in vec2 onlab_i_roughness_b; // fon_r, fon_a
 
 uniform vec2 onlab_viewport_px;
 uniform bool onlab_points;
+// The frame's, passed on flat (sphere.frag says why).
+uniform vec3 onlab_light_dir;   // unit, towards the light
+uniform float onlab_irradiance; // E0
+uniform float onlab_background;
+uniform bool onlab_over_background;
 
 flat out vec3 onlab_v_center_radius_px;
 flat out vec4 onlab_v_material;
 flat out vec4 onlab_v_roughness_a;
 flat out vec2 onlab_v_roughness_b;
+flat out vec3 onlab_v_light_dir;
+flat out vec3 onlab_v_frame; // irradiance, background, over_background (1 or 0)
 
 void main()
 {
@@ -33,4 +40,6 @@ void main()
     onlab_v_material = onlab_i_material;
     onlab_v_roughness_a = onlab_i_roughness_a;
     onlab_v_roughness_b = onlab_i_roughness_b;
+    onlab_v_light_dir = onlab_light_dir;
+    onlab_v_frame = vec3(onlab_irradiance, onlab_background, onlab_over_background ? 1.0 : 0.0);
 }

@@ -46,15 +46,22 @@ uniform Roughness onlab_roughness; // on_roughness(onlab_sigma), once per materi
 uniform vec3 onlab_rho;
 in vec3 onlab_v_normal;
 #endif
-uniform vec3 onlab_light_dir;   // unit, towards the light
-uniform vec3 onlab_view_dir;    // unit, towards the viewer
-uniform float onlab_irradiance; // E0
+// Towards the viewer: the orthographic camera's, the same at every pixel. A constant, not a
+// uniform, so that the models fold it in: llvmpipe runs far fewer instructions for each
+// (docs/tradeoff.md, the forms the shaders replaced).
+const vec3 onlab_view_dir = vec3(0.0, 0.0, 1.0);
 #ifdef ONLAB_IMPOSTOR
-// Where no two spheres' quads overlap (the grid), a silhouette pixel is composited over the
-// background here, and blending stays off (a blended float target costs every pixel a read);
-// otherwise the coverage goes out as alpha, blended over what was drawn before.
-uniform bool onlab_over_background;
-uniform float onlab_background;
+// The frame's uniforms, passed on by impostor.vert as flat inputs: llvmpipe reads a uniform in
+// a fragment shader at a far higher cost than a flat input (docs/tradeoff.md, as above).
+flat in vec3 onlab_v_light_dir; // onlab_light_dir: unit, towards the light
+// onlab_irradiance (E0); onlab_background; onlab_over_background, 1 or 0: where no two spheres'
+// quads overlap (the grid), a silhouette pixel is composited over the background here, and
+// blending stays off (a blended float target costs every pixel a read); otherwise the coverage
+// goes out as alpha, blended over what was drawn before.
+flat in vec3 onlab_v_frame;
+#else
+uniform vec3 onlab_light_dir;   // unit, towards the light
+uniform float onlab_irradiance; // E0
 #endif
 #ifdef ONLAB_REFERENCE_MODEL // the difference view: |model - reference| as a heat map
 uniform float onlab_difference_scale; // the heat map's top, in pi Lr/(rho E0)
@@ -82,6 +89,15 @@ vec3 onlab_impostor_normal(vec2 d, float dist, float r, float coverage)
 void main()
 {
 #ifdef ONLAB_IMPOSTOR
+    vec3 light = onlab_v_light_dir;
+    float irradiance = onlab_v_frame.x;
+    float background = onlab_v_frame.y;
+    bool over_background = onlab_v_frame.z != 0.0;
+#else
+    vec3 light = onlab_light_dir;
+    float irradiance = onlab_irradiance;
+#endif
+#ifdef ONLAB_IMPOSTOR
     vec2 d = gl_FragCoord.xy - onlab_v_center_radius_px.xy;
     float dist = length(d);
     // No discard outside the circle: with one, llvmpipe ran 36.9 M instructions for the unlit
@@ -108,31 +124,31 @@ void main()
 #ifdef ONLAB_USER_MODEL
     // Clamped at 0 for display, as onlab_brdf() clamps the built-ins (a NaN stays a NaN);
     // eval.frag keeps a user's negative values for check.
-    vec3 f = user_brdf(n, onlab_light_dir, onlab_view_dir, sigma, rho);
+    vec3 f = user_brdf(n, light, onlab_view_dir, sigma, rho);
     f = mix(f, vec3(0.0), lessThan(f, vec3(0.0)));
 #else
-    vec3 f = onlab_brdf(onlab_model, onlab_use_lut, n, onlab_light_dir, onlab_view_dir, sigma,
+    vec3 f = onlab_brdf(onlab_model, onlab_use_lut, n, light, onlab_view_dir, sigma,
                         rough, rho);
 #endif
 #ifdef ONLAB_REFERENCE_MODEL
-    vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, onlab_light_dir, onlab_view_dir, sigma,
+    vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, light, onlab_view_dir, sigma,
                         rough, rho);
     // The green channel (luminance's largest share), in the units of app/brdf/extremes.h's
     // error_units: pi Lr/(rho E0), or pi Lr/E0 below rho = 1e-3.
     float e = abs(f.g - r.g) * PI / (rho.g >= 1e-3 ? rho.g : 1.0);
     vec3 color = onlab_heat(e / onlab_difference_scale);
 #else
-    vec3 color = f * onlab_irradiance;
+    vec3 color = f * irradiance;
 #endif
 #ifdef ONLAB_IMPOSTOR
     // Outside the circle the pixel keeps what is behind it: the background where no quads
     // overlap (the value the clear wrote), else alpha 0 under blending; selected, not blended,
     // so that a NaN shaded there cannot reach it.
     if (coverage <= 0.0)
-        onlab_o_color = onlab_over_background ? vec4(vec3(onlab_background), 1.0) : vec4(0.0);
-    else if (onlab_over_background)
+        onlab_o_color = over_background ? vec4(vec3(background), 1.0) : vec4(0.0);
+    else if (over_background)
         onlab_o_color =
-            vec4(coverage < 1.0 ? mix(vec3(onlab_background), color, coverage) : color, 1.0);
+            vec4(coverage < 1.0 ? mix(vec3(background), color, coverage) : color, 1.0);
     else
         onlab_o_color = vec4(color, coverage);
 #else

@@ -169,12 +169,40 @@ FLOOR_STEPS = [
 # The shader forms that production replaced, each patched back into a copy of glsl/ (name, what,
 # file, text, its replacement): what the per-model program's compiled-in LUT switch and on_angle's
 # polynomial save over the GL's uniform branch and atan.
+# sphere.frag's impostor main() reading the frame's values as impostor.vert's flat outputs, and
+# reading them as uniforms of its own.
+FRAME_FLAT = """void main()
+{
+#ifdef ONLAB_IMPOSTOR
+    vec3 light = onlab_v_light_dir;
+    float irradiance = onlab_v_frame.x;
+    float background = onlab_v_frame.y;
+    bool over_background = onlab_v_frame.z != 0.0;
+"""
+FRAME_UNIFORMS = """#ifdef ONLAB_IMPOSTOR
+uniform vec3 onlab_light_dir;
+uniform float onlab_irradiance;
+uniform float onlab_background;
+uniform bool onlab_over_background;
+#endif
+void main()
+{
+#ifdef ONLAB_IMPOSTOR
+    vec3 light = onlab_light_dir;
+    float irradiance = onlab_irradiance;
+    float background = onlab_background;
+    bool over_background = onlab_over_background;
+"""
 VARIANTS = [
     ("lut_uniform", "the LUT switch a uniform in each model's program (both sides compiled)",
      "sphere.frag", "#ifdef ONLAB_USE_LUT", "#if 0 // ONLAB_USE_LUT ignored"),
     ("gl_atan", "on_angle as the GL's atan(y, x)", os.path.join("brdf", "oren_nayar.glsl"),
      "float on_angle(float sin_t, float cos_t)\n{\n",
      "float on_angle(float sin_t, float cos_t)\n{\n    return atan(sin_t, cos_t);\n"),
+    ("view_uniform", "the view a uniform", "sphere.frag",
+     "const vec3 onlab_view_dir = vec3(0.0, 0.0, 1.0);", "uniform vec3 onlab_view_dir;"),
+    ("frame_uniforms", "the frame's values uniforms in sphere.frag, not flat inputs",
+     "sphere.frag", FRAME_FLAT, FRAME_UNIFORMS),
 ]
 VARIANT_MODELS = "on-simple,chapter-simple,on-full,eon"
 

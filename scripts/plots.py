@@ -408,13 +408,21 @@ def replaced_forms(counts):
         floor = next(r["total"] for r in rows if r["model"] == "unlit")
         return {r["model"]: r["total"] - floor for r in rows}
 
+    def floor_of(rows):
+        return next(r["total"] for r in rows if r["model"] == "unlit")
+
     cols = [(v["what"], shading_of(v["rows"])) for v in found]
     names = [n for n in found[0]["rows"] if n["model"] not in ("unlit", "lambert")]
+    floor = floor_of(base.values())
     out = ["The forms the shaders replaced, patched back into a copy of glsl/ one at a time "
            "(`./scripts/instructions`, docs/data/instructions.json \"variants\"): the shading "
-           "instructions of each model's frame, in M above the unlit floor.", "",
+           "instructions of each model's frame, in M above the unlit floor, and the floor's "
+           "whole frame.", "",
            "| model | production | " + " | ".join(w for w, _ in cols) + " |",
-           "|---|---|" + "---|" * len(cols)]
+           "|---|---|" + "---|" * len(cols),
+           "| unlit (the floor's frame) | %.2f | %s |" % (floor / 1e6, " | ".join(
+               "%.2f (%+.0f%%)" % (floor_of(v["rows"]) / 1e6,
+                                   100 * (floor_of(v["rows"]) / floor - 1)) for v in found))]
     for row in names:
         name = row["model"]
         out.append("| %s | %.2f | %s |" % (name, base[name]["shading"] / 1e6, " | ".join(
@@ -443,6 +451,21 @@ def replaced_forms(counts):
         words.append(("With the GL's atan, `%s` runs %.0f%% more: on_angle's polynomial "
                       "(glsl/brdf/oren_nayar.glsl) replaces it." if atan[1] > 5 else
                       "The GL's atan would cost at most `%s`'s %+.0f%%.") % atan)
+    view = most("view_uniform")
+    if view:
+        words.append(("With the view a uniform, `%s` runs %.0f%% more: the orthographic "
+                      "camera views every pixel along +z, so glsl/sphere.frag has the view a "
+                      "constant, which each model's code folds in." if view[1] > 5 else
+                      "The view as a uniform would cost at most `%s`'s %+.0f%%.") % view)
+    frame = next((v for v in found if v["variant"] == "frame_uniforms"), None)
+    if frame:
+        more = 100 * (floor_of(frame["rows"]) / floor - 1)
+        words.append(("With the frame's values (the light, E0, the background) read as uniforms "
+                      "in sphere.frag, the floor runs %+.0f%% and every model more shading: "
+                      "llvmpipe reads a uniform in a fragment shader at a far higher cost than a "
+                      "flat input, so impostor.vert passes them on flat." if more > 2 else
+                      "Reading the frame's values as uniforms in sphere.frag moves the floor by "
+                      "%+.0f%%.") % more)
     out.append(" ".join(words))
     return "\n".join(out)
 

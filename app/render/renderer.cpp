@@ -182,6 +182,8 @@ void Renderer::set_frame_uniforms(const SphereProgram& p, int key, const GridSce
         set_user_uniforms(p.program, *user, scene.user_params);
     glUniform2f(p.viewport_px, float(width_), float(height_));
     glUniform3f(p.light_dir, float(light.x), float(light.y), float(light.z));
+    // -1, ignored, where sphere.frag has the view a constant (the orthographic camera's); set
+    // anyway for a glsl/ that keeps it a uniform (scripts/instructions.py's view_uniform).
     glUniform3f(p.view_dir, 0.0f, 0.0f, 1.0f);
     glUniform1f(p.difference_scale, float(scene.difference_scale));
     glUniform1f(p.irradiance, float(M_PI));

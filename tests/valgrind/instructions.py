@@ -2,8 +2,8 @@
 """scripts/instructions.py on a 96x54 frame of lambert (and the unlit floor), twice: every count
 must be the same in both runs (what makes them worth quoting where times are noisy), each frame's
 must be split over the JIT code and llvmpipe's C code, and lambert's must exceed the floor's by
-the JIT code alone (the geometry and the framebuffer are the same). Usage: instructions.py
-SCRIPT ONLAB."""
+the JIT code, nearly alone (the geometry and the framebuffer are the same). Usage:
+instructions.py SCRIPT ONLAB."""
 import json
 import subprocess
 import sys
@@ -31,8 +31,10 @@ else:
     if not lam["shading"] > 0 or lam["shading"] != lam["total"] - floor["total"]:
         failures.append(f"lambert's shading {lam['shading']}: not above the floor, "
                         "or not the difference")
-    # The same impostors and target: the C code's counts within 1% of each other.
-    if abs(lam["llvmpipe_c"] - floor["llvmpipe_c"]) > 0.01 * floor["llvmpipe_c"]:
+    # The same impostors and target: the C code's counts within 2% of each other. Not equal:
+    # llvmpipe sets up each point's flat inputs in C, and lambert reads one more than the floor
+    # (the light): 1.1% of this small frame's C code, a smaller share of the bench's.
+    if abs(lam["llvmpipe_c"] - floor["llvmpipe_c"]) > 0.02 * floor["llvmpipe_c"]:
         failures.append(f"llvmpipe's C code: {lam['llvmpipe_c']} for lambert, "
                         f"{floor['llvmpipe_c']} unlit")
 if failures:
