@@ -166,9 +166,6 @@ FLOOR_STEPS = [
 ]
 
 
-# The shader forms that production replaced, each patched back into a copy of glsl/ (name, what,
-# file, text, its replacement): what the per-model program's compiled-in LUT switch and on_angle's
-# polynomial save over the GL's uniform branch and atan.
 # sphere.frag's impostor main() reading the frame's values as impostor.vert's flat outputs, and
 # reading them as uniforms of its own.
 FRAME_FLAT = """void main()
@@ -193,6 +190,10 @@ void main()
     float background = onlab_background;
     bool over_background = onlab_over_background;
 """
+# The shader forms that production replaced, each patched back into a copy of glsl/ (name, what,
+# file, text, its replacement): what the per-model program's compiled-in LUT switch, on_angle's
+# polynomial, the constant view and the frame's values as flat inputs save over the GL's uniform
+# branch and atan, a uniform view and the frame's values as the fragment shader's uniforms.
 VARIANTS = [
     ("lut_uniform", "the LUT switch a uniform in each model's program (both sides compiled)",
      "sphere.frag", "#ifdef ONLAB_USE_LUT", "#if 0 // ONLAB_USE_LUT ignored"),

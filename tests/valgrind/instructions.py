@@ -33,7 +33,7 @@ else:
                         "or not the difference")
     # The same impostors and target: the C code's counts within 2% of each other. Not equal:
     # llvmpipe sets up each point's flat inputs in C, and lambert reads one more than the floor
-    # (the light): 1.1% of this small frame's C code, a smaller share of the bench's.
+    # (the light).
     if abs(lam["llvmpipe_c"] - floor["llvmpipe_c"]) > 0.02 * floor["llvmpipe_c"]:
         failures.append(f"llvmpipe's C code: {lam['llvmpipe_c']} for lambert, "
                         f"{floor['llvmpipe_c']} unlit")
