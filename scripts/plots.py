@@ -683,7 +683,7 @@ def counts_and_time(report):
     verdict, text = timed("chapter-full", "on-full")
     fewer = ins["chapter-full"] < ins["on-full"]
     out.append("`chapter-full` (4 acos, sin, 2 tan, 2 pow) counts %d instructions and `on-full` "
-               "(2 atan, divisions, selects) %d, and `chapter-full` %s%s" % (
+               "(two angles by polynomial, divisions, selects) %d, and `chapter-full` %s%s" % (
                    ins["chapter-full"], ins["on-full"], text,
                    ": fewer instructions, no less time." if fewer and verdict is not None and verdict >= 0
                    else "."))
