@@ -10,7 +10,7 @@
 // Two geometries:
 // - ONLAB_IMPOSTOR defined (the default renderer): a quad per sphere from impostor.vert, the
 //   material per instance; the exact normal at the pixel centre, and the pixel's analytic
-//   coverage at the silhouette as alpha (blended over the background).
+//   coverage at the silhouette, composited over the background here or blended as alpha (below).
 // - not defined: the tessellated sphere of sphere.vert, the material as uniforms, the normal
 //   interpolated between the facets' vertices (multisampled for its silhouette).
 // A user model (file:PATH): "onlab:brdf" is the user's file alone and ONLAB_USER_MODEL is defined;
@@ -52,7 +52,9 @@ in vec3 onlab_v_normal;
 const vec3 onlab_view_dir = vec3(0.0, 0.0, 1.0);
 #ifdef ONLAB_IMPOSTOR
 // The frame's uniforms, passed on by impostor.vert as flat inputs: llvmpipe reads a uniform in
-// a fragment shader at a far higher cost than a flat input (docs/tradeoff.md, as above).
+// a fragment shader at a far higher cost than a flat input (docs/tradeoff.md, as above). What
+// stays a uniform here: the tables, the difference view's scale, the chapter's one program's
+// switches, a user's @params (tests/render/test_programs.cpp).
 flat in vec3 onlab_v_light_dir; // onlab_light_dir: unit, towards the light
 // onlab_irradiance (E0); onlab_background; onlab_over_background, 1 or 0: where no two spheres'
 // quads overlap (the grid), a silhouette pixel is composited over the background here, and

@@ -404,12 +404,12 @@ def replaced_forms(counts):
     base = {r["model"]: r for r in counts["rows"]
             if r["geometry"] == "impostor" and not r["uniform_switch"]}
 
-    def shading_of(rows):
-        floor = next(r["total"] for r in rows if r["model"] == "unlit")
-        return {r["model"]: r["total"] - floor for r in rows}
-
     def floor_of(rows):
         return next(r["total"] for r in rows if r["model"] == "unlit")
+
+    def shading_of(rows):
+        floor = floor_of(rows)
+        return {r["model"]: r["total"] - floor for r in rows}
 
     cols = [(v["what"], shading_of(v["rows"])) for v in found]
     names = [n for n in found[0]["rows"] if n["model"] not in ("unlit", "lambert")]
@@ -417,7 +417,10 @@ def replaced_forms(counts):
     out = ["The forms the shaders replaced, patched back into a copy of glsl/ one at a time "
            "(`./scripts/instructions`, docs/data/instructions.json \"variants\"): the shading "
            "instructions of each model's frame, in M above the unlit floor, and the floor's "
-           "whole frame.", "",
+           "whole frame. Each variant is counted in a run of its own: there the floor's frame, "
+           "where a variant leaves it unpatched, came out %.2f M from the production run's, so "
+           "a shading figure here is good to about that." % (
+               min(abs(floor_of(v["rows"]) - floor) for v in found) / 1e6), "",
            "| model | production | " + " | ".join(w for w, _ in cols) + " |",
            "|---|---|" + "---|" * len(cols),
            "| unlit (the floor's frame) | %.2f | %s |" % (floor / 1e6, " | ".join(
@@ -460,12 +463,17 @@ def replaced_forms(counts):
     frame = next((v for v in found if v["variant"] == "frame_uniforms"), None)
     if frame:
         more = 100 * (floor_of(frame["rows"]) / floor - 1)
-        words.append(("With the frame's values (the light, E0, the background) read as uniforms "
-                      "in sphere.frag, the floor runs %+.0f%% and every model more shading: "
-                      "llvmpipe reads a uniform in a fragment shader at a far higher cost than a "
-                      "flat input, so impostor.vert passes them on flat." if more > 2 else
-                      "Reading the frame's values as uniforms in sphere.frag moves the floor by "
-                      "%+.0f%%.") % more)
+        c = shading_of(frame["rows"])
+        every = all(c[r["model"]] > base[r["model"]]["shading"] for r in names)
+        if more > 2:
+            words.append("With the frame's values (the light, E0, the background) read as "
+                         "uniforms in sphere.frag, the floor runs %+.0f%%%s: llvmpipe reads a "
+                         "uniform in a fragment shader at a far higher cost than a flat input, so "
+                         "impostor.vert passes them on flat." % (
+                             more, " and every model more shading" if every else ""))
+        else:
+            words.append("Reading the frame's values as uniforms in sphere.frag moves the floor "
+                         "by %+.0f%%." % more)
     out.append(" ".join(words))
     return "\n".join(out)
 

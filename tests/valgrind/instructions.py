@@ -33,7 +33,8 @@ else:
                         "or not the difference")
     # The same impostors and target: the C code's counts within 2% of each other. Not equal:
     # llvmpipe sets up each point's flat inputs in C, and lambert reads one more than the floor
-    # (the light).
+    # (the light). With the frame's values flat, lambert's C code ran 206 791 instructions here
+    # and the floor's 204 572 (1.1%); with them uniforms, 202 324 and 202 172.
     if abs(lam["llvmpipe_c"] - floor["llvmpipe_c"]) > 0.02 * floor["llvmpipe_c"]:
         failures.append(f"llvmpipe's C code: {lam['llvmpipe_c']} for lambert, "
                         f"{floor['llvmpipe_c']} unlit")
