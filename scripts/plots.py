@@ -414,13 +414,17 @@ def replaced_forms(counts):
     cols = [(v["what"], shading_of(v["rows"])) for v in found]
     names = [n for n in found[0]["rows"] if n["model"] not in ("unlit", "lambert")]
     floor = floor_of(base.values())
+    # The floor's frame in the variants' runs that leave it unpatched (within 1%) against the
+    # production run's: how far two runs of the same frame came apart.
+    apart = [abs(floor_of(v["rows"]) - floor) for v in found
+             if abs(floor_of(v["rows"]) / floor - 1) < 0.01]
+    noise = (" Each variant is counted in a run of its own: there the unpatched floor's frame came "
+             "out up to %.2f M from the production run's, so a shading figure here is good to "
+             "about that." % (max(apart) / 1e6)) if apart else ""
     out = ["The forms the shaders replaced, patched back into a copy of glsl/ one at a time "
            "(`./scripts/instructions`, docs/data/instructions.json \"variants\"): the shading "
            "instructions of each model's frame, in M above the unlit floor, and the floor's "
-           "whole frame. Each variant is counted in a run of its own: there the floor's frame, "
-           "where a variant leaves it unpatched, came out %.2f M from the production run's, so "
-           "a shading figure here is good to about that." % (
-               min(abs(floor_of(v["rows"]) - floor) for v in found) / 1e6), "",
+           "whole frame." + noise, "",
            "| model | production | " + " | ".join(w for w, _ in cols) + " |",
            "|---|---|" + "---|" * len(cols),
            "| unlit (the floor's frame) | %.2f | %s |" % (floor / 1e6, " | ".join(
