@@ -4,6 +4,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "brdf/oren_nayar.h"
 
@@ -49,24 +50,26 @@ void point_attributes(size_t first)
     at(3, 2, offsetof(Instance, roughness_b));
 }
 
-// Whether any two spheres' quads (radius + 1 pixel: the coverage's reach) overlap: a sweep over
-// the spheres sorted by their left edge, each compared with those that start before it ends.
+// Whether any two spheres' squares overlap: each is impostor.vert's, r + 1/2 from its centre, and
+// holds every pixel that its sphere's coverage reaches. Where none do, every pixel is written by
+// one square at most, and a pixel outside its sphere's circle may write the background. A sweep
+// over the squares sorted by their left edge, each compared with those that start before it ends;
+// squares that only touch share no pixel that either sphere covers.
 bool quads_overlap(const std::vector<SphereDraw>& draws)
 {
     std::vector<const SphereDraw*> by_left;
     for (const SphereDraw& d : draws)
         by_left.push_back(&d);
-    const auto left = [](const SphereDraw* d) { return d->center_px.x - d->radius_px - 1; };
+    const auto reach = [](const SphereDraw* d) { return d->radius_px + 0.5; };
+    const auto left = [&](const SphereDraw* d) { return d->center_px.x - reach(d); };
     std::sort(by_left.begin(), by_left.end(),
               [&](const SphereDraw* a, const SphereDraw* b) { return left(a) < left(b); });
     for (size_t i = 0; i < by_left.size(); ++i) {
-        const SphereDraw& a = *by_left[i];
+        const SphereDraw* a = by_left[i];
         for (size_t j = i + 1;
-             j < by_left.size() && left(by_left[j]) < a.center_px.x + a.radius_px + 1; ++j) {
-            const SphereDraw& b = *by_left[j];
-            const double reach = a.radius_px + b.radius_px + 2;
-            const glm::dvec2 gap = a.center_px - b.center_px;
-            if (gap.x * gap.x + gap.y * gap.y < reach * reach)
+             j < by_left.size() && left(by_left[j]) < a->center_px.x + reach(a); ++j) {
+            const SphereDraw* b = by_left[j];
+            if (std::abs(a->center_px.y - b->center_px.y) < reach(a) + reach(b))
                 return true;
         }
     }

@@ -151,6 +151,46 @@ TEST_SUITE("render")
         }
     }
 
+    TEST_CASE("two spheres whose squares overlap only diagonally each keep their pixels")
+    {
+        // Where no two impostor squares overlap, a pixel outside its sphere's circle writes the
+        // background. Two spheres set diagonally, their circles 63 pixels apart (2 r + 3) but
+        // their squares overlapping: each pixel that one sphere alone leaves as the background
+        // shows the other sphere alone. (A test by the circles' distance put B's square corner,
+        // the background, over A's limb.)
+        const int size = 200;
+        const Model lambert{ModelId::lambert};
+        const FreeSphere a{{0.3, 0.7}, 0.15, lambert, 0.0, glm::dvec3(0.8), ""};
+        const double step = 63.0 / std::sqrt(2.0) / size;
+        const FreeSphere b{{0.3 + step, 0.7 - step}, 0.15, lambert, 0.0, glm::dvec3(0.8), ""};
+        const auto render = [&](const std::vector<FreeSphere>& spheres) {
+            GridScene scene;
+            scene.grid = false;
+            scene.labels = false;
+            scene.spheres = spheres;
+            return Renderer(ShaderLibrary(test::glsl_dir()), size, size).render(scene).rgb;
+        };
+        platform::HeadlessContext context;
+        const std::vector<float> both = render({a, b}), only_a = render({a}), only_b = render({b});
+        const auto background = [](const std::vector<float>& rgb, size_t i) {
+            return rgb[i] == Renderer::kBackground && rgb[i + 1] == Renderer::kBackground &&
+                   rgb[i + 2] == Renderer::kBackground;
+        };
+        double worst = 0;
+        int compared = 0;
+        for (size_t i = 0; i < both.size(); i += 3) {
+            const std::vector<float>* alone =
+                background(only_b, i) ? &only_a : background(only_a, i) ? &only_b : nullptr;
+            if (!alone)
+                continue;
+            for (size_t c = 0; c < 3; ++c)
+                worst = std::max(worst, double(std::abs(both[i + c] - (*alone)[i + c])));
+            compared += !background(*alone, i);
+        }
+        CHECK(compared > 2 * 2800); // both discs, each about pi 30^2
+        CHECK(worst <= 1e-6);
+    }
+
     TEST_CASE("the mesh geometry's pixels stay within its facets' bound of the reference")
     {
         // The renderer before impostors, still selectable (bench --geometry mesh): a pixel sees a
