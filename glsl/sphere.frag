@@ -11,6 +11,8 @@
 // - ONLAB_IMPOSTOR defined (the default renderer): a quad per sphere from impostor.vert, the
 //   material per instance; the exact normal at the pixel centre, and the pixel's analytic
 //   coverage at the silhouette, composited over the background here or blended as alpha (below).
+//   With ONLAB_TILES too, a grid of small spheres: a rectangle of cells at a time, each pixel's
+//   sphere the one of the cell that holds it, its material read from onlab_instances.
 // - not defined: the tessellated sphere of sphere.vert, the material as uniforms, the normal
 //   interpolated between the facets' vertices (multisampled for its silhouette).
 // A user model (file:PATH): "onlab:brdf" is the user's file alone and ONLAB_USER_MODEL is defined;
@@ -33,7 +35,15 @@ const bool onlab_use_lut = ONLAB_USE_LUT != 0;
 uniform bool onlab_use_lut;
 #endif
 #endif
-#ifdef ONLAB_IMPOSTOR
+#ifdef ONLAB_TILES
+flat in vec4 onlab_v_grid;      // the cells' origin (bottom-left) and side, the spheres' radius
+flat in vec2 onlab_v_grid_size; // columns, rows
+// impostor.vert's instance attributes, four RGBA32F texels a sphere in the grid's order (row by
+// row from the top): the centre and radius, the material, the roughness. Only the material is
+// read: the centre and radius are the cell's, and on_roughness(sigma) here, of which the model
+// keeps only what it uses, runs llvmpipe fewer instructions than two more fetches.
+uniform samplerBuffer onlab_instances;
+#elif defined(ONLAB_IMPOSTOR)
 flat in vec3 onlab_v_center_radius_px; // from the bottom-left corner, in pixels
 flat in vec4 onlab_v_material;         // sigma, rho.rgb
 flat in vec4 onlab_v_roughness_a; // on_roughness(sigma), computed once per material on the CPU
@@ -99,20 +109,34 @@ void main()
     vec3 light = onlab_light_dir;
     float irradiance = onlab_irradiance;
 #endif
+#ifdef ONLAB_TILES
+    // The cell that holds the pixel centre (clamped: the scissor's edge rounds to whole pixels).
+    vec2 cell = clamp(floor((gl_FragCoord.xy - onlab_v_grid.xy) / onlab_v_grid.z), vec2(0.0),
+                      onlab_v_grid_size - 1.0);
+    int sphere = int(onlab_v_grid_size.y - 1.0 - cell.y) * int(onlab_v_grid_size.x) + int(cell.x);
+    vec3 center_radius_px = vec3(onlab_v_grid.xy + (cell + 0.5) * onlab_v_grid.z, onlab_v_grid.w);
+    vec4 material = texelFetch(onlab_instances, 4 * sphere + 1);
+#elif defined(ONLAB_IMPOSTOR)
+    vec3 center_radius_px = onlab_v_center_radius_px;
+    vec4 material = onlab_v_material;
+    vec4 roughness_a = onlab_v_roughness_a;
+    vec2 roughness_b = onlab_v_roughness_b;
+#endif
 #ifdef ONLAB_IMPOSTOR
-    vec2 d = gl_FragCoord.xy - onlab_v_center_radius_px.xy;
+    vec2 d = gl_FragCoord.xy - center_radius_px.xy;
     float dist = length(d);
     // No discard outside the circle: with one, llvmpipe ran 36.9 M instructions for the unlit
     // bench frame, without 28.7 M (scripts/instructions, the shaders before as --glsl-dir). Such
     // a pixel writes what is behind it instead (below).
-    float coverage = onlab_coverage_at(dist, onlab_v_center_radius_px.z);
-    vec3 n = onlab_impostor_normal(d, dist, onlab_v_center_radius_px.z, coverage);
-    float sigma = onlab_v_material.x;
-    vec3 rho = onlab_v_material.yzw;
-#ifndef ONLAB_USER_MODEL
-    Roughness rough = Roughness(onlab_v_roughness_a.x, onlab_v_roughness_a.y,
-                                onlab_v_roughness_a.z, onlab_v_roughness_a.w,
-                                onlab_v_roughness_b.x, onlab_v_roughness_b.y);
+    float coverage = onlab_coverage_at(dist, center_radius_px.z);
+    vec3 n = onlab_impostor_normal(d, dist, center_radius_px.z, coverage);
+    float sigma = material.x;
+    vec3 rho = material.yzw;
+#if defined(ONLAB_TILES) && !defined(ONLAB_USER_MODEL)
+    Roughness rough = on_roughness(sigma);
+#elif !defined(ONLAB_USER_MODEL)
+    Roughness rough = Roughness(roughness_a.x, roughness_a.y, roughness_a.z, roughness_a.w,
+                                roughness_b.x, roughness_b.y);
 #endif
 #else
     vec3 n = normalize(onlab_v_normal);

@@ -40,9 +40,11 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     begin_frame(luts);
     const glm::dvec3 light = grid_light_direction(scene);
     FrameUse use;
-    std::unique_ptr<Watchdog> dog = user_frame_watchdog(scene, draws);
+    const std::optional<GridCells> separate = separate_cells(scene, draws);
+    const bool tiles = separate && tiles_fit(*separate);
+    std::unique_ptr<Watchdog> dog = user_frame_watchdog(scene, draws, tiles);
     if (options_.geometry == Geometry::impostor)
-        draw_impostors(scene, draws, light, use);
+        draw_impostors(scene, draws, separate, tiles, light, use);
     else
         draw_meshes(scene, draws, light, use);
     if (dog)
@@ -55,12 +57,14 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
 }
 
 std::unique_ptr<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
-                                                        const std::vector<SphereDraw>& draws)
+                                                        const std::vector<SphereDraw>& draws,
+                                                        bool tiles)
 {
     // The frame's programs, each once: a frame of onlab's own models costs this scan and no more.
     std::vector<int> keys;
     for (const SphereDraw& d : draws) {
-        const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
+        const int key =
+            program_key(d.model, d.difference ? &scene.difference_reference : nullptr, tiles);
         if (std::find(keys.begin(), keys.end(), key) == keys.end())
             keys.push_back(key);
     }
@@ -87,7 +91,8 @@ void Renderer::draw_meshes(const GridScene& scene, const std::vector<SphereDraw>
 {
     GLuint current = 0;
     for (const SphereDraw& d : draws) {
-        const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
+        const int key =
+            program_key(d.model, d.difference ? &scene.difference_reference : nullptr, false);
         const SphereProgram& p = program_for(key);
         if (std::find(use.keys.begin(), use.keys.end(), key) == use.keys.end())
             use.keys.push_back(key);
@@ -270,8 +275,12 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
     info.instance_bytes = use.instance_bytes;
     info.framebuffer_bytes = framebuffer_bytes();
     info.geometry = options_.geometry == Geometry::impostor
-                        ? std::string("impostor ") + (use.points ? "points" : "quads") +
-                              ", instanced, analytic coverage, 1 sample " +
+                        ? std::string("impostor ") +
+                              (use.tiles    ? "tiles, one triangle per rectangle of a program's "
+                                              "cells, the spheres read from a texture buffer"
+                               : use.points ? "points, instanced"
+                                            : "quads, instanced") +
+                              ", analytic coverage, 1 sample " +
                               (color_format() == GL_RGBA16F ? "RGBA16F" : "RGBA32F")
                         : "tessellated mesh, one draw per sphere, " +
                               std::to_string(options_.samples) + "x MSAA RGBA32F";

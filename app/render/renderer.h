@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,11 @@ struct RenderOptions {
     // the EXR output and the float read-back (radiometry, bench's accuracy) need. The mesh
     // geometry is always RGBA32F.
     GLenum color_format = GL_RGBA32F;
+    // The impostors draw the grid as tiles where its cells are at most this many pixels wide (and
+    // the scene is the grid alone): one triangle per rectangle of a program's cells, instead of
+    // a point per sphere. 0: never. The default is where tiles become the cheaper on llvmpipe
+    // (docs/tradeoff.md, Scaling).
+    double tile_cell_px = 24;
     // User models' bounds: their programs' compile + link (compile_seconds) and each draw of
     // theirs, finished (eval_seconds), run under a Watchdog (base/watchdog.h).
     UserLimits user_limits;
@@ -175,22 +181,26 @@ class Renderer {
     struct SphereProgram {
         gl::Program program;
         GLint viewport_px, light_dir, view_dir, difference_scale, irradiance, model, use_lut, sigma,
-            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background, points;
+            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background, points,
+            grid, grid_size;
     };
     const SphereProgram& program_for(int key); // compiled on first use
     SphereProgram build_program(int key, const std::vector<UserShader>& users) const;
-    // Loads a user model's file on its first use.
-    int program_key(const Model& model, const Model* reference);
+    // Loads a user model's file on its first use. With `tiles`, the program that draws tiles.
+    int program_key(const Model& model, const Model* reference, bool tiles);
     std::vector<std::string> defines_for(int key) const;
     std::string program_name(int key) const;
     // A user model's program key: kUserKey + its index in user_shaders_. Added to onlab's own
     // keys, kLutKey marks a per-model program compiled with the LUT switch on.
+    // Added to either, kTileKey marks the program that draws tiles (ONLAB_TILES).
     static constexpr int kUserKey = 1 << 20;
     static constexpr int kLutKey = 10000;
-    static bool is_user_key(int key) { return key >= kUserKey; }
+    static constexpr int kTileKey = 1 << 28;
+    static int untiled(int key) { return key & ~kTileKey; }
+    static bool is_user_key(int key) { return untiled(key) >= kUserKey; }
     const UserShader* user_of(int key) const
     {
-        return is_user_key(key) ? &user_shaders_[size_t(key - kUserKey)] : nullptr;
+        return is_user_key(key) ? &user_shaders_[size_t(untiled(key) - kUserKey)] : nullptr;
     }
     void allocate();
 
@@ -210,6 +220,7 @@ class Renderer {
         };
         std::vector<Draw> draws; // the impostors': one per instanced call
         bool points = false;     // the impostors drawn as points, not quads
+        bool tiles = false;      // as tiles
         size_t instance_bytes = 0;
     };
     LutUse prepare_luts(const GridScene& scene, const std::vector<SphereDraw>& draws);
@@ -220,14 +231,25 @@ class Renderer {
     // With a user model among the draws: a Watchdog on the frame (options_.user_limits's
     // eval_seconds), started once every program is compiled.
     std::unique_ptr<Watchdog> user_frame_watchdog(const GridScene& scene,
-                                                  const std::vector<SphereDraw>& draws);
+                                                  const std::vector<SphereDraw>& draws,
+                                                  bool tiles);
     void fill_user_info(RenderInfo& info, const GridScene& scene,
                         const std::vector<int>& keys) const;
     void draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,
                      const glm::dvec3& light, FrameUse& use);
     void draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse& use);
+    // The grid's cells where the impostors' scene is the grid alone and each sphere's square
+    // lies within its cell (no two overlap), else none.
+    std::optional<GridCells> separate_cells(const GridScene& scene,
+                                            const std::vector<SphereDraw>& draws) const;
+    // Whether those cells are drawn as tiles: small enough (options_.tile_cell_px), and their
+    // table within the GL's texture buffer.
+    bool tiles_fit(const GridCells& cells);
     void draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
+                        const std::optional<GridCells>& separate, bool tiles,
                         const glm::dvec3& light, FrameUse& use);
+    // The spheres [first, first + count) of the grid's order, one program's, as tiles.
+    void draw_tiles(const SphereProgram& p, const GridCells& cells, size_t first, size_t count);
     void set_material_switches(const SphereProgram& p, const Model& model) const;
     size_t framebuffer_bytes() const;
     void fill_info(RenderInfo& info, const GridScene& scene, const std::vector<SphereDraw>& draws,
@@ -248,6 +270,8 @@ class Renderer {
     std::map<int, std::unique_ptr<SphereMesh>> meshes_; // by segment count
     gl::Object impostor_vao_, instance_buffer_;         // the impostors' (made on first use)
     float largest_point_px_ = 1;                        // GL_POINT_SIZE_RANGE's top, with them
+    gl::Object tile_vao_, tile_texture_;                // the tiles' (made on first use)
+    GLint max_texture_buffer_texels_ = 0;               // GL_MAX_TEXTURE_BUFFER_SIZE, asked once
     gl::Object onlab_lut_, chapter_lut_;
     int onlab_lut_size_ = 0, chapter_lut_size_ = 0;
     GLenum onlab_lut_format_ = GL_R32F;

@@ -1,9 +1,11 @@
 // The impostor geometry's frame: every sphere one instance of a point (or of a 4-vertex quad where
 // one is too wide for a point), the consecutive spheres of one program (and one LUT switch) drawn
-// by one instanced call.
+// by one instanced call; or, for a grid of small spheres, tiles: one triangle over the viewport
+// per rectangle of a run's cells, cut to it by the scissor, each pixel finding its cell's sphere.
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "brdf/oren_nayar.h"
@@ -12,22 +14,23 @@ namespace onlab {
 
 namespace {
 
-// One sphere's per-instance attributes (impostor.vert's locations 0 to 3).
+// One sphere's per-instance attributes (impostor.vert's locations 0 to 3), four RGBA32F texels:
+// the tiles read the material from the same buffer (sphere.frag's onlab_instances).
 struct Instance {
-    float center_radius_px[3];
-    float material[4];    // sigma, rho
-    float roughness_a[4]; // r09, r13, r33, r57
-    float roughness_b[2]; // fon_r, fon_a
+    float center_radius_px[4]; // the last unused
+    float material[4];         // sigma, rho
+    float roughness_a[4];      // r09, r13, r33, r57
+    float roughness_b[4];      // fon_r, fon_a; the last two unused
 };
 
 Instance instance_of(const SphereDraw& d)
 {
     // The sigma-dependent constants, once per sphere here rather than per fragment.
     const brdf::Roughness<double> r = brdf::on_roughness(d.sigma);
-    return {{float(d.center_px.x), float(d.center_px.y), float(d.radius_px)},
+    return {{float(d.center_px.x), float(d.center_px.y), float(d.radius_px), 0.0f},
             {float(d.sigma), float(d.rho.x), float(d.rho.y), float(d.rho.z)},
             {float(r.r09), float(r.r13), float(r.r33), float(r.r57)},
-            {float(r.fon_r), float(r.fon_a)}};
+            {float(r.fon_r), float(r.fon_a), 0.0f, 0.0f}};
 }
 
 // A run of consecutive spheres that one call draws: the same program and the same switches.
@@ -87,16 +90,87 @@ bool points_fit(const std::vector<SphereDraw>& draws, int width, int height, flo
     });
 }
 
+// The first pixel whose centre lies at or beyond `edge`, an edge between cells: each pixel is in
+// the cell that holds its centre.
+int first_pixel_from(double edge) { return int(std::ceil(edge - 0.5)); }
+
+// The scissor rectangles (x, y, width, height in pixels) that hold the cells of the spheres
+// [first, first + count) of the grid's row-by-row order, and no other cell's pixel: a partial
+// first row, the whole rows, a partial last row.
+std::vector<std::array<int, 4>> run_rectangles(const GridCells& cells, size_t first, size_t count)
+{
+    const auto rectangle = [&](int row_top, int row_bottom, int column, int column_end) {
+        const double x = cells.origin_px.x, y = cells.origin_px.y, side = cells.cell_px;
+        const int x0 = first_pixel_from(x + column * side);
+        const int x1 = first_pixel_from(x + column_end * side);
+        const int y0 = first_pixel_from(y + (cells.rows - 1 - row_bottom) * side);
+        const int y1 = first_pixel_from(y + (cells.rows - row_top) * side);
+        return std::array<int, 4>{x0, y0, x1 - x0, y1 - y0};
+    };
+    const int columns = cells.columns;
+    std::vector<std::array<int, 4>> out;
+    int at = int(first);
+    const int end = int(first + count);
+    if (at % columns != 0) { // a partial first row
+        const int row_end = std::min(end, (at / columns + 1) * columns);
+        out.push_back(rectangle(at / columns, at / columns, at % columns,
+                                (row_end - 1) % columns + 1));
+        at = row_end;
+    }
+    if (end - at >= columns) { // the whole rows
+        const int rows = (end - at) / columns;
+        out.push_back(rectangle(at / columns, at / columns + rows - 1, 0, columns));
+        at += rows * columns;
+    }
+    if (at < end) // a partial last row
+        out.push_back(rectangle(at / columns, at / columns, 0, end - at));
+    return out;
+}
+
 } // namespace
 
+std::optional<GridCells> Renderer::separate_cells(const GridScene& scene,
+                                                  const std::vector<SphereDraw>& draws) const
+{
+    if (options_.geometry != Geometry::impostor || !scene.grid || !scene.spheres.empty() ||
+        draws.empty())
+        return std::nullopt;
+    const GridCells cells = grid_cells(scene, {width_, height_, left_inset_px_});
+    const bool apart = 2 * (cells.radius_px() + 0.5) <= cells.cell_px &&
+                       draws.size() == size_t(cells.rows) * size_t(cells.columns);
+    return apart ? std::optional<GridCells>(cells) : std::nullopt;
+}
+
+bool Renderer::tiles_fit(const GridCells& cells)
+{
+    if (max_texture_buffer_texels_ == 0)
+        glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texture_buffer_texels_); // asked once
+    return cells.cell_px <= options_.tile_cell_px &&
+           4 * size_t(cells.rows) * size_t(cells.columns) <= size_t(max_texture_buffer_texels_);
+}
+
+void Renderer::draw_tiles(const SphereProgram& p, const GridCells& cells, size_t first,
+                          size_t count)
+{
+    glUniform4f(p.grid, float(cells.origin_px.x), float(cells.origin_px.y), float(cells.cell_px),
+                float(cells.radius_px()));
+    glUniform2f(p.grid_size, float(cells.columns), float(cells.rows));
+    for (const std::array<int, 4>& r : run_rectangles(cells, first, count)) {
+        glScissor(r[0], r[1], r[2], r[3]);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+}
+
 void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
+                              const std::optional<GridCells>& separate, bool tiles,
                               const glm::dvec3& light, FrameUse& use)
 {
     std::vector<Instance> instances;
     std::vector<Run> runs;
     instances.reserve(draws.size());
     for (const SphereDraw& d : draws) {
-        const int key = program_key(d.model, d.difference ? &scene.difference_reference : nullptr);
+        const int key =
+            program_key(d.model, d.difference ? &scene.difference_reference : nullptr, tiles);
         const bool same = !runs.empty() && runs.back().key == key &&
                           runs.back().model.id == d.model.id &&
                           runs.back().model.lut == d.model.lut;
@@ -121,12 +195,26 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
     glBindBuffer(GL_ARRAY_BUFFER, instance_buffer_.get());
     use.instance_bytes = instances.size() * sizeof(Instance);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(use.instance_bytes), instances.data(), GL_STREAM_DRAW);
-    const bool over_background = !quads_overlap(draws);
+    // The grid alone, its squares within their cells, needs no sweep.
+    const bool over_background = separate || !quads_overlap(draws);
     if (over_background)
         glDisable(GL_BLEND);
-    use.points = points_fit(draws, width_, height_, largest_point_px_);
+    use.tiles = tiles;
+    use.points = !tiles && points_fit(draws, width_, height_, largest_point_px_);
     if (use.points)
         glEnable(GL_PROGRAM_POINT_SIZE);
+    if (tiles) { // no vertex attributes; the instance buffer read as texels
+        if (!tile_vao_) {
+            tile_vao_ = gl::make_vertex_array();
+            tile_texture_ = gl::make_texture();
+        }
+        glBindVertexArray(tile_vao_.get());
+        glActiveTexture(GL_TEXTURE4);
+        glBindTexture(GL_TEXTURE_BUFFER, tile_texture_.get());
+        glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, instance_buffer_.get());
+        glActiveTexture(GL_TEXTURE0);
+        glEnable(GL_SCISSOR_TEST);
+    }
     GLuint current = 0;
     for (const Run& run : runs) {
         const SphereProgram& p = program_for(run.key);
@@ -140,11 +228,16 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
             glUniform1i(p.points, use.points ? 1 : 0);
         }
         set_material_switches(p, run.model);
-        point_attributes(run.first);
-        glDrawArraysInstanced(use.points ? GL_POINTS : GL_TRIANGLE_STRIP, 0, use.points ? 1 : 4,
-                              GLsizei(run.count));
+        if (tiles) {
+            draw_tiles(p, *separate, run.first, run.count);
+        } else {
+            point_attributes(run.first);
+            glDrawArraysInstanced(use.points ? GL_POINTS : GL_TRIANGLE_STRIP, 0,
+                                  use.points ? 1 : 4, GLsizei(run.count));
+        }
         use.draws.push_back({run.key, run.model.lut, int(run.count)});
     }
+    glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glDisable(GL_BLEND); // the window's present pass and its controls set their own

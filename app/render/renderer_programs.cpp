@@ -35,8 +35,9 @@ void check_user_difference(const GridScene& scene)
                              difference_refusal(scene.rows[size_t(row)], "in a difference row"));
 }
 
-int Renderer::program_key(const Model& model, const Model* reference)
+int Renderer::program_key(const Model& model, const Model* reference, bool tiles)
 {
+    const int tile = tiles ? kTileKey : 0;
     if (reference && model.is_user())
         throw UsageError(difference_refusal(model, "in a difference row"));
     if (reference && reference->is_user())
@@ -48,7 +49,7 @@ int Renderer::program_key(const Model& model, const Model* reference)
             user_shaders_.push_back(load_user_shader(model.user_file, options_.user_limits));
             it = user_shaders_.end() - 1;
         }
-        return kUserKey + int(it - user_shaders_.begin());
+        return kUserKey + int(it - user_shaders_.begin()) + tile;
     }
     const bool per_model = options_.dispatch == Dispatch::per_model;
     int key = per_model ? static_cast<int>(model.id) : 99;
@@ -56,13 +57,14 @@ int Renderer::program_key(const Model& model, const Model* reference)
         key += 100 * (static_cast<int>(reference->id) + 1);
     if (per_model && model.lut)
         key += kLutKey;
-    return key;
+    return key + tile;
 }
 
-std::string Renderer::program_name(int key) const
+std::string Renderer::program_name(int tile_key) const
 {
-    if (const UserShader* user = user_of(key))
+    if (const UserShader* user = user_of(tile_key))
         return "file:" + user->path;
+    const int key = untiled(tile_key);
     const int model = key % 100, reference = (key % kLutKey) / 100 - 1;
     std::string name =
         model == 99 ? "uniform switch" : Model{ModelId(model), key >= kLutKey}.name();
@@ -71,16 +73,19 @@ std::string Renderer::program_name(int key) const
     return name;
 }
 
-std::vector<std::string> Renderer::defines_for(int key) const
+std::vector<std::string> Renderer::defines_for(int tile_key) const
 {
     // A user program takes no variant of onlab's library (it has none); ONLAB_USER_MODEL is the
     // loader's.
     std::vector<std::string> defines =
-        is_user_key(key) ? std::vector<std::string>{} : options_.defines;
+        is_user_key(tile_key) ? std::vector<std::string>{} : options_.defines;
     if (options_.geometry == Geometry::impostor)
         defines.push_back("ONLAB_IMPOSTOR");
-    if (is_user_key(key))
+    if (tile_key != untiled(tile_key))
+        defines.push_back("ONLAB_TILES");
+    if (is_user_key(tile_key))
         return defines;
+    const int key = untiled(tile_key);
     const int model = key % 100, reference = (key % kLutKey) / 100 - 1;
     if (model != 99 && options_.dispatch == Dispatch::per_model) {
         defines.push_back("ONLAB_MODEL " + std::to_string(model));
@@ -95,7 +100,7 @@ std::vector<std::string> Renderer::defines_for(int key) const
 Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserShader>& users) const
 {
     const char* vertex = options_.geometry == Geometry::impostor ? "impostor.vert" : "sphere.vert";
-    const UserShader* user = is_user_key(key) ? &users[size_t(key - kUserKey)] : nullptr;
+    const UserShader* user = is_user_key(key) ? &users[size_t(untiled(key) - kUserKey)] : nullptr;
     // A user's program compiles under its limit (gl::Program's watchdog).
     SphereProgram s{gl::Program(library_, vertex, "sphere.frag", defines_for(key), user)};
     const auto at = [&](const char* name) { return s.program.uniform(name); };
@@ -118,6 +123,8 @@ Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserS
     s.radius_px = at("onlab_radius_px");
     s.over_background = at("onlab_over_background");
     s.points = at("onlab_points");
+    s.grid = at("onlab_grid");
+    s.grid_size = at("onlab_grid_size");
     // The samplers' texture units and the background never change: set once. -1 (absent: the
     // mesh's programs, a user's, one without ONLAB_FULL_LUT_3D) is ignored by GL.
     glUseProgram(s.program.get());
@@ -126,6 +133,7 @@ Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserS
     glUniform1i(at("u_chapter_lut"), 1);
     glUniform1i(at("u_full_lut"), 2);
     glUniform1i(at("u_full_lut_3d"), 3);
+    glUniform1i(at("onlab_instances"), 4);
     glUseProgram(0);
     return s;
 }

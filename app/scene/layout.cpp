@@ -16,6 +16,8 @@ std::vector<SphereDraw> scene_draws(const GridScene& scene, const Frame& frame, 
 {
     const int width = frame.width, height = frame.height;
     std::vector<SphereDraw> draws;
+    draws.reserve((scene.grid ? scene.rows.size() * scene.sigmas.size() : 0) +
+                  scene.spheres.size());
     if (scene.grid && !scene.rows.empty() && !scene.sigmas.empty()) {
         for (const SpherePlacement& s : layout_grid(scene, frame)) {
             Model model = scene.rows[s.row];
@@ -52,33 +54,50 @@ int inset_px(const Frame& frame)
     return static_cast<int>(std::min(frame.left_inset_px, 0.6 * frame.width));
 }
 
-} // namespace
-
-std::vector<SpherePlacement> layout_grid(const GridScene& scene, const Frame& frame)
+// A sphere centred in each cell, row by row from the top.
+std::vector<SpherePlacement> layout_cells(const GridCells& cells)
 {
-    const int inset = inset_px(frame);
-    std::vector<SpherePlacement> spheres =
-        layout_grid(static_cast<int>(scene.rows.size()), static_cast<int>(scene.sigmas.size()),
-                    frame.width - inset, frame.height, scene.labels);
-    for (SpherePlacement& s : spheres)
-        s.center_px.x += inset;
-    return spheres;
+    std::vector<SpherePlacement> out;
+    for (int r = 0; r < cells.rows; ++r)
+        for (int c = 0; c < cells.columns; ++c)
+            out.push_back({cells.origin_px + glm::dvec2(c + 0.5, cells.rows - r - 0.5) *
+                                                 cells.cell_px,
+                           cells.radius_px(), r, c});
+    return out;
 }
 
-std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height, bool labels)
+} // namespace
+
+GridCells grid_cells(const GridScene& scene, const Frame& frame)
+{
+    const int inset = inset_px(frame);
+    GridCells cells = grid_cells(static_cast<int>(scene.rows.size()),
+                                 static_cast<int>(scene.sigmas.size()), frame.width - inset,
+                                 frame.height, scene.labels);
+    cells.origin_px.x += inset;
+    return cells;
+}
+
+GridCells grid_cells(int rows, int columns, int width, int height, bool labels)
 {
     const glm::dvec2 band = labels ? label_bands(width, height) : glm::dvec2(0, 0);
     // The top band holds the columns' roughness, the bottom one (as high) the caption.
     const double w = width - band.x, h = height - 2 * band.y;
     const double cell = std::min(w / columns, h / rows);
-    const double x0 = band.x + 0.5 * (w - cell * columns);
-    const double y0 = band.y + 0.5 * (h - cell * rows);
-    std::vector<SpherePlacement> out;
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < columns; ++c)
-            out.push_back(
-                {{x0 + (c + 0.5) * cell, y0 + (rows - r - 0.5) * cell}, 0.44 * cell, r, c});
-    return out;
+    return {{band.x + 0.5 * (w - cell * columns), band.y + 0.5 * (h - cell * rows)},
+            cell,
+            rows,
+            columns};
+}
+
+std::vector<SpherePlacement> layout_grid(const GridScene& scene, const Frame& frame)
+{
+    return layout_cells(grid_cells(scene, frame));
+}
+
+std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height, bool labels)
+{
+    return layout_cells(grid_cells(rows, columns, width, height, labels));
 }
 
 std::vector<Label> grid_labels(const GridScene& scene, const Frame& frame)

@@ -40,6 +40,18 @@ struct SpherePlacement {
     int row, column;
 };
 
+// The grid's equal square cells, rows counted from the top: row r's cells lie in
+// [origin.y + (rows - 1 - r) cell, origin.y + (rows - r) cell), in pixels from the bottom-left
+// corner of the image, and column c's in [origin.x + c cell, origin.x + (c + 1) cell).
+struct GridCells {
+    glm::dvec2 origin_px; // the bottom-left corner of the bottom row's first cell
+    double cell_px;
+    int rows, columns;
+    double radius_px() const { return 0.44 * cell_px; } // each cell's sphere's
+};
+GridCells grid_cells(int rows, int columns, int width, int height, bool labels = false);
+GridCells grid_cells(const GridScene& scene, const Frame& frame);
+
 // Equal cells that fill the image, spheres centred in them with a margin between; with labels,
 // a band on the left (model names), at the top (sigma) and at the bottom (the caption: the light)
 // is kept free.

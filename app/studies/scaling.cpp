@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/parse.h"
 #include "render/renderer.h"
 #include "render/sphere_mesh.h"
 #include "scene/layout.h"
@@ -76,42 +77,88 @@ json against_resolution(const ShaderLibrary& library, const std::vector<Model>& 
     return resolution;
 }
 
-// 1280x720 throughout, the grid finer and its spheres smaller: the same screen coverage.
+// The primitive a renderer draws a scene's spheres with: "points", "quads", "tiles" or "mesh".
+std::string primitive_of(Renderer& renderer, const GridScene& scene)
+{
+    RenderInfo info;
+    renderer.draw(scene, &info);
+    const std::string g = info.geometry;
+    return g.rfind("impostor ", 0) == 0 ? g.substr(9, g.find_first_of(", ", 9) - 9) : "mesh";
+}
+
+// 1280x720 throughout, the grid finer and its spheres smaller: the same screen coverage. The
+// models as the renderer draws them; and for the impostors on-full twice more, its spheres forced
+// to points (or quads) and to tiles, timed in the same interleaving: the crossover that sets
+// RenderOptions::tile_cell_px.
 json against_count(const ShaderLibrary& library, const std::vector<Model>& models, int frames,
                    const RenderOptions& options, std::ostream& md)
 {
-    md << "| spheres | segments each | draws | lambert | on-simple | on-full | on-full x 24 "
-          "spheres "
-          "|\n|---|---|---|---|---|---|---|\n";
-    Renderer renderer(library, 1280, 720, options);
     const bool mesh = options.geometry == Geometry::mesh;
+    md << "| spheres | cell px | drawn as | draws | lambert | on-simple | on-full | on-full x 24 "
+          "spheres |"
+       << (mesh ? "" : " on-full as points | as tiles |") << "\n|---|---|---|---|---|---|---|---|"
+       << (mesh ? "" : "---|---|") << "\n";
+    Renderer renderer(library, 1280, 720, options);
+    RenderOptions points = options, tiles = options;
+    points.tile_cell_px = 0;
+    tiles.tile_cell_px = 1e9;
+    Renderer as_points(library, 1280, 720, points), as_tiles(library, 1280, 720, tiles);
     double first_on_full = 0;
     const int grids[][2] = {{4, 6}, {8, 12}, {16, 24}, {32, 48}, {64, 96}};
     json count = json::array();
     for (const auto& g : grids) {
-        const Timings timings = time_models(renderer, models, g[0], g[1], frames);
-        const std::vector<double>& t = timings.median;
-        // The mesh's tessellation, and its draws: one a sphere; the impostors' one a frame.
-        const int segments =
-            mesh ? sphere_segments_for_radius(layout_grid(g[0], g[1], 1280, 720).front().radius_px)
-                 : 0;
+        std::vector<GridScene> scenes;
+        for (const Model& m : models)
+            scenes.push_back(bench_scene(m, g[0], g[1]));
+        std::vector<TimedDraw> items;
+        for (const GridScene& scene : scenes)
+            items.push_back({&renderer, &scene});
+        const GridScene& on_full = scenes[2];
+        if (!mesh)
+            items.insert(items.end(), {{&as_points, &on_full}, {&as_tiles, &on_full}});
+        TimingWindow window;
+        const std::vector<std::vector<double>> ms =
+            time_interleaved(items, frames, kWarmupFrames, {}, &window);
+        std::vector<double> t;
+        for (const std::vector<double>& m : ms)
+            t.push_back(median(m));
+        const GridCells cells = grid_cells(g[0], g[1], 1280, 720);
+        const std::string drawn = primitive_of(renderer, on_full);
+        // The mesh's tessellation, and its draws: one a sphere; the impostors' one a program run
+        // (or a rectangle of its cells, as tiles).
+        const int segments = mesh ? sphere_segments_for_radius(cells.radius_px()) : 0;
         const int draws = mesh ? g[0] * g[1] : 1;
         if (first_on_full == 0)
             first_on_full = t[2];
-        count.push_back({{"spheres", g[0] * g[1]},
-                         {"segments", segments},
-                         {"draws", draws},
-                         {"on_full_ratio_to_24", t[2] / first_on_full},
-                         {"lambert", t[0]},
-                         {"on-simple", t[1]},
-                         {"on-full", t[2]},
-                         {"page_faults_per_frame", timings.window.page_faults_per_frame},
-                         {"ms", timings.ms}});
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "| %d | %s | %d | %.2f | %.2f | %.2f | %.2f |\n",
-                      g[0] * g[1], mesh ? std::to_string(segments).c_str() : "- (impostor)", draws,
-                      t[0], t[1], t[2], t[2] / first_on_full);
+        json row{{"spheres", g[0] * g[1]},
+                 {"cell_px", cells.cell_px},
+                 {"drawn_as", drawn},
+                 {"segments", segments},
+                 {"draws", draws},
+                 {"on_full_ratio_to_24", t[2] / first_on_full},
+                 {"page_faults_per_frame", window.page_faults_per_frame}};
+        json row_ms = json::object();
+        for (size_t m = 0; m < models.size(); ++m) {
+            row[models[m].name()] = t[m];
+            row_ms[models[m].name()] = ms[m];
+        }
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "| %d | %.2f | %s | %d | %.2f | %.2f | %.2f | %.2f |",
+                      g[0] * g[1], cells.cell_px,
+                      mesh ? (std::to_string(segments) + " segments each").c_str() : drawn.c_str(),
+                      draws, t[0], t[1], t[2], t[2] / first_on_full);
         md << buf;
+        if (!mesh) {
+            row["on-full as points"] = t[3];
+            row["on-full as tiles"] = t[4];
+            row_ms["on-full as points"] = ms[3];
+            row_ms["on-full as tiles"] = ms[4];
+            std::snprintf(buf, sizeof buf, " %.2f | %.2f |", t[3], t[4]);
+            md << buf;
+        }
+        md << "\n";
+        row["ms"] = row_ms;
+        count.push_back(row);
         std::fprintf(stderr, "bench --scaling: %d spheres done\n", g[0] * g[1]);
     }
     return count;
@@ -130,9 +177,11 @@ std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext&
         geometry == Geometry::mesh
             ? "tessellated mesh, one draw per sphere, RGBA32F, " + std::to_string(samples) +
                   "x MSAA"
-            : std::string(
-                  "impostor points (quads for spheres wider than the largest point), one "
-                  "instanced draw, analytic coverage, 1 sample RGBA16F");
+            : "impostors: points, one instanced draw (quads for spheres wider than the "
+              "largest point; tiles, one triangle per rectangle of cells, where the grid's cells "
+              "are at most " +
+                  format_number(RenderOptions{}.tile_cell_px) +
+                  " px), analytic coverage, 1 sample RGBA16F";
     const std::vector<Model> models = parse_model_list("lambert,on-simple,on-full");
     std::ostringstream md;
     md << "Frame time (ms, median of " << frames << " after " << kWarmupFrames

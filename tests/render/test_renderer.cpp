@@ -107,20 +107,29 @@ void for_each_inner_pixel(const GridScene& scene, int width, int height, double 
 TEST_SUITE("render")
 {
     TEST_CASE("every fully covered impostor pixel is pi * the reference at its exact normal, as "
-              "points and as quads")
+              "points, as quads and as tiles")
     {
         // An independent check of the whole pipeline: light direction convention, E0 = pi,
         // albedo, the model of each row, the sigma of each column, linear output. The impostor's
         // normal is exact at the pixel centre, so every pixel the sphere covers wholly (centre at
         // most r - 1/2 from the sphere's) is the double reference there, to float rounding.
-        // Twice: the grid's spheres, and one sphere wider than llvmpipe's largest point (255
-        // pixels), which the renderer draws as a quad. Which primitive is due is worked out here,
-        // from the GL's point range and the layout (a GPU's points may be wide enough for both).
+        // Three times: the grid's spheres, one sphere wider than llvmpipe's largest point (255
+        // pixels), which the renderer draws as a quad, and a grid fine enough for tiles. Which
+        // primitive is due is worked out here, from the GL's point range and the layout (a GPU's
+        // points may be wide enough for both).
         const int width = 600, height = 400;
         GridScene one = radiometry_scene();
         one.rows.resize(1);
         one.sigmas = {0.7};
-        for (const auto& [scene, least] : {std::pair{radiometry_scene(), 40000}, {one, 60000}}) {
+        // And a grid fine enough for tiles (20-pixel cells), the models and sigmas repeated.
+        GridScene fine = radiometry_scene();
+        const std::vector<Model> models = fine.rows;
+        for (int k = 0; k < 3; ++k)
+            fine.rows.insert(fine.rows.end(), models.begin(), models.end());
+        for (int c = 0; c < 26; ++c)
+            fine.sigmas.push_back(0.05 * c);
+        for (const auto& [scene, least] :
+             {std::pair{radiometry_scene(), 40000}, {one, 60000}, {fine, 100000}}) {
             platform::HeadlessContext context;
             Renderer renderer(ShaderLibrary(test::glsl_dir()), width, height);
             REQUIRE(renderer.geometry() == Geometry::impostor);
@@ -130,7 +139,12 @@ TEST_SUITE("render")
             for (const SpherePlacement& s :
                  layout_grid(int(scene.rows.size()), int(scene.sigmas.size()), width, height))
                 widest = std::max(widest, 2 * (s.radius_px + 0.5));
-            const std::string primitive = widest <= range[1] ? "impostor points" : "impostor quads";
+            const double cell =
+                grid_cells(int(scene.rows.size()), int(scene.sigmas.size()), width, height)
+                    .cell_px;
+            const std::string primitive = cell <= RenderOptions{}.tile_cell_px ? "impostor tiles"
+                                          : widest <= range[1]                ? "impostor points"
+                                                                              : "impostor quads";
             CAPTURE(primitive);
             RenderInfo info;
             const Image image = renderer.render(scene, &info);
@@ -148,6 +162,49 @@ TEST_SUITE("render")
                               << checked << " pixels");
             CHECK(checked > least);
             CHECK(worst <= 1e-5);
+        }
+    }
+
+    TEST_CASE("a grid drawn as tiles is the grid drawn as points: every program's cells, runs "
+              "that start and end mid-row")
+    {
+        // Tiles draw a program's cells as scissored rectangles, and each pixel reads its cell's
+        // sphere from a texture: a rectangle a cell off, or the wrong sphere, shows the wrong
+        // model, sigma or background, far beyond float rounding. The cells' models break the runs
+        // of a row mid-way; a difference row and the tables are their own programs. Both
+        // dispatches. Tiles compute the centre from the cell, and the roughness from sigma, in
+        // float: the pixels agree to float rounding, not to the bit.
+        GridScene scene;
+        scene.rows = parse_model_list("lambert,on-full,on-simple+lut,eon,on-full+lut,chapter-full,"
+                                      "on-simple,lambert,on-full,fujii");
+        scene.sigmas.clear();
+        for (int c = 0; c < 24; ++c)
+            scene.sigmas.push_back(0.06 * c);
+        scene.cell_models[{1, 5}] = {Model{ModelId::lambert}, ""};
+        scene.cell_models[{1, 6}] = {Model{ModelId::lambert}, ""};
+        scene.cell_models[{7, 0}] = {Model{ModelId::on_simple, true}, ""};
+        scene.cell_models[{8, 23}] = {Model{ModelId::eon}, ""};
+        scene.difference_rows = {3};
+        scene.light_theta_deg = 50;
+        scene.light_phi_deg = 30;
+        platform::HeadlessContext context;
+        for (const Dispatch dispatch : {Dispatch::per_model, Dispatch::uniform_switch}) {
+            CAPTURE(int(dispatch));
+            RenderOptions points, tiles;
+            points.dispatch = tiles.dispatch = dispatch;
+            points.tile_cell_px = 0;
+            const ShaderLibrary library(test::glsl_dir());
+            RenderInfo as_points, as_tiles;
+            const Image a = Renderer(library, 480, 200, points).render(scene, &as_points);
+            const Image b = Renderer(library, 480, 200, tiles).render(scene, &as_tiles);
+            CHECK(as_points.geometry.rfind("impostor points", 0) == 0);
+            REQUIRE(as_tiles.geometry.rfind("impostor tiles", 0) == 0);
+            CHECK(as_tiles.draws.size() == as_points.draws.size());
+            double worst = 0;
+            for (size_t i = 0; i < a.rgb.size(); ++i)
+                worst = std::max(worst, double(std::abs(a.rgb[i] - b.rgb[i])));
+            MESSAGE("max |tiles - points| = " << worst);
+            CHECK(worst <= 2e-5);
         }
     }
 
