@@ -12,10 +12,10 @@
 // finds each pixel's cell, and reads its sphere from onlab_instances. A point per sphere costs
 // llvmpipe its setup, and the 4x4 blocks that its edges cut, each sphere over again.
 #ifdef ONLAB_TILES
-uniform vec4 onlab_grid;      // GridCells: origin_px (its bottom-left corner), cell_px, radius_px
-uniform vec2 onlab_grid_size; // columns, rows
+uniform vec4 onlab_grid; // GridCells: origin_px (its bottom-left corner), cell_px, radius_px
+uniform vec4 onlab_grid_rho_columns; // the grid's rho, and its columns
 flat out vec4 onlab_v_grid;
-flat out vec2 onlab_v_grid_size;
+flat out vec4 onlab_v_grid_rho_columns;
 #else
 // The centre from the bottom-left corner, and the radius, in pixels.
 layout(location = 0) in vec3 onlab_i_center_radius_px;
@@ -43,7 +43,7 @@ void main()
 #ifdef ONLAB_TILES
     gl_Position = vec4(vec2(gl_VertexID & 1, gl_VertexID >> 1) * 4.0 - 1.0, 0.0, 1.0);
     onlab_v_grid = onlab_grid;
-    onlab_v_grid_size = onlab_grid_size;
+    onlab_v_grid_rho_columns = onlab_grid_rho_columns;
 #else
     float reach = onlab_i_center_radius_px.z + 0.5;
     gl_PointSize = 2.0 * reach; // ignored for the quad

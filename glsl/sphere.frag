@@ -36,13 +36,11 @@ uniform bool onlab_use_lut;
 #endif
 #endif
 #ifdef ONLAB_TILES
-flat in vec4 onlab_v_grid;      // the cells' origin (bottom-left) and side, the spheres' radius
-flat in vec2 onlab_v_grid_size; // columns, rows
-// impostor.vert's instance attributes, four RGBA32F texels a sphere in the grid's order (row by
-// row from the top): the centre and radius, the material, the roughness. Only the material is
-// read: the centre and radius are the cell's, and on_roughness(sigma) here, of which the model
-// keeps only what it uses, runs llvmpipe fewer instructions than two more fetches.
-uniform samplerBuffer onlab_instances;
+flat in vec4 onlab_v_grid; // the cells' origin (bottom-left) and side, the spheres' radius
+flat in vec4 onlab_v_grid_rho_columns; // the grid's rho, its columns
+// Each column's sigma. The roughness is on_roughness(sigma) here, of which the model keeps only
+// what it uses: llvmpipe gathers a texel lane by lane, so every channel fetched costs more.
+uniform samplerBuffer onlab_column_sigmas;
 #elif defined(ONLAB_IMPOSTOR)
 flat in vec3 onlab_v_center_radius_px; // from the bottom-left corner, in pixels
 flat in vec4 onlab_v_material;         // sigma, rho.rgb
@@ -110,12 +108,12 @@ void main()
     float irradiance = onlab_irradiance;
 #endif
 #ifdef ONLAB_TILES
-    // The cell that holds the pixel centre (clamped: the scissor's edge rounds to whole pixels).
-    vec2 cell = clamp(floor((gl_FragCoord.xy - onlab_v_grid.xy) / onlab_v_grid.z), vec2(0.0),
-                      onlab_v_grid_size - 1.0);
-    int sphere = int(onlab_v_grid_size.y - 1.0 - cell.y) * int(onlab_v_grid_size.x) + int(cell.x);
+    // The cell that holds the pixel centre (one beyond the grid at its edge, by rounding: there
+    // the pixel is outside every circle), its sphere centred in it.
+    vec2 cell = floor((gl_FragCoord.xy - onlab_v_grid.xy) / onlab_v_grid.z);
     vec3 center_radius_px = vec3(onlab_v_grid.xy + (cell + 0.5) * onlab_v_grid.z, onlab_v_grid.w);
-    vec4 material = texelFetch(onlab_instances, 4 * sphere + 1);
+    vec4 material = vec4(texelFetch(onlab_column_sigmas, int(cell.x)).x,
+                         onlab_v_grid_rho_columns.rgb);
 #elif defined(ONLAB_IMPOSTOR)
     vec3 center_radius_px = onlab_v_center_radius_px;
     vec4 material = onlab_v_material;

@@ -264,8 +264,11 @@ def floor_steps(onlab, bench_args, tmp):
                   "background: the floor", "total": coarse["unlit"]["total"],
                   "jit": coarse["unlit"]["jit"], "llvmpipe_c": coarse["unlit"]["llvmpipe_c"]})
     fine_bench, fine = impostor_frames(onlab, bench_args, ["--grid", "64x96"], tmp, "fine-grid")
+    drawn = fine_bench.get("drawn", "")
     return steps, {"grid": fine_bench["grid"], "rows": list(fine.values()),
-                   "coarse_rows": list(coarse.values())}
+                   "coarse_rows": list(coarse.values()),
+                   "drawn_as": drawn.split()[1].rstrip(",") if drawn.startswith("impostor ") else
+                   drawn}
 
 
 def glsl_dir(bench_args):

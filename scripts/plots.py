@@ -168,6 +168,11 @@ def scaling_plot(report, path):
                [r[model] for r in report["resolution"]], "o-", label=model)
         b.plot([r["spheres"] for r in report["sphere_count"]],
                [r[model] for r in report["sphere_count"]], "o-", label=model)
+    for primitive in ("points", "tiles"):
+        key = "on-full as " + primitive
+        rows = [r for r in report["sphere_count"] if key in r]
+        if rows:
+            b.plot([r["spheres"] for r in rows], [r[key] for r in rows], "--", label=key)
     a.set_xlabel("pixels (millions), 24 spheres")
     a.set_ylabel("frame time, ms")
     a.set_title("against resolution")
@@ -177,8 +182,9 @@ def scaling_plot(report, path):
     for ax in (a, b):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle("onlab frame time, %dx MSAA RGBA32F\n%s" % (report["samples"],
-                                                           renderer_name(report["renderer"])))
+    framebuffer = ("impostors, 1 sample RGBA16F" if report.get("geometry") == "impostor" else
+                   "mesh, %dx MSAA RGBA32F" % report["samples"])
+    fig.suptitle("onlab frame time, %s\n%s" % (framebuffer, renderer_name(report["renderer"])))
     fig.tight_layout()
     fig.savefig(path, metadata=PNG_META)
 
@@ -565,10 +571,16 @@ def instruction_analysis(counts, report):
                     f[name]["llvmpipe_c"] / coarse[name]["llvmpipe_c"]))
         if parts:
             out += ["", "The same frame with %d spheres covering the same screen (`bench --grid "
-                    "%dx%d`, counted by `./scripts/instructions` too): %s. The pixels are the same; "
-                    "the C code grows with the points set up and binned, the JIT code with the "
-                    "4x4 blocks shaded whole along the points' edges (Scaling, below)." % (
-                        n, fine["grid"][0], fine["grid"][1], "; ".join(parts))]
+                    "%dx%d`, drawn as %s; counted by `./scripts/instructions` too): %s. %s" % (
+                        n, fine["grid"][0], fine["grid"][1], fine.get("drawn_as", "points"),
+                        "; ".join(parts),
+                        "The tiles shade every pixel of the grid's cells, gaps included, and each "
+                        "pays for finding its cell and reading its sigma; they set up a triangle "
+                        "a program, not a point a sphere (Scaling, below)."
+                        if fine.get("drawn_as") == "tiles" else
+                        "The pixels are the same; the C code grows with the points set up and "
+                        "binned, the JIT code with the 4x4 blocks shaded whole along the points' "
+                        "edges (Scaling, below).")]
     def ns_per_instruction(name):
         sh = t.get(name, {}).get("shading_ms")
         return 1e6 * sh / c[name]["shading"] if name in c and sh and c[name]["shading"] > 0 else None
@@ -815,23 +827,19 @@ def scaling_commentary(report):
     else:
         text.append("The shading models' share changes with size (%s: a difference beyond the "
                     "spread of that ratio over one size's frames, %.2f)." % (figures, max(spread)))
-    per_draw = ((counts[-1]["lambert"] - counts[0]["lambert"]) /
-                (counts[-1]["spheres"] - counts[0]["spheres"]))  # ms a sphere
-    shading = counts[0]["on-full"] - counts[0]["lambert"]
-    instanced = all(c["draws"] == 1 for c in counts)
-    why = (": with one instanced draw a frame the cost is not the draws' but the spheres' own: "
-           "llvmpipe sets up and bins a point a sphere, and shades every 4x4 block a point "
-           "touches whole (under a mask), so that a sphere a few pixels across pays for a block "
-           "several times its size." if instanced else
-           ": every sphere is one draw call with its uniforms, and llvmpipe sets up and bins "
-           "each draw separately.")
-    para = ["Against sphere count the pixel count is held constant, yet the frame time %s by about "
-            "%.1f us a sphere%s" % ("grows" if per_draw > 0 else "changes", 1e3 * per_draw,
-                                    why if per_draw > 0 else ".")]
-    if per_draw > 0 and shading > 0:
-        para.append("That per-sphere cost exceeds `on-full`'s shading over `lambert` (%.2f ms at "
-                    "%d spheres) from about %.0f spheres on." % (shading, counts[0]["spheres"],
-                                                                shading / per_draw))
+    para = ["Against sphere count the pixel count is held constant."]
+    both = [c for c in counts if "on-full as points" in c and "on-full as tiles" in c]
+    if both:
+        para += count_primitives(both, report.get("tile_cell_px"))
+    else:
+        per_draw = ((counts[-1]["lambert"] - counts[0]["lambert"]) /
+                    (counts[-1]["spheres"] - counts[0]["spheres"]))  # ms a sphere
+        para.append("The frame time %s by about %.1f us a sphere%s" % (
+            "grows" if per_draw > 0 else "changes", 1e3 * per_draw,
+            ": every sphere is one draw call with its uniforms, and llvmpipe sets up and bins "
+            "each draw separately." if per_draw > 0 else "."))
+    para.append("The renderer's own `on-full` frame at %d spheres costs %.2fx its frame at %d." % (
+        counts[-1]["spheres"], counts[-1]["on_full_ratio_to_24"], counts[0]["spheres"]))
     last = counts[-1]
     d = difference(frames(last, "on-full"), frames(last, "lambert"))
     para.append("At %d spheres (%.1f, %.1f and %.1f ms for lambert, on-simple and on-full) %s." % (
@@ -842,10 +850,36 @@ def scaling_commentary(report):
         if d.verdict == 0 else
         "`on-full` still differs from `lambert`, by %.0f%% (%s)" % (
             100 * (last["on-full"] / last["lambert"] - 1), d.frames_text())))
-    if not instanced:
-        para.append("Instancing removes the per-draw cost: the impostors draw every sphere of a "
-                    "program in one call.")
     return " ".join(text) + "\n\n" + " ".join(para)
+
+
+def count_primitives(rows, tile_cell_px):
+    """The sphere-count rows' on-full frames as points and as tiles: what each costs, and where
+    the one becomes the cheaper."""
+    points = [r["on-full as points"] for r in rows]
+    tiles = [r["on-full as tiles"] for r in rows]
+    first, last = rows[0], rows[-1]
+    per_point = (points[-1] - points[0]) / (last["spheres"] - first["spheres"])  # ms a sphere
+    out = ["As points, `on-full`'s frame grows from %.2f ms at %d spheres to %.2f ms at %d, about "
+           "%.2f us a sphere: llvmpipe sets up and bins a point a sphere, and shades every 4x4 "
+           "block a point touches whole (under a mask), so that a sphere a few pixels across pays "
+           "for a block several times its size." % (points[0], first["spheres"], points[-1],
+                                                     last["spheres"], 1e3 * per_point)]
+    out.append("As tiles (one triangle per rectangle of a program's cells, cut by the scissor) it "
+               "stays between %.2f and %.2f ms: every block inside a rectangle is shaded whole, "
+               "and each pixel pays instead for finding its cell and reading its column's sigma; "
+               "the gaps between the spheres are shaded too, so that tiles cost more where the "
+               "spheres are few and large (%.2f against %.2f ms at %d spheres)." % (
+                   min(tiles), max(tiles), tiles[0], points[0], first["spheres"]))
+    cheaper = [r for r in rows if r["on-full as tiles"] < r["on-full as points"]]
+    dearer = [r for r in rows if r["on-full as tiles"] >= r["on-full as points"]]
+    if cheaper and dearer and tile_cell_px:
+        out.append("Tiles are the cheaper from cells of %.1f px down, points from %.1f px up: the "
+                   "renderer draws tiles where the grid's cells are at most %g px "
+                   "(RenderOptions::tile_cell_px)." % (
+                       max(r["cell_px"] for r in cheaper), min(r["cell_px"] for r in dearer),
+                       tile_cell_px))
+    return out
 
 
 def full_model_section(table_md):

@@ -258,6 +258,9 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
         info.textures.push_back(
             texture_info(full_lut_description_, full_lut_size_, options_.full_lut_format));
     }
+    if (use.tiles) // a texture buffer: its size in texels
+        info.textures.push_back({"the grid's sigmas, a column a texel (the tiles')",
+                                 int(scene.sigmas.size()), "R32F", use.instance_bytes});
     info.programs.clear();
     for (int key : use.keys)
         info.programs.push_back({program_name(key), defines_for(key)});
@@ -277,7 +280,7 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
     info.geometry = options_.geometry == Geometry::impostor
                         ? std::string("impostor ") +
                               (use.tiles    ? "tiles, one triangle per rectangle of a program's "
-                                              "cells, the spheres read from a texture buffer"
+                                              "cells, the columns' sigmas a texture buffer"
                                : use.points ? "points, instanced"
                                             : "quads, instanced") +
                               ", analytic coverage, 1 sample " +

@@ -1,8 +1,9 @@
 // The forward renderer: draws a GridScene into its own float framebuffer and reads back linear
 // radiance. Takes a current GL context and a size, never a window. By default every sphere is a
 // ray-cast impostor (one instanced point per sphere, or quad where a sphere is wider than a point
-// can be, the exact normal per pixel, analytic coverage at the silhouette, single-sampled); the
-// tessellated mesh under MSAA stays selectable.
+// can be, the exact normal per pixel, analytic coverage at the silhouette, single-sampled; a grid
+// of small spheres as tiles, a triangle per rectangle of cells); the tessellated mesh under MSAA
+// stays selectable.
 #pragma once
 
 #include <filesystem>
@@ -57,7 +58,7 @@ struct RenderInfo {
         int instances;
     };
     std::vector<DrawUse> draws;
-    size_t instance_bytes = 0;         // the per-instance buffer's
+    size_t instance_bytes = 0;         // the per-instance buffer's (the tiles': their sigmas')
     size_t framebuffer_bytes = 0;      // every colour target's, resolve included
     std::vector<SphereDraw> materials; // every sphere's resolved material, and why
     // A user model's program (file:PATH): the files in it and the @param values it drew with.
@@ -111,7 +112,7 @@ struct RenderOptions {
     // the scene is the grid alone): one triangle per rectangle of a program's cells, instead of
     // a point per sphere. 0: never. The default is where tiles become the cheaper on llvmpipe
     // (docs/tradeoff.md, Scaling).
-    double tile_cell_px = 24;
+    double tile_cell_px = 40;
     // User models' bounds: their programs' compile + link (compile_seconds) and each draw of
     // theirs, finished (eval_seconds), run under a Watchdog (base/watchdog.h).
     UserLimits user_limits;
@@ -182,7 +183,7 @@ class Renderer {
         gl::Program program;
         GLint viewport_px, light_dir, view_dir, difference_scale, irradiance, model, use_lut, sigma,
             r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background, points,
-            grid, grid_size;
+            grid, grid_rho_columns;
     };
     const SphereProgram& program_for(int key); // compiled on first use
     SphereProgram build_program(int key, const std::vector<UserShader>& users) const;
@@ -231,8 +232,7 @@ class Renderer {
     // With a user model among the draws: a Watchdog on the frame (options_.user_limits's
     // eval_seconds), started once every program is compiled.
     std::unique_ptr<Watchdog> user_frame_watchdog(const GridScene& scene,
-                                                  const std::vector<SphereDraw>& draws,
-                                                  bool tiles);
+                                                  const std::vector<SphereDraw>& draws, bool tiles);
     void fill_user_info(RenderInfo& info, const GridScene& scene,
                         const std::vector<int>& keys) const;
     void draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,
@@ -248,8 +248,13 @@ class Renderer {
     void draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
                         const std::optional<GridCells>& separate, bool tiles,
                         const glm::dvec3& light, FrameUse& use);
+    // Binds what the frame draws from, and returns its bytes: the tiles' table of the columns'
+    // sigmas (sphere.frag's onlab_column_sigmas), or every sphere's instance attributes.
+    size_t bind_tiles(const GridScene& scene);
+    size_t bind_instances(const std::vector<SphereDraw>& draws);
     // The spheres [first, first + count) of the grid's order, one program's, as tiles.
-    void draw_tiles(const SphereProgram& p, const GridCells& cells, size_t first, size_t count);
+    void draw_tiles(const SphereProgram& p, const GridScene& scene, const GridCells& cells,
+                    size_t first, size_t count);
     void set_material_switches(const SphereProgram& p, const Model& model) const;
     size_t framebuffer_bytes() const;
     void fill_info(RenderInfo& info, const GridScene& scene, const std::vector<SphereDraw>& draws,
@@ -270,7 +275,7 @@ class Renderer {
     std::map<int, std::unique_ptr<SphereMesh>> meshes_; // by segment count
     gl::Object impostor_vao_, instance_buffer_;         // the impostors' (made on first use)
     float largest_point_px_ = 1;                        // GL_POINT_SIZE_RANGE's top, with them
-    gl::Object tile_vao_, tile_texture_;                // the tiles' (made on first use)
+    gl::Object tile_vao_, tile_sigmas_, tile_texture_;  // the tiles' (made on first use)
     GLint max_texture_buffer_texels_ = 0;               // GL_MAX_TEXTURE_BUFFER_SIZE, asked once
     gl::Object onlab_lut_, chapter_lut_;
     int onlab_lut_size_ = 0, chapter_lut_size_ = 0;

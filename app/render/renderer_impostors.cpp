@@ -14,23 +14,22 @@ namespace onlab {
 
 namespace {
 
-// One sphere's per-instance attributes (impostor.vert's locations 0 to 3), four RGBA32F texels:
-// the tiles read the material from the same buffer (sphere.frag's onlab_instances).
+// One sphere's per-instance attributes (impostor.vert's locations 0 to 3).
 struct Instance {
-    float center_radius_px[4]; // the last unused
-    float material[4];         // sigma, rho
-    float roughness_a[4];      // r09, r13, r33, r57
-    float roughness_b[4];      // fon_r, fon_a; the last two unused
+    float center_radius_px[3];
+    float material[4];    // sigma, rho
+    float roughness_a[4]; // r09, r13, r33, r57
+    float roughness_b[2]; // fon_r, fon_a
 };
 
 Instance instance_of(const SphereDraw& d)
 {
     // The sigma-dependent constants, once per sphere here rather than per fragment.
     const brdf::Roughness<double> r = brdf::on_roughness(d.sigma);
-    return {{float(d.center_px.x), float(d.center_px.y), float(d.radius_px), 0.0f},
+    return {{float(d.center_px.x), float(d.center_px.y), float(d.radius_px)},
             {float(d.sigma), float(d.rho.x), float(d.rho.y), float(d.rho.z)},
             {float(r.r09), float(r.r13), float(r.r33), float(r.r57)},
-            {float(r.fon_r), float(r.fon_a), 0.0f, 0.0f}};
+            {float(r.fon_r), float(r.fon_a)}};
 }
 
 // A run of consecutive spheres that one call draws: the same program and the same switches.
@@ -69,8 +68,8 @@ bool quads_overlap(const std::vector<SphereDraw>& draws)
               [&](const SphereDraw* a, const SphereDraw* b) { return left(a) < left(b); });
     for (size_t i = 0; i < by_left.size(); ++i) {
         const SphereDraw* a = by_left[i];
-        for (size_t j = i + 1;
-             j < by_left.size() && left(by_left[j]) < a->center_px.x + reach(a); ++j) {
+        for (size_t j = i + 1; j < by_left.size() && left(by_left[j]) < a->center_px.x + reach(a);
+             ++j) {
             const SphereDraw* b = by_left[j];
             if (std::abs(a->center_px.y - b->center_px.y) < reach(a) + reach(b))
                 return true;
@@ -113,8 +112,8 @@ std::vector<std::array<int, 4>> run_rectangles(const GridCells& cells, size_t fi
     const int end = int(first + count);
     if (at % columns != 0) { // a partial first row
         const int row_end = std::min(end, (at / columns + 1) * columns);
-        out.push_back(rectangle(at / columns, at / columns, at % columns,
-                                (row_end - 1) % columns + 1));
+        out.push_back(
+            rectangle(at / columns, at / columns, at % columns, (row_end - 1) % columns + 1));
         at = row_end;
     }
     if (end - at >= columns) { // the whole rows
@@ -145,40 +144,37 @@ bool Renderer::tiles_fit(const GridCells& cells)
 {
     if (max_texture_buffer_texels_ == 0)
         glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texture_buffer_texels_); // asked once
-    return cells.cell_px <= options_.tile_cell_px &&
-           4 * size_t(cells.rows) * size_t(cells.columns) <= size_t(max_texture_buffer_texels_);
+    return cells.cell_px <= options_.tile_cell_px && cells.columns <= max_texture_buffer_texels_;
 }
 
-void Renderer::draw_tiles(const SphereProgram& p, const GridCells& cells, size_t first,
-                          size_t count)
+size_t Renderer::bind_tiles(const GridScene& scene)
 {
-    glUniform4f(p.grid, float(cells.origin_px.x), float(cells.origin_px.y), float(cells.cell_px),
-                float(cells.radius_px()));
-    glUniform2f(p.grid_size, float(cells.columns), float(cells.rows));
-    for (const std::array<int, 4>& r : run_rectangles(cells, first, count)) {
-        glScissor(r[0], r[1], r[2], r[3]);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+    // The grid's spheres have their column's sigma and the grid's rho (scene_draws).
+    const std::vector<float> sigmas(scene.sigmas.begin(), scene.sigmas.end());
+    if (!tile_vao_) {
+        tile_vao_ = gl::make_vertex_array();
+        tile_sigmas_ = gl::make_buffer();
+        tile_texture_ = gl::make_texture();
     }
+    glBindVertexArray(tile_vao_.get()); // no vertex attributes
+    glBindBuffer(GL_TEXTURE_BUFFER, tile_sigmas_.get());
+    const size_t bytes = sigmas.size() * sizeof(float);
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(bytes), sigmas.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glActiveTexture(GL_TEXTURE4);
+    glBindTexture(GL_TEXTURE_BUFFER, tile_texture_.get());
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32F, tile_sigmas_.get());
+    glActiveTexture(GL_TEXTURE0);
+    glEnable(GL_SCISSOR_TEST);
+    return bytes;
 }
 
-void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
-                              const std::optional<GridCells>& separate, bool tiles,
-                              const glm::dvec3& light, FrameUse& use)
+size_t Renderer::bind_instances(const std::vector<SphereDraw>& draws)
 {
     std::vector<Instance> instances;
-    std::vector<Run> runs;
     instances.reserve(draws.size());
-    for (const SphereDraw& d : draws) {
-        const int key =
-            program_key(d.model, d.difference ? &scene.difference_reference : nullptr, tiles);
-        const bool same = !runs.empty() && runs.back().key == key &&
-                          runs.back().model.id == d.model.id &&
-                          runs.back().model.lut == d.model.lut;
-        if (!same)
-            runs.push_back({key, d.model, instances.size(), 0});
-        ++runs.back().count;
+    for (const SphereDraw& d : draws)
         instances.push_back(instance_of(d));
-    }
     if (!impostor_vao_) {
         GLfloat range[2] = {1, 1};
         glGetFloatv(GL_POINT_SIZE_RANGE, range); // the context's: asked once
@@ -193,8 +189,42 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
     }
     glBindVertexArray(impostor_vao_.get());
     glBindBuffer(GL_ARRAY_BUFFER, instance_buffer_.get());
-    use.instance_bytes = instances.size() * sizeof(Instance);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(use.instance_bytes), instances.data(), GL_STREAM_DRAW);
+    const size_t bytes = instances.size() * sizeof(Instance);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes), instances.data(), GL_STREAM_DRAW);
+    return bytes;
+}
+
+void Renderer::draw_tiles(const SphereProgram& p, const GridScene& scene, const GridCells& cells,
+                          size_t first, size_t count)
+{
+    glUniform4f(p.grid, float(cells.origin_px.x), float(cells.origin_px.y), float(cells.cell_px),
+                float(cells.radius_px()));
+    glUniform4f(p.grid_rho_columns, float(scene.rho.x), float(scene.rho.y), float(scene.rho.z),
+                float(cells.columns));
+    for (const std::array<int, 4>& r : run_rectangles(cells, first, count)) {
+        glScissor(r[0], r[1], r[2], r[3]);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+}
+
+void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
+                              const std::optional<GridCells>& separate, bool tiles,
+                              const glm::dvec3& light, FrameUse& use)
+{
+    std::vector<Run> runs;
+    for (size_t i = 0; i < draws.size(); ++i) {
+        const SphereDraw& d = draws[i];
+        const int key =
+            program_key(d.model, d.difference ? &scene.difference_reference : nullptr, tiles);
+        const bool same = !runs.empty() && runs.back().key == key &&
+                          runs.back().model.id == d.model.id &&
+                          runs.back().model.lut == d.model.lut;
+        if (!same)
+            runs.push_back({key, d.model, i, 0});
+        ++runs.back().count;
+    }
+    // The tiles' table of sigmas, or the instances.
+    use.instance_bytes = tiles ? bind_tiles(scene) : bind_instances(draws);
     // The grid alone, its squares within their cells, needs no sweep.
     const bool over_background = separate || !quads_overlap(draws);
     if (over_background)
@@ -203,18 +233,6 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
     use.points = !tiles && points_fit(draws, width_, height_, largest_point_px_);
     if (use.points)
         glEnable(GL_PROGRAM_POINT_SIZE);
-    if (tiles) { // no vertex attributes; the instance buffer read as texels
-        if (!tile_vao_) {
-            tile_vao_ = gl::make_vertex_array();
-            tile_texture_ = gl::make_texture();
-        }
-        glBindVertexArray(tile_vao_.get());
-        glActiveTexture(GL_TEXTURE4);
-        glBindTexture(GL_TEXTURE_BUFFER, tile_texture_.get());
-        glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, instance_buffer_.get());
-        glActiveTexture(GL_TEXTURE0);
-        glEnable(GL_SCISSOR_TEST);
-    }
     GLuint current = 0;
     for (const Run& run : runs) {
         const SphereProgram& p = program_for(run.key);
@@ -229,11 +247,11 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
         }
         set_material_switches(p, run.model);
         if (tiles) {
-            draw_tiles(p, *separate, run.first, run.count);
+            draw_tiles(p, scene, *separate, run.first, run.count);
         } else {
             point_attributes(run.first);
-            glDrawArraysInstanced(use.points ? GL_POINTS : GL_TRIANGLE_STRIP, 0,
-                                  use.points ? 1 : 4, GLsizei(run.count));
+            glDrawArraysInstanced(use.points ? GL_POINTS : GL_TRIANGLE_STRIP, 0, use.points ? 1 : 4,
+                                  GLsizei(run.count));
         }
         use.draws.push_back({run.key, run.model.lut, int(run.count)});
     }

@@ -124,7 +124,7 @@ Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserS
     s.over_background = at("onlab_over_background");
     s.points = at("onlab_points");
     s.grid = at("onlab_grid");
-    s.grid_size = at("onlab_grid_size");
+    s.grid_rho_columns = at("onlab_grid_rho_columns");
     // The samplers' texture units and the background never change: set once. -1 (absent: the
     // mesh's programs, a user's, one without ONLAB_FULL_LUT_3D) is ignored by GL.
     glUseProgram(s.program.get());
@@ -133,7 +133,7 @@ Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserS
     glUniform1i(at("u_chapter_lut"), 1);
     glUniform1i(at("u_full_lut"), 2);
     glUniform1i(at("u_full_lut_3d"), 3);
-    glUniform1i(at("onlab_instances"), 4);
+    glUniform1i(at("onlab_column_sigmas"), 4);
     glUseProgram(0);
     return s;
 }

@@ -60,9 +60,9 @@ std::vector<SpherePlacement> layout_cells(const GridCells& cells)
     std::vector<SpherePlacement> out;
     for (int r = 0; r < cells.rows; ++r)
         for (int c = 0; c < cells.columns; ++c)
-            out.push_back({cells.origin_px + glm::dvec2(c + 0.5, cells.rows - r - 0.5) *
-                                                 cells.cell_px,
-                           cells.radius_px(), r, c});
+            out.push_back(
+                {cells.origin_px + glm::dvec2(c + 0.5, cells.rows - r - 0.5) * cells.cell_px,
+                 cells.radius_px(), r, c});
     return out;
 }
 
@@ -71,9 +71,9 @@ std::vector<SpherePlacement> layout_cells(const GridCells& cells)
 GridCells grid_cells(const GridScene& scene, const Frame& frame)
 {
     const int inset = inset_px(frame);
-    GridCells cells = grid_cells(static_cast<int>(scene.rows.size()),
-                                 static_cast<int>(scene.sigmas.size()), frame.width - inset,
-                                 frame.height, scene.labels);
+    GridCells cells =
+        grid_cells(static_cast<int>(scene.rows.size()), static_cast<int>(scene.sigmas.size()),
+                   frame.width - inset, frame.height, scene.labels);
     cells.origin_px.x += inset;
     return cells;
 }

@@ -1,6 +1,8 @@
 // The benchmark: interleaved timing, accuracy in the same run, compiled size.
 #include "studies/bench.h"
 
+#include "base/parse.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/parse.h"
 #include "base/stats.h"
 #include "brdf/angle_grid.h"
 #include "brdf/error_units.h"
@@ -164,6 +167,9 @@ void time_rows(const ShaderLibrary& library, const BenchOptions& o,
     };
     const std::vector<std::vector<double>> ms =
         time_interleaved(items, o.frames, o.warmup, progress, &report.window);
+    RenderInfo info; // after the timing: its draw is none of the timed frames
+    renderers.front()->draw(scenes.front(), &info);
+    report.drawn = info.geometry;
     for (size_t k = 0; k < report.rows.size(); ++k) {
         BenchRow& row = report.rows[k];
         row.ms = ms[k];
@@ -339,7 +345,9 @@ std::string geometry_name(Geometry g, int samples, GLenum color_format)
     return g == Geometry::impostor
                ? std::string("impostor points (instanced, analytic coverage, 1 sample ") +
                      (color_format == GL_RGBA16F ? "RGBA16F" : "RGBA32F") +
-                     ", quads where wider than a point)"
+                     ", quads where wider than a point, tiles where the grid's cells are at "
+                     "most " +
+                     format_number(RenderOptions{}.tile_cell_px) + " px)"
                : "tessellated mesh (one draw per sphere, " + std::to_string(samples) +
                      "x MSAA RGBA32F)";
 }

@@ -70,8 +70,9 @@ struct BenchReport {
     std::string lp_num_threads; // as set in the environment, or "" (llvmpipe's default)
     int width = 0, height = 0, frames = 0, warmup = 0, samples = 0;
     int grid_rows = 0, grid_columns = 0; // the spheres of each model's frame
-    std::string dispatch, geometry; // the main rows' geometry, and the mesh's too if compared
-    TimingWindow window;            // the timed frames' page faults
+    std::string dispatch, geometry;      // the main rows' geometry, and the mesh's too if compared
+    std::string drawn;                   // how the main renderer drew the first model's frame
+    TimingWindow window;                 // the timed frames' page faults
     std::vector<BenchRow> rows;
 };
 

@@ -203,6 +203,7 @@ std::string bench_json(const BenchReport& r)
                 {"samples", r.samples},
                 {"dispatch", r.dispatch},
                 {"geometry", r.geometry},
+                {"drawn", r.drawn},
                 {"page_faults_per_frame", r.window.page_faults_per_frame},
                 {"units", "pi Lr/(rho E0)"},
                 {"models", models}}

@@ -202,6 +202,8 @@ std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext&
              {"geometry", geometry == Geometry::mesh ? "mesh" : "impostor"},
              {"resolution", resolution},
              {"sphere_count", count}};
+    if (geometry == Geometry::impostor)
+        out["tile_cell_px"] = RenderOptions{}.tile_cell_px;
     out["warmup"] = kWarmupFrames;
     return {md.str(), out.dump(2) + "\n"};
 }

@@ -25,9 +25,15 @@ namespace {
 bool is_sampler(GLenum type)
 {
     switch (type) {
-    case GL_SAMPLER_1D: case GL_SAMPLER_2D: case GL_SAMPLER_3D: case GL_SAMPLER_CUBE:
-    case GL_SAMPLER_2D_ARRAY: case GL_SAMPLER_BUFFER: case GL_SAMPLER_2D_RECT:
-    case GL_INT_SAMPLER_2D: case GL_UNSIGNED_INT_SAMPLER_2D: return true;
+    case GL_SAMPLER_1D:
+    case GL_SAMPLER_2D:
+    case GL_SAMPLER_3D:
+    case GL_SAMPLER_CUBE:
+    case GL_SAMPLER_2D_ARRAY:
+    case GL_SAMPLER_BUFFER:
+    case GL_SAMPLER_2D_RECT:
+    case GL_INT_SAMPLER_2D:
+    case GL_UNSIGNED_INT_SAMPLER_2D: return true;
     default: return false;
     }
 }
@@ -58,9 +64,8 @@ std::string fragment_uniforms(GLuint program)
 }
 
 // The fragment uniforms of every program that `renderer` compiles for `scene`, by program name.
-std::vector<std::pair<std::string, std::string>> programs_read(const ShaderLibrary& library,
-                                                              Renderer& renderer,
-                                                              const GridScene& scene)
+std::vector<std::pair<std::string, std::string>>
+programs_read(const ShaderLibrary& library, Renderer& renderer, const GridScene& scene)
 {
     RenderInfo info;
     renderer.render(scene, &info);
@@ -94,6 +99,20 @@ TEST_SUITE("render")
         const auto read = programs_read(library, renderer, scene);
         REQUIRE(read.size() == scene.rows.size()); // one per model, +lut its own
         for (const auto& [name, uniforms] : read) {
+            CAPTURE(name);
+            CHECK(uniforms == "");
+        }
+        // The same programs drawing tiles (a grid of cells that tiles draw: larger than the
+        // squares of r + 1/2), whose fragment shaders read their sphere from a texture buffer.
+        RenderOptions tiles = impostors;
+        tiles.tile_cell_px = 1e9;
+        Renderer tiled(library, 640, 480, tiles);
+        RenderInfo info;
+        tiled.render(scene, &info);
+        REQUIRE(info.geometry.rfind("impostor tiles", 0) == 0);
+        const auto tiled_read = programs_read(library, tiled, scene);
+        REQUIRE(tiled_read.size() == scene.rows.size());
+        for (const auto& [name, uniforms] : tiled_read) {
             CAPTURE(name);
             CHECK(uniforms == "");
         }

@@ -140,11 +140,10 @@ TEST_SUITE("render")
                  layout_grid(int(scene.rows.size()), int(scene.sigmas.size()), width, height))
                 widest = std::max(widest, 2 * (s.radius_px + 0.5));
             const double cell =
-                grid_cells(int(scene.rows.size()), int(scene.sigmas.size()), width, height)
-                    .cell_px;
+                grid_cells(int(scene.rows.size()), int(scene.sigmas.size()), width, height).cell_px;
             const std::string primitive = cell <= RenderOptions{}.tile_cell_px ? "impostor tiles"
-                                          : widest <= range[1]                ? "impostor points"
-                                                                              : "impostor quads";
+                                          : widest <= range[1]                 ? "impostor points"
+                                                                               : "impostor quads";
             CAPTURE(primitive);
             RenderInfo info;
             const Image image = renderer.render(scene, &info);
@@ -158,8 +157,8 @@ TEST_SUITE("render")
                     worst = std::max(worst, std::abs(image.rgb[p.index + c] - p.expected));
                 ++checked;
             });
-            MESSAGE(primitive << ": max |pixel - pi * reference| = " << worst << " over "
-                              << checked << " pixels");
+            MESSAGE(primitive << ": max |pixel - pi * reference| = " << worst << " over " << checked
+                              << " pixels");
             CHECK(checked > least);
             CHECK(worst <= 1e-5);
         }
@@ -236,8 +235,9 @@ TEST_SUITE("render")
         double worst = 0;
         int compared = 0;
         for (size_t i = 0; i < both.size(); i += 3) {
-            const std::vector<float>* alone =
-                background(only_b, i) ? &only_a : background(only_a, i) ? &only_b : nullptr;
+            const std::vector<float>* alone = background(only_b, i)   ? &only_a
+                                              : background(only_a, i) ? &only_b
+                                                                      : nullptr;
             if (!alone)
                 continue;
             for (size_t c = 0; c < 3; ++c)
@@ -402,7 +402,8 @@ TEST_SUITE("render")
     TEST_CASE("a lookup texture is built only when a row uses one, and the right one")
     {
         platform::HeadlessContext context;
-        Renderer renderer(ShaderLibrary(test::glsl_dir()), 160, 90);
+        // Cells of at least 45 px: points, whose frame has no table of its own.
+        Renderer renderer(ShaderLibrary(test::glsl_dir()), 320, 180);
         GridScene scene;
         RenderInfo info;
         scene.rows = parse_model_list("lambert,on-full,on-simple,chapter-simple");
@@ -435,7 +436,8 @@ TEST_SUITE("render")
         GridScene scene;
         scene.rows = parse_model_list("on-simple,on-simple+lut,chapter-simple+lut,on-full+lut,"
                                       "on-full-l1,on-full-l1+lut");
-        Renderer own(library, 320, 180), uniform(library, 320, 180, {Dispatch::uniform_switch});
+        // Cells of 60 px: points (tiles add ONLAB_TILES).
+        Renderer own(library, 640, 360), uniform(library, 640, 360, {Dispatch::uniform_switch});
         RenderInfo info, one;
         const Image a = own.render(scene, &info), b = uniform.render(scene, &one);
         REQUIRE(info.programs.size() == scene.rows.size());

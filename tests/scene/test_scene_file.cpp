@@ -119,7 +119,9 @@ TEST_SUITE("scene")
             REQUIRE(r["programs"].size() == names.size());
             for (const json& p : r["programs"])
                 CHECK(names.count(p["name"].get<std::string>()) == 1);
-            CHECK(r["textures"].size() == (lut ? 1u : 0u));
+            // And the tiles' table of sigmas, where the grid's cells are small enough for them.
+            const bool tiles = r["geometry"].get<std::string>().rfind("impostor tiles", 0) == 0;
+            CHECK(r["textures"].size() == (lut ? 1u : 0u) + (tiles ? 1u : 0u));
             CHECK(r["spheres"] == s.rows.size() * s.sigmas.size());
         }
         // --models/--sigmas give a report as well, each material saying where it came from.

@@ -34,11 +34,14 @@ TEST_SUITE("bench")
             CHECK(segments > 0);
             CHECK(segments < last_segments); // smaller spheres, fewer segments
             last_segments = segments;
-            // The Markdown row says the same: spheres, segments each, draws.
-            const std::string cells = "\n| " + std::to_string(spheres) + " | " +
-                                      std::to_string(segments) + " | " + std::to_string(draws) +
-                                      " | ";
-            CHECK(markdown.find(cells) != std::string::npos);
+            CHECK(row["drawn_as"] == "mesh");
+            // The Markdown row says the same: spheres, (the cell,) segments each, draws.
+            const std::string start = "\n| " + std::to_string(spheres) + " | ";
+            const std::string cells = " | " + std::to_string(segments) + " segments each | " +
+                                      std::to_string(draws) + " | ";
+            const size_t at = markdown.find(start);
+            REQUIRE(at != std::string::npos);
+            CHECK(markdown.find(cells, at) + 1 == markdown.find('|', at + start.size()));
         }
     }
 }
