@@ -325,6 +325,9 @@ def geometry_section(report, production):
     rows += [("on-simple shading <= 1/1.7 (0.588) of chapter-simple's (production run)", ratio("on-simple", "chapter-simple"), "<=", 1 / 1.7),
              ("on-simple shading <= 1.5x lambert's (production run)", ratio("on-simple", "lambert"), "<=", 1.5),
              ("on-full shading <= 1/1.5 (0.667) of chapter-full's (production run)", ratio("on-full", "chapter-full"), "<=", 1 / 1.5)]
+    counts = scaling["sphere_count"]
+    rows.append(("on-full frame at %d spheres <= 1.5x at %d, the same screen covered (scaling run)" % (
+        counts[-1]["spheres"], counts[0]["spheres"]), counts[-1]["on_full_ratio_to_24"], "<=", 1.5))
     out += ["", "| target | measured | met |", "|---|---|---|"]
     for name, value, op, limit in rows:
         if value is None:
