@@ -9,8 +9,9 @@
 // else is per instance, or the frame's.
 // ONLAB_TILES, for a grid of small spheres: no instances, but one triangle over the whole
 // viewport, which the renderer's scissor cuts to a rectangle of one program's cells; sphere.frag
-// finds each pixel's cell, and reads its sphere from onlab_instances. A point per sphere costs
-// llvmpipe its setup, and the 4x4 blocks that its edges cut, each sphere over again.
+// finds each pixel's cell and its sphere, the column's sigma read from onlab_column_sigmas. A
+// point per sphere costs llvmpipe its setup, and the 4x4 blocks that its edges cut, each sphere
+// over again.
 #ifdef ONLAB_TILES
 uniform vec4 onlab_grid; // GridCells: origin_px (its bottom-left corner), cell_px, radius_px
 uniform vec4 onlab_grid_rho_columns; // the grid's rho, and its columns

@@ -12,7 +12,7 @@
 //   material per instance; the exact normal at the pixel centre, and the pixel's analytic
 //   coverage at the silhouette, composited over the background here or blended as alpha (below).
 //   With ONLAB_TILES too, a grid of small spheres: a rectangle of cells at a time, each pixel's
-//   sphere the one of the cell that holds it, its material read from onlab_instances.
+//   sphere the one of the cell that holds it, its sigma read from onlab_column_sigmas.
 // - not defined: the tessellated sphere of sphere.vert, the material as uniforms, the normal
 //   interpolated between the facets' vertices (multisampled for its silhouette).
 // A user model (file:PATH): "onlab:brdf" is the user's file alone and ONLAB_USER_MODEL is defined;
@@ -108,12 +108,14 @@ void main()
     float irradiance = onlab_irradiance;
 #endif
 #ifdef ONLAB_TILES
-    // The cell that holds the pixel centre (one beyond the grid at its edge, by rounding: there
-    // the pixel is outside every circle), its sphere centred in it.
+    // The cell that holds the pixel centre, its sphere centred in it. At the grid's edge float
+    // rounding may give the cell beyond, where the pixel is outside every circle; its column is
+    // clamped to the table, which GL leaves undefined beyond its end.
     vec2 cell = floor((gl_FragCoord.xy - onlab_v_grid.xy) / onlab_v_grid.z);
     vec3 center_radius_px = vec3(onlab_v_grid.xy + (cell + 0.5) * onlab_v_grid.z, onlab_v_grid.w);
-    vec4 material = vec4(texelFetch(onlab_column_sigmas, int(cell.x)).x,
-                         onlab_v_grid_rho_columns.rgb);
+    int column = int(clamp(cell.x, 0.0, onlab_v_grid_rho_columns.w - 1.0));
+    vec4 material =
+        vec4(texelFetch(onlab_column_sigmas, column).x, onlab_v_grid_rho_columns.rgb);
 #elif defined(ONLAB_IMPOSTOR)
     vec3 center_radius_px = onlab_v_center_radius_px;
     vec4 material = onlab_v_material;

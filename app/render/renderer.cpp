@@ -41,7 +41,7 @@ void Renderer::draw(const GridScene& scene, RenderInfo* info)
     const glm::dvec3 light = grid_light_direction(scene);
     FrameUse use;
     const std::optional<GridCells> separate = separate_cells(scene, draws);
-    const bool tiles = separate && tiles_fit(*separate);
+    const bool tiles = separate && separate->cell_px <= options_.tile_cell_px;
     std::unique_ptr<Watchdog> dog = user_frame_watchdog(scene, draws, tiles);
     if (options_.geometry == Geometry::impostor)
         draw_impostors(scene, draws, separate, tiles, light, use);
@@ -260,7 +260,7 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
     }
     if (use.tiles) // a texture buffer: its size in texels
         info.textures.push_back({"the grid's sigmas, a column a texel (the tiles')",
-                                 int(scene.sigmas.size()), "R32F", use.instance_bytes});
+                                 int(scene.sigmas.size()), "R32F", use.tile_table_bytes});
     info.programs.clear();
     for (int key : use.keys)
         info.programs.push_back({program_name(key), defines_for(key)});

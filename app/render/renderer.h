@@ -53,12 +53,13 @@ struct RenderInfo {
     std::vector<MeshUse> meshes; // the mesh geometry's
     size_t vertices_drawn = 0;
     std::string geometry; // how the spheres were drawn, and into what
-    struct DrawUse {      // the impostor geometry's: one instanced draw per run of a program
+    struct DrawUse {      // the impostor geometry's: one instanced draw per run of a program (as
+                          // tiles, a draw per rectangle of the run's cells)
         std::string program;
-        int instances;
+        int instances; // the run's spheres
     };
     std::vector<DrawUse> draws;
-    size_t instance_bytes = 0;         // the per-instance buffer's (the tiles': their sigmas')
+    size_t instance_bytes = 0;         // the per-instance buffer's (none as tiles: textures)
     size_t framebuffer_bytes = 0;      // every colour target's, resolve included
     std::vector<SphereDraw> materials; // every sphere's resolved material, and why
     // A user model's program (file:PATH): the files in it and the @param values it drew with.
@@ -110,8 +111,8 @@ struct RenderOptions {
     GLenum color_format = GL_RGBA32F;
     // The impostors draw the grid as tiles where its cells are at most this many pixels wide (and
     // the scene is the grid alone): one triangle per rectangle of a program's cells, instead of
-    // a point per sphere. 0: never. The default is where tiles become the cheaper on llvmpipe
-    // (docs/tradeoff.md, Scaling).
+    // a point per sphere. 0: never. The default lies between 45 px cells, where points are the
+    // cheaper on llvmpipe, and 22.5 px, where tiles are (`bench --scaling`, docs/tradeoff.md).
     double tile_cell_px = 40;
     // User models' bounds: their programs' compile + link (compile_seconds) and each draw of
     // theirs, finished (eval_seconds), run under a Watchdog (base/watchdog.h).
@@ -223,6 +224,7 @@ class Renderer {
         bool points = false;     // the impostors drawn as points, not quads
         bool tiles = false;      // as tiles
         size_t instance_bytes = 0;
+        size_t tile_table_bytes = 0; // the tiles' table of sigmas
     };
     LutUse prepare_luts(const GridScene& scene, const std::vector<SphereDraw>& draws);
     void prepare_full_lut();
@@ -242,14 +244,12 @@ class Renderer {
     // lies within its cell (no two overlap), else none.
     std::optional<GridCells> separate_cells(const GridScene& scene,
                                             const std::vector<SphereDraw>& draws) const;
-    // Whether those cells are drawn as tiles: small enough (options_.tile_cell_px), and their
-    // table within the GL's texture buffer.
-    bool tiles_fit(const GridCells& cells);
     void draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
                         const std::optional<GridCells>& separate, bool tiles,
                         const glm::dvec3& light, FrameUse& use);
     // Binds what the frame draws from, and returns its bytes: the tiles' table of the columns'
-    // sigmas (sphere.frag's onlab_column_sigmas), or every sphere's instance attributes.
+    // sigmas (sphere.frag's onlab_column_sigmas, a texture), or every sphere's instance
+    // attributes.
     size_t bind_tiles(const GridScene& scene);
     size_t bind_instances(const std::vector<SphereDraw>& draws);
     // The spheres [first, first + count) of the grid's order, one program's, as tiles.
@@ -266,7 +266,7 @@ class Renderer {
     RenderOptions options_;
     // By key: model id (or 99, the uniform-switch program), plus 100 * (reference id + 1) for the
     // difference view's programs, plus kLutKey for a per-model program with the LUT switch on; a
-    // user model's, kUserKey + its index in user_shaders_.
+    // user model's, kUserKey + its index in user_shaders_; either plus kTileKey for tiles.
     std::map<int, SphereProgram> programs_;
     std::vector<UserShader> user_shaders_; // in first-use order; each file loaded once
     gl::Object draw_fbo_, draw_color_, inputs_color_, resolve_fbo_, resolve_texture_;
@@ -276,7 +276,6 @@ class Renderer {
     gl::Object impostor_vao_, instance_buffer_;         // the impostors' (made on first use)
     float largest_point_px_ = 1;                        // GL_POINT_SIZE_RANGE's top, with them
     gl::Object tile_vao_, tile_sigmas_, tile_texture_;  // the tiles' (made on first use)
-    GLint max_texture_buffer_texels_ = 0;               // GL_MAX_TEXTURE_BUFFER_SIZE, asked once
     gl::Object onlab_lut_, chapter_lut_;
     int onlab_lut_size_ = 0, chapter_lut_size_ = 0;
     GLenum onlab_lut_format_ = GL_R32F;

@@ -135,16 +135,10 @@ std::optional<GridCells> Renderer::separate_cells(const GridScene& scene,
         draws.empty())
         return std::nullopt;
     const GridCells cells = grid_cells(scene, {width_, height_, left_inset_px_});
+    // The draws are the cells, in their order: run_rectangles takes a draw's index for its cell's.
     const bool apart = 2 * (cells.radius_px() + 0.5) <= cells.cell_px &&
                        draws.size() == size_t(cells.rows) * size_t(cells.columns);
     return apart ? std::optional<GridCells>(cells) : std::nullopt;
-}
-
-bool Renderer::tiles_fit(const GridCells& cells)
-{
-    if (max_texture_buffer_texels_ == 0)
-        glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texture_buffer_texels_); // asked once
-    return cells.cell_px <= options_.tile_cell_px && cells.columns <= max_texture_buffer_texels_;
 }
 
 size_t Renderer::bind_tiles(const GridScene& scene)
@@ -165,7 +159,6 @@ size_t Renderer::bind_tiles(const GridScene& scene)
     glBindTexture(GL_TEXTURE_BUFFER, tile_texture_.get());
     glTexBuffer(GL_TEXTURE_BUFFER, GL_R32F, tile_sigmas_.get());
     glActiveTexture(GL_TEXTURE0);
-    glEnable(GL_SCISSOR_TEST);
     return bytes;
 }
 
@@ -201,10 +194,12 @@ void Renderer::draw_tiles(const SphereProgram& p, const GridScene& scene, const 
                 float(cells.radius_px()));
     glUniform4f(p.grid_rho_columns, float(scene.rho.x), float(scene.rho.y), float(scene.rho.z),
                 float(cells.columns));
+    glEnable(GL_SCISSOR_TEST); // on only here: nothing between throws
     for (const std::array<int, 4>& r : run_rectangles(cells, first, count)) {
         glScissor(r[0], r[1], r[2], r[3]);
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
+    glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
@@ -224,7 +219,10 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
         ++runs.back().count;
     }
     // The tiles' table of sigmas, or the instances.
-    use.instance_bytes = tiles ? bind_tiles(scene) : bind_instances(draws);
+    if (tiles)
+        use.tile_table_bytes = bind_tiles(scene);
+    else
+        use.instance_bytes = bind_instances(draws);
     // The grid alone, its squares within their cells, needs no sweep.
     const bool over_background = separate || !quads_overlap(draws);
     if (over_background)
@@ -255,7 +253,6 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
         }
         use.draws.push_back({run.key, run.model.lut, int(run.count)});
     }
-    glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glDisable(GL_BLEND); // the window's present pass and its controls set their own

@@ -1,8 +1,6 @@
 // The benchmark: interleaved timing, accuracy in the same run, compiled size.
 #include "studies/bench.h"
 
-#include "base/parse.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

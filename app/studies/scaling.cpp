@@ -1,6 +1,7 @@
 // The scaling study: the benchmark frame at seven resolutions, then at five sphere counts.
 #include "studies/scaling.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <vector>
@@ -113,7 +114,10 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
         std::vector<TimedDraw> items;
         for (const GridScene& scene : scenes)
             items.push_back({&renderer, &scene});
-        const GridScene& on_full = scenes[2];
+        const GridScene& on_full = scenes[size_t(
+            std::find_if(models.begin(), models.end(),
+                         [](const Model& m) { return m.id == ModelId::on_full && !m.lut; }) -
+            models.begin())];
         if (!mesh)
             items.insert(items.end(), {{&as_points, &on_full}, {&as_tiles, &on_full}});
         TimingWindow window;

@@ -186,24 +186,52 @@ TEST_SUITE("render")
         scene.difference_rows = {3};
         scene.light_theta_deg = 50;
         scene.light_phi_deg = 30;
+        // Twice more with the cells' edges between pixel centres: the label bands, an odd size
+        // and the window's left inset; and a user model's row.
+        GridScene banded = scene;
+        banded.labels = true;
+        banded.rows.push_back(
+            parse_model("file:" + (test::source_dir() / "tests/data/user/on-full.glsl").string()));
+        struct Layout {
+            const GridScene* scene;
+            int width, height;
+            double inset;
+        };
         platform::HeadlessContext context;
-        for (const Dispatch dispatch : {Dispatch::per_model, Dispatch::uniform_switch}) {
+        for (const auto& [dispatch, layout] :
+             {std::pair{Dispatch::per_model, Layout{&scene, 480, 200, 0}},
+              {Dispatch::uniform_switch, Layout{&scene, 480, 200, 0}},
+              {Dispatch::per_model, Layout{&banded, 557, 283, 37}},
+              {Dispatch::uniform_switch, Layout{&banded, 557, 283, 37}}}) {
             CAPTURE(int(dispatch));
+            CAPTURE(layout.width);
             RenderOptions points, tiles;
             points.dispatch = tiles.dispatch = dispatch;
             points.tile_cell_px = 0;
             const ShaderLibrary library(test::glsl_dir());
+            Renderer as_points_renderer(library, layout.width, layout.height, points);
+            Renderer as_tiles_renderer(library, layout.width, layout.height, tiles);
+            as_points_renderer.set_left_inset(layout.inset);
+            as_tiles_renderer.set_left_inset(layout.inset);
             RenderInfo as_points, as_tiles;
-            const Image a = Renderer(library, 480, 200, points).render(scene, &as_points);
-            const Image b = Renderer(library, 480, 200, tiles).render(scene, &as_tiles);
+            const Image a = as_points_renderer.render(*layout.scene, &as_points);
+            const Image b = as_tiles_renderer.render(*layout.scene, &as_tiles);
             CHECK(as_points.geometry.rfind("impostor points", 0) == 0);
             REQUIRE(as_tiles.geometry.rfind("impostor tiles", 0) == 0);
             CHECK(as_tiles.draws.size() == as_points.draws.size());
+            const GridCells cells =
+                grid_cells(*layout.scene, {layout.width, layout.height, layout.inset});
+            CAPTURE(cells.cell_px);
+            CHECK(cells.cell_px <= RenderOptions{}.tile_cell_px);
             double worst = 0;
             for (size_t i = 0; i < a.rgb.size(); ++i)
                 worst = std::max(worst, double(std::abs(a.rgb[i] - b.rgb[i])));
             MESSAGE("max |tiles - points| = " << worst);
-            CHECK(worst <= 2e-5);
+            // The tiles' centre, the cell's in float, and the points', the CPU's rounded to
+            // float, differ by a few ulps of a coordinate below 1024 px (2.4e-4 px at most): a
+            // silhouette pixel's coverage moves as much. A pixel given to the wrong cell's sphere
+            // or program is off by 0.1 or more.
+            CHECK(worst <= 3e-4);
         }
     }
 
