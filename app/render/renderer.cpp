@@ -277,12 +277,15 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
              d.instances});
     info.instance_bytes = use.instance_bytes;
     info.framebuffer_bytes = framebuffer_bytes();
+    info.primitive = options_.geometry == Geometry::mesh ? "mesh"
+                     : use.tiles                         ? "tiles"
+                     : use.points                        ? "points"
+                                                         : "quads";
     info.geometry = options_.geometry == Geometry::impostor
-                        ? std::string("impostor ") +
-                              (use.tiles    ? "tiles, one triangle per rectangle of a program's "
-                                              "cells, the columns' sigmas a texture buffer"
-                               : use.points ? "points, instanced"
-                                            : "quads, instanced") +
+                        ? "impostor " + info.primitive +
+                              (use.tiles ? ", one triangle per rectangle of a program's cells, "
+                                           "the columns' sigmas a texture buffer"
+                                         : ", instanced") +
                               ", analytic coverage, 1 sample " +
                               (color_format() == GL_RGBA16F ? "RGBA16F" : "RGBA32F")
                         : "tessellated mesh, one draw per sphere, " +

@@ -52,9 +52,10 @@ struct RenderInfo {
     };
     std::vector<MeshUse> meshes; // the mesh geometry's
     size_t vertices_drawn = 0;
-    std::string geometry; // how the spheres were drawn, and into what
-    struct DrawUse {      // the impostor geometry's: one instanced draw per run of a program (as
-                          // tiles, a draw per rectangle of the run's cells)
+    std::string geometry;  // how the spheres were drawn, and into what
+    std::string primitive; // of that: "points", "quads", "tiles" or "mesh"
+    struct DrawUse {       // the impostor geometry's: one instanced draw per run of a program (as
+                           // tiles, a draw per rectangle of the run's cells)
         std::string program;
         int instances; // the run's spheres
     };

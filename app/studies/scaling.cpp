@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -78,15 +79,6 @@ json against_resolution(const ShaderLibrary& library, const std::vector<Model>& 
     return resolution;
 }
 
-// The primitive a renderer draws a scene's spheres with: "points", "quads", "tiles" or "mesh".
-std::string primitive_of(Renderer& renderer, const GridScene& scene)
-{
-    RenderInfo info;
-    renderer.draw(scene, &info);
-    const std::string g = info.geometry;
-    return g.rfind("impostor ", 0) == 0 ? g.substr(9, g.find_first_of(", ", 9) - 9) : "mesh";
-}
-
 // 1280x720 throughout, the grid finer and its spheres smaller: the same screen coverage. The
 // models as the renderer draws them; and for the impostors on-full twice more, its spheres forced
 // to points (or quads) and to tiles, timed in the same interleaving: the crossover that sets
@@ -100,10 +92,14 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
        << (mesh ? "" : " on-full as points | as tiles |") << "\n|---|---|---|---|---|---|---|---|"
        << (mesh ? "" : "---|---|") << "\n";
     Renderer renderer(library, 1280, 720, options);
-    RenderOptions points = options, tiles = options;
-    points.tile_cell_px = 0;
-    tiles.tile_cell_px = 1e9;
-    Renderer as_points(library, 1280, 720, points), as_tiles(library, 1280, 720, tiles);
+    std::optional<Renderer> as_points, as_tiles; // the impostors'
+    if (!mesh) {
+        RenderOptions points = options, tiles = options;
+        points.tile_cell_px = 0;
+        tiles.tile_cell_px = 1e9;
+        as_points.emplace(library, 1280, 720, points);
+        as_tiles.emplace(library, 1280, 720, tiles);
+    }
     double first_on_full = 0;
     const int grids[][2] = {{4, 6}, {8, 12}, {16, 24}, {32, 48}, {64, 96}};
     json count = json::array();
@@ -119,7 +115,7 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
                          [](const Model& m) { return m.id == ModelId::on_full && !m.lut; }) -
             models.begin())];
         if (!mesh)
-            items.insert(items.end(), {{&as_points, &on_full}, {&as_tiles, &on_full}});
+            items.insert(items.end(), {{&*as_points, &on_full}, {&*as_tiles, &on_full}});
         TimingWindow window;
         const std::vector<std::vector<double>> ms =
             time_interleaved(items, frames, kWarmupFrames, {}, &window);
@@ -127,7 +123,9 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
         for (const std::vector<double>& m : ms)
             t.push_back(median(m));
         const GridCells cells = grid_cells(g[0], g[1], 1280, 720);
-        const std::string drawn = primitive_of(renderer, on_full);
+        RenderInfo info; // after the timing
+        renderer.draw(on_full, &info);
+        const std::string& drawn = info.primitive;
         // The mesh's tessellation, and its draws: one a sphere; the impostors' one a program run
         // (or a rectangle of its cells, as tiles).
         const int segments = mesh ? sphere_segments_for_radius(cells.radius_px()) : 0;

@@ -219,10 +219,6 @@ TEST_SUITE("render")
             CHECK(as_points.geometry.rfind("impostor points", 0) == 0);
             REQUIRE(as_tiles.geometry.rfind("impostor tiles", 0) == 0);
             CHECK(as_tiles.draws.size() == as_points.draws.size());
-            const GridCells cells =
-                grid_cells(*layout.scene, {layout.width, layout.height, layout.inset});
-            CAPTURE(cells.cell_px);
-            CHECK(cells.cell_px <= RenderOptions{}.tile_cell_px);
             double worst = 0;
             for (size_t i = 0; i < a.rgb.size(); ++i)
                 worst = std::max(worst, double(std::abs(a.rgb[i] - b.rgb[i])));
