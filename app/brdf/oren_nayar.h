@@ -125,15 +125,14 @@ void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const R
         l1 = l2 = T(0);
         return;
     }
-    const T theta_i = on_angle(g.sin_i, g.cos_i);
-    const T theta_r = on_angle(g.sin_r, g.cos_r);
-    const bool light_is_alpha = theta_i >= theta_r;
-    const T alpha = light_is_alpha ? theta_i : theta_r;
-    const T beta = light_is_alpha ? theta_r : theta_i;
+    // alpha = max(theta_i, theta_r) is the angle of the smaller cosine.
+    const bool light_is_alpha = g.cos_i <= g.cos_r;
     const T sin_a = light_is_alpha ? g.sin_i : g.sin_r;
     const T cos_a = light_is_alpha ? g.cos_i : g.cos_r;
     const T sin_b = light_is_alpha ? g.sin_r : g.sin_i;
     const T cos_b = light_is_alpha ? g.cos_r : g.cos_i; // >= cos_i > 0
+    const T alpha = on_angle(sin_a, cos_a);
+    const T beta = on_angle(sin_b, cos_b);
 
     const T r09 = r.r09;
     const T c1 = T(1) - T(0.5) * r.r33;

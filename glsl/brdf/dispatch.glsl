@@ -53,7 +53,7 @@ vec3 onlab_brdf(int model, bool use_lut, vec3 n, vec3 l, vec3 v, float sigma, Ro
     case MODEL_CHAPTER_SIMPLE:
         f = chapter_simple_switch(n, l, v, sigma, rho, use_lut, u_chapter_lut);
         break;
-    case MODEL_UNLIT: f = rho / PI; break;
+    case MODEL_UNLIT: f = rho * (1.0 / PI); break;
     case MODEL_FUJII: f = fujii(n, l, v, r, rho); break;
     case MODEL_EON: f = eon(n, l, v, r, rho, true); break;
     case MODEL_EON_APPROX: f = eon(n, l, v, r, rho, false); break;

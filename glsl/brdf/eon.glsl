@@ -14,7 +14,7 @@ float fon_cos_s_over_t(Geometry g)
 // Fujii 2013 (FON): f_r = rho/pi * A (1 + r s/t), of a lit point.
 vec3 fon_single(Geometry g, Roughness r, vec3 rho)
 {
-    return rho / PI * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));
+    return rho * ((1.0 / PI) * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g)));
 }
 
 vec3 fujii(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho)
@@ -33,7 +33,7 @@ float fon_albedo_deficit_exact(float mu)
     // (si / mu) (1 - si^3) = si mu (1 + si + si^2) / (1 + si): no inf * 0 at mu = 0.
     float g = si * (on_angle(si, mu) - si * mu) +
               2.0 / 3.0 * (si * mu * (1.0 + si + si * si) / (1.0 + si) - si);
-    return FON_C1 - g / PI;
+    return FON_C1 - (1.0 / PI) * g;
 }
 
 // The published polynomial fit of G/pi in 1 - mu.
@@ -62,6 +62,6 @@ vec3 eon(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool exact)
     float d_o = fon_albedo_deficit(g.cos_r, exact);
     float one_minus_avg = ar * (FON_C1 - FON_C2);
     vec3 rho_ms = rho * rho * (1.0 - one_minus_avg) / (1.0 - rho * one_minus_avg);
-    vec3 ms = rho_ms / PI * ar * d_o * d_i / (FON_C1 - FON_C2) * g.cos_i;
+    vec3 ms = rho_ms * ((1.0 / (PI * (FON_C1 - FON_C2))) * ar * d_o * d_i * g.cos_i);
     return fon_single(g, r, rho) + ms;
 }

@@ -1,6 +1,9 @@
 // The shading models in GLSL, function for function with app/brdf/oren_nayar.h (same names,
 // same argument order; rho is a colour here, a scalar there). Every function returns
 // Lr/E0 = f_r * cos(theta_i) in 1/sr, unclamped; onlab_brdf() in dispatch.glsl clamps at 0.
+// A division by a constant is written as a multiplication by its reciprocal, which the compiler
+// folds: llvmpipe runs x / PI as a division, one for each channel of a vec3 (docs/tradeoff.md,
+// where the shading time goes). The colour multiplies last, after the scalar factors.
 
 const float PI = 3.14159265358979323846;
 
@@ -88,7 +91,7 @@ Geometry on_geometry(vec3 n, vec3 l, vec3 v)
 // Lambert 1760: rho/pi * cos(theta_i).
 vec3 lambert(vec3 n, vec3 l, vec3 rho)
 {
-    return rho / PI * clamp(dot(n, l), 0.0, 1.0);
+    return rho * ((1.0 / PI) * clamp(dot(n, l), 0.0, 1.0));
 }
 
 // Oren & Nayar 1994, eq. 30 (L1) and eq. 39 (L2); cos(theta_i) folded into the tangents.
@@ -99,32 +102,30 @@ void on_full_terms(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, out vec3 l1, o
         l1 = l2 = vec3(0.0);
         return;
     }
-    float theta_i = on_angle(g.sin_i, g.cos_i);
-    float theta_r = on_angle(g.sin_r, g.cos_r);
-    bool light_is_alpha = theta_i >= theta_r;
-    float alpha = light_is_alpha ? theta_i : theta_r;
-    float beta = light_is_alpha ? theta_r : theta_i;
+    // alpha = max(theta_i, theta_r) is the angle of the smaller cosine: chosen before the angles
+    // are computed, each angle from its own sine and cosine.
+    bool light_is_alpha = g.cos_i <= g.cos_r;
     float sin_a = light_is_alpha ? g.sin_i : g.sin_r;
     float cos_a = light_is_alpha ? g.cos_i : g.cos_r;
     float sin_b = light_is_alpha ? g.sin_r : g.sin_i;
     float cos_b = light_is_alpha ? g.cos_r : g.cos_i; // >= cos_i > 0
+    float alpha = on_angle(sin_a, cos_a);
+    float beta = on_angle(sin_b, cos_b);
 
     float r09 = r.r09;
     float c1 = 1.0 - 0.5 * r.r33;
-    float two_b_pi = 2.0 * beta / PI;
+    float two_b_pi = (2.0 / PI) * beta;
     float c2 = g.cos_phi >= 0.0 ? 0.45 * r09 * sin_a
                                 : 0.45 * r09 * (sin_a - two_b_pi * two_b_pi * two_b_pi);
-    float four_ab = 4.0 * alpha * beta / (PI * PI);
+    float four_ab = (4.0 / (PI * PI)) * alpha * beta;
     float c3 = 0.125 * r09 * four_ab * four_ab;
     float cos_i_tan_b = g.cos_i * sin_b / cos_b;
     // tan((a+b)/2) = (sin a + sin b) / (cos a + cos b)
     float cos_i_tan_half = g.cos_i * (sin_a + sin_b) / (cos_a + cos_b);
 
-    l1 = rho / PI *
-         (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +
-          (1.0 - abs(g.cos_phi)) * c3 * cos_i_tan_half);
-    l2 = 0.17 * rho * rho / PI * g.cos_i * r.r13 *
-         (1.0 - g.cos_phi * two_b_pi * two_b_pi);
+    l1 = rho * ((1.0 / PI) * (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +
+                              (1.0 - abs(g.cos_phi)) * c3 * cos_i_tan_half));
+    l2 = rho * rho * ((0.17 / PI) * g.cos_i * r.r13 * (1.0 - g.cos_phi * two_b_pi * two_b_pi));
 }
 
 vec3 on_full(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho)
@@ -163,17 +164,16 @@ void on_full_lut_terms(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, sampler2D 
     float size3 = float(textureSize(u_full_lut_3d, 0).x);
     vec3 tc3 = (vec3(u, 0.5 * (g.cos_phi + 1.0)) * (size3 - 1.0) + 0.5) / size3;
     vec2 t3 = texture(u_full_lut_3d, tc3).rg;
-    l1 = rho / PI * (g.cos_i * (1.0 - 0.5 * r.r33) + r.r09 * t3.r);
-    l2 = 0.17 * rho * rho / PI * g.cos_i * r.r13 * t3.g;
+    l1 = rho * ((1.0 / PI) * (g.cos_i * (1.0 - 0.5 * r.r33) + r.r09 * t3.r));
+    l2 = rho * rho * ((0.17 / PI) * g.cos_i * r.r13 * t3.g);
 #else
     float size = float(textureSize(full_lut, 0).x);
     vec4 t = texture(full_lut, (u * (size - 1.0) + 0.5) / size);
     // The C2 factors hold cos(beta) tan(beta): cos_i / cos(beta) <= 1 makes it cos_i tan(beta).
     float c2 = (g.cos_phi >= 0.0 ? t.r : t.g) * (g.cos_i / max(g.cos_i, g.cos_r));
-    l1 = rho / PI *
-         (g.cos_i * (1.0 - 0.5 * r.r33) + 0.45 * r.r09 * g.cos_phi * c2 +
-          0.125 * r.r09 * (1.0 - abs(g.cos_phi)) * t.b);
-    l2 = 0.17 * rho * rho / PI * g.cos_i * r.r13 * (1.0 - g.cos_phi * t.a);
+    l1 = rho * ((1.0 / PI) * (g.cos_i * (1.0 - 0.5 * r.r33) + 0.45 * r.r09 * g.cos_phi * c2 +
+                              0.125 * r.r09 * (1.0 - abs(g.cos_phi)) * t.b));
+    l2 = rho * rho * ((0.17 / PI) * g.cos_i * r.r13 * (1.0 - g.cos_phi * t.a));
 #endif
 }
 
@@ -191,6 +191,9 @@ vec3 on_simple(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote)
     float a = 1.0 - 0.5 * (footnote ? r.r57 : r.r33);
     float b = 0.45 * r.r09;
     float cos_b = max(cos_i, cos_r);
+    // rho / PI kept: written as the multiplication, this program shaded 3.5x slower in about half
+    // the runs (every run under setarch -R), an effect of where the code lands in memory that we
+    // did not find the cause of (docs/tradeoff.md).
     vec3 f = rho / PI * (cos_i * a + b * max(s, 0.0) * (cos_i / cos_b));
     return cos_i > 0.0 ? f : vec3(0.0);
 }
@@ -216,5 +219,5 @@ vec3 on_simple_lut(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote,
     vec2 tc = (u * (size - 1.0) + 0.5) / size;
 #endif
     float c = texture(sin_tan_lut, tc).r;
-    return rho / PI * g.cos_i * (a + b * max(g.cos_phi, 0.0) * c);
+    return rho * ((1.0 / PI) * g.cos_i * (a + b * max(g.cos_phi, 0.0) * c));
 }
