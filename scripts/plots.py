@@ -41,6 +41,8 @@ scaling = json.loads((data / "scaling.json").read_text())
 machine = (data / "machine.txt").read_text().strip()
 instructions_path = data / "instructions.json"  # ./scripts/instructions (callgrind)
 instructions = json.loads(instructions_path.read_text()) if instructions_path.exists() else None
+floor_time_path = data / "floor-time.json"  # scripts/floor_time.py (./scripts/tradeoff)
+floor_time = json.loads(floor_time_path.read_text()) if floor_time_path.exists() else None
 
 # Matplotlib writes its version and a creation date into PNG metadata unless told not to:
 # the same data must give the same bytes.
@@ -491,6 +493,42 @@ def replaced_forms(counts):
     return "\n".join(out)
 
 
+
+def floor_time_doc(ft):
+    """The floor's time taken apart (docs/data/floor-time.json), with what it means for the
+    floor's target."""
+    if not ft:
+        return []
+    steps = ft["steps"]
+    out = ["", "The same steps timed (`scripts/floor_time.py`, run by `./scripts/tradeoff`; "
+           "docs/data/floor-time.json), with a first step of the points drawn off the screen, no "
+           "fragment shaded: each step a bench process of its own, the steps alternating over %d "
+           "rounds, each figure the median of the rounds' median frames:" % ft["rounds"],
+           "", "| step | ms | added |", "|---|---|---|"]
+    before = 0.0
+    for st in steps + [{"what": "`on-full`'s frame, beside the floor's", "ms": ft["on_full_ms"]}]:
+        out.append("| %s | %.2f | %.2f |" % (st["what"], st["ms"], st["ms"] - before))
+        before = st["ms"]
+    ms = {st["step"]: st["ms"] for st in steps}
+    goal = 0.3 * ft["on_full_ms"]
+    words = ("%.0f%% of the floor's %.2f ms is llvmpipe writing the impostors' pixels with a "
+             "constant colour (%.2f ms above the frame without a fragment), and %.0f%% the "
+             "coverage and the colour that the floor adds to it. " % (
+                 100 * (ms["constant"] - ms["off-screen"]) / ms["unlit"], ms["unlit"],
+                 ms["constant"] - ms["off-screen"],
+                 100 * (ms["unlit"] - ms["constant"]) / ms["unlit"]))
+    if ms["constant"] > goal:
+        words += ("A floor of 30%% of `on-full`'s frame beside it would be %.2f ms: less than the "
+                  "constant colour's frame alone (%.2f ms), the least that any shader writing "
+                  "these pixels costs. So on llvmpipe no shader brings this frame's floor to its "
+                  "target; only fewer pixels, or cheaper ones to write, would." % (
+                      goal, ms["constant"]))
+    else:
+        words += ("A floor of 30%% of `on-full`'s frame beside it would be %.2f ms, above the "
+                  "constant colour's frame (%.2f ms): the coverage and the colour are what stand "
+                  "between." % (goal, ms["constant"]))
+    return out + ["", words]
+
 def instruction_analysis(counts, report):
     """The same frames counted by callgrind (./scripts/instructions): what each costs in executed
     instructions, JIT shader code and llvmpipe's C code apart, against the bench's time."""
@@ -560,6 +598,7 @@ def instruction_analysis(counts, report):
                     100 * steps[0]["jit"] / last["total"],
                     100 * (steps[1]["jit"] - steps[0]["jit"]) / last["total"],
                     100 * (last["jit"] - steps[1]["jit"]) / last["total"])]
+    out += floor_time_doc(floor_time)
     fine = counts.get("fine_grid")
     if fine:
         f = {r["model"]: r for r in fine["rows"]}

@@ -83,6 +83,12 @@ add_test(NAME "docs: commands and figures" COMMAND python3 ${CMAKE_CURRENT_SOURC
 # COST orders a fresh checkout's run, which has no timings of an earlier one.
 set_tests_properties("docs: commands and figures" PROPERTIES COST 10000)
 
+# scripts/floor_time.py at a small frame, one round: its patched shader trees still build and
+# every step is timed (tests/studies/floor_time.py).
+add_test(NAME "studies: scripts/floor_time.py takes the floor apart"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/floor_time.py
+                 ${PROJECT_SOURCE_DIR}/scripts/floor_time.py $<TARGET_FILE:onlab>)
+
 # valgrind memcheck of one render and one GL eval (about 20 s each): any error, or a definite leak
 # that is not Mesa's own (valgrind/mesa.supp), fails. Not in the sanitizer build, whose ASan
 # runtime valgrind cannot run under.
