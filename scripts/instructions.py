@@ -191,19 +191,44 @@ void main()
     bool over_background = onlab_over_background;
 """
 # The shader forms that production replaced, each patched back into a copy of glsl/ (name, what,
-# file, text, its replacement): what the per-model program's compiled-in LUT switch, on_angle's
-# polynomial, the constant view and the frame's values as flat inputs save over the GL's uniform
-# branch and atan, a uniform view and the frame's values as the fragment shader's uniforms.
+# and the patches: file, text, its replacement): what the per-model program's compiled-in LUT
+# switch, on_angle's polynomial, the constant view, the frame's values as flat inputs and the
+# divisions by constants written as multiplications save over the GL's uniform branch and atan,
+# a uniform view, the frame's values as the fragment shader's uniforms and x / PI.
+ON = os.path.join("brdf", "oren_nayar.glsl")
 VARIANTS = [
     ("lut_uniform", "the LUT switch a uniform in each model's program (both sides compiled)",
-     "sphere.frag", "#ifdef ONLAB_USE_LUT", "#if 0 // ONLAB_USE_LUT ignored"),
-    ("gl_atan", "on_angle as the GL's atan(y, x)", os.path.join("brdf", "oren_nayar.glsl"),
-     "float on_angle(float sin_t, float cos_t)\n{\n",
-     "float on_angle(float sin_t, float cos_t)\n{\n    return atan(sin_t, cos_t);\n"),
-    ("view_uniform", "the view a uniform", "sphere.frag",
-     "const vec3 onlab_view_dir = vec3(0.0, 0.0, 1.0);", "uniform vec3 onlab_view_dir;"),
+     [("sphere.frag", "#ifdef ONLAB_USE_LUT", "#if 0 // ONLAB_USE_LUT ignored")]),
+    ("gl_atan", "on_angle as the GL's atan(y, x)",
+     [(ON, "float on_angle(float sin_t, float cos_t)\n{\n",
+       "float on_angle(float sin_t, float cos_t)\n{\n    return atan(sin_t, cos_t);\n")]),
+    ("view_uniform", "the view a uniform",
+     [("sphere.frag", "const vec3 onlab_view_dir = vec3(0.0, 0.0, 1.0);",
+       "uniform vec3 onlab_view_dir;")]),
     ("frame_uniforms", "the frame's values uniforms in sphere.frag, not flat inputs",
-     "sphere.frag", FRAME_FLAT, FRAME_UNIFORMS),
+     [("sphere.frag", FRAME_FLAT, FRAME_UNIFORMS)]),
+    ("constant_divisions", "the divisions by constants written as divisions (x / PI)",
+     [(os.path.join("brdf", "dispatch.glsl"), "f = rho * (1.0 / PI);", "f = rho / PI;"),
+      (ON, "return rho * ((1.0 / PI) * clamp(dot(n, l), 0.0, 1.0));",
+       "return rho / PI * clamp(dot(n, l), 0.0, 1.0);"),
+      (ON, "float two_b_pi = (2.0 / PI) * beta;", "float two_b_pi = 2.0 * beta / PI;"),
+      (ON, "float four_ab = (4.0 / (PI * PI)) * alpha * beta;",
+       "float four_ab = 4.0 * alpha * beta / (PI * PI);"),
+      (ON, "    l1 = rho * ((1.0 / PI) * (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +\n"
+       "                              (1.0 - abs(g.cos_phi)) * c3 * cos_i_tan_half));",
+       "    l1 = rho / PI * (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +\n"
+       "                     (1.0 - abs(g.cos_phi)) * c3 * cos_i_tan_half);"),
+      (ON, "l2 = rho * rho * ((0.17 / PI) * g.cos_i * r.r13 * (1.0 - g.cos_phi * two_b_pi * "
+       "two_b_pi));", "l2 = 0.17 * rho * rho / PI * g.cos_i * r.r13 * (1.0 - g.cos_phi * "
+       "two_b_pi * two_b_pi);"),
+      (os.path.join("brdf", "eon.glsl"),
+       "return rho * ((1.0 / PI) * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g)));",
+       "return rho / PI * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));"),
+      (os.path.join("brdf", "eon.glsl"), "return FON_C1 - (1.0 / PI) * g;",
+       "return FON_C1 - g / PI;"),
+      (os.path.join("brdf", "eon.glsl"),
+       "vec3 ms = rho_ms * ((1.0 / (PI * (FON_C1 - FON_C2))) * ar * d_o * d_i * g.cos_i);",
+       "vec3 ms = rho_ms / PI * ar * d_o * d_i / (FON_C1 - FON_C2) * g.cos_i;")]),
 ]
 VARIANT_MODELS = "on-simple,chapter-simple,on-full,eon"
 
@@ -212,16 +237,17 @@ def variants(onlab, bench_args, tmp):
     """The frames of VARIANT_MODELS (and the floor) with each of VARIANTS patched in."""
     glsl = glsl_dir(bench_args)
     out = []
-    for name, what, file, text, replacement in VARIANTS:
+    for name, what, patches in VARIANTS:
         tree = os.path.join(tmp, "glsl-" + name)
         shutil.copytree(glsl, tree)
-        path = os.path.join(tree, file)
-        with open(path) as f:
-            source = f.read()
-        if source.count(text) != 1:
-            sys.exit(f"instructions.py: no one {text!r} in {path} to replace")
-        with open(path, "w") as f:
-            f.write(source.replace(text, replacement))
+        for file, text, replacement in patches:
+            path = os.path.join(tree, file)
+            with open(path) as f:
+                source = f.read()
+            if source.count(text) != 1:
+                sys.exit(f"instructions.py: no one {text!r} in {path} to replace")
+            with open(path, "w") as f:
+                f.write(source.replace(text, replacement))
         run = os.path.join(tmp, "run-" + name)
         os.mkdir(run)
         bench, dumps = count(onlab, bench_args + ["--models", VARIANT_MODELS, "--geometry",

@@ -423,7 +423,7 @@ def replaced_forms(counts):
         return {r["model"]: r["total"] - floor for r in rows}
 
     cols = [(v["what"], shading_of(v["rows"])) for v in found]
-    names = [n for n in found[0]["rows"] if n["model"] not in ("unlit", "lambert")]
+    names = [n for n in found[0]["rows"] if n["model"] != "unlit"]
     floor = floor_of(base.values())
     # The floor's frame in the variants' runs that leave it unpatched (within 1%) against the
     # production run's: how far two runs of the same frame came apart.
@@ -489,6 +489,15 @@ def replaced_forms(counts):
         else:
             words.append("Reading the frame's values as uniforms in sphere.frag moves the floor "
                          "by %+.0f%%." % more)
+    division = next((v for v in found if v["variant"] == "constant_divisions"), None)
+    if division:
+        c = shading_of(division["rows"])
+        more = {n: 100 * (c[n] / base[n]["shading"] - 1) for n in ("lambert", "on-full")}
+        words.append("With the divisions by constants written as divisions (x / PI), `lambert` "
+                     "runs %.0f%% more shading instructions and `on-full` %.0f%% more: llvmpipe "
+                     "divides, one division for each channel of a vec3, so the shaders multiply "
+                     "by the reciprocal, which the compiler folds, and by the colour last." % (
+                         more["lambert"], more["on-full"]))
     out.append(" ".join(words))
     return "\n".join(out)
 

@@ -179,8 +179,8 @@ void on_full_lut_terms(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, sampler2D 
 
 // Oren & Nayar 1994, eq. 47 (A with 0.33, or the footnote's 0.57), without trigonometry:
 // max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r), with s = L.V - (N.L)(N.V)
-// (the projections' product for a unit N, in two operations). The unlit case is selected at the
-// end, without a branch; the 0/0 where cos_i = cos_r = 0 is never selected.
+// (the projections' product for a unit N, in two operations). The unlit case is selected before
+// the colour multiplies, without a branch; the 0/0 where cos_i = cos_r = 0 is never selected.
 vec3 on_simple(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote)
 {
     float n_l = dot(n, l);
@@ -191,11 +191,11 @@ vec3 on_simple(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote)
     float a = 1.0 - 0.5 * (footnote ? r.r57 : r.r33);
     float b = 0.45 * r.r09;
     float cos_b = max(cos_i, cos_r);
-    // rho / PI kept: written as the multiplication, this program shaded 3.5x slower in about half
-    // the runs (every run under setarch -R), an effect of where the code lands in memory that we
-    // did not find the cause of (docs/tradeoff.md).
-    vec3 f = rho / PI * (cos_i * a + b * max(s, 0.0) * (cos_i / cos_b));
-    return cos_i > 0.0 ? f : vec3(0.0);
+    float k = cos_i > 0.0 ? cos_i * a + b * max(s, 0.0) * (cos_i / cos_b) : 0.0;
+    // rho / PI kept a division: written as a multiplication, this program shaded several times
+    // slower in some processes (in every one under setarch -R) on a 2-CPU EPYC, and no faster in
+    // the rest: an effect of where llvmpipe's code or data lands, whose cause we did not find.
+    return rho / PI * k;
 }
 
 // The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.h): indexed
