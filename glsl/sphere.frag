@@ -88,10 +88,11 @@ float onlab_coverage_at(float dist, float r) { return clamp(r - dist + 0.5, 0.0,
 
 // The unit normal the pixel is shaded with: exact at the pixel centre where the pixel is fully
 // covered; in a silhouette pixel, at the centroid of its covered strip (r - coverage/2 from the
-// centre), which is continuous with the inside and stays on the sphere.
+// centre), which is continuous with the inside and stays on the sphere. One division by r a
+// pixel, not one for each of x and y: llvmpipe divides lane by lane.
 vec3 onlab_impostor_normal(vec2 d, float dist, float r, float coverage)
 {
-    vec2 xy = coverage < 1.0 ? d * ((r - 0.5 * coverage) / (dist * r)) : d / r;
+    vec2 xy = d * (coverage < 1.0 ? (r - 0.5 * coverage) / (dist * r) : 1.0 / r);
     return vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));
 }
 #endif
@@ -111,7 +112,7 @@ void main()
     // The cell that holds the pixel centre, its sphere centred in it. At the grid's edge float
     // rounding may give the cell beyond, where the pixel is outside every circle; its column is
     // clamped to the table, which GL leaves undefined beyond its end.
-    vec2 cell = floor((gl_FragCoord.xy - onlab_v_grid.xy) / onlab_v_grid.z);
+    vec2 cell = floor((gl_FragCoord.xy - onlab_v_grid.xy) * (1.0 / onlab_v_grid.z));
     vec3 center_radius_px = vec3(onlab_v_grid.xy + (cell + 0.5) * onlab_v_grid.z, onlab_v_grid.w);
     int column = int(clamp(cell.x, 0.0, onlab_v_grid_rho_columns.w - 1.0));
     vec4 material =
