@@ -117,8 +117,8 @@ template <typename T> T lambert(const Vec3<T>& n, const Vec3<T>& l, T rho)
 // Trigonometry only for the two angles themselves; cos(theta_i) is folded into tan(beta) and
 // tan((alpha+beta)/2) so that grazing light (cos -> 0, tan -> inf) never forms 0 * inf.
 template <typename T>
-void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho, T& l1,
-                   T& l2)
+void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r,
+                   T rho, T& l1, T& l2)
 {
     const Geometry<T> g = on_geometry(n, l, v);
     if (!(g.cos_i > T(0))) {
@@ -148,8 +148,7 @@ void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const R
     l1 = rho / kPi<T> *
          (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +
           (T(1) - std::abs(g.cos_phi)) * c3 * cos_i_tan_half);
-    l2 = T(0.17) * rho * rho / kPi<T> * g.cos_i * r.r13 *
-         (T(1) - g.cos_phi * two_b_pi * two_b_pi);
+    l2 = T(0.17) * rho * rho / kPi<T> * g.cos_i * r.r13 * (T(1) - g.cos_phi * two_b_pi * two_b_pi);
 }
 
 template <typename T>
@@ -194,8 +193,9 @@ void on_full_lut_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, con
 }
 
 // Oren & Nayar 1994, eq. 47, the qualitative model: A with 0.33 (eq. 47), or with the footnote's
-// 0.57 where `footnote`. max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r) exactly, since
-// sin(alpha) sin(beta) = sin_i sin_r and cos(beta) = max(cos_i, cos_r): no trigonometry at all.
+// 0.57 where `footnote`. max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r)
+// exactly, since sin(alpha) sin(beta) = sin_i sin_r and cos(beta) = max(cos_i, cos_r): no
+// trigonometry at all.
 template <typename T>
 T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho,
             bool footnote)
@@ -217,8 +217,7 @@ T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughnes
 // u = sqrt(1 - cos) of (cos_r, cos_i), texel k holding u = k / (size - 1).
 template <typename T, typename Sampler>
 T on_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& r, T rho,
-                bool footnote,
-                const Sampler& lut)
+                bool footnote, const Sampler& lut)
 {
     const Geometry<T> g = on_geometry(n, l, v);
     if (!(g.cos_i > T(0)))
