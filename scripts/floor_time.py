@@ -18,20 +18,11 @@ import subprocess
 import sys
 import tempfile
 
-from instructions import FLOOR_STEPS, glsl_dir
+from instructions import FLOOR_STEPS, glsl_dir, replace_once
 
 # impostor.vert's point position, and the same point off the screen: no fragment is shaded.
 ON_SCREEN = "    gl_Position = vec4(px / onlab_viewport_px * 2.0 - 1.0, 0.0, 1.0);\n"
 OFF_SCREEN = "    gl_Position = vec4(4.0, 4.0, 0.0, 1.0); // off the screen\n"
-
-
-def replace_once(path, text, replacement):
-    with open(path) as f:
-        source = f.read()
-    if source.count(text) != 1:
-        sys.exit(f"floor_time.py: no one {text!r} in {path} to replace")
-    with open(path, "w") as f:
-        f.write(source.replace(text, replacement))
 
 
 def trees(glsl, tmp):

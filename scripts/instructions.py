@@ -233,6 +233,17 @@ VARIANTS = [
 VARIANT_MODELS = "on-simple,chapter-simple,on-full,eon"
 
 
+def replace_once(path, text, replacement):
+    """Replaces the one `text` in the file at `path`; exits where it is not there exactly once
+    (a shader changed under the patch)."""
+    with open(path) as f:
+        source = f.read()
+    if source.count(text) != 1:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: no one {text!r} in {path} to replace")
+    with open(path, "w") as f:
+        f.write(source.replace(text, replacement))
+
+
 def variants(onlab, bench_args, tmp):
     """The frames of VARIANT_MODELS (and the floor) with each of VARIANTS patched in."""
     glsl = glsl_dir(bench_args)
@@ -241,13 +252,7 @@ def variants(onlab, bench_args, tmp):
         tree = os.path.join(tmp, "glsl-" + name)
         shutil.copytree(glsl, tree)
         for file, text, replacement in patches:
-            path = os.path.join(tree, file)
-            with open(path) as f:
-                source = f.read()
-            if source.count(text) != 1:
-                sys.exit(f"instructions.py: no one {text!r} in {path} to replace")
-            with open(path, "w") as f:
-                f.write(source.replace(text, replacement))
+            replace_once(os.path.join(tree, file), text, replacement)
         run = os.path.join(tmp, "run-" + name)
         os.mkdir(run)
         bench, dumps = count(onlab, bench_args + ["--models", VARIANT_MODELS, "--geometry",
