@@ -7,8 +7,9 @@ on-full's beside it, through the renderer's RGBA16F target. Each step is a bench
 own (its own shader tree), the steps alternating over ROUNDS rounds; a figure is the median over
 the rounds of each run's median frame. Not through RGBA32F: there the constant colour's frame
 took 1.1 ms in one bench process and 2.3 ms in the next on a 2-CPU EPYC, so a median of a few
-runs would only say which of the two came up more. Writes OUT/floor-time.json and OUT/floor-time.md. Usage: floor_time.py ONLAB OUT
-[--rounds N] [BENCH OPTIONS...]; scripts/tradeoff runs it for docs/data."""
+runs would only say which of the two came up more. Writes OUT/floor-time.json and
+OUT/floor-time.md. Usage: floor_time.py ONLAB OUT [--rounds N] [BENCH OPTIONS...];
+scripts/tradeoff runs it for docs/data."""
 
 import json
 import os
