@@ -95,9 +95,10 @@ def main():
              for name, what, _ in steps]
     on_full = statistics.median(r["on-full"] for r in runs["unlit"])
     os.makedirs(out, exist_ok=True)
-    for name, text in (("floor-time.json", json.dumps(
-            {"renderer": renderer, "rounds": rounds, "bench_args": bench_args, "steps": table,
-             "on_full_ms": on_full}, indent=1) + "\n"), ("floor-time.md", markdown(table, on_full))):
+    data = {"renderer": renderer, "rounds": rounds, "bench_args": bench_args, "steps": table,
+            "on_full_ms": on_full}
+    for name, text in (("floor-time.json", json.dumps(data, indent=1) + "\n"),
+                       ("floor-time.md", markdown(table, on_full))):
         with open(os.path.join(out, name + ".tmp"), "w") as f:
             f.write(text)
         os.replace(os.path.join(out, name + ".tmp"), os.path.join(out, name))
