@@ -502,7 +502,6 @@ def replaced_forms(counts):
     return "\n".join(out)
 
 
-
 def floor_time_doc(ft):
     """The floor's time taken apart (docs/data/floor-time.json), with what it means for the
     floor's target."""
@@ -537,6 +536,7 @@ def floor_time_doc(ft):
                   "constant colour's frame (%.2f ms): the coverage and the colour are what stand "
                   "between." % (goal, ms["constant"]))
     return out + ["", words]
+
 
 def instruction_analysis(counts, report):
     """The same frames counted by callgrind (./scripts/instructions): what each costs in executed
