@@ -13,13 +13,12 @@ scripts/tradeoff runs it for docs/data."""
 
 import json
 import os
-import shutil
 import statistics
 import subprocess
 import sys
 import tempfile
 
-from instructions import FLOOR_STEPS, glsl_dir, replace_once
+from instructions import FLOOR_STEPS, FLOOR_WHAT, floor_step_tree, glsl_dir, replace_once
 
 # impostor.vert's point position, and the same point off the screen: no fragment is shaded.
 ON_SCREEN = "    gl_Position = vec4(px / onlab_viewport_px * 2.0 - 1.0, 0.0, 1.0);\n"
@@ -34,17 +33,11 @@ def trees(glsl, tmp):
             [("off-screen", "the clear, the draw calls and glFinish: the points off the screen, "
               "no fragment", constant_body, True)] +
             [(name, what, body, False) for name, what, body in FLOOR_STEPS]):
-        tree = os.path.join(tmp, "glsl-" + name)
-        shutil.copytree(glsl, tree)
-        frag = os.path.join(tree, "sphere.frag")
-        with open(frag) as f:
-            text = f.read()
-        replace_once(frag, text[text.index("\nvoid main()\n"):], "\nvoid main()\n" + body)
+        tree = floor_step_tree(glsl, tmp, name, body)
         if off_screen:
             replace_once(os.path.join(tree, "impostor.vert"), ON_SCREEN, OFF_SCREEN)
         out.append((name, what, tree))
-    out.append(("unlit", "and the unlit model's colour composited over the background: the floor",
-                glsl))
+    out.append(("unlit", FLOOR_WHAT, glsl))
     return out
 
 
@@ -58,8 +51,8 @@ def bench(onlab, tree, bench_args, path):
         sys.exit(f"floor_time.py: the bench failed with {tree}:\n{run.stderr}")
     with open(path) as f:
         run = json.load(f)
-    if not run["drawn"].startswith("impostor points"):  # the steps replace the points' shader
-        sys.exit(f"floor_time.py: the frame was drawn as {run['drawn']!r}, not as points: "
+    if run["primitive"] != "points":  # the steps replace the points' shader
+        sys.exit(f"floor_time.py: the frame was drawn as {run['primitive']}, not as points: "
                  "take a --size or --grid whose cells are wider than 40 px")
     return {m["name"]: m["ms_median"] for m in run["models"]}
 

@@ -271,6 +271,24 @@ def impostor_frames(onlab, bench_args, extra, tmp, name):
     return bench, {r["model"]: r for r in frames(bench, dumps)}
 
 
+# The floor itself, the last step.
+FLOOR_WHAT = "and the unlit model's colour composited over the background: the floor"
+
+
+def floor_step_tree(glsl, tmp, name, body):
+    """A copy of `glsl` in `tmp` whose sphere.frag main() is `body`: one step of the floor."""
+    tree = os.path.join(tmp, "glsl-" + name)
+    shutil.copytree(glsl, tree)
+    path = os.path.join(tree, "sphere.frag")
+    with open(path) as f:
+        text = f.read()
+    if text.count("\nvoid main()\n") != 1:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: no one 'void main()' in {path} to replace")
+    with open(path, "w") as f:
+        f.write(text[:text.index("\nvoid main()\n")] + "\nvoid main()\n" + body)
+    return tree
+
+
 def floor_steps(onlab, bench_args, tmp):
     """The unlit frame's instructions at each step of FLOOR_STEPS, the shader otherwise that of
     the bench's --glsl-dir; then the frame itself, counted the same way. And the same frames
@@ -278,28 +296,16 @@ def floor_steps(onlab, bench_args, tmp):
     glsl = glsl_dir(bench_args)
     steps = []
     for name, what, body in FLOOR_STEPS:
-        tree = os.path.join(tmp, "glsl-" + name)
-        shutil.copytree(glsl, tree)
-        path = os.path.join(tree, "sphere.frag")
-        with open(path) as f:
-            text = f.read()
-        if text.count("\nvoid main()\n") != 1:
-            sys.exit(f"instructions.py: no one 'void main()' in {path} to replace")
-        with open(path, "w") as f:
-            f.write(text[:text.index("\nvoid main()\n")] + "\nvoid main()\n" + body)
+        tree = floor_step_tree(glsl, tmp, name, body)
         unlit = impostor_frames(onlab, bench_args, ["--glsl-dir", tree], tmp, name)[1]["unlit"]
         steps.append({"step": name, "what": what, "total": unlit["total"], "jit": unlit["jit"],
                       "llvmpipe_c": unlit["llvmpipe_c"]})
     coarse = impostor_frames(onlab, bench_args, [], tmp, "floor")[1]
-    steps.append({"step": "unlit", "what": "and the unlit model's colour composited over the "
-                  "background: the floor", "total": coarse["unlit"]["total"],
+    steps.append({"step": "unlit", "what": FLOOR_WHAT, "total": coarse["unlit"]["total"],
                   "jit": coarse["unlit"]["jit"], "llvmpipe_c": coarse["unlit"]["llvmpipe_c"]})
     fine_bench, fine = impostor_frames(onlab, bench_args, ["--grid", "64x96"], tmp, "fine-grid")
-    drawn = fine_bench.get("drawn", "")
     return steps, {"grid": fine_bench["grid"], "rows": list(fine.values()),
-                   "coarse_rows": list(coarse.values()),
-                   "drawn_as": drawn.split()[1].rstrip(",") if drawn.startswith("impostor ") else
-                   drawn}
+                   "coarse_rows": list(coarse.values()), "drawn_as": fine_bench["primitive"]}
 
 
 def glsl_dir(bench_args):

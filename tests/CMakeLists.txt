@@ -88,6 +88,11 @@ set_tests_properties("docs: commands and figures" PROPERTIES COST 10000)
 add_test(NAME "studies: scripts/floor_time.py takes the floor apart"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/floor_time.py
                  ${PROJECT_SOURCE_DIR}/scripts/floor_time.py $<TARGET_FILE:onlab>)
+# The same for scripts/instructions.py's variants: every patch still applies, and each patched
+# shader tree still draws (tests/studies/variants.py).
+add_test(NAME "studies: scripts/instructions.py's variants still patch glsl/"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/variants.py
+                 ${PROJECT_SOURCE_DIR}/scripts $<TARGET_FILE:onlab> ${PROJECT_SOURCE_DIR}/glsl)
 
 # valgrind memcheck of one render and one GL eval (about 20 s each): any error, or a definite leak
 # that is not Mesa's own (valgrind/mesa.supp), fails. Not in the sanitizer build, whose ASan

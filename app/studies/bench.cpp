@@ -168,6 +168,7 @@ void time_rows(const ShaderLibrary& library, const BenchOptions& o,
     RenderInfo info; // after the timing: its draw is none of the timed frames
     renderers.front()->draw(scenes.front(), &info);
     report.drawn = info.geometry;
+    report.primitive = info.primitive;
     for (size_t k = 0; k < report.rows.size(); ++k) {
         BenchRow& row = report.rows[k];
         row.ms = ms[k];

@@ -72,6 +72,7 @@ struct BenchReport {
     int grid_rows = 0, grid_columns = 0; // the spheres of each model's frame
     std::string dispatch, geometry;      // the main rows' geometry, and the mesh's too if compared
     std::string drawn;                   // how the main renderer drew the first model's frame
+    std::string primitive;               // of that: RenderInfo::primitive
     TimingWindow window;                 // the timed frames' page faults
     std::vector<BenchRow> rows;
 };

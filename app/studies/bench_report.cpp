@@ -204,6 +204,7 @@ std::string bench_json(const BenchReport& r)
                 {"dispatch", r.dispatch},
                 {"geometry", r.geometry},
                 {"drawn", r.drawn},
+                {"primitive", r.primitive},
                 {"page_faults_per_frame", r.window.page_faults_per_frame},
                 {"units", "pi Lr/(rho E0)"},
                 {"models", models}}

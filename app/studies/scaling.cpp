@@ -1,7 +1,6 @@
 // The scaling study: the benchmark frame at seven resolutions, then at five sphere counts.
 #include "studies/scaling.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <sstream>
@@ -18,6 +17,11 @@
 namespace onlab {
 
 namespace {
+
+// The models timed, in the tables' column order; on-full's is the one timed again forced to
+// points and to tiles, and its frame the ratio to 24 spheres.
+constexpr const char* kModels = "lambert,on-simple,on-full";
+constexpr size_t kOnFull = 2;
 
 using json = nlohmann::ordered_json;
 
@@ -67,12 +71,12 @@ json against_resolution(const ShaderLibrary& library, const std::vector<Model>& 
                               {"pixels", pixels},
                               {"lambert", t[0]},
                               {"on-simple", t[1]},
-                              {"on-full", t[2]},
+                              {"on-full", t[kOnFull]},
                               {"page_faults_per_frame", timings.window.page_faults_per_frame},
                               {"ms", timings.ms}});
         char buf[160];
         std::snprintf(buf, sizeof buf, "| %dx%d | %.0f | %.2f | %.2f | %.2f | %.2f |\n", size[0],
-                      size[1], pixels, t[0], t[1], t[2], t[0] * 1e6 / pixels);
+                      size[1], pixels, t[0], t[1], t[kOnFull], t[0] * 1e6 / pixels);
         md << buf;
         std::fprintf(stderr, "bench --scaling: %dx%d done\n", size[0], size[1]);
     }
@@ -110,10 +114,7 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
         std::vector<TimedDraw> items;
         for (const GridScene& scene : scenes)
             items.push_back({&renderer, &scene});
-        const GridScene& on_full = scenes[size_t(
-            std::find_if(models.begin(), models.end(),
-                         [](const Model& m) { return m.id == ModelId::on_full && !m.lut; }) -
-            models.begin())];
+        const GridScene& on_full = scenes[kOnFull];
         if (!mesh)
             items.insert(items.end(), {{&*as_points, &on_full}, {&*as_tiles, &on_full}});
         TimingWindow window;
@@ -131,13 +132,13 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
         const int segments = mesh ? sphere_segments_for_radius(cells.radius_px()) : 0;
         const int draws = mesh ? g[0] * g[1] : 1;
         if (first_on_full == 0)
-            first_on_full = t[2];
+            first_on_full = t[kOnFull];
         json row{{"spheres", g[0] * g[1]},
                  {"cell_px", cells.cell_px},
                  {"drawn_as", drawn},
                  {"segments", segments},
                  {"draws", draws},
-                 {"on_full_ratio_to_24", t[2] / first_on_full},
+                 {"on_full_ratio_to_24", t[kOnFull] / first_on_full},
                  {"page_faults_per_frame", window.page_faults_per_frame}};
         json row_ms = json::object();
         for (size_t m = 0; m < models.size(); ++m) {
@@ -148,14 +149,15 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
         std::snprintf(buf, sizeof buf, "| %d | %.2f | %s | %d | %.2f | %.2f | %.2f | %.2f |",
                       g[0] * g[1], cells.cell_px,
                       mesh ? (std::to_string(segments) + " segments each").c_str() : drawn.c_str(),
-                      draws, t[0], t[1], t[2], t[2] / first_on_full);
+                      draws, t[0], t[1], t[kOnFull], t[kOnFull] / first_on_full);
         md << buf;
-        if (!mesh) {
-            row["on-full as points"] = t[3];
-            row["on-full as tiles"] = t[4];
-            row_ms["on-full as points"] = ms[3];
-            row_ms["on-full as tiles"] = ms[4];
-            std::snprintf(buf, sizeof buf, " %.2f | %.2f |", t[3], t[4]);
+        if (!mesh) { // timed after the models
+            const size_t forced = models.size();
+            row["on-full as points"] = t[forced];
+            row["on-full as tiles"] = t[forced + 1];
+            row_ms["on-full as points"] = ms[forced];
+            row_ms["on-full as tiles"] = ms[forced + 1];
+            std::snprintf(buf, sizeof buf, " %.2f | %.2f |", t[forced], t[forced + 1]);
             md << buf;
         }
         md << "\n";
@@ -184,7 +186,7 @@ std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext&
               "are at most " +
                   format_number(RenderOptions{}.tile_cell_px) +
                   " px), analytic coverage, 1 sample RGBA16F";
-    const std::vector<Model> models = parse_model_list("lambert,on-simple,on-full");
+    const std::vector<Model> models = parse_model_list(kModels);
     std::ostringstream md;
     md << "Frame time (ms, median of " << frames << " after " << kWarmupFrames
        << " warm-up frames, models interleaved; " << framebuffer << "; " << context.description()

@@ -216,8 +216,8 @@ TEST_SUITE("render")
             RenderInfo as_points, as_tiles;
             const Image a = as_points_renderer.render(*layout.scene, &as_points);
             const Image b = as_tiles_renderer.render(*layout.scene, &as_tiles);
-            CHECK(as_points.geometry.rfind("impostor points", 0) == 0);
-            REQUIRE(as_tiles.geometry.rfind("impostor tiles", 0) == 0);
+            CHECK(as_points.primitive == "points");
+            REQUIRE(as_tiles.primitive == "tiles");
             CHECK(as_tiles.draws.size() == as_points.draws.size());
             double worst = 0;
             for (size_t i = 0; i < a.rgb.size(); ++i)
