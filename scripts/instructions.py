@@ -190,11 +190,28 @@ void main()
     float background = onlab_background;
     bool over_background = onlab_over_background;
 """
+# The impostor's normal with both sides of its choice waiting for as little as they can, and the
+# same on one path, each step after the last.
+NORMAL_SIDE_BY_SIDE = """    float inv_r = 1.0 / r; // the instance's: on no pixel's path
+    float dd = dot(d, d);
+    float inv_dist = dist * (1.0 / dd); // inf * 0 at the centre, where the inside is chosen
+    float scale_rim = 0.5 * inv_r + (0.5 * (r - 0.5) * inv_r) * inv_dist; // m / dist
+    float m = 0.5 * inv_r * (r + dist - 0.5);
+    bool full = coverage >= 1.0;
+    vec2 xy = d * (full ? inv_r : scale_rim);
+    float z_full = sqrt(max(0.0, 1.0 - dd * (inv_r * inv_r)));
+    float z_rim = sqrt(max(0.0, 1.0 - m * m));
+    return vec3(xy, full ? z_full : z_rim);
+"""
+NORMAL_ONE_PATH = (
+    "    vec2 xy = d * (coverage < 1.0 ? (r - 0.5 * coverage) / (dist * r) : 1.0 / r);\n"
+    "    return vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));\n")
 # The shader forms that production replaced, each patched back into a copy of glsl/ (name, what,
 # and the patches: file, text, its replacement): what the per-model program's compiled-in LUT
-# switch, on_angle's polynomial, the constant view, the frame's values as flat inputs and the
-# divisions by constants written as multiplications save over the GL's uniform branch and atan,
-# a uniform view, the frame's values as the fragment shader's uniforms and x / PI.
+# switch, on_angle's polynomial, the constant view, the frame's values as flat inputs, the
+# divisions by constants written as multiplications and the normal's two sides side by side save
+# over the GL's uniform branch and atan, a uniform view, the frame's values as the fragment
+# shader's uniforms, x / PI and the normal on one path.
 ON = os.path.join("brdf", "oren_nayar.glsl")
 VARIANTS = [
     ("lut_uniform", "the LUT switch a uniform in each model's program (both sides compiled)",
@@ -211,6 +228,7 @@ VARIANTS = [
      [(os.path.join("brdf", "dispatch.glsl"), "f = rho * (1.0 / PI);", "f = rho / PI;"),
       (ON, "return rho * ((1.0 / PI) * clamp(dot(n, l), 0.0, 1.0));",
        "return rho / PI * clamp(dot(n, l), 0.0, 1.0);"),
+      (ON, "return rho * (k * (1.0 / PI));", "return rho / PI * k;"),
       (ON, "float two_b_pi = (2.0 / PI) * beta;", "float two_b_pi = 2.0 * beta / PI;"),
       (ON, "float four_ab = (4.0 / (PI * PI)) * alpha * beta;",
        "float four_ab = 4.0 * alpha * beta / (PI * PI);"),
@@ -229,6 +247,8 @@ VARIANTS = [
       (os.path.join("brdf", "eon.glsl"),
        "vec3 ms = rho_ms * ((1.0 / (PI * (FON_C1 - FON_C2))) * ar * d_o * d_i * g.cos_i);",
        "vec3 ms = rho_ms / PI * ar * d_o * d_i / (FON_C1 - FON_C2) * g.cos_i;")]),
+    ("normal_one_path", "the impostor's normal on one path: the rim's scale after dist, z after xy",
+     [("sphere.frag", NORMAL_SIDE_BY_SIDE, NORMAL_ONE_PATH)]),
 ]
 VARIANT_MODELS = "on-simple,chapter-simple,on-full,eon"
 

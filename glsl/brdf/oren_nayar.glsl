@@ -192,10 +192,10 @@ vec3 on_simple(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote)
     float b = 0.45 * r.r09;
     float cos_b = max(cos_i, cos_r);
     float k = cos_i > 0.0 ? cos_i * a + b * max(s, 0.0) * (cos_i / cos_b) : 0.0;
-    // rho / PI kept a division: written as a multiplication, this program shaded several times
-    // slower in some processes (in every one under setarch -R) on a 2-CPU EPYC, and no faster in
-    // the rest: an effect of where llvmpipe's code or data lands, whose cause we did not find.
-    return rho / PI * k;
+    // Some forms of this line (rho * ((1.0 / PI) * k) among them) made the program shade several
+    // times slower in some processes, on a 2-CPU EPYC: the same code, where llvmpipe's code or
+    // data lands; docs/tradeoff.md says how this form was checked.
+    return rho * (k * (1.0 / PI));
 }
 
 // The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.h): indexed
