@@ -3,7 +3,9 @@
 apart its instructions: the bench frame timed with impostor.vert's points moved off the screen
 (the clear, the draw calls and glFinish, no fragment), then with sphere.frag's main() replaced by
 each of instructions.py's FLOOR_STEPS, each in a copy of glsl/; then the unlit frame itself, and
-on-full's beside it, through the renderer's RGBA16F target. Each step is a bench process of its
+on-full's beside it, through the renderer's RGBA16F target. Beside them, the production tree
+with the impostor's normal as it was before (instructions.py's variant "normal_one_path"): its
+lambert and on-full shading against production's. Each step is a bench process of its
 own (its own shader tree), the steps alternating over ROUNDS rounds; a figure is the median over
 the rounds of each run's median frame. Not through RGBA32F: there the constant colour's frame
 took 1.1 ms in one bench process and 2.3 ms in the next on a 2-CPU EPYC, so a median of a few
@@ -18,11 +20,14 @@ import subprocess
 import sys
 import tempfile
 
-from instructions import FLOOR_STEPS, FLOOR_WHAT, floor_step_tree, glsl_dir, replace_once
+from instructions import (FLOOR_STEPS, FLOOR_WHAT, floor_step_tree, glsl_dir, replace_once,
+                          variant_tree)
 
 # impostor.vert's point position, and the same point off the screen: no fragment is shaded.
 ON_SCREEN = "    gl_Position = vec4(px / onlab_viewport_px * 2.0 - 1.0, 0.0, 1.0);\n"
 OFF_SCREEN = "    gl_Position = vec4(4.0, 4.0, 0.0, 1.0); // off the screen\n"
+# The variant timed beside production: the normal's form that this one replaced.
+ONE_PATH = "normal_one_path"
 
 
 def trees(glsl, tmp):
@@ -38,7 +43,7 @@ def trees(glsl, tmp):
             replace_once(os.path.join(tree, "impostor.vert"), ON_SCREEN, OFF_SCREEN)
         out.append((name, what, tree))
     out.append(("unlit", FLOOR_WHAT, glsl))
-    return out
+    return out + [(ONE_PATH, "the normal on one path", variant_tree(glsl, tmp, ONE_PATH))]
 
 
 def bench(onlab, tree, bench_args, path):
@@ -85,11 +90,17 @@ def main():
         with open(path) as f:
             renderer = json.load(f)["renderer"]
     table = [{"step": name, "what": what, "ms": statistics.median(r["unlit"] for r in runs[name])}
-             for name, what, _ in steps]
+             for name, what, _ in steps if name != ONE_PATH]
     on_full = statistics.median(r["on-full"] for r in runs["unlit"])
+
+    def shading(name, model):  # the median over the rounds of each run's model above its floor
+        return statistics.median(r[model] - r["unlit"] for r in runs[name])
+
+    normal = {tree: {model: shading(name, model) for model in ("lambert", "on-full")}
+              for tree, name in (("production", "unlit"), ("one_path", ONE_PATH))}
     os.makedirs(out, exist_ok=True)
     data = {"renderer": renderer, "rounds": rounds, "bench_args": bench_args, "steps": table,
-            "on_full_ms": on_full}
+            "on_full_ms": on_full, "normal_shading_ms": normal}
     for name, text in (("floor-time.json", json.dumps(data, indent=1) + "\n"),
                        ("floor-time.md", markdown(table, on_full))):
         with open(os.path.join(out, name + ".tmp"), "w") as f:

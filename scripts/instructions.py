@@ -264,15 +264,21 @@ def replace_once(path, text, replacement):
         f.write(source.replace(text, replacement))
 
 
+def variant_tree(glsl, tmp, name):
+    """A copy of `glsl` in `tmp` with the patches of VARIANTS' `name`."""
+    tree = os.path.join(tmp, "glsl-" + name)
+    shutil.copytree(glsl, tree)
+    for file, text, replacement in next(p for n, _, p in VARIANTS if n == name):
+        replace_once(os.path.join(tree, file), text, replacement)
+    return tree
+
+
 def variants(onlab, bench_args, tmp):
     """The frames of VARIANT_MODELS (and the floor) with each of VARIANTS patched in."""
     glsl = glsl_dir(bench_args)
     out = []
-    for name, what, patches in VARIANTS:
-        tree = os.path.join(tmp, "glsl-" + name)
-        shutil.copytree(glsl, tree)
-        for file, text, replacement in patches:
-            replace_once(os.path.join(tree, file), text, replacement)
+    for name, what, _ in VARIANTS:
+        tree = variant_tree(glsl, tmp, name)
         run = os.path.join(tmp, "run-" + name)
         os.mkdir(run)
         bench, dumps = count(onlab, bench_args + ["--models", VARIANT_MODELS, "--geometry",

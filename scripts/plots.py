@@ -350,6 +350,45 @@ def geometry_section(report, production):
     return "\n".join(out)
 
 
+def normal_time_doc(ft, counts):
+    """The impostor's normal in production's form and in the one it replaced, timed by
+    scripts/floor_time.py and counted by scripts/instructions.py: what llvmpipe's shading time
+    follows."""
+    normal = ft.get("normal_shading_ms") if ft else None
+    if not normal:
+        return ""
+    new, old = normal["production"], normal["one_path"]
+    variant = next((v for v in (counts or {}).get("variants", [])
+                    if v["variant"] == "normal_one_path"), None)
+    counted = ""
+    if variant:
+        base = {r["model"]: r["total"] for r in counts["rows"]
+                if r["geometry"] == "impostor" and not r["uniform_switch"]}
+        rows = {r["model"]: r["total"] for r in variant["rows"]}
+
+        def more(model):
+            m = 100 * ((rows[model] - rows["unlit"]) / (base[model] - base["unlit"]) - 1)
+            return abs(m), "more" if m >= 0 else "fewer"
+
+        counted = (" Counted (the variant \"the normal on one path\", below), the old form runs "
+                   "%.0f%% %s shading instructions in `lambert`'s frame and %.0f%% %s in "
+                   "`on-full`'s." % (more("lambert") + more("on-full")))
+    return ("The impostor's normal shows what the shading time follows. llvmpipe computes both "
+            "sides of the choice between a fully covered pixel's normal and a silhouette "
+            "pixel's, for every pixel, and every shading step waits for the normal. In the form "
+            "that production replaced, the silhouette's scale was a division after dist's square "
+            "root, and z a square root after the scaled xy: one slow operation after another, "
+            "on every pixel's path. Production's inside waits on d alone, and the silhouette's "
+            "slow operations run side by side (glsl/sphere.frag). Timed in the same rounds "
+            "(`scripts/floor_time.py`, docs/data/floor-time.json), `on-full` shades in %.2f ms "
+            "with production's normal against %.2f ms with the old one, and `lambert` in %.2f "
+            "against %.2f.%s So a pixel's shading time here follows the chain of slow "
+            "operations that it waits on, one after another, more than the number of "
+            "instructions it runs: one reason why `on-full` costs more a shading instruction than "
+            "the chapter's shaders (above)." % (new["on-full"], old["on-full"], new["lambert"],
+                                    old["lambert"], counted))
+
+
 def shading_analysis(report):
     """Where the shading time goes, from this run's figures: each model's shading above the unlit
     floor beside its SPIR-V size (spirv-opt -O of the same program), so that a reader sees whether
@@ -656,6 +695,9 @@ def instruction_analysis(counts, report):
                        "shorter on llvmpipe, whose `acos`, `sin` and `tan` are polynomials of "
                        "multiply-adds about as long as what the trig-free forms do instead." %
                        figures)
+    normal = normal_time_doc(floor_time, counts)
+    if normal:
+        out += ["", normal]
     return "\n".join(out)
 
 
