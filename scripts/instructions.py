@@ -209,9 +209,10 @@ NORMAL_ONE_PATH = (
 # The shader forms that production replaced, each patched back into a copy of glsl/ (name, what,
 # and the patches: file, text, its replacement): what the per-model program's compiled-in LUT
 # switch, on_angle's polynomial, the constant view, the frame's values as flat inputs, the
-# divisions by constants written as multiplications and the normal's two sides side by side save
-# over the GL's uniform branch and atan, a uniform view, the frame's values as the fragment
-# shader's uniforms, x / PI and the normal on one path.
+# divisions by constants written as multiplications, the normal's two sides side by side and the
+# sines from cross products save over the GL's uniform branch and atan, a uniform view, the
+# frame's values as the fragment shader's uniforms, x / PI, the normal on one path and the sines
+# from the projections.
 ON = os.path.join("brdf", "oren_nayar.glsl")
 VARIANTS = [
     ("lut_uniform", "the LUT switch a uniform in each model's program (both sides compiled)",
@@ -249,6 +250,10 @@ VARIANTS = [
        "vec3 ms = rho_ms / PI * ar * d_o * d_i / (FON_C1 - FON_C2) * g.cos_i;")]),
     ("normal_one_path", "the impostor's normal on one path: the rim's scale after dist, z after xy",
      [("sphere.frag", NORMAL_SIDE_BY_SIDE, NORMAL_ONE_PATH)]),
+    ("sines_after_dot", "on_geometry's sines from the projections, after n.l",
+     [(ON, "    vec3 n_x_l = cross(n, l);\n    vec3 n_x_v = cross(n, v);\n"
+       "    float ll = dot(n_x_l, n_x_l);\n    float vv = dot(n_x_v, n_x_v);\n",
+       "    float ll = dot(lp, lp);\n    float vv = dot(vp, vp);\n")]),
 ]
 VARIANT_MODELS = "on-simple,chapter-simple,on-full,eon"
 

@@ -76,9 +76,9 @@ template <typename T> Roughness<T> fon_roughness(T fon_r)
 // scale-free where the polynomial is not.
 template <typename T> T on_angle(T sin_t, T cos_t) { return std::atan2(sin_t, cos_t); }
 
-// The angles of the 1994 paper, from vectors, robustly: theta_i and theta_r from the tangent-plane
-// projections (accurate near the normal, where acos(dot) loses half its digits), cos(phi_r - phi_i)
-// from the normalised projections.
+// The angles of the 1994 paper, from vectors, robustly: the sines of theta_i and theta_r as the
+// lengths of n x l and n x v, the tangent-plane projections' lengths (accurate near the normal,
+// where acos(dot) loses half its digits), cos(phi_r - phi_i) from the normalised projections.
 template <typename T> struct Geometry {
     T cos_i, sin_i; // light: cos(theta_i) clamped to [0, 1] (below the horizon reads as grazing)
     T cos_r, sin_r; // view: same
@@ -96,8 +96,11 @@ template <typename T> Geometry<T> on_geometry(const Vec3<T>& n, const Vec3<T>& l
     Geometry<T> g;
     g.cos_i = std::clamp(n_l, T(0), T(1));
     g.cos_r = std::clamp(n_v, T(0), T(1));
-    const T ll = glm::dot(lp, lp);
-    const T vv = glm::dot(vp, vp);
+    // |n x l| = |lp| for a unit n, without waiting for n.l (glsl/brdf/oren_nayar.glsl says why).
+    const Vec3<T> n_x_l = glm::cross(n, l);
+    const Vec3<T> n_x_v = glm::cross(n, v);
+    const T ll = glm::dot(n_x_l, n_x_l);
+    const T vv = glm::dot(n_x_v, n_x_v);
     g.sin_i = std::min(std::sqrt(ll), T(1));
     g.sin_r = std::min(std::sqrt(vv), T(1));
     g.s = glm::dot(lp, vp);

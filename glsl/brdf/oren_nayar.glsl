@@ -78,8 +78,12 @@ Geometry on_geometry(vec3 n, vec3 l, vec3 v)
     Geometry g;
     g.cos_i = clamp(n_l, 0.0, 1.0);
     g.cos_r = clamp(n_v, 0.0, 1.0);
-    float ll = dot(lp, lp);
-    float vv = dot(vp, vp);
+    // |n x l| = |lp| for a unit n, and it does not wait for n.l: every later step waits for the
+    // sines (docs/tradeoff.md, where the shading time goes).
+    vec3 n_x_l = cross(n, l);
+    vec3 n_x_v = cross(n, v);
+    float ll = dot(n_x_l, n_x_l);
+    float vv = dot(n_x_v, n_x_v);
     g.sin_i = min(sqrt(ll), 1.0);
     g.sin_r = min(sqrt(vv), 1.0);
     g.s = dot(lp, vp);
