@@ -91,8 +91,8 @@ float onlab_coverage_at(float dist, float r) { return clamp(r - dist + 0.5, 0.0,
 // (r + dist - 1/2)/2 from the centre, which is continuous with the inside and stays on the sphere.
 // Every shading step waits for the normal, and llvmpipe computes both sides of the choice for
 // every pixel, so each side waits for as little as it can, its slow operations side by side: the
-// inside's on d alone, the silhouette's on dist (1/dist as dist times 1/dd, not after dist). A
-// longer path cost on-full a sixth of its shading time (docs/tradeoff.md, where the time goes).
+// inside's on d alone, the silhouette's on dist (1/dist as dist times 1/dd, not after dist).
+// docs/tradeoff.md (where the shading time goes) times this against the form it replaced.
 vec3 onlab_impostor_normal(vec2 d, float dist, float r, float coverage)
 {
     float inv_r = 1.0 / r; // the instance's: on no pixel's path

@@ -197,8 +197,9 @@ vec3 on_simple(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote)
     float cos_b = max(cos_i, cos_r);
     float k = cos_i > 0.0 ? cos_i * a + b * max(s, 0.0) * (cos_i / cos_b) : 0.0;
     // Some forms of this line (rho * ((1.0 / PI) * k) among them) made the program shade several
-    // times slower in some processes, on a 2-CPU EPYC: the same code, where llvmpipe's code or
-    // data lands; docs/tradeoff.md says how this form was checked.
+    // times slower in some processes on a 2-CPU EPYC: the same machine code, slow or not by where
+    // llvmpipe's code or data lands. This form was not, in six processes of `onlab bench
+    // --timing-only --dispatch per-model`.
     return rho * (k * (1.0 / PI));
 }
 
