@@ -43,7 +43,7 @@ def trees(glsl, tmp):
             replace_once(os.path.join(tree, "impostor.vert"), ON_SCREEN, OFF_SCREEN)
         out.append((name, what, tree))
     out.append(("unlit", FLOOR_WHAT, glsl))
-    return out + [(ONE_PATH, "the normal on one path", variant_tree(glsl, tmp, ONE_PATH))]
+    return out
 
 
 def bench(onlab, tree, bench_args, path):
@@ -82,15 +82,18 @@ def main():
     onlab, out, *bench_args = args
     runs = {}  # step -> [{model: ms}] over the rounds
     with tempfile.TemporaryDirectory() as tmp:
-        steps = trees(glsl_dir(bench_args), tmp)
+        glsl = glsl_dir(bench_args)
+        steps = trees(glsl, tmp)
+        timed = [(name, tree) for name, _, tree in steps] + [
+            (ONE_PATH, variant_tree(glsl, tmp, ONE_PATH))]  # beside the steps, in each round
         for k in range(rounds):
-            for name, _, tree in steps:
+            for name, tree in timed:
                 path = os.path.join(tmp, "%s-%d.json" % (name, k))
                 runs.setdefault(name, []).append(bench(onlab, tree, bench_args, path))
-        with open(path) as f:
+        with open(os.path.join(tmp, "unlit-0.json")) as f:
             renderer = json.load(f)["renderer"]
     table = [{"step": name, "what": what, "ms": statistics.median(r["unlit"] for r in runs[name])}
-             for name, what, _ in steps if name != ONE_PATH]
+             for name, what, _ in steps]
     on_full = statistics.median(r["on-full"] for r in runs["unlit"])
 
     def shading(name, model):  # the median over the rounds of each run's model above its floor

@@ -190,29 +190,23 @@ void main()
     float background = onlab_background;
     bool over_background = onlab_over_background;
 """
-# The impostor's normal with both sides of its choice waiting for as little as they can, and the
-# same on one path, each step after the last.
-NORMAL_SIDE_BY_SIDE = """    float inv_r = 1.0 / r; // the instance's: on no pixel's path
-    float dd = dot(d, d);
-    float inv_dist = dist * (1.0 / dd); // inf * 0 at the centre, where the inside is chosen
-    float scale_rim = 0.5 * inv_r + (0.5 * (r - 0.5) * inv_r) * inv_dist; // m / dist
-    float m = 0.5 * inv_r * (r + dist - 0.5);
-    bool full = coverage >= 1.0;
-    vec2 xy = d * (full ? inv_r : scale_rim);
-    float z_full = sqrt(max(0.0, 1.0 - dd * (inv_r * inv_r)));
-    float z_rim = sqrt(max(0.0, 1.0 - m * m));
-    return vec3(xy, full ? z_full : z_rim);
+# The impostor's normal as it was, on one path: each slow step after the last.
+NORMAL = "vec3 onlab_impostor_normal(vec2 d, float dist, float r, float coverage)"
+NORMAL_ONE_PATH = """{
+    vec2 xy = d * (coverage < 1.0 ? (r - 0.5 * coverage) / (dist * r) : 1.0 / r);
+    return vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));
+}
 """
-NORMAL_ONE_PATH = (
-    "    vec2 xy = d * (coverage < 1.0 ? (r - 0.5 * coverage) / (dist * r) : 1.0 / r);\n"
-    "    return vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));\n")
+
+
+class Body(str):
+    """A patch's text that names a function by its signature: the patch replaces its body, from
+    the brace under the signature to the first brace at a line's start."""
+
+
 # The shader forms that production replaced, each patched back into a copy of glsl/ (name, what,
-# and the patches: file, text, its replacement): what the per-model program's compiled-in LUT
-# switch, on_angle's polynomial, the constant view, the frame's values as flat inputs, the
-# divisions by constants written as multiplications, the normal's two sides side by side and the
-# sines from cross products save over the GL's uniform branch and atan, a uniform view, the
-# frame's values as the fragment shader's uniforms, x / PI, the normal on one path and the sines
-# from the projections.
+# and the patches: file, text or Body, its replacement): counted, each shows what production's
+# form saves over the one it replaced.
 ON = os.path.join("brdf", "oren_nayar.glsl")
 VARIANTS = [
     ("lut_uniform", "the LUT switch a uniform in each model's program (both sides compiled)",
@@ -249,7 +243,7 @@ VARIANTS = [
        "vec3 ms = rho_ms * ((1.0 / (PI * (FON_C1 - FON_C2))) * ar * d_o * d_i * g.cos_i);",
        "vec3 ms = rho_ms / PI * ar * d_o * d_i / (FON_C1 - FON_C2) * g.cos_i;")]),
     ("normal_one_path", "the impostor's normal on one path: the rim's scale after dist, z after xy",
-     [("sphere.frag", NORMAL_SIDE_BY_SIDE, NORMAL_ONE_PATH)]),
+     [("sphere.frag", Body(NORMAL), NORMAL_ONE_PATH)]),
     ("sines_after_dot", "on_geometry's sines from the projections, after n.l",
      [(ON, "    vec3 n_x_l = cross(n, l);\n    vec3 n_x_v = cross(n, v);\n"
        "    float ll = dot(n_x_l, n_x_l);\n    float vv = dot(n_x_v, n_x_v);\n",
@@ -269,12 +263,27 @@ def replace_once(path, text, replacement):
         f.write(source.replace(text, replacement))
 
 
+def replace_body(path, signature, block):
+    """Replaces the body of the one function `signature` in the file at `path` by `block` (its
+    braces included); exits where there is no one such function."""
+    with open(path) as f:
+        source = f.read()
+    head = "\n" + signature + "\n"
+    if source.count(head) != 1 or "\n}\n" not in source[source.find(head):]:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: no one {signature!r} in {path} to replace")
+    start = source.index(head) + len(head)
+    end = source.index("\n}\n", start) + len("\n}\n")
+    with open(path, "w") as f:
+        f.write(source[:start] + block + source[end:])
+
+
 def variant_tree(glsl, tmp, name):
     """A copy of `glsl` in `tmp` with the patches of VARIANTS' `name`."""
     tree = os.path.join(tmp, "glsl-" + name)
     shutil.copytree(glsl, tree)
     for file, text, replacement in next(p for n, _, p in VARIANTS if n == name):
-        replace_once(os.path.join(tree, file), text, replacement)
+        patch = replace_body if isinstance(text, Body) else replace_once
+        patch(os.path.join(tree, file), text, replacement)
     return tree
 
 
@@ -310,13 +319,7 @@ def floor_step_tree(glsl, tmp, name, body):
     """A copy of `glsl` in `tmp` whose sphere.frag main() is `body`: one step of the floor."""
     tree = os.path.join(tmp, "glsl-" + name)
     shutil.copytree(glsl, tree)
-    path = os.path.join(tree, "sphere.frag")
-    with open(path) as f:
-        text = f.read()
-    if text.count("\nvoid main()\n") != 1:
-        sys.exit(f"{os.path.basename(sys.argv[0])}: no one 'void main()' in {path} to replace")
-    with open(path, "w") as f:
-        f.write(text[:text.index("\nvoid main()\n")] + "\nvoid main()\n" + body)
+    replace_body(os.path.join(tree, "sphere.frag"), "void main()", body)
     return tree
 
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -187,6 +188,8 @@ std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext&
                   format_number(RenderOptions{}.tile_cell_px) +
                   " px), analytic coverage, 1 sample RGBA16F";
     const std::vector<Model> models = parse_model_list(kModels);
+    if (models[kOnFull].id != ModelId::on_full || models[kOnFull].lut)
+        throw std::logic_error("scaling: kOnFull is not on-full's place in kModels");
     std::ostringstream md;
     md << "Frame time (ms, median of " << frames << " after " << kWarmupFrames
        << " warm-up frames, models interleaved; " << framebuffer << "; " << context.description()

@@ -4,8 +4,6 @@ glsl/: every patch must still find its text exactly once (the script exits other
 patched tree must still compile and draw its models, one frame of a 96x54 bench. Without this, a
 shader change that a patch no longer matches fails only in ./scripts/tradeoff, ten minutes in.
 Usage: variants.py SCRIPTS_DIR ONLAB GLSL_DIR."""
-import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -16,10 +14,7 @@ import instructions  # noqa: E402  (the scripts' directory, above)
 
 with tempfile.TemporaryDirectory() as tmp:
     for name, _, patches in instructions.VARIANTS:
-        tree = os.path.join(tmp, name)
-        shutil.copytree(glsl, tree)
-        for file, text, replacement in patches:
-            instructions.replace_once(os.path.join(tree, file), text, replacement)
+        tree = instructions.variant_tree(glsl, tmp, name)
         subprocess.run([onlab, "bench", "--timing-only", "--frames", "1", "--size", "96x54",
                         "--grid", "1x2", "--dispatch", "per-model", "--models",
                         instructions.VARIANT_MODELS, "--glsl-dir", tree],
