@@ -88,7 +88,8 @@ float onlab_coverage_at(float dist, float r) { return clamp(r - dist + 0.5, 0.0,
 
 // The unit normal the pixel is shaded with: exact at the pixel centre where the pixel is fully
 // covered; in a silhouette pixel, at the centroid of its covered strip, at m r = r - coverage/2 =
-// (r + dist - 1/2)/2 from the centre, which is continuous with the inside and stays on the sphere.
+// (r + dist - 1/2)/2 from the centre, which is continuous with the inside and stays on the sphere
+// where coverage > 0 (outside, main() writes what is behind the pixel instead).
 // Every shading step waits for the normal, and llvmpipe computes both sides of the choice for
 // every pixel, so each side waits for as little as it can, its slow operations side by side: the
 // inside's on d alone, the silhouette's on dist (1/dist as dist times 1/dd, not after dist).
@@ -97,10 +98,11 @@ vec3 onlab_impostor_normal(vec2 d, float dist, float r, float coverage)
 {
     float inv_r = 1.0 / r; // the instance's: on no pixel's path
     float dd = dot(d, d);
-    float inv_dist = dist * (1.0 / dd); // inf * 0 at the centre, where the inside is chosen
+    float inv_dist = dist * (1.0 / dd); // inf * 0 = NaN at the centre, where the inside is chosen
     float scale_rim = 0.5 * inv_r + (0.5 * (r - 0.5) * inv_r) * inv_dist; // m / dist
     float m = 0.5 * inv_r * (r + dist - 0.5);
-    bool full = coverage >= 1.0;
+    // A sphere under half a pixel in radius never covers its centre's pixel: the inside there.
+    bool full = coverage >= 1.0 || dd == 0.0;
     vec2 xy = d * (full ? inv_r : scale_rim);
     float z_full = sqrt(max(0.0, 1.0 - dd * (inv_r * inv_r)));
     float z_rim = sqrt(max(0.0, 1.0 - m * m));

@@ -4,10 +4,10 @@ apart its instructions: the bench frame timed with impostor.vert's points moved 
 (the clear, the draw calls and glFinish, no fragment), then with sphere.frag's main() replaced by
 each of instructions.py's FLOOR_STEPS, each in a copy of glsl/; then the unlit frame itself, and
 on-full's beside it, through the renderer's RGBA16F target. Beside them, the production tree
-with the impostor's normal as it was before (instructions.py's variant "normal_one_path"): its
-lambert and on-full shading against production's. Each step is a bench process of its
-own (its own shader tree), the steps alternating over ROUNDS rounds; a figure is the median over
-the rounds of each run's median frame. Not through RGBA32F: there the constant colour's frame
+with a form that it replaced patched back in, each of REPLACED (instructions.py's variants): its
+lambert and on-full shading against production's. Each step and variant is a bench process of
+its own (its own shader tree), alternating over ROUNDS rounds; a figure is the median over the
+rounds of each run's median frame. Not through RGBA32F: there the constant colour's frame
 took 1.1 ms in one bench process and 2.3 ms in the next on a 2-CPU EPYC, so a median of a few
 runs would only say which of the two came up more. Writes OUT/floor-time.json and
 OUT/floor-time.md. Usage: floor_time.py ONLAB OUT [--rounds N] [BENCH OPTIONS...];
@@ -26,8 +26,9 @@ from instructions import (FLOOR_STEPS, FLOOR_WHAT, floor_step_tree, glsl_dir, re
 # impostor.vert's point position, and the same point off the screen: no fragment is shaded.
 ON_SCREEN = "    gl_Position = vec4(px / onlab_viewport_px * 2.0 - 1.0, 0.0, 1.0);\n"
 OFF_SCREEN = "    gl_Position = vec4(4.0, 4.0, 0.0, 1.0); // off the screen\n"
-# The variant timed beside production: the normal's form that this one replaced.
-ONE_PATH = "normal_one_path"
+# The variants timed beside production: the forms of the impostor's normal and of on_geometry's
+# sines that production's replaced, each shorter in instructions for some model and slower.
+REPLACED = ["normal_one_path", "sines_after_dot"]
 
 
 def trees(glsl, tmp):
@@ -85,7 +86,7 @@ def main():
         glsl = glsl_dir(bench_args)
         steps = trees(glsl, tmp)
         timed = [(name, tree) for name, _, tree in steps] + [
-            (ONE_PATH, variant_tree(glsl, tmp, ONE_PATH))]  # beside the steps, in each round
+            (name, variant_tree(glsl, tmp, name)) for name in REPLACED]  # in each round
         for k in range(rounds):
             for name, tree in timed:
                 path = os.path.join(tmp, "%s-%d.json" % (name, k))
@@ -99,11 +100,11 @@ def main():
     def shading(name, model):  # the median over the rounds of each run's model above its floor
         return statistics.median(r[model] - r["unlit"] for r in runs[name])
 
-    normal = {tree: {model: shading(name, model) for model in ("lambert", "on-full")}
-              for tree, name in (("production", "unlit"), ("one_path", ONE_PATH))}
+    replaced = {tree: {model: shading(name, model) for model in ("lambert", "on-full")}
+                for tree, name in [("production", "unlit")] + [(n, n) for n in REPLACED]}
     os.makedirs(out, exist_ok=True)
     data = {"renderer": renderer, "rounds": rounds, "bench_args": bench_args, "steps": table,
-            "on_full_ms": on_full, "normal_shading_ms": normal}
+            "on_full_ms": on_full, "replaced_shading_ms": replaced}
     for name, text in (("floor-time.json", json.dumps(data, indent=1) + "\n"),
                        ("floor-time.md", markdown(table, on_full))):
         with open(os.path.join(out, name + ".tmp"), "w") as f:

@@ -272,6 +272,9 @@ def replace_body(path, signature, block):
     if source.count(head) != 1 or "\n}\n" not in source[source.find(head):]:
         sys.exit(f"{os.path.basename(sys.argv[0])}: no one {signature!r} in {path} to replace")
     start = source.index(head) + len(head)
+    if not source.startswith("{\n", start) or not block.startswith("{"):
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {signature!r} in {path} is not followed by "
+                 "a brace on the next line, or the replacement is not a braced block")
     end = source.index("\n}\n", start) + len("\n}\n")
     with open(path, "w") as f:
         f.write(source[:start] + block + source[end:])
@@ -279,9 +282,12 @@ def replace_body(path, signature, block):
 
 def variant_tree(glsl, tmp, name):
     """A copy of `glsl` in `tmp` with the patches of VARIANTS' `name`."""
-    tree = os.path.join(tmp, "glsl-" + name)
+    patches = {n: p for n, _, p in VARIANTS}
+    if name not in patches:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: no variant {name!r}: {', '.join(patches)}")
+    tree = os.path.join(tmp, "glsl-variant-" + name)  # apart from floor_step_tree's
     shutil.copytree(glsl, tree)
-    for file, text, replacement in next(p for n, _, p in VARIANTS if n == name):
+    for file, text, replacement in patches[name]:
         patch = replace_body if isinstance(text, Body) else replace_once
         patch(os.path.join(tree, file), text, replacement)
     return tree

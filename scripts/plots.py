@@ -350,29 +350,37 @@ def geometry_section(report, production):
     return "\n".join(out)
 
 
-def normal_time_doc(ft, counts):
-    """The impostor's normal in production's form and in the one it replaced, timed by
-    scripts/floor_time.py and counted by scripts/instructions.py: what llvmpipe's shading time
-    follows."""
-    normal = ft.get("normal_shading_ms") if ft else None
-    if not normal:
+def replaced_time_doc(ft, counts, dearer):
+    """The impostor's normal and on_geometry's sines in production's form and in the one each
+    replaced, timed by scripts/floor_time.py and counted by scripts/instructions.py: what
+    llvmpipe's shading time follows. `dearer`: on-full costs more a shading instruction than
+    chapter-full in this run (the paragraph above)."""
+    timed = ft.get("replaced_shading_ms") if ft else None
+    if not timed:
         return ""
-    new, old = normal["production"], normal["one_path"]
-    variant = next((v for v in (counts or {}).get("variants", [])
-                    if v["variant"] == "normal_one_path"), None)
-    counted = ""
-    if variant:
-        base = {r["model"]: r["total"] for r in counts["rows"]
-                if r["geometry"] == "impostor" and not r["uniform_switch"]}
-        rows = {r["model"]: r["total"] for r in variant["rows"]}
+    variants = {v["variant"]: v for v in (counts or {}).get("variants", [])}
+    base = {r["model"]: r["total"] for r in (counts or {}).get("rows", [])
+            if r["geometry"] == "impostor" and not r["uniform_switch"]}
 
-        def more(model):
-            m = 100 * ((rows[model] - rows["unlit"]) / (base[model] - base["unlit"]) - 1)
-            return abs(m), "more" if m >= 0 else "fewer"
+    def more(name, model):
+        """How many % more shading instructions the variant `name` runs in `model`'s frame."""
+        rows = {r["model"]: r["total"] for r in variants[name]["rows"]}
+        return 100 * ((rows[model] - rows["unlit"]) / (base[model] - base["unlit"]) - 1)
 
-        counted = (" Counted (the variant \"the normal on one path\", below), the old form runs "
-                   "%.0f%% %s shading instructions in `lambert`'s frame and %.0f%% %s in "
-                   "`on-full`'s." % (more("lambert") + more("on-full")))
+    def counted(name, models):
+        """' Counted (the variant "...", below), the old form runs 24% fewer shading ...'."""
+        v = variants.get(name)
+        if not v:
+            return ""
+        parts = []
+        for model in models:
+            m = more(name, model)
+            parts.append(("%.0f%% %s shading instructions in `%s`'s frame" if not parts else
+                          "%.0f%% %s in `%s`'s") % (abs(m), "more" if m >= 0 else "fewer", model))
+        return " Counted (the variant \"%s\", below), the old form runs %s." % (
+            v["what"], " and ".join(parts))
+
+    new, normal, sines = timed["production"], timed["normal_one_path"], timed["sines_after_dot"]
     return ("The impostor's normal shows what the shading time follows. llvmpipe computes both "
             "sides of the choice between a fully covered pixel's normal and a silhouette "
             "pixel's, for every pixel, and every shading step waits for the normal. In the form "
@@ -382,11 +390,25 @@ def normal_time_doc(ft, counts):
             "slow operations run side by side (glsl/sphere.frag). Timed in the same rounds "
             "(`scripts/floor_time.py`, docs/data/floor-time.json), `on-full` shades in %.2f ms "
             "with production's normal against %.2f ms with the old one, and `lambert` in %.2f "
-            "against %.2f.%s So a pixel's shading time here follows the chain of slow "
-            "operations that it waits on, one after another, more than the number of "
-            "instructions it runs: one reason why `on-full` costs more a shading instruction than "
-            "the chapter's shaders (above)." % (new["on-full"], old["on-full"], new["lambert"],
-                                    old["lambert"], counted))
+            "against %.2f.%s %s\n\n"
+            "%s Production takes them as |N x L| and "
+            "|N x V|, which do not wait for N.L; the form it replaced took them as the lengths of "
+            "the tangent-plane projections, which are computed from N.L. Timed in the same "
+            "rounds, `on-full` shades in %.2f ms with production's sines against %.2f ms with "
+            "the projections'.%s" % (
+                new["on-full"], normal["on-full"], new["lambert"], normal["lambert"],
+                counted("normal_one_path", ("lambert", "on-full")),
+                ("So a pixel's shading time here follows the chain of slow operations that it "
+                 "waits on, one after another, more than the number of instructions it runs%s." %
+                 (": one reason why `on-full` costs more a shading instruction than the "
+                  "chapter's shaders (above)" if dearer else "")
+                 if "normal_one_path" in variants and more("normal_one_path", "lambert") < 0 and
+                 normal["lambert"] > new["lambert"] else
+                 "In this run the old form did not run fewer instructions and more time."),
+                "on_geometry's sines are the same lesson." if "sines_after_dot" in variants and
+                more("sines_after_dot", "on-full") < 0 and sines["on-full"] > new["on-full"] else
+                "on_geometry's sines, timed the same way.",
+                new["on-full"], sines["on-full"], counted("sines_after_dot", ("on-full",))))
 
 
 def shading_analysis(report):
@@ -420,11 +442,17 @@ def shading_analysis(report):
         out.append("SPIR-V counts a built-in (`acos`, `atan`, `sin`, `tan`, `sqrt`) as one "
                    "instruction, while llvmpipe expands the trigonometric ones into inline "
                    "polynomial code: " + "; ".join(words) + ". " +
-                   ("Per SPIR-V instruction the chapter's shaders cost %.0f to %.0f us against "
-                    "onlab's %.0f to %.0f. " % (min(trig), max(trig), min(free), max(free))
+                   ("Per SPIR-V instruction the chapter's shaders cost %s us against "
+                    "onlab's %s. " % (span(trig), span(free))
                     if trig and free else "") + speedup_verdict(m))
     out += ["", instruction_analysis(instructions, report), "", replaced_forms(instructions)]
     return "\n".join(out)
+
+
+def span(values):
+    """'26 to 31', or '26' where both ends round alike."""
+    lo, hi = "%.0f" % min(values), "%.0f" % max(values)
+    return lo if lo == hi else lo + " to " + hi
 
 
 def speedup_verdict(m):
@@ -695,9 +723,10 @@ def instruction_analysis(counts, report):
                        "shorter on llvmpipe, whose `acos`, `sin` and `tan` are polynomials of "
                        "multiply-adds about as long as what the trig-free forms do instead." %
                        figures)
-    normal = normal_time_doc(floor_time, counts)
-    if normal:
-        out += ["", normal]
+    dearer = any(p[0] == "on-full" and p[2] > 1.15 * p[3] for p in pairs)
+    replaced = replaced_time_doc(floor_time, counts, dearer)
+    if replaced:
+        out += ["", replaced]
     return "\n".join(out)
 
 

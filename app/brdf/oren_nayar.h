@@ -105,7 +105,8 @@ template <typename T> Geometry<T> on_geometry(const Vec3<T>& n, const Vec3<T>& l
     g.sin_r = std::min(std::sqrt(vv), T(1));
     g.s = glm::dot(lp, vp);
     // The floor keeps the quotient finite where a projection is (nearly) zero; |s| <= sqrt(ll*vv)
-    // so cos_phi only shrinks towards 0 there, where beta = 0 makes the model independent of it.
+    // for a unit n (the clamp takes the rounding), so cos_phi only shrinks towards 0 there, where
+    // beta = 0 makes the model independent of it.
     g.cos_phi = std::clamp(g.s / std::sqrt(std::max(ll * vv, T(1e-30))), T(-1), T(1));
     return g;
 }

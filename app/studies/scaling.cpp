@@ -19,10 +19,10 @@ namespace onlab {
 
 namespace {
 
-// The models timed, in the tables' column order; on-full's is the one timed again forced to
-// points and to tiles, and its frame the ratio to 24 spheres.
+// The models timed, in the tables' column order, and each one's place; on-full's is the one timed
+// again forced to points and to tiles, and its frame the ratio to 24 spheres.
 constexpr const char* kModels = "lambert,on-simple,on-full";
-constexpr size_t kOnFull = 2;
+constexpr size_t kLambert = 0, kOnSimple = 1, kOnFull = 2;
 
 using json = nlohmann::ordered_json;
 
@@ -70,14 +70,15 @@ json against_resolution(const ShaderLibrary& library, const std::vector<Model>& 
         resolution.push_back({{"width", size[0]},
                               {"height", size[1]},
                               {"pixels", pixels},
-                              {"lambert", t[0]},
-                              {"on-simple", t[1]},
+                              {"lambert", t[kLambert]},
+                              {"on-simple", t[kOnSimple]},
                               {"on-full", t[kOnFull]},
                               {"page_faults_per_frame", timings.window.page_faults_per_frame},
                               {"ms", timings.ms}});
         char buf[160];
         std::snprintf(buf, sizeof buf, "| %dx%d | %.0f | %.2f | %.2f | %.2f | %.2f |\n", size[0],
-                      size[1], pixels, t[0], t[1], t[kOnFull], t[0] * 1e6 / pixels);
+                      size[1], pixels, t[kLambert], t[kOnSimple], t[kOnFull],
+                      t[kLambert] * 1e6 / pixels);
         md << buf;
         std::fprintf(stderr, "bench --scaling: %dx%d done\n", size[0], size[1]);
     }
@@ -150,7 +151,7 @@ json against_count(const ShaderLibrary& library, const std::vector<Model>& model
         std::snprintf(buf, sizeof buf, "| %d | %.2f | %s | %d | %.2f | %.2f | %.2f | %.2f |",
                       g[0] * g[1], cells.cell_px,
                       mesh ? (std::to_string(segments) + " segments each").c_str() : drawn.c_str(),
-                      draws, t[0], t[1], t[kOnFull], t[kOnFull] / first_on_full);
+                      draws, t[kLambert], t[kOnSimple], t[kOnFull], t[kOnFull] / first_on_full);
         md << buf;
         if (!mesh) { // timed after the models
             const size_t forced = models.size();
@@ -188,8 +189,9 @@ std::pair<std::string, std::string> run_scaling(const platform::HeadlessContext&
                   format_number(RenderOptions{}.tile_cell_px) +
                   " px), analytic coverage, 1 sample RGBA16F";
     const std::vector<Model> models = parse_model_list(kModels);
-    if (models[kOnFull].id != ModelId::on_full || models[kOnFull].lut)
-        throw std::logic_error("scaling: kOnFull is not on-full's place in kModels");
+    if (models[kLambert].name() != "lambert" || models[kOnSimple].name() != "on-simple" ||
+        models[kOnFull].name() != "on-full")
+        throw std::logic_error("scaling: kModels is not the tables' columns in their order");
     std::ostringstream md;
     md << "Frame time (ms, median of " << frames << " after " << kWarmupFrames
        << " warm-up frames, models interleaved; " << framebuffer << "; " << context.description()

@@ -272,6 +272,39 @@ TEST_SUITE("render")
         CHECK(worst <= 1e-6);
     }
 
+    TEST_CASE("a sphere under half a pixel, centred on a pixel centre, shades that pixel finite")
+    {
+        // Its centre pixel is a silhouette pixel (coverage r + 1/2 < 1), where the rim's normal
+        // divides by dist = 0: the inside's normal must be chosen there.
+        const int size = 64;
+        GridScene scene;
+        scene.grid = false;
+        scene.labels = false;
+        const double centers_px[][2] = {{16.5, 16.5}, {47.5, 32.5}};
+        for (const double r_px : {0.25, 0.45})
+            for (const ModelId id : {ModelId::lambert, ModelId::on_full})
+                for (const auto& c : centers_px)
+                    scene.spheres.push_back(
+                        {{(c[0] + (r_px > 0.3 ? 8 : 0)) / size,
+                          1.0 - (c[1] + (id == ModelId::on_full ? 8 : 0)) / size},
+                         r_px / size,
+                         Model{id},
+                         0.5,
+                         glm::dvec3(0.8),
+                         ""});
+        platform::HeadlessContext context;
+        const std::vector<float> rgb =
+            Renderer(ShaderLibrary(test::glsl_dir()), size, size).render(scene).rgb;
+        int nonfinite = 0, shown = 0;
+        for (size_t i = 0; i < rgb.size(); i += 3) {
+            nonfinite +=
+                !std::isfinite(rgb[i]) || !std::isfinite(rgb[i + 1]) || !std::isfinite(rgb[i + 2]);
+            shown += rgb[i] > Renderer::kBackground;
+        }
+        CHECK(nonfinite == 0);
+        CHECK(shown >= int(scene.spheres.size()));
+    }
+
     TEST_CASE("the mesh geometry's pixels stay within its facets' bound of the reference")
     {
         // The renderer before impostors, still selectable (bench --geometry mesh): a pixel sees a

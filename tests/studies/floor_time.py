@@ -3,8 +3,8 @@
 round: every step's shader tree must still take its patch (the script exits otherwise, so that
 a change to sphere.frag or impostor.vert that the patch no longer matches fails here, not in
 ./scripts/tradeoff), and the JSON must hold the four steps in order, each with a frame time,
-on-full's frame beside the floor's, and lambert's and on-full's shading with production's normal
-and with the one it replaced (a patch of its own). Usage: floor_time.py SCRIPT ONLAB."""
+on-full's frame beside the floor's, and lambert's and on-full's shading in production's tree and
+in each of the replaced forms (a patch of its own). Usage: floor_time.py SCRIPT ONLAB."""
 import json
 import subprocess
 import sys
@@ -25,10 +25,10 @@ if names != ["off-screen", "constant", "coverage", "unlit"]:
     failures.append(f"steps {names}")
 if not all(st["ms"] > 0 for st in data["steps"]) or not data["on_full_ms"] > 0:
     failures.append(f"a frame time not above 0: {data}")
-normal = data.get("normal_shading_ms", {})
-if sorted(normal) != ["one_path", "production"] or any(
-        sorted(times) != ["lambert", "on-full"] for times in normal.values()):
-    failures.append(f"normal_shading_ms: {normal}")
+replaced = data.get("replaced_shading_ms", {})
+if sorted(replaced) != ["normal_one_path", "production", "sines_after_dot"] or any(
+        sorted(times) != ["lambert", "on-full"] for times in replaced.values()):
+    failures.append(f"replaced_shading_ms: {replaced}")
 if len(table) != 2 + len(names) + 1:
     failures.append(f"floor-time.md: {len(table)} lines:\n" + "\n".join(table))
 if failures:

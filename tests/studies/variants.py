@@ -15,8 +15,10 @@ import instructions  # noqa: E402  (the scripts' directory, above)
 with tempfile.TemporaryDirectory() as tmp:
     for name, _, patches in instructions.VARIANTS:
         tree = instructions.variant_tree(glsl, tmp, name)
-        subprocess.run([onlab, "bench", "--timing-only", "--frames", "1", "--size", "96x54",
-                        "--grid", "1x2", "--dispatch", "per-model", "--models",
-                        instructions.VARIANT_MODELS, "--glsl-dir", tree],
-                       check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        run = subprocess.run([onlab, "bench", "--timing-only", "--frames", "1", "--size", "96x54",
+                              "--grid", "1x2", "--dispatch", "per-model", "--models",
+                              instructions.VARIANT_MODELS, "--glsl-dir", tree],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if run.returncode != 0:
+            sys.exit(f"variants: {name}: the patched tree did not draw:\n{run.stderr}")
         print(f"variants: {name}: {len(patches)} patch(es) applied, its tree draws")
