@@ -98,11 +98,14 @@ vec3 onlab_impostor_normal(vec2 d, float dist, float r, float coverage)
 {
     float inv_r = 1.0 / r; // the instance's: on no pixel's path
     float dd = dot(d, d);
-    float inv_dist = dist * (1.0 / dd); // inf * 0 = NaN at the centre, where the inside is chosen
+    // dd's floor: 0 * 1e30, not inf * 0 = NaN, where the pixel centre is the sphere's. That pixel
+    // takes the inside's normal, except in a sphere under half a pixel, which covers no pixel
+    // whole: there it gets (0, 0, z_rim), finite. (Choosing the inside at dd = 0 instead made
+    // every model slower on llvmpipe; this floor did not, timed as this function's form was.)
+    float inv_dist = dist * (1.0 / max(dd, 1e-30));
     float scale_rim = 0.5 * inv_r + (0.5 * (r - 0.5) * inv_r) * inv_dist; // m / dist
     float m = 0.5 * inv_r * (r + dist - 0.5);
-    // A sphere under half a pixel in radius never covers its centre's pixel: the inside there.
-    bool full = coverage >= 1.0 || dd == 0.0;
+    bool full = coverage >= 1.0;
     vec2 xy = d * (full ? inv_r : scale_rim);
     float z_full = sqrt(max(0.0, 1.0 - dd * (inv_r * inv_r)));
     float z_rim = sqrt(max(0.0, 1.0 - m * m));

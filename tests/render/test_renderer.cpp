@@ -275,7 +275,7 @@ TEST_SUITE("render")
     TEST_CASE("a sphere under half a pixel, centred on a pixel centre, shades that pixel finite")
     {
         // Its centre pixel is a silhouette pixel (coverage r + 1/2 < 1), where the rim's normal
-        // divides by dist = 0: the inside's normal must be chosen there.
+        // divides by dist = 0: without the floor on that divisor, the pixel is NaN and not shown.
         const int size = 64;
         GridScene scene;
         scene.grid = false;
