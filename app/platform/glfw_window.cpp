@@ -121,6 +121,10 @@ Window::Window(int width, int height, const std::string& title) : impl_(std::mak
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
     impl_->window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    // The driver glfwTerminate unloads, in sanitizer builds only. Also where the context failed
+    // after GLX loaded the driver for it (a GL below 3.3): unloaded, what the driver keeps for
+    // the process reads as leaked.
+    keep_loaded_libraries();
     if (impl_->window == nullptr) {
         const std::string why = g_last_glfw_error;
         glfwTerminate();
@@ -130,7 +134,6 @@ Window::Window(int width, int height, const std::string& title) : impl_(std::mak
     glfwSetKeyCallback(impl_->window, Impl::on_key);
     Impl::install_counters(impl_->window);
     glfwMakeContextCurrent(impl_->window);
-    keep_loaded_libraries(); // the driver glfwTerminate unloads, in sanitizer builds only
     try {
         // No loader: GLX's own glXGetProcAddressARB answers GLEW here (see glew_routing.cpp).
         gl::init_glew(nullptr);
