@@ -100,8 +100,8 @@ vec3 onlab_impostor_normal(vec2 d, float dist, float r, float coverage)
     float dd = dot(d, d);
     // dd's floor: 0 * 1e30, not inf * 0 = NaN, where the pixel centre is the sphere's. That pixel
     // takes the inside's normal, except in a sphere under half a pixel, which covers no pixel
-    // whole: there it gets (0, 0, z_rim), finite. (Choosing the inside at dd = 0 instead made
-    // every model slower on llvmpipe; this floor did not, timed as this function's form was.)
+    // whole: there it gets (0, 0, z_rim), finite. (Choosing the inside at dd = 0 instead, a
+    // second term in `full`, made every model's shading slower on llvmpipe; the floor did not.)
     float inv_dist = dist * (1.0 / max(dd, 1e-30));
     float scale_rim = 0.5 * inv_r + (0.5 * (r - 0.5) * inv_r) * inv_dist; // m / dist
     float m = 0.5 * inv_r * (r + dist - 0.5);

@@ -27,7 +27,8 @@ from instructions import (FLOOR_STEPS, FLOOR_WHAT, floor_step_tree, glsl_dir, re
 ON_SCREEN = "    gl_Position = vec4(px / onlab_viewport_px * 2.0 - 1.0, 0.0, 1.0);\n"
 OFF_SCREEN = "    gl_Position = vec4(4.0, 4.0, 0.0, 1.0); // off the screen\n"
 # The variants timed beside production: the forms of the impostor's normal and of on_geometry's
-# sines that production's replaced, each shorter in instructions for some model and slower.
+# sines that production's replaced; docs/tradeoff.md sets their times beside their instruction
+# counts (instructions.py's variants of the same names).
 REPLACED = ["normal_one_path", "sines_after_dot"]
 
 

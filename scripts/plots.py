@@ -361,16 +361,20 @@ def replaced_time_doc(ft, counts, dearer):
     variants = {v["variant"]: v for v in (counts or {}).get("variants", [])}
     base = {r["model"]: r["total"] for r in (counts or {}).get("rows", [])
             if r["geometry"] == "impostor" and not r["uniform_switch"]}
+    new = timed["production"]
 
     def more(name, model):
         """How many % more shading instructions the variant `name` runs in `model`'s frame."""
         rows = {r["model"]: r["total"] for r in variants[name]["rows"]}
         return 100 * ((rows[model] - rows["unlit"]) / (base[model] - base["unlit"]) - 1)
 
+    def fewer_and_slower(name, model):
+        """Whether the old form ran fewer instructions and more time in `model`'s frame."""
+        return name in variants and more(name, model) < 0 and timed[name][model] > new[model]
+
     def counted(name, models):
         """' Counted (the variant "...", below), the old form runs 24% fewer shading ...'."""
-        v = variants.get(name)
-        if not v:
+        if name not in variants:
             return ""
         parts = []
         for model in models:
@@ -378,9 +382,20 @@ def replaced_time_doc(ft, counts, dearer):
             parts.append(("%.0f%% %s shading instructions in `%s`'s frame" if not parts else
                           "%.0f%% %s in `%s`'s") % (abs(m), "more" if m >= 0 else "fewer", model))
         return " Counted (the variant \"%s\", below), the old form runs %s." % (
-            v["what"], " and ".join(parts))
+            variants[name]["what"], " and ".join(parts))
 
-    new, normal, sines = timed["production"], timed["normal_one_path"], timed["sines_after_dot"]
+    normal, sines = timed["normal_one_path"], timed["sines_after_dot"]
+    if fewer_and_slower("normal_one_path", "lambert"):
+        normal_lesson = ("So a pixel's shading time here follows the chain of slow operations "
+                         "that it waits on, one after another, more than the number of "
+                         "instructions it runs%s." % (
+                             ": one reason why `on-full` costs more a shading instruction than "
+                             "the chapter's shaders (above)" if dearer else ""))
+    else:
+        normal_lesson = "In this run the old form did not run fewer instructions and more time."
+    sines_opening = ("on_geometry's sines are the same lesson."
+                     if fewer_and_slower("sines_after_dot", "on-full") else
+                     "on_geometry's sines, timed the same way.")
     return ("The impostor's normal shows what the shading time follows. llvmpipe computes both "
             "sides of the choice between a fully covered pixel's normal and a silhouette "
             "pixel's, for every pixel, and every shading step waits for the normal. In the form "
@@ -391,24 +406,14 @@ def replaced_time_doc(ft, counts, dearer):
             "(`scripts/floor_time.py`, docs/data/floor-time.json), `on-full` shades in %.2f ms "
             "with production's normal against %.2f ms with the old one, and `lambert` in %.2f "
             "against %.2f.%s %s\n\n"
-            "%s Production takes them as |N x L| and "
-            "|N x V|, which do not wait for N.L; the form it replaced took them as the lengths of "
-            "the tangent-plane projections, which are computed from N.L. Timed in the same "
-            "rounds, `on-full` shades in %.2f ms with production's sines against %.2f ms with "
-            "the projections'.%s" % (
+            "%s Production takes them as |N x L| and |N x V|, which do not wait for N.L; the "
+            "form it replaced took them as the lengths of the tangent-plane projections, which "
+            "are computed from N.L. Timed in the same rounds, `on-full` shades in %.2f ms with "
+            "production's sines against %.2f ms with the projections'.%s" % (
                 new["on-full"], normal["on-full"], new["lambert"], normal["lambert"],
-                counted("normal_one_path", ("lambert", "on-full")),
-                ("So a pixel's shading time here follows the chain of slow operations that it "
-                 "waits on, one after another, more than the number of instructions it runs%s." %
-                 (": one reason why `on-full` costs more a shading instruction than the "
-                  "chapter's shaders (above)" if dearer else "")
-                 if "normal_one_path" in variants and more("normal_one_path", "lambert") < 0 and
-                 normal["lambert"] > new["lambert"] else
-                 "In this run the old form did not run fewer instructions and more time."),
-                "on_geometry's sines are the same lesson." if "sines_after_dot" in variants and
-                more("sines_after_dot", "on-full") < 0 and sines["on-full"] > new["on-full"] else
-                "on_geometry's sines, timed the same way.",
-                new["on-full"], sines["on-full"], counted("sines_after_dot", ("on-full",))))
+                counted("normal_one_path", ("lambert", "on-full")), normal_lesson,
+                sines_opening, new["on-full"], sines["on-full"],
+                counted("sines_after_dot", ("on-full",))))
 
 
 def shading_analysis(report):
@@ -706,8 +711,8 @@ def instruction_analysis(counts, report):
     pairs = [(a, b, ns_per_instruction(a), ns_per_instruction(b))
              for a, b in (("on-simple", "chapter-simple"), ("on-full", "chapter-full"))]
     pairs = [p for p in pairs if p[2] and p[3]]
+    slower = [p for p in pairs if p[2] > 1.15 * p[3]]  # onlab's form dearer a shading instruction
     if pairs:
-        slower = [p for p in pairs if p[2] > 1.15 * p[3]]
         figures = "; ".join("`%s` %.3f ns a shading instruction against `%s`'s %.3f" % (a, na, b, nb)
                             for a, b, na, nb in pairs)
         out.append("")
@@ -723,8 +728,7 @@ def instruction_analysis(counts, report):
                        "shorter on llvmpipe, whose `acos`, `sin` and `tan` are polynomials of "
                        "multiply-adds about as long as what the trig-free forms do instead." %
                        figures)
-    dearer = any(p[0] == "on-full" and p[2] > 1.15 * p[3] for p in pairs)
-    replaced = replaced_time_doc(floor_time, counts, dearer)
+    replaced = replaced_time_doc(floor_time, counts, any(p[0] == "on-full" for p in slower))
     if replaced:
         out += ["", replaced]
     return "\n".join(out)

@@ -276,33 +276,38 @@ TEST_SUITE("render")
     {
         // Its centre pixel is a silhouette pixel (coverage r + 1/2 < 1), where the rim's normal
         // divides by dist = 0: without the floor on that divisor, the pixel is NaN and not shown.
+        struct Case {
+            double radius_px;
+            ModelId model;
+            int x, y; // the centre pixel, from the bottom-left corner
+        };
+        const Case cases[] = {{0.25, ModelId::lambert, 16, 16},
+                              {0.45, ModelId::lambert, 40, 16},
+                              {0.25, ModelId::on_full, 16, 40},
+                              {0.45, ModelId::on_full, 40, 40}};
         const int size = 64;
         GridScene scene;
         scene.grid = false;
         scene.labels = false;
-        const double centers_px[][2] = {{16.5, 16.5}, {47.5, 32.5}};
-        for (const double r_px : {0.25, 0.45})
-            for (const ModelId id : {ModelId::lambert, ModelId::on_full})
-                for (const auto& c : centers_px)
-                    scene.spheres.push_back(
-                        {{(c[0] + (r_px > 0.3 ? 8 : 0)) / size,
-                          1.0 - (c[1] + (id == ModelId::on_full ? 8 : 0)) / size},
-                         r_px / size,
-                         Model{id},
-                         0.5,
-                         glm::dvec3(0.8),
-                         ""});
+        for (const Case& c : cases)
+            scene.spheres.push_back({{(c.x + 0.5) / size, 1.0 - (c.y + 0.5) / size},
+                                     c.radius_px / size,
+                                     Model{c.model},
+                                     0.5,
+                                     glm::dvec3(0.8),
+                                     ""});
         platform::HeadlessContext context;
         const std::vector<float> rgb =
             Renderer(ShaderLibrary(test::glsl_dir()), size, size).render(scene).rgb;
-        int nonfinite = 0, shown = 0;
-        for (size_t i = 0; i < rgb.size(); i += 3) {
-            nonfinite +=
-                !std::isfinite(rgb[i]) || !std::isfinite(rgb[i + 1]) || !std::isfinite(rgb[i + 2]);
-            shown += rgb[i] > Renderer::kBackground;
+        for (const Case& c : cases) {
+            CAPTURE(c.radius_px);
+            CAPTURE(Model{c.model}.name());
+            const float* pixel = &rgb[3 * (size_t(size - 1 - c.y) * size + c.x)]; // top row first
+            for (int k = 0; k < 3; ++k) {
+                CHECK(std::isfinite(pixel[k]));
+                CHECK(pixel[k] > Renderer::kBackground); // lit, facing the viewer
+            }
         }
-        CHECK(nonfinite == 0);
-        CHECK(shown >= int(scene.spheres.size()));
     }
 
     TEST_CASE("the mesh geometry's pixels stay within its facets' bound of the reference")
