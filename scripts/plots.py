@@ -590,23 +590,33 @@ def floor_time_doc(ft):
         out.append("| %s | %.2f | %.2f |" % (st["what"], st["ms"], st["ms"] - before))
         before = st["ms"]
     ms = {st["step"]: st["ms"] for st in steps}
-    goal = 0.3 * ft["on_full_ms"]
+    # Every model's frame is the floor plus its shading, so the floor's share of on-full's frame
+    # is F / (F + S): at most 30% where F <= (3/7) S. The frame shrinks with the floor; holding it
+    # fixed would ask less of the floor than the target does.
+    shading = ft["on_full_ms"] - ms["unlit"]
+    limit = 3.0 / 7.0 * shading
     words = ("%.0f%% of the floor's %.2f ms is llvmpipe writing the impostors' pixels with a "
              "constant colour (%.2f ms above the frame without a fragment), and %.0f%% the "
              "coverage and the colour that the floor adds to it. " % (
                  100 * (ms["constant"] - ms["off-screen"]) / ms["unlit"], ms["unlit"],
                  ms["constant"] - ms["off-screen"],
                  100 * (ms["unlit"] - ms["constant"]) / ms["unlit"]))
-    if ms["constant"] > goal:
-        words += ("A floor of 30%% of `on-full`'s frame beside it would be %.2f ms: less than the "
-                  "constant colour's frame alone (%.2f ms), the least that any shader writing "
-                  "these pixels costs. So on llvmpipe no shader brings this frame's floor to its "
-                  "target; only fewer pixels, or cheaper ones to write, would." % (
-                      goal, ms["constant"]))
+    words += ("`on-full` shades in %.2f ms above the floor, and every frame is the floor plus its "
+              "shading, so a floor of at most 30%% of `on-full`'s frame costs at most 3/7 of that "
+              "shading: %.2f ms. " % (shading, limit))
+    if ms["unlit"] <= limit:
+        words += "The floor, at %.2f ms, is within it." % ms["unlit"]
+    elif ms["constant"] > limit:
+        words += ("The constant colour's frame alone takes %.2f ms, the least that any shader "
+                  "writing these pixels costs: as a floor it would be %.2f of `on-full`'s frame. "
+                  "So on llvmpipe no shader brings this frame's floor to its target: only a "
+                  "cheaper write of each pixel would (fewer pixels take as much off the shading "
+                  "as off the floor)." % (
+                      ms["constant"], ms["constant"] / (ms["constant"] + shading)))
     else:
-        words += ("A floor of 30%% of `on-full`'s frame beside it would be %.2f ms, above the "
-                  "constant colour's frame (%.2f ms): the coverage and the colour are what stand "
-                  "between." % (goal, ms["constant"]))
+        words += ("The constant colour's frame takes %.2f ms, %.2f of `on-full`'s frame as a "
+                  "floor: the coverage and the colour are what stand between." % (
+                      ms["constant"], ms["constant"] / (ms["constant"] + shading)))
     return out + ["", words]
 
 
