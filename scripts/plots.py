@@ -198,6 +198,8 @@ def by_name(report):
 # onlab bench leaves a shading figure null where the row's frames were not slower than the unlit
 # floor's beyond the floor's noise, and an error figure null where it was not measured.
 NOT_MEASURABLE = "not measurable at this size"
+# Issue 13's target for the unlit floor: at most this share of an on-full frame.
+FLOOR_SHARE_GOAL = 0.3
 
 
 def cell(value, fmt, empty=NOT_MEASURABLE):
@@ -320,8 +322,8 @@ def geometry_section(report, production):
     shade = {k: v["shading_ms"] for k, v in prod.items()}
     rows = [("lambert frame >= 5x faster than the mesh", old["lambert"]["ms_median"] / ms["lambert"], ">=", 5),
             ("on-full frame >= 5x faster than the mesh", old["on-full"]["ms_median"] / ms["on-full"], ">=", 5),
-            ("unlit floor <= 30% of an on-full frame (production run)",
-             prod["unlit"]["ms_median"] / prod["on-full"]["ms_median"], "<=", 0.3)]
+            ("unlit floor <= %.0f%% of an on-full frame (production run)" % (100 * FLOOR_SHARE_GOAL),
+             prod["unlit"]["ms_median"] / prod["on-full"]["ms_median"], "<=", FLOOR_SHARE_GOAL)]
     # Shading is frame time above the unlit floor; a ratio needs both shadings measurable.
     ratio = lambda a, b: shade[a] / shade[b] if shade.get(a) and shade.get(b) else None
     rows += [("on-simple shading <= 1/1.7 (0.588) of chapter-simple's (production run)", ratio("on-simple", "chapter-simple"), "<=", 1 / 1.7),
@@ -591,10 +593,11 @@ def floor_time_doc(ft):
         before = st["ms"]
     ms = {st["step"]: st["ms"] for st in steps}
     # Every model's frame is the floor plus its shading, so the floor's share of on-full's frame
-    # is F / (F + S): at most 30% where F <= (3/7) S. The frame shrinks with the floor; holding it
-    # fixed would ask less of the floor than the target does.
+    # is F / (F + S): at most the goal g where F <= g / (1 - g) S, 3/7 S for g = 0.3. The frame
+    # shrinks with the floor; holding it fixed would ask less of the floor than the target does.
     shading = ft["on_full_ms"] - ms["unlit"]
-    limit = 3.0 / 7.0 * shading
+    limit = FLOOR_SHARE_GOAL / (1 - FLOOR_SHARE_GOAL) * shading
+    constant_share = ms["constant"] / (ms["constant"] + shading)
     words = ("%.0f%% of the floor's %.2f ms is llvmpipe writing the impostors' pixels with a "
              "constant colour (%.2f ms above the frame without a fragment), and %.0f%% the "
              "coverage and the colour that the floor adds to it. " % (
@@ -602,8 +605,9 @@ def floor_time_doc(ft):
                  ms["constant"] - ms["off-screen"],
                  100 * (ms["unlit"] - ms["constant"]) / ms["unlit"]))
     words += ("`on-full` shades in %.2f ms above the floor, and every frame is the floor plus its "
-              "shading, so a floor of at most 30%% of `on-full`'s frame costs at most 3/7 of that "
-              "shading: %.2f ms. " % (shading, limit))
+              "shading, so a floor of at most %.0f%% of `on-full`'s frame costs at most %g/%g of that "
+              "shading: %.2f ms. " % (shading, 100 * FLOOR_SHARE_GOAL, FLOOR_SHARE_GOAL,
+                                      1 - FLOOR_SHARE_GOAL, limit))
     if ms["unlit"] <= limit:
         words += "The floor, at %.2f ms, is within it." % ms["unlit"]
     elif ms["constant"] > limit:
@@ -611,12 +615,11 @@ def floor_time_doc(ft):
                   "writing these pixels costs: as a floor it would be %.2f of `on-full`'s frame. "
                   "So on llvmpipe no shader brings this frame's floor to its target: only a "
                   "cheaper write of each pixel would (fewer pixels take as much off the shading "
-                  "as off the floor)." % (
-                      ms["constant"], ms["constant"] / (ms["constant"] + shading)))
+                  "as off the floor)." % (ms["constant"], constant_share))
     else:
         words += ("The constant colour's frame takes %.2f ms, %.2f of `on-full`'s frame as a "
                   "floor: the coverage and the colour are what stand between." % (
-                      ms["constant"], ms["constant"] / (ms["constant"] + shading)))
+                      ms["constant"], constant_share))
     return out + ["", words]
 
 
