@@ -15,7 +15,8 @@
 //   sphere the one of the cell that holds it, its sigma read from onlab_column_sigmas.
 // - not defined: the tessellated sphere of sphere.vert, the material as uniforms, the normal
 //   interpolated between the facets' vertices (multisampled for its silhouette).
-// A user model (file:PATH): "onlab:brdf" is the user's file alone and ONLAB_USER_MODEL is defined;
+// A user model (file:PATH): "onlab:brdf" is user_brdf's prototype, the user's file is compiled
+// after this file's last line (so nothing in it can rewrite main), ONLAB_USER_MODEL is defined,
 // main calls user_brdf, and no onlab BRDF code is in the program. So every global name here
 // carries the reserved prefix onlab_ (docs/user-shaders.md), and the library's (Roughness, PI)
 // appear only outside ONLAB_USER_MODEL. A user program has no difference view (the reference

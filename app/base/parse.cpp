@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <utility>
 
 #include "base/errors.h"
 
@@ -33,21 +34,66 @@ std::vector<std::string> split(const std::string& text, char sep)
     throw UsageError(option + " '" + text + "': " + why);
 }
 
+// The code point of the UTF-8 sequence at text[i] and its length, or length 0 where the bytes
+// are no valid UTF-8 (a stray continuation byte, a cut sequence, an overlong form, a surrogate, a
+// value past U+10FFFF).
+std::pair<char32_t, size_t> decode_utf8(const std::string& text, size_t i)
+{
+    const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char lead = byte(i);
+    const size_t length = lead >= 0xf0 ? 4 : lead >= 0xe0 ? 3 : lead >= 0xc0 ? 2 : 0;
+    if (length == 0 || lead > 0xf4 || i + length > text.size())
+        return {0, 0};
+    char32_t cp = lead & (0x7f >> length);
+    for (size_t k = 1; k < length; ++k) {
+        if ((byte(i + k) & 0xc0) != 0x80)
+            return {0, 0};
+        cp = (cp << 6) | (byte(i + k) & 0x3f);
+    }
+    const char32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < least[length] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
+        return {0, 0};
+    return {cp, length};
+}
+
+// C1 controls, and the format characters that reorder or hide text on a terminal or a CI log
+// page: bidi embeddings, overrides and isolates (the "Trojan Source" ones), marks, zero-width
+// characters, line and paragraph separators, the byte-order mark.
+bool is_hidden_control(char32_t cp)
+{
+    return (cp >= 0x80 && cp <= 0x9f) || cp == 0x061c || (cp >= 0x200b && cp <= 0x200f) ||
+           (cp >= 0x2028 && cp <= 0x202e) || (cp >= 0x2060 && cp <= 0x2069) || cp == 0xfeff;
+}
+
 } // namespace
 
 std::string printable(const std::string& text)
 {
     std::string out;
-    for (const char c : text) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u >= 0x20 && u != 0x7f) {
-            out += c;
-        } else if (c == '\n' || c == '\r' || c == '\t') {
-            out += c == '\n' ? "\\n" : c == '\r' ? "\\r" : "\\t";
-        } else {
-            char buf[8];
+    char buf[16];
+    for (size_t i = 0; i < text.size();) {
+        const auto u = static_cast<unsigned char>(text[i]);
+        if (u >= 0x20 && u < 0x7f) {
+            out += text[i++];
+        } else if (u == '\n' || u == '\r' || u == '\t') {
+            out += u == '\n' ? "\\n" : u == '\r' ? "\\r" : "\\t";
+            ++i;
+        } else if (u < 0x80) { // the other C0 controls and DEL
             std::snprintf(buf, sizeof buf, "\\u%04x", u);
             out += buf;
+            ++i;
+        } else if (const auto [cp, length] = decode_utf8(text, i); length == 0) {
+            std::snprintf(buf, sizeof buf, "\\x%02x", u); // not UTF-8: the byte, as a byte
+            out += buf;
+            ++i;
+        } else {
+            if (is_hidden_control(cp)) {
+                std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(cp));
+                out += buf;
+            } else {
+                out.append(text, i, length);
+            }
+            i += length;
         }
     }
     return out;

@@ -38,9 +38,11 @@ constexpr int kMinLutSize = 2, kMaxLutSize = 8192;
 // bound that keeps sigma^2 finite in float. The stability study probes beyond it on purpose.
 constexpr double kMaxSigma = 1e6;
 
-// Text from the user's input made safe for a one-line message: control characters written as
-// JSON writes them ("\n", "\u001b"), so that a newline or an escape in a file never splits or
-// garbles the error line.
+// Text from the user's input made safe for a one-line message: C0 and C1 controls, DEL and the
+// characters that reorder or hide text (bidi overrides and isolates, zero-width ones, U+2028)
+// written as JSON writes them ("\n", "\u001b", "\u202e"), bytes that are not UTF-8 as "\xff";
+// so that nothing in a file's name or text splits, garbles or reorders the error line, nor starts
+// a line of its own (a CI log command, "::error ...").
 std::string printable(const std::string& text);
 // text cut to at most max bytes, "..." marking a cut: what a message may quote of a user's text.
 std::string cut_text(const std::string& text, size_t max);

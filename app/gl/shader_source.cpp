@@ -57,8 +57,9 @@ std::string include_target(const std::string& line, bool& in_block_comment)
     return std::regex_match(line, m, include_re) ? m[1].str() : "";
 }
 
-// The user's expanded text appended with its file ids moved past onlab's: every #line in it is
-// the loader's own (load_user_shader refuses a user's #line).
+// The user's expanded text appended with its file ids moved past onlab's. The loader's #line
+// lines are renumbered; one of the user's own (which the loader refuses, but only as its own
+// reading of the text finds it) could only misname the user's lines, as it comes after onlab's.
 void splice_user(ExpandedSource& out, const ExpandedSource& user)
 {
     const size_t offset = out.files.size();
@@ -67,7 +68,9 @@ void splice_user(ExpandedSource& out, const ExpandedSource& user)
         out.lines.push_back(user.lines[i]);
         out.from_user.push_back(true);
     }
-    static const std::regex line_re(R"(^#line (\d+) (\d+)$)");
+    // The loader's numbers fit (ids < 1000, lines < kLineStride); longer digits are no line of
+    // its own, and would overflow stoul.
+    static const std::regex line_re(R"(^#line (\d{1,9}) (\d{1,4})$)");
     std::istringstream in(user.text);
     for (std::string line; std::getline(in, line);) {
         std::smatch m; // the loader's own #line lines are short; a long line is none of them
@@ -84,6 +87,7 @@ struct Expander {
     const fs::path& root;
     ExpandedSource& out;
     const UserShader* user;
+    bool user_brdf_declared = false;
 
     int file_id(const std::string& relative)
     {
@@ -93,14 +97,15 @@ struct Expander {
         return -1;
     }
 
-    // "onlab:brdf" for a user program: the user's file in place of onlab's library.
-    void splice(size_t resume_line, int id)
+    // "onlab:brdf" for a user program: user_brdf's prototype here, the user's file after the
+    // last line of onlab's (load). The preprocessor and the compiler read in order, so nothing
+    // the user writes (a macro, a declaration, a #line, a comment or line end read otherwise than
+    // onlab's checks read it) can reach onlab's main, which is compiled before a byte of it.
+    void declare_user_brdf(size_t resume_line, int id)
     {
-        splice_user(out, user->source);
-        // A user macro must not rewrite onlab's code after it (#define p 2.0, #define main x).
-        for (const std::string& name : user->macros)
-            out.text += "#undef " + name + "\n";
+        out.text += std::string(kUserBrdfSignature) + ";\n";
         out.text += line_directive(resume_line, id);
+        user_brdf_declared = true;
     }
 
     // Appends the file's lines from first_line on (0-based), expanding includes.
@@ -134,7 +139,7 @@ struct Expander {
                 throw UsageError(where + ": #include nested deeper than " +
                                  std::to_string(kMaxIncludeDepth) + " (a cycle?)");
             if (target == kVirtualBrdf && user) {
-                splice(i + 2, id);
+                declare_user_brdf(i + 2, id);
                 continue;
             }
             const std::string child = target == kVirtualBrdf
@@ -192,7 +197,10 @@ ExpandedSource ShaderLibrary::load(const std::string& relative_path,
     if (user)
         out.text += "#define ONLAB_USER_MODEL 1\n";
     out.text += line_directive(2, 0);
-    Expander{root_, out, user}.expand(relative_path, 0, 1, 0);
+    Expander expander{root_, out, user};
+    expander.expand(relative_path, 0, 1, 0);
+    if (expander.user_brdf_declared) // the user's text last, after every line of onlab's
+        splice_user(out, user->source);
     return out;
 }
 

@@ -1,6 +1,6 @@
 // GLSL loaded at run time from a directory: #include expanded with #line mapping, variant
 // #defines inserted after #version, and driver messages translated back to glsl/<file>:<line>
-// (or to PATH:LINE in a user's shader, spliced at the virtual include "onlab:brdf").
+// (or to PATH:LINE in a user's shader, compiled after onlab's own text: "onlab:brdf").
 #pragma once
 
 #include <cstddef>
@@ -45,8 +45,10 @@ class ShaderLibrary {
     explicit ShaderLibrary(std::filesystem::path root);
 
     // Throws UsageError naming the file and line of a missing include or a cycle. The virtual
-    // include "onlab:brdf" is brdf/dispatch.glsl, or with `user` the user's expanded file, and
-    // ONLAB_USER_MODEL defined: a user program holds no onlab BRDF code (docs/user-shaders.md).
+    // include "onlab:brdf" is brdf/dispatch.glsl; with `user`, ONLAB_USER_MODEL is defined,
+    // "onlab:brdf" is user_brdf's prototype, and the user's expanded file follows the last line
+    // of onlab's: a user program holds no onlab BRDF code (docs/user-shaders.md), and no text of
+    // the user's comes before a line of onlab's, whatever the text is.
     ExpandedSource load(const std::string& relative_path,
                         const std::vector<std::string>& defines = {},
                         const UserShader* user = nullptr) const;

@@ -40,7 +40,6 @@ struct UserShader {
     ExpandedSource
         source; // expanded, #line-mapped; translate_log names PATH:LINE in the user's file
     std::vector<UserParam> params;
-    std::vector<std::string> macros; // every name the user #defines: #undef'd after the splice
     // The bound its programs' compile and link keep (gl::Program), from the limits it was
     // loaded with.
     double compile_seconds = UserLimits{}.compile_seconds;

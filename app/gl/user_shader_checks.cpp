@@ -101,8 +101,9 @@ void check_no_splicing(const UserShader& s, size_t id, const std::vector<std::st
     }
 }
 
-// A user file is spliced before onlab's main: one that ends inside a block comment or an #if
-// would swallow it. Each file must close what it opens (includes inside #if are refused).
+// A file that ends inside an #if would swallow the rest of the file that includes it, and leave
+// the driver's message far from the cause: each file must close what it opens (includes inside
+// #if are refused).
 void check_closed(const UserShader& s, const std::vector<Token>& t)
 {
     std::vector<const Token*> open; // the #if lines not yet closed, of the current file
@@ -122,18 +123,6 @@ void check_closed(const UserShader& s, const std::vector<Token>& t)
         else if (d == "endif")
             open.pop_back();
     }
-}
-
-// Every name the user #defines: the splice #undefs them after the user's text, so that no user
-// macro rewrites onlab's main (#define p 2.0).
-void collect_macros(UserShader& s, const std::vector<Token>& t)
-{
-    for (size_t k = 0; k + 2 < t.size(); ++k)
-        if (t[k].directive && t[k].text == "#" && t[k + 1].text == "define" &&
-            t[k + 2].line == t[k].line && t[k + 2].file == t[k].file &&
-            is_ident_start(t[k + 2].text[0]) &&
-            std::find(s.macros.begin(), s.macros.end(), t[k + 2].text) == s.macros.end())
-            s.macros.push_back(t[k + 2].text);
 }
 
 bool is_qualifier(const std::string& w)
@@ -319,7 +308,6 @@ void check_user_source(UserShader& s)
     }
     check_reserved_prefix(s, tokens);
     check_closed(s, tokens);
-    collect_macros(s, tokens);
     collect_params(s, tokens);
     check_user_brdf(s, tokens);
 }

@@ -2,6 +2,7 @@
 #include "render/eval_gl.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "base/parse.h"
@@ -159,11 +160,15 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
                     dog.emplace(eval_seconds_,
                                 printable(models_[m].name()) + ": one evaluation took over " +
                                     format_number(eval_seconds_) + " s (--eval-timeout)");
+                glClearColor(0, 0, 0, 0);
+                glClear(GL_COLOR_BUFFER_BIT);
                 draw_model(m);
                 glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.data());
             }
+            // eval.frag's main writes alpha = 1 with every value: a pixel left at the clear's 0
+            // (a user_brdf that discards) holds no value of the model's, and reads as NaN.
             for (size_t k = 0; k < count; ++k)
-                result[m][first + k] = out[4 * k];
+                result[m][first + k] = out[4 * k + 3] == 1.0f ? out[4 * k] : NAN;
         }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         gl::check_error("evaluating the GLSL models");

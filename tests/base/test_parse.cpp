@@ -194,6 +194,39 @@ TEST_SUITE("parse")
         CHECK(printable("") == "");
     }
 
+    TEST_CASE("printable escapes C1 controls, bidi and zero-width characters, and bytes not UTF-8")
+    {
+        // The file names: a CR, an ESC sequence, a CI log command after a newline.
+        CHECK(printable("a\r::error file=x::pwned") == "a\\r::error file=x::pwned");
+        CHECK(printable("x\n::error::y") == "x\\n::error::y");
+        CHECK(printable("\xc2\x85next") == "\\u0085next");      // NEL, a C1 line break
+        CHECK(printable("\xc2\x9b[31m") == "\\u009b[31m");      // CSI, the C1 escape
+        CHECK(printable("ab\xe2\x80\xae" "cba") == "ab\\u202ecba"); // RIGHT-TO-LEFT OVERRIDE
+        CHECK(printable("\xe2\x81\xa6x\xe2\x81\xa9") == "\\u2066x\\u2069"); // isolates
+        CHECK(printable("\xe2\x80\x8b\xef\xbb\xbf") == "\\u200b\\ufeff");   // zero width, BOM
+        CHECK(printable("a\xe2\x80\xa8" "b") == "a\\u2028b"); // LINE SEPARATOR
+        CHECK(printable("\x7f") == "\\u007f");
+        // Not UTF-8: a stray continuation byte, a cut sequence, an overlong '/', a surrogate,
+        // a value past U+10FFFF, a byte that never starts one.
+        CHECK(printable("a\x80" "b") == "a\\x80b");
+        CHECK(printable("a\xe2\x80") == "a\\xe2\\x80");
+        CHECK(printable("\xc0\xaf") == "\\xc0\\xaf");
+        CHECK(printable("\xed\xa0\x80") == "\\xed\\xa0\\x80");
+        CHECK(printable("\xf4\x90\x80\x80") == "\\xf4\\x90\\x80\\x80");
+        CHECK(printable("\xff") == "\\xff");
+        // Printable text beyond ASCII is kept: Greek, CJK, an emoji.
+        CHECK(printable("\xcf\x83 \xe8\xa7\x92 \xf0\x9f\x98\x80") ==
+              "\xcf\x83 \xe8\xa7\x92 \xf0\x9f\x98\x80");
+        // Whatever the input, the output is printable ASCII or UTF-8 that escapes nothing.
+        std::string every;
+        for (int b = 0; b < 256; ++b)
+            every += static_cast<char>(b);
+        const std::string once = printable(every);
+        CHECK(printable(once) == once);
+        CHECK(once.find('\n') == std::string::npos);
+        CHECK(once.find('\r') == std::string::npos);
+    }
+
     TEST_CASE("closest_name: a hint only when the word is one slip from a name, else none")
     {
         const std::vector<std::string> options = {"--size", "--sigmas", "--scene", "--light"};

@@ -273,8 +273,7 @@ TEST_SUITE("user shader")
         test::write_file(dir / "top.glsl", "#include \"lib.glsl\"\n" + kBrdf);
         CHECK(contains(refusal(dir / "top.glsl"), "lib.glsl:1: this #if has no #endif"));
         test::write_file(dir / "closed.glsl", "#if 1\n/* a\n b */\n#endif\n" + kBrdf);
-        const UserShader closed = load_user_shader((dir / "closed.glsl").string());
-        CHECK(closed.macros.empty());
+        CHECK_NOTHROW(load_user_shader((dir / "closed.glsl").string()));
     }
 
     TEST_CASE("user_brdf: missing, or with another signature, is refused before the driver")

@@ -67,7 +67,7 @@ TEST_SUITE("user models")
         CHECK(evaluator.user_shader(1)->source.files.size() == 2); // lambert.glsl, lib/oren_nayar
     }
 
-    TEST_CASE("a user's macros end with the user's text: onlab's main is not rewritten")
+    TEST_CASE("a user's macros come after onlab's main: it is not rewritten")
     {
         const test::TempDir dir("user_macros");
         // Each name is one of eval.frag's (its locals, main, a builtin it calls, an old output).
@@ -82,8 +82,6 @@ TEST_SUITE("user models")
         const GlEvaluator evaluator(
             library, {{ModelId::lambert}, parse_model("file:" + (dir / "macros.glsl").string())});
         REQUIRE(evaluator.user_shader(1) != nullptr);
-        CHECK(evaluator.user_shader(1)->macros ==
-              std::vector<std::string>{"p", "a", "b", "f", "main", "o_value", "texelFetch", "PI_"});
         const auto v = evaluator.evaluate(
             {{{0.6, 0, 0.8}, {0, 0, 1}, 0.5, 0.8}, {{0, 0.28, 0.96}, {0.6, 0, 0.8}, 1.0, 0.4}});
         for (size_t k = 0; k < 2; ++k) {
