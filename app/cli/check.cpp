@@ -25,9 +25,9 @@ namespace onlab {
 namespace {
 
 // The shader checked: file:PATH or PATH, or a built-in model's name (onlab's own GLSL, the
-// report's own check). A file is loaded here, so that a missing one, a bad include, a clash with
-// onlab's names or a bad --param is refused before any GL work.
-Model checked_model(const std::string& path, const UserParams& params, const UserLimits& limits)
+// report's own check). A file is read and checked in the child (check_work), within --timeout and
+// --memory-limit, as everything done with a stranger's text is.
+Model checked_model(const std::string& path, const UserParams& params)
 {
     if (path.empty())
         throw UsageError("check: a shader PATH is required");
@@ -38,13 +38,9 @@ Model checked_model(const std::string& path, const UserParams& params, const Use
         for (const Model& b : all_models())
             if (b.name() == path)
                 m = b;
-    if (!m.is_user()) {
-        if (!params.empty())
-            throw UsageError("--param '" + printable(params.begin()->first) + "': " + m.name() +
-                             " has no parameters");
-        return m;
-    }
-    load_user_models({m}, params, limits);
+    if (!m.is_user() && !params.empty())
+        throw UsageError("--param '" + printable(params.begin()->first) + "': " + m.name() +
+                         " has no parameters");
     return m;
 }
 
@@ -84,7 +80,7 @@ std::string take(const std::string& in, size_t& at)
 CheckJob check_job(const CheckArgs& a)
 {
     const UserParams params = user_params(a.params);
-    CheckJob job{checked_model(a.path, params, a.limits),
+    CheckJob job{checked_model(a.path, params),
                  against_model(a.against),
                  std::nullopt,
                  params,
@@ -146,6 +142,10 @@ CheckResult deserialize_check(const std::string& bytes)
 
 std::string check_work(const CheckJob& job)
 {
+    // A missing file, a bad include, a clash with onlab's names or a bad --param: refused before
+    // any GL work, in one line.
+    if (job.model.is_user())
+        load_user_models({job.model}, job.params, job.limits);
     const ShaderLibrary library(glsl_dir_or_default(job.glsl_dir));
     const platform::HeadlessContext context(headless_platform(job.platform));
     std::optional<CheckCostOptions> cost;

@@ -211,7 +211,7 @@ std::string line_directive(size_t line, size_t id)
 
 std::string ExpandedSource::display_name(size_t id) const
 {
-    return is_user_file(id) ? files[id] : display_path(files[id]);
+    return is_user_file(id) ? printable(files[id]) : display_path(files[id]);
 }
 
 bool ExpandedSource::has_user_file() const

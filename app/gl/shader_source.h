@@ -30,7 +30,8 @@ struct ExpandedSource {
 
     bool is_user_file(size_t id) const { return id < from_user.size() && from_user[id]; }
     bool has_user_file() const;
-    // How messages name file `id`: glsl/<relative> for onlab's, the user's as given.
+    // How messages name file `id`: glsl/<relative> for onlab's, the user's as given, made
+    // printable (base/parse.h: a name is the user's input too).
     std::string display_name(size_t id) const;
 
     // "0:12(5): error: x" -> "glsl/brdf/oren_nayar.glsl:12: error: x" and the line quoted. With a

@@ -156,7 +156,7 @@ struct UserExpander {
 
     std::string where(size_t id, size_t line) const
     {
-        return shader.source.files[id] + ":" + std::to_string(line + 1);
+        return shader.source.display_name(id) + ":" + std::to_string(line + 1);
     }
 
     // Reads a file into a new id, counting its bytes against the bound. `who` names it in a
@@ -180,7 +180,7 @@ struct UserExpander {
         // names the wrong line ("unexpected end of file"), so it is refused where it is.
         if (const size_t nul = text.find('\0'); nul != std::string::npos)
             throw UsageError(
-                shown + ":" +
+                printable(shown) + ":" +
                 std::to_string(1 + std::count(text.begin(), text.begin() + nul, '\n')) +
                 ": a NUL byte, not GLSL text");
         bytes += text.size();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <regex>
 
 #include "base/errors.h"
@@ -72,7 +73,7 @@ void tokenize_line(const std::string& code, size_t file, size_t line, std::vecto
 
 std::string where(const UserShader& s, const Token& t)
 {
-    return s.source.files[t.file] + ":" + std::to_string(t.line + 1);
+    return s.source.display_name(t.file) + ":" + std::to_string(t.line + 1);
 }
 
 void check_reserved_prefix(const UserShader& s, const std::vector<Token>& tokens)
@@ -90,7 +91,7 @@ void check_no_splicing(const UserShader& s, size_t id, const std::vector<std::st
 {
     const std::vector<std::string>& raw = s.source.lines[id];
     for (size_t line = 0; line < raw.size(); ++line) {
-        const std::string at = s.source.files[id] + ":" + std::to_string(line + 1);
+        const std::string at = s.source.display_name(id) + ":" + std::to_string(line + 1);
         const size_t last = raw[line].find_last_not_of("\r");
         if (last != std::string::npos && raw[line][last] == '\\')
             throw UsageError(at + ": a line ending in '\\' (a line continuation) is not "
@@ -169,9 +170,11 @@ void check_user_brdf(const UserShader& s, const std::vector<Token>& t)
         if (t[k].text != "user_brdf" || t[k].directive || t[k + 1].text != "(" ||
             !is_ident_start(before[0]) || before == "return" || before == "else" || before == "do")
             continue;
+        // A parameter list holds no parenthesis: the scan stops at one too, so that no token is
+        // scanned twice (a megabyte of `a user_brdf(` would otherwise take minutes).
         size_t close = k + 2;
         while (close < t.size() && t[close].text != ")" && t[close].text != "{" &&
-               t[close].text != ";")
+               t[close].text != ";" && t[close].text != "(")
             ++close;
         if (close + 1 >= t.size() || t[close].text != ")" ||
             (t[close + 1].text != "{" && t[close + 1].text != ";"))
@@ -180,11 +183,11 @@ void check_user_brdf(const UserShader& s, const std::vector<Token>& t)
         const std::string found = declared_types(t, k, close, types);
         if (t[k - 1].text != "vec3" || types != expected)
             throw UsageError(where(s, t[k]) + ": user_brdf must be declared '" +
-                             kUserBrdfSignature + "', not '" + found + "'");
+                             kUserBrdfSignature + "', not '" + printable(found) + "'");
         defined = defined || t[close + 1].text == "{";
     }
     if (!defined)
-        throw UsageError(s.source.files[0] + ": no user_brdf: the file must define " +
+        throw UsageError(s.source.display_name(0) + ": no user_brdf: the file must define " +
                          kUserBrdfSignature);
 }
 
@@ -200,7 +203,8 @@ UserParam parse_uniform(const UserShader& s, const std::vector<Token>& t, size_t
         t[j + 2].text != ";" || t[j + 2].line != t[k].line || t[j + 2].file != t[k].file)
         throw UsageError(at + ": a user shader's uniforms must each be '" + form +
                          "' on one line (float only)");
-    UserParam p{t[j + 1].text, 0, 0, 0, static_cast<int>(t[k].line + 1), s.source.files[t[k].file]};
+    UserParam p{
+        t[j + 1].text, 0, 0, 0, static_cast<int>(t[k].line + 1), s.source.display_name(t[k].file)};
     const std::string& raw = s.source.lines[t[k].file][t[k].line];
     static const std::regex param_re(
         R"(^@param\s*\(\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*,\s*([^,()\s]+)\s*\))");
@@ -229,15 +233,18 @@ UserParam parse_uniform(const UserShader& s, const std::vector<Token>& t, size_t
 
 void collect_params(UserShader& s, const std::vector<Token>& t)
 {
+    std::map<std::string, size_t> index; // name -> its place in s.params: a look-up, not a scan
     for (size_t k = 0; k < t.size(); ++k) {
         if (t[k].text != "uniform" || t[k].directive)
             continue;
         UserParam p = parse_uniform(s, t, k);
-        for (const UserParam& q : s.params)
-            if (q.name == p.name)
-                throw UsageError(where(s, t[k]) + ": uniform '" + p.name +
-                                 "' declared twice (first at " + q.file + ":" +
-                                 std::to_string(q.line) + ")");
+        if (const auto first = index.find(p.name); first != index.end()) {
+            const UserParam& q = s.params[first->second];
+            throw UsageError(where(s, t[k]) + ": uniform '" + p.name +
+                             "' declared twice (first at " + q.file + ":" + std::to_string(q.line) +
+                             ")");
+        }
+        index.emplace(p.name, s.params.size());
         s.params.push_back(std::move(p));
     }
 }
@@ -300,7 +307,7 @@ void check_user_source(UserShader& s)
         size_t open_comment = 0;
         const std::vector<std::string> code = strip_comments(s.source.lines[id], &open_comment);
         if (open_comment != std::string::npos)
-            throw UsageError(s.source.files[id] + ":" + std::to_string(open_comment + 1) +
+            throw UsageError(s.source.display_name(id) + ":" + std::to_string(open_comment + 1) +
                              ": this /* comment is not closed in its file");
         check_no_splicing(s, id, code);
         for (size_t line = 0; line < code.size(); ++line)

@@ -199,16 +199,19 @@ TEST_SUITE("parse")
         // The file names: a CR, an ESC sequence, a CI log command after a newline.
         CHECK(printable("a\r::error file=x::pwned") == "a\\r::error file=x::pwned");
         CHECK(printable("x\n::error::y") == "x\\n::error::y");
-        CHECK(printable("\xc2\x85next") == "\\u0085next");      // NEL, a C1 line break
-        CHECK(printable("\xc2\x9b[31m") == "\\u009b[31m");      // CSI, the C1 escape
-        CHECK(printable("ab\xe2\x80\xae" "cba") == "ab\\u202ecba"); // RIGHT-TO-LEFT OVERRIDE
+        CHECK(printable("\xc2\x85next") == "\\u0085next"); // NEL, a C1 line break
+        CHECK(printable("\xc2\x9b[31m") == "\\u009b[31m"); // CSI, the C1 escape
+        CHECK(printable("ab\xe2\x80\xae"
+                        "cba") == "ab\\u202ecba"); // RIGHT-TO-LEFT OVERRIDE
         CHECK(printable("\xe2\x81\xa6x\xe2\x81\xa9") == "\\u2066x\\u2069"); // isolates
         CHECK(printable("\xe2\x80\x8b\xef\xbb\xbf") == "\\u200b\\ufeff");   // zero width, BOM
-        CHECK(printable("a\xe2\x80\xa8" "b") == "a\\u2028b"); // LINE SEPARATOR
+        CHECK(printable("a\xe2\x80\xa8"
+                        "b") == "a\\u2028b"); // LINE SEPARATOR
         CHECK(printable("\x7f") == "\\u007f");
         // Not UTF-8: a stray continuation byte, a cut sequence, an overlong '/', a surrogate,
         // a value past U+10FFFF, a byte that never starts one.
-        CHECK(printable("a\x80" "b") == "a\\x80b");
+        CHECK(printable("a\x80"
+                        "b") == "a\\x80b");
         CHECK(printable("a\xe2\x80") == "a\\xe2\\x80");
         CHECK(printable("\xc0\xaf") == "\\xc0\\xaf");
         CHECK(printable("\xed\xa0\x80") == "\\xed\\xa0\\x80");
