@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/parse.h"
 #include "brdf/models.h"
 
 namespace onlab {
@@ -245,5 +246,7 @@ std::vector<Region> extreme_regions()
             lut_edges(thetas),
             denormal_inputs(thetas)};
 }
+
+bool beyond_domain(const Probe& p) { return !(p.sigma >= 0 && p.sigma <= kMaxSigma); }
 
 } // namespace onlab

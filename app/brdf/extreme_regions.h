@@ -25,4 +25,10 @@ struct Region {
 // Every region, in the order of the stability report.
 std::vector<Region> extreme_regions();
 
+// Whether a probe lies beyond onlab's own domain, sigma in [0, kMaxSigma] (base/parse.h: what
+// render, eval and scene files accept). `stability` probes there all the same (a study of
+// extremes: sigma = 1e20, where sigma^2 overflows float); `check` reports such probes apart and
+// its verdict leaves them out unless asked.
+bool beyond_domain(const Probe& p);
+
 } // namespace onlab

@@ -104,6 +104,9 @@ CheckJob check_job(const CheckArgs& a)
                          "': a number at least 0 expected (pi Lr/(rho E0))");
     if (job.against)
         job.tolerance = tolerance;
+    if (a.beyond_domain && a.against.empty())
+        throw UsageError("--beyond-domain: given without --against MODEL, it counts in no verdict");
+    job.beyond_domain = a.beyond_domain;
     job.limits = a.limits;
     job.timeout_seconds = a.timeout;
     headless_platform(a.platform); // refused here, before any work
@@ -121,6 +124,7 @@ std::string serialize(const CheckResult& r)
     const int32_t head[3] = {r.verdict, r.image_width, r.image_height};
     put(out, head, sizeof head);
     put(out, r.image_rgb.data(), r.image_rgb.size() * sizeof(float));
+    put(out, r.reason.data(), r.reason.size());
     return out;
 }
 
@@ -131,6 +135,7 @@ CheckResult deserialize_check(const std::string& bytes)
     r.markdown = take(bytes, at);
     r.json = take(bytes, at);
     const std::string head = take(bytes, at), rgb = take(bytes, at);
+    r.reason = take(bytes, at);
     int32_t h[3] = {-1, 0, 0};
     if (head.size() != sizeof h || rgb.size() % sizeof(float) != 0)
         throw EnvironmentError("check: the measurement's results came back malformed");
@@ -155,13 +160,14 @@ std::string check_work(const CheckJob& job)
     options.user_params = job.params;
     options.user_limits = job.limits;
     const CheckReport report = check_gl(context, library, job.model, options, cost);
-    std::optional<bool> verdict;
+    std::optional<CheckVerdict> verdict;
     if (job.against)
-        verdict = check_passes(report, *job.against, *job.tolerance);
+        verdict = check_verdict(report, *job.against, *job.tolerance, job.beyond_domain);
     CheckResult r;
     r.markdown = check_markdown(report, job.against, verdict);
-    r.json = check_json(report, job.against, job.tolerance, verdict);
-    r.verdict = verdict ? int(*verdict) : -1;
+    r.json = check_json(report, job.against, verdict);
+    r.verdict = verdict ? int(verdict->pass) : -1;
+    r.reason = verdict ? verdict->reason : "";
     if (!job.image.empty()) {
         const Image image = check_image(library, job.model, report.closest_model().model, options);
         r.image_width = image.width, r.image_height = image.height, r.image_rgb = image.rgb;
@@ -187,9 +193,10 @@ int run_check(const CheckArgs& a)
         write_image({r.image_width, r.image_height, r.image_rgb}, job.image,
                     {{"check", job.model.name()}});
     std::fwrite(r.markdown.data(), 1, r.markdown.size(), stdout);
-    if (r.verdict == 0)
-        std::fprintf(stderr, "onlab: check: %s fails against %s within %g\n",
-                     job.model.name().c_str(), job.against->name().c_str(), *job.tolerance);
+    if (r.verdict == 0) // why, in one line: the reason has no line end (studies/check.h)
+        std::fprintf(stderr, "onlab: check: %s fails against %s within %s: %s\n",
+                     job.model.name().c_str(), job.against->name().c_str(),
+                     exact_number(*job.tolerance).c_str(), r.reason.c_str());
     return r.verdict == 0 ? 1 : 0;
 }
 
@@ -225,6 +232,10 @@ CLI::App* add_check(CLI::App& app, CheckArgs& a)
     add_user_options(check, a.params);
     add_limit_options(check, a.limits);
     add_timeout_option(check, a.timeout);
+    check->add_flag("--beyond-domain", a.beyond_domain,
+                    "with --against: count the extreme regions' probes beyond onlab's domain "
+                    "(sigma > 1e6, which render, eval and scene files refuse) in the verdict; "
+                    "without it they are reported apart and cannot fail it");
     check->add_flag("--no-cost", a.no_cost,
                     "skip the timing (item 8): the report's bytes then repeat run to run");
     check->add_option("--glsl-dir", a.glsl_dir, "onlab's shader directory")->type_name("DIR");

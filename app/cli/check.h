@@ -23,7 +23,8 @@ struct CheckArgs {
     UserLimits limits;               // --max-source-size ... --memory-limit (cli/limit_options.h)
     double timeout = 600;            // --timeout: the whole measurement's wall clock, in its child
     bool no_cost = false;
-    std::string platform; // this subcommand's --platform ("": the default)
+    std::string platform;       // this subcommand's --platform ("": the default)
+    bool beyond_domain = false; // --beyond-domain: probes beyond sigma <= 1e6 count in the verdict
 };
 
 // The checked options.
@@ -36,6 +37,7 @@ struct CheckJob {
     bool cost = true;
     UserLimits limits;
     double timeout_seconds = 600;
+    bool beyond_domain = false; // with against only
 };
 CheckJob check_job(const CheckArgs& a);
 
@@ -46,7 +48,8 @@ std::string check_work(const CheckJob& job);
 // What check_work returned, read back.
 struct CheckResult {
     std::string markdown, json;
-    int verdict = -1; // -1: none asked, 0: fail, 1: pass
+    int verdict = -1;   // -1: none asked, 0: fail, 1: pass
+    std::string reason; // a fail's, one line (studies/check.h, CheckVerdict)
     int image_width = 0, image_height = 0;
     std::vector<float> image_rgb; // linear RGB, top row first; empty without --image
 };

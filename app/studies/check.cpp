@@ -8,6 +8,8 @@
 #include <new>
 #include <tuple>
 
+#include <glm/geometric.hpp>
+
 #include "base/errors.h"
 #include "brdf/albedo.h"
 #include "brdf/angle_grid.h"
@@ -33,18 +35,13 @@ std::vector<double> grid_sigmas(const std::vector<Angles>& grid)
     return sigmas;
 }
 
-void count_value(CheckReport& r, double v)
-{
-    r.nan += std::isnan(v);
-    r.inf += std::isinf(v);
-    r.negative += v < 0;
-}
+const char* const kGrid = "the dense grid";
 
 void sigma0_and_counts(CheckReport& r, const std::vector<Angles>& grid,
                        const std::vector<double>& u)
 {
     for (size_t k = 0; k < grid.size(); ++k) {
-        count_value(r, u[k]);
+        r.faults.add(u[k], [&] { return point_at(grid[k], u[k], kGrid); });
         if (grid[k].sigma != 0 || !std::isfinite(u[k]))
             continue;
         // Lambert: rho cos(theta_i) / pi, the light's cosine being l.z in eval's convention.
@@ -76,7 +73,8 @@ void reciprocity(CheckReport& r, const std::vector<Angles>& grid, const std::vec
 }
 
 // Each region's breaks: counts, the worst error against the closest model's reference, and
-// every model's worst off-grazing error (the verdict's, whichever model it is against).
+// every model's worst off-grazing error (the verdict's, whichever model it is against); the
+// probes beyond onlab's domain apart.
 void regions(CheckReport& r, const ShaderBatch& shader)
 {
     const std::vector<Region> all = extreme_regions();
@@ -89,12 +87,17 @@ void regions(CheckReport& r, const ShaderBatch& shader)
     for (const Region& region : all) {
         RegionCheck c;
         c.name = region.name;
-        c.probes = region.probes.size();
+        const std::string where = "the region \"" + region.name + "\"";
         for (const Probe& p : region.probes) {
             const double v = u[k++];
-            c.nan += std::isnan(v);
-            c.inf += std::isinf(v);
-            c.negative += v < 0;
+            const bool beyond = beyond_domain(p);
+            const auto at = [&] {
+                CheckPoint q = point_at(p.l, p.v, p.sigma, p.rho, v, where);
+                q.beyond_domain = beyond;
+                return q;
+            };
+            ++(beyond ? c.beyond_probes : c.probes);
+            (beyond ? c.beyond_faults : c.faults).add(v, at);
             if (!std::isfinite(v))
                 continue;
             const bool away = zone_of(p) == kAway;
@@ -102,19 +105,40 @@ void regions(CheckReport& r, const ShaderBatch& shader)
                 ModelError& e = r.against[m];
                 const double ref = evaluate(e.model, kNormal, p.l_ref, p.v_ref, p.sigma, p.rho);
                 const double err = error_units(v, ref, p.rho);
-                if (away)
-                    e.region_max = std::max(e.region_max, err);
+                double& max = beyond ? e.beyond_max : e.region_max;
+                if (away && err > max) {
+                    max = err;
+                    (beyond ? e.beyond_max_at : e.region_max_at) = at();
+                    (beyond ? e.beyond_max_at : e.region_max_at).reference = ref;
+                }
                 if (m == r.closest) {
-                    double& worst = away ? c.worst_away : c.worst_grazing;
+                    double& worst = beyond ? (away ? c.beyond_worst_away : c.beyond_worst_grazing)
+                                           : (away ? c.worst_away : c.worst_grazing);
                     worst = std::max(worst, err);
                 }
             }
         }
-        r.nan += c.nan;
-        r.inf += c.inf;
-        r.negative += c.negative;
+        r.faults.add(c.faults);
+        r.beyond_faults.add(c.beyond_faults);
+        r.beyond_probes += c.beyond_probes;
         r.regions.push_back(c);
     }
+}
+
+// A failing verdict's reason in words: which value, where, and how many of its kind.
+std::string reason_of(const CheckVerdict& v, const ValueFaults& faults, const Model& model)
+{
+    const CheckPoint& at = *v.at;
+    if (v.kind == "error")
+        return "largest error " + exact_number(v.error) + " (pi Lr/(rho E0)) at " + describe(at) +
+               ": the shader's value " + exact_number(at.value) + ", " + model.name() + "'s " +
+               exact_number(at.reference);
+    if (v.kind == "negative")
+        return "a negative value, " + exact_number(at.value) + ", at " + describe(at) + "; " +
+               std::to_string(faults.negative) + " negative in all, this the lowest";
+    const size_t count = v.kind == "nan" ? faults.nan : faults.inf;
+    return exact_number(at.value) + " at " + describe(at) + "; " + std::to_string(count) + " " +
+           (v.kind == "nan" ? "NaN" : "Inf") + " in all, this the first";
 }
 
 } // namespace
@@ -126,6 +150,39 @@ std::vector<Model> check_candidates()
         if (!m.lut)
             models.push_back(m);
     return models;
+}
+
+CheckPoint point_at(const Angles& a, double value, const std::string& where)
+{
+    const double deg = 180 / M_PI;
+    return {where, a.theta_i * deg, a.theta_r * deg, a.phi * deg, a.sigma, a.rho, value};
+}
+
+CheckPoint point_at(const glm::dvec3& l, const glm::dvec3& v, double sigma, double rho,
+                    double value, const std::string& where)
+{
+    // The directions as given (a few ULP long, below the horizon): theta from n = +z, phi the
+    // view's azimuth from the light's (the light in the xz-plane in eval's convention).
+    const double deg = 180 / M_PI;
+    const auto theta = [](const glm::dvec3& d) {
+        return std::acos(std::clamp(d.z / glm::length(d), -1.0, 1.0));
+    };
+    double phi = std::fmod((std::atan2(v.y, v.x) - std::atan2(l.y, l.x)) * deg, 360.0);
+    phi = phi < 0 ? phi + 360 : phi + 0.0; // + 0: no "-0"
+    if (phi >= 360)
+        phi = 0; // a tiny negative angle rounded up
+    return {where, theta(l) * deg, theta(v) * deg, phi, sigma, rho, value};
+}
+
+void ValueFaults::add(const ValueFaults& later)
+{
+    nan += later.nan, inf += later.inf, negative += later.negative;
+    if (!nan_at)
+        nan_at = later.nan_at;
+    if (!inf_at)
+        inf_at = later.inf_at;
+    if (later.negative_at && !(negative_at && negative_at->value <= later.negative_at->value))
+        negative_at = later.negative_at;
 }
 
 const ModelError* CheckReport::find(const Model& m) const
@@ -165,8 +222,10 @@ std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
                 [&](const Nodes& nodes) {
                     k += nodes.size();
                     for (size_t j = k - nodes.size(); j < k; ++j) // the verdict counts them too
-                        a.nan += std::isnan(u[j]), a.inf += std::isinf(u[j]),
-                            a.negative += u[j] < 0;
+                        a.faults.add(u[j], [&] {
+                            return point_at(points[j].l, points[j].v, s, 1.0, u[j],
+                                            "the white furnace");
+                        });
                     return std::vector<double>(u.begin() + (k - nodes.size()), u.begin() + k);
                 },
                 t * M_PI / 180);
@@ -197,23 +256,49 @@ CheckReport measure_check(const ShaderBatch& shader, const std::string& name)
     regions(r, shader);
     r.albedo = furnace_albedo(shader, r.sigmas);
     for (const AlbedoCheck& a : r.albedo) {
-        r.nan += a.nan;
-        r.inf += a.inf;
-        r.negative += a.negative;
+        r.faults.add(a.faults);
         if (std::isfinite(r.albedo_max) && !(a.max <= r.albedo_max))
             r.albedo_max = a.max;
     }
     return r;
 }
 
-bool check_passes(const CheckReport& r, const Model& model, double tolerance)
+CheckVerdict check_verdict(const CheckReport& r, const Model& model, double tolerance,
+                           bool beyond_domain)
 {
     const ModelError* e = r.find(model);
     if (!e)
         throw UsageError("--against '" + model.name() + "': not a model check compares with (" +
                          join_names(check_candidates()) + ")");
-    return std::max(e->max, e->region_max) <= tolerance && r.nan == 0 && r.inf == 0 &&
-           r.negative == 0;
+    CheckVerdict v;
+    v.tolerance = tolerance;
+    v.beyond_domain = beyond_domain;
+    ValueFaults faults = r.faults; // within the domain first: the first NaN is one of those
+    if (beyond_domain)
+        faults.add(r.beyond_faults);
+    const CheckPoint* worst = &e->max_at;
+    v.error = e->max;
+    if (e->region_max > v.error)
+        v.error = e->region_max, worst = &e->region_max_at;
+    if (beyond_domain && e->beyond_max > v.error)
+        v.error = e->beyond_max, worst = &e->beyond_max_at;
+    if (faults.nan_at)
+        v.kind = "nan", v.at = faults.nan_at;
+    else if (faults.inf_at)
+        v.kind = "inf", v.at = faults.inf_at;
+    else if (faults.negative_at)
+        v.kind = "negative", v.at = faults.negative_at;
+    else if (!(v.error <= tolerance))
+        v.kind = "error", v.at = *worst;
+    v.pass = v.kind.empty();
+    if (!v.pass)
+        v.reason = reason_of(v, faults, model);
+    return v;
+}
+
+bool check_passes(const CheckReport& r, const Model& model, double tolerance, bool beyond_domain)
+{
+    return check_verdict(r, model, tolerance, beyond_domain).pass;
 }
 
 // The frame time of the shader's rows over lambert's and the closest model's, in one bench run.

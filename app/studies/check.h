@@ -4,11 +4,13 @@
 // are computed the same way from the GLSL (check_gl) and from C++ stand-ins (the tests').
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "brdf/angle_grid.h"
 #include "brdf/models.h"
 #include "gl/shader_source.h"
 #include "platform/headless.h"
@@ -19,10 +21,53 @@ namespace onlab {
 // The shader checked: Lr/E0 at each point (n = +z), however it is evaluated.
 using ShaderBatch = std::function<std::vector<double>(const std::vector<EvalPoint>&)>;
 
+// A point the shader was evaluated at, as a failing verdict names it: the angles in degrees (of
+// the directions the shader was given), sigma in radians, and the shader's value there.
+struct CheckPoint {
+    std::string where; // "the dense grid", "the region \"NAME\"", "the white furnace"
+    double theta_i_deg = 0, theta_r_deg = 0, phi_deg = 0, sigma = 0, rho = 0;
+    double value = 0;       // the shader's Lr/E0
+    double reference = NAN; // the model's, where the point is an error's
+    bool beyond_domain = false;
+};
+
+// A point of the dense grid, and one given as directions (n = +z; a region's probe, a furnace
+// node).
+CheckPoint point_at(const Angles& a, double value, const std::string& where);
+CheckPoint point_at(const glm::dvec3& l, const glm::dvec3& v, double sigma, double rho,
+                    double value, const std::string& where);
+
+// The shader's NaN, Inf and negative values over some points: how many, where the first NaN and
+// the first Inf are, and where the most negative value is (-Inf counts as Inf and negative).
+struct ValueFaults {
+    size_t nan = 0, inf = 0, negative = 0;
+    std::optional<CheckPoint> nan_at, inf_at, negative_at;
+
+    // `at()` makes the point only for a value that is one (the dense grid has 371 800).
+    template <typename At> void add(double v, At&& at)
+    {
+        if (std::isfinite(v) && v >= 0)
+            return;
+        nan += std::isnan(v);
+        inf += std::isinf(v);
+        negative += v < 0;
+        if (std::isnan(v) && !nan_at)
+            nan_at = at();
+        if (std::isinf(v) && !inf_at)
+            inf_at = at();
+        if (v < 0 && !(negative_at && negative_at->value <= v))
+            negative_at = at();
+    }
+    // `later`'s counts, and its points where these come first (NaN, Inf) or are not as low.
+    void add(const ValueFaults& later);
+    size_t total() const { return nan + inf + negative; }
+};
+
 // One model's error against the shader, off grazing (both theta <= kGrazingDeg) and at grazing.
 struct ModelError {
     Model model;
     double max = 0, rms = 0;       // off grazing
+    CheckPoint max_at;             // where max is
     double max_grazing = 0;        // every point with a direction beyond kGrazingDeg
     std::vector<double> sigma_max; // off grazing, per sigma of CheckReport::sigmas
     std::vector<double> sigma_rms;
@@ -30,16 +75,24 @@ struct ModelError {
     double corrected_rms = 0, corrected_max = 0;
     double scale = 1;                // the user's values times this match the model best
     std::vector<double> best_sigmas; // per sigma of CheckReport::sigmas
-    // The extreme regions' worst error against this model off grazing (finite values only): the
-    // verdict's bound covers them as well as the grid.
+    // The extreme regions' worst error against this model off grazing (finite values only), over
+    // the probes within onlab's domain: the verdict's bound covers them as well as the grid.
     double region_max = 0;
+    CheckPoint region_max_at;
+    // The same over the probes beyond the domain (brdf/extreme_regions.h, beyond_domain): in the
+    // verdict only when asked for.
+    double beyond_max = 0;
+    CheckPoint beyond_max_at;
 };
 
-// Where a region breaks: counts over its probes, and the worst error against the closest model.
+// Where a region breaks: counts over its probes, and the worst error against the closest model,
+// the probes within onlab's domain and those beyond it apart.
 struct RegionCheck {
     std::string name;
-    size_t probes = 0, nan = 0, inf = 0, negative = 0;
+    size_t probes = 0, beyond_probes = 0;
+    ValueFaults faults, beyond_faults;
     double worst_away = 0, worst_grazing = 0; // pi Lr/(rho E0), finite values only
+    double beyond_worst_away = 0, beyond_worst_grazing = 0;
 };
 
 struct AlbedoCheck {
@@ -47,7 +100,7 @@ struct AlbedoCheck {
     double error = 0;                           // the quadrature's bound at that theta_i
     bool exceeds = false;                       // max - error > 1
     std::vector<double> exceeds_at_deg;         // every theta_i where value - error > 1
-    size_t nan = 0, inf = 0, negative = 0;      // over the quadrature's nodes, this sigma
+    ValueFaults faults;                         // over the quadrature's nodes, this sigma
 };
 
 struct CheckReport {
@@ -59,7 +112,10 @@ struct CheckReport {
     double law_c = 1, law_p = 1;     // sigma' = c sigma^p for the closest model
     size_t law_points = 0;           // the sweep's sigmas the law was fitted over
     double reciprocity_max = 0;      // pi |f_r(l, v) - f_r(v, l)| / rho, off grazing
-    size_t grid_points = 0, nan = 0, inf = 0, negative = 0; // grid, regions and furnace
+    size_t grid_points = 0;
+    ValueFaults faults; // the grid, the regions' probes within onlab's domain and the furnace
+    size_t beyond_probes = 0;
+    ValueFaults beyond_faults; // the regions' probes beyond the domain, reported apart
     std::vector<RegionCheck> regions;
     std::vector<AlbedoCheck> albedo;
     double albedo_max = 0;
@@ -89,10 +145,33 @@ void fit_models(CheckReport& report, const std::vector<double>& values);
 std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
                                         const std::vector<double>& sigmas);
 
+// The verdict against a model: pass, or why not.
+struct CheckVerdict {
+    bool pass = true;
+    double tolerance = 0;
+    bool beyond_domain = false; // the probes beyond onlab's domain were counted
+    // A fail's first reason: "nan", "inf" or "negative" (the first NaN, the first Inf, the most
+    // negative value; in that order), else "error" (the largest error, over the tolerance).
+    std::string kind;
+    std::optional<CheckPoint> at;
+    double error = 0;   // the largest error counted, pass or fail
+    std::string reason; // one line, kind and point in words; empty on a pass
+};
+
 // The verdict against `model`: pass when its off-grazing max, over the grid and the extreme
-// regions, is within `tolerance` and the shader gave no NaN, Inf or negative value anywhere. Throws
-// UsageError if `model` is not measured.
-bool check_passes(const CheckReport& report, const Model& model, double tolerance);
+// regions, is within `tolerance` and the shader gave no NaN, Inf or negative value anywhere;
+// the regions' probes beyond onlab's domain count only with `beyond_domain`. Throws UsageError if
+// `model` is not measured.
+CheckVerdict check_verdict(const CheckReport& report, const Model& model, double tolerance,
+                           bool beyond_domain = false);
+bool check_passes(const CheckReport& report, const Model& model, double tolerance,
+                  bool beyond_domain = false);
+
+// A point in words, the shader's numbers as they are ("NaN", "-Inf", every digit that tells
+// the double apart): "theta_i = 0 deg, theta_r = ..., rho = 0.8, in the region \"...\"".
+std::string describe(const CheckPoint& p);
+// A number as it is: the fewest digits that read back as the same double; "NaN", "Inf", "-Inf".
+std::string exact_number(double v);
 
 struct CheckCostOptions {
     int width = 640, height = 360, frames = 10;
@@ -106,8 +185,8 @@ CheckReport check_gl(const platform::HeadlessContext& context, const ShaderLibra
                      const std::optional<CheckCostOptions>& cost);
 
 std::string check_markdown(const CheckReport& report, const std::optional<Model>& against,
-                           std::optional<bool> verdict);
+                           const std::optional<CheckVerdict>& verdict);
 std::string check_json(const CheckReport& report, const std::optional<Model>& against,
-                       std::optional<double> tolerance, std::optional<bool> verdict);
+                       const std::optional<CheckVerdict>& verdict);
 
 } // namespace onlab

@@ -125,8 +125,8 @@ void raw_errors(ModelError& e, const GridView& g, const std::vector<double>& u, 
     for (size_t k = 0; k < g.grid.size(); ++k) {
         if (!std::isfinite(u[k]))
             continue;
-        const double err =
-            error_units(u[k], model_at(e.model, g, k, g.grid[k].sigma), g.grid[k].rho);
+        const double ref = model_at(e.model, g, k, g.grid[k].sigma);
+        const double err = error_units(u[k], ref, g.grid[k].rho);
         if (near_grazing(g.grid[k])) {
             e.max_grazing = std::max(e.max_grazing, err);
             continue;
@@ -135,7 +135,11 @@ void raw_errors(ModelError& e, const GridView& g, const std::vector<double>& u, 
         max[s] = std::max(max[s], err);
         sum[s] += err * err;
         count[s] += 1;
-        e.max = std::max(e.max, err);
+        if (err > e.max) { // a failing verdict names the point
+            e.max = err;
+            e.max_at = point_at(g.grid[k], u[k], "the dense grid");
+            e.max_at.reference = ref;
+        }
         all_sum += err * err;
         all_count += 1;
     }

@@ -1,9 +1,11 @@
 // onlab check's report as Markdown (a figure a line) and JSON.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
+#include "base/parse.h"
 #include "brdf/angle_grid.h"
 #include "studies/check.h"
 
@@ -25,9 +27,65 @@ json value(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json optional_value(const std::optional<double>& v) { return v ? value(*v) : json(nullptr); }
 
-std::string verdict_text(std::optional<bool> verdict)
+// printf's %g with its exponent as people write it: 1e20, 1e-7 (not 1e+20, 1e-07).
+std::string plain_exponent(std::string s)
 {
-    return verdict ? (*verdict ? "pass" : "fail") : "none";
+    const size_t e = s.find('e');
+    if (e == std::string::npos)
+        return s;
+    size_t digits = e + 1 + (s[e + 1] == '+' || s[e + 1] == '-');
+    std::string sign = s[e + 1] == '-' ? "-" : "";
+    while (digits + 1 < s.size() && s[digits] == '0')
+        ++digits;
+    return s.substr(0, e + 1) + sign + s.substr(digits);
+}
+
+// An input of onlab's (an angle, sigma, rho) to 9 digits: 90 deg less 1e-7 rad is not 90.
+std::string input(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return plain_exponent(buf);
+}
+
+std::string verdict_text(const std::optional<CheckVerdict>& verdict)
+{
+    if (!verdict)
+        return "none";
+    return verdict->pass ? "pass" : "fail: " + verdict->reason;
+}
+
+std::string count_text(const ValueFaults& f)
+{
+    return "NaN " + std::to_string(f.nan) + ", Inf " + std::to_string(f.inf) + ", negative " +
+           std::to_string(f.negative);
+}
+
+json point_json(const std::optional<CheckPoint>& p)
+{
+    if (!p)
+        return nullptr;
+    return {{"where", p->where},
+            {"theta_i_deg", p->theta_i_deg},
+            {"theta_r_deg", p->theta_r_deg},
+            {"phi_deg", p->phi_deg},
+            {"sigma", p->sigma},
+            {"rho", p->rho},
+            {"value", value(p->value)},
+            {"value_text", exact_number(p->value)},
+            {"reference", value(p->reference)},
+            {"beyond_domain", p->beyond_domain}};
+}
+
+// The counts and where each kind is first (the most negative value for negative).
+json faults_json(const ValueFaults& f)
+{
+    return {{"nan", f.nan},
+            {"inf", f.inf},
+            {"negative", f.negative},
+            {"nan_at", point_json(f.nan_at)},
+            {"inf_at", point_json(f.inf_at)},
+            {"negative_at", point_json(f.negative_at)}};
 }
 
 void markdown_models(std::string& out, const CheckReport& r)
@@ -55,9 +113,24 @@ void markdown_regions(std::string& out, const CheckReport& r)
            ")\n\n| region | probes | NaN | Inf | negative | worst away | worst grazing |\n"
            "|---|---|---|---|---|---|---|\n";
     for (const RegionCheck& g : r.regions)
-        out += "| " + g.name + " | " + std::to_string(g.probes) + " | " + std::to_string(g.nan) +
-               " | " + std::to_string(g.inf) + " | " + std::to_string(g.negative) + " | " +
-               num(g.worst_away) + " | " + num(g.worst_grazing) + " |\n";
+        out += "| " + g.name + " | " + std::to_string(g.probes) + " | " +
+               std::to_string(g.faults.nan) + " | " + std::to_string(g.faults.inf) + " | " +
+               std::to_string(g.faults.negative) + " | " + num(g.worst_away) + " | " +
+               num(g.worst_grazing) + " |\n";
+    if (r.beyond_probes == 0)
+        return;
+    out += "\nBeyond onlab's domain (sigma > " + exact_number(kMaxSigma) +
+           ", which render, eval and scene files refuse): probes the stability study keeps, "
+           "reported apart and left out of the verdict unless --beyond-domain.\n\n"
+           "| region | probes | NaN | Inf | negative | worst away | worst grazing |\n"
+           "|---|---|---|---|---|---|---|\n";
+    for (const RegionCheck& g : r.regions)
+        if (g.beyond_probes)
+            out += "| " + g.name + " | " + std::to_string(g.beyond_probes) + " | " +
+                   std::to_string(g.beyond_faults.nan) + " | " +
+                   std::to_string(g.beyond_faults.inf) + " | " +
+                   std::to_string(g.beyond_faults.negative) + " | " + num(g.beyond_worst_away) +
+                   " | " + num(g.beyond_worst_grazing) + " |\n";
 }
 
 void markdown_albedo(std::string& out, const CheckReport& r)
@@ -75,10 +148,56 @@ void markdown_albedo(std::string& out, const CheckReport& r)
     }
 }
 
+// A region's counts and worst errors, within onlab's domain; those beyond it in "beyond_domain"
+// (null where the region has no probe beyond it).
+json region_json(const RegionCheck& g)
+{
+    json beyond = nullptr;
+    if (g.beyond_probes)
+        beyond = {{"probes", g.beyond_probes},
+                  {"nan", g.beyond_faults.nan},
+                  {"inf", g.beyond_faults.inf},
+                  {"negative", g.beyond_faults.negative},
+                  {"worst_away", value(g.beyond_worst_away)},
+                  {"worst_grazing", value(g.beyond_worst_grazing)}};
+    return {{"region", g.name},
+            {"probes", g.probes},
+            {"nan", g.faults.nan},
+            {"inf", g.faults.inf},
+            {"negative", g.faults.negative},
+            {"worst_away", value(g.worst_away)},
+            {"worst_grazing", value(g.worst_grazing)},
+            {"beyond_domain", beyond}};
+}
+
 } // namespace
 
+std::string exact_number(double v)
+{
+    if (std::isnan(v))
+        return "NaN";
+    if (std::isinf(v))
+        return v < 0 ? "-Inf" : "Inf";
+    char buf[40];
+    for (int digits = 1; digits <= 17; ++digits) { // 17 always reads back
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (std::strtod(buf, nullptr) == v)
+            break;
+    }
+    return plain_exponent(buf);
+}
+
+std::string describe(const CheckPoint& p)
+{
+    return "theta_i = " + input(p.theta_i_deg) + " deg, theta_r = " + input(p.theta_r_deg) +
+           " deg, phi = " + input(p.phi_deg) + " deg, sigma = " + input(p.sigma) +
+           " rad, rho = " + input(p.rho) + ", in " + p.where +
+           (p.beyond_domain ? ", beyond onlab's domain (sigma <= " + exact_number(kMaxSigma) + ")"
+                            : "");
+}
+
 std::string check_markdown(const CheckReport& r, const std::optional<Model>& against,
-                           std::optional<bool> verdict)
+                           const std::optional<CheckVerdict>& verdict)
 {
     const ModelError& c = r.closest_model();
     std::string out = "# onlab check " + r.name + "\n\nFigures in pi Lr/(rho E0) over " +
@@ -94,8 +213,10 @@ std::string check_markdown(const CheckReport& r, const std::optional<Model>& aga
            " (over " + std::to_string(r.law_points) + " sigmas)\n";
     out +=
         "- 5. reciprocity: max " + num(r.reciprocity_max) + " (pi |f_r(l,v) - f_r(v,l)| / rho)\n";
-    out += "- 6. NaN " + std::to_string(r.nan) + ", Inf " + std::to_string(r.inf) + ", negative " +
-           std::to_string(r.negative) + " (grid, extreme regions and white furnace)\n";
+    out += "- 6. " + count_text(r.faults) +
+           " (grid, extreme regions and white furnace, sigma <= " + exact_number(kMaxSigma) +
+           "); beyond that domain, " + count_text(r.beyond_faults) + " over " +
+           std::to_string(r.beyond_probes) + " probes (reported apart)\n";
     out += "- 7. white-furnace albedo: max " + num(r.albedo_max) + "\n";
     if (r.cost_ratio_to_lambert)
         out +=
@@ -117,7 +238,7 @@ std::string check_markdown(const CheckReport& r, const std::optional<Model>& aga
 }
 
 std::string check_json(const CheckReport& r, const std::optional<Model>& against,
-                       std::optional<double> tolerance, std::optional<bool> verdict)
+                       const std::optional<CheckVerdict>& verdict)
 {
     json models = json::array(), mapping = json::array(), regions = json::array(),
          albedo = json::array();
@@ -136,19 +257,14 @@ std::string check_json(const CheckReport& r, const std::optional<Model>& against
                           {"corrected_max", value(e.corrected_max)},
                           {"scale", value(e.scale)},
                           {"region_max", value(e.region_max)},
+                          {"beyond_domain_region_max", value(e.beyond_max)},
                           {"per_sigma", per_sigma}});
     }
     const ModelError& c = r.closest_model();
     for (size_t s = 0; s < r.sigmas.size(); ++s)
         mapping.push_back({{"sigma", r.sigmas[s]}, {"best_sigma", c.best_sigmas[s]}});
     for (const RegionCheck& g : r.regions)
-        regions.push_back({{"region", g.name},
-                           {"probes", g.probes},
-                           {"nan", g.nan},
-                           {"inf", g.inf},
-                           {"negative", g.negative},
-                           {"worst_away", value(g.worst_away)},
-                           {"worst_grazing", value(g.worst_grazing)}});
+        regions.push_back(region_json(g));
     for (const AlbedoCheck& a : r.albedo)
         albedo.push_back({{"sigma", a.sigma},
                           {"max", value(a.max)},
@@ -156,9 +272,9 @@ std::string check_json(const CheckReport& r, const std::optional<Model>& against
                           {"error", value(a.error)},
                           {"exceeds_1", a.exceeds},
                           {"exceeds_1_at_theta_i_deg", a.exceeds_at_deg},
-                          {"nan", a.nan},
-                          {"inf", a.inf},
-                          {"negative", a.negative}});
+                          {"nan", a.faults.nan},
+                          {"inf", a.faults.inf},
+                          {"negative", a.faults.negative}});
     json out = {
         {"shader", r.name},
         {"renderer", r.renderer},
@@ -172,10 +288,13 @@ std::string check_json(const CheckReport& r, const std::optional<Model>& against
         {"mapping", mapping},
         {"mapping_law", {{"c", value(r.law_c)}, {"p", value(r.law_p)}, {"points", r.law_points}}},
         {"reciprocity_max", value(r.reciprocity_max)},
-        {"nonfinite", r.nan + r.inf},
-        {"nan", r.nan},
-        {"inf", r.inf},
-        {"negative", r.negative},
+        {"domain", {{"sigma_min", 0}, {"sigma_max", kMaxSigma}}},
+        {"nonfinite", r.faults.nan + r.faults.inf},
+        {"nan", r.faults.nan},
+        {"inf", r.faults.inf},
+        {"negative", r.faults.negative},
+        {"faults", faults_json(r.faults)},
+        {"beyond_domain", {{"probes", r.beyond_probes}, {"faults", faults_json(r.beyond_faults)}}},
         {"regions", regions},
         {"albedo", albedo},
         {"albedo_max", value(r.albedo_max)},
@@ -184,8 +303,15 @@ std::string check_json(const CheckReport& r, const std::optional<Model>& against
         {"cost_shading_ratio_to_lambert", optional_value(r.cost_shading_ratio_to_lambert)},
         {"cost_note", r.cost_note.empty() ? json(nullptr) : json(r.cost_note)},
         {"against_model", against ? json(against->name()) : json(nullptr)},
-        {"tolerance", tolerance ? json(*tolerance) : json(nullptr)},
-        {"verdict", verdict ? json(*verdict ? "pass" : "fail") : json(nullptr)}};
+        {"tolerance", verdict ? json(verdict->tolerance) : json(nullptr)},
+        {"beyond_domain_counted", verdict ? json(verdict->beyond_domain) : json(nullptr)},
+        {"verdict", verdict ? json(verdict->pass ? "pass" : "fail") : json(nullptr)},
+        {"verdict_reason", verdict && !verdict->pass ? json(verdict->reason) : json(nullptr)},
+        {"verdict_failure", verdict && !verdict->pass
+                                ? json{{"kind", verdict->kind},
+                                       {"largest_error", value(verdict->error)},
+                                       {"at", point_json(verdict->at)}}
+                                : json(nullptr)}};
     return out.dump(2) + "\n";
 }
 

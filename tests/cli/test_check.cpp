@@ -27,4 +27,18 @@ TEST_SUITE("check arguments")
         a.no_cost = true;
         CHECK(!check_job(a).cost);
     }
+    TEST_CASE("check: --beyond-domain counts in a verdict, so it needs --against")
+    {
+        CheckArgs a;
+        a.path = "on-simple";
+        a.beyond_domain = true;
+        CHECK(usage_error([&] { check_job(a); }) ==
+              "--beyond-domain: given without --against MODEL, it counts in no verdict");
+        a.against = "on-simple";
+        CHECK(check_job(a).beyond_domain);
+        a.beyond_domain = false;
+        CHECK_FALSE(check_job(a).beyond_domain);
+        CHECK(parse_words({"check", "x.glsl", "--against", "lambert", "--beyond-domain"})
+                  .check.beyond_domain);
+    }
 }

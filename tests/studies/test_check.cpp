@@ -10,62 +10,12 @@
 #include "brdf/angle_grid.h"
 #include "brdf/extreme_regions.h"
 #include "brdf/models.h"
+#include "check_stand_ins.h"
 #include "studies/check.h"
 #include "usage_error.h"
 
 using namespace onlab;
-
-namespace {
-
-const glm::dvec3 kN(0, 0, 1);
-
-// A model through evaluate(), its sigma and value changed by `sigma_of` and `scale`.
-ShaderBatch stand_in(ModelId id, double scale, double (*sigma_of)(double))
-{
-    return [=](const std::vector<EvalPoint>& points) {
-        std::vector<double> v;
-        for (const EvalPoint& p : points)
-            v.push_back(scale * evaluate({id}, kN, p.l, p.v, sigma_of(p.sigma), p.rho));
-        return v;
-    };
-}
-
-double same(double s) { return s; }
-double squared(double s) { return s * s; }
-
-// Oren-Nayar eq. 47 written out here, with cos(phi) left unclamped when `clamp_phi` is false.
-double simple_on(const EvalPoint& p, bool clamp_phi)
-{
-    const double ci = p.l.z, cr = p.v.z;
-    if (ci <= 0 || cr < 0)
-        return 0;
-    const double ti = std::acos(std::min(ci, 1.0)), tr = std::acos(std::min(cr, 1.0));
-    const double s2 = p.sigma * p.sigma;
-    const double a = 1 - 0.5 * s2 / (s2 + 0.33), b = 0.45 * s2 / (s2 + 0.09);
-    const double lx = std::hypot(p.l.x, p.l.y), vx = std::hypot(p.v.x, p.v.y);
-    const double cos_phi = lx > 0 && vx > 0 ? (p.l.x * p.v.x + p.l.y * p.v.y) / (lx * vx) : 0.0;
-    const double c = clamp_phi ? std::max(0.0, cos_phi) : cos_phi;
-    const double alpha = std::max(ti, tr), beta = std::min(ti, tr);
-    return p.rho / M_PI * ci * (a + b * c * std::sin(alpha) * std::tan(beta));
-}
-
-const ModelError& row(const CheckReport& r, ModelId id)
-{
-    const ModelError* e = r.find({id});
-    REQUIRE(e);
-    return *e;
-}
-
-const RegionCheck& region(const CheckReport& r, const std::string& name)
-{
-    for (const RegionCheck& g : r.regions)
-        if (g.name == name)
-            return g;
-    FAIL("no region " << name);
-    return r.regions.front();
-}
-
-} // namespace
+using namespace onlab::test;
 
 TEST_SUITE("check")
 {
@@ -79,7 +29,7 @@ TEST_SUITE("check")
         // pi - 1 times Lambert's value facing the light, at sigma = 0 and normal incidence.
         CHECK(r.sigma0_vs_lambert_max == doctest::Approx(M_PI - 1).epsilon(1e-6));
         CHECK_FALSE(check_passes(r, {ModelId::on_simple}, 1e-3));
-        CHECK(r.nan + r.inf + r.negative == 0);
+        CHECK(r.faults.total() == 0);
     }
 
     TEST_CASE("check: sigma^2 passed for sigma maps as sigma' = sigma^2")
@@ -133,8 +83,8 @@ TEST_SUITE("check")
         };
         const CheckReport r = measure_check(nan_above_1, "x");
         CHECK(r.closest_model().model == Model{ModelId::on_simple});
-        CHECK(region(r, "N.L, N.V a few ULP above 1").nan > 0);
-        CHECK(region(r, "sigma extremes").nan == 0);
+        CHECK(region(r, "N.L, N.V a few ULP above 1").faults.nan > 0);
+        CHECK(region(r, "sigma extremes").faults.nan == 0);
         CHECK_FALSE(check_passes(r, {ModelId::on_simple}, 1e9));
     }
 
@@ -152,8 +102,8 @@ TEST_SUITE("check")
         const Model closest = r.closest_model().model;
         CHECK((closest == Model{ModelId::on_simple} || closest == Model{ModelId::on_full_l1}));
         // sigma = pi/2, theta_i = theta_r = 60, phi = pi: A = 0.559, B sin(a) tan(b) = 0.65.
-        CHECK(r.negative > 0);
-        CHECK(region(r, "L1 negative (sigma > 0.66, grazing back-scatter)").negative > 0);
+        CHECK(r.faults.negative > 0);
+        CHECK(region(r, "L1 negative (sigma > 0.66, grazing back-scatter)").faults.negative > 0);
         // cos(phi) >= 0 is the paper's model: the error lies at phi > 90 deg alone.
         CHECK(row(r, ModelId::on_simple).sigma_max.front() < 1e-12); // sigma = 0: no B term
         CHECK_FALSE(check_passes(r, {ModelId::on_simple}, 1e9));
@@ -254,12 +204,12 @@ TEST_SUITE("check")
         const CheckReport r = measure_check(broken, "x");
         size_t in_regions = 0, in_furnace = 0;
         for (const RegionCheck& g : r.regions)
-            in_regions += g.nan;
+            in_regions += g.faults.nan + g.beyond_faults.nan;
         for (const AlbedoCheck& a : r.albedo)
-            in_furnace += a.nan;
+            in_furnace += a.faults.nan;
         CHECK(in_regions == 0);
         CHECK(in_furnace > 0);
-        CHECK(r.nan == in_furnace); // the grid has none either
+        CHECK(r.faults.nan == in_furnace); // the grid has none either
         CHECK(row(r, ModelId::on_full).max < 1e-12);
         CHECK_FALSE(check_passes(r, {ModelId::on_full}, 1));
     }
@@ -297,7 +247,7 @@ TEST_SUITE("check")
              furnace_albedo(stand_in(ModelId::lambert, 1, same), {0.0, 1.0})) {
             CHECK_FALSE(a.exceeds);
             CHECK(a.exceeds_at_deg.empty());
-            CHECK(a.nan + a.inf + a.negative == 0);
+            CHECK(a.faults.total() == 0);
         }
     }
 }

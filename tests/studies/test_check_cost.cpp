@@ -43,15 +43,14 @@ TEST_SUITE("check")
         const std::string md = check_markdown(r, std::nullopt, std::nullopt);
         CHECK(contains(md, "\n- 8. cost: not measured (" + r.cost_note + ")\n"));
         CHECK(contains(md, "- 7. white-furnace albedo: max "));
-        CHECK(contains(check_json(r, std::nullopt, std::nullopt, std::nullopt),
+        CHECK(contains(check_json(r, std::nullopt, std::nullopt),
                        "\"cost_note\": \"" + r.cost_note + "\""));
 
         // Without the cost asked for there is no item 8 at all, nor a note.
         CheckReport no_cost = r;
         no_cost.cost_note.clear();
         CHECK(!contains(check_markdown(no_cost, std::nullopt, std::nullopt), "- 8. cost"));
-        CHECK(contains(check_json(no_cost, std::nullopt, std::nullopt, std::nullopt),
-                       "\"cost_note\": null"));
+        CHECK(contains(check_json(no_cost, std::nullopt, std::nullopt), "\"cost_note\": null"));
 
         // Timed, but the shading not above the floor's noise: the whole-frame ratios only.
         CheckReport timed = no_cost;
