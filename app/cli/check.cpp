@@ -183,7 +183,7 @@ int run_check(const CheckArgs& a)
     IsolateLimits limits;
     limits.memory_bytes = job.limits.memory_bytes;
     limits.seconds = job.timeout_seconds;
-    limits.what = "checking " + job.model.name();
+    limits.what = "checking " + printable(job.model.name());
     const CheckResult r = deserialize_check(run_isolated([&] { return check_work(job); }, limits));
     if (!job.json.empty())
         write_text_file(job.json, r.json);
@@ -195,7 +195,7 @@ int run_check(const CheckArgs& a)
     std::fwrite(r.markdown.data(), 1, r.markdown.size(), stdout);
     if (r.verdict == 0) // why, in one line: the reason has no line end (studies/check.h)
         std::fprintf(stderr, "onlab: check: %s fails against %s within %s: %s\n",
-                     job.model.name().c_str(), job.against->name().c_str(),
+                     printable(job.model.name()).c_str(), job.against->name().c_str(),
                      exact_number(*job.tolerance).c_str(), r.reason.c_str());
     return r.verdict == 0 ? 1 : 0;
 }
