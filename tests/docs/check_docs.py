@@ -11,6 +11,11 @@ Markup (HTML comments, invisible on GitHub; docs/testing-docs.md describes it):
                                 links ("cli -> ui studies ..."); it must equal the CMake files'
                                 link lines (app/*/CMakeLists.txt, lut/), which must have no cycle
 
+  <!-- test: cases -->          the Markdown table that follows names, in each row, the test cases
+                                that show it: `tests/PATH.cpp: "NAME"` (one or more); each file
+                                must hold TEST_CASE("NAME") (so the suite runs it), and each row
+                                must name one
+
   <!-- test: figures           one check a line: the figure as the text gives it, the command,
   1.05e-6: CMD | table ROW COL  then where in the output (stdout and stderr together) it is:
   0.43: CMD | regex PATTERN     `table ROW COL` (a Markdown table's cell; ROW matches the first
@@ -38,6 +43,8 @@ from pathlib import Path
 FENCE = re.compile(r"^```")
 RUN = re.compile(r"^<!-- test: run(?:, exit (\d+))? -->\s*$")
 LAYERS = re.compile(r"^<!-- test: layers -->\s*$")
+CASES = re.compile(r"^<!-- test: cases -->\s*$")
+CASE_REF = re.compile(r'(tests/[\w/.-]+\.cpp): "([^"]+)"')
 FIGURES = re.compile(r"^<!-- test: figures\s*$")
 
 
@@ -70,6 +77,17 @@ def parse(path):
             for cmd in join_lines(block):
                 items.append(("run", i + 1, (cmd, int(m.group(1) or 0))))
             i = j + 1
+            continue
+        if CASES.match(lines[i]):
+            j = i + 1
+            while j < len(lines) and not lines[j].startswith("|"):
+                j += 1
+            rows = []
+            while j < len(lines) and lines[j].startswith("|"):
+                rows.append((j + 1, lines[j]))
+                j += 1
+            items.append(("cases", i + 1, rows[2:]))  # past the header and its rule
+            i = j
             continue
         if LAYERS.match(lines[i]):
             j = i + 2
@@ -226,6 +244,22 @@ def check_layers(block, root):
     return errors
 
 
+def check_cases(rows, root, rel):
+    """Each row of a `test: cases` table names test cases that exist (and so run in the suite)."""
+    errors = []
+    for line, row in rows:
+        refs = CASE_REF.findall(row)
+        if not refs:
+            errors.append(f"{rel}:{line}: the row names no test case (tests/PATH.cpp: \"NAME\")")
+        for path, name in refs:
+            f = root / path
+            if not f.is_file():
+                errors.append(f"{rel}:{line}: {path} does not exist")
+            elif f'TEST_CASE("{name}")' not in f.read_text():
+                errors.append(f"{rel}:{line}: {path} has no TEST_CASE(\"{name}\")")
+    return errors
+
+
 def scratch(root, build):
     d = Path(tempfile.mkdtemp(prefix="onlab-docs."))
     os.symlink(build, d / "build")
@@ -264,6 +298,9 @@ def main():
             for kind, line, payload in parse(f):
                 where = f"{rel}:{line}"
                 if a.figures_citing and (kind != "figure" or a.figures_citing not in payload[1]):
+                    continue
+                if kind == "cases":
+                    failures += check_cases(payload, a.root, rel)
                     continue
                 if kind == "layers":
                     failures += [f"{where}: {e}" for e in check_layers(payload, a.root)]
