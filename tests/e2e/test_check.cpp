@@ -12,42 +12,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "check_support.h"
 #include "support.h"
 
 using namespace onlab;
 using json = nlohmann::json;
+using test::check;
+using test::Checked;
+using test::region;
 
 namespace {
 
 std::string gallery(const std::string& name)
 {
     return (test::source_dir() / "tests/data/user/flawed" / (name + ".glsl")).string();
-}
-
-struct Checked {
-    test::RunResult run;
-    json report;
-};
-
-// onlab check PATH --json, the timing left out (--no-cost: the figures then repeat exactly).
-Checked check(const std::string& path, const std::vector<std::string>& more = {})
-{
-    test::TempDir dir("check");
-    std::vector<std::string> args{"check", path, "--no-cost", "--json", (dir / "r.json").string()};
-    args.insert(args.end(), more.begin(), more.end());
-    Checked c{test::run_onlab(args), {}};
-    if (std::filesystem::exists(dir / "r.json"))
-        c.report = json::parse(test::read_file(dir / "r.json"));
-    return c;
-}
-
-const json& region(const json& report, const std::string& name)
-{
-    for (const json& r : report["regions"])
-        if (r["region"] == name)
-            return r;
-    FAIL("no region " << name);
-    return report;
 }
 
 double against(const json& report, const std::string& model)

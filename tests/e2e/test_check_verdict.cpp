@@ -10,41 +10,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "check_support.h"
 #include "support.h"
 
 using namespace onlab;
 using json = nlohmann::json;
+using test::check;
+using test::Checked;
+using test::region;
 
 namespace {
 
 const std::string kTextbook =
     (test::source_dir() / "tests/data/user/domain/on_simple_textbook.glsl").string();
-
-struct Checked {
-    test::RunResult run;
-    json report;
-};
-
-Checked check(const std::vector<std::string>& args)
-{
-    test::TempDir dir("check-verdict");
-    std::vector<std::string> all{"check"};
-    all.insert(all.end(), args.begin(), args.end());
-    all.insert(all.end(), {"--no-cost", "--json", (dir / "r.json").string()});
-    Checked c{test::run_onlab(all), {}};
-    if (std::filesystem::exists(dir / "r.json"))
-        c.report = json::parse(test::read_file(dir / "r.json"));
-    return c;
-}
-
-const json& region(const json& report, const std::string& name)
-{
-    for (const json& r : report["regions"])
-        if (r["region"] == name)
-            return r;
-    FAIL("no region " << name);
-    return report;
-}
 
 // The failing verdict's stderr: one line, the reason the JSON gives after the line's head.
 void check_fail_line(const Checked& c, const std::string& head)
@@ -62,7 +40,7 @@ TEST_SUITE("check")
 {
     TEST_CASE("check: a textbook eq. 47, NaN only at sigma = 1e20, passes against on-simple")
     {
-        const Checked c = check({kTextbook, "--against", "on-simple"});
+        const Checked c = check(kTextbook, {"--against", "on-simple"});
         CHECK(c.run.exit_code == 0);
         CHECK(c.run.err.empty());
         CHECK(c.report["verdict"] == "pass");
@@ -86,7 +64,7 @@ TEST_SUITE("check")
 
     TEST_CASE("check: --beyond-domain counts sigma = 1e20, and the failing line names it")
     {
-        const Checked c = check({kTextbook, "--against", "on-simple", "--beyond-domain"});
+        const Checked c = check(kTextbook, {"--against", "on-simple", "--beyond-domain"});
         check_fail_line(c, "onlab: check: file:" + kTextbook +
                                " fails against on-simple within 0.001");
         // sigma extremes' first probe at 1e20: theta_i = theta_r = phi = 0, rho 0.8.
@@ -114,7 +92,7 @@ vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
     return nl >= 1.0 ? vec3(uintBitsToFloat(0x7fc00000u)) : rho * 0.3183098861837907 * max(nl, 0.0);
 }
 )");
-        const Checked c = check({path, "--against", "lambert"});
+        const Checked c = check(path, {"--against", "lambert"});
         check_fail_line(c, "onlab: check: file:" + path + " fails against lambert within 0.001");
         // The dense grid comes first, and its first point is the light along the normal.
         CHECK(c.report["verdict_reason"].get<std::string>().rfind(
@@ -131,7 +109,7 @@ vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
         // rho/pi: pi - 1 = 2.14159 off.
         const std::string path =
             (test::source_dir() / "tests/data/user/flawed/no_inv_pi.glsl").string();
-        const Checked c = check({path, "--against", "on-simple"});
+        const Checked c = check(path, {"--against", "on-simple"});
         check_fail_line(c, "onlab: check: file:" + path + " fails against on-simple within 0.001");
         const json& f = c.report["verdict_failure"];
         CHECK(f["kind"] == "error");
@@ -149,7 +127,7 @@ vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
 
     TEST_CASE("check: --beyond-domain without --against is refused, and --help describes it")
     {
-        const Checked c = check({kTextbook, "--beyond-domain"});
+        const Checked c = check(kTextbook, {"--beyond-domain"});
         CHECK(c.run.exit_code == 2);
         CHECK(test::lines_of(c.run.err).size() == 1);
         CHECK(c.run.err.find("--beyond-domain") != std::string::npos);
