@@ -136,6 +136,11 @@ void install_child_handlers()
     // LP_NUM_THREADS stays). Its images do not depend on the count.
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     ::setenv("LP_NUM_THREADS", std::to_string(std::min(cores, 8u)).c_str(), 0);
+    // Mesa's on-disk shader cache (~/.cache/mesa_shader_cache) would keep entries for every
+    // stranger's shader, a few a shader, piling up on a reused CI runner; the cache buys nothing
+    // for a shader compiled once. Read when work() makes its context, so set here; overriding a
+    // user's own setting, as the child's programs are the user's shaders.
+    ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
     g_record = record;
     install_child_handlers();
     if (kIsolateBoundsMemory && limits.memory_bytes > 0) {

@@ -38,7 +38,8 @@ struct IsolateLimits {
 // Runs work() in a forked child and returns the bytes it returned. In the child, before work:
 // its own process group, death with the parent (PR_SET_PDEATHSIG), nice +10 so that a runaway
 // compile leaves the machine responsive, RLIMIT_AS = memory_bytes (see kIsolateBoundsMemory),
-// and LP_NUM_THREADS = min(cores, 8) unless set (llvmpipe's threads' stacks count in RLIMIT_AS).
+// LP_NUM_THREADS = min(cores, 8) unless set (llvmpipe's threads' stacks count in RLIMIT_AS), and
+// MESA_SHADER_CACHE_DISABLE=true (no entries for a stranger's shader left in ~/.cache).
 // A UsageError or EnvironmentError thrown in the child is thrown again here with its message.
 // Everything else becomes one UsageError "WHAT: ..." (main prints it, exit code 2):
 //   no result after N s (TIME_OPTION)          the child's process group is killed

@@ -2,8 +2,8 @@
 # option names added to the errors the layers below raise about values. The layers whose types
 # the subcommands' checked options are made of are public: the unit tests (tests/cli) see them.
 add_library(onlab_cli STATIC bench_stability_lut.cpp check.cpp command_line.cpp command_line_messages.cpp command_line_offline.cpp csv.cpp energy.cpp
-            eval_compare.cpp limit_options.cpp plot.cpp render_window.cpp run_cli.cpp shared_options.cpp sweep.cpp
-            user_options.cpp
+            eval_compare.cpp limit_options.cpp plot.cpp render_frames.cpp render_window.cpp run_cli.cpp
+            shared_options.cpp sweep.cpp user_child.cpp user_options.cpp
             version.cpp)
 onlab_layer(onlab_cli cli)
 target_compile_definitions(onlab_cli PRIVATE ONLAB_VERSION="${PROJECT_VERSION}")

@@ -17,12 +17,14 @@ struct BenchArgs {
     std::string error_table;
     std::vector<std::string> params; // --param of user models
     UserLimits limits;               // their bounds (--compile-timeout, --eval-timeout, ...)
+    double timeout = 600;            // --timeout: a user model's child's wall clock
 };
 
 struct StabilityArgs {
     std::string models, json, markdown, glsl_dir;
     std::vector<std::string> params; // --param of user models
     UserLimits limits;
+    double timeout = 600; // --timeout: a user model's child's wall clock
 };
 
 struct LutArgs {

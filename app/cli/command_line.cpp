@@ -13,6 +13,7 @@
 #include "brdf/models.h"
 #include "cli/command_line_messages.h"
 #include "cli/command_line_parts.h"
+#include "cli/limit_options.h"
 #include "cli/user_options.h"
 #include "ui/demo.h"
 
@@ -84,7 +85,7 @@ void add_grid_options(CLI::App* sub, RenderArgs& r)
                     "the heat map's top, in pi Lr/(rho E0)")
         ->type_name(kNumber)
         ->capture_default_str();
-    add_user_options(sub, r.params, r.limits);
+    add_user_options(sub, r.params, r.limits, nullptr); // render adds --timeout: window has none
 }
 
 CLI::App* add_render(CLI::App& app, CommandLine& cl)
@@ -106,6 +107,7 @@ CLI::App* add_render(CLI::App& app, CommandLine& cl)
                      "N frames into --out, an animated .gif or a numbered sequence (a %d in a "
                      ".png or .exr name)")
         ->type_name("PARAM=FROM:TO:N");
+    add_timeout_option(render, r.timeout);
     add_platform(render, cl.platform);
     return render;
 }
@@ -159,7 +161,7 @@ CLI::App* add_eval(CLI::App& app, CommandLine& cl)
         ->type_name(kCount)
         ->capture_default_str();
     eval->add_option("--glsl-dir", e.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(eval, e.params, e.limits);
+    add_user_options(eval, e.params, e.limits, &e.timeout);
     eval->footer("Input: the header theta_i,theta_r,phi,sigma,rho, then one row a line, in "
                  "radians:\n  theta_i, theta_r within [0, pi] (light below the horizon gives 0)\n"
                  "  phi within [-2 pi, 2 pi]\n  sigma within [0, 1e6]\n  rho within [0, 1]\n"
@@ -182,7 +184,7 @@ CLI::App* add_compare(CLI::App& app, CommandLine& cl)
         ->type_name("cpu|gl")
         ->capture_default_str();
     compare->add_option("--glsl-dir", c.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(compare, c.params, c.limits);
+    add_user_options(compare, c.params, c.limits, &c.timeout);
     add_platform(compare, cl.platform);
     return compare;
 }
@@ -245,7 +247,7 @@ CLI::App* add_bench(CLI::App& app, CommandLine& cl)
     bench->add_option("--json", b.json, "write every figure as JSON")->type_name(kPath);
     bench->add_option("--markdown", b.markdown, "write the table as Markdown")->type_name(kPath);
     bench->add_option("--glsl-dir", b.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(bench, b.params, b.limits);
+    add_user_options(bench, b.params, b.limits, &b.timeout);
     add_platform(bench, cl.platform);
     return bench;
 }
@@ -260,7 +262,7 @@ CLI::App* add_stability(CLI::App& app, CommandLine& cl)
     stability->add_option("--markdown", s.markdown, "write the report as Markdown")
         ->type_name(kPath);
     stability->add_option("--glsl-dir", s.glsl_dir, kGlslDirHelp)->type_name("DIR");
-    add_user_options(stability, s.params, s.limits);
+    add_user_options(stability, s.params, s.limits, &s.timeout);
     add_platform(stability, cl.platform);
     return stability;
 }

@@ -44,7 +44,7 @@ CLI::App* add_albedo(CLI::App& app, AlbedoArgs& a)
         ->type_name("DIR");
     albedo->add_option("--platform", a.platform, "headless GL of --backend gl: osmesa or egl")
         ->type_name("osmesa|egl");
-    add_user_options(albedo, a.params, a.limits);
+    add_user_options(albedo, a.params, a.limits, &a.timeout);
     return albedo;
 }
 

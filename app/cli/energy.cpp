@@ -15,6 +15,7 @@
 #include "cli/csv.h"
 #include "cli/eval_compare.h"
 #include "cli/shared_options.h"
+#include "cli/user_child.h"
 #include "cli/user_options.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
@@ -111,9 +112,12 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
     return job;
 }
 
-int run_albedo(const AlbedoArgs& a)
+namespace {
+
+// Albedo's CSV, its white-furnace table and the line on its quadrature, from the integrator made
+// here: in a user model's child, its context and programs too.
+std::vector<std::string> albedo_texts(const AlbedoJob& job, const AlbedoArgs& a)
 {
-    const AlbedoJob job = albedo_job(a);
     const AlbedoIntegrator integrate(job, a.glsl_dir, a.platform);
     const std::vector<Model>& models = job.models;
     const std::vector<double>& sigmas = job.sigmas;
@@ -166,14 +170,28 @@ int run_albedo(const AlbedoArgs& a)
                           std::max(std::abs(1 - f.min), std::abs(1 - f.max)));
             md += row;
         }
+    char worst[64];
+    std::snprintf(worst, sizeof worst, "%.2g", worst_error);
+    return {csv, md,
+            std::string("albedo: product Gauss-Legendre, 48^2 points on each of 4 smooth pieces; "
+                        "the largest difference from 24^2 points is ") +
+                worst + " (" + worst_at + ")\n"};
+}
+
+} // namespace
+
+int run_albedo(const AlbedoArgs& a)
+{
+    const AlbedoJob job = albedo_job(a);
+    const std::vector<std::string> texts =
+        run_user_texts(user_child(job.models, job.limits, a.timeout, "integrating"), 3,
+                       [&] { return albedo_texts(job, a); });
+    const std::string &csv = texts[0], &md = texts[1];
     if (!a.markdown.empty())
         write_text_file(a.markdown, md);
     for (const std::string& line : user_report_lines(job.users, job.params))
         std::fprintf(stderr, "%s\n", line.c_str());
-    std::fprintf(stderr,
-                 "albedo: product Gauss-Legendre, 48^2 points on each of 4 smooth pieces; the "
-                 "largest difference from 24^2 points is %.2g (%s)\n%s",
-                 worst_error, worst_at.c_str(), md.c_str());
+    std::fprintf(stderr, "%s%s", texts[2].c_str(), md.c_str());
     return write_stdout(csv);
 }
 

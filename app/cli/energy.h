@@ -20,6 +20,7 @@ struct AlbedoArgs {
     std::string backend = "cpu", glsl_dir, platform; // gl: the GLSL through GlEvaluator
     std::vector<std::string> params;                 // --param of user models
     UserLimits limits;
+    double timeout = 600; // --timeout: a user model's child's wall clock (gl only)
 };
 
 struct TruthArgs {

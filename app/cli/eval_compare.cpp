@@ -3,6 +3,7 @@
 #include "cli/eval_compare.h"
 
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "base/parse.h"
 #include "cli/csv.h"
 #include "cli/shared_options.h"
+#include "cli/user_child.h"
 #include "cli/user_options.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
@@ -48,23 +50,67 @@ std::vector<std::vector<double>> eval_values(const EvalJob& job, const std::vect
     return values;
 }
 
-void print_compare_report(const CompareReport& report, const std::string& backend)
+// printf's format appended to `out`.
+void append(std::string& out, const char* format, ...) __attribute__((format(printf, 2, 3)));
+void append(std::string& out, const char* format, ...)
 {
-    std::printf("Error against `%s` (C++ double) of each model (%s backend), in pi Lr/(rho E0), "
-                "over %zu points: theta_i, theta_r in [0, 90] deg, phi in [0, 360] deg, "
-                "sigma in [0, pi/2], rho 1 and 0.5. \"Away\" is both theta <= %.0f deg.\n\n",
-                report.reference.name().c_str(), backend.c_str(), report.points, kGrazingDeg);
-    std::printf("| model | max | at (theta_i, theta_r, phi deg; sigma) | RMS | max away | RMS away "
-                "| non-finite |\n|---|---|---|---|---|---|---|\n");
+    char line[512];
+    va_list args;
+    va_start(args, format);
+    const int n = std::vsnprintf(line, sizeof line, format, args);
+    va_end(args);
+    if (n >= int(sizeof line)) { // a long model name (file:PATH): the whole of it, not cut
+        std::string longer(size_t(n) + 1, '\0');
+        va_start(args, format);
+        std::vsnprintf(longer.data(), longer.size(), format, args);
+        va_end(args);
+        longer.pop_back();
+        out += longer;
+        return;
+    }
+    if (n > 0)
+        out += line;
+}
+
+std::string compare_report_text(const CompareReport& report, const std::string& backend)
+{
+    std::string out;
+    append(out,
+           "Error against `%s` (C++ double) of each model (%s backend), in pi Lr/(rho E0), "
+           "over %zu points: theta_i, theta_r in [0, 90] deg, phi in [0, 360] deg, "
+           "sigma in [0, pi/2], rho 1 and 0.5. \"Away\" is both theta <= %.0f deg.\n\n",
+           report.reference.name().c_str(), backend.c_str(), report.points, kGrazingDeg);
+    out += "| model | max | at (theta_i, theta_r, phi deg; sigma) | RMS | max away | RMS away "
+           "| non-finite |\n|---|---|---|---|---|---|---|\n";
     for (const ModelComparison& c : report.models) {
         char at[96] = "-";
         if (c.all.count > 0)
             std::snprintf(at, sizeof at, "%.2f, %.2f, %.0f; %.3g", c.worst.theta_i * 180 / M_PI,
                           c.worst.theta_r * 180 / M_PI, c.worst.phi * 180 / M_PI, c.worst.sigma);
-        std::printf("| %s | %.3g | %s | %.3g | %.3g | %.3g | %zu |\n", c.model.name().c_str(),
-                    c.all.max, at, c.all.rms(), c.away.max, c.away.rms(), c.all.non_finite);
+        append(out, "| %s | %.3g | %s | %.3g | %.3g | %.3g | %zu |\n", c.model.name().c_str(),
+               c.all.max, at, c.all.rms(), c.away.max, c.away.rms(), c.all.non_finite);
     }
+    return out;
 }
+
+// eval's output: the rows as given, each model's value after them.
+std::string eval_output(const EvalJob& job, const std::vector<EvalRow>& rows,
+                        const std::vector<std::vector<double>>& values)
+{
+    std::string out = kEvalHeader;
+    for (const Model& m : job.models)
+        out += "," + m.name();
+    out += '\n';
+    for (size_t k = 0; k < rows.size(); ++k) {
+        out += rows[k].text;
+        for (size_t m = 0; m < job.models.size(); ++m)
+            out += "," + csv_number(values[m][k]);
+        out += '\n';
+    }
+    return out;
+}
+
+std::string same(std::string bytes) { return bytes; }
 
 } // namespace
 
@@ -106,20 +152,13 @@ int run_eval(const EvalArgs& a, const std::string& platform_name)
 {
     const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
     const EvalJob job = eval_job(a);
+    // Read here, before any fork: a user model's child inherits stdin but never reads it.
     const std::vector<EvalRow> rows = read_eval_csv(std::cin, "stdin");
-    const std::vector<std::vector<double>> values = eval_values(job, rows, a, platform_kind);
-
     // Everything is formatted before anything is written: no partial output on error.
-    std::string out = kEvalHeader;
-    for (const Model& m : job.models)
-        out += "," + m.name();
-    out += '\n';
-    for (size_t k = 0; k < rows.size(); ++k) {
-        out += rows[k].text;
-        for (size_t m = 0; m < job.models.size(); ++m)
-            out += "," + csv_number(values[m][k]);
-        out += '\n';
-    }
+    const std::string out = run_user_work(
+        user_child(job.models, job.limits, a.timeout, "evaluating"),
+        [&] { return eval_output(job, rows, eval_values(job, rows, a, platform_kind)); }, same,
+        same);
     return write_stdout(out);
 }
 
@@ -128,19 +167,28 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
     const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
     const CompareJob job = compare_job(a);
     if (job.backend == Backend::cpu) {
-        print_compare_report(compare_cpu(job.models, job.reference), a.backend);
+        const std::string text =
+            compare_report_text(compare_cpu(job.models, job.reference), a.backend);
+        std::fwrite(text.data(), 1, text.size(), stdout);
         return 0;
     }
-    const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
-    const platform::HeadlessContext context(platform_kind);
-    EvalOptions options;
-    options.user_params = job.params;
-    options.user_limits = job.limits;
-    print_compare_report(compare_gl(context, library, job.models, job.reference, options),
-                         a.backend);
-    // What a user model's figures were measured on: its files and its parameters' values.
-    for (const std::string& line : user_report_lines(job.users, job.params))
-        std::printf("\n%s\n", line.c_str());
+    const std::string text = run_user_work(
+        user_child(job.models, job.limits, a.timeout, "comparing"),
+        [&] {
+            const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+            const platform::HeadlessContext context(platform_kind);
+            EvalOptions options;
+            options.user_params = job.params;
+            options.user_limits = job.limits;
+            std::string out = compare_report_text(
+                compare_gl(context, library, job.models, job.reference, options), a.backend);
+            // What a user model's figures were measured on: its files and its parameters' values.
+            for (const std::string& line : user_report_lines(job.users, job.params))
+                out += "\n" + line + "\n";
+            return out;
+        },
+        same, same);
+    std::fwrite(text.data(), 1, text.size(), stdout);
     return 0;
 }
 

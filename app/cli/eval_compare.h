@@ -14,12 +14,14 @@ struct EvalArgs {
     std::string backend = "cpu", models, glsl_dir, lut_size = "512";
     std::vector<std::string> params; // --param NAME=VALUE of user models
     UserLimits limits;               // --max-source-size, --eval-timeout, ... of user models
+    double timeout = 600;            // --timeout: a user model's child's wall clock (gl only)
 };
 
 struct CompareArgs {
     std::string models, reference = "on-full", backend = "cpu", glsl_dir;
     std::vector<std::string> params;
     UserLimits limits;
+    double timeout = 600; // --timeout: a user model's child's wall clock (gl only)
 };
 
 // --backend cpu|gl of eval and compare.

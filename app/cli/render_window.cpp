@@ -11,6 +11,7 @@
 #include "base/files.h"
 #include "cli/shared_options.h"
 #include "cli/sweep.h"
+#include "cli/user_child.h"
 #include "cli/user_options.h"
 #include "platform/headless.h"
 #include "render/image_output.h"
@@ -66,45 +67,6 @@ void print_max_error_note(const RenderArgs& a)
         std::fprintf(stderr, "onlab: note: %s\n", note.c_str());
 }
 
-// The difference rows' figures, as the window shows them: once per row, for the labels and the
-// metadata alike.
-std::map<int, DifferenceStats> difference_rows_stats(const GridScene& scene)
-{
-    std::map<int, DifferenceStats> stats;
-    for (int row : scene.difference_rows)
-        if (row < int(scene.rows.size()) && !stats.count(row))
-            stats.emplace(row, difference_stats(scene, row));
-    return stats;
-}
-
-// The difference rows' figures in the image's metadata, in row order.
-void add_difference_metadata(const GridScene& scene, const std::map<int, DifferenceStats>& stats,
-                             Metadata& metadata)
-{
-    if (stats.empty())
-        return;
-    const auto number = [](double v) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.6g", v);
-        return std::string(text);
-    };
-    const std::string unit = "pi Lr/(rho E0)";
-    metadata.push_back({"difference_scale", number(scene.difference_scale) + " (" + unit +
-                                                ", the heat map's top: white)"});
-    for (const auto& [row, s] : stats) {
-        const std::string key = "difference_row" + std::to_string(row);
-        metadata.push_back({key, "|" + scene.rows[row].name() + " - " +
-                                     scene.difference_reference.name() + "| in " + unit +
-                                     ", over the visible disc of every sphere of the row, on the "
-                                     "double reference"});
-        metadata.push_back({key + "_max", number(s.max)});
-        metadata.push_back({key + "_rms", number(s.rms)});
-        metadata.push_back({key + "_saturated", s.max > scene.difference_scale
-                                                    ? "yes (the max is beyond the heat map's top)"
-                                                    : "no"});
-    }
-}
-
 // The scene's user models (rows, free spheres) loaded once each and checked with --param's
 // values, which the scene then carries; and refused in the difference view.
 void check_user_models(GridScene& scene, const std::vector<std::string>& raw,
@@ -125,6 +87,20 @@ void check_user_models(GridScene& scene, const std::vector<std::string>& raw,
 }
 
 } // namespace
+
+std::vector<Model> scene_models(const GridScene& scene)
+{
+    std::vector<Model> models = scene.rows;
+    for (const FreeSphere& s : scene.spheres)
+        models.push_back(s.model);
+    return models;
+}
+
+bool has_user_model(const GridScene& scene)
+{
+    const std::vector<Model> models = scene_models(scene);
+    return std::any_of(models.begin(), models.end(), [](const Model& m) { return m.is_user(); });
+}
 
 std::string max_error_note(const RenderArgs& a)
 {
@@ -176,12 +152,18 @@ RenderJob render_job(const RenderArgs& a)
     } else {
         const Sweep sweep = parse_sweep(a.sweep); // its refusal before any work
         // A GIF's frames are held until it is written, in float: a bound on their memory (2 GB).
+        // So are a sequence's that a user model's child sends back (cli/user_child.h).
         const double pixels = double(sweep.frames) * job.size.width * job.size.height;
         if (sweep_is_gif(job.out) && pixels > 1.5e8)
             throw UsageError("--sweep '" + printable(a.sweep) +
                              "': " + std::to_string(sweep.frames) + " frames of " + a.size +
                              " are too many for one GIF (at most 1.5e8 pixels in all); write a "
                              "numbered sequence instead (--out frames/f-%03d.png)");
+        if (has_user_model(job.scene) && pixels > 1.5e8)
+            throw UsageError("--sweep '" + printable(a.sweep) +
+                             "': " + std::to_string(sweep.frames) + " frames of " + a.size +
+                             " are too many to come back from a user model's child process (at "
+                             "most 1.5e8 pixels in all); split the sweep into shorter ones");
         if (!sweep_is_gif(job.out))
             for_option("--out", [&] { check_image_extension(sweep_frame_path(job.out, 0)); });
     }
@@ -190,109 +172,6 @@ RenderJob render_job(const RenderArgs& a)
         check_output_path(a.report);
     print_max_error_note(a); // once every option is good: a refusal stays one line
     return job;
-}
-
-namespace {
-
-// One image as render writes it: drawn, labelled unless the scene says not, and its metadata.
-struct Rendered {
-    Image image;
-    Metadata metadata;
-    RenderInfo info;
-};
-
-Rendered render_image(Renderer& renderer, const GridScene& scene, const std::string& platform)
-{
-    Rendered out;
-    out.image = renderer.render(scene, &out.info);
-    const RenderInfo& info = out.info;
-    const std::map<int, DifferenceStats> stats = difference_rows_stats(scene);
-    if (scene.labels)
-        draw_labels(out.image, render_labels(scene, out.image.width, out.image.height,
-                                             [&](int row) { return stats.at(row); }));
-    std::ostringstream rho;
-    rho << scene.rho.y;
-    std::string luts;
-    for (const std::string& lut : info.luts)
-        luts += (luts.empty() ? "" : " + ") + lut;
-    out.metadata = {{"models", info.models},
-                    {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
-                    {"light", info.light},
-                    {"rho", rho.str()},
-                    {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
-                    {"renderer", platform},
-                    {"sphere_segments", std::to_string(info.sphere_segments)},
-                    {"luts", luts.empty() ? "none" : luts}};
-    if (scene.roughness_unit == RoughnessUnit::r) {
-        std::string rs;
-        for (double sigma : scene.sigmas) {
-            char text[32];
-            std::snprintf(text, sizeof text, "%s%.6g", rs.empty() ? "" : ",",
-                          fon_r_of_sigma(sigma));
-            rs += text;
-        }
-        out.metadata.push_back({"roughness_r", rs + " (r in [0, 1], docs/roughness.md)"});
-    }
-    if (!scene.caption.empty())
-        out.metadata.push_back({"caption", scene.caption});
-    add_difference_metadata(scene, stats, out.metadata);
-    return out;
-}
-
-// --sweep: every frame through the same renderer, into one GIF or one file a frame.
-void write_sweep(Renderer& renderer, const RenderJob& job, const std::string& text,
-                 const std::string& platform)
-{
-    const Sweep sweep = parse_sweep(text);
-    std::vector<Image> frames;
-    Metadata metadata;
-    for (int k = 0; k < sweep.frames; ++k) {
-        Rendered r = render_image(renderer, sweep_frame(job.scene, sweep, k), platform);
-        if (!sweep_is_gif(job.out)) {
-            write_image(r.image, sweep_frame_path(job.out, k), r.metadata);
-            continue;
-        }
-        metadata = r.metadata;
-        frames.push_back(std::move(r.image));
-    }
-    if (sweep_is_gif(job.out)) {
-        metadata.back() = {"sweep", text}; // the caption names one frame; the file holds all
-        write_gif(frames, job.out, metadata, 6);
-    }
-}
-
-} // namespace
-
-int run_render(const RenderArgs& a, const std::string& platform_name)
-{
-    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
-    const RenderJob job = render_job(a);
-    const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
-
-    platform::HeadlessContext context(platform_kind);
-    // 8-bit output (PNG, GIF) needs no more than RGBA16F; an EXR keeps RGBA32F's floats
-    // (render/renderer.h).
-    RenderOptions options;
-    options.user_limits = a.limits;
-    if (const std::string ext = lower_extension(job.out); ext == ".png" || ext == ".gif")
-        options.color_format = GL_RGBA16F;
-    Renderer renderer = for_option(
-        "--size", [&] { return Renderer(library, job.size.width, job.size.height, options); });
-    std::string renderer_name;
-    if (!a.sweep.empty()) {
-        write_sweep(renderer, job, a.sweep, context.description());
-        std::fprintf(stderr, "onlab: wrote %s (%dx%d, sweep %s: %d frames)\n",
-                     job.out.string().c_str(), job.size.width, job.size.height, a.sweep.c_str(),
-                     parse_sweep(a.sweep).frames);
-        return 0;
-    }
-    const Rendered r = render_image(renderer, job.scene, context.description());
-    write_image(r.image, job.out, r.metadata);
-    if (!a.report.empty()) // after the image: a report never describes an image that failed
-        write_text_file(a.report, render_report_json(r.info));
-    std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", job.out.string().c_str(), job.size.width,
-                 job.size.height, r.info.renderer.c_str());
-    return 0;
 }
 
 WindowArgs window_args_from(const WindowCliArgs& a)
@@ -342,6 +221,15 @@ WindowArgs window_args_from(const WindowCliArgs& a)
     return w;
 }
 
-int run_window_command(const WindowCliArgs& a) { return run_window(window_args_from(a)); }
+int run_window_command(const WindowCliArgs& a)
+{
+    const WindowArgs w = window_args_from(a);
+    // A user model's window runs in a child, made before any GL context or window: its memory
+    // bounded and a driver's crash one line. Its time is not: a window stays open until closed.
+    const UserChild child = user_child(scene_models(w.scene), a.grid.limits, 0, "drawing");
+    if (!child.isolated)
+        return run_window(w);
+    return std::stoi(run_isolated([&] { return std::to_string(run_window(w)); }, child.limits));
+}
 
 } // namespace onlab

@@ -26,6 +26,8 @@ struct RenderArgs {
     bool no_labels = false;
     std::vector<std::string> params; // --param NAME=VALUE of user models (file:PATH rows)
     UserLimits limits; // --max-source-size, --compile-timeout, --eval-timeout, ... of user models
+    double timeout = 600; // --timeout (render only): a user model's child's wall clock
+    std::vector<std::string> allow_models; // --allow-models DIR: more folders for --scene's file:
 };
 
 // Window's options, as given: the grid's and its own.
@@ -45,6 +47,11 @@ GridScene scene_from(const RenderArgs& a);
 // --models are both given: the budget chooses every sphere's model, so --models' names are not
 // drawn, only their count of rows kept. "" otherwise.
 std::string max_error_note(const RenderArgs& a);
+
+// The models a scene draws: its rows, then its free spheres' (a user model's, file:PATH, among
+// them make render and window run their GL work in a child process: cli/user_child.h).
+std::vector<Model> scene_models(const GridScene& scene);
+bool has_user_model(const GridScene& scene);
 
 // What render draws and writes, checked before any work: the frame size, the scene, the output
 // path (writable, an image extension) and --report's path. Creates screenshots/ when --out is

@@ -5,12 +5,13 @@
 
 namespace onlab {
 
-void add_user_options(CLI::App* sub, std::vector<std::string>& raw, UserLimits& limits)
+void add_user_options(CLI::App* sub, std::vector<std::string>& raw, UserLimits& limits,
+                      double* timeout)
 {
     add_user_options(sub, raw);
     add_limit_options(sub, limits);
-    // Memory is bounded where a child process runs the shader (onlab check), not in these.
-    sub->remove_option(sub->get_option("--memory-limit"));
+    if (timeout)
+        add_timeout_option(sub, *timeout);
 }
 
 void add_user_options(CLI::App* sub, std::vector<std::string>& raw)

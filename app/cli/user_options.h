@@ -14,9 +14,12 @@ namespace onlab {
 
 // --param NAME=VALUE, repeatable, into `raw` (parsed by user_params()).
 void add_user_options(CLI::App* sub, std::vector<std::string>& raw);
-// The same, and the bounds of cli/limit_options.h but --memory-limit (--max-source-size,
-// --max-include-depth, --compile-timeout, --eval-timeout) into `limits`.
-void add_user_options(CLI::App* sub, std::vector<std::string>& raw, UserLimits& limits);
+// The same, and the bounds of cli/limit_options.h (--max-source-size, --max-include-depth,
+// --compile-timeout, --eval-timeout, --memory-limit) into `limits`, and --timeout into `timeout`
+// unless null (the window's: a window is not ended after N seconds). Memory and the whole run are
+// bounded in the child process that a user model's work runs in (cli/user_child.h).
+void add_user_options(CLI::App* sub, std::vector<std::string>& raw, UserLimits& limits,
+                      double* timeout);
 
 // The --param values; throws UsageError for a malformed one.
 UserParams user_params(const std::vector<std::string>& raw);

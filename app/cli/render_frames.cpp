@@ -1,0 +1,255 @@
+// onlab render: the frames drawn (in a child when a user model is among the scene's models,
+// cli/user_child.h), then written by this process: one image, a GIF, or a numbered sequence.
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "base/errors.h"
+#include "base/files.h"
+#include "cli/render_window.h"
+#include "cli/shared_options.h"
+#include "cli/sweep.h"
+#include "cli/user_child.h"
+#include "platform/headless.h"
+#include "render/image_output.h"
+#include "render/labels.h"
+#include "render/renderer.h"
+#include "render/report.h"
+#include "scene/difference_stats.h"
+
+namespace onlab {
+
+namespace {
+
+// The difference rows' figures, as the window shows them: once per row, for the labels and the
+// metadata alike.
+std::map<int, DifferenceStats> difference_rows_stats(const GridScene& scene)
+{
+    std::map<int, DifferenceStats> stats;
+    for (int row : scene.difference_rows)
+        if (row < int(scene.rows.size()) && !stats.count(row))
+            stats.emplace(row, difference_stats(scene, row));
+    return stats;
+}
+
+// The difference rows' figures in the image's metadata, in row order.
+void add_difference_metadata(const GridScene& scene, const std::map<int, DifferenceStats>& stats,
+                             Metadata& metadata)
+{
+    if (stats.empty())
+        return;
+    const auto number = [](double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", v);
+        return std::string(text);
+    };
+    const std::string unit = "pi Lr/(rho E0)";
+    metadata.push_back({"difference_scale", number(scene.difference_scale) + " (" + unit +
+                                                ", the heat map's top: white)"});
+    for (const auto& [row, s] : stats) {
+        const std::string key = "difference_row" + std::to_string(row);
+        metadata.push_back({key, "|" + scene.rows[row].name() + " - " +
+                                     scene.difference_reference.name() + "| in " + unit +
+                                     ", over the visible disc of every sphere of the row, on the "
+                                     "double reference"});
+        metadata.push_back({key + "_max", number(s.max)});
+        metadata.push_back({key + "_rms", number(s.rms)});
+        metadata.push_back({key + "_saturated", s.max > scene.difference_scale
+                                                    ? "yes (the max is beyond the heat map's top)"
+                                                    : "no"});
+    }
+}
+
+// One image as render writes it: drawn, labelled unless the scene says not, and its metadata.
+struct Rendered {
+    Image image;
+    Metadata metadata;
+    RenderInfo info;
+};
+
+Rendered render_image(Renderer& renderer, const GridScene& scene, const std::string& platform)
+{
+    Rendered out;
+    out.image = renderer.render(scene, &out.info);
+    const RenderInfo& info = out.info;
+    const std::map<int, DifferenceStats> stats = difference_rows_stats(scene);
+    if (scene.labels)
+        draw_labels(out.image, render_labels(scene, out.image.width, out.image.height,
+                                             [&](int row) { return stats.at(row); }));
+    std::ostringstream rho;
+    rho << scene.rho.y;
+    std::string luts;
+    for (const std::string& lut : info.luts)
+        luts += (luts.empty() ? "" : " + ") + lut;
+    out.metadata = {{"models", info.models},
+                    {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
+                    {"light", info.light},
+                    {"rho", rho.str()},
+                    {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
+                    {"renderer", platform},
+                    {"sphere_segments", std::to_string(info.sphere_segments)},
+                    {"luts", luts.empty() ? "none" : luts}};
+    if (scene.roughness_unit == RoughnessUnit::r) {
+        std::string rs;
+        for (double sigma : scene.sigmas) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%s%.6g", rs.empty() ? "" : ",",
+                          fon_r_of_sigma(sigma));
+            rs += text;
+        }
+        out.metadata.push_back({"roughness_r", rs + " (r in [0, 1], docs/roughness.md)"});
+    }
+    if (!scene.caption.empty())
+        out.metadata.push_back({"caption", scene.caption});
+    add_difference_metadata(scene, stats, out.metadata);
+    return out;
+}
+
+// What the parent writes of one frame: the image, its metadata, and what --report and the last
+// line say of the renderer.
+struct FrameOut {
+    Image image;
+    Metadata metadata;
+    std::string renderer, report;
+};
+using TakeFrame = std::function<void(FrameOut&&)>;
+
+// Every frame of the job (one, or the sweep's) drawn through one renderer, handed to `take` in
+// order.
+void draw_frames(const RenderJob& job, const RenderArgs& a, platform::HeadlessPlatform kind,
+                 const TakeFrame& take)
+{
+    const ShaderLibrary library(glsl_dir_or_default(a.glsl_dir));
+    platform::HeadlessContext context(kind);
+    // 8-bit output (PNG, GIF) needs no more than RGBA16F; an EXR keeps RGBA32F's floats
+    // (render/renderer.h).
+    RenderOptions options;
+    options.user_limits = a.limits;
+    if (const std::string ext = lower_extension(job.out); ext == ".png" || ext == ".gif")
+        options.color_format = GL_RGBA16F;
+    Renderer renderer = for_option(
+        "--size", [&] { return Renderer(library, job.size.width, job.size.height, options); });
+    const auto draw = [&](const GridScene& scene) {
+        Rendered r = render_image(renderer, scene, context.description());
+        take({std::move(r.image), std::move(r.metadata), r.info.renderer,
+              render_report_json(r.info)});
+    };
+    if (a.sweep.empty())
+        return draw(job.scene);
+    const Sweep sweep = parse_sweep(a.sweep);
+    for (int k = 0; k < sweep.frames; ++k)
+        draw(sweep_frame(job.scene, sweep, k));
+}
+
+std::string encode_frame(const FrameOut& f)
+{
+    std::string out;
+    put_field(out, std::to_string(f.image.width) + "x" + std::to_string(f.image.height));
+    put_field(out, f.image.rgb.data(), f.image.rgb.size() * sizeof(float));
+    put_field(out, f.renderer);
+    put_field(out, f.report);
+    for (const auto& [key, value] : f.metadata)
+        put_field(out, key), put_field(out, value);
+    return out;
+}
+
+FrameOut decode_frame(const std::string& bytes)
+{
+    FrameOut f;
+    std::size_t at = 0;
+    std::string size, rgb, key, value;
+    if (!take_field(bytes, at, size) || !take_field(bytes, at, rgb) ||
+        !take_field(bytes, at, f.renderer) || !take_field(bytes, at, f.report) ||
+        std::sscanf(size.c_str(), "%dx%d", &f.image.width, &f.image.height) != 2 ||
+        rgb.size() != std::size_t(f.image.width) * std::size_t(f.image.height) * 3 * sizeof(float))
+        throw EnvironmentError("render: the child's frame came back malformed");
+    f.image.rgb.resize(rgb.size() / sizeof(float));
+    if (!rgb.empty())
+        std::memcpy(f.image.rgb.data(), rgb.data(), rgb.size());
+    while (take_field(bytes, at, key)) {
+        if (!take_field(bytes, at, value))
+            throw EnvironmentError("render: the child's frame came back malformed");
+        f.metadata.emplace_back(std::move(key), std::move(value));
+    }
+    return f;
+}
+
+// The frames written as they come: the image and --report, each frame of a numbered sequence, or
+// a GIF's frames held for finish().
+class FrameWriter {
+  public:
+    FrameWriter(const RenderJob& job, const RenderArgs& a) : job_(job), a_(a) {}
+
+    void operator()(FrameOut&& f)
+    {
+        renderer_ = f.renderer;
+        if (a_.sweep.empty()) {
+            write_image(f.image, job_.out, f.metadata);
+            if (!a_.report.empty()) // after the image: a report never describes a failed image
+                write_text_file(a_.report, f.report);
+        } else if (!sweep_is_gif(job_.out)) {
+            write_image(f.image, sweep_frame_path(job_.out, k_++), f.metadata);
+        } else {
+            metadata_ = std::move(f.metadata);
+            frames_.push_back(std::move(f.image));
+        }
+    }
+
+    // The GIF, once its frames are in; then the line saying what was written.
+    void finish()
+    {
+        if (!a_.sweep.empty() && sweep_is_gif(job_.out)) {
+            metadata_.back() = {"sweep", a_.sweep}; // the caption names one frame; the file all
+            write_gif(frames_, job_.out, metadata_, 6);
+        }
+        if (!a_.sweep.empty())
+            std::fprintf(stderr, "onlab: wrote %s (%dx%d, sweep %s: %d frames)\n",
+                         job_.out.string().c_str(), job_.size.width, job_.size.height,
+                         a_.sweep.c_str(), parse_sweep(a_.sweep).frames);
+        else
+            std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", job_.out.string().c_str(),
+                         job_.size.width, job_.size.height, renderer_.c_str());
+    }
+
+  private:
+    const RenderJob& job_;
+    const RenderArgs& a_;
+    std::vector<Image> frames_;
+    Metadata metadata_;
+    std::string renderer_;
+    int k_ = 0;
+};
+
+} // namespace
+
+int run_render(const RenderArgs& a, const std::string& platform_name)
+{
+    const platform::HeadlessPlatform platform_kind = headless_platform(platform_name);
+    const RenderJob job = render_job(a);
+    const UserChild child = user_child(scene_models(job.scene), a.limits, a.timeout, "rendering");
+    FrameWriter write(job, a);
+    if (!child.isolated) {
+        draw_frames(job, a, platform_kind, write); // each frame written as it is drawn
+    } else {
+        // The child draws every frame and sends them back; this process writes them, so that a
+        // child that dies leaves no file behind, whole or part.
+        const std::string bytes = run_isolated(
+            [&] {
+                std::string out;
+                draw_frames(job, a, platform_kind,
+                            [&](FrameOut&& f) { put_field(out, encode_frame(f)); });
+                return out;
+            },
+            child.limits);
+        std::size_t at = 0;
+        std::string frame;
+        while (take_field(bytes, at, frame))
+            write(decode_frame(frame));
+    }
+    write.finish();
+    return 0;
+}
+
+} // namespace onlab
