@@ -63,6 +63,11 @@ void add_grid_options(CLI::App* sub, RenderArgs& r)
                     "a scene file (JSON; scenes/README.md) instead of the grid options; a bare "
                     "name missing here is read from onlab's scenes (onlab --version names them)")
         ->type_name(kPath);
+    sub->add_option("--allow-models", r.allow_models,
+                    "with --scene: a folder the scene's file:PATH models may also lie in "
+                    "(repeatable; default: the scene file's folder only)")
+        ->type_name("DIR")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     sub->add_option("--report", r.report,
                     "write what was created (programs, textures, vertices, materials) as JSON")
         ->type_name(kPath);

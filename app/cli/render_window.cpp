@@ -39,9 +39,27 @@ void apply_max_error(const RenderArgs& a, GridScene& scene)
     apply_error_budget(scene, load_error_table(table), e, table.filename().string());
 }
 
+// --allow-models: each an existing folder, and only with --scene (it widens only a scene file's
+// confinement; a --models file:PATH is the user's own choice, read where it says).
+std::vector<fs::path> allowed_model_dirs(const RenderArgs& a)
+{
+    std::vector<fs::path> dirs;
+    for (const std::string& dir : a.allow_models) {
+        if (a.scene.empty())
+            throw UsageError("--allow-models '" + printable(dir) +
+                             "' without --scene: it widens only a scene file's folder");
+        std::error_code error;
+        if (!fs::is_directory(dir, error))
+            throw UsageError("--allow-models '" + printable(dir) + "': not a folder");
+        dirs.push_back(dir);
+    }
+    return dirs;
+}
+
 // The scene file, or the default scene; the grid options may not override a scene file.
 GridScene base_scene(const RenderArgs& a)
 {
+    const std::vector<fs::path> model_dirs = allowed_model_dirs(a);
     if (a.scene.empty()) {
         GridScene scene;
         scene.labels = true; // render labels its images unless told not to
@@ -56,7 +74,7 @@ GridScene base_scene(const RenderArgs& a)
           {"--rho", &a.rho}})
         if (!value->empty())
             throw UsageError(std::string(name) + " with --scene: the scene file sets it");
-    return load_scene(a.scene);
+    return load_scene(a.scene, model_dirs);
 }
 
 // Prints max_error_note's note, if any: a choice the user's options leave to onlab is said.

@@ -22,9 +22,40 @@ namespace onlab {
 
 namespace {
 
+// Whether `inner` is `folder` or below it (both canonical).
+bool is_inside(const fs::path& inner, const fs::path& folder)
+{
+    auto i = inner.begin();
+    for (auto f = folder.begin(); f != folder.end(); ++f, ++i)
+        if (i == inner.end() || *i != *f)
+            return false;
+    return true;
+}
+
+// A part of `relative` that is hidden (.git, .env), or "".
+std::string hidden_part(const fs::path& relative)
+{
+    for (const fs::path& part : relative)
+        if (part.native().size() > 1 && part.native()[0] == '.' && part != "..")
+            return part.string();
+    return "";
+}
+
 class Reader {
   public:
-    explicit Reader(std::string file) : file_(std::move(file)) {}
+    Reader(const fs::path& file, const std::vector<fs::path>& model_dirs)
+        : file_(file.string()), folder_(file.parent_path())
+    {
+        std::error_code error;
+        roots_.push_back(fs::canonical(folder_.empty() ? fs::path(".") : folder_, error));
+        if (error) // no folder to confine to: every file: model is refused
+            roots_.clear();
+        for (const fs::path& dir : model_dirs) {
+            const fs::path root = fs::canonical(dir, error);
+            if (!error)
+                roots_.push_back(root);
+        }
+    }
 
     [[noreturn]] void fail(const std::string& path, const std::string& what,
                            const json* value = nullptr) const
@@ -98,6 +129,8 @@ class Reader {
         } catch (const UsageError& e) {
             fail(path, e.what());
         }
+        if (m.is_user())
+            m.user_file = confined(m.user_file, path);
         if (lut && boolean(*lut, lut_path)) {
             if (!m.has_lut_mode())
                 fail(lut_path, m.name() + " has no lookup-table mode", lut);
@@ -107,7 +140,32 @@ class Reader {
     }
 
   private:
+    // A file: model's PATH, read from the scene's folder, kept only if it (links resolved) is a
+    // file there or in an --allow-models folder, as check keeps a shader's includes in its folder.
+    // The refusal is the same whether the file is missing or lies elsewhere: a scene from a
+    // stranger learns nothing of the files outside (/etc/shadow exists or not).
+    std::string confined(const std::string& written, const std::string& path) const
+    {
+        const std::string shown = "'file:" + cut_text(written, 200) + "'";
+        const fs::path given(written);
+        if (const std::string part = hidden_part(given); !part.empty())
+            fail(path, shown + ": a hidden file or folder (" + cut_text(part, 40) + "), refused");
+        const fs::path joined = (given.is_absolute() ? given : folder_ / given).lexically_normal();
+        std::error_code error;
+        const fs::path real = fs::canonical(joined, error);
+        bool inside = false;
+        for (const fs::path& root : roots_)
+            inside = inside || (!error && is_inside(real, root) &&
+                                hidden_part(real.lexically_relative(root)).empty());
+        if (!inside)
+            fail(path, shown + ": no such shader in the scene's folder (links resolved) or an "
+                               "--allow-models folder");
+        return joined.string();
+    }
+
     std::string file_;
+    fs::path folder_; // the scene file's folder, as given: file: models are read from it
+    std::vector<fs::path> roots_; // canonical: that folder, then each --allow-models folder
 };
 
 // Each section of the format, in the order of scenes/README.md.
@@ -249,7 +307,7 @@ fs::path find_scene(const fs::path& given)
     return fs::exists(installed, ec) ? installed : given;
 }
 
-GridScene load_scene(const fs::path& given)
+GridScene load_scene(const fs::path& given, const std::vector<fs::path>& model_dirs)
 {
     const fs::path file = find_scene(given);
     const std::string cannot = "cannot read scene '" + printable(given.string()) + "': ";
@@ -274,7 +332,7 @@ GridScene load_scene(const fs::path& given)
     if (!in)
         throw UsageError(cannot + (errno ? std::strerror(errno) : "it cannot be opened"));
     try {
-        return parse_scene(in, file);
+        return parse_scene(in, file, model_dirs);
     } catch (const std::ios_base::failure& e) {
         // libstdc++'s filebuf throws on a read error (EIO, ...) whatever the stream's exception
         // mask: the file's fault, not onlab's. errno says it more plainly than e.what().
@@ -283,9 +341,10 @@ GridScene load_scene(const fs::path& given)
     }
 }
 
-GridScene parse_scene(std::istream& in, const fs::path& file)
+GridScene parse_scene(std::istream& in, const fs::path& file,
+                      const std::vector<fs::path>& model_dirs)
 {
-    const Reader r(file.string());
+    const Reader r(file, model_dirs);
     const json doc = parse_document(in, file);
     r.keys(doc, "$", {"description", "camera", "light", "objects", "labels", "lut_size"});
     if (doc.contains("description") && !doc["description"].is_string())

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <istream>
+#include <vector>
 
 #include "scene/scene.h"
 
@@ -13,7 +14,12 @@ namespace onlab {
 // unknown model or a value out of range; nothing is drawn or written then. A file that cannot be
 // read gets "cannot read scene 'FILE': " and why: no such file, a directory, or the system's
 // reason (permission denied). `file` is looked up as find_scene says.
-GridScene load_scene(const std::filesystem::path& file);
+// A model `file:PATH` is read from the scene file's folder (PATH relative to it), and only from
+// there or from a folder of `model_dirs` (--allow-models): with symbolic links resolved, the file
+// must lie inside one of them, and no part of its path below it may be hidden (.git). Else one
+// refusal, the same for a file that does not exist and one that lies elsewhere.
+GridScene load_scene(const std::filesystem::path& file,
+                     const std::vector<std::filesystem::path>& model_dirs = {});
 
 // Where a scene named on the command line is read from: `given` itself if it exists or names a
 // directory (a/b.json, ./b.json); a bare file name (moon.json) that does not exist in the working
@@ -21,7 +27,8 @@ GridScene load_scene(const std::filesystem::path& file);
 // installed. The working directory comes first: a user's own moon.json is never shadowed.
 std::filesystem::path find_scene(const std::filesystem::path& given);
 // The same from a stream (the fuzz target's way in); `file` only names it in errors and reports.
-GridScene parse_scene(std::istream& in, const std::filesystem::path& file);
+GridScene parse_scene(std::istream& in, const std::filesystem::path& file,
+                      const std::vector<std::filesystem::path>& model_dirs = {});
 
 // The scenes directory beside the running executable (where the build copies it).
 std::filesystem::path default_scenes_dir();
