@@ -231,13 +231,16 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
     const UserChild child = user_child(scene_models(job.scene), a.limits, a.timeout, "rendering");
     FrameWriter write(job, a);
     if (!child.isolated) {
-        draw_frames(job, a, platform_kind, write); // each frame written as it is drawn
+        draw_frames(job, a, platform_kind, std::ref(write)); // each written as it is drawn
     } else {
         // The child draws every frame and sends them back; this process writes them, so that a
         // child that dies leaves no file behind, whole or part.
         const std::string bytes = run_isolated(
             [&] {
+                // Reserved whole: a string that doubles as it grows would hold twice the frames.
+                const std::size_t frames = a.sweep.empty() ? 1 : parse_sweep(a.sweep).frames;
                 std::string out;
+                out.reserve(frames * (std::size_t(job.size.width) * job.size.height * 12 + 65536));
                 draw_frames(job, a, platform_kind,
                             [&](FrameOut&& f) { put_field(out, encode_frame(f)); });
                 return out;

@@ -53,8 +53,7 @@ TEST_SUITE("a user model's child process")
         CHECK(unpack("", 0).empty());
     }
 
-    TEST_CASE(
-        "every command that takes a user model takes --memory-limit; all but window --timeout")
+    TEST_CASE("--memory-limit on every command with user models, --timeout on all but window")
     {
         const std::vector<std::string> bounds = {"--memory-limit", "3G", "--timeout", "42"};
         const auto with = [&](std::vector<std::string> words) {

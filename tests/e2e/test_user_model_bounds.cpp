@@ -185,6 +185,41 @@ TEST_SUITE("user models' bounds outside check")
         }
     }
 
+    TEST_CASE("a user model's sweep comes back whole from its child, a GIF and a sequence")
+    {
+        const Tree t("bounds_user_sweep",
+                     std::string("#version 330 core\n") + kSignature + kLambert);
+        const std::vector<std::string> grid = {
+            "--size",   "96x64", "--no-labels", "--models", "lambert," + t.model(),
+            "--sigmas", "0,1"};
+        const auto render = [&](std::vector<std::string> args) {
+            args.insert(args.begin(), "render");
+            args.insert(args.end(), grid.begin(), grid.end());
+            const test::RunResult r = test::run_onlab(args);
+            CHECK_MESSAGE(r.exit_code == 0, r.err);
+        };
+        render({"--sweep", "light-theta=0:80:3", "--out", t.out("s.gif")});
+        CHECK(test::subimages_of(t.out("s.gif")) == 3);
+        render({"--sweep", "light-theta=0:80:3", "--out", t.out("f-%d.png")});
+        const char* lights[] = {"0,135", "40,135", "80,135"};
+        for (int k = 0; k < 3; ++k) {
+            CAPTURE(k);
+            const std::string one = t.out("one-" + std::to_string(k) + ".png");
+            render({"--light", lights[k], "--out", one});
+            const test::Comparison c = test::compare_images(
+                t.out("f-" + std::to_string(k) + ".png"), one, t.out("diff.png"));
+            CHECK_MESSAGE(c.ok, c.message);
+        }
+        CHECK(!fs::exists(t.out("f-3.png")));
+        // A sequence's frames are held until the child is done: bounded as a GIF's are.
+        const test::RunResult big =
+            test::run_onlab({"render", "--size", "4000x4000", "--models", t.model(), "--sweep",
+                             "sigma=0:1:10", "--out", t.out("big-%d.png")});
+        CHECK(big.exit_code == 2);
+        CHECK(big.err.find("too many to come back from a user model's child process") !=
+              std::string::npos);
+    }
+
     TEST_CASE("built-in models run in onlab's own process: --memory-limit binds no child there")
     {
         // 64 MiB is far below what onlab's libraries map (some hundreds of MiB): a child under it
