@@ -11,6 +11,13 @@ struct UniqueFd {
     int fd = -1;
     explicit UniqueFd(int f) : fd(f) {}
     ~UniqueFd();
+    // Hands the descriptor over (to a close whose result is checked): no longer closed here.
+    int release()
+    {
+        const int f = fd;
+        fd = -1;
+        return f;
+    }
     UniqueFd(const UniqueFd&) = delete;
     UniqueFd& operator=(const UniqueFd&) = delete;
 };

@@ -107,9 +107,9 @@ CheckJob check_job(const CheckArgs& a)
     job.limits = a.limits;
     job.timeout_seconds = a.timeout;
     headless_platform(a.platform); // refused here, before any work
-    check_output_paths({a.markdown, a.json});
     if (!a.image.empty())
         for_option("--image", [&] { check_writable(a.image); });
+    check_output_paths({{"--markdown", a.markdown}, {"--json", a.json}, {"--image", a.image}});
     return job;
 }
 
@@ -179,14 +179,15 @@ int run_check(const CheckArgs& a)
     limits.seconds = job.timeout_seconds;
     limits.what = "checking " + job.model.name();
     const CheckResult r = deserialize_check(run_isolated([&] { return check_work(job); }, limits));
-    if (!job.json.empty())
-        write_text_file(job.json, r.json);
-    if (!job.markdown.empty())
-        write_text_file(job.markdown, r.markdown);
+    // Every file staged before any is renamed: one that fails leaves none of the others.
+    Outputs outputs;
+    stage_if_given(outputs, job.json, r.json);
+    stage_if_given(outputs, job.markdown, r.markdown);
     if (!job.image.empty())
-        write_image({r.image_width, r.image_height, r.image_rgb}, job.image,
+        write_image(outputs, {r.image_width, r.image_height, r.image_rgb}, job.image,
                     {{"check", job.model.name()}});
-    std::fwrite(r.markdown.data(), 1, r.markdown.size(), stdout);
+    stage_report(outputs, r.markdown); // unless --json - or --markdown - took standard output
+    outputs.commit();
     if (r.verdict == 0)
         std::fprintf(stderr, "onlab: check: %s fails against %s within %g\n",
                      job.model.name().c_str(), job.against->name().c_str(), *job.tolerance);

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "base/errors.h"
+#include "base/files.h"
 #include "base/parse.h"
 
 namespace onlab {
@@ -103,8 +104,8 @@ std::string csv_number(double x)
 
 int write_stdout(const std::string& text)
 {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return std::fflush(stdout) == 0 ? 0 : 1;
+    write_standard_output(text);
+    return 0;
 }
 
 } // namespace onlab

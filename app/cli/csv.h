@@ -41,8 +41,8 @@ std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source_n
 // a float and are far below any model's error in double.
 std::string csv_number(double x);
 
-// Writes a whole, already formatted output to stdout; the exit code: 0, or 1 if it could not be
-// written (a closed pipe, a full disk).
+// Writes a whole, already formatted output to stdout and returns the exit code, 0; throws
+// UsageError (exit 2, one line) if it could not be written (a full disk behind a redirection).
 int write_stdout(const std::string& text);
 
 } // namespace onlab

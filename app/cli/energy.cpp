@@ -106,8 +106,7 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
     job.params = user_params(a.params);
     job.limits = a.limits;
     job.users = load_user_models(job.models, job.params, job.limits);
-    if (!a.markdown.empty())
-        check_output_path(a.markdown);
+    check_output_paths({{"--markdown", a.markdown}});
     return job;
 }
 
@@ -166,15 +165,17 @@ int run_albedo(const AlbedoArgs& a)
                           std::max(std::abs(1 - f.min), std::abs(1 - f.max)));
             md += row;
         }
-    if (!a.markdown.empty())
-        write_text_file(a.markdown, md);
+    Outputs outputs;
+    stage_if_given(outputs, a.markdown, md);
+    stage_report(outputs, csv); // unless --markdown - took standard output
+    outputs.commit();
     for (const std::string& line : user_report_lines(job.users, job.params))
         std::fprintf(stderr, "%s\n", line.c_str());
     std::fprintf(stderr,
                  "albedo: product Gauss-Legendre, 48^2 points on each of 4 smooth pieces; the "
                  "largest difference from 24^2 points is %.2g (%s)\n%s",
                  worst_error, worst_at.c_str(), md.c_str());
-    return write_stdout(csv);
+    return 0;
 }
 
 truth::Options truth_options(const TruthArgs& a)

@@ -91,11 +91,10 @@ int run_plot(const PlotArgs& a)
     const Size size = parse_size("--size", a.size);
     if (size.width < 400 || size.height < 300)
         throw UsageError("--size '" + a.size + "': a plot needs at least 400x300");
+    for_option("--out", [&] { check_not_standard_output(a.out); });
     if (lower_extension(a.out) != ".png")
         throw UsageError("--out '" + printable(a.out) + "': a plot is written as .png");
-    check_output_path(a.out);
-    if (!a.csv.empty())
-        check_output_path(a.csv);
+    check_output_paths({{"--out", a.out}, {"--csv", a.csv}});
     PlotPicture p;
     p.polar = job.polar;
     p.curves = job.curves;
@@ -114,10 +113,11 @@ int run_plot(const PlotArgs& a)
         p.x_label = "theta_i (deg); negative: the light past the normal from the viewer";
     }
     p.y_label = "pi Lr/E0 (radiance at E0 = pi)";
-    write_image(draw_plot(p, size.width, size.height), a.out,
+    Outputs outputs; // the picture and its values renamed together, or neither
+    write_image(outputs, draw_plot(p, size.width, size.height), a.out,
                 {{"plot", p.title}, {"y", p.y_label}, {"x", p.x_label}});
-    if (!a.csv.empty())
-        write_text_file(a.csv, plot_csv(job));
+    stage_if_given(outputs, a.csv, plot_csv(job));
+    outputs.commit();
     std::fprintf(stderr, "onlab: wrote %s (%zu curves)\n", a.out.c_str(), job.curves.size());
     return 0;
 }

@@ -169,6 +169,7 @@ GridScene scene_from(const RenderArgs& a)
 RenderJob render_job(const RenderArgs& a)
 {
     RenderJob job{parse_size("--size", a.size), scene_from(a), fs::path(a.out)};
+    for_option("--out", [&] { check_not_standard_output(job.out); });
     if (a.out == kDefaultRenderOut)
         fs::create_directories(job.out.parent_path());
     if (a.sweep.empty()) {
@@ -182,12 +183,14 @@ RenderJob render_job(const RenderArgs& a)
                              "': " + std::to_string(sweep.frames) + " frames of " + a.size +
                              " are too many for one GIF (at most 1.5e8 pixels in all); write a "
                              "numbered sequence instead (--out frames/f-%03d.png)");
-        if (!sweep_is_gif(job.out))
+        if (!sweep_is_gif(job.out)) {
             for_option("--out", [&] { check_image_extension(sweep_frame_path(job.out, 0)); });
+            for (int k = 0; k < sweep.frames; ++k) // a link among the frames' names: refused now
+                check_output_path(sweep_frame_path(job.out, k));
+        }
     }
-    check_output_path(job.out); // before the work, not after it
-    if (!a.report.empty())
-        check_output_path(a.report);
+    // Before the work, not after it.
+    check_output_paths({{"--out", job.out.string()}, {"--report", a.report}});
     print_max_error_note(a); // once every option is good: a refusal stays one line
     return job;
 }
@@ -239,9 +242,10 @@ Rendered render_image(Renderer& renderer, const GridScene& scene, const std::str
     return out;
 }
 
-// --sweep: every frame through the same renderer, into one GIF or one file a frame.
-void write_sweep(Renderer& renderer, const RenderJob& job, const std::string& text,
-                 const std::string& platform)
+// --sweep: every frame through the same renderer, into one GIF or one file a frame, staged in
+// `outputs`: a frame that cannot be written leaves none of the sequence.
+void write_sweep(Outputs& outputs, Renderer& renderer, const RenderJob& job,
+                 const std::string& text, const std::string& platform)
 {
     const Sweep sweep = parse_sweep(text);
     std::vector<Image> frames;
@@ -249,7 +253,7 @@ void write_sweep(Renderer& renderer, const RenderJob& job, const std::string& te
     for (int k = 0; k < sweep.frames; ++k) {
         Rendered r = render_image(renderer, sweep_frame(job.scene, sweep, k), platform);
         if (!sweep_is_gif(job.out)) {
-            write_image(r.image, sweep_frame_path(job.out, k), r.metadata);
+            write_image(outputs, r.image, sweep_frame_path(job.out, k), r.metadata);
             continue;
         }
         metadata = r.metadata;
@@ -257,7 +261,7 @@ void write_sweep(Renderer& renderer, const RenderJob& job, const std::string& te
     }
     if (sweep_is_gif(job.out)) {
         metadata.back() = {"sweep", text}; // the caption names one frame; the file holds all
-        write_gif(frames, job.out, metadata, 6);
+        write_gif(outputs, frames, job.out, metadata, 6);
     }
 }
 
@@ -279,17 +283,21 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
     Renderer renderer = for_option(
         "--size", [&] { return Renderer(library, job.size.width, job.size.height, options); });
     std::string renderer_name;
+    Outputs outputs;
     if (!a.sweep.empty()) {
-        write_sweep(renderer, job, a.sweep, context.description());
+        write_sweep(outputs, renderer, job, a.sweep, context.description());
+        outputs.commit();
         std::fprintf(stderr, "onlab: wrote %s (%dx%d, sweep %s: %d frames)\n",
                      job.out.string().c_str(), job.size.width, job.size.height, a.sweep.c_str(),
                      parse_sweep(a.sweep).frames);
         return 0;
     }
     const Rendered r = render_image(renderer, job.scene, context.description());
-    write_image(r.image, job.out, r.metadata);
-    if (!a.report.empty()) // after the image: a report never describes an image that failed
-        write_text_file(a.report, render_report_json(r.info));
+    // The image and its report renamed together: a report never describes an image that failed,
+    // and a report that fails leaves no image.
+    write_image(outputs, r.image, job.out, r.metadata);
+    stage_if_given(outputs, a.report, render_report_json(r.info));
+    outputs.commit();
     std::fprintf(stderr, "onlab: wrote %s (%dx%d, %s)\n", job.out.string().c_str(), job.size.width,
                  job.size.height, r.info.renderer.c_str());
     return 0;
@@ -305,12 +313,13 @@ WindowArgs window_args_from(const WindowCliArgs& a)
     w.glsl_dir = a.grid.glsl_dir;
     w.user_limits = a.grid.limits;
     w.report = a.grid.report;
-    if (!w.report.empty())
-        check_output_path(w.report);
+    check_output_paths({{"--report", w.report}, {"--screenshot", a.screenshot}});
     w.frames = a.frames == "0" ? 0 : parse_positive_int("--frames", a.frames, 10000000);
     w.screenshot = a.screenshot;
     if (!w.screenshot.empty() && w.frames == 0 && a.exit_after_reload.empty())
         throw UsageError("--screenshot needs --frames N (the frame to capture)");
+    if (!w.screenshot.empty())
+        for_option("--screenshot", [&] { check_not_standard_output(w.screenshot); });
     if (!w.screenshot.empty() && lower_extension(w.screenshot) != ".png")
         throw UsageError("--screenshot '" + printable(w.screenshot) +
                          "': the window's framebuffer is written as .png (8-bit sRGB, as shown); "

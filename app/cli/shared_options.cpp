@@ -26,11 +26,36 @@ std::vector<Model> models_or_all(const std::string& list)
     return for_option("--models", [&] { return parse_model_list(list); });
 }
 
-void check_output_paths(std::initializer_list<std::string> paths)
+void check_output_paths(std::initializer_list<OutputOption> outputs)
 {
-    for (const std::string& path : paths)
-        if (!path.empty())
-            check_output_path(path);
+    const auto same = [](const std::string& a, const std::string& b) {
+        return a == b || (a != "-" && b != "-" &&
+                          std::filesystem::absolute(a).lexically_normal() ==
+                              std::filesystem::absolute(b).lexically_normal());
+    };
+    for (auto o = outputs.begin(); o != outputs.end(); ++o) {
+        if (o->path.empty())
+            continue;
+        check_output_path(o->path);
+        for (auto e = outputs.begin(); e != o; ++e)
+            if (!e->path.empty() && same(e->path, o->path))
+                throw UsageError(std::string(e->option) + " and " + o->option + " both '" +
+                                 printable(o->path) + "': " +
+                                 (o->path == "-" ? "standard output takes one of them"
+                                                 : "each output needs a file of its own"));
+    }
+}
+
+void stage_if_given(Outputs& outputs, const std::string& path, const std::string& text)
+{
+    if (!path.empty())
+        outputs.stage(path, text);
+}
+
+void stage_report(Outputs& outputs, const std::string& text)
+{
+    if (!outputs.has_standard_output())
+        outputs.stage("-", text);
 }
 
 std::optional<Roughnesses> sigmas_or_roughness(const std::string& sigmas,

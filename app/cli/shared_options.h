@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "base/files.h"
 #include "brdf/models.h"
 #include "brdf/roughness_units.h"
 #include "platform/headless.h"
@@ -35,7 +36,20 @@ struct Roughnesses {
 std::optional<Roughnesses> sigmas_or_roughness(const std::string& sigmas,
                                                const std::string& roughness, const char* what);
 
-// --json, --markdown and the like: each one given checked before the work, not after it.
-void check_output_paths(std::initializer_list<std::string> paths);
+// The outputs of one run, each named by its option ({"--json", path}; an empty path is not
+// asked for), checked before the work, not after it: every path as check_output_path checks it
+// (base/files.h), no two of them the same file, and at most one of them "-" (standard output).
+struct OutputOption {
+    const char* option;
+    std::string path;
+};
+void check_output_paths(std::initializer_list<OutputOption> outputs);
+
+// Stages `text` for `path` unless it is empty (the option not given).
+void stage_if_given(Outputs& outputs, const std::string& path, const std::string& text);
+
+// What a command prints on standard output as its report, unless an output took it with "-":
+// then that output alone is there (a JSON on "-" stays one JSON document).
+void stage_report(Outputs& outputs, const std::string& text);
 
 } // namespace onlab

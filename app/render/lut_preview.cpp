@@ -142,8 +142,9 @@ LutToneMap lut_tone_map(const SinTanLut& lut)
     return t;
 }
 
-void write_lut_preview(const SinTanLut& lut, LutMapping mapping, const std::string& title,
-                       const std::filesystem::path& path, Metadata metadata)
+void write_lut_preview(Outputs& outputs, const SinTanLut& lut, LutMapping mapping,
+                       const std::string& title, const std::filesystem::path& path,
+                       Metadata metadata)
 {
     require_label_font();
     const LutToneMap t = lut_tone_map(lut);
@@ -188,7 +189,7 @@ void write_lut_preview(const SinTanLut& lut, LutMapping mapping, const std::stri
                               " (left, top, width, height in pixels; texel (x, y) shows at the "
                               "pixels from (left + x * width / size, top + y * height / size), "
                               "row 0 at the top)"}});
-    write_image(image, path, metadata);
+    write_image(outputs, image, path, metadata);
 }
 
 } // namespace onlab

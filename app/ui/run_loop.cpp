@@ -162,12 +162,18 @@ class Demo {
             print_frame_times();
     }
 
-    // --report: what the last frame that drew created.
-    void write_report()
+    // --report: what the last frame that drew created, staged with --screenshot's picture; then
+    // both renamed into place, or neither.
+    void write_outputs()
     {
-        RenderInfo info;
-        renderer_->draw(last_good_, &info);
-        write_text_file(args_.report, render_report_json(info));
+        if (!args_.report.empty()) {
+            RenderInfo info;
+            renderer_->draw(last_good_, &info);
+            outputs_.stage(args_.report, render_report_json(info));
+        }
+        outputs_.commit();
+        if (!wrote_.empty())
+            std::fprintf(stderr, "%s\n", wrote_.c_str());
     }
 
   private:
@@ -204,6 +210,8 @@ class Demo {
     std::vector<double> frame_gaps_ms_; // --move-light: from each frame's start to the next's
     std::optional<Clock::time_point> last_start_;
     IdleMeter idle_;
+    Outputs outputs_;   // --screenshot and --report, written once the run is over
+    std::string wrote_; // the line that says so
 };
 
 // Whether to draw now. A scripted, moving or settling window always does; at rest, only once an
@@ -257,9 +265,9 @@ bool Demo::frame()
         window_.set_size(args_.resize_width, args_.resize_height);
     const bool last = is_last();
     if (last && !args_.screenshot.empty()) {
-        ui::write_window_framebuffer(fb_w_, fb_h_, args_.screenshot, description_);
-        std::fprintf(stderr, "onlab window: wrote %s (%dx%d)\n", args_.screenshot.c_str(), fb_w_,
-                     fb_h_);
+        ui::write_window_framebuffer(outputs_, fb_w_, fb_h_, args_.screenshot, description_);
+        wrote_ = "onlab window: wrote " + args_.screenshot + " (" + std::to_string(fb_w_) + "x" +
+                 std::to_string(fb_h_) + ")";
     }
     gl::check_error("the window's frame");
     window_.swap_buffers();
@@ -378,8 +386,7 @@ int run_window(const WindowArgs& args)
                                                       : std::filesystem::path(args.glsl_dir));
     Demo demo(args, library);
     demo.run();
-    if (!args.report.empty())
-        demo.write_report();
+    demo.write_outputs();
     return 0;
 }
 

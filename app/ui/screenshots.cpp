@@ -21,7 +21,7 @@ void write_grid_screenshot(Renderer& renderer, const GridScene& scene, const std
                  {"renderer", who}});
 }
 
-void write_window_framebuffer(int width, int height, const std::string& path,
+void write_window_framebuffer(Outputs& outputs, int width, int height, const std::string& path,
                               const std::string& who)
 {
     std::vector<unsigned char> rgb(size_t(width) * height * 3);
@@ -29,7 +29,7 @@ void write_window_framebuffer(int width, int height, const std::string& path,
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1); // rows of width * 3 bytes, no padding to 4
     glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-    write_srgb8_png(width, height, rgb, path, {{"renderer", who}, {"source", "onlab window"}});
+    write_srgb8_png(outputs, width, height, rgb, path, {{"renderer", who}, {"source", "onlab window"}});
 }
 
 } // namespace onlab::ui

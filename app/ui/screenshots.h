@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "base/files.h"
 #include "scene/scene.h"
 
 namespace onlab {
@@ -17,9 +18,9 @@ namespace onlab::ui {
 void write_grid_screenshot(Renderer& renderer, const GridScene& scene, const std::string& path,
                            const std::string& who);
 
-// The window's back buffer as an 8-bit sRGB PNG (what the screen shows, controls included). Call
-// after the frame is drawn and before the buffers are swapped.
-void write_window_framebuffer(int width, int height, const std::string& path,
+// The window's back buffer as an 8-bit sRGB PNG (what the screen shows, controls included),
+// staged in `outputs`. Call after the frame is drawn and before the buffers are swapped.
+void write_window_framebuffer(Outputs& outputs, int width, int height, const std::string& path,
                               const std::string& who);
 
 } // namespace onlab::ui
