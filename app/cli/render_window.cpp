@@ -313,7 +313,7 @@ WindowArgs window_args_from(const WindowCliArgs& a)
     w.glsl_dir = a.grid.glsl_dir;
     w.user_limits = a.grid.limits;
     w.report = a.grid.report;
-    check_output_paths({{"--report", w.report}, {"--screenshot", a.screenshot}});
+    check_output_paths({{"--report", w.report}}); // --screenshot's: run_window's, at the start
     w.frames = a.frames == "0" ? 0 : parse_positive_int("--frames", a.frames, 10000000);
     w.screenshot = a.screenshot;
     if (!w.screenshot.empty() && w.frames == 0 && a.exit_after_reload.empty())

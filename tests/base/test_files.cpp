@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -55,6 +56,14 @@ template <typename F> std::string refused_past_file_size(rlim_t bytes, F&& f)
             return std::string("setrlimit failed");
         return usage_error(f);
     });
+}
+
+// A character device to refuse: a null device made in `dir` where mknod is allowed (root), else
+// /dev/null itself (which a user who is not root cannot replace, refused or not).
+fs::path test_null_device(const fs::path& dir)
+{
+    const fs::path own = dir / "null";
+    return ::mknod(own.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0 ? own : fs::path("/dev/null");
 }
 
 } // namespace
@@ -158,15 +167,20 @@ TEST_SUITE("files")
 
     TEST_CASE("a device, a FIFO or a socket as the target is refused, never replaced or opened")
     {
-        CHECK(usage_error([] { check_output_path("/dev/null"); }) ==
-              "cannot write '/dev/null': it is a character device, not a regular file");
-        CHECK(usage_error([] { write_text_file("/dev/null", "x"); }) ==
-              "cannot write '/dev/null': it is a character device, not a regular file");
-        struct stat st {};
-        REQUIRE(stat("/dev/null", &st) == 0);
-        CHECK(S_ISCHR(st.st_mode));
-
         const test::TempDir dir("files_special");
+        // A null device of the test's own where it may make one (root): were the refusal ever
+        // lost, the rename would replace that one, not the machine's /dev/null.
+        const fs::path device = test_null_device(dir.path());
+        CHECK(usage_error([&] { check_output_path(device); }) ==
+              "cannot write '" + device.string() + "': it is a character device, not a regular file");
+        CHECK(usage_error([&] { write_text_file(device, "x"); }) ==
+              "cannot write '" + device.string() + "': it is a character device, not a regular file");
+        struct stat st {};
+        REQUIRE(stat(device.c_str(), &st) == 0);
+        CHECK(S_ISCHR(st.st_mode));
+        if (device != "/dev/null")
+            fs::remove(device);
+
         REQUIRE(mkfifo((dir / "fifo").c_str(), 0666) == 0);
         // Were the FIFO opened for writing, this would block with no reader: it is not opened.
         CHECK(usage_error([&] { write_text_file(dir / "fifo", "x"); }) ==

@@ -10,6 +10,7 @@
 #include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -162,6 +163,16 @@ void check_failed_whole(const test::RunResult& r, const fs::path& failed, const 
             }
 }
 
+// A character device to refuse: a null device made in `dir` where mknod is allowed (root), else
+// /dev/null itself (which a user who is not root cannot replace). Never the machine's own where
+// the test could replace it: were the refusal lost, a run as root would turn /dev/null into a
+// regular file for every process on the machine.
+std::string test_null_device(const fs::path& dir)
+{
+    const fs::path own = dir / "null";
+    return ::mknod(own.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0 ? own.string() : "/dev/null";
+}
+
 // One run of the full-disk table: the command's args (FULL/ and OK/ spelled out), the output that
 // lands on the full disk, and the run's other outputs (some with old files, some without).
 struct FullDiskCase {
@@ -310,25 +321,25 @@ TEST_SUITE("output safety")
         const std::string link_png = (dir / "link.png").string();
         REQUIRE(mkfifo((dir / "fifo.md").c_str(), 0666) == 0);
         const std::string link = (dir / "link.json").string(), fifo = (dir / "fifo.md").string();
+        const std::string null = test_null_device(dir.path()), device = null + "': it is a "
+                                                                       "character device, not "
+                                                                       "a regular file";
         struct Refused {
             std::vector<std::string> args;
             std::string line;
         };
         const std::vector<Refused> runs = {
-            {{"check", "on-simple", "--json", "/dev/null"},
-             "cannot write '/dev/null': it is a character device, not a regular file"},
+            {{"check", "on-simple", "--json", null}, "cannot write '" + device},
             {{"check", "on-simple", "--markdown", fifo},
              "cannot write '" + fifo + "': it is a FIFO, not a regular file"},
             {{"check", "on-simple", "--json", link},
              "cannot write '" + link + "': it is a symbolic link, not a regular file"},
             {{"render", "--out", (dir / "r.png").string(), "--report", link},
              "cannot write '" + link + "': it is a symbolic link, not a regular file"},
-            {{"plot", "--csv", "/dev/zero", "--out", (dir / "p.png").string()},
-             "cannot write '/dev/zero': it is a character device, not a regular file"},
+            {{"plot", "--csv", null, "--out", (dir / "p.png").string()}, "cannot write '" + device},
             {{"albedo", "--markdown", fifo},
              "cannot write '" + fifo + "': it is a FIFO, not a regular file"},
-            {{"stability", "--json", "/dev/null"},
-             "cannot write '/dev/null': it is a character device, not a regular file"},
+            {{"stability", "--json", null}, "cannot write '" + device},
             {{"bench", "--markdown", link},
              "cannot write '" + link + "': it is a symbolic link, not a regular file"},
             {{"lut", "--out", (dir / "t.exr").string(), "--preview", link_png},
@@ -342,11 +353,13 @@ TEST_SUITE("output safety")
             CHECK(r.out.empty());
         }
         struct stat st {};
-        REQUIRE(stat("/dev/null", &st) == 0);
+        REQUIRE(stat(null.c_str(), &st) == 0);
         CHECK(S_ISCHR(st.st_mode));
         CHECK(fs::is_fifo(dir / "fifo.md"));
         CHECK(fs::is_symlink(dir / "link.json"));
         CHECK(test::read_file(dir / "victim") == "kept");
+        if (null != "/dev/null")
+            fs::remove(null);
         CHECK(names_in(dir.path()) ==
               std::set<std::string>{"fifo.md", "link.json", "link.png", "victim"});
     }
