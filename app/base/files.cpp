@@ -40,22 +40,14 @@ std::string what_blocks(const fs::path& path)
     if (::lstat(path.c_str(), &st) != 0)
         return ""; // nothing there; any other reason, the open or the rename will give
     switch (st.st_mode & S_IFMT) {
-    case S_IFREG:
-        return "";
-    case S_IFDIR:
-        return "it is a directory";
-    case S_IFLNK:
-        return "it is a symbolic link, not a regular file";
-    case S_IFCHR:
-        return "it is a character device, not a regular file";
-    case S_IFBLK:
-        return "it is a block device, not a regular file";
-    case S_IFIFO:
-        return "it is a FIFO, not a regular file";
-    case S_IFSOCK:
-        return "it is a socket, not a regular file";
-    default:
-        return "it is not a regular file";
+    case S_IFREG: return "";
+    case S_IFDIR: return "it is a directory";
+    case S_IFLNK: return "it is a symbolic link, not a regular file";
+    case S_IFCHR: return "it is a character device, not a regular file";
+    case S_IFBLK: return "it is a block device, not a regular file";
+    case S_IFIFO: return "it is a FIFO, not a regular file";
+    case S_IFSOCK: return "it is a socket, not a regular file";
+    default: return "it is not a regular file";
     }
 }
 

@@ -1,9 +1,9 @@
 // Image output through OpenImageIO.
 #include "render/image_output.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "base/errors.h"
@@ -62,8 +62,7 @@ void check_image_extension(const fs::path& path)
     check_not_standard_output(path);
     const std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr")
-        throw UsageError("'" + printable(path.string()) +
-                         "': the extension must be .png or .exr");
+        throw UsageError("'" + printable(path.string()) + "': the extension must be .png or .exr");
 }
 
 void check_writable(const fs::path& path)
@@ -95,9 +94,8 @@ void write_image(Outputs& outputs, const Image& image, const fs::path& path,
     stage_encoded(outputs, srgb, path, OIIO::TypeDesc::UINT8);
 }
 
-void write_srgb8_png(Outputs& outputs, int width, int height,
-                     const std::vector<unsigned char>& rgb, const fs::path& path,
-                     const Metadata& metadata)
+void write_srgb8_png(Outputs& outputs, int width, int height, const std::vector<unsigned char>& rgb,
+                     const fs::path& path, const Metadata& metadata)
 {
     check_writable(path);
     OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
@@ -130,7 +128,8 @@ namespace {
 
 // The frames' specs and 8-bit sRGB pixels, as the GIF writer takes them.
 void gif_frames(const std::vector<Image>& frames, const Metadata& metadata, int frames_per_second,
-                std::vector<OIIO::ImageSpec>& specs, std::vector<std::vector<unsigned char>>& pixels)
+                std::vector<OIIO::ImageSpec>& specs,
+                std::vector<std::vector<unsigned char>>& pixels)
 {
     for (const Image& frame : frames) {
         OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::FLOAT);

@@ -33,8 +33,7 @@ void write_srgb8_png(int width, int height, const std::vector<unsigned char>& rg
 // Frames as one animated GIF (8-bit sRGB, looping, `frames_per_second`). GIF keeps
 // 256 colours a frame: for teaching, not measurement (a numbered .png sequence keeps them all).
 void write_gif(Outputs& outputs, const std::vector<Image>& frames,
-               const std::filesystem::path& path, const Metadata& metadata,
-               int frames_per_second);
+               const std::filesystem::path& path, const Metadata& metadata, int frames_per_second);
 void write_gif(const std::vector<Image>& frames, const std::filesystem::path& path,
                const Metadata& metadata, int frames_per_second);
 

@@ -33,7 +33,8 @@ glm::vec3 cool(float t); // black -> dark blue -> blue -> pale cyan over [0, 1]
 // Stages the picture in `outputs` as PNG (8-bit sRGB) with `metadata` and the tone map's. `title`
 // names the table in the picture. Throws UsageError naming the path if it cannot be written,
 // EnvironmentError if the labels' font is missing.
-void write_lut_preview(Outputs& outputs, const SinTanLut& lut, LutMapping mapping, const std::string& title,
-                       const std::filesystem::path& path, Metadata metadata);
+void write_lut_preview(Outputs& outputs, const SinTanLut& lut, LutMapping mapping,
+                       const std::string& title, const std::filesystem::path& path,
+                       Metadata metadata);
 
 } // namespace onlab

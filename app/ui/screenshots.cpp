@@ -29,7 +29,8 @@ void write_window_framebuffer(Outputs& outputs, int width, int height, const std
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1); // rows of width * 3 bytes, no padding to 4
     glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-    write_srgb8_png(outputs, width, height, rgb, path, {{"renderer", who}, {"source", "onlab window"}});
+    write_srgb8_png(outputs, width, height, rgb, path,
+                    {{"renderer", who}, {"source", "onlab window"}});
 }
 
 } // namespace onlab::ui

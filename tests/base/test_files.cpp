@@ -100,8 +100,7 @@ TEST_SUITE("files")
         test::write_file(dir / "victim", "kept");
         const fs::path path = dir / "a.json";
         for (int pid = getpid() - 2; pid <= getpid() + 2; ++pid)
-            fs::create_symlink(dir / "victim",
-                               dir / (".a.tmp" + std::to_string(pid) + ".json"));
+            fs::create_symlink(dir / "victim", dir / (".a.tmp" + std::to_string(pid) + ".json"));
         write_text_file(path, "{}");
         CHECK(test::read_file(dir / "victim") == "kept");
         CHECK(test::read_file(path) == "{}");
@@ -172,9 +171,11 @@ TEST_SUITE("files")
         // lost, the rename would replace that one, not the machine's /dev/null.
         const fs::path device = test_null_device(dir.path());
         CHECK(usage_error([&] { check_output_path(device); }) ==
-              "cannot write '" + device.string() + "': it is a character device, not a regular file");
+              "cannot write '" + device.string() +
+                  "': it is a character device, not a regular file");
         CHECK(usage_error([&] { write_text_file(device, "x"); }) ==
-              "cannot write '" + device.string() + "': it is a character device, not a regular file");
+              "cannot write '" + device.string() +
+                  "': it is a character device, not a regular file");
         struct stat st {};
         REQUIRE(stat(device.c_str(), &st) == 0);
         CHECK(S_ISCHR(st.st_mode));
@@ -226,19 +227,19 @@ TEST_SUITE("files")
         const test::TempDir dir("files_stdout");
         const fs::path out = dir / "stdout";
         CHECK(test::said_in_child([&] {
-            const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-            dup2(fd, 1);
-            write_text_file("-", "report\n");
-            return std::string("done");
-        }) == "done");
+                  const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+                  dup2(fd, 1);
+                  write_text_file("-", "report\n");
+                  return std::string("done");
+              }) == "done");
         CHECK(test::read_file(out) == "report\n");
         CHECK(names_in(dir.path()) == std::vector<std::string>{"stdout"}); // no file named "-"
         // A full disk behind the redirection (/dev/full): one line, the system's reason.
         CHECK(test::said_in_child([] {
-            const int fd = ::open("/dev/full", O_WRONLY);
-            dup2(fd, 1);
-            return usage_error([] { write_text_file("-", "report\n"); });
-        }) == "cannot write standard output: " + reason(ENOSPC));
+                  const int fd = ::open("/dev/full", O_WRONLY);
+                  dup2(fd, 1);
+                  return usage_error([] { write_text_file("-", "report\n"); });
+              }) == "cannot write standard output: " + reason(ENOSPC));
     }
 
     TEST_CASE("write_checked says why a write failed: /dev/full")
@@ -265,10 +266,10 @@ TEST_SUITE("files")
         const test::TempDir dir("files_emfile");
         const fs::path path = dir / "a.txt";
         CHECK(test::said_in_child([&] {
-            const rlimit none{0, 0}; // no descriptor left to open
-            setrlimit(RLIMIT_NOFILE, &none);
-            return usage_error([&] { write_text_file(path, "text"); });
-        }) == "cannot write '" + path.string() + "': " + reason(EMFILE));
+                  const rlimit none{0, 0}; // no descriptor left to open
+                  setrlimit(RLIMIT_NOFILE, &none);
+                  return usage_error([&] { write_text_file(path, "text"); });
+              }) == "cannot write '" + path.string() + "': " + reason(EMFILE));
         CHECK(names_in(dir.path()).empty());
     }
 

@@ -86,8 +86,7 @@ class FullDisk {
 // SIGXFSZ ignored, so that a write past it fails with EFBIG: a fault any user can inject, through
 // the same code as a full disk's). Standard output and error come back through pipes, which the
 // limit does not touch.
-test::RunResult run_capped(const fs::path& dir, const std::vector<std::string>& args,
-                           rlim_t bytes)
+test::RunResult run_capped(const fs::path& dir, const std::vector<std::string>& args, rlim_t bytes)
 {
     int out[2], err[2];
     REQUIRE(pipe2(out, O_CLOEXEC) == 0);
@@ -199,20 +198,28 @@ std::vector<std::string> with_dirs(const std::vector<std::string>& args, const f
 const std::vector<FullDiskCase>& full_disk_cases()
 {
     static const std::vector<FullDiskCase> cases = {
-        {"png", {"render", "--size", "32x24", "--out", "FULL/r.png", "--report", "OK/r.json"},
-         "r.png", {"r.json"}},
+        {"png",
+         {"render", "--size", "32x24", "--out", "FULL/r.png", "--report", "OK/r.json"},
+         "r.png",
+         {"r.json"}},
         // The case: an EXR that failed left the JSON written beside it.
         {"exr",
          {"check", "on-simple", "--no-cost", "--image", "FULL/r.exr", "--json", "OK/r.json",
           "--markdown", "OK/r.md"},
-         "r.exr", {"r.json", "r.md"}},
-        {"gif", {"render", "--size", "32x24", "--sweep", "sigma=0:1:3", "--out", "FULL/a.gif"},
-         "a.gif", {}},
-        {"json", {"render", "--size", "32x24", "--out", "OK/r.png", "--report", "FULL/r.json"},
-         "r.json", {"r.png"}},
+         "r.exr",
+         {"r.json", "r.md"}},
+        {"gif",
+         {"render", "--size", "32x24", "--sweep", "sigma=0:1:3", "--out", "FULL/a.gif"},
+         "a.gif",
+         {}},
+        {"json",
+         {"render", "--size", "32x24", "--out", "OK/r.png", "--report", "FULL/r.json"},
+         "r.json",
+         {"r.png"}},
         {"markdown",
          {"albedo", "--models", "lambert", "--sigmas", "0", "--markdown", "FULL/w.md"},
-         "w.md", {}},
+         "w.md",
+         {}},
         {"csv", {"plot", "--out", "OK/p.png", "--csv", "FULL/p.csv"}, "p.csv", {"p.png"}},
     };
     return cases;
@@ -321,9 +328,10 @@ TEST_SUITE("output safety")
         const std::string link_png = (dir / "link.png").string();
         REQUIRE(mkfifo((dir / "fifo.md").c_str(), 0666) == 0);
         const std::string link = (dir / "link.json").string(), fifo = (dir / "fifo.md").string();
-        const std::string null = test_null_device(dir.path()), device = null + "': it is a "
-                                                                       "character device, not "
-                                                                       "a regular file";
+        const std::string null = test_null_device(dir.path()), device = null +
+                                                                        "': it is a "
+                                                                        "character device, not "
+                                                                        "a regular file";
         struct Refused {
             std::vector<std::string> args;
             std::string line;
@@ -343,7 +351,8 @@ TEST_SUITE("output safety")
             {{"bench", "--markdown", link},
              "cannot write '" + link + "': it is a symbolic link, not a regular file"},
             {{"lut", "--out", (dir / "t.exr").string(), "--preview", link_png},
-             "--preview cannot write '" + link_png + "': it is a symbolic link, not a regular file"},
+             "--preview cannot write '" + link_png +
+                 "': it is a symbolic link, not a regular file"},
         };
         for (const Refused& c : runs) {
             CAPTURE(c.args);
@@ -383,9 +392,8 @@ TEST_SUITE("output safety")
         const test::TempDir dir("safety_stdout");
         // check prints its Markdown on standard output: --json - puts the JSON there instead,
         // alone, so that it parses; --markdown - puts the Markdown there once.
-        const test::RunResult json = test::run_onlab(
-            {"check", "on-simple", "--no-cost", "--json", "-", "--markdown",
-             (dir / "c.md").string()});
+        const test::RunResult json = test::run_onlab({"check", "on-simple", "--no-cost", "--json",
+                                                      "-", "--markdown", (dir / "c.md").string()});
         CHECK(json.exit_code == 0);
         CHECK(nlohmann::json::parse(json.out).contains("closest"));
         const std::string markdown = test::read_file(dir / "c.md");
@@ -448,8 +456,8 @@ TEST_SUITE("output safety")
     TEST_CASE("standard output on a full disk (/dev/full): exit 2, one line, no file written")
     {
         const test::TempDir dir("safety_dev_full");
-        const test::RunResult r = test::run_onlab_in(
-            dir.path(), {"plot", "--out", "p.png", "--csv", "-"}, ONLAB_EXE, "");
+        const test::RunResult r =
+            test::run_onlab_in(dir.path(), {"plot", "--out", "p.png", "--csv", "-"}, ONLAB_EXE, "");
         CHECK(r.exit_code == 0); // the baseline: run_onlab_in's own redirection
         fs::remove(dir / "p.png");
         const int status = std::system(("cd '" + dir.path().string() + "' && " + ONLAB_EXE +

@@ -1,6 +1,6 @@
 // render/image_output.h: each writer refuses a name it does not write (and "-"), its bytes
-// (encoded in memory) read back as the image, and a write that fails (a file size limit: the same code
-// path as a full disk) is one line naming the path, with no partial file and an old file kept.
+// (encoded in memory) read back as the image, and a write that fails (a file size limit: the same
+// code path as a full disk) is one line naming the path, with no partial file and an old file kept.
 #include <doctest/doctest.h>
 
 #include <sys/resource.h>
@@ -10,16 +10,16 @@
 #include <csignal>
 #include <filesystem>
 #include <random>
-#include <system_error>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "base/files.h"
 #include "render/image_output.h"
 
-#include <OpenImageIO/imagebuf.h>
 #include "support.h"
 #include "usage_error.h"
+#include <OpenImageIO/imagebuf.h>
 
 using onlab::test::usage_error;
 
@@ -74,8 +74,7 @@ template <typename F> void check_cut_short(const fs::path& path, rlim_t bytes, F
     CHECK(message ==
           "cannot write '" + path.string() + "': " + std::generic_category().message(EFBIG));
     CHECK(test::read_file(path) == "old bytes");
-    CHECK(std::distance(fs::directory_iterator(path.parent_path()), fs::directory_iterator()) ==
-          1);
+    CHECK(std::distance(fs::directory_iterator(path.parent_path()), fs::directory_iterator()) == 1);
 }
 
 } // namespace
@@ -128,9 +127,8 @@ TEST_SUITE("image_output")
         }
         SUBCASE("lookup table")
         {
-            check_cut_short(dir / "t.exr", 1024, [&] {
-                write_float_exr(64, 64, noise(64, 64).rgb, dir / "t.exr", {});
-            });
+            check_cut_short(dir / "t.exr", 1024,
+                            [&] { write_float_exr(64, 64, noise(64, 64).rgb, dir / "t.exr", {}); });
         }
         SUBCASE("window framebuffer")
         {
@@ -184,8 +182,9 @@ TEST_SUITE("image_output")
         {
             Outputs outputs;
             write_image(outputs, grey(4, 4), dir / "a.png", {});
-            CHECK(usage_error([&] { outputs.stage(dir / "no" / "r.json", "{}"); }).rfind(
-                      "cannot write '" + (dir / "no" / "r.json").string() + "'", 0) == 0);
+            CHECK(usage_error([&] {
+                      outputs.stage(dir / "no" / "r.json", "{}");
+                  }).rfind("cannot write '" + (dir / "no" / "r.json").string() + "'", 0) == 0);
         }
         CHECK(fs::is_empty(dir.path()));
     }
