@@ -107,8 +107,7 @@ AlbedoJob albedo_job(const AlbedoArgs& a)
     job.params = user_params(a.params);
     job.limits = a.limits;
     job.users = load_user_models(job.models, job.params, job.limits);
-    if (!a.markdown.empty())
-        check_output_path(a.markdown);
+    check_output_paths({{"--markdown", a.markdown}});
     return job;
 }
 
@@ -187,12 +186,14 @@ int run_albedo(const AlbedoArgs& a)
         run_user_texts(user_child(job.models, job.limits, a.timeout, "integrating"), 3,
                        [&] { return albedo_texts(job, a); });
     const std::string &csv = texts[0], &md = texts[1];
-    if (!a.markdown.empty())
-        write_text_file(a.markdown, md);
+    Outputs outputs;
+    stage_if_given(outputs, a.markdown, md);
+    stage_report(outputs, csv); // unless --markdown - took standard output
+    outputs.commit();
     for (const std::string& line : user_report_lines(job.users, job.params))
         std::fprintf(stderr, "%s\n", line.c_str());
     std::fprintf(stderr, "%s%s", texts[2].c_str(), md.c_str());
-    return write_stdout(csv);
+    return 0;
 }
 
 truth::Options truth_options(const TruthArgs& a)

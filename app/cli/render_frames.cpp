@@ -176,8 +176,9 @@ FrameOut decode_frame(const std::string& bytes)
     return f;
 }
 
-// The frames written as they come: the image and --report, each frame of a numbered sequence, or
-// a GIF's frames held for finish().
+// The frames staged as they come: the image and --report, each frame of a numbered sequence, or
+// a GIF's frames held for finish(), which renames every file together: one that cannot be
+// written leaves none of the others.
 class FrameWriter {
   public:
     FrameWriter(const RenderJob& job, const RenderArgs& a) : job_(job), a_(a) {}
@@ -186,24 +187,25 @@ class FrameWriter {
     {
         renderer_ = f.renderer;
         if (a_.sweep.empty()) {
-            write_image(f.image, job_.out, f.metadata);
-            if (!a_.report.empty()) // after the image: a report never describes a failed image
-                write_text_file(a_.report, f.report);
+            write_image(outputs_, f.image, job_.out, f.metadata);
+            // Renamed with the image: a report never describes an image that failed.
+            stage_if_given(outputs_, a_.report, f.report);
         } else if (!sweep_is_gif(job_.out)) {
-            write_image(f.image, sweep_frame_path(job_.out, k_++), f.metadata);
+            write_image(outputs_, f.image, sweep_frame_path(job_.out, k_++), f.metadata);
         } else {
             metadata_ = std::move(f.metadata);
             frames_.push_back(std::move(f.image));
         }
     }
 
-    // The GIF, once its frames are in; then the line saying what was written.
+    // The GIF, once its frames are in; every file renamed; then the line saying what was written.
     void finish()
     {
         if (!a_.sweep.empty() && sweep_is_gif(job_.out)) {
             metadata_.back() = {"sweep", a_.sweep}; // the caption names one frame; the file all
-            write_gif(frames_, job_.out, metadata_, 6);
+            write_gif(outputs_, frames_, job_.out, metadata_, 6);
         }
+        outputs_.commit();
         if (!a_.sweep.empty())
             std::fprintf(stderr, "onlab: wrote %s (%dx%d, sweep %s: %d frames)\n",
                          job_.out.string().c_str(), job_.size.width, job_.size.height,
@@ -216,6 +218,7 @@ class FrameWriter {
   private:
     const RenderJob& job_;
     const RenderArgs& a_;
+    Outputs outputs_;
     std::vector<Image> frames_;
     Metadata metadata_;
     std::string renderer_;

@@ -163,6 +163,7 @@ GridScene scene_from(const RenderArgs& a)
 RenderJob render_job(const RenderArgs& a)
 {
     RenderJob job{parse_size("--size", a.size), scene_from(a), fs::path(a.out)};
+    for_option("--out", [&] { check_not_standard_output(job.out); });
     if (a.out == kDefaultRenderOut)
         fs::create_directories(job.out.parent_path());
     if (a.sweep.empty()) {
@@ -182,12 +183,14 @@ RenderJob render_job(const RenderArgs& a)
                              "': " + std::to_string(sweep.frames) + " frames of " + a.size +
                              " are too many to come back from a user model's child process (at "
                              "most 1.5e8 pixels in all); split the sweep into shorter ones");
-        if (!sweep_is_gif(job.out))
+        if (!sweep_is_gif(job.out)) {
             for_option("--out", [&] { check_image_extension(sweep_frame_path(job.out, 0)); });
+            for (int k = 0; k < sweep.frames; ++k) // a link among the frames' names: refused now
+                check_output_path(sweep_frame_path(job.out, k));
+        }
     }
-    check_output_path(job.out); // before the work, not after it
-    if (!a.report.empty())
-        check_output_path(a.report);
+    // Before the work, not after it.
+    check_output_paths({{"--out", job.out.string()}, {"--report", a.report}});
     print_max_error_note(a); // once every option is good: a refusal stays one line
     return job;
 }
@@ -202,12 +205,13 @@ WindowArgs window_args_from(const WindowCliArgs& a)
     w.glsl_dir = a.grid.glsl_dir;
     w.user_limits = a.grid.limits;
     w.report = a.grid.report;
-    if (!w.report.empty())
-        check_output_path(w.report);
+    check_output_paths({{"--report", w.report}}); // --screenshot's: run_window's, at the start
     w.frames = a.frames == "0" ? 0 : parse_positive_int("--frames", a.frames, 10000000);
     w.screenshot = a.screenshot;
     if (!w.screenshot.empty() && w.frames == 0 && a.exit_after_reload.empty())
         throw UsageError("--screenshot needs --frames N (the frame to capture)");
+    if (!w.screenshot.empty())
+        for_option("--screenshot", [&] { check_not_standard_output(w.screenshot); });
     if (!w.screenshot.empty() && lower_extension(w.screenshot) != ".png")
         throw UsageError("--screenshot '" + printable(w.screenshot) +
                          "': the window's framebuffer is written as .png (8-bit sRGB, as shown); "
