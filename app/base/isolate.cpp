@@ -44,15 +44,16 @@ struct CrashRecord {
     volatile std::sig_atomic_t signal;
     volatile long peak_kib;      // the child's VmPeak when the signal came
     volatile long fork_peak_kib; // its VmPeak at the fork: the parent's, which fork copies
+    volatile long fork_size_kib; // its VmSize then: what the limit must leave room above
     volatile std::sig_atomic_t new_failed; // operator new found no memory at least once
 };
 
 // The one global: a signal handler can reach nothing else. Set in the child only.
 CrashRecord* g_record = nullptr;
 
-// VmPeak from /proc/self/status with system calls only (async-signal-safe: no malloc, no stdio,
-// as the signal may have come inside either); -1 if it cannot be read.
-long peak_kib_now()
+// VmPeak (or `key`, "VmSize:") from /proc/self/status with system calls only (async-signal-safe:
+// no malloc, no stdio, as the signal may have come inside either); -1 if it cannot be read.
+long peak_kib_now(const char* key = "VmPeak:")
 {
     char buf[8192];
     const int fd = ::open("/proc/self/status", O_RDONLY | O_CLOEXEC);
@@ -63,10 +64,10 @@ long peak_kib_now()
     if (n <= 0)
         return -1;
     buf[n] = '\0';
-    const char* p = std::strstr(buf, "VmPeak:");
+    const char* p = std::strstr(buf, key);
     if (!p)
         return -1;
-    p += 7;
+    p += std::strlen(key);
     while (*p == ' ' || *p == '\t')
         ++p;
     long kib = 0;
@@ -121,6 +122,7 @@ void install_child_handlers()
                             int fd, CrashRecord* record, pid_t parent)
 {
     record->fork_peak_kib = peak_kib_now(); // before the child's own work
+    record->fork_size_kib = peak_kib_now("VmSize:");
     ::setpgid(0, 0);                        // killed as a group on timeout
     // A group of its own is a background one: on a terminal with tostop, its output (or a read)
     // would stop it until the deadline.
@@ -302,7 +304,13 @@ std::string verdict(const std::string& bytes, int status, bool known, const Cras
     switch (bytes[0]) {
     case 'R': return payload;
     case 'U': throw UsageError(payload);
-    case 'E': throw EnvironmentError(payload);
+    case 'E':
+        // A limit that leaves no room above what the child had at the fork fails its first
+        // mapping: the library reporting it (a context it could not make) is short of memory.
+        if (kIsolateBoundsMemory && limits.memory_bytes > 0 && record.fork_size_kib >= 0 &&
+            double(record.fork_size_kib) * 1024 >= double(limits.memory_bytes) * 7 / 8)
+            out_of_memory(limits);
+        throw EnvironmentError(payload);
     case 'M': out_of_memory(limits);
     default: throw std::runtime_error(limits.what + ": " + payload);
     }
