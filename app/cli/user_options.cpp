@@ -48,10 +48,10 @@ std::vector<std::string> user_report_lines(const std::vector<UserShader>& shader
 {
     std::vector<std::string> lines;
     for (const UserShader& s : shaders) {
-        std::string files;
-        for (const std::string& f : s.source.files)
-            files += (files.empty() ? "" : ", ") + f;
-        lines.push_back("file:" + s.source.files[0] + ": files " + files + "; params " +
+        std::string files; // the names escaped: a line of the log, as every message is
+        for (size_t id = 0; id < s.source.files.size(); ++id)
+            files += (files.empty() ? "" : ", ") + s.source.display_name(id);
+        lines.push_back("file:" + s.source.display_name(0) + ": files " + files + "; params " +
                         describe_user_params(s, params));
     }
     return lines;
