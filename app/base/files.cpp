@@ -96,14 +96,15 @@ void check_not_standard_output(const fs::path& path)
         throw UsageError("'-': an image is written to a file, not to standard output");
 }
 
-int create_temporary(const fs::path& path, fs::path& name)
+int create_temporary(const fs::path& path, fs::path& name, const std::function<std::string()>& draw)
 {
     // The target's name, hidden, says whose temporary one is (a killed run can leave one); cut so
     // that the whole stays within NAME_MAX (255 bytes).
     const std::string leaf = path.filename().string().substr(0, 200);
     // 60 random bits: a name that cannot be guessed ahead, so drawing again is almost never needed.
     for (int attempt = 0; attempt < 16; ++attempt) {
-        name = directory_of(path) / ("." + leaf + "." + random_letters(12) + ".tmp");
+        name =
+            directory_of(path) / ("." + leaf + "." + (draw ? draw() : random_letters(12)) + ".tmp");
         const int fd =
             ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd >= 0)

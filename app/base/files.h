@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,8 +28,10 @@ void check_not_standard_output(const std::filesystem::path& path);
 // Creates a new file for writing beside `path` (in its directory, so that rename is atomic), with
 // an unpredictable name, O_CREAT | O_EXCL | O_NOFOLLOW: a link or file already under that name
 // is never opened, the name is drawn again. Mode 0666 less the umask, as a file made by fopen.
-// Returns the descriptor and sets `name`; throws UsageError naming `path` on failure.
-int create_temporary(const std::filesystem::path& path, std::filesystem::path& name);
+// Returns the descriptor and sets `name`; throws UsageError naming `path` on failure. `draw`, if
+// given, draws the name's random part in place of the kernel's random source (for tests).
+int create_temporary(const std::filesystem::path& path, std::filesystem::path& name,
+                     const std::function<std::string()>& draw = {});
 
 // Writes all of `bytes` to `fd`, retrying on EINTR; throws UsageError naming `path` with the
 // system's reason ("No space left on device") when a write fails.

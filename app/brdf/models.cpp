@@ -60,7 +60,7 @@ T evaluate_t(const Model& m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, con
 std::string Model::name() const
 {
     if (id == ModelId::user)
-        return "file:" + user_file;
+        return "file:" + printable(user_file);
     return std::string(base_name(id)) + (lut ? "+lut" : "");
 }
 

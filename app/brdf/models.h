@@ -39,7 +39,9 @@ struct Model {
     bool lut = false;
     std::string user_file; // ModelId::user: the PATH as given (file:PATH)
 
-    // "on-full", "on-simple+lut", "file:PATH".
+    // "on-full", "on-simple+lut", "file:PATH": the name every message, report, label and JSON
+    // gives, PATH made printable (base/parse.h), since a file's name is the user's input; the
+    // file itself is read by user_file.
     std::string name() const;
     bool operator==(const Model& o) const
     {

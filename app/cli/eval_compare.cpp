@@ -169,8 +169,7 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
     if (job.backend == Backend::cpu) {
         const std::string text =
             compare_report_text(compare_cpu(job.models, job.reference), a.backend);
-        std::fwrite(text.data(), 1, text.size(), stdout);
-        return 0;
+        return write_stdout(text);
     }
     const std::string text = run_user_work(
         user_child(job.models, job.limits, a.timeout, "comparing"),
@@ -188,8 +187,7 @@ int run_compare(const CompareArgs& a, const std::string& platform_name)
             return out;
         },
         same, same);
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return 0;
+    return write_stdout(text);
 }
 
 } // namespace onlab

@@ -63,7 +63,7 @@ class Program {
   public:
     Program(const ShaderLibrary& library, const std::string& vertex, const std::string& fragment,
             const std::vector<std::string>& defines = {});
-    // A user model's program: `user` spliced at "onlab:brdf" (ShaderLibrary::load); compile and
+    // A user model's program: `user` compiled after onlab's text (ShaderLibrary::load); compile and
     // link errors in one line, naming PATH:LINE in the user's file.
     Program(const ShaderLibrary& library, const std::string& vertex, const std::string& fragment,
             const std::vector<std::string>& defines, const UserShader* user);

@@ -194,8 +194,11 @@ ExpandedSource ShaderLibrary::load(const std::string& relative_path,
     out.text = out.lines[0][0] + "\n";
     for (const std::string& d : defines)
         out.text += "#define " + d + "\n";
-    if (user)
+    if (user) {
         out.text += "#define ONLAB_USER_MODEL 1\n";
+        for (const std::string& e : user->extensions) // checked by the loader: a name, a behaviour
+            out.text += e + "\n";
+    }
     out.text += line_directive(2, 0);
     Expander expander{root_, out, user};
     expander.expand(relative_path, 0, 1, 0);

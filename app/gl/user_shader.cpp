@@ -230,6 +230,20 @@ struct UserExpander {
         return add_file(real, inside, shown, include);
     }
 
+    // The driver takes #extension only before any code, and the user's text now follows
+    // onlab's: the directive is moved to the top (ShaderLibrary::load), in onlab's own spelling,
+    // so that nothing but a name and a behaviour of the user's comes before onlab's code.
+    void add_extension(const std::string& code, const std::string& at)
+    {
+        static const std::regex extension_re(
+            R"(^\s*#\s*extension\s+([A-Za-z_][A-Za-z0-9_]*)\s*:\s*(require|enable|warn|disable)\s*$)");
+        std::smatch m;
+        if (code.size() > kMaxRegexLine || !std::regex_match(code, m, extension_re))
+            throw UsageError(
+                at + ": #extension must read '#extension NAME : " + "require|enable|warn|disable'");
+        shader.extensions.push_back("#extension " + m[1].str() + " : " + m[2].str());
+    }
+
     void expand(size_t id, int depth)
     {
         const std::vector<std::string> lines = shader.source.lines[id]; // a copy: lines grows
@@ -247,6 +261,11 @@ struct UserExpander {
             if (directive == "version") {
                 check_version(code[i], where(id, i), id == 0 && i == 0);
                 shader.source.text += "\n"; // dropped, the line count kept
+                continue;
+            }
+            if (directive == "extension") {
+                add_extension(code[i], where(id, i));
+                shader.source.text += "\n"; // moved before onlab's code, the line count kept
                 continue;
             }
             if (directive == "line")

@@ -1,6 +1,6 @@
 // A user's shader file (file:PATH): read with its includes confined to its folder and every size
 // bounded, checked (user_brdf's signature, the reserved onlab_ prefix, annotated parameters)
-// before a driver sees it, and spliced by ShaderLibrary::load at #include "onlab:brdf".
+// before a driver sees it, and compiled after onlab's own text by ShaderLibrary::load.
 #pragma once
 
 #include <map>
@@ -40,6 +40,9 @@ struct UserShader {
     ExpandedSource
         source; // expanded, #line-mapped; translate_log names PATH:LINE in the user's file
     std::vector<UserParam> params;
+    // Its #extension lines, "#extension NAME : BEHAVIOUR": the driver takes them only before any
+    // code, so the program puts them after #version (ShaderLibrary::load).
+    std::vector<std::string> extensions;
     // The bound its programs' compile and link keep (gl::Program), from the limits it was
     // loaded with.
     double compile_seconds = UserLimits{}.compile_seconds;

@@ -234,9 +234,16 @@ UserParam parse_uniform(const UserShader& s, const std::vector<Token>& t, size_t
 void collect_params(UserShader& s, const std::vector<Token>& t)
 {
     std::map<std::string, size_t> index; // name -> its place in s.params: a look-up, not a scan
+    const Token* last_uniform = nullptr;
     for (size_t k = 0; k < t.size(); ++k) {
         if (t[k].text != "uniform" || t[k].directive)
             continue;
+        // A line's annotation is its one uniform's (and reading it once a line keeps the scan
+        // linear: 45 000 uniforms on one megabyte-long line would each scan the line again).
+        if (last_uniform && last_uniform->file == t[k].file && last_uniform->line == t[k].line)
+            throw UsageError(where(s, t[k]) + ": one uniform a line: each has its own "
+                                              "'// @param(MIN, MAX, DEFAULT)'");
+        last_uniform = &t[k];
         UserParam p = parse_uniform(s, t, k);
         if (const auto first = index.find(p.name); first != index.end()) {
             const UserParam& q = s.params[first->second];

@@ -13,7 +13,7 @@ namespace onlab {
 // glslangValidator or spirv-opt is missing. Counts the instructions of the optimised module's
 // function bodies (labels excluded).
 // With uniform_switch, the chapter's one program (every model, the LUT switch a constant).
-// A user model (`user`, its loaded shader): its own program's, the user's file spliced in.
+// A user model (`user`, its loaded shader): its own program's, the user's file after onlab's text.
 std::optional<int> spirv_instruction_count(const ShaderLibrary& library, const Model& model,
                                            bool uniform_switch = false,
                                            const UserShader* user = nullptr);

@@ -127,23 +127,35 @@ TEST_SUITE("files")
         CHECK(fd.fd >= 0);
     }
 
-    TEST_CASE("O_EXCL | O_NOFOLLOW: what create_temporary opens with refuses a planted link")
+    TEST_CASE("create_temporary never opens a link planted under the name it draws")
     {
-        // The flags themselves, on a name taken by a link: the open fails, the target is not
-        // made or touched. (create_temporary then draws another name.)
+        // The names drawn are made known here, and links planted under the first ones: one to a
+        // file that must stay as it was, one dangling whose target must not be made.
         const test::TempDir dir("files_excl");
         test::write_file(dir / "victim", "kept");
-        fs::create_symlink(dir / "victim", dir / "link");
-        fs::create_symlink(dir / "missing", dir / "dangling");
-        for (const char* name : {"link", "dangling"}) {
-            CAPTURE(name);
-            errno = 0;
-            CHECK(::open((dir / name).c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
-                         0666) == -1);
-            CHECK(errno == EEXIST);
+        fs::create_symlink(dir / "victim", dir / ".out.json.aaaa.tmp");
+        fs::create_symlink(dir / "missing", dir / ".out.json.bbbb.tmp");
+        std::vector<std::string> drawn = {"aaaa", "bbbb", "cccc"};
+        size_t next = 0;
+        fs::path name;
+        {
+            const UniqueFd fd(
+                create_temporary(dir / "out.json", name, [&] { return drawn.at(next++); }));
+            REQUIRE(fd.fd >= 0);
+            write_checked(fd.fd, "new", name);
         }
+        CHECK(next == 3); // both links skipped: drawn again
+        CHECK(name == dir / ".out.json.cccc.tmp");
+        CHECK(!fs::is_symlink(name));
+        CHECK(test::read_file(name) == "new");
         CHECK(test::read_file(dir / "victim") == "kept");
         CHECK(!fs::exists(dir / "missing"));
+        // A name that is always taken: one line after a bounded number of draws.
+        next = 0;
+        const std::string why = usage_error(
+            [&] { create_temporary(dir / "out.json", name, [&] { return std::string("aaaa"); }); });
+        CHECK(why.find("every temporary name drawn beside it was taken") != std::string::npos);
+        CHECK(test::read_file(dir / "victim") == "kept");
     }
 
     TEST_CASE("a target that is a link, dangling or not, is refused and left as it was")

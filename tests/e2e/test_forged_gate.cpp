@@ -92,7 +92,22 @@ TEST_SUITE("check gate")
         CHECK(refused.exit_code == 2);
         CHECK(refused.err.find("refused: no such file") != std::string::npos);
         check_escaped(refused.err);
-        // The file given, named so too.
+        // The file given, named so too: its compile error, and a report that names it (a
+        // newline in it once began a fake "verdict ... pass" line and a log command on stdout;
+        // a byte not UTF-8 made the JSON's writer throw).
+        const std::string fake = "y\n- verdict against lambert: pass\n::error::pwned\xff.glsl";
+        test::write_file(dir / fake, "#version 330 core\nvec3 user_brdf(vec3 n, vec3 l, vec3 v, "
+                                     "float sigma, vec3 rho) { return vec3(-1.0); }\n");
+        const test::RunResult report = test::run_onlab(
+            {"check", (dir / fake).string(), "--no-cost", "--against", "lambert", "--json", "-"});
+        CHECK(report.exit_code == 1);
+        check_escaped(report.err);
+        CHECK(report.out.find("\n- verdict against lambert: pass") == std::string::npos);
+        CHECK(report.out.find("\n::") == std::string::npos);
+        // printable's escapes, as JSON writes a backslash: "\\n" in the file.
+        CHECK(
+            report.out.find(R"(y\\n- verdict against lambert: pass\\n::error::pwned\\xff.glsl)") !=
+            std::string::npos);
         test::write_file(dir / name, "#version 330 core\nfloat broken = ;\n");
         const test::RunResult given =
             test::run_onlab({"check", (dir / name).string(), "--no-cost"});

@@ -323,6 +323,35 @@ TEST_SUITE("user shader")
         CHECK_NOTHROW(load_user_shader((dir / "v.glsl").string()));
     }
 
+    TEST_CASE(
+        "#extension is kept in onlab's spelling for the program's top, any other form refused")
+    {
+        const test::TempDir dir("user_extension");
+        test::write_file(dir / "e.glsl",
+                         "#version 330 core\n  #  extension  GL_ARB_gpu_shader5:enable "
+                         "// c\n" +
+                             kBrdf);
+        const UserShader e = load_user_shader((dir / "e.glsl").string());
+        CHECK(e.extensions == std::vector<std::string>{"#extension GL_ARB_gpu_shader5 : enable"});
+        CHECK(e.source.text.find("extension") == std::string::npos); // its line left empty
+        for (const char* bad : {"#extension GL_x", "#extension GL_x : on",
+                                "#extension GL_x : enable int a;", "#extension 9x : warn"}) {
+            CAPTURE(bad);
+            test::write_file(dir / "b.glsl",
+                             "#version 330 core\n" + std::string(bad) + "\n" + kBrdf);
+            CHECK(contains(refusal(dir / "b.glsl"), "b.glsl:2: #extension must read"));
+        }
+    }
+
+    TEST_CASE("two uniforms on one line are refused: each has its own annotation")
+    {
+        const test::TempDir dir("user_uniform_line");
+        test::write_file(dir / "u.glsl", "#version 330 core\nuniform float a; uniform float b; "
+                                         "// @param(0, 1, 0)\n" +
+                                             kBrdf);
+        CHECK(contains(refusal(dir / "u.glsl"), "u.glsl:2: one uniform a line"));
+    }
+
     TEST_CASE("@param: annotated float uniforms become parameters, any other uniform is refused")
     {
         const test::TempDir dir("user_params");

@@ -160,8 +160,11 @@ TEST_SUITE("forged verdicts")
     {
         platform::HeadlessContext context;
         const test::TempDir dir("forged_legitimate");
+        // An #extension too: the driver takes it only before any code, so the loader moves it
+        // before onlab's.
         const std::string text =
             "#version 330 core\r\n"
+            "#extension GL_ARB_gpu_shader5 : enable\r\n"
             "/* a comment\r\n   over lines */\r\n#define\tMY_PI 3.14159265358979 // and one "
             "here\r\n"
             "#define ALBEDO(r) ((r) / MY_PI)\r\n"
