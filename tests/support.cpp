@@ -2,6 +2,7 @@
 #include "support.h"
 
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -163,6 +164,13 @@ std::string read_file(const fs::path& path)
 void exit_child(int status)
 {
 #ifdef ONLAB_COVERAGE_BUILD
+    // As app/base/coverage.h's dump_coverage (this library links no onlab layer): a file-size cap
+    // the test put on the child lifted first, or the .gcda files it writes are cut short.
+    rlimit cap{};
+    if (::getrlimit(RLIMIT_FSIZE, &cap) == 0 && cap.rlim_cur != cap.rlim_max) {
+        cap.rlim_cur = cap.rlim_max;
+        ::setrlimit(RLIMIT_FSIZE, &cap);
+    }
     __gcov_dump();
 #endif
     ::_exit(status);

@@ -24,13 +24,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "base/coverage.h"
 #include "base/errors.h"
 #include "base/fd.h"
 #include "base/parse.h"
-
-#ifdef ONLAB_COVERAGE_BUILD
-extern "C" void __gcov_dump(); // gcov's counters out now: _exit skips the atexit handler that would
-#endif
 
 namespace onlab {
 
@@ -123,7 +120,7 @@ void install_child_handlers()
 {
     record->fork_peak_kib = peak_kib_now(); // before the child's own work
     record->fork_size_kib = peak_kib_now("VmSize:");
-    ::setpgid(0, 0);                        // killed as a group on timeout
+    ::setpgid(0, 0); // killed as a group on timeout
     // A group of its own is a background one: on a terminal with tostop, its output (or a read)
     // would stop it until the deadline.
     ::signal(SIGTTOU, SIG_IGN);
@@ -168,10 +165,8 @@ void install_child_handlers()
     std::fflush(nullptr);
     write_all(fd, &tag, 1);
     write_all(fd, payload.data(), payload.size());
-#ifdef ONLAB_COVERAGE_BUILD
-    __gcov_dump();
-#endif
-    ::_exit(0); // no atexit handlers, no static destructors: they belong to the parent
+    dump_coverage(); // coverage builds only: the counters this process ran
+    ::_exit(0);      // no atexit handlers, no static destructors: they belong to the parent
 }
 
 // The child until it is reaped: killed (with its group) and reaped if the parent leaves early.

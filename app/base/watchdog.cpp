@@ -1,6 +1,7 @@
 // base/watchdog.h: a thread that waits for the scope's end or the deadline, whichever is first.
 #include "base/watchdog.h"
 
+#include "base/coverage.h"
 #include "base/fd.h"
 
 #include <unistd.h>
@@ -9,10 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <utility>
-
-#ifdef ONLAB_COVERAGE_BUILD
-extern "C" void __gcov_dump(); // gcov's counters out now: _exit skips the atexit handler that would
-#endif
 
 namespace onlab {
 
@@ -51,9 +48,7 @@ void Watchdog::watch(double seconds)
         return;
     // write(2), not stdio: the stuck thread may hold stdio's lock.
     write_all(STDERR_FILENO, line_.data(), line_.size());
-#ifdef ONLAB_COVERAGE_BUILD
-    __gcov_dump();
-#endif
+    dump_coverage(); // coverage builds only: the counters this process ran
     ::_exit(2);
 }
 

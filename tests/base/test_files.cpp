@@ -51,7 +51,9 @@ template <typename F> std::string refused_past_file_size(rlim_t bytes, F&& f)
 {
     return test::said_in_child([&] {
         std::signal(SIGXFSZ, SIG_IGN);
-        const rlimit cap{bytes, bytes};
+        rlimit cap{};
+        getrlimit(RLIMIT_FSIZE, &cap);
+        cap.rlim_cur = bytes; // the soft limit: the coverage build lifts it to write its counters
         if (setrlimit(RLIMIT_FSIZE, &cap) != 0)
             return std::string("setrlimit failed");
         return usage_error(f);
@@ -275,12 +277,21 @@ TEST_SUITE("files")
 
     TEST_CASE("a temporary that cannot be created is one line with the reason, nothing left")
     {
+#if defined(__SANITIZE_ADDRESS__)
+        // UBSan's type checks of the exception caught need descriptors of their own.
+        MESSAGE("skipped in a sanitizer build: its runtime cannot work with no descriptor left");
+        return;
+#endif
         const test::TempDir dir("files_emfile");
         const fs::path path = dir / "a.txt";
         CHECK(test::said_in_child([&] {
-                  const rlimit none{0, 0}; // no descriptor left to open
+                  rlimit old{};
+                  getrlimit(RLIMIT_NOFILE, &old);
+                  const rlimit none{0, old.rlim_max}; // no descriptor left to open
                   setrlimit(RLIMIT_NOFILE, &none);
-                  return usage_error([&] { write_text_file(path, "text"); });
+                  const std::string said = usage_error([&] { write_text_file(path, "text"); });
+                  setrlimit(RLIMIT_NOFILE, &old); // the coverage build's counters need some
+                  return said;
               }) == "cannot write '" + path.string() + "': " + reason(EMFILE));
         CHECK(names_in(dir.path()).empty());
     }

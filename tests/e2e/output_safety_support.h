@@ -93,7 +93,9 @@ inline RunResult run_capped(const std::filesystem::path& dir, const std::vector<
     REQUIRE(pid >= 0);
     if (pid == 0) { // only async-signal-safe calls until exec
         std::signal(SIGXFSZ, SIG_IGN);
-        const rlimit cap{bytes, bytes};
+        rlimit cap{};
+        getrlimit(RLIMIT_FSIZE, &cap);
+        cap.rlim_cur = bytes; // the soft limit: the coverage build lifts it to write its counters
         const int in = ::open("/dev/null", O_RDONLY);
         if (setrlimit(RLIMIT_FSIZE, &cap) != 0 || chdir(dir.c_str()) != 0 || in < 0 ||
             dup2(in, 0) < 0 || dup2(out[1], 1) < 0 || dup2(err[1], 2) < 0)
