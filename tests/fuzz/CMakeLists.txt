@@ -2,11 +2,14 @@
 # parser's sources, no GL. scripts/fuzz runs them for a bounded time on a copy of corpus/.
 add_library(onlab_fuzz_csv_parser STATIC
   ${PROJECT_SOURCE_DIR}/app/cli/csv.cpp
-  ${PROJECT_SOURCE_DIR}/app/base/parse.cpp)
+  ${PROJECT_SOURCE_DIR}/app/base/parse.cpp
+  ${PROJECT_SOURCE_DIR}/app/base/files.cpp # csv.cpp's checked standard output
+  ${PROJECT_SOURCE_DIR}/app/base/fd.cpp)
 add_library(onlab_fuzz_scene_parser STATIC
   ${PROJECT_SOURCE_DIR}/app/scene/scene_file.cpp
   ${PROJECT_SOURCE_DIR}/app/base/parse.cpp
   ${PROJECT_SOURCE_DIR}/app/base/files.cpp
+  ${PROJECT_SOURCE_DIR}/app/base/fd.cpp
   ${PROJECT_SOURCE_DIR}/app/scene/scene.cpp
   ${PROJECT_SOURCE_DIR}/app/brdf/models.cpp)
 foreach(lib onlab_fuzz_csv_parser onlab_fuzz_scene_parser)
