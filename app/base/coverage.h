@@ -5,32 +5,12 @@
 // Elsewhere both are no-ops.
 #pragma once
 
-#ifdef ONLAB_COVERAGE_BUILD
-#include <sys/resource.h>
-
-extern "C" void __gcov_dump();
-#endif
-
 namespace onlab {
 
 // The soft file-size limit raised to the hard one (which the tests leave as it was).
-inline void lift_file_size_cap()
-{
-#ifdef ONLAB_COVERAGE_BUILD
-    rlimit r{};
-    if (::getrlimit(RLIMIT_FSIZE, &r) == 0 && r.rlim_cur != r.rlim_max) {
-        r.rlim_cur = r.rlim_max;
-        ::setrlimit(RLIMIT_FSIZE, &r);
-    }
-#endif
-}
+void lift_file_size_cap();
 
-inline void dump_coverage()
-{
-#ifdef ONLAB_COVERAGE_BUILD
-    lift_file_size_cap();
-    __gcov_dump();
-#endif
-}
+// The counters out now, the cap lifted first.
+void dump_coverage();
 
 } // namespace onlab
