@@ -9,6 +9,14 @@
 
 namespace onlab::test {
 
+// As base/isolate.h's kIsolateBoundsMemory, for the test executables that link no onlab library:
+// a sanitizer's shadow memory is over any RLIMIT_AS, so onlab built with one skips the limit.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kIsolateBoundsMemory = false;
+#else
+constexpr bool kIsolateBoundsMemory = true;
+#endif
+
 struct RunResult {
     int exit_code;
     std::string out, err;

@@ -198,6 +198,23 @@ void write_text_file(const fs::path& path, const std::string& text)
     outputs.commit();
 }
 
+bool is_inside(const fs::path& inner, const fs::path& folder)
+{
+    auto i = inner.begin();
+    for (auto f = folder.begin(); f != folder.end(); ++f, ++i)
+        if (i == inner.end() || *i != *f)
+            return false;
+    return true;
+}
+
+std::string hidden_part(const fs::path& relative)
+{
+    for (const fs::path& part : relative)
+        if (part.native().size() > 1 && part.native()[0] == '.' && part != "..")
+            return part.string();
+    return "";
+}
+
 fs::path installed_or_source(const std::string& relative, const fs::path& source)
 {
     std::error_code ec;

@@ -77,4 +77,12 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
 std::filesystem::path installed_or_source(const std::string& relative,
                                           const std::filesystem::path& source);
 
+// Whether `inner` is `folder` or below it (both canonical): the confinement of a user's shader
+// includes (gl/user_shader.cpp) and of a scene's file: models (scene/scene_file.cpp).
+bool is_inside(const std::filesystem::path& inner, const std::filesystem::path& folder);
+
+// The first part of `relative` that is hidden (".git", ".env"; ".." is none), or "": a file there
+// is never a shader (a folder may be a repository's root, whose .git/config can hold a token).
+std::string hidden_part(const std::filesystem::path& relative);
+
 } // namespace onlab

@@ -14,6 +14,7 @@
 
 #include "base/errors.h"
 #include "base/fd.h"
+#include "base/files.h"
 #include "base/parse.h"
 #include "gl/gl.h"
 #include "gl/user_shader_checks.h"
@@ -106,16 +107,6 @@ std::string directive_name(const std::string& code)
     return i == std::string::npos ? "" : code.substr(i, end - i);
 }
 
-// Whether `inner` is `folder` or below it (both canonical).
-bool is_inside(const fs::path& inner, const fs::path& folder)
-{
-    auto i = inner.begin();
-    for (auto f = folder.begin(); f != folder.end(); ++f, ++i)
-        if (i == inner.end() || *i != *f)
-            return false;
-    return true;
-}
-
 // `path` with every symbolic link resolved as far as the links lead: a dangling link's target
 // too, so that a link out is refused as one whether or not its target exists.
 fs::path resolve_links(fs::path path, std::error_code& error)
@@ -139,10 +130,9 @@ fs::path resolve_links(fs::path path, std::error_code& error)
 // a path below the folder, as written or as resolved; `refused` starts the message.
 void check_not_hidden(const fs::path& relative, const std::string& refused)
 {
-    for (const fs::path& part : relative)
-        if (part.native().size() > 1 && part.native()[0] == '.' && part != "..")
-            throw UsageError(refused + "a hidden file or folder (" +
-                             printable(cut_text(part.string(), 40)) + ")");
+    if (const std::string part = hidden_part(relative); !part.empty())
+        throw UsageError(refused + "a hidden file or folder (" + printable(cut_text(part, 40)) +
+                         ")");
 }
 
 struct UserExpander {

@@ -22,25 +22,6 @@ namespace onlab {
 
 namespace {
 
-// Whether `inner` is `folder` or below it (both canonical).
-bool is_inside(const fs::path& inner, const fs::path& folder)
-{
-    auto i = inner.begin();
-    for (auto f = folder.begin(); f != folder.end(); ++f, ++i)
-        if (i == inner.end() || *i != *f)
-            return false;
-    return true;
-}
-
-// A part of `relative` that is hidden (.git, .env), or "".
-std::string hidden_part(const fs::path& relative)
-{
-    for (const fs::path& part : relative)
-        if (part.native().size() > 1 && part.native()[0] == '.' && part != "..")
-            return part.string();
-    return "";
-}
-
 class Reader {
   public:
     Reader(const fs::path& file, const std::vector<fs::path>& model_dirs)

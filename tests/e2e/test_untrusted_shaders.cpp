@@ -13,16 +13,9 @@
 
 using namespace onlab;
 namespace fs = std::filesystem;
+using test::kIsolateBoundsMemory;
 
 namespace {
-
-// As base/isolate.h's kIsolateBoundsMemory (this executable links no onlab library): a
-// sanitizer's shadow memory is over any RLIMIT_AS, so onlab built with one skips the limit.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kIsolateBoundsMemory = false;
-#else
-constexpr bool kIsolateBoundsMemory = true;
-#endif
 
 const std::string kMarker = "XSECRETX_7f3a9c"; // stands in for a secret near the shader
 

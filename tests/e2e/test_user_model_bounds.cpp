@@ -15,15 +15,9 @@
 
 using namespace onlab;
 namespace fs = std::filesystem;
+using test::kIsolateBoundsMemory;
 
 namespace {
-
-// As base/isolate.h's kIsolateBoundsMemory (this executable links no onlab library).
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kIsolateBoundsMemory = false;
-#else
-constexpr bool kIsolateBoundsMemory = true;
-#endif
 
 const char* const kSignature = "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n";
 

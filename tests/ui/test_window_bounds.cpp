@@ -12,14 +12,9 @@
 
 using namespace onlab;
 namespace fs = std::filesystem;
+using test::kIsolateBoundsMemory;
 
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kIsolateBoundsMemory = false; // as base/isolate.h's
-#else
-constexpr bool kIsolateBoundsMemory = true;
-#endif
 
 const char* const kSignature = "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n";
 
