@@ -39,10 +39,17 @@ int run_bench_study(const BenchArgs& a, const BenchOptions& o, const ShaderLibra
             std::fprintf(stderr, "onlab: wrote %s\n", a.error_table.c_str());
         return 0;
     }
-    const auto [markdown, json] = a.scaling
-                                      ? run_scaling(context, library, o.frames, o.samples,
-                                                    o.also_mesh ? Geometry::impostor : o.geometry)
-                                      : run_lut_study(context, library, o.frames);
+    std::string markdown, json;
+    if (a.scaling) {
+        const ScalingReport report = run_scaling(context, library, o.frames, o.samples,
+                                                 o.also_mesh ? Geometry::impostor : o.geometry);
+        markdown = scaling_markdown(report);
+        json = scaling_json(report);
+    } else {
+        const LutStudyReport report = run_lut_study(context, library, o.frames);
+        markdown = lut_study_markdown(report);
+        json = lut_study_json(report);
+    }
     Outputs outputs;
     stage_if_given(outputs, a.json, json);
     stage_if_given(outputs, a.markdown, markdown);

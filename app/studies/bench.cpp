@@ -124,6 +124,8 @@ void shading_costs(BenchReport& report)
         const std::optional<double> lambert = report.rows[block_start(report, k) + 1].shading_ms;
         if (row.shading_ms && lambert)
             row.shading_ratio_to_lambert = *row.shading_ms / *lambert;
+        for (const BenchRow& other : report.rows)
+            row.against.push_back(sign_test(row.ms, other.ms));
     }
 }
 

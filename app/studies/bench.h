@@ -53,6 +53,9 @@ struct BenchRow {
     // own is 0 by definition.
     std::optional<double> shading_ms, shading_ratio_to_lambert;
     SignTest shading_test;
+    // This row's frames against every row's of the run (all are interleaved), in the rows' order:
+    // the differences a reader of the report may judge, each judged here.
+    std::vector<SignTest> against;
     // In pi Lr/(rho E0). "grid": the dense angle grid (onlab compare's), through the GLSL;
     // "frame": every pixel of the benchmark frame, read back as float, against the reference at
     // the normal and sigma that pixel was shaded with (for the main design only). Empty where not
@@ -83,6 +86,9 @@ std::string geometry_name(Geometry g, int samples, GLenum color_format);
 
 BenchReport run_bench(const platform::HeadlessContext& context, const ShaderLibrary& library,
                       const BenchOptions& options);
+
+// How a row is named in the report: its model, and " [uniform switch]", " [mesh]" where it is so.
+std::string row_label(const BenchRow& row);
 
 std::string bench_markdown(const BenchReport& report);
 std::string bench_json(const BenchReport& report);

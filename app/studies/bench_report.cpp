@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "studies/bench.h"
+#include "studies/sign_test_json.h"
 
 namespace onlab {
 
@@ -147,6 +148,12 @@ std::string bench_markdown(const BenchReport& r)
     return s.str();
 }
 
+std::string row_label(const BenchRow& row)
+{
+    return row.model.name() + (row.uniform_switch ? " [uniform switch]" : "") +
+           (row.geometry == Geometry::mesh ? " [mesh]" : "");
+}
+
 std::string bench_json(const BenchReport& r)
 {
     using json = nlohmann::ordered_json;
@@ -169,29 +176,33 @@ std::string bench_json(const BenchReport& r)
     const auto rms = [](const std::optional<ErrorFigures>& e) { return e ? json(e->rms) : json(); };
     json models = json::array();
     for (const BenchRow& row : r.rows) {
-        const SignTest& t = row.shading_test;
-        models.push_back(
-            {{"name", row.model.name()},
-             {"dispatch", row.uniform_switch ? "uniform switch" : "per-model program"},
-             {"geometry", row.geometry == Geometry::mesh ? "mesh" : "impostor"},
-             {"ms_median", row.ms_median},
-             {"ms_min", row.ms_min},
-             {"ms_max", row.ms_max},
-             {"ratio_to_lambert", row.ratio_to_lambert},
-             {"shading_ms", value(row.shading_ms)},
-             {"shading_ratio_to_lambert", value(row.shading_ratio_to_lambert)},
-             {"shading_test", {{"slower", t.slower}, {"frames", t.frames}, {"p", t.p}}},
-             {"err_vs_on_full_max", max(row.grid_vs_on_full)},
-             {"err_vs_on_full_rms", rms(row.grid_vs_on_full)},
-             {"err_vs_own_max", max(row.grid_vs_own)},
-             {"err_vs_own_rms", rms(row.grid_vs_own)},
-             {"instructions", value(row.instructions)},
-             {"grid_vs_on_full", figures(row.grid_vs_on_full)},
-             {"grid_vs_own", figures(row.grid_vs_own)},
-             {"frame_vs_on_full", figures(row.frame_vs_on_full)},
-             {"frame_vs_own", figures(row.frame_vs_own)},
-             {"vs_supersampled", quality(row.vs_supersampled)},
-             {"ms", row.ms}});
+        json against = json::object();
+        for (size_t k = 0; k < row.against.size() && k < r.rows.size(); ++k)
+            if (&r.rows[k] != &row)
+                against[row_label(r.rows[k])] = sign_test_json(row.against[k]);
+        models.push_back({{"name", row.model.name()},
+                          {"label", row_label(row)},
+                          {"dispatch", row.uniform_switch ? "uniform switch" : "per-model program"},
+                          {"geometry", row.geometry == Geometry::mesh ? "mesh" : "impostor"},
+                          {"ms_median", row.ms_median},
+                          {"ms_min", row.ms_min},
+                          {"ms_max", row.ms_max},
+                          {"ratio_to_lambert", row.ratio_to_lambert},
+                          {"shading_ms", value(row.shading_ms)},
+                          {"shading_ratio_to_lambert", value(row.shading_ratio_to_lambert)},
+                          {"shading_test", sign_test_json(row.shading_test)},
+                          {"sign_tests", against},
+                          {"err_vs_on_full_max", max(row.grid_vs_on_full)},
+                          {"err_vs_on_full_rms", rms(row.grid_vs_on_full)},
+                          {"err_vs_own_max", max(row.grid_vs_own)},
+                          {"err_vs_own_rms", rms(row.grid_vs_own)},
+                          {"instructions", value(row.instructions)},
+                          {"grid_vs_on_full", figures(row.grid_vs_on_full)},
+                          {"grid_vs_own", figures(row.grid_vs_own)},
+                          {"frame_vs_on_full", figures(row.frame_vs_on_full)},
+                          {"frame_vs_own", figures(row.frame_vs_own)},
+                          {"vs_supersampled", quality(row.vs_supersampled)},
+                          {"ms", row.ms}});
     }
     return json{{"renderer", r.renderer},
                 {"cpus", r.cpus},
@@ -207,6 +218,7 @@ std::string bench_json(const BenchReport& r)
                 {"primitive", r.primitive},
                 {"page_faults_per_frame", r.window.page_faults_per_frame},
                 {"units", "pi Lr/(rho E0)"},
+                {"sign_test_level", SignTest::kLevel},
                 {"models", models}}
                .dump(2) +
            "\n";

@@ -19,6 +19,7 @@
 #include "render/eval_gl.h"
 #include "render/renderer.h"
 #include "studies/lut_study_full.h"
+#include "studies/sign_test_json.h"
 #include "studies/timing.h"
 
 namespace onlab {
@@ -133,72 +134,104 @@ void time_variants(const ShaderLibrary& library, const Model& lut_model, int fra
         variants[i].ms = std::move(ms[2 + i]);
 }
 
-std::pair<std::string, std::string> lut_report(const platform::HeadlessContext& context, int frames,
-                                               const Baselines& base,
-                                               const std::vector<Variant>& variants)
+LutStudyReport report_of(const platform::HeadlessContext& context, int frames, Baselines& base,
+                         const std::vector<Variant>& variants)
 {
-    const double lambert_ms = median(base.lambert_ms), exact_ms = median(base.exact_ms);
-    std::ostringstream md;
-    char buf[320];
-    std::snprintf(buf, sizeof buf, "%.3g away, %.3g at grazing", base.exact_away.max,
-                  base.exact_grazing.max);
-    md << "`on-simple+lut` with each table against the double `on-simple`, in pi Lr/(rho E0), over "
-          "the dense angle grid (away: both theta <= 80 deg). Time: the benchmark frame, 1280x720, "
-          "single-sampled RGBA32F, 24 spheres, median of "
-       << frames << " interleaved frames; " << context.description() << ".\n\n"
-       << "Baselines in the same run: `lambert` " << lambert_ms
-       << " ms; the exact trig-free `on-simple` " << exact_ms
-       << " ms (its error, float rounding only: " << buf << ").\n\n"
-       << "| mapping | size | format | filter | bytes | max away | RMS away | max grazing | ms | "
-          "x on-simple |\n|---|---|---|---|---|---|---|---|---|---|\n";
-    json rows = json::array();
-    for (const Variant& v : variants) {
-        const double ms = median(v.ms);
-        std::snprintf(buf, sizeof buf,
-                      "| %s | %d | %s | %s | %zu | %.3g | %.3g | %.3g | %.2f | %.2f |\n",
-                      mapping_name(v.mapping), v.size, v.format_name(), v.filter_name(), v.bytes(),
-                      v.away.max, v.away.rms(), v.grazing.max, ms, ms / exact_ms);
-        md << buf;
-        rows.push_back({{"mapping", mapping_name(v.mapping)},
-                        {"size", v.size},
-                        {"format", v.format_name()},
-                        {"filter", v.filter_name()},
-                        {"bytes", v.bytes()},
-                        {"err_away_max", v.away.max},
-                        {"err_away_rms", v.away.rms()},
-                        {"err_grazing_max", v.grazing.max},
-                        {"ms_median", ms},
-                        {"ratio_to_on_simple", ms / exact_ms},
-                        {"ms", v.ms}});
-    }
-    const json out{{"renderer", context.description()},
-                   {"frames", frames},
-                   {"lambert_ms", lambert_ms},
-                   {"on_simple_ms", exact_ms},
-                   {"on_simple_err_away_max", base.exact_away.max},
-                   {"on_simple_err_grazing_max", base.exact_grazing.max},
-                   // every frame's time in run order, the tables' in theirs: the noise
-                   {"baseline_ms", {{"lambert", base.lambert_ms}, {"on-simple", base.exact_ms}}},
-                   {"tables", rows}};
-    return {md.str(), out.dump(2) + "\n"};
+    LutStudyReport r;
+    r.renderer = context.description();
+    r.frames = frames;
+    r.lambert_ms = std::move(base.lambert_ms);
+    r.exact_ms = std::move(base.exact_ms);
+    r.exact_away_max = base.exact_away.max;
+    r.exact_grazing_max = base.exact_grazing.max;
+    for (const Variant& v : variants)
+        r.tables.push_back({mapping_name(v.mapping), v.format_name(), v.filter_name(), v.size,
+                            v.bytes(), v.away.max, v.away.rms(), v.grazing.max, v.ms,
+                            sign_test(v.ms, r.exact_ms), std::nullopt});
+    for (LutTableResult& t : r.tables)
+        for (const LutTableResult& linear : r.tables)
+            if (t.filter == "nearest" && linear.filter == "linear" && t.mapping == linear.mapping &&
+                t.size == linear.size && t.format == linear.format)
+                t.vs_linear = sign_test(t.ms, linear.ms);
+    return r;
 }
 
 } // namespace
 
-std::pair<std::string, std::string> run_lut_study(const platform::HeadlessContext& context,
-                                                  const ShaderLibrary& library, int frames)
+LutStudyReport run_lut_study(const platform::HeadlessContext& context, const ShaderLibrary& library,
+                             int frames)
 {
     const Model lut_model = parse_model("on-simple+lut");
     std::vector<Variant> variants = all_variants();
     Baselines base;
     measure_errors(library, lut_model, variants, base);
     time_variants(library, lut_model, frames, variants, base);
-    auto [md, out] = lut_report(context, frames, base, variants);
+    LutStudyReport report = report_of(context, frames, base, variants);
     // The full model's forms, measured in the same run (studies/lut_study_full.h).
-    auto [full_md, full_json] = run_full_lut_study(context, library, frames);
-    json report = json::parse(out);
-    report["full_model"] = std::move(full_json);
-    return {md + "\n" + full_md, report.dump(2) + "\n"};
+    report.full = run_full_lut_study(context, library, frames);
+    return report;
+}
+
+std::string lut_study_markdown(const LutStudyReport& r)
+{
+    const double lambert_ms = median(r.lambert_ms), exact_ms = median(r.exact_ms);
+    std::ostringstream md;
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "%.3g away, %.3g at grazing", r.exact_away_max,
+                  r.exact_grazing_max);
+    md << "`on-simple+lut` with each table against the double `on-simple`, in pi Lr/(rho E0), over "
+          "the dense angle grid (away: both theta <= 80 deg). Time: the benchmark frame, 1280x720, "
+          "single-sampled RGBA32F, 24 spheres, median of "
+       << r.frames << " interleaved frames; " << r.renderer << ".\n\n"
+       << "Baselines in the same run: `lambert` " << lambert_ms
+       << " ms; the exact trig-free `on-simple` " << exact_ms
+       << " ms (its error, float rounding only: " << buf << ").\n\n"
+       << "| mapping | size | format | filter | bytes | max away | RMS away | max grazing | ms | "
+          "x on-simple |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const LutTableResult& t : r.tables) {
+        const double ms = median(t.ms);
+        std::snprintf(buf, sizeof buf,
+                      "| %s | %d | %s | %s | %zu | %.3g | %.3g | %.3g | %.2f | %.2f |\n",
+                      t.mapping.c_str(), t.size, t.format.c_str(), t.filter.c_str(), t.bytes,
+                      t.err_away_max, t.err_away_rms, t.err_grazing_max, ms, ms / exact_ms);
+        md << buf;
+    }
+    return md.str() + "\n" + full_lut_markdown(r.full);
+}
+
+std::string lut_study_json(const LutStudyReport& r)
+{
+    const double lambert_ms = median(r.lambert_ms), exact_ms = median(r.exact_ms);
+    json rows = json::array();
+    for (const LutTableResult& t : r.tables) {
+        const double ms = median(t.ms);
+        rows.push_back({{"mapping", t.mapping},
+                        {"size", t.size},
+                        {"format", t.format},
+                        {"filter", t.filter},
+                        {"bytes", t.bytes},
+                        {"err_away_max", t.err_away_max},
+                        {"err_away_rms", t.err_away_rms},
+                        {"err_grazing_max", t.err_grazing_max},
+                        {"ms_median", ms},
+                        {"ratio_to_on_simple", ms / exact_ms},
+                        {"vs_on_simple", sign_test_json(t.vs_exact)},
+                        {"vs_linear", t.vs_linear ? sign_test_json(*t.vs_linear) : json()},
+                        {"ms", t.ms}});
+    }
+    return json{{"renderer", r.renderer},
+                {"frames", r.frames},
+                {"sign_test_level", SignTest::kLevel},
+                {"lambert_ms", lambert_ms},
+                {"on_simple_ms", exact_ms},
+                {"on_simple_err_away_max", r.exact_away_max},
+                {"on_simple_err_grazing_max", r.exact_grazing_max},
+                // every frame's time in run order, the tables' in theirs: the noise
+                {"baseline_ms", {{"lambert", r.lambert_ms}, {"on-simple", r.exact_ms}}},
+                {"tables", rows},
+                {"full_model", full_lut_json(r.full)}}
+               .dump(2) +
+           "\n";
 }
 
 } // namespace onlab

@@ -16,6 +16,7 @@
 #include "lut/full_lut.h"
 #include "render/eval_gl.h"
 #include "render/renderer.h"
+#include "studies/sign_test_json.h"
 #include "studies/timing.h"
 
 namespace onlab {
@@ -136,45 +137,75 @@ std::vector<double> time_forms(const ShaderLibrary& library, int frames,
     return ms[0];
 }
 
+FullFormResult result_of(const FullForm& f, const FullForm& arithmetic)
+{
+    FullFormResult r;
+    r.form = f.name();
+    r.dimensions = f.kind == FullForm::arithmetic ? 0 : f.kind == FullForm::table_2d ? 2 : 3;
+    r.size = f.size;
+    r.format = f.kind == FullForm::arithmetic ? "-" : format_name(f.format);
+    r.bytes = f.bytes();
+    r.err_away_max = f.away.max;
+    r.err_away_rms = f.away.rms();
+    r.err_grazing_max = f.grazing.max;
+    r.err_grazing_rms = f.grazing.rms();
+    r.ms = f.ms;
+    r.vs_arithmetic = sign_test(f.ms, arithmetic.ms);
+    return r;
+}
+
 // Which form wins here: the fastest by the median, and each table against the arithmetic form by
 // the sign test over the interleaved frames.
-std::string verdict(const std::vector<FullForm>& forms, const std::string& renderer)
+std::string verdict(const FullLutReport& r)
 {
-    const FullForm& arith = forms[0];
     int slower = 0, faster = 0, same = 0;
-    const FullForm* fastest = &forms[0];
-    for (const FullForm& f : forms) {
+    const FullFormResult* fastest = &r.forms[0];
+    for (const FullFormResult& f : r.forms) {
         if (median(f.ms) < median(fastest->ms))
             fastest = &f;
-        if (&f == &arith)
+        if (&f == &r.forms[0])
             continue;
-        if (sign_test(f.ms, arith.ms).slower_beyond_noise())
+        if (f.vs_arithmetic.slower_beyond_noise())
             ++slower;
-        else if (sign_test(arith.ms, f.ms).slower_beyond_noise())
+        else if (f.vs_arithmetic.faster_beyond_noise())
             ++faster;
         else
             ++same;
     }
     char buf[640];
-    std::snprintf(
-        buf, sizeof buf,
-        "**Which wins on this renderer (%s)?** Against the arithmetic `on-full`'s "
-        "interleaved frames, %d of %zu tables were slower, %d indistinguishable and %d "
-        "faster (sign test at the 5%% level); the fastest form by the median was the %s"
-        "%s. No GPU was lent to the session that measured this: on a GPU, where a "
-        "filtered fetch is cheap next to atan, the answer may differ, and that "
-        "difference is the finding to measure.",
-        renderer.c_str(), slower, forms.size() - 1, same, faster, fastest->name().c_str(),
-        fastest->kind == FullForm::arithmetic
-            ? ""
-            : (", " + std::to_string(fastest->size) + " " + format_name(fastest->format)).c_str());
+    std::snprintf(buf, sizeof buf,
+                  "**Which wins on this renderer (%s)?** Against the arithmetic `on-full`'s "
+                  "interleaved frames, %d of %zu tables were slower, %d indistinguishable and %d "
+                  "faster (sign test at the 5%% level); the fastest form by the median was the %s"
+                  "%s. No GPU was lent to the session that measured this: on a GPU, where a "
+                  "filtered fetch is cheap next to atan, the answer may differ, and that "
+                  "difference is the finding to measure.",
+                  r.renderer.c_str(), slower, r.forms.size() - 1, same, faster,
+                  fastest->form.c_str(),
+                  fastest->dimensions == 0
+                      ? ""
+                      : (", " + std::to_string(fastest->size) + " " + fastest->format).c_str());
     return buf;
 }
 
-std::pair<std::string, json> full_report(const std::vector<FullForm>& forms, double lambert_ms,
-                                         const std::string& renderer)
+} // namespace
+
+FullLutReport run_full_lut_study(const platform::HeadlessContext& context,
+                                 const ShaderLibrary& library, int frames)
 {
-    const double arith_ms = median(forms[0].ms);
+    std::vector<FullForm> forms = all_forms();
+    measure_errors(library, forms);
+    FullLutReport report;
+    report.renderer = context.description();
+    report.lambert_ms = time_forms(library, frames, forms);
+    for (const FullForm& f : forms)
+        report.forms.push_back(result_of(f, forms[0]));
+    return report;
+}
+
+std::string full_lut_markdown(const FullLutReport& r)
+{
+    const double lambert_ms = median(r.lambert_ms), arith_ms = median(r.forms[0].ms);
     char lambert_text[32];
     std::snprintf(lambert_text, sizeof lambert_text, "%.2f ms", lambert_ms);
     std::ostringstream md;
@@ -185,50 +216,50 @@ std::pair<std::string, json> full_report(const std::vector<FullForm>& forms, dou
           "chapter's proposal, a 3D table over (cos_i, cos_r, cos phi) holding L1's and L2's "
           "angle parts (two channels; L1 alone would need one, the chapter's \"4mb\" at 128^3 "
           "half), its cosines indexed as the 2D table's and cos phi linearly, both ends on "
-          "texel centres. Errors against the double `on-full` through the GLSL, as above; time: the same "
+          "texel centres. Errors against the double `on-full` through the GLSL, as above; time: "
+          "the same "
           "frame, `on-full` on every sphere, interleaved with `lambert` ("
        << lambert_text << "); \"shading\" is the median above it.\n\n"
-       << verdict(forms, renderer) << "\n\n"
+       << verdict(r) << "\n\n"
        << "| form | size | format | bytes | max away | RMS away | max grazing | RMS grazing | ms | "
           "shading ms | x arithmetic |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-    json rows = json::array();
     char buf[400];
-    for (const FullForm& f : forms) {
+    for (const FullFormResult& f : r.forms) {
         const double ms = median(f.ms);
-        const std::string size = f.kind == FullForm::arithmetic ? "-"
-                                 : f.kind == FullForm::table_2d ? std::to_string(f.size) + "^2"
-                                                                : std::to_string(f.size) + "^3";
-        const char* format = f.kind == FullForm::arithmetic ? "-" : format_name(f.format);
+        const std::string size =
+            f.dimensions == 0 ? "-" : std::to_string(f.size) + "^" + std::to_string(f.dimensions);
         std::snprintf(buf, sizeof buf,
                       "| %s | %s | %s | %zu | %.3g | %.3g | %.3g | %.3g | %.2f | %.2f | %.2f |\n",
-                      f.name().c_str(), size.c_str(), format, f.bytes(), f.away.max, f.away.rms(),
-                      f.grazing.max, f.grazing.rms(), ms, ms - lambert_ms, ms / arith_ms);
+                      f.form.c_str(), size.c_str(), f.format.c_str(), f.bytes, f.err_away_max,
+                      f.err_away_rms, f.err_grazing_max, f.err_grazing_rms, ms, ms - lambert_ms,
+                      ms / arith_ms);
         md << buf;
-        rows.push_back({{"form", f.name()},
-                        {"size", f.size},
-                        {"format", format},
-                        {"bytes", f.bytes()},
-                        {"err_away_max", f.away.max},
-                        {"err_away_rms", f.away.rms()},
-                        {"err_grazing_max", f.grazing.max},
-                        {"err_grazing_rms", f.grazing.rms()},
-                        {"ms_median", ms},
-                        {"shading_ms", ms - lambert_ms},
-                        {"ratio_to_arithmetic", ms / arith_ms},
-                        {"ms", f.ms}});
     }
-    return {md.str(), json{{"lambert_ms", lambert_ms}, {"forms", rows}}};
+    return md.str();
 }
 
-} // namespace
-
-std::pair<std::string, json> run_full_lut_study(const platform::HeadlessContext& context,
-                                                const ShaderLibrary& library, int frames)
+json full_lut_json(const FullLutReport& r)
 {
-    std::vector<FullForm> forms = all_forms();
-    measure_errors(library, forms);
-    const std::vector<double> lambert_ms = time_forms(library, frames, forms);
-    return full_report(forms, median(lambert_ms), context.description());
+    const double lambert_ms = median(r.lambert_ms), arith_ms = median(r.forms[0].ms);
+    json rows = json::array();
+    for (const FullFormResult& f : r.forms) {
+        const double ms = median(f.ms);
+        rows.push_back(
+            {{"form", f.form},
+             {"size", f.size},
+             {"format", f.format},
+             {"bytes", f.bytes},
+             {"err_away_max", f.err_away_max},
+             {"err_away_rms", f.err_away_rms},
+             {"err_grazing_max", f.err_grazing_max},
+             {"err_grazing_rms", f.err_grazing_rms},
+             {"ms_median", ms},
+             {"shading_ms", ms - lambert_ms},
+             {"ratio_to_arithmetic", ms / arith_ms},
+             {"vs_arithmetic", f.dimensions == 0 ? json() : sign_test_json(f.vs_arithmetic)},
+             {"ms", f.ms}});
+    }
+    return json{{"lambert_ms", lambert_ms}, {"forms", rows}};
 }
 
 } // namespace onlab

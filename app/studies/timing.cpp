@@ -117,4 +117,17 @@ SignTest sign_test(const std::vector<double>& a, const std::vector<double>& b)
     return t;
 }
 
+const char* SignTest::verdict() const
+{
+    return slower_beyond_noise() ? "slower" : faster_beyond_noise() ? "faster" : "same";
+}
+
+double interquartile_range(std::vector<double> v)
+{
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    return v[3 * v.size() / 4] - v[v.size() / 4];
+}
+
 } // namespace onlab

@@ -58,13 +58,21 @@ double median(std::vector<double> values);
 // a drift of the machine hits both alike): in how many pairs `a` was the slower, and the two-sided
 // sign test's p of that count under "neither is slower" (Binomial(frames, 1/2)). It assumes
 // nothing about the noise's shape, and with few frames it can call no difference (2 frames: p =
-// 0.5; 6 is the fewest that can reach 0.05). scripts/plots.py judges differences the same way.
+// 0.5; 6 is the fewest that can reach 0.05). The one sign test of the project: the studies' JSON
+// carries its results (studies/sign_test_json.h); scripts/ only presents them.
 struct SignTest {
-    int slower = 0, frames = 0; // frames: the pairs that are not ties
+    static constexpr double kLevel = 0.05; // the two-sided level a difference is called at
+    int slower = 0, frames = 0;            // frames: the pairs that are not ties
     double p = 1;
-    // `a` slower than `b` beyond the noise: at the 5% level, in most pairs.
-    bool slower_beyond_noise() const { return p < 0.05 && 2 * slower > frames; }
+    // `a` slower than `b` beyond the noise: at the level, in most pairs.
+    bool slower_beyond_noise() const { return p < kLevel && 2 * slower > frames; }
+    bool faster_beyond_noise() const { return p < kLevel && 2 * slower < frames; }
+    // "slower", "faster" or "same" (within the noise).
+    const char* verdict() const;
 };
 SignTest sign_test(const std::vector<double>& a, const std::vector<double>& b);
+// The spread of a sample: its upper quartile less its lower, as the sorted values' ranks 3n/4
+// and n/4 (0 for an empty sample).
+double interquartile_range(std::vector<double> values);
 
 } // namespace onlab

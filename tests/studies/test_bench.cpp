@@ -158,7 +158,7 @@ TEST_SUITE("bench")
         t = sign_test({1, 2, 3}, {1, 1, 1}); // a tie says nothing
         CHECK(t.frames == 2);
         CHECK(t.p == doctest::Approx(0.5));
-        // 27 of 30, as scripts/plots.py computes it: 2 (1 + 30 + 435 + 4060) / 2^30
+        // 27 of 30: 2 (1 + 30 + 435 + 4060) / 2^30
         std::vector<double> a(30, 2.0);
         for (int k = 0; k < 3; ++k)
             a[k] = 0.5;
@@ -169,6 +169,19 @@ TEST_SUITE("bench")
             up[k] = k % 2 ? 1.0 : -1.0;
         CHECK(sign_test(up, down).p == doctest::Approx(1.0).epsilon(0.05));
         CHECK(sign_test(std::vector<double>(3000, 1.0), down).p < 1e-300);
+        // The verdict the JSON carries: at the level, the majority's side.
+        CHECK(std::string(sign_test(two, one).verdict()) == "slower");
+        CHECK(std::string(sign_test(one, two).verdict()) == "faster");
+        CHECK(sign_test(one, two).faster_beyond_noise());
+        CHECK(std::string(sign_test({2, 2, 2, 2, 2}, {1, 1, 1, 1, 1}).verdict()) == "same");
+    }
+
+    TEST_CASE("the interquartile range is the sorted sample's ranks 3n/4 less n/4")
+    {
+        CHECK(interquartile_range({}) == 0);
+        CHECK(interquartile_range({5}) == 0);
+        CHECK(interquartile_range({8, 1, 4, 2, 7, 3, 6, 5}) == 7 - 3);
+        CHECK(interquartile_range({1, 2, 3}) == 3 - 1);
     }
 
     TEST_CASE("bench at a size too small to time says so and leaves unmeasured figures empty")
@@ -190,6 +203,13 @@ TEST_SUITE("bench")
                 CHECK(m["shading_ms"].is_null());
             CHECK(m["shading_ratio_to_lambert"].is_null());
             CHECK(m["shading_test"]["p"].get<double>() >= 0.5);
+            CHECK(m["shading_test"]["verdict"] == "same");
+            // Against every other row of the run, by its label; never against itself.
+            CHECK(m["sign_tests"].size() == j["models"].size() - 1);
+            CHECK_FALSE(m["sign_tests"].contains(m["label"].get<std::string>()));
+            CHECK(m["sign_tests"].contains(k == 0 ? "lambert" : "unlit"));
+            CHECK(m["label"] == m["name"].get<std::string>() +
+                                    (m["dispatch"] == "uniform switch" ? " [uniform switch]" : ""));
             CHECK(m["err_vs_on_full_max"].is_number()); // the grid's, for both designs
             // The frame pass reads back the main design only.
             const bool uniform = m["dispatch"] == "uniform switch";
@@ -282,12 +302,24 @@ TEST_SUITE("bench")
         CHECK(s["resolution"].size() == 7);
         CHECK(s["sphere_count"].size() == 5);
         CHECK(s["sphere_count"].back()["spheres"] == 6144);
+        // Each timed item against every other of its row, and on-full's spread over lambert's.
+        for (const json& row : s["resolution"]) {
+            CHECK(row["sign_tests"]["on-full"]["lambert"]["frames"].get<int>() <= 1);
+            CHECK(row["on_full_x_lambert_iqr"].get<double>() == 0); // one frame: no spread
+        }
+        CHECK(s["sphere_count"][0]["sign_tests"]["on-full as tiles"].size() == 4);
 
         r = test::run_onlab(
             {"bench", "--lut-study", "--frames", "1", "--json", (dir / "l.json").string()});
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         const json l = json::parse(test::read_file(dir / "l.json"));
         REQUIRE(l["tables"].size() == 80);
+        for (const json& t : l["tables"]) {
+            CHECK(t["vs_on_simple"]["verdict"] == "same"); // one frame cannot tell
+            CHECK(t["vs_linear"].is_null() == (t["filter"] == "linear"));
+        }
+        CHECK(l["full_model"]["forms"][0]["vs_arithmetic"].is_null());
+        CHECK(l["full_model"]["forms"][1]["vs_arithmetic"]["frames"].get<int>() <= 1);
         double onlab_512 = -1, chapter_512 = -1;
         for (const json& t : l["tables"]) {
             if (t["size"] == 512 && t["format"] == "R32F" && t["filter"] == "linear") {

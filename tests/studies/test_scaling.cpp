@@ -19,7 +19,8 @@ TEST_SUITE("bench")
     {
         platform::HeadlessContext context;
         const ShaderLibrary library(test::glsl_dir());
-        const auto [markdown, text] = run_scaling(context, library, 1, 1, Geometry::mesh);
+        const ScalingReport report = run_scaling(context, library, 1, 1, Geometry::mesh);
+        const std::string markdown = scaling_markdown(report), text = scaling_json(report);
         CHECK(markdown.find("; tessellated mesh, one draw per sphere, RGBA32F, 1x MSAA; ") !=
               std::string::npos);
         CHECK(markdown.find("(impostor)") == std::string::npos);
