@@ -11,16 +11,28 @@ import numpy as np
 DEGREE = 4
 END = np.tan(np.pi / 8)
 
-nodes = END * (np.cos(np.pi * (np.arange(6000) + 0.5) / 6000) + 1) / 2
-basis = np.stack([nodes * (nodes * nodes) ** j for j in range(DEGREE + 1)], 1)
-target = np.arctan(nodes)
-weight = np.ones_like(nodes)
-for _ in range(200):  # weight up where the error is largest: towards the equal-ripple fit
-    coef = np.linalg.lstsq(basis * weight[:, None], target * weight, rcond=None)[0]
-    error = np.abs(basis @ coef - target)
-    weight = weight * (error / error.max() + 1e-4) ** 0.3
-    weight /= weight.max()
-t = np.linspace(0, END, 400001)
-fit = sum(c * t * (t * t) ** j for j, c in enumerate(coef))
-print("P:", ", ".join("%.9g" % c for c in coef))
-print("max |2 t P(t^2) - 2 atan t| = %.2g rad" % (2 * np.abs(fit - np.arctan(t)).max()))
+
+def fit():
+    """P's coefficients, t^0 up."""
+    nodes = END * (np.cos(np.pi * (np.arange(6000) + 0.5) / 6000) + 1) / 2
+    basis = np.stack([nodes * (nodes * nodes) ** j for j in range(DEGREE + 1)], 1)
+    target = np.arctan(nodes)
+    weight = np.ones_like(nodes)
+    for _ in range(200):  # weight up where the error is largest: towards the equal-ripple fit
+        coef = np.linalg.lstsq(basis * weight[:, None], target * weight, rcond=None)[0]
+        error = np.abs(basis @ coef - target)
+        weight = weight * (error / error.max() + 1e-4) ** 0.3
+        weight /= weight.max()
+    return coef
+
+
+def main():
+    coef = fit()
+    t = np.linspace(0, END, 400001)
+    approx = sum(c * t * (t * t) ** j for j, c in enumerate(coef))
+    print("P:", ", ".join("%.9g" % c for c in coef))
+    print("max |2 t P(t^2) - 2 atan t| = %.2g rad" % (2 * np.abs(approx - np.arctan(t)).max()))
+
+
+if __name__ == "__main__":
+    main()

@@ -46,13 +46,22 @@ def read_csv(path):
 
 
 def plots(docs):
+    """docs/albedo.png, the closed forms' errors against the simulation and docs/truth.png."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     data = docs / "data"
-    # --- albedo.png: E(theta_i) per model, one curve per sigma, rho = 1 ---
-    albedo = read_csv(data / "albedo.csv")
+    albedo_plot(plt, docs, read_csv(data / "albedo.csv"))
+    truth = read_csv(data / "truth.csv")
+    closed = read_csv(data / "truth-closed.csv")
+    assert len(truth) == len(closed)
+    truth_errors(data, truth, closed)
+    truth_plot(plt, docs, truth, closed)
+
+
+def albedo_plot(plt, docs, albedo):
+    """albedo.png: E(theta_i) per model, one curve per sigma, rho = 1."""
     models = list(dict.fromkeys(r["model"] for r in albedo))
     cols = 5
     fig, axes = plt.subplots((len(models) + cols - 1) // cols, cols, figsize=(15, 6.4), dpi=100,
@@ -77,10 +86,9 @@ def plots(docs):
     fig.savefig(docs / "albedo.png", metadata=PNG_META)
     plt.close(fig)
 
-    # --- the closed forms against the simulation ---
-    truth = read_csv(data / "truth.csv")
-    closed = read_csv(data / "truth-closed.csv")
-    assert len(truth) == len(closed)
+
+def truth_errors(data, truth, closed):
+    """data/truth-errors.json and .md: each closed form against the simulation."""
     errors = {}
     for m in SINGLE + ALL:
         out = {}
@@ -115,7 +123,9 @@ def plots(docs):
             e["2bounce"]["max"], e["all"]["max"]))
     (data / "truth-errors.md").write_text("\n".join(md) + "\n")
 
-    # --- truth.png: the plane of incidence, simulation with error bars against closed forms ---
+
+def truth_plot(plt, docs, truth, closed):
+    """truth.png: the plane of incidence, the simulation with error bars against closed forms."""
     r_of_sigma = fujii_r(truth, closed)
     fig, axes = plt.subplots(len(SIGMAS), len(PLANE_THETA_I), figsize=(15, 11), dpi=90, sharex=True)
     styles = {"on-full-l1": ("tab:blue", "--"), "on-full": ("tab:blue", "-"),
@@ -181,10 +191,15 @@ def fujii_r(truth, closed):
     return out
 
 
-if __name__ == "__main__":
+def main():
     if sys.argv[1:2] == ["directions"]:
         directions()
     elif sys.argv[1:2] == ["plots"] and len(sys.argv) == 3:
         plots(Path(sys.argv[2]))
     else:
-        sys.exit(__doc__)
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,17 +1,15 @@
 #!/usr/bin/env python3
 """The unlit floor's time taken apart, step by step, as scripts/instructions.py --floor takes
-apart its instructions: the bench frame timed with impostor.vert's points moved off the screen
-(the clear, the draw calls and glFinish, no fragment), then with sphere.frag's main() replaced by
-each of instructions.py's FLOOR_STEPS, each in a copy of glsl/; then the unlit frame itself, and
-on-full's beside it, through the renderer's RGBA16F target. Beside them, the production tree
-with a form that it replaced patched back in, each of REPLACED (instructions.py's variants): its
-lambert and on-full shading against production's. Each step and variant is a bench process of
-its own (its own shader tree), alternating over ROUNDS rounds; a figure is the median over the
-rounds of each run's median frame. Not through RGBA32F: there the constant colour's frame
-took 1.1 ms in one bench process and 2.3 ms in the next on a 2-CPU EPYC, so a median of a few
-runs would only say which of the two came up more. Writes OUT/floor-time.json and
-OUT/floor-time.md. Usage: floor_time.py ONLAB OUT [--rounds N] [BENCH OPTIONS...];
-scripts/tradeoff runs it for docs/data."""
+apart its instructions: the bench frame timed with its points moved off the screen (the clear,
+the draw calls and glFinish, no fragment), then with sphere.frag replaced by each of lab.floor's
+steps (scripts/floor/), each in a copy of the shader tree; then the unlit frame itself, and
+on-full's beside it, through the renderer's RGBA16F target. Each step is a bench process of its
+own (its own shader tree), alternating over ROUNDS rounds; a figure is the median over the rounds
+of each run's median frame. Not through RGBA32F: there the constant colour's frame time changed
+from one bench process to the next by more than the steps differ, so a median of a few runs would
+only say which state came up more. Writes OUT/floor-time.json ("commit": the git commit of the
+shader tree timed) and OUT/floor-time.md. Usage: floor_time.py ONLAB OUT [--rounds N] [BENCH
+OPTIONS...]; scripts/tradeoff runs it for docs/data."""
 
 import json
 import os
@@ -20,32 +18,14 @@ import subprocess
 import sys
 import tempfile
 
-from instructions import (FLOOR_STEPS, FLOOR_WHAT, floor_step_tree, glsl_dir, replace_once,
-                          variant_tree)
-
-# impostor.vert's point position, and the same point off the screen: no fragment is shaded.
-ON_SCREEN = "    gl_Position = vec4(px / onlab_viewport_px * 2.0 - 1.0, 0.0, 1.0);\n"
-OFF_SCREEN = "    gl_Position = vec4(4.0, 4.0, 0.0, 1.0); // off the screen\n"
-# The variants timed beside production: the forms of the impostor's normal and of on_geometry's
-# sines that production's replaced; docs/tradeoff.md sets their times beside their instruction
-# counts (instructions.py's variants of the same names).
-REPLACED = ["normal_one_path", "sines_after_dot"]
+from lab import floor
 
 
 def trees(glsl, tmp):
     """(step, what, shader tree) for each step, the production tree last."""
-    constant_body = FLOOR_STEPS[0][2]
-    out = []
-    for name, what, body, off_screen in (
-            [("off-screen", "the clear, the draw calls and glFinish: the points off the screen, "
-              "no fragment", constant_body, True)] +
-            [(name, what, body, False) for name, what, body in FLOOR_STEPS]):
-        tree = floor_step_tree(glsl, tmp, name, body)
-        if off_screen:
-            replace_once(os.path.join(tree, "impostor.vert"), ON_SCREEN, OFF_SCREEN)
-        out.append((name, what, tree))
-    out.append(("unlit", FLOOR_WHAT, glsl))
-    return out
+    steps = [floor.OFF_SCREEN] + floor.STEPS
+    return ([(name, what, floor.step_tree(glsl, tmp, (name, what, files)))
+             for name, what, files in steps] + [("unlit", floor.FLOOR_WHAT, glsl)])
 
 
 def bench(onlab, tree, bench_args, path):
@@ -73,23 +53,31 @@ def markdown(steps, on_full):
     return "\n".join(lines) + "\n"
 
 
-def main():
-    args = sys.argv[1:]
+def parse(args):
+    """(onlab, out, rounds, bench options); exits 2 with a line naming a bad --rounds."""
     rounds = 5
     if args[2:3] == ["--rounds"]:
-        rounds = int(args[3])
+        value = args[3] if len(args) > 3 else ""
+        if not value.isdigit() or int(value) < 1:
+            print(f"floor_time.py: --rounds '{value}': expected a whole number from 1",
+                  file=sys.stderr)
+            sys.exit(2)
+        rounds = int(value)
         del args[2:4]
     if len(args) < 2:
-        sys.exit(__doc__)
-    onlab, out, *bench_args = args
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
+    return args[0], args[1], rounds, args[2:]
+
+
+def main():
+    onlab, out, rounds, bench_args = parse(sys.argv[1:])
     runs = {}  # step -> [{model: ms}] over the rounds
+    glsl = floor.glsl_dir(bench_args)
     with tempfile.TemporaryDirectory() as tmp:
-        glsl = glsl_dir(bench_args)
         steps = trees(glsl, tmp)
-        timed = [(name, tree) for name, _, tree in steps] + [
-            (name, variant_tree(glsl, tmp, name)) for name in REPLACED]  # in each round
         for k in range(rounds):
-            for name, tree in timed:
+            for name, _, tree in steps:
                 path = os.path.join(tmp, "%s-%d.json" % (name, k))
                 runs.setdefault(name, []).append(bench(onlab, tree, bench_args, path))
         with open(os.path.join(tmp, "unlit-0.json")) as f:
@@ -97,15 +85,9 @@ def main():
     table = [{"step": name, "what": what, "ms": statistics.median(r["unlit"] for r in runs[name])}
              for name, what, _ in steps]
     on_full = statistics.median(r["on-full"] for r in runs["unlit"])
-
-    def shading(name, model):  # the median over the rounds of each run's model above its floor
-        return statistics.median(r[model] - r["unlit"] for r in runs[name])
-
-    replaced = {tree: {model: shading(name, model) for model in ("lambert", "on-full")}
-                for tree, name in [("production", "unlit")] + [(n, n) for n in REPLACED]}
     os.makedirs(out, exist_ok=True)
-    data = {"renderer": renderer, "rounds": rounds, "bench_args": bench_args, "steps": table,
-            "on_full_ms": on_full, "replaced_shading_ms": replaced}
+    data = {"commit": floor.commit_of(glsl), "renderer": renderer, "rounds": rounds,
+            "bench_args": bench_args, "steps": table, "on_full_ms": on_full}
     for name, text in (("floor-time.json", json.dumps(data, indent=1) + "\n"),
                        ("floor-time.md", markdown(table, on_full))):
         with open(os.path.join(out, name + ".tmp"), "w") as f:

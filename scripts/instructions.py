@@ -10,13 +10,14 @@ OUT/instructions.md. Usage: instructions.py [--floor] ONLAB OUT [BENCH OPTIONS..
 scripts/instructions runs it for docs/data with every model and both geometries, and --floor.
 
 With --floor, the unlit floor is taken apart as well ("floor_steps" in the JSON): the same frame
-with sphere.frag's main() replaced, in a copy of the bench's --glsl-dir (default glsl/), first by
-a constant colour written over every fragment of the impostors, then by that with the coverage
-computed and written as alpha; the full unlit frame, counted the same way, is the third step.
-And the frames of lambert and on-full are counted again with 6144 spheres covering the same
-screen (bench --grid 64x96; "fine_grid" in the JSON), where the frame time grows
-(docs/tradeoff.md, Scaling). And some models' frames are counted with the forms that the shaders
-replaced patched back in ("variants": VARIANTS below).
+with sphere.frag replaced, in a copy of the bench's --glsl-dir (default glsl/), by each of
+lab.floor's steps (scripts/floor/): first a constant colour written over every fragment of the
+impostors, then that with the coverage computed and written as alpha; the full unlit frame,
+counted the same way, is the third step. And the frames of lambert and on-full are counted again
+with 6144 spheres covering the same screen (bench --grid 64x96; "fine_grid" in the JSON), where
+the frame time grows (docs/tradeoff.md, Scaling). "commit": the git commit of the shader tree
+counted. The forms that the shaders replaced are counted by ./scripts/old-forms, in a worktree
+of a commit that had them.
 
 Where the CPU has no RDTSCP, ONLAB_VALGRIND_SHIM names tests/valgrind/hwy_timer_shim.cpp's library
 (tests/valgrind/run says why).
@@ -25,10 +26,11 @@ Where the CPU has no RDTSCP, ONLAB_VALGRIND_SHIM names tests/valgrind/hwy_timer_
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 import tempfile
+
+from lab import floor
 
 
 def object_costs(path):
@@ -146,167 +148,6 @@ def markdown(blocks):
     return "\n".join(lines)
 
 
-# sphere.frag's main() for each step of the floor: what every model's frame pays before shading.
-FLOOR_STEPS = [
-    ("constant", "a constant colour over every fragment of the impostors: rasterization and the "
-     "write",
-     """{
-    onlab_o_color = vec4(0.5, 0.5, 0.5, 1.0);
-    onlab_o_inputs = vec4(0.0);
-}
-"""),
-    ("coverage", "and the analytic coverage, written as alpha",
-     """{
-    vec2 d = gl_FragCoord.xy - onlab_v_center_radius_px.xy;
-    float coverage = onlab_coverage_at(length(d), onlab_v_center_radius_px.z);
-    onlab_o_color = vec4(0.5, 0.5, 0.5, coverage);
-    onlab_o_inputs = vec4(0.0);
-}
-"""),
-]
-
-
-# sphere.frag's impostor main() reading the frame's values as impostor.vert's flat outputs, and
-# reading them as uniforms of its own.
-FRAME_FLAT = """void main()
-{
-#ifdef ONLAB_IMPOSTOR
-    vec3 light = onlab_v_light_dir;
-    float irradiance = onlab_v_frame.x;
-    float background = onlab_v_frame.y;
-    bool over_background = onlab_v_frame.z != 0.0;
-"""
-FRAME_UNIFORMS = """#ifdef ONLAB_IMPOSTOR
-uniform vec3 onlab_light_dir;
-uniform float onlab_irradiance;
-uniform float onlab_background;
-uniform bool onlab_over_background;
-#endif
-void main()
-{
-#ifdef ONLAB_IMPOSTOR
-    vec3 light = onlab_light_dir;
-    float irradiance = onlab_irradiance;
-    float background = onlab_background;
-    bool over_background = onlab_over_background;
-"""
-# The impostor's normal as it was, on one path: each slow step after the last.
-NORMAL = "vec3 onlab_impostor_normal(vec2 d, float dist, float r, float coverage)"
-NORMAL_ONE_PATH = """{
-    vec2 xy = d * (coverage < 1.0 ? (r - 0.5 * coverage) / (dist * r) : 1.0 / r);
-    return vec3(xy, sqrt(max(0.0, 1.0 - dot(xy, xy))));
-}
-"""
-
-
-class Body(str):
-    """A patch's text that names a function by its signature: the patch replaces its body, from
-    the brace under the signature to the first brace at a line's start."""
-
-
-# The shader forms that production replaced, each patched back into a copy of glsl/ (name, what,
-# and the patches: file, text or Body, its replacement): counted, each shows what production's
-# form saves over the one it replaced.
-ON = os.path.join("brdf", "oren_nayar.glsl")
-VARIANTS = [
-    ("lut_uniform", "the LUT switch a uniform in each model's program (both sides compiled)",
-     [("sphere.frag", "#ifdef ONLAB_USE_LUT", "#if 0 // ONLAB_USE_LUT ignored")]),
-    ("gl_atan", "on_angle as the GL's atan(y, x)",
-     [(ON, "float on_angle(float sin_t, float cos_t)\n{\n",
-       "float on_angle(float sin_t, float cos_t)\n{\n    return atan(sin_t, cos_t);\n")]),
-    ("view_uniform", "the view a uniform",
-     [("sphere.frag", "const vec3 onlab_view_dir = vec3(0.0, 0.0, 1.0);",
-       "uniform vec3 onlab_view_dir;")]),
-    ("frame_uniforms", "the frame's values uniforms in sphere.frag, not flat inputs",
-     [("sphere.frag", FRAME_FLAT, FRAME_UNIFORMS)]),
-    ("constant_divisions", "the divisions by constants written as divisions (x / PI)",
-     [(os.path.join("brdf", "dispatch.glsl"), "f = rho * (1.0 / PI);", "f = rho / PI;"),
-      (ON, "return rho * ((1.0 / PI) * clamp(dot(n, l), 0.0, 1.0));",
-       "return rho / PI * clamp(dot(n, l), 0.0, 1.0);"),
-      (ON, "return rho * (k * (1.0 / PI));", "return rho / PI * k;"),
-      (ON, "float two_b_pi = (2.0 / PI) * beta;", "float two_b_pi = 2.0 * beta / PI;"),
-      (ON, "float four_ab = (4.0 / (PI * PI)) * alpha * beta;",
-       "float four_ab = 4.0 * alpha * beta / (PI * PI);"),
-      (ON, "    l1 = rho * ((1.0 / PI) * (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +\n"
-       "                              (1.0 - abs(g.cos_phi)) * c3 * cos_i_tan_half));",
-       "    l1 = rho / PI * (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +\n"
-       "                     (1.0 - abs(g.cos_phi)) * c3 * cos_i_tan_half);"),
-      (ON, "l2 = rho * rho * ((0.17 / PI) * g.cos_i * r.r13 * (1.0 - g.cos_phi * two_b_pi * "
-       "two_b_pi));", "l2 = 0.17 * rho * rho / PI * g.cos_i * r.r13 * (1.0 - g.cos_phi * "
-       "two_b_pi * two_b_pi);"),
-      (os.path.join("brdf", "eon.glsl"),
-       "return rho * ((1.0 / PI) * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g)));",
-       "return rho / PI * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));"),
-      (os.path.join("brdf", "eon.glsl"), "return FON_C1 - (1.0 / PI) * g;",
-       "return FON_C1 - g / PI;"),
-      (os.path.join("brdf", "eon.glsl"),
-       "vec3 ms = rho_ms * ((1.0 / (PI * (FON_C1 - FON_C2))) * ar * d_o * d_i * g.cos_i);",
-       "vec3 ms = rho_ms / PI * ar * d_o * d_i / (FON_C1 - FON_C2) * g.cos_i;")]),
-    ("normal_one_path", "the impostor's normal on one path: the rim's scale after dist, z after xy",
-     [("sphere.frag", Body(NORMAL), NORMAL_ONE_PATH)]),
-    ("sines_after_dot", "on_geometry's sines from the projections, after n.l",
-     [(ON, "    vec3 n_x_l = cross(n, l);\n    vec3 n_x_v = cross(n, v);\n"
-       "    float ll = dot(n_x_l, n_x_l);\n    float vv = dot(n_x_v, n_x_v);\n",
-       "    float ll = dot(lp, lp);\n    float vv = dot(vp, vp);\n")]),
-]
-VARIANT_MODELS = "on-simple,chapter-simple,on-full,eon"
-
-
-def replace_once(path, text, replacement):
-    """Replaces the one `text` in the file at `path`; exits where it is not there exactly once
-    (a shader changed under the patch)."""
-    with open(path) as f:
-        source = f.read()
-    if source.count(text) != 1:
-        sys.exit(f"{os.path.basename(sys.argv[0])}: no one {text!r} in {path} to replace")
-    with open(path, "w") as f:
-        f.write(source.replace(text, replacement))
-
-
-def replace_body(path, signature, block):
-    """Replaces the body of the one function `signature` in the file at `path` by `block` (its
-    braces included); exits where there is no one such function."""
-    with open(path) as f:
-        source = f.read()
-    head = "\n" + signature + "\n"
-    if source.count(head) != 1 or "\n}\n" not in source[source.find(head):]:
-        sys.exit(f"{os.path.basename(sys.argv[0])}: no one {signature!r} in {path} to replace")
-    start = source.index(head) + len(head)
-    if not source.startswith("{\n", start) or not block.startswith("{"):
-        sys.exit(f"{os.path.basename(sys.argv[0])}: {signature!r} in {path} is not followed by "
-                 "a brace on the next line, or the replacement is not a braced block")
-    end = source.index("\n}\n", start) + len("\n}\n")
-    with open(path, "w") as f:
-        f.write(source[:start] + block + source[end:])
-
-
-def variant_tree(glsl, tmp, name):
-    """A copy of `glsl` in `tmp` with the patches of VARIANTS' `name`."""
-    patches = {n: p for n, _, p in VARIANTS}
-    if name not in patches:
-        sys.exit(f"{os.path.basename(sys.argv[0])}: no variant {name!r}: {', '.join(patches)}")
-    tree = os.path.join(tmp, "glsl-variant-" + name)  # apart from floor_step_tree's
-    shutil.copytree(glsl, tree)
-    for file, text, replacement in patches[name]:
-        patch = replace_body if isinstance(text, Body) else replace_once
-        patch(os.path.join(tree, file), text, replacement)
-    return tree
-
-
-def variants(onlab, bench_args, tmp):
-    """The frames of VARIANT_MODELS (and the floor) with each of VARIANTS patched in."""
-    glsl = glsl_dir(bench_args)
-    out = []
-    for name, what, _ in VARIANTS:
-        tree = variant_tree(glsl, tmp, name)
-        run = os.path.join(tmp, "run-" + name)
-        os.mkdir(run)
-        bench, dumps = count(onlab, bench_args + ["--models", VARIANT_MODELS, "--geometry",
-                                                  "impostor", "--glsl-dir", tree], run)
-        out.append({"variant": name, "what": what, "rows": frames(bench, dumps)})
-    return out
-
-
 def impostor_frames(onlab, bench_args, extra, tmp, name):
     """The frames of unlit, lambert and on-full through the impostors alone, with the caller's
     bench options and then `extra` (the bench takes an option's last value)."""
@@ -317,42 +158,24 @@ def impostor_frames(onlab, bench_args, extra, tmp, name):
     return bench, {r["model"]: r for r in frames(bench, dumps)}
 
 
-# The floor itself, the last step.
-FLOOR_WHAT = "and the unlit model's colour composited over the background: the floor"
-
-
-def floor_step_tree(glsl, tmp, name, body):
-    """A copy of `glsl` in `tmp` whose sphere.frag main() is `body`: one step of the floor."""
-    tree = os.path.join(tmp, "glsl-" + name)
-    shutil.copytree(glsl, tree)
-    replace_body(os.path.join(tree, "sphere.frag"), "void main()", body)
-    return tree
-
-
 def floor_steps(onlab, bench_args, tmp):
-    """The unlit frame's instructions at each step of FLOOR_STEPS, the shader otherwise that of
+    """The unlit frame's instructions at each of lab.floor's STEPS, the shaders otherwise those of
     the bench's --glsl-dir; then the frame itself, counted the same way. And the same frames
     with 6144 spheres, against the 24 of that last run."""
-    glsl = glsl_dir(bench_args)
+    glsl = floor.glsl_dir(bench_args)
     steps = []
-    for name, what, body in FLOOR_STEPS:
-        tree = floor_step_tree(glsl, tmp, name, body)
+    for step in floor.STEPS:
+        name, what, _ = step
+        tree = floor.step_tree(glsl, tmp, step)
         unlit = impostor_frames(onlab, bench_args, ["--glsl-dir", tree], tmp, name)[1]["unlit"]
         steps.append({"step": name, "what": what, "total": unlit["total"], "jit": unlit["jit"],
                       "llvmpipe_c": unlit["llvmpipe_c"]})
     coarse = impostor_frames(onlab, bench_args, [], tmp, "floor")[1]
-    steps.append({"step": "unlit", "what": FLOOR_WHAT, "total": coarse["unlit"]["total"],
+    steps.append({"step": "unlit", "what": floor.FLOOR_WHAT, "total": coarse["unlit"]["total"],
                   "jit": coarse["unlit"]["jit"], "llvmpipe_c": coarse["unlit"]["llvmpipe_c"]})
     fine_bench, fine = impostor_frames(onlab, bench_args, ["--grid", "64x96"], tmp, "fine-grid")
     return steps, {"grid": fine_bench["grid"], "rows": list(fine.values()),
                    "coarse_rows": list(coarse.values()), "drawn_as": fine_bench["primitive"]}
-
-
-def glsl_dir(bench_args):
-    for k, a in enumerate(bench_args[:-1]):
-        if a == "--glsl-dir":
-            return bench_args[k + 1]
-    return os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "glsl")
 
 
 def main():
@@ -366,15 +189,11 @@ def main():
         bench, dumps = count(onlab, bench_args, tmp)
         rows = frames(bench, dumps)
         steps, fine = floor_steps(onlab, bench_args, tmp) if floor_study else (None, None)
-        replaced = variants(onlab, bench_args, tmp) if floor_study else None
     blocks = shading(rows)
     os.makedirs(out, exist_ok=True)
-    for name, text in (("instructions.json", json.dumps({"renderer": bench["renderer"],
-                                                         "size": bench["size"], "rows": rows,
-                                                         "floor_steps": steps,
-                                                         "fine_grid": fine,
-                                                         "variants": replaced},
-                                                        indent=1) + "\n"),
+    data = {"commit": floor.commit_of(floor.glsl_dir(bench_args)), "renderer": bench["renderer"],
+            "size": bench["size"], "rows": rows, "floor_steps": steps, "fine_grid": fine}
+    for name, text in (("instructions.json", json.dumps(data, indent=1) + "\n"),
                        ("instructions.md", markdown(blocks))):
         with open(os.path.join(out, name + ".tmp"), "w") as f:
             f.write(text)

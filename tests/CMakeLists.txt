@@ -83,16 +83,22 @@ add_test(NAME "docs: commands and figures" COMMAND python3 ${CMAKE_CURRENT_SOURC
 # COST orders a fresh checkout's run, which has no timings of an earlier one.
 set_tests_properties("docs: commands and figures" PROPERTIES COST 10000)
 
-# scripts/floor_time.py at a small frame, one round: its patched shader trees still build and
-# every step is timed (tests/studies/floor_time.py).
+# scripts/floor_time.py at a small frame, one round: each step's shader tree (scripts/floor/'s
+# shaders in a copy of glsl/) builds and draws, and every step is timed (tests/studies/floor_time.py).
 add_test(NAME "studies: scripts/floor_time.py takes the floor apart"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/floor_time.py
                  ${PROJECT_SOURCE_DIR}/scripts/floor_time.py $<TARGET_FILE:onlab>)
-# The same for scripts/instructions.py's variants: every patch still applies, and each patched
-# shader tree still draws (tests/studies/variants.py).
-add_test(NAME "studies: scripts/instructions.py's variants still patch glsl/"
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/variants.py
-                 ${PROJECT_SOURCE_DIR}/scripts $<TARGET_FILE:onlab> ${PROJECT_SOURCE_DIR}/glsl)
+
+# scripts/lab, the Python package that writes the docs' pages from docs/data/: pytest (Debian's
+# python3-pytest, under Debian's python3, which has it and matplotlib) on fixture JSON against
+# golden Markdown, and on the committed data against the committed pages (tests/scripts/).
+add_test(NAME "scripts: pytest" COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+# Every Python file of the project through pyflakes (python3-pyflakes): names undefined or unused,
+# imports shadowed; no style rules, so that it fails only on what is wrong.
+file(GLOB_RECURSE onlab_python CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.py)
+add_test(NAME "scripts: pyflakes" COMMAND /usr/bin/python3 -m pyflakes ${onlab_python})
 
 # valgrind memcheck of one render and one GL eval (about 20 s each): any error, or a definite leak
 # that is not Mesa's own (valgrind/mesa.supp), fails. Not in the sanitizer build, whose ASan

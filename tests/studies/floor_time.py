@@ -1,10 +1,8 @@
 #!/usr/bin/env python3
 """scripts/floor_time.py on a 96x54 frame of two spheres (cells wide enough for points), one
-round: every step's shader tree must still take its patch (the script exits otherwise, so that
-a change to sphere.frag or impostor.vert that the patch no longer matches fails here, not in
-./scripts/tradeoff), and the JSON must hold the four steps in order, each with a frame time,
-on-full's frame beside the floor's, and lambert's and on-full's shading in production's tree and
-in each of the replaced forms (a patch of its own). Usage: floor_time.py SCRIPT ONLAB."""
+round: every step's shader tree (scripts/floor/'s shaders over a copy of glsl/) must build and
+draw, and the JSON must hold the four steps in order, each with a frame time, on-full's frame
+beside the floor's, and the commit of the tree it timed. Usage: floor_time.py SCRIPT ONLAB."""
 import json
 import subprocess
 import sys
@@ -25,10 +23,8 @@ if names != ["off-screen", "constant", "coverage", "unlit"]:
     failures.append(f"steps {names}")
 if not all(st["ms"] > 0 for st in data["steps"]) or not data["on_full_ms"] > 0:
     failures.append(f"a frame time not above 0: {data}")
-replaced = data.get("replaced_shading_ms", {})
-if sorted(replaced) != ["normal_one_path", "production", "sines_after_dot"] or any(
-        sorted(times) != ["lambert", "on-full"] for times in replaced.values()):
-    failures.append(f"replaced_shading_ms: {replaced}")
+if "commit" not in data:
+    failures.append(f"no commit: {sorted(data)}")
 if len(table) != 2 + len(names) + 1:
     failures.append(f"floor-time.md: {len(table)} lines:\n" + "\n".join(table))
 if failures:
