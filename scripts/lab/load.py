@@ -24,7 +24,8 @@ def split_dispatch(report):
     main = [m for m in rows if m.get("geometry", "impostor") != "mesh" or
             all(r.get("geometry") == "mesh" for r in rows)]
     report["mesh"] = [m for m in rows if m not in main]
-    report["models"] = [m for m in main if m.get("dispatch", "per-model program") != "uniform switch"]
+    report["models"] = [m for m in main
+                        if m.get("dispatch", "per-model program") != "uniform switch"]
     report["uniform"] = [m for m in main if m.get("dispatch") == "uniform switch"]
     return report
 

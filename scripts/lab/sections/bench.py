@@ -81,8 +81,8 @@ def geometry_targets(new, old, production, scaling):
              old[name]["ms_median"] / new[name]["ms_median"], ">=", 5)
             for name in ("lambert", "on-full")]
     rows.append(("unlit floor <= %.0f%% of an on-full frame (production run)" %
-                 (100 * FLOOR_SHARE_GOAL), prod["unlit"]["ms_median"] / prod["on-full"]["ms_median"],
-                 "<=", FLOOR_SHARE_GOAL))
+                 (100 * FLOOR_SHARE_GOAL),
+                 prod["unlit"]["ms_median"] / prod["on-full"]["ms_median"], "<=", FLOOR_SHARE_GOAL))
     rows += [(what, shade[a] / shade[b] if shade.get(a) and shade.get(b) else None, "<=", limit)
              for what, a, b, limit in SHADING_TARGETS]
     counts = scaling["sphere_count"]
@@ -146,9 +146,9 @@ def guards_conclusion(verdicts):
         return GUARDS_FASTER
     if any(v > 0 for v in verdicts):
         return GUARDS_SLOWER
-    return "No cost of the guards is measurable in this run: %s within the frame-to-frame noise." % (
-        "both differences are" if all(v == 0 for v in verdicts) else
-        "one guarded form ran faster, the other's difference is")
+    return ("No cost of the guards is measurable in this run: %s within the frame-to-frame "
+            "noise." % ("both differences are" if all(v == 0 for v in verdicts) else
+        "one guarded form ran faster, the other's difference is"))
 
 
 def robustness(report):
@@ -273,7 +273,8 @@ def bench_table(report, truth):
            "RMS vs V-cavity simulation |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for m in report["models"]:
         frame = m["frame_vs_own"]
-        out.append("| %s | %.2f (%.2f-%.2f) | %.2f | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        out.append("| %s | %.2f (%.2f-%.2f) | %.2f | %s | %s | %s | %s | %s | %s | %s | %s | %s |"
+                   % (
             m["name"], m["ms_median"], m["ms_min"], m["ms_max"], m["ratio_to_lambert"],
             cell(m["shading_ms"], "%.2f"), cell(m["shading_ratio_to_lambert"], "%.2f"),
             cell(m["err_vs_on_full_max"], "%.3g", "-"), cell(m["err_vs_on_full_rms"], "%.3g", "-"),

@@ -70,8 +70,8 @@ def count_words(c, t):
     """The floor's share of the instructions, and onlab's shading against the chapter's."""
     words = []
     if "unlit" in c and "on-full" in c:
-        words.append("The unlit floor is %.0f%% of an `on-full` frame's instructions (%.0f%% of its "
-                     "time above)." % (100 * c["unlit"]["total"] / c["on-full"]["total"],
+        words.append("The unlit floor is %.0f%% of an `on-full` frame's instructions (%.0f%% of "
+                     "its time above)." % (100 * c["unlit"]["total"] / c["on-full"]["total"],
                                        100 * t["unlit"]["ms_median"] / t["on-full"]["ms_median"]))
     for a, b, target in (("on-simple", "chapter-simple", 1 / 1.7),
                          ("on-full", "chapter-full", 1 / 1.5), ("on-simple", "lambert", 1.5)):
@@ -176,7 +176,8 @@ def time_against_count(c, t):
     chapter-full)."""
     def ns_per_instruction(name):
         sh = t.get(name, {}).get("shading_ms")
-        return 1e6 * sh / c[name]["shading"] if name in c and sh and c[name]["shading"] > 0 else None
+        ok = name in c and sh and c[name]["shading"] > 0
+        return 1e6 * sh / c[name]["shading"] if ok else None
 
     pairs = [(a, b, ns_per_instruction(a), ns_per_instruction(b))
              for a, b in (("on-simple", "chapter-simple"), ("on-full", "chapter-full"))]

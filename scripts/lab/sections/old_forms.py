@@ -9,8 +9,8 @@ REPLACED_INTRO = (
     "shading instructions of each model's frame, in M above the unlit floor, and the floor's whole "
     "frame.%s")
 NOISE = (
-    " Each variant is counted in a run of its own: there the unpatched floor's frame came out up to "
-    "%.2f M from the production run's, so a shading figure here is good to about that.")
+    " Each variant is counted in a run of its own: there the unpatched floor's frame came out up "
+    "to %.2f M from the production run's, so a shading figure here is good to about that.")
 # What each variant's count means: (variant, the text where it costs more than 5%, else), each
 # filled with the model that it costs most and by how many %.
 LESSONS = (
@@ -34,8 +34,8 @@ FRAME_UNIFORMS = (
 DIVISIONS = (
     "With the divisions by constants written as divisions (x / PI), `lambert` runs %.0f%% more "
     "shading instructions and `on-full` %.0f%% more: llvmpipe divides, one division for each "
-    "channel of a vec3, so the shaders multiply by the reciprocal, which the compiler folds, and by "
-    "the colour last.")
+    "channel of a vec3, so the shaders multiply by the reciprocal, which the compiler folds, and "
+    "by the colour last.")
 
 
 def floor_of(rows):
@@ -115,13 +115,13 @@ def replaced_forms(old):
 
 
 NORMAL = (
-    "The impostor's normal shows what the shading time follows. llvmpipe computes both sides of the "
-    "choice between a fully covered pixel's normal and a silhouette pixel's, for every pixel, and "
-    "every shading step waits for the normal. In the form that production replaced, the "
+    "The impostor's normal shows what the shading time follows. llvmpipe computes both sides of "
+    "the choice between a fully covered pixel's normal and a silhouette pixel's, for every pixel, "
+    "and every shading step waits for the normal. In the form that production replaced, the "
     "silhouette's scale was a division after dist's square root, and z a square root after the "
     "scaled xy: one slow operation after another, on every pixel's path. Production's inside waits "
-    "on d alone, and the silhouette's slow operations run side by side (glsl/sphere.frag). Timed in "
-    "the same rounds (`./scripts/old-forms`: scripts/floor_time.py on commit %s, "
+    "on d alone, and the silhouette's slow operations run side by side (glsl/sphere.frag). Timed "
+    "in the same rounds (`./scripts/old-forms`: scripts/floor_time.py on commit %s, "
     "docs/data/old-forms.json), `on-full` shades in %.2f ms with production's normal against %.2f "
     "ms with the old one, and `lambert` in %.2f against %.2f.%s %s")
 CHAIN = (
