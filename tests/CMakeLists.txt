@@ -92,13 +92,16 @@ add_test(NAME "studies: scripts/floor_time.py takes the floor apart"
 # scripts/lab, the Python package that writes the docs' pages from docs/data/: pytest (Debian's
 # python3-pytest, under Debian's python3, which has it and matplotlib) on fixture JSON against
 # golden Markdown, and on the committed data against the committed pages (tests/scripts/).
-add_test(NAME "scripts: pytest" COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
-                                        ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
 # Every Python file of the project through pyflakes (python3-pyflakes): names undefined or unused,
-# imports shadowed; no style rules, so that it fails only on what is wrong.
-file(GLOB_RECURSE onlab_python CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.py)
-add_test(NAME "scripts: pyflakes" COMMAND /usr/bin/python3 -m pyflakes ${onlab_python})
+# imports shadowed; no style rules, so that it fails only on what is wrong. Neither runs C++, so
+# only the normal build registers them, not the sanitizer or coverage builds.
+if(NOT ONLAB_SANITIZE AND NOT ONLAB_COVERAGE)
+  add_test(NAME "scripts: pytest" COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+  file(GLOB_RECURSE onlab_python CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py
+       ${CMAKE_CURRENT_SOURCE_DIR}/*.py)
+  add_test(NAME "scripts: pyflakes" COMMAND /usr/bin/python3 -m pyflakes ${onlab_python})
+endif()
 
 # valgrind memcheck of one render and one GL eval (about 20 s each): any error, or a definite leak
 # that is not Mesa's own (valgrind/mesa.supp), fails. Not in the sanitizer build, whose ASan
