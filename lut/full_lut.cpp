@@ -5,13 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "base/numbers.h"
 #include "brdf/oren_nayar.h"
 
 namespace onlab {
 
 namespace {
-
-constexpr double kPi = brdf::kPi<double>;
 
 // The angle-dependent factors of eq. 30 and eq. 39 at texel coordinates u = sqrt(1 - cos): C2's
 // with cos(beta) folded into tan(beta), C3's with cos_i folded into tan((alpha + beta)/2) (see

@@ -65,7 +65,7 @@ onlab_layer_tests(render onlab_render onlab_platform EGL)
 onlab_layer_tests(truth onlab_truth)
 onlab_layer_tests(studies onlab_studies EGL)
 onlab_layer_tests(cli onlab_cli)
-onlab_layer_tests(e2e nlohmann_json::nlohmann_json EGL)
+onlab_layer_tests(e2e onlab_base nlohmann_json::nlohmann_json EGL)
 onlab_layer_tests(ui onlab_ui onlab_gl PkgConfig::IMGUI NO_DISCOVERY)
 # A real window on a virtual X server (Debian's xvfb; scripts/setup installs it): the whole
 # executable under one server. -noreset: Xvfb otherwise resets when its last client leaves, and

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <thread>
 
@@ -159,6 +160,59 @@ std::string read_file(const fs::path& path)
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+namespace {
+
+std::vector<std::string> split_commas(const std::string& line)
+{
+    std::vector<std::string> fields;
+    std::istringstream in(line);
+    for (std::string field; std::getline(in, field, ',');)
+        fields.push_back(field);
+    return fields;
+}
+
+} // namespace
+
+std::vector<ReferenceRow> reference_values()
+{
+    const fs::path path = source_dir() / "tests/data/oren_nayar_values.csv";
+    const std::string inputs = "theta_i,theta_r,phi,sigma,rho";
+    std::vector<std::string> header;
+    std::vector<ReferenceRow> rows;
+    int n = 0;
+    for (const std::string& line : lines_of(read_file(path))) {
+        const std::string where = path.string() + ":" + std::to_string(++n);
+        if (line.empty() || line[0] == '#')
+            continue;
+        if (header.empty()) {
+            header = split_commas(line);
+            if (line.rfind(inputs + ",", 0) != 0 || header.size() < 6)
+                throw std::runtime_error(where + ": expected the header " + inputs + ",MODEL...");
+            continue;
+        }
+        const std::vector<std::string> fields = split_commas(line);
+        if (fields.size() != header.size())
+            throw std::runtime_error(where + ": " + std::to_string(fields.size()) +
+                                     " fields, not " + std::to_string(header.size()));
+        std::vector<double> v;
+        for (const std::string& f : fields) {
+            char* end = nullptr;
+            v.push_back(std::strtod(f.c_str(), &end));
+            if (f.empty() || *end != '\0')
+                throw std::runtime_error(where + ": '" + f + "' is not a number");
+        }
+        const std::string given =
+            fields[0] + "," + fields[1] + "," + fields[2] + "," + fields[3] + "," + fields[4];
+        ReferenceRow r{given, v[0], v[1], v[2], v[3], v[4], {}};
+        for (size_t c = 5; c < header.size(); ++c)
+            r.value[header[c]] = v[c];
+        rows.push_back(r);
+    }
+    if (rows.empty())
+        throw std::runtime_error(path.string() + ": no rows");
+    return rows;
 }
 
 void exit_child(int status)

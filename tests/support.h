@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,6 +70,18 @@ std::string read_file(const std::filesystem::path& path);
 // Writes text as its bytes (a NUL included), making the folders on the way.
 void write_file(const std::filesystem::path& path, const std::string& text);
 std::vector<std::string> lines_of(const std::string& text);
+
+// One row of tests/data/oren_nayar_values.csv, the values of Lr/E0 (1/sr) computed independently
+// of onlab from the paper's equations: the inputs as the file writes them and as numbers, and
+// the value of each model column (lambert, on-full, on-full-l1, on-simple, on-simple-057).
+struct ReferenceRow {
+    std::string inputs; // "theta_i,theta_r,phi,sigma,rho", the row's first five fields as written
+    double theta_i, theta_r, phi, sigma, rho;
+    std::map<std::string, double> value;
+};
+// The file's rows in its order; std::runtime_error naming the line if one is malformed, so that a
+// broken file fails the tests that read it rather than leaving them less to check.
+std::vector<ReferenceRow> reference_values();
 
 // Ends a test's forked child at once (_exit: the parent's atexit handlers and static destructors
 // are not the child's to run), with its gcov counters written first in the coverage build, so

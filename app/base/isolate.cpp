@@ -21,12 +21,14 @@
 #include <cstring>
 #include <iostream>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "base/coverage.h"
 #include "base/errors.h"
 #include "base/fd.h"
+#include "base/format.h"
 #include "base/parse.h"
 
 namespace onlab {
@@ -181,16 +183,17 @@ class Child {
     Child(const Child&) = delete;
     Child& operator=(const Child&) = delete;
 
-    // Its wait status if it has exited, without blocking.
-    bool exited(int& status)
+    // Its wait status if it has exited, without blocking; nullopt while it runs.
+    std::optional<int> exited()
     {
+        int status = 0;
         const pid_t r = ::waitpid(pid_, &status, WNOHANG);
         if (r == pid_ || (r < 0 && errno != EINTR)) { // ECHILD: reaped elsewhere, status unknown
             known_ = r == pid_;
             pid_ = -1;
-            return true;
+            return status;
         }
-        return false;
+        return std::nullopt;
     }
     void kill_and_reap()
     {
@@ -239,23 +242,24 @@ bool read_to_end(int fd, std::string& bytes, bool bounded, Clock::time_point dea
     }
 }
 
-// The pipe's end comes at the child's exit, a moment before waitpid can see it.
-bool wait_exit(Child& child, int& status, bool bounded, Clock::time_point deadline)
+// The pipe's end comes at the child's exit, a moment before waitpid can see it: its wait status,
+// or nullopt at the deadline.
+std::optional<int> wait_exit(Child& child, bool bounded, Clock::time_point deadline)
 {
-    while (!child.exited(status)) {
+    for (;;) {
+        if (const std::optional<int> status = child.exited())
+            return status;
         if (bounded && Clock::now() >= deadline)
-            return false;
+            return std::nullopt;
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    return true;
 }
 
 [[noreturn]] void out_of_memory(const IsolateLimits& limits)
 {
     const double mib = double(limits.memory_bytes) / (1 << 20);
-    char buf[32];
-    std::snprintf(buf, sizeof buf, mib >= 100 ? "%.0f" : "%.3g", mib); // no 1.04858e+06
-    throw UsageError(limits.what + ": ran out of memory (limit " + buf + " MiB, " +
+    const std::string shown = format_text(mib >= 100 ? "%.0f" : "%.3g", mib); // no 1.04858e+06
+    throw UsageError(limits.what + ": ran out of memory (limit " + shown + " MiB, " +
                      limits.memory_option + ")");
 }
 
@@ -350,14 +354,15 @@ std::string run_isolated(const std::function<std::string()>& work, const Isolate
         Clock::now() + std::chrono::duration_cast<Clock::duration>(
                            std::chrono::duration<double>(std::min(limits.seconds, 1e9)));
     std::string bytes;
-    int status = 0;
-    if (!read_to_end(fds[0], bytes, bounded, deadline) ||
-        !wait_exit(child, status, bounded, deadline)) {
+    const std::optional<int> status = read_to_end(fds[0], bytes, bounded, deadline)
+                                          ? wait_exit(child, bounded, deadline)
+                                          : std::nullopt;
+    if (!status) {
         child.kill_and_reap();
         throw UsageError(limits.what + ": no result after " + format_number(limits.seconds) +
                          " s (" + limits.time_option + ")");
     }
-    return verdict(bytes, status, child.status_known(), *record, limits);
+    return verdict(bytes, *status, child.status_known(), *record, limits);
 }
 
 } // namespace onlab

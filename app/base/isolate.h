@@ -26,6 +26,9 @@ constexpr bool kIsolateBoundsMemory = false;
 constexpr bool kIsolateBoundsMemory = true;
 #endif
 
+// The wall clock of a user model's whole isolated run unless --timeout says otherwise.
+constexpr double kDefaultTimeoutSeconds = 600;
+
 struct IsolateLimits {
     std::size_t memory_bytes = 0; // the child's RLIMIT_AS (its whole address space); 0: none
     double seconds = 0;           // wall clock from the fork to the result; <= 0: none

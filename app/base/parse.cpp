@@ -5,12 +5,13 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <utility>
 
 #include "base/errors.h"
+#include "base/format.h"
+#include "base/numbers.h"
 
 namespace onlab {
 
@@ -70,7 +71,6 @@ bool is_hidden_control(char32_t cp)
 std::string printable(const std::string& text)
 {
     std::string out;
-    char buf[16];
     for (size_t i = 0; i < text.size();) {
         const auto u = static_cast<unsigned char>(text[i]);
         if (u >= 0x20 && u < 0x7f) {
@@ -79,20 +79,16 @@ std::string printable(const std::string& text)
             out += u == '\n' ? "\\n" : u == '\r' ? "\\r" : "\\t";
             ++i;
         } else if (u < 0x80) { // the other C0 controls and DEL
-            std::snprintf(buf, sizeof buf, "\\u%04x", u);
-            out += buf;
+            out += format_text("\\u%04x", u);
             ++i;
         } else if (const auto [cp, length] = decode_utf8(text, i); length == 0) {
-            std::snprintf(buf, sizeof buf, "\\x%02x", u); // not UTF-8: the byte, as a byte
-            out += buf;
+            out += format_text("\\x%02x", u); // not UTF-8: the byte, as a byte
             ++i;
         } else {
-            if (is_hidden_control(cp)) {
-                std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(cp));
-                out += buf;
-            } else {
+            if (is_hidden_control(cp))
+                out += format_text("\\u%04x", static_cast<unsigned>(cp));
+            else
                 out.append(text, i, length);
-            }
             i += length;
         }
     }
@@ -104,14 +100,7 @@ std::string cut_text(const std::string& text, size_t max)
     return text.size() <= max ? text : text.substr(0, max) + "...";
 }
 
-std::string format_number(double x)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return buf;
-}
-
-bool parse_finite(const std::string& text, double& value)
+std::optional<double> parse_finite(const std::string& text)
 {
     // Decimal or scientific notation only: std::from_chars takes no hex floats, signs other than
     // a leading minus, or spaces, and says when a value is out of range.
@@ -119,8 +108,11 @@ bool parse_finite(const std::string& text, double& value)
     const char* last = first + text.size();
     if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
         ++first; // from_chars takes no '+', and "+-1" is not a number
+    double value = 0;
     const auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
-    return first != last && error == std::errc() && end == last && std::isfinite(value);
+    if (first != last && error == std::errc() && end == last && std::isfinite(value))
+        return value;
+    return std::nullopt;
 }
 
 namespace {
@@ -186,11 +178,11 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
 
 int parse_whole(const std::string& option, const std::string& text, int min, int max)
 {
-    double v = 0;
-    if (!parse_finite(text, v) || v != std::floor(v) || v < min || v > max)
+    const std::optional<double> v = parse_finite(text);
+    if (!v || *v != std::floor(*v) || *v < min || *v > max)
         bad(option, text,
             "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max));
-    return static_cast<int>(v);
+    return static_cast<int>(*v);
 }
 
 int parse_positive_int(const std::string& option, const std::string& text, int max)
@@ -202,13 +194,17 @@ std::pair<int, int> parse_whole_pair(const std::string& option, const std::strin
                                      int max, const std::string& form)
 {
     const std::vector<std::string> parts = split(text, 'x');
-    double a = 0, b = 0;
-    if (parts.size() != 2 || !parse_finite(parts[0], a) || !parse_finite(parts[1], b) ||
-        a != std::floor(a) || b != std::floor(b) || a < min || b < min || a > max || b > max)
+    const auto whole = [&](const std::string& part) {
+        const std::optional<double> v = parse_finite(part);
+        return v && *v == std::floor(*v) && *v >= min && *v <= max ? v : std::nullopt;
+    };
+    const std::optional<double> a = parts.size() == 2 ? whole(parts[0]) : std::nullopt;
+    const std::optional<double> b = parts.size() == 2 ? whole(parts[1]) : std::nullopt;
+    if (!a || !b)
         bad(option, text,
             "expected " + form + ", whole numbers from " + std::to_string(min) + " to " +
                 std::to_string(max));
-    return {static_cast<int>(a), static_cast<int>(b)};
+    return {static_cast<int>(*a), static_cast<int>(*b)};
 }
 
 Size parse_size(const std::string& option, const std::string& text)
@@ -216,12 +212,14 @@ Size parse_size(const std::string& option, const std::string& text)
     const std::vector<std::string> parts = split(text, 'x');
     if (parts.size() != 2)
         bad(option, text, "expected WIDTHxHEIGHT, for example 1280x720");
-    double w = 0, h = 0;
-    const double limit = 1 << 20;
-    if (!parse_finite(parts[0], w) || !parse_finite(parts[1], h) || w != std::floor(w) ||
-        h != std::floor(h) || w < 1 || h < 1 || w > limit || h > limit)
+    const auto whole = [](const std::string& part) {
+        const std::optional<double> v = parse_finite(part);
+        return v && *v == std::floor(*v) && *v >= 1 && *v <= 1 << 20 ? v : std::nullopt;
+    };
+    const std::optional<double> w = whole(parts[0]), h = whole(parts[1]);
+    if (!w || !h)
         bad(option, text, "width and height must be whole numbers from 1 up");
-    return {static_cast<int>(w), static_cast<int>(h)};
+    return {static_cast<int>(*w), static_cast<int>(*h)};
 }
 
 namespace {
@@ -234,13 +232,13 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
 {
     std::vector<double> values;
     for (const std::string& part : split(text, ',')) {
-        double v = 0;
-        if (!parse_finite(part, v))
+        const std::optional<double> v = parse_finite(part);
+        if (!v)
             bad(option, text, std::string(what) + " '" + part + "' is not a finite number");
-        const std::string why = out_of_range(v);
+        const std::string why = out_of_range(*v);
         if (!why.empty())
             bad(option, text, std::string(what) + " " + part + " " + why);
-        values.push_back(v);
+        values.push_back(*v);
     }
     return values;
 }
@@ -282,28 +280,29 @@ std::vector<int> parse_indices(const std::string& option, const std::string& tex
 std::vector<double> parse_incidence_angles(const std::string& option, const std::string& text)
 {
     return parse_number_list(option, text, "angle", [](double a) {
-        return a < 0 || a >= M_PI / 2
-                   ? "must be within [0, pi/2) radians (at pi/2 no light arrives)"
-                   : "";
+        return a < 0 || a >= kPi / 2 ? "must be within [0, pi/2) radians (at pi/2 no light arrives)"
+                                     : "";
     });
 }
 
-void parse_light(const std::string& option, const std::string& text, double& theta_deg,
-                 double& phi_deg)
+LightAngles parse_light(const std::string& option, const std::string& text)
 {
     const std::vector<std::string> parts = split(text, ',');
-    if (parts.size() != 2 || !parse_finite(parts[0], theta_deg) || !parse_finite(parts[1], phi_deg))
+    const std::optional<double> theta = parts.size() == 2 ? parse_finite(parts[0]) : std::nullopt;
+    const std::optional<double> phi = parts.size() == 2 ? parse_finite(parts[1]) : std::nullopt;
+    if (!theta || !phi)
         bad(option, text, "expected THETA_DEG,PHI_DEG, for example 45,135");
-    if (theta_deg < 0 || theta_deg > 180)
+    if (*theta < 0 || *theta > 180)
         bad(option, text, "theta " + parts[0] + " must be within [0, 180] degrees");
+    return {*theta, *phi};
 }
 
 double parse_rho(const std::string& option, const std::string& text)
 {
-    double rho = 0;
-    if (!parse_finite(text, rho) || rho < 0 || rho > 1)
+    const std::optional<double> rho = parse_finite(text);
+    if (!rho || *rho < 0 || *rho > 1)
         bad(option, text, "the albedo must be a number within [0, 1]");
-    return rho;
+    return *rho;
 }
 
 } // namespace onlab

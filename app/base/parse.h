@@ -1,6 +1,7 @@
 // Parsing and validating command-line values; every failure is a UsageError naming the value.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,8 +22,10 @@ std::vector<int> parse_indices(const std::string& option, const std::string& tex
                                const char* what);
 // theta_i in radians within [0, pi/2): "0,0.5,1.2".
 std::vector<double> parse_incidence_angles(const std::string& option, const std::string& text);
-void parse_light(const std::string& option, const std::string& text, double& theta_deg,
-                 double& phi_deg); // "45,135"
+struct LightAngles {
+    double theta_deg, phi_deg;
+};
+LightAngles parse_light(const std::string& option, const std::string& text); // "45,135"
 double parse_rho(const std::string& option, const std::string& text);
 int parse_whole(const std::string& option, const std::string& text, int min, int max);
 // "AxB", two whole numbers from min to max each (bench --grid's ROWSxCOLUMNS); refused naming
@@ -30,8 +33,9 @@ int parse_whole(const std::string& option, const std::string& text, int min, int
 std::pair<int, int> parse_whole_pair(const std::string& option, const std::string& text, int min,
                                      int max, const std::string& form);
 int parse_positive_int(const std::string& option, const std::string& text, int max); // min 1
-// A lookup table's texels a side: a table needs 2 to interpolate.
-constexpr int kMinLutSize = 2, kMaxLutSize = 8192;
+// A lookup table's texels a side: a table needs 2 to interpolate; onlab's sin*tan table's
+// default (render, eval, lut).
+constexpr int kMinLutSize = 2, kMaxLutSize = 8192, kDefaultLutSize = 512;
 
 // The largest sigma (radians) onlab takes from a user, everywhere (--sigmas, scene files, eval's
 // CSV): far past where every model has converged (sigma^2/(sigma^2 + 0.09) is 1 to 1e-13), and a
@@ -46,11 +50,9 @@ constexpr double kMaxSigma = 1e6;
 std::string printable(const std::string& text);
 // text cut to at most max bytes, "..." marking a cut: what a message may quote of a user's text.
 std::string cut_text(const std::string& text, size_t max);
-// A number as a message writes it: "%g" (0.5, 20, 1e-06).
-std::string format_number(double x);
 
-// Strict number parsing: the whole text, finite. Returns false otherwise.
-bool parse_finite(const std::string& text, double& value);
+// Strict number parsing: the whole text, finite; nullopt otherwise.
+std::optional<double> parse_finite(const std::string& text);
 
 // The name in `known` that `word` most likely misspells, for a "did you mean" hint: the closest
 // by edit distance (case aside) if within one edit of a word of up to 4 letters, two of a longer

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/numbers.h"
+
 namespace onlab {
 
 GaussLegendre gauss_legendre(int n)
@@ -14,7 +16,7 @@ GaussLegendre gauss_legendre(int n)
     g.w.resize(n);
     for (int i = 0; i < (n + 1) / 2; ++i) {
         // Tricomi's estimate of the i-th root, then Newton on P_n(x) by the three-term recurrence.
-        double x = std::cos(M_PI * (i + 0.75) / (n + 0.5));
+        double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
         double dp = 0;
         for (int iter = 0; iter < 100; ++iter) {
             double p0 = 1, p1 = x;
@@ -45,8 +47,8 @@ void hemisphere_nodes(double theta_i, const GaussLegendre& rule,
                       std::vector<double>& weights)
 {
     const glm::dvec3 l = light_direction(theta_i);
-    const double theta_edges[] = {0.0, theta_i, M_PI / 2};
-    const double phi_edges[] = {0.0, M_PI / 2, M_PI};
+    const double theta_edges[] = {0.0, theta_i, kPi / 2};
+    const double phi_edges[] = {0.0, kPi / 2, kPi};
     for (int a = 0; a < 2; ++a) {
         const double t0 = theta_edges[a], t1 = theta_edges[a + 1];
         if (!(t1 > t0))
@@ -95,7 +97,7 @@ Albedo directional_albedo(const Radiance& radiance, double theta_i, int n)
 
 Albedo directional_albedo_batched(const RadianceBatch& radiance, double theta_i, int n)
 {
-    if (!(theta_i >= 0 && theta_i < M_PI / 2))
+    if (!(theta_i >= 0 && theta_i < kPi / 2))
         throw std::invalid_argument("directional_albedo: theta_i " + std::to_string(theta_i) +
                                     " outside [0, pi/2)");
     // Built anew in every call: a small share of the call's 20 n^2 evaluations

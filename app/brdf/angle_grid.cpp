@@ -4,31 +4,33 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/numbers.h"
+
 namespace onlab {
 
 std::vector<Angles> dense_angle_grid()
 {
     std::vector<double> thetas;
     for (int d = 0; d <= 90; d += 5)
-        thetas.push_back(d * M_PI / 180);
+        thetas.push_back(d * kPi / 180);
     for (double near : {1e-6, 1e-3, 0.02}) // near the normal
         thetas.push_back(near);
     for (double deg : {88.0, 89.0, 89.9, 89.99}) // near grazing
-        thetas.push_back(deg * M_PI / 180);
-    const double sigmas[] = {0.0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.2, M_PI / 2};
+        thetas.push_back(deg * kPi / 180);
+    const double sigmas[] = {0.0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.2, kPi / 2};
     std::vector<Angles> grid;
     for (double ti : thetas)
         for (double tr : thetas)
             for (int p = 0; p <= 24; ++p)
                 for (double s : sigmas)
                     for (double rho : {1.0, 0.5})
-                        grid.push_back({ti, tr, p * M_PI / 12, s, rho});
+                        grid.push_back({ti, tr, p * kPi / 12, s, rho});
     return grid;
 }
 
 bool near_grazing(const Angles& a)
 {
-    return std::max(a.theta_i, a.theta_r) > kGrazingDeg * M_PI / 180 + 1e-9;
+    return std::max(a.theta_i, a.theta_r) > kGrazingDeg * kPi / 180 + 1e-9;
 }
 
 std::vector<glm::dvec3> disc_normals(int k)

@@ -6,12 +6,13 @@
 // docs/roughness.md; fon_roughness() takes r directly).
 #pragma once
 
+#include "base/numbers.h"
 #include "brdf/oren_nayar.h"
 
 namespace onlab::brdf {
 
 // 2/3 - 28/(15 pi): the average albedo of FON is A (1 + c2 r) (Portsmouth et al. 2025, eq. 9).
-template <typename T> constexpr T kFonC2 = T(2) / T(3) - T(28) / (T(15) * kPi<T>);
+template <typename T> constexpr T kFonC2 = T(2) / T(3) - T(28) / (T(15) * T(kPi));
 
 // cos(theta_i) * s/t of FON, where t = max(cos_i, cos_r) if s > 0 and 1 otherwise; written as
 // s * (cos_i / t) so that grazing light and view (t -> 0) never divide by a vanishing t.
@@ -26,7 +27,7 @@ template <typename T> T fon_cos_s_over_t(const Geometry<T>& g)
 // (g.cos_i > 0); at r = 0 this is rho/pi * 1 * cos_i, bit for bit Lambert.
 template <typename T> T fon_single(const Geometry<T>& g, const Roughness<T>& r, T rho)
 {
-    return rho / kPi<T> * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));
+    return rho / T(kPi) * r.fon_a * (g.cos_i + r.fon_r * fon_cos_s_over_t(g));
 }
 
 template <typename T>
@@ -50,7 +51,7 @@ template <typename T> T fon_albedo_deficit_exact(T mu)
     // since 1 - si = mu^2 / (1 + si). acos(mu) as atan2(si, mu): accurate near mu = 1.
     const T g = si * (on_angle(si, mu) - si * mu) +
                 T(2) / T(3) * (si * mu * (T(1) + si + si * si) / (T(1) + si) - si);
-    return kFonC1<T> - g / kPi<T>;
+    return kFonC1<T> - g / T(kPi);
 }
 
 // The published polynomial fit of G/pi in 1 - mu (Portsmouth et al. 2025, listing 1).
@@ -93,7 +94,7 @@ T eon(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughness<T>& 
     const T d_o = fon_albedo_deficit(g.cos_r, exact);
     const T one_minus_avg = ar * (kFonC1<T> - kFonC2<T>);
     const T rho_ms = rho * rho * (T(1) - one_minus_avg) / (T(1) - rho * one_minus_avg);
-    const T ms = rho_ms / kPi<T> * ar * d_o * d_i / (kFonC1<T> - kFonC2<T>)*g.cos_i;
+    const T ms = rho_ms / T(kPi) * ar * d_o * d_i / (kFonC1<T> - kFonC2<T>)*g.cos_i;
     return fon_single(g, r, rho) + ms;
 }
 

@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/numbers.h"
 #include "base/parse.h"
 #include "brdf/models.h"
 
@@ -12,11 +13,11 @@ namespace onlab {
 
 namespace {
 
-const double kDeg = M_PI / 180;
+const double kDeg = kPi / 180;
 // Distances from a singular point: 0, then 1e-7 to 1e-2.
 const double kNear[] = {0, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2};
-const double kSigmas[] = {0, 1e-8, 0.3, 0.7, 1.0, M_PI / 2, 10, 1e6};
-const double kPhis[] = {0, M_PI / 3, M_PI / 2, M_PI, 1.5 * M_PI};
+const double kSigmas[] = {0, 1e-8, 0.3, 0.7, 1.0, kPi / 2, 10, 1e6};
+const double kPhis[] = {0, kPi / 3, kPi / 2, kPi, 1.5 * kPi};
 
 Probe angles(double ti, double tr, double phi, double sigma, double rho)
 {
@@ -108,7 +109,7 @@ Region both_grazing()
                 for (double s : kSigmas) {
                     if (a == 0 && b == 0)
                         continue; // exactly 90/90 is the next region's
-                    grazing.probes.push_back(angles(M_PI / 2 - a, M_PI / 2 - b, phi, s, 0.8));
+                    grazing.probes.push_back(angles(kPi / 2 - a, kPi / 2 - b, phi, s, 0.8));
                 }
     return grazing;
 }
@@ -132,8 +133,8 @@ Region at_and_below_horizon(const std::vector<double>& thetas)
                                           v,
                                           {std::cos(phi), std::sin(phi), 0}});
                 for (double below : {1e-6, 1e-3, 0.1, 0.5}) {
-                    horizon.probes.push_back(angles(M_PI / 2 + below, t, phi, s, 0.8));
-                    horizon.probes.push_back(angles(t, M_PI / 2 + below, phi, s, 0.8));
+                    horizon.probes.push_back(angles(kPi / 2 + below, t, phi, s, 0.8));
+                    horizon.probes.push_back(angles(t, kPi / 2 + below, phi, s, 0.8));
                 }
             }
     horizon.probes.push_back({l_horizon, l_horizon, 1.0, 0.8, l_horizon, l_horizon});
@@ -144,7 +145,7 @@ Region sigma_extremes(const std::vector<double>& thetas)
 {
     Region sigma{
         "sigma extremes", "sigma = 0, 1e-8, pi/2, 10, 1e6 and 1e20 (sigma^2 overflows float)", {}};
-    for (double s : {0.0, 1e-8, M_PI / 2, 10.0, 1e6, 1e20})
+    for (double s : {0.0, 1e-8, kPi / 2, 10.0, 1e6, 1e20})
         for (double ti : thetas)
             for (double tr : thetas)
                 for (double phi : kPhis)
@@ -156,10 +157,10 @@ Region phi_extremes(const std::vector<double>& thetas)
 {
     Region phi{
         "phi = 0, pi and outside [0, 2 pi]", "phi in {0, pi, -pi, 2 pi, 3 pi, -100, 100}", {}};
-    for (double p : {0.0, M_PI, -M_PI, 2 * M_PI, 3 * M_PI, -100.0, 100.0})
+    for (double p : {0.0, kPi, -kPi, 2 * kPi, 3 * kPi, -100.0, 100.0})
         for (double ti : thetas)
             for (double tr : thetas)
-                for (double s : {0.0, 0.3, 1.0, M_PI / 2})
+                for (double s : {0.0, 0.3, 1.0, kPi / 2})
                     phi.probes.push_back(angles(ti, tr, p, s, 0.8));
     return phi;
 }
@@ -171,7 +172,7 @@ Region rho_extremes(const std::vector<double>& thetas)
         for (double ti : thetas)
             for (double tr : thetas)
                 for (double p : kPhis)
-                    for (double s : {0.0, 0.3, 1.0, M_PI / 2})
+                    for (double s : {0.0, 0.3, 1.0, kPi / 2})
                         rho.probes.push_back(angles(ti, tr, p, s, r));
     return rho;
 }
@@ -184,8 +185,8 @@ Region negative_l1()
         {}};
     for (double ti = 80; ti < 90; ti += 0.5)
         for (double tr = 80; tr < 90; tr += 0.5)
-            for (double s : {0.67, 0.8, 1.0, 1.2, M_PI / 2})
-                negative.probes.push_back(angles(ti * kDeg, tr * kDeg, M_PI, s, 1.0));
+            for (double s : {0.67, 0.8, 1.0, 1.2, kPi / 2})
+                negative.probes.push_back(angles(ti * kDeg, tr * kDeg, kPi, s, 1.0));
     return negative;
 }
 
@@ -196,13 +197,13 @@ Region lut_edges(const std::vector<double>& thetas)
                "theta_r +- 1e-4 (the alpha/beta kink), the chapter's texel positions 2x/512 - 1",
                {}};
     for (double ti : thetas)
-        for (double s : {0.3, 1.0, M_PI / 2})
-            for (double p : {0.0, M_PI / 2}) {
+        for (double s : {0.3, 1.0, kPi / 2})
+            for (double p : {0.0, kPi / 2}) {
                 lut.probes.push_back(angles(ti, ti, p, s, 1.0));
                 lut.probes.push_back(angles(ti, ti + 1e-4, p, s, 1.0));
                 lut.probes.push_back(angles(ti + 1e-4, ti, p, s, 1.0));
                 lut.probes.push_back(angles(ti, 0, p, s, 1.0));
-                lut.probes.push_back(angles(ti, M_PI / 2, p, s, 1.0));
+                lut.probes.push_back(angles(ti, kPi / 2, p, s, 1.0));
             }
     for (int x = 256; x <= 512; x += 8) // VdotN = 2x/512 - 1 and half a texel on
         for (double half : {0.0, 0.5})

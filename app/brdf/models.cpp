@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "base/errors.h"
+#include "base/numbers.h"
 #include "base/parse.h"
 #include "brdf/eon.h"
 #include "brdf/oren_nayar.h"
@@ -46,7 +47,7 @@ T evaluate_t(const Model& m, const brdf::Vec3<T>& n, const brdf::Vec3<T>& l, con
     case ModelId::on_simple_057: f = on_simple(n, l, v, r, rho, true); break;
     case ModelId::chapter_full: f = chapter_full(n, l, v, sigma, rho); break;
     case ModelId::chapter_simple: f = chapter_simple(n, l, v, sigma, rho); break;
-    case ModelId::unlit: f = rho / brdf::kPi<T>; break;
+    case ModelId::unlit: f = rho / T(kPi); break;
     case ModelId::fujii: f = fujii(n, l, v, r, rho); break;
     case ModelId::eon: f = eon(n, l, v, r, rho, true); break;
     case ModelId::eon_approx: f = eon(n, l, v, r, rho, false); break;

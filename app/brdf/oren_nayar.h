@@ -13,11 +13,11 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "base/numbers.h"
+
 namespace onlab::brdf {
 
 template <typename T> using Vec3 = glm::vec<3, T, glm::defaultp>;
-
-template <typename T> constexpr T kPi = T(3.14159265358979323846);
 
 // sqrt of a quantity that is >= 0 in exact arithmetic but can round below it.
 template <typename T> T safe_sqrt(T x) { return std::sqrt(std::max(x, T(0))); }
@@ -46,7 +46,7 @@ template <typename T> T fon_r_from_sigma(T r09, T r33)
 }
 
 // Fujii 2013 / Portsmouth et al. 2025: A = 1 / (1 + (1/2 - 2/(3 pi)) r), the pi taken out.
-template <typename T> constexpr T kFonC1 = T(0.5) - T(2) / (T(3) * kPi<T>);
+template <typename T> constexpr T kFonC1 = T(0.5) - T(2) / (T(3) * T(kPi));
 template <typename T> T fon_a(T fon_r) { return T(1) / (T(1) + kFonC1<T> * fon_r); }
 
 template <typename T> Roughness<T> on_roughness(T sigma)
@@ -114,7 +114,7 @@ template <typename T> Geometry<T> on_geometry(const Vec3<T>& n, const Vec3<T>& l
 // Lambert 1760: rho/pi * cos(theta_i).
 template <typename T> T lambert(const Vec3<T>& n, const Vec3<T>& l, T rho)
 {
-    return rho / kPi<T> * std::clamp(glm::dot(n, l), T(0), T(1));
+    return rho / T(kPi) * std::clamp(glm::dot(n, l), T(0), T(1));
 }
 
 // Oren & Nayar 1994, eq. 30 (L1: C1, C2 with both branches, C3) and eq. 39 (L2).
@@ -140,19 +140,19 @@ void on_full_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const R
 
     const T r09 = r.r09;
     const T c1 = T(1) - T(0.5) * r.r33;
-    const T two_b_pi = T(2) * beta / kPi<T>;
+    const T two_b_pi = T(2) * beta / T(kPi);
     const T c2 = g.cos_phi >= T(0) ? T(0.45) * r09 * sin_a
                                    : T(0.45) * r09 * (sin_a - two_b_pi * two_b_pi * two_b_pi);
-    const T four_ab = T(4) * alpha * beta / (kPi<T> * kPi<T>);
+    const T four_ab = T(4) * alpha * beta / (T(kPi) * T(kPi));
     const T c3 = T(0.125) * r09 * four_ab * four_ab;
     const T cos_i_tan_b = g.cos_i * sin_b / cos_b;
     // tan((a+b)/2) = (sin a + sin b) / (cos a + cos b)
     const T cos_i_tan_half = g.cos_i * (sin_a + sin_b) / (cos_a + cos_b);
 
-    l1 = rho / kPi<T> *
+    l1 = rho / T(kPi) *
          (g.cos_i * c1 + g.cos_phi * c2 * cos_i_tan_b +
           (T(1) - std::abs(g.cos_phi)) * c3 * cos_i_tan_half);
-    l2 = T(0.17) * rho * rho / kPi<T> * g.cos_i * r.r13 * (T(1) - g.cos_phi * two_b_pi * two_b_pi);
+    l2 = T(0.17) * rho * rho / T(kPi) * g.cos_i * r.r13 * (T(1) - g.cos_phi * two_b_pi * two_b_pi);
 }
 
 template <typename T>
@@ -190,10 +190,10 @@ void on_full_lut_terms(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, con
         lut((u_r * (size - T(1)) + T(0.5)) / size, (u_i * (size - T(1)) + T(0.5)) / size);
     // The C2 factors hold cos(beta) tan(beta): cos_i / cos(beta) <= 1 makes it cos_i tan(beta).
     const T c2 = T(g.cos_phi >= T(0) ? t[0] : t[1]) * (g.cos_i / std::max(g.cos_i, g.cos_r));
-    l1 = rho / kPi<T> *
+    l1 = rho / T(kPi) *
          (g.cos_i * (T(1) - T(0.5) * r.r33) + T(0.45) * r.r09 * g.cos_phi * c2 +
           T(0.125) * r.r09 * (T(1) - std::abs(g.cos_phi)) * T(t[2]));
-    l2 = T(0.17) * rho * rho / kPi<T> * g.cos_i * r.r13 * (T(1) - g.cos_phi * T(t[3]));
+    l2 = T(0.17) * rho * rho / T(kPi) * g.cos_i * r.r13 * (T(1) - g.cos_phi * T(t[3]));
 }
 
 // Oren & Nayar 1994, eq. 47, the qualitative model: A with 0.33 (eq. 47), or with the footnote's
@@ -213,7 +213,7 @@ T on_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roughnes
     const T a = T(1) - T(0.5) * (footnote ? r.r57 : r.r33);
     const T b = T(0.45) * r.r09;
     const T cos_b = std::max(cos_i, cos_r); // > 0 here
-    return rho / kPi<T> * (cos_i * a + b * std::max(s, T(0)) * (cos_i / cos_b));
+    return rho / T(kPi) * (cos_i * a + b * std::max(s, T(0)) * (cos_i / cos_b));
 }
 
 // The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.h) through
@@ -231,7 +231,7 @@ T on_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, const Roug
     const T size = T(lut.size());
     const T u_r = std::sqrt(T(1) - g.cos_r), u_i = std::sqrt(T(1) - g.cos_i);
     const T c = lut((u_r * (size - T(1)) + T(0.5)) / size, (u_i * (size - T(1)) + T(0.5)) / size);
-    return rho / kPi<T> * g.cos_i * (a + b * std::max(g.cos_phi, T(0)) * c);
+    return rho / T(kPi) * g.cos_i * (a + b * std::max(g.cos_phi, T(0)) * c);
 }
 
 // ---- The chapter's two HLSL shaders, ported literally (see docs/chapter-errata.md) ----------
@@ -241,7 +241,7 @@ template <typename T>
 T chapter_full(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
 {
     const T PI = T(3.14159);
-    const T cDiffuse = rho / kPi<T>;
+    const T cDiffuse = rho / T(kPi);
     const T alpha = std::max(std::acos(glm::dot(v, n)), std::acos(glm::dot(l, n)));
     const T beta = std::min(std::acos(glm::dot(v, n)), std::acos(glm::dot(l, n)));
     const T gamma = glm::dot(v - n * glm::dot(v, n), l - n * glm::dot(l, n));
@@ -264,7 +264,7 @@ T chapter_full(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T 
 template <typename T>
 T chapter_simple(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T sigma, T rho)
 {
-    const T cDiffuse = rho / kPi<T>;
+    const T cDiffuse = rho / T(kPi);
     const T gamma = glm::dot(v - n * glm::dot(v, n), l - n * glm::dot(l, n));
     const T rough_sq = sigma * sigma;
     const T A = T(1) - T(0.5) * (rough_sq / (rough_sq + T(0.57)));
@@ -283,7 +283,7 @@ template <typename T, typename Sampler>
 T chapter_simple_lut(const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v, T fRoughness, T rho,
                      const Sampler& texSinTanLookup)
 {
-    const T cDiffuse = rho / kPi<T>;
+    const T cDiffuse = rho / T(kPi);
     const T gamma = glm::dot(v - n * glm::dot(v, n), l - n * glm::dot(l, n));
     const T rough_sq = fRoughness * fRoughness;
     const T A = T(1) - T(0.5) * (rough_sq / (rough_sq + T(0.57)));

@@ -1,9 +1,8 @@
 // r in [0, 1] against sigma in radians (docs/roughness.md).
 #include "brdf/roughness_units.h"
 
-#include <cstdio>
-
 #include "base/errors.h"
+#include "base/format.h"
 #include "base/parse.h"
 #include "brdf/oren_nayar.h"
 
@@ -16,12 +15,9 @@ double max_mapped_r() { return fon_r_of_sigma(kMaxSigma); }
 double sigma_of_fon_r(double r)
 {
     if (!(r >= 0 && r <= max_mapped_r())) {
-        char text[200];
-        std::snprintf(text, sizeof text,
-                      "'%.6g': a roughness r within [0, %.6g] expected (r(sigma) of "
-                      "docs/roughness.md tends to 0.9 as sigma grows)",
-                      r, max_mapped_r());
-        throw UsageError(text);
+        throw UsageError(format_text("'%.6g': a roughness r within [0, %.6g] expected (r(sigma) of "
+                                     "docs/roughness.md tends to 0.9 as sigma grows)",
+                                     r, max_mapped_r()));
     }
     // r(sigma) rises monotonically from 0 (docs/roughness.md's table): bisect until the interval
     // stops shrinking, which in double is about 60 steps from [0, kMaxSigma].

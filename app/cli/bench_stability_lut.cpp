@@ -53,6 +53,16 @@ int run_bench_study(const BenchArgs& a, const BenchOptions& o, const ShaderLibra
 
 } // namespace
 
+const char* geometry_word(Geometry geometry)
+{
+    return geometry == Geometry::mesh ? "mesh" : "impostor";
+}
+
+const char* format_word(GLenum color_format)
+{
+    return color_format == GL_RGBA32F ? "rgba32f" : "rgba16f";
+}
+
 BenchOptions bench_options(const BenchArgs& a)
 {
     BenchOptions o;
@@ -73,15 +83,18 @@ BenchOptions bench_options(const BenchArgs& a)
         o.also_uniform_switch = true;
     else if (a.dispatch != "per-model")
         throw UsageError("--dispatch '" + a.dispatch + "': expected per-model, uniform or both");
-    if (a.geometry == "mesh")
+    o.also_mesh = a.geometry == "both"; // the impostors, and the mesh beside them
+    if (a.geometry == geometry_word(Geometry::mesh))
         o.geometry = Geometry::mesh;
-    else if (a.geometry == "both")
-        o.also_mesh = true;
-    else if (a.geometry != "impostor")
+    else if (o.also_mesh || a.geometry == geometry_word(Geometry::impostor))
+        o.geometry = Geometry::impostor;
+    else
         throw UsageError("--geometry '" + a.geometry + "': expected impostor, mesh or both");
-    if (a.format == "rgba32f")
+    if (a.format == format_word(GL_RGBA32F))
         o.color_format = GL_RGBA32F;
-    else if (a.format != "rgba16f")
+    else if (a.format == format_word(GL_RGBA16F))
+        o.color_format = GL_RGBA16F;
+    else
         throw UsageError("--format '" + a.format + "': expected rgba16f or rgba32f");
     return o;
 }

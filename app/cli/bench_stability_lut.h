@@ -4,31 +4,43 @@
 
 #include <string>
 
+#include "base/format.h"
+#include "base/isolate.h"
+#include "base/parse.h"
 #include "gl/user_shader.h"
 #include "studies/bench.h"
 
 namespace onlab {
 
+// --geometry's and --format's words for BenchOptions' values.
+const char* geometry_word(Geometry geometry);
+const char* format_word(GLenum color_format);
+
+// Each default is BenchOptions' own, as its option writes it, but --dispatch's: the command times
+// both designs unless told (BenchOptions' default, the main design alone, is the other studies').
 struct BenchArgs {
-    std::string size = "1280x720", grid = "4x6", frames = "30", models, json, markdown,
-                dispatch = "both", glsl_dir, samples = "4", geometry = "impostor",
-                format = "rgba16f";
+    std::string size = format_text("%dx%d", BenchOptions{}.width, BenchOptions{}.height),
+                grid = format_text("%dx%d", BenchOptions{}.rows, BenchOptions{}.columns),
+                frames = std::to_string(BenchOptions{}.frames), models, json, markdown,
+                dispatch = "both", glsl_dir, samples = std::to_string(BenchOptions{}.samples),
+                geometry = geometry_word(BenchOptions{}.geometry),
+                format = format_word(BenchOptions{}.color_format);
     bool scaling = false, lut_study = false, timing_only = false;
     std::string error_table;
     std::vector<std::string> params; // --param of user models
     UserLimits limits;               // their bounds (--compile-timeout, --eval-timeout, ...)
-    double timeout = 600;            // --timeout: a user model's child's wall clock
+    double timeout = kDefaultTimeoutSeconds; // --timeout: a user model's child's wall clock
 };
 
 struct StabilityArgs {
     std::string models, json, markdown, glsl_dir;
     std::vector<std::string> params; // --param of user models
     UserLimits limits;
-    double timeout = 600; // --timeout: a user model's child's wall clock
+    double timeout = kDefaultTimeoutSeconds; // --timeout: a user model's child's wall clock
 };
 
 struct LutArgs {
-    std::string out = "lut.exr", size = "512";
+    std::string out = "lut.exr", size = std::to_string(kDefaultLutSize);
     bool chapter = false;
     std::string preview; // also a viewable PNG of the table (render/lut_preview.h)
 };

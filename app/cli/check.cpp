@@ -93,13 +93,13 @@ CheckJob check_job(const CheckArgs& a)
     if (!a.tolerance.empty() && a.against.empty())
         throw UsageError("--tolerance '" + printable(a.tolerance) +
                          "': given without --against MODEL, it bounds nothing");
-    double tolerance = 0;
     const std::string given = a.tolerance.empty() ? std::string(kDefaultTolerance) : a.tolerance;
-    if (!parse_finite(given, tolerance) || tolerance < 0)
+    const std::optional<double> tolerance = parse_finite(given);
+    if (!tolerance || *tolerance < 0)
         throw UsageError("--tolerance '" + printable(given) +
                          "': a number at least 0 expected (pi Lr/(rho E0))");
     if (job.against)
-        job.tolerance = tolerance;
+        job.tolerance = *tolerance;
     if (a.beyond_domain && a.against.empty())
         throw UsageError("--beyond-domain: given without --against MODEL, it counts in no verdict");
     job.beyond_domain = a.beyond_domain;

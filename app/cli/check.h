@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/isolate.h"
 #include "brdf/models.h"
 #include "gl/user_shader.h"
 
@@ -21,7 +22,8 @@ struct CheckArgs {
     std::string tolerance;           // empty: not given (kDefaultTolerance with --against)
     std::vector<std::string> params; // NAME=VALUE, repeatable
     UserLimits limits;               // --max-source-size ... --memory-limit (cli/limit_options.h)
-    double timeout = 600;            // --timeout: the whole measurement's wall clock, in its child
+    // --timeout: the whole measurement's wall clock, in its child
+    double timeout = kDefaultTimeoutSeconds;
     bool no_cost = false;
     std::string platform;       // this subcommand's --platform ("": the default)
     bool beyond_domain = false; // --beyond-domain: probes beyond sigma <= 1e6 count in the verdict
@@ -36,7 +38,7 @@ struct CheckJob {
     std::string markdown, json, image, glsl_dir, platform;
     bool cost = true;
     UserLimits limits;
-    double timeout_seconds = 600;
+    double timeout_seconds = kDefaultTimeoutSeconds;
     bool beyond_domain = false; // with against only
 };
 CheckJob check_job(const CheckArgs& a);

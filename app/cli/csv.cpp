@@ -3,10 +3,11 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/format.h"
+#include "base/numbers.h"
 #include "base/parse.h"
 
 namespace onlab {
@@ -24,7 +25,7 @@ std::string degrees_hint(const std::string& field, double value, double beyond)
 {
     if (std::abs(value) <= beyond || std::abs(value) > 360)
         return "";
-    return "; in degrees? " + shown(field) + " deg is " + csv_number(value * M_PI / 180) + " rad";
+    return "; in degrees? " + shown(field) + " deg is " + csv_number(value * kPi / 180) + " rad";
 }
 
 // Each value within its column's domain (csv.h), else the line, the column and the value.
@@ -35,7 +36,7 @@ void check_domain(const std::string& where, const std::array<std::string, 5>& fi
         if (v[c] < 0 || v[c] > theta.max)
             throw UsageError(where + names[c] + " " + shown(fields[c]) + " is outside " +
                              theta.text + " radians" + theta.why +
-                             degrees_hint(fields[c], v[c], M_PI));
+                             degrees_hint(fields[c], v[c], kPi));
     if (std::abs(v[2]) > kMaxPhi)
         throw UsageError(where + "phi " + shown(fields[2]) + " is outside [-2 pi, 2 pi] radians" +
                          degrees_hint(fields[2], v[2], kMaxPhi));
@@ -81,9 +82,11 @@ std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source,
                 throw UsageError(where + "expected 5 comma-separated values (" + kEvalHeader +
                                  "), got '" + printable(line.substr(0, 80)) + "'");
             const std::string& field = fields[c] = line.substr(start, comma - start);
-            if (!parse_finite(field, v[c]))
+            const std::optional<double> value = parse_finite(field);
+            if (!value)
                 throw UsageError(where + names[c] + " '" + printable(field.substr(0, 40)) +
                                  "' is not a finite number");
+            v[c] = *value;
             start = comma + 1;
         }
         check_domain(where, fields, v, theta);
@@ -95,12 +98,7 @@ std::vector<EvalRow> read_eval_csv(std::istream& in, const std::string& source,
     return rows;
 }
 
-std::string csv_number(double x)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", x);
-    return buf;
-}
+std::string csv_number(double x) { return format_text("%.9g", x); }
 
 int write_stdout(const std::string& text)
 {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "base/numbers.h"
+
 namespace onlab {
 
 constexpr const char* kEvalHeader = "theta_i,theta_r,phi,sigma,rho";
@@ -23,13 +25,13 @@ struct ThetaDomain {
     const char* text; // "[0, pi]"
     const char* why;  // appended to the refusal: "" or " (light and viewer above the surface)"
 };
-constexpr ThetaDomain kEvalTheta{M_PI, "[0, pi]", ""};
-constexpr ThetaDomain kTruthTheta{M_PI / 2, "[0, pi/2]", " (light and viewer above the surface)"};
+constexpr ThetaDomain kEvalTheta{kPi, "[0, pi]", ""};
+constexpr ThetaDomain kTruthTheta{kPi / 2, "[0, pi/2]", " (light and viewer above the surface)"};
 
 // The domain of the other columns, the same for eval and truth: phi within [-2 pi, 2 pi] (both
 // [0, 2 pi) and (-pi, pi] conventions, and a turn either way), sigma within [0, kMaxSigma]
 // (base/parse.h: one limit everywhere), rho within [0, 1].
-constexpr double kMaxPhi = 2 * M_PI;
+constexpr double kMaxPhi = 2 * kPi;
 
 // Throws UsageError naming the line, the column and the value of the first bad row: a value that
 // is no finite number, or outside its column's domain (an angle that looks like degrees, above

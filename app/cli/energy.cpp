@@ -9,6 +9,8 @@
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/format.h"
+#include "base/numbers.h"
 #include "base/parse.h"
 #include "brdf/albedo.h"
 #include "brdf/models.h"
@@ -39,8 +41,8 @@ std::vector<double> default_angles()
 {
     std::vector<double> a;
     for (int d = 0; d <= 85; d += 5)
-        a.push_back(d * M_PI / 180);
-    a.push_back(89 * M_PI / 180);
+        a.push_back(d * kPi / 180);
+    a.push_back(89 * kPi / 180);
     return a;
 }
 
@@ -160,17 +162,12 @@ std::vector<std::string> albedo_texts(const AlbedoJob& job, const AlbedoArgs& a)
     for (size_t m = 0; m < models.size(); ++m)
         for (size_t s = 0; s < sigmas.size(); ++s) {
             const Furnace& f = furnace[m][s];
-            char r[40] = "";
-            if (job.in_r)
-                std::snprintf(r, sizeof r, "%.4g | ", fon_r_of_sigma(sigmas[s]));
-            char row[240];
-            std::snprintf(row, sizeof row, "| %s | %s%.6g | %.6f | %.6f | %.2e |\n",
-                          models[m].name().c_str(), r, sigmas[s], f.min, f.max,
-                          std::max(std::abs(1 - f.min), std::abs(1 - f.max)));
-            md += row;
+            const std::string r = job.in_r ? format_text("%.4g | ", fon_r_of_sigma(sigmas[s])) : "";
+            md += format_text("| %s | %s%.6g | %.6f | %.6f | %.2e |\n", models[m].name().c_str(),
+                              r.c_str(), sigmas[s], f.min, f.max,
+                              std::max(std::abs(1 - f.min), std::abs(1 - f.max)));
         }
-    char worst[64];
-    std::snprintf(worst, sizeof worst, "%.2g", worst_error);
+    const std::string worst = format_text("%.2g", worst_error);
     return {csv, md,
             std::string("albedo: product Gauss-Legendre, 48^2 points on each of 4 smooth pieces; "
                         "the largest difference from 24^2 points is ") +
@@ -201,10 +198,10 @@ truth::Options truth_options(const TruthArgs& a)
     truth::Options options;
     // At least 2: a standard error needs two.
     options.samples = std::uint64_t(parse_whole("--samples", a.samples, 2, 1'000'000'000));
-    double seed = 0;
-    if (!parse_finite(a.seed, seed) || seed != std::floor(seed) || seed < 0 || seed > 0x1p53)
+    const std::optional<double> seed = parse_finite(a.seed);
+    if (!seed || *seed != std::floor(*seed) || *seed < 0 || *seed > 0x1p53)
         throw UsageError("--seed '" + a.seed + "': expected a whole number from 0 to 2^53");
-    options.seed = std::uint64_t(seed);
+    options.seed = std::uint64_t(*seed);
     if (!a.threads.empty())
         options.threads = unsigned(parse_positive_int("--threads", a.threads, 1024));
     if (a.density == "angle")

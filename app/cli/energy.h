@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "base/isolate.h"
 #include "brdf/models.h"
 #include "brdf/roughness_units.h"
 #include "gl/user_shader.h"
@@ -20,11 +21,14 @@ struct AlbedoArgs {
     std::string backend = "cpu", glsl_dir, platform; // gl: the GLSL through GlEvaluator
     std::vector<std::string> params;                 // --param of user models
     UserLimits limits;
-    double timeout = 600; // --timeout: a user model's child's wall clock (gl only)
+    // --timeout: a user model's child's wall clock (gl only)
+    double timeout = kDefaultTimeoutSeconds;
 };
 
 struct TruthArgs {
-    std::string samples = "1000000", seed = "1", threads, density = "solid-angle";
+    // truth::Options' own defaults, as the options write them.
+    std::string samples = std::to_string(truth::Options{}.samples),
+                seed = std::to_string(truth::Options{}.seed), threads, density = "solid-angle";
     bool two_bounce = false;
 };
 

@@ -3,11 +3,11 @@
 #include "cli/eval_compare.h"
 
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 #include <iostream>
 
 #include "base/errors.h"
+#include "base/format.h"
+#include "base/numbers.h"
 #include "base/parse.h"
 #include "cli/csv.h"
 #include "cli/shared_options.h"
@@ -50,45 +50,25 @@ std::vector<std::vector<double>> eval_values(const EvalJob& job, const std::vect
     return values;
 }
 
-// printf's format appended to `out`.
-void append(std::string& out, const char* format, ...) __attribute__((format(printf, 2, 3)));
-void append(std::string& out, const char* format, ...)
-{
-    char line[512];
-    va_list args;
-    va_start(args, format);
-    const int n = std::vsnprintf(line, sizeof line, format, args);
-    va_end(args);
-    if (n >= int(sizeof line)) { // a long model name (file:PATH): the whole of it, not cut
-        std::string longer(size_t(n) + 1, '\0');
-        va_start(args, format);
-        std::vsnprintf(longer.data(), longer.size(), format, args);
-        va_end(args);
-        longer.pop_back();
-        out += longer;
-        return;
-    }
-    if (n > 0)
-        out += line;
-}
-
 std::string compare_report_text(const CompareReport& report, const std::string& backend)
 {
     std::string out;
-    append(out,
-           "Error against `%s` (C++ double) of each model (%s backend), in pi Lr/(rho E0), "
-           "over %zu points: theta_i, theta_r in [0, 90] deg, phi in [0, 360] deg, "
-           "sigma in [0, pi/2], rho 1 and 0.5. \"Away\" is both theta <= %.0f deg.\n\n",
-           report.reference.name().c_str(), backend.c_str(), report.points, kGrazingDeg);
+    out += format_text(
+        "Error against `%s` (C++ double) of each model (%s backend), in pi Lr/(rho E0), "
+        "over %zu points: theta_i, theta_r in [0, 90] deg, phi in [0, 360] deg, "
+        "sigma in [0, pi/2], rho 1 and 0.5. \"Away\" is both theta <= %.0f deg.\n\n",
+        report.reference.name().c_str(), backend.c_str(), report.points, kGrazingDeg);
     out += "| model | max | at (theta_i, theta_r, phi deg; sigma) | RMS | max away | RMS away "
            "| non-finite |\n|---|---|---|---|---|---|---|\n";
     for (const ModelComparison& c : report.models) {
-        char at[96] = "-";
-        if (c.all.count > 0)
-            std::snprintf(at, sizeof at, "%.2f, %.2f, %.0f; %.3g", c.worst.theta_i * 180 / M_PI,
-                          c.worst.theta_r * 180 / M_PI, c.worst.phi * 180 / M_PI, c.worst.sigma);
-        append(out, "| %s | %.3g | %s | %.3g | %.3g | %.3g | %zu |\n", c.model.name().c_str(),
-               c.all.max, at, c.all.rms(), c.away.max, c.away.rms(), c.all.non_finite);
+        const std::string at =
+            c.all.count == 0
+                ? "-"
+                : format_text("%.2f, %.2f, %.0f; %.3g", c.worst.theta_i * 180 / kPi,
+                              c.worst.theta_r * 180 / kPi, c.worst.phi * 180 / kPi, c.worst.sigma);
+        out += format_text("| %s | %.3g | %s | %.3g | %.3g | %.3g | %zu |\n",
+                           c.model.name().c_str(), c.all.max, at.c_str(), c.all.rms(), c.away.max,
+                           c.away.rms(), c.all.non_finite);
     }
     return out;
 }

@@ -5,23 +5,27 @@
 #include <string>
 #include <vector>
 
+#include "base/isolate.h"
+#include "base/parse.h"
 #include "brdf/models.h"
 #include "gl/user_shader.h"
 
 namespace onlab {
 
 struct EvalArgs {
-    std::string backend = "cpu", models, glsl_dir, lut_size = "512";
+    std::string backend = "cpu", models, glsl_dir, lut_size = std::to_string(kDefaultLutSize);
     std::vector<std::string> params; // --param NAME=VALUE of user models
     UserLimits limits;               // --max-source-size, --eval-timeout, ... of user models
-    double timeout = 600;            // --timeout: a user model's child's wall clock (gl only)
+    // --timeout: a user model's child's wall clock (gl only)
+    double timeout = kDefaultTimeoutSeconds;
 };
 
 struct CompareArgs {
     std::string models, reference = "on-full", backend = "cpu", glsl_dir;
     std::vector<std::string> params;
     UserLimits limits;
-    double timeout = 600; // --timeout: a user model's child's wall clock (gl only)
+    // --timeout: a user model's child's wall clock (gl only)
+    double timeout = kDefaultTimeoutSeconds;
 };
 
 // --backend cpu|gl of eval and compare.

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "base/errors.h"
+#include "base/format.h"
 #include "base/parse.h"
 
 namespace onlab {
@@ -62,11 +63,11 @@ std::size_t parse_byte_size(const std::string& option, const std::string& text, 
     while (end < text.size() &&
            (std::isdigit(static_cast<unsigned char>(text[end])) || text[end] == '.'))
         ++end;
-    double number = 0;
     const std::size_t unit = unit_of(text.substr(end));
-    if (end == 0 || unit == 0 || !parse_finite(text.substr(0, end), number))
+    const std::optional<double> number = parse_finite(text.substr(0, end));
+    if (end == 0 || unit == 0 || !number)
         bad(option, text, why);
-    const double bytes = std::round(number * double(unit));
+    const double bytes = std::round(*number * double(unit));
     if (bytes < double(min) || bytes > double(max))
         bad(option, text, why);
     return static_cast<std::size_t>(bytes);
@@ -74,10 +75,10 @@ std::size_t parse_byte_size(const std::string& option, const std::string& text, 
 
 double parse_seconds(const std::string& option, const std::string& text)
 {
-    double s = 0;
-    if (!parse_finite(text, s) || s <= 0 || s > 1e6)
+    const std::optional<double> s = parse_finite(text);
+    if (!s || *s <= 0 || *s > 1e6)
         bad(option, text, "expected seconds above 0, at most 1e6");
-    return s;
+    return *s;
 }
 
 void add_limit_options(CLI::App* sub, UserLimits& limits)

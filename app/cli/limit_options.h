@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/isolate.h"
 #include "gl/user_shader.h"
 
 namespace onlab {
@@ -15,8 +16,8 @@ namespace onlab {
 // written into `limits` as CLI11 parses them (a bad value: UsageError naming the option).
 void add_limit_options(CLI::App* sub, UserLimits& limits);
 
-// --timeout SECONDS: the whole isolated run's wall clock (base/isolate.h), default 600.
-constexpr double kDefaultTimeoutSeconds = 600;
+// --timeout SECONDS: the whole isolated run's wall clock (base/isolate.h), default
+// kDefaultTimeoutSeconds.
 void add_timeout_option(CLI::App* sub, double& seconds);
 
 // "4G", "512M", "64K", "1048576" (bytes): binary units (K = 1024; T too), an optional "iB" or "B"

@@ -1,5 +1,6 @@
 // onlab plot: curves from brdf/plot_data.h, drawn by render/plot_image.h.
 #include "cli/plot.h"
+#include "base/format.h"
 #include "cli/shared_options.h"
 
 #include <cstdio>
@@ -14,13 +15,6 @@ namespace onlab {
 
 namespace {
 
-std::string fmt(const char* format, double v)
-{
-    char s[64];
-    std::snprintf(s, sizeof s, format, v);
-    return s;
-}
-
 // The curves' fixed angles (degrees): --theta-i of a theta_r plot, --view of a theta_i plot.
 std::vector<double> fixed_angles(const std::string& option, const std::string& text)
 {
@@ -29,12 +23,13 @@ std::vector<double> fixed_angles(const std::string& option, const std::string& t
 
 std::string curve_name(const PlotJob& job, const PlotCurve& c, bool several_fixed)
 {
-    std::string name = c.model.name() + ", " +
-                       (job.unit == RoughnessUnit::r ? fmt("r = %.2f", fon_r_of_sigma(c.sigma))
-                                                     : fmt("sigma = %.2f rad", c.sigma));
+    std::string name =
+        c.model.name() + ", " +
+        (job.unit == RoughnessUnit::r ? format_text("r = %.2f", fon_r_of_sigma(c.sigma))
+                                      : format_text("sigma = %.2f rad", c.sigma));
     if (several_fixed)
         name += (job.axis == PlotAxis::theta_r ? ", theta_i " : ", view ") +
-                fmt("%.0f deg", c.fixed_deg);
+                format_text("%.0f deg", c.fixed_deg);
     return name;
 }
 
@@ -77,11 +72,11 @@ std::string plot_csv(const PlotJob& job)
     std::string csv = "model,sigma,r,x_deg,theta_i,theta_r,phi,rho,pi_Lr_over_E0\n";
     for (const PlotCurve& c : job.curves)
         for (const PlotSample& s : c.samples)
-            csv += c.model.name() + "," + fmt("%.17g", c.sigma) + "," +
-                   fmt("%.17g", fon_r_of_sigma(c.sigma)) + "," + fmt("%.17g", s.x_deg) + "," +
-                   fmt("%.17g", s.theta_i) + "," + fmt("%.17g", s.theta_r) + "," +
-                   fmt("%.17g", s.phi) + "," + fmt("%.17g", job.rho) + "," + fmt("%.17g", s.value) +
-                   "\n";
+            csv += c.model.name() + "," + format_text("%.17g", c.sigma) + "," +
+                   format_text("%.17g", fon_r_of_sigma(c.sigma)) + "," +
+                   format_text("%.17g", s.x_deg) + "," + format_text("%.17g", s.theta_i) + "," +
+                   format_text("%.17g", s.theta_r) + "," + format_text("%.17g", s.phi) + "," +
+                   format_text("%.17g", job.rho) + "," + format_text("%.17g", s.value) + "\n";
     return csv;
 }
 
@@ -100,10 +95,10 @@ int run_plot(const PlotArgs& a)
     p.curves = job.curves;
     p.names = job.names;
     p.light_deg = job.curves.front().fixed_deg;
-    const std::string rho = fmt("%.3g", job.rho);
+    const std::string rho = format_text("%.3g", job.rho);
     if (job.axis == PlotAxis::theta_r) {
         const std::string fixed = job.curves.front().fixed_deg == job.curves.back().fixed_deg
-                                      ? fmt(" at theta_i = %.0f deg", p.light_deg)
+                                      ? format_text(" at theta_i = %.0f deg", p.light_deg)
                                       : "";
         p.title =
             std::string(job.polar ? "Polar plot" : "Plane of incidence") + fixed + ", rho = " + rho;

@@ -4,10 +4,11 @@
 #include <cstring>
 #include <functional>
 #include <map>
-#include <sstream>
+#include <optional>
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/format.h"
 #include "cli/render_window.h"
 #include "cli/shared_options.h"
 #include "cli/sweep.h"
@@ -40,11 +41,7 @@ void add_difference_metadata(const GridScene& scene, const std::map<int, Differe
 {
     if (stats.empty())
         return;
-    const auto number = [](double v) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.6g", v);
-        return std::string(text);
-    };
+    const auto number = [](double v) { return format_text("%.6g", v); };
     const std::string unit = "pi Lr/(rho E0)";
     metadata.push_back({"difference_scale", number(scene.difference_scale) + " (" + unit +
                                                 ", the heat map's top: white)"});
@@ -78,27 +75,21 @@ Rendered render_image(Renderer& renderer, const GridScene& scene, const std::str
     if (scene.labels)
         draw_labels(out.image, render_labels(scene, out.image.width, out.image.height,
                                              [&](int row) { return stats.at(row); }));
-    std::ostringstream rho;
-    rho << scene.rho.y;
     std::string luts;
     for (const std::string& lut : info.luts)
         luts += (luts.empty() ? "" : " + ") + lut;
     out.metadata = {{"models", info.models},
                     {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
                     {"light", info.light},
-                    {"rho", rho.str()},
+                    {"rho", format_number(scene.rho.y)},
                     {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
                     {"renderer", platform},
                     {"sphere_segments", std::to_string(info.sphere_segments)},
                     {"luts", luts.empty() ? "none" : luts}};
     if (scene.roughness_unit == RoughnessUnit::r) {
         std::string rs;
-        for (double sigma : scene.sigmas) {
-            char text[32];
-            std::snprintf(text, sizeof text, "%s%.6g", rs.empty() ? "" : ",",
-                          fon_r_of_sigma(sigma));
-            rs += text;
-        }
+        for (double sigma : scene.sigmas)
+            rs += format_text("%s%.6g", rs.empty() ? "" : ",", fon_r_of_sigma(sigma));
         out.metadata.push_back({"roughness_r", rs + " (r in [0, 1], docs/roughness.md)"});
     }
     if (!scene.caption.empty())
@@ -159,19 +150,23 @@ FrameOut decode_frame(const std::string& bytes)
 {
     FrameOut f;
     std::size_t at = 0;
-    std::string size, rgb, key, value;
-    if (!take_field(bytes, at, size) || !take_field(bytes, at, rgb) ||
-        !take_field(bytes, at, f.renderer) || !take_field(bytes, at, f.report) ||
-        std::sscanf(size.c_str(), "%dx%d", &f.image.width, &f.image.height) != 2 ||
-        rgb.size() != std::size_t(f.image.width) * std::size_t(f.image.height) * 3 * sizeof(float))
+    const std::optional<std::string> size = take_field(bytes, at), rgb = take_field(bytes, at),
+                                     renderer = take_field(bytes, at),
+                                     report = take_field(bytes, at);
+    if (!size || !rgb || !renderer || !report ||
+        std::sscanf(size->c_str(), "%dx%d", &f.image.width, &f.image.height) != 2 ||
+        rgb->size() != std::size_t(f.image.width) * std::size_t(f.image.height) * 3 * sizeof(float))
         throw EnvironmentError("render: the child's frame came back malformed");
-    f.image.rgb.resize(rgb.size() / sizeof(float));
-    if (!rgb.empty())
-        std::memcpy(f.image.rgb.data(), rgb.data(), rgb.size());
-    while (take_field(bytes, at, key)) {
-        if (!take_field(bytes, at, value))
+    f.renderer = *renderer;
+    f.report = *report;
+    f.image.rgb.resize(rgb->size() / sizeof(float));
+    if (!rgb->empty())
+        std::memcpy(f.image.rgb.data(), rgb->data(), rgb->size());
+    while (std::optional<std::string> key = take_field(bytes, at)) {
+        std::optional<std::string> value = take_field(bytes, at);
+        if (!value)
             throw EnvironmentError("render: the child's frame came back malformed");
-        f.metadata.emplace_back(std::move(key), std::move(value));
+        f.metadata.emplace_back(std::move(*key), std::move(*value));
     }
     return f;
 }
@@ -250,9 +245,8 @@ int run_render(const RenderArgs& a, const std::string& platform_name)
             },
             child.limits);
         std::size_t at = 0;
-        std::string frame;
-        while (take_field(bytes, at, frame))
-            write(decode_frame(frame));
+        while (const std::optional<std::string> frame = take_field(bytes, at))
+            write(decode_frame(*frame));
     }
     write.finish();
     return 0;

@@ -9,6 +9,7 @@
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/format.h"
 #include "cli/shared_options.h"
 #include "cli/sweep.h"
 #include "cli/user_child.h"
@@ -26,17 +27,29 @@ namespace fs = std::filesystem;
 
 namespace onlab {
 
+std::string default_reference()
+{
+    const GridScene defaults;
+    return defaults.difference_reference.name();
+}
+
+std::string default_difference_scale()
+{
+    const GridScene defaults;
+    return format_number(defaults.difference_scale);
+}
+
 namespace {
 
 // --max-error E: each material gets the cheapest model whose measured error stays within E.
 void apply_max_error(const RenderArgs& a, GridScene& scene)
 {
-    double e = 0;
-    if (!parse_finite(a.max_error, e) || e < 0)
+    const std::optional<double> e = parse_finite(a.max_error);
+    if (!e || *e < 0)
         throw UsageError("--max-error '" + a.max_error +
                          "': a number >= 0 expected, in pi Lr/(rho E0)");
     const fs::path table = a.error_table.empty() ? default_error_table() : fs::path(a.error_table);
-    apply_error_budget(scene, load_error_table(table), e, table.filename().string());
+    apply_error_budget(scene, load_error_table(table), *e, table.filename().string());
 }
 
 // --allow-models: each an existing folder, and only with --scene (it widens only a scene file's
@@ -138,8 +151,11 @@ GridScene scene_from(const RenderArgs& a)
         scene.sigmas = given->sigmas;
         scene.roughness_unit = given->unit;
     }
-    if (!a.light.empty())
-        parse_light("--light", a.light, scene.light_theta_deg, scene.light_phi_deg);
+    if (!a.light.empty()) {
+        const LightAngles light = parse_light("--light", a.light);
+        scene.light_theta_deg = light.theta_deg;
+        scene.light_phi_deg = light.phi_deg;
+    }
     if (!a.rho.empty())
         scene.rho = glm::dvec3(parse_rho("--rho", a.rho));
     if (!a.lut_size.empty()) // else the scene file's, or the default
@@ -149,11 +165,11 @@ GridScene scene_from(const RenderArgs& a)
         scene.difference_rows =
             parse_indices("--difference", a.difference, int(scene.rows.size()), "row");
     scene.difference_reference = parse_model(a.reference);
-    double scale = 0;
-    if (!parse_finite(a.difference_scale, scale) || scale <= 0)
+    const std::optional<double> scale = parse_finite(a.difference_scale);
+    if (!scale || *scale <= 0)
         throw UsageError("--difference-scale '" + a.difference_scale +
                          "': a positive number expected");
-    scene.difference_scale = scale;
+    scene.difference_scale = *scale;
     if (!a.max_error.empty())
         apply_max_error(a, scene);
     check_user_models(scene, a.params, a.limits);
@@ -232,10 +248,11 @@ WindowArgs window_args_from(const WindowCliArgs& a)
     w.move_light = a.move_light;
     w.resources = a.resources;
     if (!a.idle_seconds.empty()) {
-        if (!parse_finite(a.idle_seconds, w.idle_seconds) || !(w.idle_seconds > 0) ||
-            w.idle_seconds > 3600)
+        const std::optional<double> idle = parse_finite(a.idle_seconds);
+        if (!idle || !(*idle > 0) || *idle > 3600)
             throw UsageError("--idle-seconds '" + printable(a.idle_seconds) +
                              "': expected seconds, more than 0 and at most 3600");
+        w.idle_seconds = *idle;
         if (w.frames > 0)
             throw UsageError("--idle-seconds and --frames: the one rests, the other draws");
     }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base/isolate.h"
 #include "base/parse.h"
 #include "gl/user_shader.h"
 #include "scene/scene.h"
@@ -15,10 +16,16 @@ namespace onlab {
 
 constexpr const char* kDefaultRenderOut = "screenshots/render.png";
 
+// GridScene's own defaults for the difference view, as --reference and --difference-scale write
+// them.
+std::string default_reference();
+std::string default_difference_scale();
+
 // The grid options of render (and window), as given.
 struct RenderArgs {
     std::string out = kDefaultRenderOut, size = "1280x720", models, sigmas, light, rho, glsl_dir;
-    std::string lut_size, difference, reference = "on-full", difference_scale = "0.1";
+    std::string lut_size, difference;
+    std::string reference = default_reference(), difference_scale = default_difference_scale();
     std::string scene, report, max_error, error_table;
     std::string roughness; // --roughness: the columns as r in [0, 1] instead of --sigmas
     std::string sweep;     // --sweep PARAM=FROM:TO:N (render only)
@@ -26,7 +33,8 @@ struct RenderArgs {
     bool no_labels = false;
     std::vector<std::string> params; // --param NAME=VALUE of user models (file:PATH rows)
     UserLimits limits; // --max-source-size, --compile-timeout, --eval-timeout, ... of user models
-    double timeout = 600; // --timeout (render only): a user model's child's wall clock
+    // --timeout (render only): a user model's child's wall clock
+    double timeout = kDefaultTimeoutSeconds;
     std::vector<std::string> allow_models; // --allow-models DIR: more folders for --scene's file:
 };
 

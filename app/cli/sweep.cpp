@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <regex>
 
 #include "base/errors.h"
+#include "base/format.h"
 #include "base/parse.h"
 #include "brdf/roughness_units.h"
 #include "render/image_output.h"
@@ -62,16 +62,16 @@ Sweep parse_sweep(const std::string& text)
         std::regex_match(range, match, form);
         return match;
     }();
-    double from = 0, to = 0, n = 0;
-    if (m.empty() || !parse_finite(m[1], from) || !parse_finite(m[2], to) || !parse_finite(m[3], n))
+    const auto number = [&](int k) { return m.empty() ? std::nullopt : parse_finite(m[k]); };
+    const std::optional<double> given_from = number(1), given_to = number(2), given_n = number(3);
+    if (!given_from || !given_to || !given_n)
         bad_sweep(text, "PARAM=FROM:TO:N expected, FROM and TO numbers, N a whole number");
+    const double from = *given_from, to = *given_to, n = *given_n;
     for (int end : {1, 2}) {
         const double v = end == 1 ? from : to;
         if (v < found->min || v > found->max) {
-            char why[160];
-            std::snprintf(why, sizeof why, "%s %s is outside [%.6g, %.6g]%s", found->name,
-                          m.str(end).c_str(), found->min, found->max, found->unit);
-            bad_sweep(text, why);
+            bad_sweep(text, format_text("%s %s is outside [%.6g, %.6g]%s", found->name,
+                                        m.str(end).c_str(), found->min, found->max, found->unit));
         }
     }
     if (n < 1 || n > kMaxFrames || n != std::floor(n))
@@ -91,25 +91,25 @@ GridScene sweep_frame(const GridScene& scene, const Sweep& sweep, int k)
 {
     GridScene frame = scene;
     const double v = sweep_value(sweep, k);
-    char value[96];
+    std::string value;
     switch (sweep.param) {
     case SweepParam::light_theta:
         frame.light_theta_deg = v;
-        std::snprintf(value, sizeof value, "light theta = %.4g deg", v);
+        value = format_text("light theta = %.4g deg", v);
         break;
     case SweepParam::light_phi:
         frame.light_phi_deg = v;
-        std::snprintf(value, sizeof value, "light azimuth = %.4g deg", v);
+        value = format_text("light azimuth = %.4g deg", v);
         break;
     case SweepParam::sigma:
         frame.sigmas = {v};
         frame.roughness_unit = RoughnessUnit::sigma_rad;
-        std::snprintf(value, sizeof value, "sigma = %.3g rad", v);
+        value = format_text("sigma = %.3g rad", v);
         break;
     case SweepParam::r:
         frame.sigmas = {sigma_of_fon_r(v)};
         frame.roughness_unit = RoughnessUnit::r;
-        std::snprintf(value, sizeof value, "r = %.3g", v);
+        value = format_text("r = %.3g", v);
         break;
     }
     frame.caption =
@@ -131,10 +131,9 @@ std::filesystem::path sweep_frame_path(const std::filesystem::path& out, int k)
         throw UsageError("--out '" + printable(out.string()) +
                          "' with --sweep: a .gif, or a file name with one frame number "
                          "(frames/sweep-%03d.png)");
-    char name[512];
-    std::snprintf(name, sizeof name, "%s%0*d%s", m.prefix().str().c_str(),
-                  m.length() > 2 ? m.str()[m.length() - 2] - '0' : 0, k, m.suffix().str().c_str());
-    return out.parent_path() / name;
+    return out.parent_path() / format_text("%s%0*d%s", m.prefix().str().c_str(),
+                                           m.length() > 2 ? m.str()[m.length() - 2] - '0' : 0, k,
+                                           m.suffix().str().c_str());
 }
 
 } // namespace onlab

@@ -33,10 +33,10 @@ void put_field(std::string& out, const void* data, std::size_t bytes)
         out.append(static_cast<const char*>(data), bytes);
 }
 
-bool take_field(const std::string& in, std::size_t& at, std::string& field)
+std::optional<std::string> take_field(const std::string& in, std::size_t& at)
 {
     if (at == in.size())
-        return false;
+        return std::nullopt;
     std::uint64_t n = 0;
     if (in.size() - at < sizeof n)
         throw EnvironmentError("the child's results came back cut short");
@@ -44,9 +44,8 @@ bool take_field(const std::string& in, std::size_t& at, std::string& field)
     at += sizeof n;
     if (in.size() - at < n)
         throw EnvironmentError("the child's results came back cut short");
-    field.assign(in, at, n);
     at += n;
-    return true;
+    return in.substr(at - n, n);
 }
 
 std::string pack(const std::vector<std::string>& fields)
@@ -61,9 +60,8 @@ std::vector<std::string> unpack(const std::string& bytes, std::size_t count)
 {
     std::vector<std::string> fields;
     std::size_t at = 0;
-    std::string field;
-    while (take_field(bytes, at, field))
-        fields.push_back(std::move(field));
+    while (std::optional<std::string> field = take_field(bytes, at))
+        fields.push_back(std::move(*field));
     if (fields.size() != count)
         throw EnvironmentError("the child's results came back malformed (" +
                                std::to_string(fields.size()) + " fields, not " +

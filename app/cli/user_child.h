@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,12 +55,13 @@ std::vector<std::string> run_user_texts(const UserChild& child, std::size_t coun
 }
 
 // The child's results as length-prefixed fields: put_field appends one to `out`; take_field reads
-// the one at `at` (false at the end of `in`; EnvironmentError if it is cut short).
+// the one at `at` and moves `at` past it (nullopt at the end of `in`; EnvironmentError if it is
+// cut short).
 void put_field(std::string& out, const void* data, std::size_t bytes);
 inline void put_field(std::string& out, const std::string& field)
 {
     put_field(out, field.data(), field.size());
 }
-bool take_field(const std::string& in, std::size_t& at, std::string& field);
+std::optional<std::string> take_field(const std::string& in, std::size_t& at);
 
 } // namespace onlab

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "base/errors.h"
+#include "base/format.h"
 #include "base/parse.h"
 #include "base/watchdog.h"
 #include "gl/gl.h"
@@ -139,11 +140,7 @@ void check_error(const char* what)
 {
     const GLenum e = glGetError();
     if (e != GL_NO_ERROR)
-        throw std::runtime_error(std::string(what) + ": GL error 0x" + [e] {
-            char buf[16];
-            std::snprintf(buf, sizeof buf, "%04x", e);
-            return std::string(buf);
-        }());
+        throw std::runtime_error(std::string(what) + ": GL error " + format_text("0x%04x", e));
 }
 
 std::string renderer_string()

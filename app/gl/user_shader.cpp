@@ -15,6 +15,7 @@
 #include "base/errors.h"
 #include "base/fd.h"
 #include "base/files.h"
+#include "base/format.h"
 #include "base/parse.h"
 #include "gl/gl.h"
 #include "gl/user_shader_checks.h"
@@ -349,10 +350,10 @@ void parse_user_param(const std::string& text, UserParams& values)
     if (eq == std::string::npos || eq == 0)
         throw UsageError(shown + ": expected NAME=VALUE");
     const std::string name = text.substr(0, eq);
-    double value = 0;
-    if (!parse_finite(text.substr(eq + 1), value))
+    const std::optional<double> value = parse_finite(text.substr(eq + 1));
+    if (!value)
         throw UsageError(shown + ": the value is not a finite number");
-    values[name] = value; // a later one overrides, as every option of onlab's does
+    values[name] = *value; // a later one overrides, as every option of onlab's does
 }
 
 namespace {

@@ -171,7 +171,7 @@ void check_user_brdf(const UserShader& s, const std::vector<Token>& t)
             !is_ident_start(before[0]) || before == "return" || before == "else" || before == "do")
             continue;
         // A parameter list holds no parenthesis: the scan stops at one too, so that no token is
-        // scanned twice (a megabyte of `a user_brdf(` would otherwise take minutes).
+        // scanned twice (a megabyte of `a user_brdf(` would otherwise take quadratic time).
         size_t close = k + 2;
         while (close < t.size() && t[close].text != ")" && t[close].text != "{" &&
                t[close].text != ";" && t[close].text != "(")
@@ -221,10 +221,14 @@ UserParam parse_uniform(const UserShader& s, const std::vector<Token>& t, size_t
         throw UsageError(at + ": uniform '" + p.name +
                          "' has no annotation: write 'uniform float " + p.name +
                          "; // @param(MIN, MAX, DEFAULT)'");
-    if (!parse_finite(m[1].str(), p.min) || !parse_finite(m[2].str(), p.max) ||
-        !parse_finite(m[3].str(), p.value))
+    const std::optional<double> min = parse_finite(m[1].str()), max = parse_finite(m[2].str()),
+                                value = parse_finite(m[3].str());
+    if (!min || !max || !value)
         throw UsageError(at + ": @param of '" + p.name +
                          "' needs three finite numbers (MIN, MAX, " + "DEFAULT)");
+    p.min = *min;
+    p.max = *max;
+    p.value = *value;
     if (!(p.min <= p.value && p.value <= p.max))
         throw UsageError(at + ": @param(MIN, MAX, DEFAULT) of '" + p.name +
                          "' needs MIN <= DEFAULT <= MAX");

@@ -12,6 +12,7 @@
 
 #include <string>
 
+#include "base/format.h"
 #include "gl/gl.h"
 #include "gl/glew_routing.h"
 #include "platform/keep_loaded.h"
@@ -20,12 +21,7 @@ namespace onlab::platform {
 
 namespace {
 
-std::string egl_error()
-{
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "0x%04x", eglGetError());
-    return buf;
-}
+std::string egl_error() { return format_text("0x%04x", eglGetError()); }
 
 EGLDisplay open_display()
 {

@@ -174,9 +174,11 @@ bool Window::wait_events(double timeout_s)
 void Window::swap_buffers() { glfwSwapBuffers(impl_->window); }
 void Window::set_vsync(bool on) { glfwSwapInterval(on ? 1 : 0); }
 void Window::set_size(int width, int height) { glfwSetWindowSize(impl_->window, width, height); }
-void Window::framebuffer_size(int& width, int& height) const
+Size Window::framebuffer_size() const
 {
-    glfwGetFramebufferSize(impl_->window, &width, &height);
+    Size size{0, 0};
+    glfwGetFramebufferSize(impl_->window, &size.width, &size.height);
+    return size;
 }
 
 std::string Window::description() const

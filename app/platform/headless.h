@@ -28,7 +28,7 @@ class HeadlessContext {
     HeadlessContext& operator=(const HeadlessContext&) = delete;
 
     HeadlessPlatform platform() const { return platform_; }
-    std::string description() const; // "OSMesa: llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 ..."
+    std::string description() const; // "OSMesa: GL_RENDERER, OpenGL GL_VERSION" (or "EGL: ...")
 
     // A backend: owns its context and makes it current on construction.
     struct Backend {

@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "base/parse.h"
+
 namespace onlab::platform {
 
 // The keys the window's shortcuts use, numbered by onlab (not by any window system): each backend
@@ -50,8 +52,8 @@ class Window {
     void swap_buffers();
     void set_vsync(bool on);
     void set_size(int width, int height);
-    void framebuffer_size(int& width, int& height) const;
-    std::string description() const; // "GLFW 3.3.8 X11: llvmpipe ..., OpenGL 4.5 ..."
+    Size framebuffer_size() const;
+    std::string description() const; // "GLFW VERSION: GL_RENDERER, OpenGL GL_VERSION"
 
     // Whether the key went down, or the system repeated it while held, during the last
     // poll_events: a shortcut fires once per press however short the press was.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "base/format.h"
 #include "base/parse.h"
 #include "base/watchdog.h"
 #include "gl/lut_texture.h"

@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "base/parse.h"
 #include "brdf/models.h"
 #include "gl/gl.h"
 #include "gl/shader_source.h"
@@ -39,7 +40,7 @@ struct FullLut;
 struct VolumeLut;
 
 struct EvalOptions {
-    int lut_size = 512;                   // onlab's table, built if a model needs it...
+    int lut_size = kDefaultLutSize;       // onlab's table, built if a model needs it...
     const SinTanLut* onlab_lut = nullptr; // ...unless this one is given (the LUT study's)
     GLenum lut_format = GL_R32F, lut_filter = GL_LINEAR;
     // The full model's table, built at kFullLutSize if a model needs it, unless given (the LUT

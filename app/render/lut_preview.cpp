@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include "base/format.h"
 #include "render/heat.h"
 #include "render/labels.h"
 
@@ -22,13 +22,6 @@ using L = LutPreviewLayout;
 constexpr int kBarX = L::plot_x + L::plot + 30, kBarWidth = 24, kTextSize = 12;
 
 double tone(double v) { return std::copysign(std::log10(1.0 + std::abs(v)), v); }
-
-std::string number(const char* format, double v)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, format, v);
-    return text;
-}
 
 // The (continuous) texel that holds cosine c along an axis: the layouts of lut/sin_tan_lut.h.
 double texel_of_cos(LutMapping m, int n, double c)
@@ -69,10 +62,10 @@ void axes(OIIO::ImageBuf& buf, LutMapping m, int n)
         const int p = int(std::lround(pixel_of_texel(texel_of_cos(m, n, c), n)));
         const int x = L::plot_x + p, y = L::plot_y + p;
         fill(buf, x, L::plot_y + L::plot, x + 1, L::plot_y + L::plot + 6, grey);
-        text(buf, x, L::plot_y + L::plot + 16, number("%g", c),
+        text(buf, x, L::plot_y + L::plot + 16, format_text("%g", c),
              OIIO::ImageBufAlgo::TextAlignX::Center);
         fill(buf, L::plot_x - 6, y, L::plot_x, y + 1, grey);
-        text(buf, L::plot_x - 9, y, number("%g", c), OIIO::ImageBufAlgo::TextAlignX::Right);
+        text(buf, L::plot_x - 9, y, format_text("%g", c), OIIO::ImageBufAlgo::TextAlignX::Right);
     }
     text(buf, L::plot_x + L::plot / 2, L::plot_y + L::plot + 38, "N.V (texel column x)",
          OIIO::ImageBufAlgo::TextAlignX::Center);
@@ -105,7 +98,7 @@ void colour_bar(OIIO::ImageBuf& buf, const LutToneMap& t, double v_min, double v
             continue;
         kept_y.push_back(y);
         fill(buf, kBarX + kBarWidth, int(y), kBarX + kBarWidth + 5, int(y) + 1, glm::vec3(0.6f));
-        text(buf, kBarX + kBarWidth + 8, int(y), number("%.3g", v),
+        text(buf, kBarX + kBarWidth + 8, int(y), format_text("%.3g", v),
              OIIO::ImageBufAlgo::TextAlignX::Left);
     }
 }
@@ -169,9 +162,9 @@ void write_lut_preview(Outputs& outputs, const SinTanLut& lut, LutMapping mappin
     axes(buf, mapping, n);
     colour_bar(buf, t, v_min, v_max);
     std::string map =
-        "s = sign(v) log10(1 + |v|); s >= 0: heat(s / " + number("%.4g", t.s_max) + ")";
+        "s = sign(v) log10(1 + |v|); s >= 0: heat(s / " + format_text("%.4g", t.s_max) + ")";
     if (t.s_min < 0)
-        map += ", s < 0: blue, cool(s / " + number("%.4g", t.s_min) + ")";
+        map += ", s < 0: blue, cool(s / " + format_text("%.4g", t.s_min) + ")";
     text(buf, L::plot_x, 18, title, OIIO::ImageBufAlgo::TextAlignX::Left);
     text(buf, L::plot_x, 38, "colour: " + map, OIIO::ImageBufAlgo::TextAlignX::Left);
     metadata.insert(
@@ -180,9 +173,9 @@ void write_lut_preview(Outputs& outputs, const SinTanLut& lut, LutMapping mappin
           map + " (heat: glsl/heat.glsl, black to white; cool: black, (0, 0.05, 0.3), (0.05, 0.35, "
                 "0.8), (0.6, "
                 "0.85, 1) at 0, 1/3, 2/3, 1; linear RGB; non-finite texels magenta)"},
-         {"preview_s_min", number("%.9g", t.s_min)},
-         {"preview_s_max", number("%.9g", t.s_max)},
-         {"preview_value_range", number("%.9g", v_min) + " " + number("%.9g", v_max)},
+         {"preview_s_min", format_text("%.9g", t.s_min)},
+         {"preview_s_max", format_text("%.9g", t.s_max)},
+         {"preview_value_range", format_text("%.9g", v_min) + " " + format_text("%.9g", v_max)},
          {"preview_non_finite_texels", std::to_string(non_finite)},
          {"preview_plot", std::to_string(L::plot_x) + " " + std::to_string(L::plot_y) + " " +
                               std::to_string(L::plot) + " " + std::to_string(L::plot) +

@@ -3,11 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include "base/format.h"
+#include "base/numbers.h"
 #include "render/labels.h"
 
 namespace OIIO = OIIO_NAMESPACE;
@@ -58,13 +59,6 @@ void text(Canvas& c, double x, double y, const std::string& s, Align align, int 
                                     OIIO::ImageBufAlgo::TextAlignY::Center);
 }
 
-std::string number(double v)
-{
-    char s[32];
-    std::snprintf(s, sizeof s, "%.2g", v);
-    return s;
-}
-
 double tick_step(double top) { return top <= 0.5 ? 0.1 : top <= 1.2 ? 0.2 : 0.5; }
 
 struct Area {
@@ -82,7 +76,7 @@ void draw_cartesian(Canvas& c, const PlotPicture& p, const Area& a, double top)
     }
     for (double v = 0; v <= top + 1e-9; v += tick_step(top)) {
         line(c, a.x0, Y(v), a.x1, Y(v), 1, kGrid);
-        text(c, a.x0 - 0.5 * c.size, Y(v), number(v), Align::Right);
+        text(c, a.x0 - 0.5 * c.size, Y(v), format_text("%.2g", v), Align::Right);
     }
     line(c, a.x0, a.y1, a.x1, a.y1, 2, kAxis);
     line(c, a.x0, a.y0, a.x0, a.y1, 2, kAxis);
@@ -102,7 +96,7 @@ void draw_polar(Canvas& c, const PlotPicture& p, const Area& a, double top)
     const double cx = 0.5 * (a.x0 + a.x1), cy = a.y1;
     const double radius = std::min(0.5 * (a.x1 - a.x0), a.y1 - a.y0);
     const auto at = [&](double deg, double v, double& x, double& y) {
-        const double t = deg * M_PI / 180, r = std::min(v, top) / top * radius;
+        const double t = deg * kPi / 180, r = std::min(v, top) / top * radius;
         x = cx + r * std::sin(t); // positive: the light's side, drawn on the right
         y = cy - r * std::cos(t);
     };
@@ -114,7 +108,8 @@ void draw_polar(Canvas& c, const PlotPicture& p, const Area& a, double top)
             line(c, px, py, qx, qy, 1, kGrid);
         }
         at(0, v, px, py);
-        text(c, px + 0.3 * c.size, py + 0.6 * c.size, number(v), Align::Left, c.size * 4 / 5);
+        text(c, px + 0.3 * c.size, py + 0.6 * c.size, format_text("%.2g", v), Align::Left,
+             c.size * 4 / 5);
     }
     for (int deg = -90; deg <= 90; deg += 30) {
         double x = 0, y = 0;

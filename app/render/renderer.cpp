@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "base/format.h"
+#include "base/numbers.h"
 #include "base/parse.h"
 #include "base/watchdog.h"
 #include "brdf/oren_nayar.h"
@@ -191,7 +193,7 @@ void Renderer::set_frame_uniforms(const SphereProgram& p, int key, const GridSce
     // anyway for a glsl/ that keeps it a uniform (scripts/instructions.py's view_uniform).
     glUniform3f(p.view_dir, 0.0f, 0.0f, 1.0f);
     glUniform1f(p.difference_scale, float(scene.difference_scale));
-    glUniform1f(p.irradiance, float(M_PI));
+    glUniform1f(p.irradiance, float(kPi));
 }
 
 void Renderer::set_material_switches(const SphereProgram& p, const Model& model) const

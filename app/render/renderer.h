@@ -112,8 +112,8 @@ struct RenderOptions {
     GLenum color_format = GL_RGBA32F;
     // The impostors draw the grid as tiles where its cells are at most this many pixels wide (and
     // the scene is the grid alone): one triangle per rectangle of a program's cells, instead of
-    // a point per sphere. 0: never. The default lies between 45 px cells, where points are the
-    // cheaper on llvmpipe, and 22.5 px, where tiles are (`bench --scaling`, docs/tradeoff.md).
+    // a point per sphere. 0: never. The default lies between the cell sizes where `bench
+    // --scaling` finds points and tiles the cheaper (docs/tradeoff.md).
     double tile_cell_px = 40;
     // User models' bounds: their programs' compile + link (compile_seconds) and each draw of
     // theirs, finished (eval_seconds), run under a Watchdog (base/watchdog.h).

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/numbers.h"
+
 namespace onlab {
 
 SphereMeshData make_sphere(int segments)
@@ -11,9 +13,9 @@ SphereMeshData make_sphere(int segments)
     const int rings = segments / 2;
     SphereMeshData mesh;
     for (int j = 0; j <= rings; ++j) {
-        const double theta = M_PI * j / rings; // from +y down to -y
+        const double theta = kPi * j / rings; // from +y down to -y
         for (int i = 0; i <= segments; ++i) {
-            const double phi = 2.0 * M_PI * i / segments;
+            const double phi = 2.0 * kPi * i / segments;
             mesh.positions.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta),
                                         -std::sin(theta) * std::sin(phi));
         }
@@ -61,7 +63,7 @@ int sphere_segments_for_radius(double radius_px)
     const double max_sag_px = 0.25;
     if (radius_px <= max_sag_px)
         return 8;
-    const int n = static_cast<int>(std::ceil(M_PI / std::acos(1.0 - max_sag_px / radius_px)));
+    const int n = static_cast<int>(std::ceil(kPi / std::acos(1.0 - max_sag_px / radius_px)));
     return std::clamp(n + (n & 1), 8, 1024);
 }
 

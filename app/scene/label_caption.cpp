@@ -2,6 +2,7 @@
 // the light's direction (and a sweep's frame).
 #include <cmath>
 
+#include "base/format.h"
 #include "scene/label_fitter.h"
 
 namespace onlab::label_fit {
@@ -21,7 +22,7 @@ const char* side_of(double phi_deg)
 
 std::vector<std::string> light_descriptions(double theta_deg, double phi_deg)
 {
-    const std::string t = format_number("%.4g", theta_deg), p = format_number("%.4g", phi_deg);
+    const std::string t = format_text("%.4g", theta_deg), p = format_text("%.4g", phi_deg);
     if (theta_deg == 0) // the azimuth means nothing: along the axis
         return {"light along the view axis (from behind the viewer)", "light along the view axis",
                 "light 0 deg"};

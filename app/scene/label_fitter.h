@@ -11,8 +11,6 @@ namespace onlab::label_fit {
 
 constexpr double kGap = 2; // px kept between two labels, and between a label and a sphere
 
-std::string format_number(const char* format, double value);
-
 // Why box `b` of a label of `kind` cannot stay where it is against what `placed` holds (its
 // spheres and the image's free part; not its labels), or empty.
 std::string problem_with(const Box& b, LabelKind kind, bool backdrop, const FittedLabels& placed,

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 
+#include "base/format.h"
 #include "scene/label_fitter.h"
 
 namespace onlab {
@@ -18,13 +18,6 @@ bool boxes_meet(const Box& a, const Box& b, double gap)
 }
 
 namespace label_fit {
-
-std::string format_number(const char* format, double value)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, format, value);
-    return text;
-}
 
 FittedLabel Fitter::text(const std::string& s, double x, double y, bool centred, int size,
                          LabelKind kind) const
@@ -141,9 +134,8 @@ void fit_columns(Fitter& f, const GridScene& scene, const std::vector<SpherePlac
                 kept.push_back(c);
         for (size_t i = 0; i < kept.size(); ++i) {
             const int c = kept[i];
-            const FittedLabel l =
-                f.text(label_fit::format_number(form.format, in_unit(scene.sigmas[c], unit)), xs[c],
-                       y, true, size, LabelKind::column);
+            const FittedLabel l = f.text(format_text(form.format, in_unit(scene.sigmas[c], unit)),
+                                         xs[c], y, true, size, LabelKind::column);
             double room = f.frame.width;
             if (i > 0)
                 room = std::min(room, xs[c] - xs[kept[i - 1]]);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "base/format.h"
 #include "scene/label_fitter.h"
 
 namespace onlab::label_fit {
@@ -21,9 +22,9 @@ struct LegendRow {
 // the heat map saturates (its max beyond the bar's top).
 std::vector<std::string> legend_lines(int form, double scale, const DifferenceStats& s)
 {
-    const std::string top = format_number("%.3g", scale);
-    const std::string max = "max " + format_number("%.3g", s.max);
-    const std::string rms = "RMS " + format_number("%.3g", s.rms);
+    const std::string top = format_text("%.3g", scale);
+    const std::string max = "max " + format_text("%.3g", s.max);
+    const std::string rms = "RMS " + format_text("%.3g", s.rms);
     const bool saturated = s.max > scale;
     std::vector<std::string> lines;
     if (form == 0) {
@@ -145,7 +146,7 @@ void fit_free_spheres(Fitter& f, const GridScene& scene)
     for (size_t i = 0; i < scene.spheres.size(); ++i) {
         const FreeSphere& s = scene.spheres[i];
         const Box b = f.out.free_spheres[i];
-        const std::string sigma = format_number("%.2f", s.sigma);
+        const std::string sigma = format_text("%.2f", s.sigma);
         const std::string texts[] = {s.model.name() + ", sigma = " + sigma + " rad",
                                      s.model.name() + " sigma=" + sigma};
         const double cx = 0.5 * (b.x0 + b.x1), cy = 0.5 * (b.y0 + b.y1), gap = kGap + 1;

@@ -3,7 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "base/format.h"
 
 namespace onlab {
 
@@ -110,11 +111,9 @@ std::vector<Label> grid_labels(const GridScene& scene, const Frame& frame)
     const glm::dvec2 band = label_bands(width, height);
     for (const SpherePlacement& s : spheres) {
         const double top = height - s.center_px.y; // from the top
-        if (s.row == 0) {
-            char text[48];
-            std::snprintf(text, sizeof text, "sigma = %.2f rad", scene.sigmas[s.column]);
-            labels.push_back({text, s.center_px.x, 0.5 * band.y, true});
-        }
+        if (s.row == 0)
+            labels.push_back({format_text("sigma = %.2f rad", scene.sigmas[s.column]),
+                              s.center_px.x, 0.5 * band.y, true});
         if (s.column == 0) {
             std::string name = scene.rows[s.row].name();
             if (scene.shows_difference(s.row))

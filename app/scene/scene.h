@@ -10,6 +10,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "base/parse.h"
 #include "brdf/models.h"
 #include "brdf/roughness_units.h"
 
@@ -32,7 +33,7 @@ struct GridScene {
     double light_theta_deg = 45.0; // from the view axis
     double light_phi_deg = 135.0;  // about it, counter-clockwise from screen right: upper left
     glm::dvec3 rho{0.8, 0.8, 0.8}; // albedo per channel
-    int lut_size = 512;
+    int lut_size = kDefaultLutSize;
     bool labels = false; // leave room for the row and column labels and the caption
     // The unit the columns' roughness is shown in (the sigmas are radians whatever it says).
     RoughnessUnit roughness_unit = RoughnessUnit::sigma_rad;

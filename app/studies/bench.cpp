@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/format.h"
+#include "base/numbers.h"
 #include "base/parse.h"
 #include "base/stats.h"
 #include "brdf/angle_grid.h"
@@ -39,10 +41,8 @@ double error_or_infinity(double value, double reference, double rho)
 
 std::string angles_text(const Angles& a)
 {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "theta_i=%.4g theta_r=%.4g phi=%.4g sigma=%.3g rho=%.2g",
-                  a.theta_i, a.theta_r, a.phi, a.sigma, a.rho);
-    return buf;
+    return format_text("theta_i=%.4g theta_r=%.4g phi=%.4g sigma=%.3g rho=%.2g", a.theta_i,
+                       a.theta_r, a.phi, a.sigma, a.rho);
 }
 
 // unlit and lambert first (the floor and the unit of the ratios), then the models asked for.
@@ -261,7 +261,7 @@ void measure_frame(const ShaderLibrary& library, const BenchOptions& o,
                 continue; // background
             const glm::dvec3 normal(in[0], in[1], in[2]);
             const double sigma = in[3];
-            const double value = color.rgb[pixel * 3] / M_PI;
+            const double value = color.rgb[pixel * 3] / kPi;
             const double full = evaluate(on_full, normal, light, {0, 0, 1}, sigma, rho);
             vs_full.add(error_or_infinity(value, full, rho), pixel);
             if (!user)
@@ -271,10 +271,9 @@ void measure_frame(const ShaderLibrary& library, const BenchOptions& o,
         }
         const auto describe = [&](size_t pixel) {
             const float* in = input_at(pixel);
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "pixel (%d, %d), n=(%.3f, %.3f, %.3f), sigma=%.2g",
-                          int(pixel % o.width), int(pixel / o.width), in[0], in[1], in[2], in[3]);
-            return std::string(buf);
+            return format_text("pixel (%d, %d), n=(%.3f, %.3f, %.3f), sigma=%.2g",
+                               int(pixel % o.width), int(pixel / o.width), in[0], in[1], in[2],
+                               in[3]);
         };
         report.rows[m].frame_vs_on_full = figures(vs_full, describe);
         if (!user)

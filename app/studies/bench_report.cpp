@@ -1,10 +1,10 @@
 // The benchmark's report: its Markdown table and its JSON.
 #include <algorithm>
-#include <cstdio>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "base/format.h"
 #include "studies/bench.h"
 
 namespace onlab {
@@ -15,16 +15,9 @@ namespace {
 constexpr const char* kNotMeasurable = "not measurable at this size";
 constexpr const char* kNotMeasured = "-";
 
-std::string number(double value, const char* format)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, format, value);
-    return buf;
-}
-
 std::string shading_cell(const std::optional<double>& ms)
 {
-    return ms ? number(*ms, "%.2f") : kNotMeasurable;
+    return ms ? format_text("%.2f", *ms) : kNotMeasurable;
 }
 
 // The cells of an error figure: its max, and its RMS if asked.
@@ -32,7 +25,7 @@ std::string error_cells(const std::optional<ErrorFigures>& e, bool with_rms)
 {
     if (!e)
         return with_rms ? std::string(kNotMeasured) + " | " + kNotMeasured : kNotMeasured;
-    return number(e->max, "%.3g") + (with_rms ? " | " + number(e->rms, "%.3g") : "");
+    return format_text("%.3g", e->max) + (with_rms ? " | " + format_text("%.3g", e->rms) : "");
 }
 
 std::string markdown_row(const BenchRow& row)
@@ -42,12 +35,13 @@ std::string markdown_row(const BenchRow& row)
         row.model.is_user() ? " [uniform switch: its own program]" : " [uniform switch]";
     return "| " + row.model.name() + (row.uniform_switch ? design : "") +
            (row.geometry == Geometry::mesh ? " [mesh]" : "") + " | " +
-           number(row.ms_median, "%.2f") + " | " + number(row.ms_min, "%.2f") + " | " +
-           number(row.ms_max, "%.2f") + " | " + number(row.ratio_to_lambert, "%.2f") + " | " +
-           shading_cell(row.shading_ms) + " | " + shading_cell(row.shading_ratio_to_lambert) +
-           " | " + error_cells(row.grid_vs_on_full, true) + " | " +
-           error_cells(row.grid_vs_own, true) + " | " + error_cells(row.frame_vs_on_full, true) +
-           " | " + error_cells(row.frame_vs_own, false) + " | " +
+           format_text("%.2f", row.ms_median) + " | " + format_text("%.2f", row.ms_min) + " | " +
+           format_text("%.2f", row.ms_max) + " | " + format_text("%.2f", row.ratio_to_lambert) +
+           " | " + shading_cell(row.shading_ms) + " | " +
+           shading_cell(row.shading_ratio_to_lambert) + " | " +
+           error_cells(row.grid_vs_on_full, true) + " | " + error_cells(row.grid_vs_own, true) +
+           " | " + error_cells(row.frame_vs_on_full, true) + " | " +
+           error_cells(row.frame_vs_own, false) + " | " +
            (row.instructions ? std::to_string(*row.instructions) : kNotMeasured) + " |\n";
 }
 
@@ -70,15 +64,15 @@ void geometry_table(std::ostringstream& s, const BenchReport& r)
         const BenchRow* mesh = find_row(r, row.model, Geometry::mesh);
         if (row.uniform_switch || row.geometry != Geometry::impostor || !mesh)
             continue;
-        s << "| " << row.model.name() << " | " << number(mesh->ms_median, "%.2f") << " | "
-          << number(row.ms_median, "%.2f") << " | "
-          << number(mesh->ms_median / row.ms_median, "%.2f") << " |\n";
+        s << "| " << row.model.name() << " | " << format_text("%.2f", mesh->ms_median) << " | "
+          << format_text("%.2f", row.ms_median) << " | "
+          << format_text("%.2f", mesh->ms_median / row.ms_median) << " |\n";
     }
     for (Geometry g : {Geometry::impostor, Geometry::mesh}) {
         const BenchRow *floor = find_row(r, unlit, g), *full = find_row(r, on_full, g);
         if (floor && full)
             s << "\nThe `unlit` floor through the " << (g == Geometry::mesh ? "mesh" : "impostors")
-              << ": " << number(100 * floor->ms_median / full->ms_median, "%.0f")
+              << ": " << format_text("%.0f", 100 * floor->ms_median / full->ms_median)
               << "% of an `on-full` frame.\n";
     }
 }
@@ -97,9 +91,9 @@ void quality_table(std::ostringstream& s, const BenchReport& r)
         const ImageError& e = *row.vs_supersampled;
         s << "| " << row.model.name() << " | "
           << (row.geometry == Geometry::mesh ? "mesh" : "impostor") << " | "
-          << number(e.max, "%.3g") << " | " << number(e.rms, "%.3g") << " | "
-          << number(e.silhouette_max, "%.3g") << " | " << number(e.silhouette_rms, "%.3g") << " | "
-          << e.pixels << " | " << e.silhouette_pixels << " |\n";
+          << format_text("%.3g", e.max) << " | " << format_text("%.3g", e.rms) << " | "
+          << format_text("%.3g", e.silhouette_max) << " | " << format_text("%.3g", e.silhouette_rms)
+          << " | " << e.pixels << " | " << e.silhouette_pixels << " |\n";
     }
 }
 
@@ -113,7 +107,7 @@ std::string bench_markdown(const BenchReport& r)
       << "; " << r.width << "x" << r.height << ", " << r.grid_rows * r.grid_columns
       << " spheres of one model, " << r.geometry << "; " << r.frames
       << " timed frames per model, interleaved, after " << r.warmup << " warm-up frames; "
-      << r.dispatch << "; " << number(r.window.page_faults_per_frame, "%.0f")
+      << r.dispatch << "; " << format_text("%.0f", r.window.page_faults_per_frame)
       << " page faults per timed frame.\n\n"
       << "Errors in pi Lr/(rho E0): against the double `on-full` and against the model's own "
          "double reference (isolates float and table error), over the dense angle grid (371 800 "

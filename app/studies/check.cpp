@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "base/errors.h"
+#include "base/numbers.h"
 #include "brdf/albedo.h"
 #include "brdf/angle_grid.h"
 #include "brdf/error_units.h"
@@ -45,7 +46,7 @@ void sigma0_and_counts(CheckReport& r, const std::vector<Angles>& grid,
         if (grid[k].sigma != 0 || !std::isfinite(u[k]))
             continue;
         // Lambert: rho cos(theta_i) / pi, the light's cosine being l.z in eval's convention.
-        const double lambert = grid[k].rho * std::max(0.0, std::cos(grid[k].theta_i)) / M_PI;
+        const double lambert = grid[k].rho * std::max(0.0, std::cos(grid[k].theta_i)) / kPi;
         const double e = error_units(u[k], lambert, grid[k].rho);
         double& max =
             near_grazing(grid[k]) ? r.sigma0_vs_lambert_max_grazing : r.sigma0_vs_lambert_max;
@@ -154,7 +155,7 @@ std::vector<Model> check_candidates()
 
 CheckPoint point_at(const Angles& a, double value, const std::string& where)
 {
-    const double deg = 180 / M_PI;
+    const double deg = 180 / kPi;
     return {where, a.theta_i * deg, a.theta_r * deg, a.phi * deg, a.sigma, a.rho, value};
 }
 
@@ -163,7 +164,7 @@ CheckPoint point_at(const glm::dvec3& l, const glm::dvec3& v, double sigma, doub
 {
     // The directions as given (a few ULP long, below the horizon): theta from n = +z, phi the
     // view's azimuth from the light's (the light in the xz-plane in eval's convention).
-    const double deg = 180 / M_PI;
+    const double deg = 180 / kPi;
     const auto theta = [](const glm::dvec3& d) {
         return std::acos(std::clamp(d.z / glm::length(d), -1.0, 1.0));
     };
@@ -210,7 +211,7 @@ std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
                         points.push_back({l, v, s, 1.0});
                     return std::vector<double>(nodes.size(), 0.0);
                 },
-                t * M_PI / 180);
+                t * kPi / 180);
     const std::vector<double> u = shader(points);
     size_t k = 0;
     std::vector<AlbedoCheck> out;
@@ -228,7 +229,7 @@ std::vector<AlbedoCheck> furnace_albedo(const ShaderBatch& shader,
                         });
                     return std::vector<double>(u.begin() + (k - nodes.size()), u.begin() + k);
                 },
-                t * M_PI / 180);
+                t * kPi / 180);
             if (!(e.value - e.error <= 1 + kAlbedoSlack))
                 a.exceeds_at_deg.push_back(t);
             if (std::isfinite(a.max) && !(e.value <= a.max)) // a NaN, once met, stays

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/numbers.h"
 #include "brdf/angle_grid.h"
 #include "brdf/error_units.h"
 #include "studies/check.h"
@@ -27,7 +28,7 @@ struct GridView {
 
 bool on_step(double radians, int step_deg, int max_deg)
 {
-    const double deg = radians * 180 / M_PI, whole = std::round(deg);
+    const double deg = radians * 180 / kPi, whole = std::round(deg);
     return std::abs(deg - whole) < 1e-9 && int(whole) % step_deg == 0 && whole <= max_deg;
 }
 
@@ -69,7 +70,7 @@ double scaled_sse(const Model& m, const GridView& g, const std::vector<size_t>& 
     for (size_t k : subset) {
         if (!std::isfinite(u[k]))
             continue;
-        const double w = std::pow(M_PI / g.grid[k].rho, 2), mk = model_at(m, g, k, sigma_m);
+        const double w = std::pow(kPi / g.grid[k].rho, 2), mk = model_at(m, g, k, sigma_m);
         uu += w * u[k] * u[k];
         um += w * u[k] * mk;
         values.push_back({k, mk});
@@ -77,7 +78,7 @@ double scaled_sse(const Model& m, const GridView& g, const std::vector<size_t>& 
     const double s = uu > 0 ? um / uu : 1;
     double sse = 0;
     for (const auto& [k, mk] : values)
-        sse += std::pow(M_PI / g.grid[k].rho * (s * u[k] - mk), 2);
+        sse += std::pow(kPi / g.grid[k].rho * (s * u[k] - mk), 2);
     return sse;
 }
 
@@ -165,7 +166,7 @@ Corrected apply_mapping(const Model& model, const GridView& g, const std::vector
             if (!std::isfinite(u[k]))
                 continue;
             const double m = model_at(model, g, k, mapped_sigmas[s]);
-            const double w = std::pow(M_PI / g.grid[k].rho, 2);
+            const double w = std::pow(kPi / g.grid[k].rho, 2);
             uu += w * u[k] * u[k];
             um += w * u[k] * m;
             mapped.push_back({k, m});

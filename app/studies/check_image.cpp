@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/numbers.h"
 #include "base/stats.h"
 #include "brdf/error_units.h"
 #include "render/heat.h"
@@ -87,7 +88,7 @@ ShadedGrid shade_grid(const GlEvaluator& evaluator, const GridScene& scene, cons
             e.add(d);
             colour = heat(std::isfinite(d) ? float(d / scene.difference_scale) : 1.0f);
         } else {
-            colour = glm::vec3(float(M_PI * values[s.rows[i] == 0 ? 0 : 1][i]));
+            colour = glm::vec3(float(kPi * values[s.rows[i] == 0 ? 0 : 1][i]));
         }
         for (int c = 0; c < 3; ++c)
             out.image.rgb[s.pixels[i] * 3 + c] = colour[c];
@@ -109,7 +110,7 @@ Image plot(const GlEvaluator& evaluator, const Model& shader, const Model& close
             {light_direction(s.theta_i), view_direction(s.theta_r, s.phi), kPlotSigma, kRho});
     const std::vector<float> v = evaluator.evaluate(points).front();
     for (size_t i = 0; i < v.size(); ++i)
-        mine.samples[i].value = M_PI * v[i];
+        mine.samples[i].value = kPi * v[i];
     PlotPicture p;
     p.curves = {reference, mine};
     // The legend has a third of the width: a user file by its name alone.

@@ -1,10 +1,10 @@
 // onlab check's report as Markdown (a figure a line) and JSON.
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
+#include "base/format.h"
 #include "base/parse.h"
 #include "brdf/angle_grid.h"
 #include "studies/check.h"
@@ -14,13 +14,6 @@ namespace onlab {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-std::string num(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v);
-    return buf;
-}
 
 // A non-finite figure as null: JSON has no NaN (nlohmann writes null for it anyway).
 json value(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -41,12 +34,7 @@ std::string plain_exponent(std::string s)
 }
 
 // An input of onlab's (an angle, sigma, rho) to 9 digits: 90 deg less 1e-7 rad is not 90.
-std::string input(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return plain_exponent(buf);
-}
+std::string input(double v) { return plain_exponent(format_text("%.9g", v)); }
 
 std::string verdict_text(const std::optional<CheckVerdict>& verdict)
 {
@@ -94,17 +82,19 @@ void markdown_models(std::string& out, const CheckReport& r)
            "| model | max | RMS | max with grazing | max in regions | after scale and "
            "sigma mapping: RMS | scale |\n|---|---|---|---|---|---|---|\n";
     for (const ModelError& e : r.against)
-        out += "| " + e.model.name() + " | " + num(e.max) + " | " + num(e.rms) + " | " +
-               num(e.max_grazing) + " | " + num(e.region_max) + " | " + num(e.corrected_rms) +
-               " | " + num(e.scale) + " |\n";
+        out += "| " + e.model.name() + " | " + format_text("%.4g", e.max) + " | " +
+               format_text("%.4g", e.rms) + " | " + format_text("%.4g", e.max_grazing) + " | " +
+               format_text("%.4g", e.region_max) + " | " + format_text("%.4g", e.corrected_rms) +
+               " | " + format_text("%.4g", e.scale) + " |\n";
     const ModelError& c = r.closest_model();
     out += "\nclosest: " + c.model.name() + " (least RMS after its best scale and sigma mapping)\n";
     out += "\nPer sigma against " + c.model.name() +
            ":\n\n| sigma | max | RMS | best sigma' |\n"
            "|---|---|---|---|\n";
     for (size_t s = 0; s < r.sigmas.size(); ++s)
-        out += "| " + num(r.sigmas[s]) + " | " + num(c.sigma_max[s]) + " | " + num(c.sigma_rms[s]) +
-               " | " + num(c.best_sigmas[s]) + " |\n";
+        out += "| " + format_text("%.4g", r.sigmas[s]) + " | " +
+               format_text("%.4g", c.sigma_max[s]) + " | " + format_text("%.4g", c.sigma_rms[s]) +
+               " | " + format_text("%.4g", c.best_sigmas[s]) + " |\n";
 }
 
 void markdown_regions(std::string& out, const CheckReport& r)
@@ -115,8 +105,8 @@ void markdown_regions(std::string& out, const CheckReport& r)
     for (const RegionCheck& g : r.regions)
         out += "| " + g.name + " | " + std::to_string(g.probes) + " | " +
                std::to_string(g.faults.nan) + " | " + std::to_string(g.faults.inf) + " | " +
-               std::to_string(g.faults.negative) + " | " + num(g.worst_away) + " | " +
-               num(g.worst_grazing) + " |\n";
+               std::to_string(g.faults.negative) + " | " + format_text("%.4g", g.worst_away) +
+               " | " + format_text("%.4g", g.worst_grazing) + " |\n";
     if (r.beyond_probes == 0)
         return;
     out += "\nBeyond onlab's domain (sigma > " + exact_number(kMaxSigma) +
@@ -129,8 +119,9 @@ void markdown_regions(std::string& out, const CheckReport& r)
             out += "| " + g.name + " | " + std::to_string(g.beyond_probes) + " | " +
                    std::to_string(g.beyond_faults.nan) + " | " +
                    std::to_string(g.beyond_faults.inf) + " | " +
-                   std::to_string(g.beyond_faults.negative) + " | " + num(g.beyond_worst_away) +
-                   " | " + num(g.beyond_worst_grazing) + " |\n";
+                   std::to_string(g.beyond_faults.negative) + " | " +
+                   format_text("%.4g", g.beyond_worst_away) + " | " +
+                   format_text("%.4g", g.beyond_worst_grazing) + " |\n";
 }
 
 void markdown_albedo(std::string& out, const CheckReport& r)
@@ -141,10 +132,10 @@ void markdown_albedo(std::string& out, const CheckReport& r)
     for (const AlbedoCheck& a : r.albedo) {
         std::string where;
         for (double t : a.exceeds_at_deg) // at most the 9 theta_i of the furnace
-            where += (where.empty() ? "" : ", ") + num(t);
-        out += "| " + num(a.sigma) + " | " + num(a.max) + " | " + num(a.theta_i_deg) + " | " +
-               num(a.error) + " | " + (a.exceeds ? "yes" : "no") + " | " +
-               (where.empty() ? "-" : where) + " |\n";
+            where += (where.empty() ? "" : ", ") + format_text("%.4g", t);
+        out += "| " + format_text("%.4g", a.sigma) + " | " + format_text("%.4g", a.max) + " | " +
+               format_text("%.4g", a.theta_i_deg) + " | " + format_text("%.4g", a.error) + " | " +
+               (a.exceeds ? "yes" : "no") + " | " + (where.empty() ? "-" : where) + " |\n";
     }
 }
 
@@ -178,13 +169,13 @@ std::string exact_number(double v)
         return "NaN";
     if (std::isinf(v))
         return v < 0 ? "-Inf" : "Inf";
-    char buf[40];
+    std::string text;
     for (int digits = 1; digits <= 17; ++digits) { // 17 always reads back
-        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-        if (std::strtod(buf, nullptr) == v)
+        text = format_text("%.*g", digits, v);
+        if (std::strtod(text.c_str(), nullptr) == v)
             break;
     }
-    return plain_exponent(buf);
+    return plain_exponent(text);
 }
 
 std::string describe(const CheckPoint& p)
@@ -203,30 +194,31 @@ std::string check_markdown(const CheckReport& r, const std::optional<Model>& aga
     std::string out = "# onlab check " + r.name + "\n\nFigures in pi Lr/(rho E0) over " +
                       std::to_string(r.grid_points) + " points of the dense grid" +
                       (r.renderer.empty() ? "" : ", evaluated by " + r.renderer) + ".\n\n";
-    out += "- 1. at sigma = 0, max error against lambert: " + num(r.sigma0_vs_lambert_max) +
-           " off grazing, " + num(r.sigma0_vs_lambert_max_grazing) + " with grazing\n";
-    out += "- 2. closest model: " + c.model.name() + " (max " + num(c.max) + ", RMS " + num(c.rms) +
-           " off grazing)\n";
-    out += "- 3. best scale against " + c.model.name() + ": " + num(c.scale) +
+    out += "- 1. at sigma = 0, max error against lambert: " +
+           format_text("%.4g", r.sigma0_vs_lambert_max) + " off grazing, " +
+           format_text("%.4g", r.sigma0_vs_lambert_max_grazing) + " with grazing\n";
+    out += "- 2. closest model: " + c.model.name() + " (max " + format_text("%.4g", c.max) +
+           ", RMS " + format_text("%.4g", c.rms) + " off grazing)\n";
+    out += "- 3. best scale against " + c.model.name() + ": " + format_text("%.4g", c.scale) +
            " (1/pi = 0.3183, pi = 3.142)\n";
-    out += "- 4. roughness mapping: sigma' = " + num(r.law_c) + " sigma^" + num(r.law_p) +
-           " (over " + std::to_string(r.law_points) + " sigmas)\n";
-    out +=
-        "- 5. reciprocity: max " + num(r.reciprocity_max) + " (pi |f_r(l,v) - f_r(v,l)| / rho)\n";
+    out += "- 4. roughness mapping: sigma' = " + format_text("%.4g", r.law_c) + " sigma^" +
+           format_text("%.4g", r.law_p) + " (over " + std::to_string(r.law_points) + " sigmas)\n";
+    out += "- 5. reciprocity: max " + format_text("%.4g", r.reciprocity_max) +
+           " (pi |f_r(l,v) - f_r(v,l)| / rho)\n";
     out += "- 6. " + count_text(r.faults) +
            " (grid, extreme regions and white furnace, sigma <= " + exact_number(kMaxSigma) +
            "); beyond that domain, " + count_text(r.beyond_faults) + " over " +
            std::to_string(r.beyond_probes) + " probes (reported apart)\n";
-    out += "- 7. white-furnace albedo: max " + num(r.albedo_max) + "\n";
+    out += "- 7. white-furnace albedo: max " + format_text("%.4g", r.albedo_max) + "\n";
     if (r.cost_ratio_to_lambert)
-        out +=
-            "- 8. cost: " + num(*r.cost_ratio_to_lambert) + "x lambert, " +
-            num(*r.cost_ratio_to_closest) + "x " + c.model.name() +
-            " (whole-frame median times, the unlit floor included, bench frame); shading "
-            "above the floor: " +
-            (r.cost_shading_ratio_to_lambert ? num(*r.cost_shading_ratio_to_lambert) + "x lambert"
-                                             : std::string("not shown beyond the floor's noise")) +
-            "\n";
+        out += "- 8. cost: " + format_text("%.4g", *r.cost_ratio_to_lambert) + "x lambert, " +
+               format_text("%.4g", *r.cost_ratio_to_closest) + "x " + c.model.name() +
+               " (whole-frame median times, the unlit floor included, bench frame); shading "
+               "above the floor: " +
+               (r.cost_shading_ratio_to_lambert
+                    ? format_text("%.4g", *r.cost_shading_ratio_to_lambert) + "x lambert"
+                    : std::string("not shown beyond the floor's noise")) +
+               "\n";
     else if (!r.cost_note.empty())
         out += "- 8. cost: not measured (" + r.cost_note + ")\n";
     if (against)

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <functional>
 
@@ -13,6 +12,8 @@
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/format.h"
+#include "base/numbers.h"
 #include "base/stats.h"
 #include "brdf/angle_grid.h"
 #include "platform/headless.h"
@@ -84,7 +85,7 @@ ErrorTable measure_error_table(const platform::HeadlessContext& context,
     std::vector<double> reference;
     for (double sigma : table.sigmas)
         for (double theta : table.light_thetas) {
-            const double t = theta * M_PI / 180;
+            const double t = theta * kPi / 180;
             const glm::dvec3 light(std::sin(t), 0, std::cos(t)), view(0, 0, 1);
             for (const glm::dvec3& n : normals) {
                 points.push_back({local(n, light), local(n, view), sigma, 1.0});
@@ -104,7 +105,7 @@ ErrorTable measure_error_table(const platform::HeadlessContext& context,
             for (size_t k = 0; k < normals.size(); ++k) {
                 const size_t i = c * normals.size() + k;
                 const double v = values[m][i];
-                cell.add(std::isfinite(v) ? std::abs(v - reference[i]) * M_PI : INFINITY, k);
+                cell.add(std::isfinite(v) ? std::abs(v - reference[i]) * kPi : INFINITY, k);
             }
             entry.error[c] = cell.max;
         }
@@ -182,33 +183,37 @@ void apply_error_budget(GridScene& scene, const ErrorTable& table, double max_er
 {
     // The angle between light and view, in view space (an orbiting camera changes it).
     const double theta =
-        std::acos(std::clamp(grid_light_direction(scene).z, -1.0, 1.0)) * 180 / M_PI;
-    const auto choose = [&](double sigma, std::string& why) {
+        std::acos(std::clamp(grid_light_direction(scene).z, -1.0, 1.0)) * 180 / kPi;
+    struct Choice {
+        Model model;
+        std::string why;
+    };
+    const auto choose = [&](double sigma) {
         for (const ErrorTable::Entry& e : table.models) {
             const double err =
                 e.model == Model{ModelId::on_full} ? 0.0 : table.error_at(e, sigma, theta);
-            if (err <= max_error) {
-                char text[256];
-                std::snprintf(text, sizeof text,
-                              "error budget %.3g: the cheapest model within it (measured max "
-                              "error %.3g at sigma %.3g, light %.0f deg; %.2f ms; %s)",
-                              max_error, err, sigma, theta, e.cost_ms, table_name.c_str());
-                why = text;
-                return e.model;
-            }
+            if (err <= max_error)
+                return Choice{e.model,
+                              format_text("error budget %.3g: the cheapest model within it "
+                                          "(measured max error %.3g at sigma %.3g, light %.0f "
+                                          "deg; %.2f ms; %s)",
+                                          max_error, err, sigma, theta, e.cost_ms,
+                                          table_name.c_str())};
         }
-        why = "error budget " + std::to_string(max_error) + ": nothing cheaper qualifies";
-        return Model{ModelId::on_full};
+        return Choice{Model{ModelId::on_full},
+                      format_text("error budget %.3g: nothing cheaper qualifies", max_error)};
     };
     if (scene.grid)
         for (int r = 0; r < int(scene.rows.size()); ++r)
             for (int c = 0; c < int(scene.sigmas.size()); ++c) {
-                std::string why;
-                const Model m = choose(scene.sigmas[c], why);
-                scene.cell_models[{r, c}] = {m, why};
+                const Choice choice = choose(scene.sigmas[c]);
+                scene.cell_models[{r, c}] = {choice.model, choice.why};
             }
-    for (FreeSphere& s : scene.spheres)
-        s.model = choose(s.sigma, s.why);
+    for (FreeSphere& s : scene.spheres) {
+        const Choice choice = choose(s.sigma);
+        s.model = choice.model;
+        s.why = choice.why;
+    }
 }
 
 } // namespace onlab

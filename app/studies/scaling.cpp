@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/format.h"
 #include "base/parse.h"
 #include "render/renderer.h"
 #include "render/sphere_mesh.h"

@@ -2,10 +2,11 @@
 #include "studies/stability.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
+#include "base/format.h"
+#include "base/numbers.h"
 #include "base/stats.h"
 #include "brdf/angle_grid.h"
 #include "brdf/error_units.h"
@@ -57,17 +58,15 @@ StabilityCell cell_of(const CellErrors& e, const std::vector<Probe>& probes,
 
 std::string where(const Probe& p)
 {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "l=(%.3g,%.3g,%.9g) v=(%.3g,%.3g,%.9g) sigma=%.3g rho=%.3g",
-                  p.l.x, p.l.y, p.l.z, p.v.x, p.v.y, p.v.z, p.sigma, p.rho);
-    return buf;
+    return format_text("l=(%.3g,%.3g,%.9g) v=(%.3g,%.3g,%.9g) sigma=%.3g rho=%.3g", p.l.x, p.l.y,
+                       p.l.z, p.v.x, p.v.y, p.v.z, p.sigma, p.rho);
 }
 
 } // namespace
 
 Zone zone_of(const Probe& p)
 {
-    const double cos_limit = std::cos(kGrazingDeg * M_PI / 180) - 1e-12;
+    const double cos_limit = std::cos(kGrazingDeg * kPi / 180) - 1e-12;
     return std::min(p.l_ref.z, p.v_ref.z) < cos_limit ? kGrazing : kAway;
 }
 
@@ -129,7 +128,6 @@ StabilityReport measure_stability(const platform::HeadlessContext& context,
 std::string stability_markdown(const StabilityReport& r)
 {
     std::string out;
-    char buf[512];
     out += "Worst error of each model against the double reference of the function it implements "
            "(for a `+lut` model, the function its table approximates), in pi Lr/(rho E0) "
            "(pi Lr/E0 where rho < 1e-3); relative error where the reference is at least 1e-4. "
@@ -168,9 +166,8 @@ std::string stability_markdown(const StabilityReport& r)
         }
     for (size_t g = 0; g < r.regions.size(); ++g) {
         const Region& region = r.regions[g];
-        std::snprintf(buf, sizeof buf, "\n## %s\n\n%s; %zu probes.\n\n", region.name.c_str(),
-                      region.what.c_str(), region.probes.size());
-        out += buf;
+        out += format_text("\n## %s\n\n%s; %zu probes.\n\n", region.name.c_str(),
+                           region.what.c_str(), region.probes.size());
         out +=
             "| model | zone | probes | float max abs | float max rel | GLSL max abs | GLSL max rel "
             "| non-finite (float/GLSL) | negative (float/GLSL) | GLSL worst at |\n"
@@ -184,19 +181,14 @@ std::string stability_markdown(const StabilityReport& r)
                 // A user model has no float path: its float columns say "-".
                 const bool has_float = c.count > 0;
                 const auto f = [&](const char* format, auto value) {
-                    char cell[32] = "-";
-                    if (has_float)
-                        std::snprintf(cell, sizeof cell, format, value);
-                    return std::string(cell);
+                    return has_float ? format_text(format, value) : std::string("-");
                 };
-                std::snprintf(
-                    buf, sizeof buf,
+                out += format_text(
                     "| %s | %s | %zu | %s | %s | %.3g | %.3g | %s / %zu | %s / %zu | %s |\n",
                     r.models[m].name().c_str(), z == kAway ? "away" : "grazing", q.count,
                     f("%.3g", c.max_abs).c_str(), f("%.3g", c.max_rel).c_str(), q.max_abs,
                     q.max_rel, f("%zu", c.non_finite).c_str(), q.non_finite,
                     f("%zu", c.negative).c_str(), q.negative, where(q.worst).c_str());
-                out += buf;
             }
         }
     }

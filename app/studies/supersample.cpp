@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/numbers.h"
+
 namespace onlab {
 
 namespace {
@@ -40,7 +42,7 @@ glm::dvec3 shade_at(const std::vector<SphereDraw>& draws, const glm::dvec3& ligh
         for (int k = 0; k < 3; ++k)
             c[k] = k > 0 && d->rho[k] == d->rho[k - 1]
                        ? c[k - 1]
-                       : M_PI * evaluate(d->model, n, light, {0, 0, 1}, d->sigma, d->rho[k]);
+                       : kPi * evaluate(d->model, n, light, {0, 0, 1}, d->sigma, d->rho[k]);
         return c;
     }
     return glm::dvec3(Renderer::kBackground);

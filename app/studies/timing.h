@@ -39,13 +39,9 @@ struct TimingWindow {
 // `progress(done)` is called after each repetition, if given; `window`, if given, gets the page
 // faults of the timed frames.
 //
-// Before timing it keeps the C library from returning freed heap to the kernel: Mesa allocates and
-// frees megabytes per frame, and glibc, until the process has freed one large block (which raises
-// its thresholds), trims the heap after each frame, so that the next one faults every page in
-// again (about 1100 faults and 2 ms a 1280x720 4x MSAA frame on llvmpipe). Without this, whether
-// a window paid that depended on what the process had freed before it: `bench --models lambert`
-// did; the full bench (what it builds before timing frees large blocks) and the scaling study
-// after its first size did not.
+// Before timing it keeps the C library from returning freed heap to the kernel: Mesa frees
+// megabytes a frame, and a trimmed heap has the next frame fault every page in again, a cost that
+// would then depend on what the process freed before timing (bench's page_faults_per_frame).
 std::vector<std::vector<double>> time_interleaved(const std::vector<TimedDraw>& items, int frames,
                                                   int warmup,
                                                   const std::function<void(int)>& progress = {},

@@ -26,7 +26,7 @@ SlopeSampler::SlopeSampler(SlopeDensity density, double sigma) : sigma_(sigma)
     else if (density == SlopeDensity::solid_angle)
         method_ = sigma <= 1 ? SlopeMethod::rayleigh : SlopeMethod::sine;
     else
-        method_ = sigma <= std::sqrt(kHalfPi) ? SlopeMethod::folded_normal : SlopeMethod::uniform;
+        method_ = sigma <= std::sqrt(kPi / 2) ? SlopeMethod::folded_normal : SlopeMethod::uniform;
 }
 
 Slope SlopeSampler::operator()(Rng& rng) const
@@ -36,7 +36,7 @@ Slope SlopeSampler::operator()(Rng& rng) const
         case SlopeMethod::flat: return {0, 1};
         case SlopeMethod::rayleigh: {
             const double t = sigma_ * std::sqrt(-2 * std::log(rng.uniform_open0()));
-            if (t < kHalfPi && rng.uniform() < sinc(t))
+            if (t < kPi / 2 && rng.uniform() < sinc(t))
                 return {std::sin(t), std::cos(t)};
             break;
         }
@@ -54,12 +54,12 @@ Slope SlopeSampler::operator()(Rng& rng) const
             const double n =
                 std::sqrt(-2 * std::log(rng.uniform_open0())) * std::cos(2 * kPi * rng.uniform());
             const double t = sigma_ * std::abs(n);
-            if (t < kHalfPi)
+            if (t < kPi / 2)
                 return {std::sin(t), std::cos(t)};
             break;
         }
         case SlopeMethod::uniform: {
-            const double t = kHalfPi * rng.uniform();
+            const double t = kPi / 2 * rng.uniform();
             if (rng.uniform() < gauss(t, sigma_))
                 return {std::sin(t), std::cos(t)};
             break;

@@ -6,12 +6,10 @@
 #include <cmath>
 #include <cstdint>
 
+#include "base/numbers.h"
 #include "truth/vcavity.h"
 
 namespace onlab::truth::detail {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kHalfPi = kPi / 2;
 
 // Steele, Lea & Flood 2014, "Fast splittable pseudorandom number generators": the finaliser that
 // turns (seed, row, sample) into independent-looking generator states.

@@ -30,7 +30,7 @@ void require(bool ok, const char* name, double value, const char* domain)
 
 void check_theta(const char* name, double t)
 {
-    require(t >= 0 && t <= kHalfPi, name, t, "[0, pi/2]");
+    require(t >= 0 && t <= kPi / 2, name, t, "[0, pi/2]");
 }
 void check_sigma(double s) { require(s >= 0 && std::isfinite(s), "sigma", s, "[0, inf)"); }
 void check_rho(double r) { require(r >= 0 && r <= 1, "rho", r, "[0, 1]"); }
@@ -100,7 +100,7 @@ Result simulate_cavity(double theta_a, double phi_a, const Query& q, const Optio
 {
     check_options(opt);
     check_query(q);
-    require(theta_a >= 0 && theta_a < kHalfPi, "theta_a", theta_a, "[0, pi/2)");
+    require(theta_a >= 0 && theta_a < kPi / 2, "theta_a", theta_a, "[0, pi/2)");
     require(std::isfinite(phi_a), "phi_a", phi_a, "the finite numbers");
     const Prepared p = prepare(q, opt);
     const Cavity k = make_cavity({std::sin(theta_a), std::cos(theta_a)}, phi_a);

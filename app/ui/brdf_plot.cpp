@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
+#include "base/format.h"
 #include "brdf/models.h"
 #include "brdf/plot_data.h"
 #include "brdf/roughness_units.h"
@@ -45,10 +45,9 @@ void axes(ImDrawList* draw, const ImVec2& origin, const ImVec2& size, double top
     const float zero = origin.x + size.x * 0.5f;
     draw->AddLine(ImVec2(zero, origin.y), ImVec2(zero, origin.y + size.y),
                   IM_COL32(90, 90, 90, 255));
-    char top_text[32];
-    std::snprintf(top_text, sizeof top_text, "%.2f", top);
+    const std::string top_text = format_text("%.2f", top);
     const ImU32 grey = IM_COL32(160, 160, 160, 255);
-    draw->AddText(ImVec2(origin.x + size.x - 40, origin.y + 4), grey, top_text);
+    draw->AddText(ImVec2(origin.x + size.x - 40, origin.y + 4), grey, top_text.c_str());
     draw->AddText(ImVec2(origin.x + 4, origin.y + size.y - 16), grey, "-90");
     draw->AddText(ImVec2(origin.x + size.x - 24, origin.y + size.y - 16), grey, "90");
 }

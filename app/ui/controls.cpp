@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "base/errors.h"
+#include "base/numbers.h"
 #include "brdf/models.h"
 #include "gl/user_shader.h"
 #include "scene/label_layout.h"
@@ -212,7 +213,7 @@ void light_disc(GridScene& scene)
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->AddCircleFilled(centre, r, IM_COL32(40, 40, 48, 255));
     draw->AddCircle(centre, r, IM_COL32(140, 140, 140, 255));
-    const double t = scene.light_theta_deg * M_PI / 180, p = scene.light_phi_deg * M_PI / 180;
+    const double t = scene.light_theta_deg * kPi / 180, p = scene.light_phi_deg * kPi / 180;
     const float lx = float(std::sin(t) * std::cos(p)), ly = float(std::sin(t) * std::sin(p));
     draw->AddCircleFilled(ImVec2(centre.x + r * lx, centre.y - r * ly), 5,
                           std::cos(t) >= 0 ? IM_COL32(255, 220, 80, 255)
@@ -221,8 +222,8 @@ void light_disc(GridScene& scene)
         const ImVec2 m = ImGui::GetIO().MousePos;
         const double x = (m.x - centre.x) / r, y = -(m.y - centre.y) / r;
         const double len = std::min(1.0, std::sqrt(x * x + y * y));
-        scene.light_theta_deg = std::asin(len) * 180 / M_PI;
-        scene.light_phi_deg = std::atan2(y, x) * 180 / M_PI;
+        scene.light_theta_deg = std::asin(len) * 180 / kPi;
+        scene.light_phi_deg = std::atan2(y, x) * 180 / kPi;
     }
 }
 

@@ -15,6 +15,7 @@
 
 #include "base/errors.h"
 #include "base/files.h"
+#include "base/format.h"
 #include "base/process_usage.h"
 #include "gl/gl.h"
 #include "gl/shader_source.h"
@@ -116,12 +117,11 @@ class ImGuiSession {
 std::unique_ptr<Renderer> renderer_for(const ShaderLibrary& library, const platform::Window& w,
                                        const UserLimits& limits)
 {
-    int width = 0, height = 0;
-    w.framebuffer_size(width, height);
+    const Size size = w.framebuffer_size();
     RenderOptions options; // an 8-bit window: RGBA16F is enough (render/renderer.h)
     options.color_format = GL_RGBA16F;
     options.user_limits = limits;
-    return std::make_unique<Renderer>(library, width, height, options);
+    return std::make_unique<Renderer>(library, size.width, size.height, options);
 }
 
 // One run of the window: what it keeps from frame to frame. Members are declared in the order
@@ -135,7 +135,9 @@ class Demo {
           description_(window_.description()), reload_(library.root()), scene_(args.scene),
           last_good_(scene_), controls_(ui::controls_for(scene_))
     {
-        window_.framebuffer_size(fb_w_, fb_h_);
+        const Size fb = window_.framebuffer_size();
+        fb_w_ = fb.width;
+        fb_h_ = fb.height;
         controls_.start_collapsed = window_starts_collapsed(fb_w_, fb_h_);
         controls_.panel_collapsed = controls_.plot_collapsed = controls_.start_collapsed;
         window_.set_vsync(args.frames == 0 && controls_.vsync); // scripted runs as fast as they can
@@ -295,8 +297,8 @@ bool Demo::reload_and_resize(Clock::time_point now)
         if (frames_since_reload_ < 0)
             frames_since_reload_ = 0;
     }
-    int w = 0, h = 0;
-    window_.framebuffer_size(w, h);
+    const Size fb = window_.framebuffer_size();
+    const int w = fb.width, h = fb.height;
     if (w > 0 && h > 0 && (w != renderer_->width() || h != renderer_->height())) {
         renderer_->resize(w, h);
         fb_w_ = w;
@@ -370,10 +372,9 @@ void Demo::draw()
 
 void Demo::screenshot()
 {
-    char name[64];
-    std::snprintf(name, sizeof name, "onlab-window-%d.png", ++screenshots_);
+    const std::string name = format_text("onlab-window-%d.png", ++screenshots_);
     ui::write_grid_screenshot(*renderer_, scene_, name, description_);
-    std::fprintf(stderr, "onlab window: wrote %s\n", name);
+    std::fprintf(stderr, "onlab window: wrote %s\n", name.c_str());
 }
 
 } // namespace

@@ -16,13 +16,7 @@ using namespace onlab;
 
 namespace {
 
-bool finite(const std::string& text, double& value) { return parse_finite(text, value); }
-
-bool refused(const std::string& text)
-{
-    double v = 12345;
-    return !parse_finite(text, v);
-}
+bool refused(const std::string& text) { return !parse_finite(text).has_value(); }
 
 } // namespace
 
@@ -30,19 +24,12 @@ TEST_SUITE("parse")
 {
     TEST_CASE("parse_finite takes decimal and scientific notation, the whole text")
     {
-        double v = 0;
-        REQUIRE(finite("1.5", v));
-        CHECK(v == 1.5);
-        REQUIRE(finite("-2e3", v));
-        CHECK(v == -2000);
-        REQUIRE(finite("0", v));
-        CHECK(v == 0);
-        REQUIRE(finite("2.5E-1", v));
-        CHECK(v == 0.25);
-        REQUIRE(finite("+1", v)); // a leading '+' is a number's own sign
-        CHECK(v == 1);
-        REQUIRE(finite("+0.5e1", v));
-        CHECK(v == 5);
+        CHECK(parse_finite("1.5") == 1.5);
+        CHECK(parse_finite("-2e3") == -2000);
+        CHECK(parse_finite("0") == 0);
+        CHECK(parse_finite("2.5E-1") == 0.25);
+        CHECK(parse_finite("+1") == 1); // a leading '+' is a number's own sign
+        CHECK(parse_finite("+0.5e1") == 5);
     }
 
     TEST_CASE("parse_finite refuses hex floats, stray signs, spaces, and what is not finite")
@@ -152,21 +139,20 @@ TEST_SUITE("parse")
 
     TEST_CASE("parse_light: THETA_DEG,PHI_DEG with theta from 0 to 180")
     {
-        double theta = 0, phi = 0;
-        parse_light("--light", "45,135", theta, phi);
-        CHECK(theta == 45);
-        CHECK(phi == 135);
-        parse_light("--light", "180,-30", theta, phi);
-        CHECK(theta == 180);
-        CHECK(phi == -30);
+        const LightAngles a = parse_light("--light", "45,135");
+        CHECK(a.theta_deg == 45);
+        CHECK(a.phi_deg == 135);
+        const LightAngles b = parse_light("--light", "180,-30");
+        CHECK(b.theta_deg == 180);
+        CHECK(b.phi_deg == -30);
         for (const char* text : {"45", "45,135,0", "45,nan", "a,b", ""}) {
             CAPTURE(text);
-            CHECK(usage_error([&] { parse_light("--light", text, theta, phi); }) ==
+            CHECK(usage_error([&] { parse_light("--light", text); }) ==
                   std::string("--light '") + text +
                       "': expected THETA_DEG,PHI_DEG, for example 45,135");
         }
-        CHECK_THROWS_AS(parse_light("--light", "181,0", theta, phi), UsageError);
-        CHECK_THROWS_AS(parse_light("--light", "-1,0", theta, phi), UsageError);
+        CHECK_THROWS_AS(parse_light("--light", "181,0"), UsageError);
+        CHECK_THROWS_AS(parse_light("--light", "-1,0"), UsageError);
     }
 
     TEST_CASE("parse_rho: a number from 0 to 1")

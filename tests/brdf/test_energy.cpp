@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "base/numbers.h"
 #include "brdf/albedo.h"
 #include "brdf/eon.h"
 #include "brdf/models.h"
@@ -14,14 +15,12 @@ using namespace onlab;
 
 namespace {
 
-constexpr double pi = M_PI;
-
 // The EON listing of Portsmouth, Kutz and Hill 2025 (JCGT 14(1), listing 1), transcribed with its
 // own guards (max(1e-7, ...)) and its own E_FON with the (Si/mu)(1 - Si^3) form: a second
 // reading of the paper that onlab's deficit form must agree with away from those guards.
 namespace listing {
-const double constant1_FON = 0.5 - 2.0 / (3.0 * pi);
-const double constant2_FON = 2.0 / 3.0 - 28.0 / (15.0 * pi);
+const double constant1_FON = 0.5 - 2.0 / (3.0 * kPi);
+const double constant2_FON = 2.0 / 3.0 - 28.0 / (15.0 * kPi);
 
 double E_FON_exact(double mu, double r)
 {
@@ -30,7 +29,7 @@ double E_FON_exact(double mu, double r)
     double Si = std::sqrt(1.0 - mu * mu);
     double G =
         Si * (std::acos(mu) - Si * mu) + (2.0 / 3.0) * ((Si / mu) * (1.0 - Si * Si * Si) - Si);
-    return AF + (BF / pi) * G;
+    return AF + (BF / kPi) * G;
 }
 
 double E_FON_approx(double mu, double r)
@@ -48,13 +47,13 @@ double f_EON(double rho, double r, glm::dvec3 wi, glm::dvec3 wo, bool exact)
     double s = glm::dot(wi, wo) - mu_i * mu_o;
     double sovertF = s > 0.0 ? s / std::max(mu_i, mu_o) : s;
     double AF = 1.0 / (1.0 + constant1_FON * r);
-    double f_ss = (rho / pi) * AF * (1.0 + r * sovertF);
+    double f_ss = (rho / kPi) * AF * (1.0 + r * sovertF);
     double EFo = exact ? E_FON_exact(mu_o, r) : E_FON_approx(mu_o, r);
     double EFi = exact ? E_FON_exact(mu_i, r) : E_FON_approx(mu_i, r);
     double avgEF = AF * (1.0 + constant2_FON * r);
     double rho_ms = (rho * rho) * avgEF / (1.0 - rho * (1.0 - avgEF));
     const double eps = 1.0e-7;
-    double f_ms = (rho_ms / pi) * std::max(eps, 1.0 - EFo) * std::max(eps, 1.0 - EFi) /
+    double f_ms = (rho_ms / kPi) * std::max(eps, 1.0 - EFo) * std::max(eps, 1.0 - EFi) /
                   std::max(eps, 1.0 - avgEF);
     return f_ss + f_ms;
 }
@@ -65,7 +64,7 @@ double fujii_in_angles(double ti, double tr, double phi, double r, double rho)
 {
     const double s = std::sin(ti) * std::sin(tr) * std::cos(phi);
     const double t = s > 0 ? std::max(std::cos(ti), std::cos(tr)) : 1.0;
-    const double a = 1 / (pi + (pi / 2 - 2.0 / 3.0) * r), b = r * a;
+    const double a = 1 / (kPi + (kPi / 2 - 2.0 / 3.0) * r), b = r * a;
     return rho * std::cos(ti) * (a + b * s / t);
 }
 
@@ -80,7 +79,8 @@ TEST_SUITE("energy")
             for (int j = 0; j <= 18; ++j)
                 for (int p = 0; p <= 8; ++p)
                     for (double r : {0.0, 0.3, 0.7, 1.0}) {
-                        const double ti = i * 5 * pi / 180, tr = j * 5 * pi / 180, phi = p * pi / 8;
+                        const double ti = i * 5 * kPi / 180, tr = j * 5 * kPi / 180,
+                                     phi = p * kPi / 8;
                         const double ours =
                             brdf::fujii(glm::dvec3(0, 0, 1), light_direction(ti),
                                         view_direction(tr, phi), brdf::fon_roughness(r), 0.8);
@@ -119,9 +119,9 @@ TEST_SUITE("energy")
                 for (int p = 0; p <= 8; ++p)
                     for (double r : {0.05, 0.3, 0.7, 1.0})
                         for (double rho : {0.2, 1.0}) {
-                            const double ti = (2 + i * 5) * pi / 180, tr = (2 + j * 5) * pi / 180;
+                            const double ti = (2 + i * 5) * kPi / 180, tr = (2 + j * 5) * kPi / 180;
                             const glm::dvec3 l = light_direction(ti),
-                                             v = view_direction(tr, p * pi / 8);
+                                             v = view_direction(tr, p * kPi / 8);
                             const brdf::Roughness<double> rr = brdf::fon_roughness(r);
                             const glm::dvec3 n(0, 0, 1);
                             const double e = brdf::eon(n, l, v, rr, rho, true);
@@ -184,7 +184,7 @@ TEST_SUITE("energy")
             // Lr/E0 = cos_i cos_r: E = 2 pi / 3
             const Albedo c = directional_albedo(
                 [](const glm::dvec3& l, const glm::dvec3& v) { return l.z * v.z; }, ti);
-            CHECK(c.value == doctest::Approx(2 * pi / 3).epsilon(1e-13));
+            CHECK(c.value == doctest::Approx(2 * kPi / 3).epsilon(1e-13));
             // Lr/E0 = cos_i max(0, s), a kink at phi = pi/2: E = 2 sin(theta_i) / 3
             const Albedo k = directional_albedo(
                 [](const glm::dvec3& l, const glm::dvec3& v) {
@@ -203,7 +203,7 @@ TEST_SUITE("energy")
                       doctest::Approx(listing::E_FON_exact(std::cos(ti), r)).epsilon(1e-11));
             }
         }
-        CHECK_THROWS(directional_albedo(parse_model("lambert"), pi / 2, 0.0, 1.0));
+        CHECK_THROWS(directional_albedo(parse_model("lambert"), kPi / 2, 0.0, 1.0));
     }
 
     TEST_CASE("the albedo integrator evaluates 20 n^2 points, half of them at theta_i = 0")
@@ -229,7 +229,7 @@ TEST_SUITE("energy")
     {
         double worst_eon = 0, worst_approx = 0, worst_fujii = 0;
         for (int i = 0; i <= 18; ++i) {
-            const double ti = std::min(i * 5.0, 89.9) * pi / 180;
+            const double ti = std::min(i * 5.0, 89.9) * kPi / 180;
             for (int k = 0; k <= 10; ++k) {
                 const brdf::Roughness<double> r = brdf::fon_roughness(k / 10.0);
                 const auto albedo = [&](auto model) {

@@ -3,61 +3,20 @@
 // spherical coordinates (the reference itself is written in vectors).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
+#include "base/numbers.h"
 #include "brdf/models.h"
 #include "brdf/oren_nayar.h"
+#include "support.h"
 #include "usage_error.h"
 
 using namespace onlab;
 
 namespace {
-
-// Copied from tests/data/oren_nayar_values.csv: Lr/E0 (1/sr) computed independently from
-// the equations of Oren & Nayar, SIGGRAPH 1994, cross-checked against two public implementations'
-// formulas to 5e-14. Unclamped: the on-full-l1 value of the 12th row is negative.
-struct ReferenceRow {
-    double theta_i, theta_r, phi, sigma, rho;
-    double lambert, on_full, on_full_l1, on_simple, on_simple_057;
-};
-const ReferenceRow kReference[] = {
-    {0, 0, 0, 0.29999999999999999, 1, 0.31830988618379069, 0.30634226124220532, 0.28420525552124171,
-     0.28420525552124171, 0.29660693939853222},
-    {0.52359877559829882, 1.0471975511965976, 0, 0.5, 1, 0.27566444771089604, 0.28926549442602473,
-     0.26186025693429821, 0.26186025693429821, 0.27924867878317722},
-    {1.0471975511965976, 0.52359877559829882, 3.1415926535897931, 0.5, 1, 0.15915494309189537,
-     0.11942763459269061, 0.099649608038873197, 0.12485430880484896, 0.13489351884008205},
-    {0.78539816339744828, 0.78539816339744828, 1.5707963267948966, 1, 1, 0.22507907903927654,
-     0.17593757709239111, 0.14207612272365039, 0.14046288391172898, 0.1533978436764496},
-    {1.3089969389957472, 1.3089969389957472, 0, 1, 1, 0.082384660788780761, 0.17780946680557444,
-     0.17402236465033796, 0.17402236465033796, 0.17875688852115529},
-    {1.2217304763960306, 0.3490658503988659, 3.1415926535897931, 1, 1, 0.10886839289455742,
-     0.069934865799911691, 0.052747623613455287, 0.067940425640964405, 0.07419693018928436},
-    {1.0471975511965976, 0, 0, 0.5, 1, 0.15915494309189537, 0.14265453270328463,
-     0.12485430880484896, 0.12485430880484896, 0.13489351884008205},
-    {0, 1.3962634015954636, 0, 1, 1, 0.31830988618379069, 0.24653184344795556, 0.19864451543800474,
-     0.19864451543800474, 0.21693731096602295},
-    {0.69813170079773179, 0.87266462599716477, 0, 0, 1, 0.24383951950092722, 0.24383951950092722,
-     0.24383951950092722, 0.24383951950092722, 0.24383951950092722},
-    {1.0471975511965976, 1.0471975511965976, 0, 1.5707963267948966, 1, 0.15915494309189537,
-     0.2068928684906087, 0.19261388531739346, 0.19261388531739346, 0.19815994124087694},
-    {1.5533430342749532, 1.5533430342749532, 0, 0.5, 1, 0.0055552735066849981, 0.10966279065056221,
-     0.10964906038961286, 0.10964906038961286, 0.10999947713730115},
-    {1.5690509975429023, 1.5690509975429023, 3.1415926535897931, 1, 1, 0.00055555527350241701,
-     7.6318726073566203e-05, -9.0653869636332673e-05, 0.00034669990752406475,
-     0.0003786268424506918},
-    {0.52359877559829882, 1.0471975511965976, 0, 0.5, 0.5, 0.13783222385544802, 0.13778143784008073,
-     0.1309301284671491, 0.1309301284671491, 0.13962433939158861},
-    {1.0471975511965976, 0.52359877559829882, 3.1415926535897931, 0.5, 0.25, 0.039788735772973843,
-     0.026148528669331886, 0.024912402009718299, 0.031213577201212241, 0.033723379710020512},
-    {0.3490658503988659, 1.2217304763960306, 0.78539816339744828, 0.69999999999999996,
-     0.80000000000000004, 0.23929076093608839, 0.21483928438585925, 0.19001749643573629,
-     0.18979639101981444, 0.20598403108313934},
-    {0.87266462599716477, 0.17453292519943295, 2.3561944901923448, 0.20000000000000001,
-     0.59999999999999998, 0.12276339052780391, 0.11748201008800715, 0.11450996817432545,
-     0.11612753158035505, 0.11873836133017099},
-};
 
 double eval(const char* model, double ti, double tr, double phi, double sigma, double rho)
 {
@@ -66,7 +25,6 @@ double eval(const char* model, double ti, double tr, double phi, double sigma, d
 }
 
 // ---- The paper, transcribed in its own variables (independent of the vector form) ----------
-const double pi = M_PI;
 
 double paper_l1(double ti, double tr, double phi, double s, double rho)
 {
@@ -74,9 +32,9 @@ double paper_l1(double ti, double tr, double phi, double s, double rho)
     const double c1 = 1 - 0.5 * s2 / (s2 + 0.33);
     const double c2 = std::cos(phi) >= 0
                           ? 0.45 * s2 / (s2 + 0.09) * std::sin(a)
-                          : 0.45 * s2 / (s2 + 0.09) * (std::sin(a) - std::pow(2 * b / pi, 3));
-    const double c3 = 0.125 * s2 / (s2 + 0.09) * std::pow(4 * a * b / (pi * pi), 2);
-    return rho / pi * std::cos(ti) *
+                          : 0.45 * s2 / (s2 + 0.09) * (std::sin(a) - std::pow(2 * b / kPi, 3));
+    const double c3 = 0.125 * s2 / (s2 + 0.09) * std::pow(4 * a * b / (kPi * kPi), 2);
+    return rho / kPi * std::cos(ti) *
            (c1 + std::cos(phi) * c2 * std::tan(b) +
             (1 - std::abs(std::cos(phi))) * c3 * std::tan((a + b) / 2));
 }
@@ -84,15 +42,15 @@ double paper_l1(double ti, double tr, double phi, double s, double rho)
 double paper_l2(double ti, double tr, double phi, double s, double rho)
 {
     const double b = std::min(ti, tr), s2 = s * s;
-    return 0.17 * rho * rho / pi * std::cos(ti) * s2 / (s2 + 0.13) *
-           (1 - std::cos(phi) * std::pow(2 * b / pi, 2));
+    return 0.17 * rho * rho / kPi * std::cos(ti) * s2 / (s2 + 0.13) *
+           (1 - std::cos(phi) * std::pow(2 * b / kPi, 2));
 }
 
 double paper_simple(double ti, double tr, double phi, double s, double rho, double k)
 {
     const double a = std::max(ti, tr), b = std::min(ti, tr), s2 = s * s;
     const double A = 1 - 0.5 * s2 / (s2 + k), B = 0.45 * s2 / (s2 + 0.09);
-    return rho / pi * std::cos(ti) *
+    return rho / kPi * std::cos(ti) *
            (A + B * std::max(0.0, std::cos(phi)) * std::sin(a) * std::tan(b));
 }
 
@@ -102,7 +60,11 @@ TEST_SUITE("reference")
 {
     TEST_CASE("the reference reproduces the independent values")
     {
-        for (const ReferenceRow& r : kReference) {
+        // The file's 16 rows, each with the five models' values: a file cut short fails here.
+        const std::vector<test::ReferenceRow> rows = test::reference_values();
+        REQUIRE(rows.size() == 16);
+        for (const test::ReferenceRow& r : rows) {
+            CAPTURE(r.inputs);
             CAPTURE(r.theta_i);
             CAPTURE(r.theta_r);
             CAPTURE(r.phi);
@@ -111,35 +73,42 @@ TEST_SUITE("reference")
             const auto at = [&](const char* m) {
                 return eval(m, r.theta_i, r.theta_r, r.phi, r.sigma, r.rho);
             };
-            CHECK(at("lambert") == doctest::Approx(r.lambert).epsilon(1e-12));
-            CHECK(at("on-full") == doctest::Approx(std::max(r.on_full, 0.0)).epsilon(1e-12));
-            CHECK(at("on-full-l1") == doctest::Approx(std::max(r.on_full_l1, 0.0)).epsilon(1e-12));
-            CHECK(at("on-simple") == doctest::Approx(r.on_simple).epsilon(1e-12));
-            CHECK(at("on-simple-057") == doctest::Approx(r.on_simple_057).epsilon(1e-12));
+            REQUIRE(r.value.size() == 5);
+            for (const auto& [model, value] : r.value) {
+                CAPTURE(model);
+                // The table is unclamped (its on-full-l1 at grazing back-scatter is negative);
+                // evaluate() clamps the sum at 0.
+                CHECK(at(model.c_str()) == doctest::Approx(std::max(value, 0.0)).epsilon(1e-12));
+            }
         }
     }
 
     TEST_CASE("the table's negative L1 is clamped to 0, and the sum is clamped, not the terms")
     {
-        const ReferenceRow& r = kReference[11];
-        REQUIRE(r.on_full_l1 < 0);
-        REQUIRE(r.on_full > 0);
+        // The row at grazing back-scatter (theta 89.9 deg, phi = pi), the table's one negative.
+        const std::vector<test::ReferenceRow> rows = test::reference_values();
+        const auto negative =
+            std::find_if(rows.begin(), rows.end(),
+                         [](const test::ReferenceRow& r) { return r.value.at("on-full-l1") < 0; });
+        REQUIRE(negative != rows.end());
+        const test::ReferenceRow& r = *negative;
+        REQUIRE(r.value.at("on-full") > 0);
         CHECK(eval("on-full-l1", r.theta_i, r.theta_r, r.phi, r.sigma, r.rho) == 0.0);
         CHECK(eval("on-full", r.theta_i, r.theta_r, r.phi, r.sigma, r.rho) ==
-              doctest::Approx(r.on_full).epsilon(1e-9));
+              doctest::Approx(r.value.at("on-full")).epsilon(1e-9));
     }
 
     TEST_CASE("the vector form equals the paper's equations in angles over a dense grid")
     {
         double worst = 0;
-        const double sigmas[] = {0, 0.05, 0.2, 0.5, 0.8, 1.0, 1.3, pi / 2, 3.0};
+        const double sigmas[] = {0, 0.05, 0.2, 0.5, 0.8, 1.0, 1.3, kPi / 2, 3.0};
         for (int i = 0; i <= 44; ++i)
             for (int j = 0; j <= 44; ++j)
                 for (int p = 0; p <= 24; ++p)
                     for (double s : sigmas) {
                         // up to 88 degrees: the paper's tan(beta) form is exact there too
-                        const double ti = i * 2.0 * pi / 180, tr = j * 2.0 * pi / 180;
-                        const double phi = p * pi / 12 - pi; // [-pi, pi]
+                        const double ti = i * 2.0 * kPi / 180, tr = j * 2.0 * kPi / 180;
+                        const double phi = p * kPi / 12 - kPi; // [-pi, pi]
                         const double full = std::max(0.0, paper_l1(ti, tr, phi, s, 0.7) +
                                                               paper_l2(ti, tr, phi, s, 0.7));
                         const double l1 = std::max(0.0, paper_l1(ti, tr, phi, s, 0.7));
@@ -162,9 +131,9 @@ TEST_SUITE("reference")
             for (int i = 0; i <= 18; ++i)
                 for (int j = 0; j <= 18; ++j)
                     for (int p = 0; p < 8; ++p) {
-                        const double ti = i * 5.0 * pi / 180, tr = j * 5.0 * pi / 180;
+                        const double ti = i * 5.0 * kPi / 180, tr = j * 5.0 * kPi / 180;
                         const glm::dvec3 n(0, 0, 1), l = light_direction(ti),
-                                                     v = view_direction(tr, p * pi / 4);
+                                                     v = view_direction(tr, p * kPi / 4);
                         const double lam = evaluate(parse_model("lambert"), n, l, v, 0.0, 0.6);
                         const float lam_f = evaluate(parse_model("lambert"), glm::vec3(n),
                                                      glm::vec3(l), glm::vec3(v), 0.0f, 0.6f);
@@ -190,8 +159,8 @@ TEST_SUITE("reference")
                 for (int j = 1; j <= 17; ++j)
                     for (int p = 0; p <= 8; ++p)
                         for (double s : {0.2, 0.6, 1.2}) {
-                            const double ti = i * 5.0 * pi / 180, tr = j * 5.0 * pi / 180;
-                            const double phi = p * pi / 8;
+                            const double ti = i * 5.0 * kPi / 180, tr = j * 5.0 * kPi / 180;
+                            const double phi = p * kPi / 8;
                             const double f1 =
                                 eval(m.name().c_str(), ti, tr, phi, s, 0.9) / std::cos(ti);
                             const double f2 =

@@ -36,6 +36,9 @@ TEST_SUITE("bench_stability_lut")
         CHECK_FALSE(o.timing_only); // the accuracy passes run unless --timing-only
         CHECK(o.rows == 4);
         CHECK(o.columns == 6);
+        CHECK(o.geometry == Geometry::impostor);
+        CHECK_FALSE(o.also_mesh);
+        CHECK(o.color_format == GL_RGBA16F);
     }
 
     TEST_CASE("bench: each option reaches its field")
@@ -58,15 +61,27 @@ TEST_SUITE("bench_stability_lut")
         const BenchOptions per_model = bench_options(bench_args({"--dispatch", "per-model"}));
         CHECK(per_model.dispatch == Dispatch::per_model);
         CHECK_FALSE(per_model.also_uniform_switch);
+
+        const BenchOptions mesh = bench_options(bench_args({"--geometry", "mesh"}));
+        CHECK(mesh.geometry == Geometry::mesh);
+        CHECK_FALSE(mesh.also_mesh);
+        const BenchOptions both = bench_options(bench_args({"--geometry", "both"}));
+        CHECK(both.geometry == Geometry::impostor);
+        CHECK(both.also_mesh);
+        CHECK(bench_options(bench_args({"--geometry", "impostor"})).geometry == Geometry::impostor);
+        CHECK(bench_options(bench_args({"--format", "rgba32f"})).color_format == GL_RGBA32F);
+        CHECK(bench_options(bench_args({"--format", "rgba16f"})).color_format == GL_RGBA16F);
     }
 
     TEST_CASE("bench: a bad value is refused naming its option and the value")
     {
         const std::vector<std::pair<std::string, std::string>> cases = {
-            {"--size", "abc"},    {"--size", "0x0"},    {"--frames", "abc"},   {"--frames", "0"},
-            {"--frames", "1.5"},  {"--samples", "abc"}, {"--samples", "1000"}, {"--dispatch", "x"},
-            {"--models", "nope"}, {"--grid", "4"},      {"--grid", "0x6"},     {"--grid", "4x129"},
-            {"--grid", "4x6x2"},  {"--grid", "4x1.5"}};
+            {"--size", "abc"},     {"--size", "0x0"},   {"--frames", "abc"},
+            {"--frames", "0"},     {"--frames", "1.5"}, {"--samples", "abc"},
+            {"--samples", "1000"}, {"--dispatch", "x"}, {"--models", "nope"},
+            {"--grid", "4"},       {"--grid", "0x6"},   {"--grid", "4x129"},
+            {"--grid", "4x6x2"},   {"--grid", "4x1.5"}, {"--geometry", "quad"},
+            {"--format", "rgb8"}};
         for (const auto& [option, value] : cases) {
             CAPTURE(option);
             CAPTURE(value);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "base/numbers.h"
 #include "cli/csv.h"
 #include "cli_helpers.h"
 
@@ -36,9 +37,9 @@ TEST_SUITE("csv")
             read("0,0,0,0,0\n3.14159265358979,3.14159265358979,6.28318530717958,1e6,1\n"
                  "0,0,-6.28318530717958,0.5,0.5\n1.5707963267948966,3.1,-3.14,1e-300,1\n");
         REQUIRE(rows.size() == 4);
-        CHECK(rows[1].theta_i == doctest::Approx(M_PI));
+        CHECK(rows[1].theta_i == doctest::Approx(kPi));
         CHECK(rows[1].sigma == 1e6);
-        CHECK(rows[2].phi == doctest::Approx(-2 * M_PI));
+        CHECK(rows[2].phi == doctest::Approx(-2 * kPi));
         CHECK(rows[3].line == 5);
     }
 

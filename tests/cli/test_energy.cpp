@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "base/numbers.h"
 #include "cli_helpers.h"
 
 using namespace onlab;
@@ -76,8 +77,8 @@ TEST_SUITE("energy")
         CHECK(d.rho == 1);
         REQUIRE(d.angles.size() == 19); // 0, 5, ..., 85, then 89
         CHECK(d.angles[0] == 0);
-        CHECK(d.angles[17] == doctest::Approx(85 * M_PI / 180));
-        CHECK(d.angles[18] == doctest::Approx(89 * M_PI / 180));
+        CHECK(d.angles[17] == doctest::Approx(85 * kPi / 180));
+        CHECK(d.angles[18] == doctest::Approx(89 * kPi / 180));
 
         const AlbedoJob j = albedo_job(
             albedo_args({"--models", "eon", "--sigmas", "0.3", "--rho", "0.5", "--angles", "0,1"}));

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/numbers.h"
 #include "check_support.h"
 #include "support.h"
 
@@ -104,7 +105,7 @@ TEST_SUITE("check")
         CHECK(c.run.exit_code == 1);
         CHECK(c.report["verdict"] == "fail");
         CHECK(c.report["closest"] == "on-simple");
-        CHECK(c.report["scale"].get<double>() == doctest::Approx(1 / M_PI).epsilon(1e-3));
+        CHECK(c.report["scale"].get<double>() == doctest::Approx(1 / kPi).epsilon(1e-3));
         // pi times on-simple at every sigma: after the scale, sigma itself fits exactly.
         CHECK(c.report["mapping_law"]["p"].get<double>() == doctest::Approx(1).epsilon(0.01));
         CHECK(c.report["mapping_law"]["c"].get<double>() == doctest::Approx(1).epsilon(0.01));
@@ -113,7 +114,7 @@ TEST_SUITE("check")
         check_breaking_regions(c.report, {});
         // At sigma = 0 and normal incidence: pi times Lambert's 1, so pi - 1 off.
         CHECK(c.report["sigma0_vs_lambert_max"].get<double>() ==
-              doctest::Approx(M_PI - 1).epsilon(1e-4));
+              doctest::Approx(kPi - 1).epsilon(1e-4));
         CHECK(c.report["albedo_max"].get<double>() > 3); // pi times an albedo of ~1
         for (const json& a : c.report["albedo"])         // above 1 (by ~2) at every theta_i
             CHECK(a["exceeds_1_at_theta_i_deg"].size() == 9);

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/numbers.h"
 #include "check_support.h"
 #include "support.h"
 
@@ -113,7 +114,7 @@ vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
         check_fail_line(c, "onlab: check: file:" + path + " fails against on-simple within 0.001");
         const json& f = c.report["verdict_failure"];
         CHECK(f["kind"] == "error");
-        CHECK(f["largest_error"].get<double>() == doctest::Approx(M_PI - 1).epsilon(1e-5));
+        CHECK(f["largest_error"].get<double>() == doctest::Approx(kPi - 1).epsilon(1e-5));
         CHECK(f["at"]["theta_i_deg"].get<double>() < 0.01);
         CHECK(f["at"]["sigma"].get<double>() <= 1e-8);
         // The shader's float value, whole, against the model's.
@@ -122,7 +123,7 @@ vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)
         CHECK(reason.find(": the shader's value " + f["at"]["value_text"].get<std::string>() +
                           ", on-simple's ") != std::string::npos);
         CHECK(f["at"]["value"].get<double>() ==
-              doctest::Approx(M_PI * f["at"]["reference"].get<double>()).epsilon(1e-5));
+              doctest::Approx(kPi * f["at"]["reference"].get<double>()).epsilon(1e-5));
     }
 
     TEST_CASE("check: --beyond-domain without --against is refused, and --help describes it")

@@ -2,11 +2,14 @@
 // value, exit code 2, no output file left behind).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "base/format.h"
+#include "base/numbers.h"
 #include "support.h"
 
 using namespace onlab;
@@ -15,21 +18,14 @@ namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
 
-// Three rows of tests/data/oren_nayar_values.csv with their independent values of
-// lambert, on-full, on-full-l1, on-simple, on-simple-057.
-const char* kInput = "theta_i,theta_r,phi,sigma,rho\n"
-                     "0.52359877559829882,1.0471975511965976,0,0.5,1\n"
-                     "1.2217304763960306,0.3490658503988659,3.1415926535897931,1,1\n"
-                     "0.3490658503988659,1.2217304763960306,0.78539816339744828,0."
-                     "69999999999999996,0.80000000000000004\n";
-const double kExpected[3][5] = {
-    {0.27566444771089604, 0.28926549442602473, 0.26186025693429821, 0.26186025693429821,
-     0.27924867878317722},
-    {0.10886839289455742, 0.069934865799911691, 0.052747623613455287, 0.067940425640964405,
-     0.07419693018928436},
-    {0.23929076093608839, 0.21483928438585925, 0.19001749643573629, 0.18979639101981444,
-     0.20598403108313934},
-};
+// tests/data/oren_nayar_values.csv's inputs as eval's CSV, every row as the file writes it.
+std::string reference_input()
+{
+    std::string csv = "theta_i,theta_r,phi,sigma,rho\n";
+    for (const test::ReferenceRow& r : test::reference_values())
+        csv += r.inputs + "\n";
+    return csv;
+}
 
 std::vector<std::string> split(const std::string& line)
 {
@@ -60,31 +56,34 @@ TEST_SUITE("cli")
 {
     TEST_CASE("eval writes the input columns then one %.9g column per model, on both backends")
     {
+        const std::vector<test::ReferenceRow> rows = test::reference_values();
+        REQUIRE(rows.size() == 16); // the file's rows: a file cut short fails here
+        const char* models[] = {"lambert", "on-full", "on-full-l1", "on-simple", "on-simple-057"};
         for (const char* backend : {"cpu", "gl"}) {
             CAPTURE(backend);
             const test::RunResult r =
                 test::run_onlab({"eval", "--backend", backend, "--models",
                                  "lambert,on-full,on-full-l1,on-simple,on-simple-057"},
-                                kInput);
+                                reference_input());
             REQUIRE_MESSAGE(r.exit_code == 0, r.err);
             const std::vector<std::string> lines = test::lines_of(r.out);
-            REQUIRE(lines.size() == 4);
+            REQUIRE(lines.size() == rows.size() + 1);
             CHECK(
                 lines[0] ==
                 "theta_i,theta_r,phi,sigma,rho,lambert,on-full,on-full-l1,on-simple,on-simple-057");
-            const std::vector<std::string> in_lines = test::lines_of(kInput);
-            for (int row = 0; row < 3; ++row) {
+            for (size_t row = 0; row < rows.size(); ++row) {
+                CAPTURE(rows[row].inputs);
                 const std::vector<std::string> cols = split(lines[row + 1]);
                 REQUIRE(cols.size() == 10);
-                CHECK(lines[row + 1].rfind(in_lines[row + 1] + ",", 0) == 0); // echoed as given
+                CHECK(lines[row + 1].rfind(rows[row].inputs + ",", 0) == 0); // echoed as given
                 for (int m = 0; m < 5; ++m) {
+                    CAPTURE(models[m]);
                     const double v = std::stod(cols[5 + m]);
-                    char printed[32];
-                    std::snprintf(printed, sizeof printed, "%.9g", v);
-                    CHECK(cols[5 + m] == printed);
-                    // cpu: 9 significant digits; gl: float, within 1e-5 in pi Lr/(rho E0)
-                    const double tol = std::string(backend) == "cpu" ? 1e-8 : 1e-5 / M_PI;
-                    CHECK(std::abs(v - kExpected[row][m]) <= tol);
+                    CHECK(cols[5 + m] == format_text("%.9g", v));
+                    // cpu: 9 significant digits; gl: float, within 1e-5 in pi Lr/(rho E0). The
+                    // file is unclamped, eval clamps at 0 (its one negative, on-full-l1's).
+                    const double tol = std::string(backend) == "cpu" ? 1e-8 : 1e-5 / kPi;
+                    CHECK(std::abs(v - std::max(rows[row].value.at(models[m]), 0.0)) <= tol);
                 }
             }
         }
@@ -92,7 +91,7 @@ TEST_SUITE("cli")
 
     TEST_CASE("eval with no --models prints every model")
     {
-        const test::RunResult r = test::run_onlab({"eval"}, kInput);
+        const test::RunResult r = test::run_onlab({"eval"}, reference_input());
         REQUIRE(r.exit_code == 0);
         CHECK(test::lines_of(r.out)[0] ==
               "theta_i,theta_r,phi,sigma,rho,lambert,on-full,on-full-l1,on-simple,on-simple-057,"
@@ -132,9 +131,10 @@ TEST_SUITE("cli")
 
     TEST_CASE("truth reads eval's CSV within its own domain, theta in [0, pi/2]")
     {
-        const test::RunResult r = test::run_onlab({"truth", "--samples", "200"}, kInput);
+        const std::string input = reference_input();
+        const test::RunResult r = test::run_onlab({"truth", "--samples", "200"}, input);
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-        CHECK(test::lines_of(r.out).size() == 4);
+        CHECK(test::lines_of(r.out).size() == test::lines_of(input).size());
         const std::string h = "theta_i,theta_r,phi,sigma,rho\n";
         check_refused(test::run_onlab({"truth"}, h + "0.5,2,0,0.5,1\n"),
                       "onlab: stdin line 2: theta_r 2 is outside [0, pi/2] radians (light and "

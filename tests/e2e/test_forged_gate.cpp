@@ -1,8 +1,8 @@
 // `onlab check` as a gate on strangers' shaders (issue 32): the verdict cannot be forged by the
 // user's text, the loader's work is linear in the file and inside --timeout, and a file's name
 // reaches the log escaped, whatever bytes it holds. Each case failed on the tree before (f617b4d):
-// the forged file passed against lambert, the megabyte of `a user_brdf(` took minutes outside
-// every bound, and the names came out raw.
+// the forged file passed against lambert, the megabyte of `a user_brdf(` ran far past every
+// bound, and the names came out raw.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -59,8 +59,8 @@ TEST_SUITE("check gate")
         while (text.size() + 13 <= (size_t(1) << 20))
             text += "a user_brdf(\n";
         test::write_file(dir / "slow.glsl", text);
-        // The outer bound is ~100 times what the loader takes here (about 0.5 s; a sanitizer build
-        // a few times that): before, the scan took 3 min 15 s, outside --timeout too.
+        // The outer bound leaves the linear scan a wide margin, a sanitizer build's included; the
+        // quadratic scan before it ran far past it, outside --timeout too.
         const test::RunResult r =
             test::run_onlab_in(dir.path(), {"check", "slow.glsl", "--no-cost", "--timeout", "50"},
                                ONLAB_EXE, "timeout 60 ");

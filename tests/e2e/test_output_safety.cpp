@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/format.h"
 #include "output_safety_support.h"
 #include "support.h"
 
@@ -194,9 +195,7 @@ TEST_SUITE("output safety")
         fs::create_directories(dir / "out");
         for (int pid = getpid(); pid < getpid() + 400; ++pid)
             for (const char* name : {".r.tmp%d.json", ".r.tmp%d.png"}) {
-                char leaf[64];
-                std::snprintf(leaf, sizeof leaf, name, pid);
-                fs::create_symlink(dir / "victim", dir / "out" / leaf);
+                fs::create_symlink(dir / "victim", dir / "out" / format_text(name, pid));
             }
         const test::RunResult r =
             test::run_onlab({"render", "--size", "32x24", "--out", (dir / "out/r.png").string(),

@@ -10,6 +10,8 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "base/format.h"
+#include "base/numbers.h"
 #include "support.h"
 
 using namespace onlab;
@@ -86,7 +88,7 @@ TEST_SUITE("e2e")
                 const std::vector<std::string> out = test::lines_of(e.out);
                 REQUIRE(out.size() == plotted[model].size() + 1);
                 for (size_t k = 1; k < out.size(); ++k) {
-                    const double v = M_PI * std::stod(fields(out[k]).back()),
+                    const double v = kPi * std::stod(fields(out[k]).back()),
                                  p = plotted[model][k - 1];
                     REQUIRE(std::abs(v - p) <= 1e-8 * std::max(1.0, std::abs(p)));
                 }
@@ -126,10 +128,9 @@ TEST_SUITE("e2e")
         const char* lights[] = {"0,135", "40,135", "80,135"};
         for (int k = 0; k < 3; ++k) {
             CAPTURE(k);
-            char name[16];
-            std::snprintf(name, sizeof name, "f-%02d.png", k);
+            const std::string name = format_text("f-%02d.png", k);
             // A name a frame: OpenImageIO's cache would serve a rewritten file's old pixels.
-            const std::string one = "one-" + std::string(name);
+            const std::string one = "one-" + name;
             run_ok(with(
                 {"render", "--no-labels", "--light", lights[k], "--out", (dir / one).string()}));
             const test::Comparison c =

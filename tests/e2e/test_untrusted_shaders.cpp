@@ -198,9 +198,9 @@ TEST_SUITE("untrusted shaders")
         }
         const Tree t("untrusted_unroll");
         // The preprocessor writes out 2^24 statements: a loop unrolled by hand, as a shader
-        // generator would, too large for any driver to compile in memory or in time. 2 GiB:
-        // onlab's libraries and llvmpipe's threads take about 1 GiB of address space before any
-        // shader (a lambert check needs more than 1G, and fits in 2G).
+        // generator would, too large for any driver to compile in memory or in time. 2 GiB: room
+        // for what onlab's libraries and llvmpipe's threads map before any shader, so that only
+        // the shader runs out (a lambert check must still fit under the limit).
         std::string lines = "#define S0 x = x * 0.999 + sigma;\n";
         for (int i = 1; i <= 24; ++i)
             lines += "#define S" + std::to_string(i) + " S" + std::to_string(i - 1) + " S" +

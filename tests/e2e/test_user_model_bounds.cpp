@@ -21,8 +21,8 @@ namespace {
 
 const char* const kSignature = "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n";
 
-// 2^24 statements from 25 macros: more than the compiler can hold in 2 GiB (in render, without a
-// bound, a deeper one grew to 7.6 GB).
+// 2^24 statements from 25 macros: more than the compiler can hold in 2 GiB (docs/check-safety.md:
+// what such a file does unbounded).
 std::string macro_bomb()
 {
     std::string lines = "#version 330 core\n#define S0 x = x * 0.999 + sigma;\n";
@@ -216,8 +216,8 @@ TEST_SUITE("user models' bounds outside check")
 
     TEST_CASE("built-in models run in onlab's own process: --memory-limit binds no child there")
     {
-        // 64 MiB is far below what onlab's libraries map (some hundreds of MiB): a child under it
-        // could not make a context. Built-in models make none, so the render goes through.
+        // 64 MiB is far below what onlab's libraries map: a child under it could not make a
+        // context. Built-in models make none, so the render goes through.
         const test::TempDir dir("bounds_builtin");
         const test::RunResult r =
             test::run_onlab({"render", "--size", "64x64", "--models", "lambert", "--memory-limit",

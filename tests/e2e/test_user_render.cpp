@@ -142,15 +142,13 @@ TEST_SUITE("user shaders")
     TEST_CASE("a user program past --compile-timeout or a frame past --eval-timeout: one line, "
               "exit 2, nothing written")
     {
-        // Each trigger is work that cannot finish within its bound by a wide margin: the
+        // Each trigger is work that cannot finish within its bound by orders of magnitude: the
         // Watchdog is how a shader that runs for ever is stopped (llvmpipe has no GPU watchdog).
-        // Figures measured with build/onlab on the 2-core machine (llvmpipe, LLVM 15, load ~9).
         const test::TempDir dir("e2e_user_watchdog");
         const std::string out = (dir / "x.png").string();
         // The frame: llvmpipe ends every loop after 65535 iterations (untrusted/loop.glsl's
-        // endless loop returns (sigma + 1 + 65535) rho), so each iteration does 2^10 statements.
-        // `onlab render --size 128x128 --eval-timeout 300` of this file took 31 s (on-full.glsl
-        // at 16x16: 2 s); 256x256 has four times its pixels: well over 100 times the 1 s bound.
+        // endless loop returns (sigma + 1 + 65535) rho), so each pixel runs 65535 iterations of
+        // 2^10 statements: at 256x256, a frame orders of magnitude past the 1 s bound.
         test::write_file(dir / "heavy.glsl",
                          unrolled(10) +
                              "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"
@@ -160,10 +158,10 @@ TEST_SUITE("user shaders")
         check_refusal(test::run_onlab({"render", "--size", "256x256", "--models", heavy,
                                        "--eval-timeout", "1", "--out", out}),
                       heavy + ": one frame took over 1 s (--eval-timeout)");
-        // The compile: 2^16 statements written out by the preprocessor. llvmpipe's front end
+        // The compile: 2^16 statements written out by the preprocessor, which llvmpipe's front end
         // (glCompileShader, glLinkProgram: its LLVM code generation waits for the first draw,
-        // under --eval-timeout) takes about 0.5 s on 2^14; on 2^16 it ran 34 s without finishing
-        // and then crashed (SIGSEGV): over 60 times the 0.5 s bound, which ends it first.
+        // under --eval-timeout) takes orders of magnitude past the 0.5 s bound on, if it finishes
+        // at all: the bound ends it first.
         test::write_file(dir / "unroll.glsl",
                          unrolled(16) +
                              "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n{\n"

@@ -3,11 +3,13 @@
 add_library(onlab_fuzz_csv_parser STATIC
   ${PROJECT_SOURCE_DIR}/app/cli/csv.cpp
   ${PROJECT_SOURCE_DIR}/app/base/parse.cpp
+  ${PROJECT_SOURCE_DIR}/app/base/format.cpp # parse.cpp's and csv.cpp's numbers in text
   ${PROJECT_SOURCE_DIR}/app/base/files.cpp # csv.cpp's checked standard output
   ${PROJECT_SOURCE_DIR}/app/base/fd.cpp)
 add_library(onlab_fuzz_scene_parser STATIC
   ${PROJECT_SOURCE_DIR}/app/scene/scene_file.cpp
   ${PROJECT_SOURCE_DIR}/app/base/parse.cpp
+  ${PROJECT_SOURCE_DIR}/app/base/format.cpp
   ${PROJECT_SOURCE_DIR}/app/base/files.cpp
   ${PROJECT_SOURCE_DIR}/app/base/fd.cpp
   ${PROJECT_SOURCE_DIR}/app/scene/scene.cpp

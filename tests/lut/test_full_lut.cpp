@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "base/numbers.h"
 #include "brdf/angle_grid.h"
 #include "brdf/error_units.h"
 #include "brdf/models.h"
@@ -22,9 +23,9 @@ struct PaperFactors {
 PaperFactors paper_factors(double theta_i, double theta_r)
 {
     const double a = std::max(theta_i, theta_r), b = std::min(theta_i, theta_r);
-    const double ci = std::cos(theta_i), cb = std::cos(b), k = 2 * b / M_PI;
+    const double ci = std::cos(theta_i), cb = std::cos(b), k = 2 * b / kPi;
     return {cb * std::sin(a) * std::tan(b), cb * (std::sin(a) - k * k * k) * std::tan(b),
-            ci * std::pow(4 * a * b / (M_PI * M_PI), 2) * std::tan((a + b) / 2), k * k};
+            ci * std::pow(4 * a * b / (kPi * kPi), 2) * std::tan((a + b) / 2), k * k};
 }
 
 // theta at texel k of a table of `size`, u = sqrt(1 - cos) = k / (size - 1).

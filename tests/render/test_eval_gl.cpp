@@ -7,8 +7,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "brdf/models.h"
+#include "base/numbers.h"
 #include "brdf/angle_grid.h"
+#include "brdf/models.h"
 #include "gl/gl.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
@@ -62,7 +63,7 @@ std::vector<std::array<Worst, 2>> measure(const std::vector<Model>& models,
                 continue;
             }
             w.negative += gl < 0;
-            const double e = std::abs(gl - ref) * M_PI / grid[k].rho;
+            const double e = std::abs(gl - ref) * kPi / grid[k].rho;
             if (e > w.error)
                 w = {e, grid[k], gl, ref, w.non_finite, w.negative};
         }
@@ -130,7 +131,7 @@ TEST_SUITE("glsl_vs_reference")
                                          float(a.sigma), float(a.rho));
                 const double d = evaluate(model, {0, 0, 1}, l, v, a.sigma, a.rho);
                 bad += !std::isfinite(f) || f < 0;
-                worst = std::max(worst, std::abs(f - d) * M_PI / a.rho);
+                worst = std::max(worst, std::abs(f - d) * kPi / a.rho);
             }
             MESSAGE(model.name() << ": C++ float max |float - double| = " << worst);
             CHECK(bad == 0);
@@ -161,8 +162,8 @@ TEST_SUITE("glsl_vs_reference")
         glBindTexture(GL_TEXTURE_2D, texture.get());
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 256, 256, 0, GL_RGBA, GL_FLOAT, nullptr);
         glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                               texture.get(), 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture.get(),
+                               0);
         glViewport(0, 0, 256, 256);
         glUseProgram(program.get());
         glBindVertexArray(vao.get());
@@ -173,11 +174,11 @@ TEST_SUITE("glsl_vs_reference")
         gl::check_error("on_angle's frame");
         double worst = 0;
         for (size_t i = 0; i < out.size(); i += 4)
-            worst = std::max(worst, std::abs(out[i] - std::atan2(double(out[i + 1]),
-                                                                 double(out[i + 2]))));
+            worst = std::max(worst,
+                             std::abs(out[i] - std::atan2(double(out[i + 1]), double(out[i + 2]))));
         MESSAGE("max |on_angle - atan2| = " << worst << " rad");
-        CHECK(worst <= 2.5e-7); // 2.1e-7 on llvmpipe
-        CHECK(out[0] == 0.0f);                                 // theta = 0 exactly
-        CHECK(out.end()[-4] == doctest::Approx(M_PI / 2).epsilon(1e-7)); // and pi/2
+        CHECK(worst <= 2.5e-7); // the bound brdf/oren_nayar.h's on_angle states
+        CHECK(out[0] == 0.0f);  // theta = 0 exactly
+        CHECK(out.end()[-4] == doctest::Approx(kPi / 2).epsilon(1e-7)); // and pi/2
     }
 }

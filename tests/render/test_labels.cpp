@@ -10,6 +10,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "base/numbers.h"
 #include "brdf/models.h"
 #include "render/heat.h"
 #include "render/labels.h"
@@ -41,7 +42,7 @@ std::string attribute(const OIIO::ImageBuf& image, const std::string& name)
 // light from its angles, the normals at the centres of a 40 x 40 grid over the disc.
 void add_disc_errors(Model model, double sigma, double& max, double& sum_sq, size_t& n)
 {
-    const double t = 45 * M_PI / 180, p = 135 * M_PI / 180, rho = 0.8;
+    const double t = 45 * kPi / 180, p = 135 * kPi / 180, rho = 0.8;
     const glm::dvec3 light(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
     for (int i = 0; i < 40; ++i)
         for (int j = 0; j < 40; ++j) {
@@ -52,7 +53,7 @@ void add_disc_errors(Model model, double sigma, double& max, double& sum_sq, siz
             const double e =
                 std::abs(evaluate(model, normal, light, {0, 0, 1}, sigma, rho) -
                          evaluate(Model{ModelId::on_full}, normal, light, {0, 0, 1}, sigma, rho)) *
-                M_PI / rho;
+                kPi / rho;
             max = std::max(max, e);
             sum_sq += e * e;
             ++n;
@@ -200,7 +201,7 @@ TEST_SUITE("render")
         const glm::dvec3 l = grid_light_direction(scene);
         const double e = std::abs(evaluate(Model{ModelId::on_simple}, n, l, v, 1.0, 0.8) -
                                   evaluate(Model{ModelId::on_full}, n, l, v, 1.0, 0.8)) *
-                         M_PI / 0.8;
+                         kPi / 0.8;
         image.getpixel(x, 540 - 1 - y_up, px);
         const glm::vec3 expected = heat(float(e / 0.1));
         CHECK(px[0] == doctest::Approx(expected.x).epsilon(1e-3));

@@ -11,6 +11,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include "base/numbers.h"
 #include "brdf/models.h"
 #include "lut/full_lut.h"
 #include "platform/headless.h"
@@ -93,8 +94,8 @@ void for_each_inner_pixel(const GridScene& scene, int width, int height, double 
                 const auto shade = [&, nx, ny](double scale) {
                     const double sx = nx * scale, sy = ny * scale;
                     const glm::dvec3 n(sx, sy, std::sqrt(std::max(0.0, 1 - sx * sx - sy * sy)));
-                    return M_PI * evaluate(scene.rows[s.row], n, light, {0, 0, 1},
-                                           scene.sigmas[s.column], scene.rho.y);
+                    return kPi * evaluate(scene.rows[s.row], n, light, {0, 0, 1},
+                                          scene.sigmas[s.column], scene.rho.y);
                 };
                 visit(Pixel{(size_t(y) * width + x) * 3, shade(1.0), shade});
             }
@@ -326,7 +327,7 @@ TEST_SUITE("render")
         const Image image = renderer.render(scene);
         const std::vector<SpherePlacement> spheres = layout_grid(5, 4, width, height);
         const int segments = sphere_segments_for_radius(spheres.front().radius_px);
-        const double inset = std::cos(2 * M_PI / segments);
+        const double inset = std::cos(2 * kPi / segments);
         double worst_excess = -1;
         int checked = 0;
         for_each_inner_pixel(
@@ -375,7 +376,7 @@ TEST_SUITE("render")
         }
         MESSAGE(differ << " of " << full.rgb.size() << " channel values one code apart");
         CHECK(worst <= 1);
-        CHECK(differ < full.rgb.size() / 20); // 1.2% here: values near a code's boundary
+        CHECK(differ < full.rgb.size() / 20); // only values near a code's boundary
     }
 
     TEST_CASE("the committed screenshots and lesson figures match a fresh run at OpenImageIO's "
@@ -568,8 +569,8 @@ TEST_SUITE("render")
         for (double r : {10.0, 75.0, 200.0, 1000.0}) {
             const int n = sphere_segments_for_radius(r);
             CAPTURE(r);
-            CHECK(r * (1 - std::cos(M_PI / n)) <= 0.25);
-            CHECK(r * (1 - std::cos(M_PI / (n - 2))) > 0.25); // two fewer would be too coarse
+            CHECK(r * (1 - std::cos(kPi / n)) <= 0.25);
+            CHECK(r * (1 - std::cos(kPi / (n - 2))) > 0.25); // two fewer would be too coarse
         }
     }
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "base/numbers.h"
 #include "brdf/albedo.h"
 #include "brdf/angle_grid.h"
 #include "brdf/models.h"
@@ -55,8 +56,7 @@ TEST_SUITE("user models")
             for (size_t k = 0; k < grid.size(); ++k) {
                 non_finite += !std::isfinite(user[k]);
                 // pi Lr/(rho E0): Lambert at normal incidence is 1.
-                worst =
-                    std::max(worst, std::abs(double(user[k]) - builtin[k]) * M_PI / grid[k].rho);
+                worst = std::max(worst, std::abs(double(user[k]) - builtin[k]) * kPi / grid[k].rho);
             }
             MESSAGE(pairs[p].second << ": max |user - built-in| = " << worst);
             CHECK(non_finite == 0);
@@ -88,7 +88,7 @@ TEST_SUITE("user models")
             CHECK(v[0][k] > 0.0f); // lambert: rho cos(theta_i) / pi, an independent figure
             CHECK(v[1][k] == doctest::Approx(v[0][k]).epsilon(1e-6));
         }
-        CHECK(v[0][0] == doctest::Approx(0.8 * 0.8 / M_PI).epsilon(1e-6));
+        CHECK(v[0][0] == doctest::Approx(0.8 * 0.8 / kPi).epsilon(1e-6));
     }
 
     TEST_CASE("a user model's values are its own: negative, infinite and NaN kept, not clamped")
@@ -136,7 +136,7 @@ TEST_SUITE("user models")
         const auto both = GlEvaluator(library, {m, {ModelId::lambert}, user_model("lambert.glsl")})
                               .evaluate(point);
         CHECK(both[0][0] == 0.25f);
-        CHECK(both[1][0] == doctest::Approx(0.5 / M_PI).epsilon(1e-6));
+        CHECK(both[1][0] == doctest::Approx(0.5 / kPi).epsilon(1e-6));
         CHECK(both[2][0] == both[1][0]);
     }
 
@@ -168,7 +168,7 @@ TEST_SUITE("user models")
                     CAPTURE(theta);
                     // The chapter's literal ports break at grazing in float (their lesson).
                     if (!m.is_chapter_port())
-                        CHECK(std::abs(gl - cpu) <= 1e-6); // 2.9e-7 measured
+                        CHECK(std::abs(gl - cpu) <= 1e-6);
                     worst = std::max(worst, m.is_chapter_port() ? 0 : std::abs(gl - cpu));
                 }
         }

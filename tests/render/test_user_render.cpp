@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "base/numbers.h"
 #include "brdf/models.h"
 #include "platform/headless.h"
 #include "render/renderer.h"
@@ -57,7 +58,7 @@ double worst_against(const Image& image, const GridScene& scene,
                 if (nx * nx + ny * ny > limit * limit)
                     continue;
                 const glm::dvec3 n(nx, ny, std::sqrt(std::max(0.0, 1 - nx * nx - ny * ny)));
-                const double expected = scale * M_PI *
+                const double expected = scale * kPi *
                                         evaluate(reference[size_t(s.row)], n, light, {0, 0, 1},
                                                  scene.sigmas[size_t(s.column)], scene.rho.y);
                 const size_t at = (size_t(y) * image.width + x) * 3;

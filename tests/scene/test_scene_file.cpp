@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/errors.h"
+#include "base/numbers.h"
 #include "brdf/models.h"
 #include "scene/layout.h"
 #include "scene/scene_file.h"
@@ -214,7 +215,7 @@ TEST_SUITE("scene")
         // sit a little below this denser one: 10% slack.
         for (const double budget : {0.02, 0.05, 0.1}) {
             const auto [models, report] = models_at(std::to_string(budget));
-            const double t = 45 * M_PI / 180;
+            const double t = 45 * kPi / 180;
             const glm::dvec3 light(std::sin(t), 0, std::cos(t)), view(0, 0, 1);
             for (size_t k = 0; k < models.size(); ++k) {
                 const Model chosen = parse_model(models[k]);
@@ -227,9 +228,9 @@ TEST_SUITE("scene")
                             continue;
                         const glm::dvec3 n(x, y, std::sqrt(1 - x * x - y * y));
                         worst = std::max(
-                            worst, M_PI * std::abs(evaluate(chosen, n, light, view, sigma, 1.0) -
-                                                   evaluate(parse_model("on-full"), n, light, view,
-                                                            sigma, 1.0)));
+                            worst, kPi * std::abs(evaluate(chosen, n, light, view, sigma, 1.0) -
+                                                  evaluate(parse_model("on-full"), n, light, view,
+                                                           sigma, 1.0)));
                     }
                 CAPTURE(budget);
                 CAPTURE(models[k]);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "base/numbers.h"
 #include "brdf/models.h"
 #include "studies/check.h"
 
@@ -44,7 +45,7 @@ inline double simple_on(const EvalPoint& p, bool clamp_phi, bool float_sigma2 = 
     const double cos_phi = lx > 0 && vx > 0 ? (p.l.x * p.v.x + p.l.y * p.v.y) / (lx * vx) : 0.0;
     const double c = clamp_phi ? std::max(0.0, cos_phi) : cos_phi;
     const double alpha = std::max(ti, tr), beta = std::min(ti, tr);
-    return p.rho / M_PI * ci * (a + b * c * std::sin(alpha) * std::tan(beta));
+    return p.rho / kPi * ci * (a + b * c * std::sin(alpha) * std::tan(beta));
 }
 
 inline const ModelError& row(const CheckReport& r, ModelId id)

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/format.h"
 #include "studies/bench.h"
 #include "studies/spirv.h"
 #include "support.h"
@@ -246,12 +247,11 @@ TEST_SUITE("bench")
                               j["models"][0]["ms_median"].get<double>()));
         if (j["models"][1]["shading_ms"].is_number())
             CHECK(lut["shading_ratio_to_lambert"].get<double>() > 1);
-        char cell[32];
-        std::snprintf(cell, sizeof cell, "| %.2f |", lut["shading_ms"].get<double>());
+        const std::string cell = format_text("| %.2f |", lut["shading_ms"].get<double>());
         CHECK(test::read_file(dir / "b.md").find(cell) != std::string::npos);
 #if !defined(__SANITIZE_ADDRESS__) // ASan's allocator is its own, and ignores mallopt
         // The timed frames fault no pages in: glibc keeps the heap Mesa frees after each frame
-        // (without that, about 1100 faults a frame at 1280x720 4x MSAA).
+        // (studies/timing.h's time_interleaved says why).
         CHECK(j["page_faults_per_frame"].get<double>() < 50);
 #endif
     }

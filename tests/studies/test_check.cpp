@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "base/numbers.h"
 #include "brdf/albedo.h"
 #include "brdf/angle_grid.h"
 #include "brdf/extreme_regions.h"
@@ -21,13 +22,13 @@ TEST_SUITE("check")
 {
     TEST_CASE("check: a shader without 1/pi is named after its model, with scale 1/pi")
     {
-        const CheckReport r = measure_check(stand_in(ModelId::on_simple, M_PI, same), "x");
+        const CheckReport r = measure_check(stand_in(ModelId::on_simple, kPi, same), "x");
         CHECK(r.closest_model().model == Model{ModelId::on_simple});
-        CHECK(r.closest_model().scale == doctest::Approx(1 / M_PI).epsilon(1e-3));
+        CHECK(r.closest_model().scale == doctest::Approx(1 / kPi).epsilon(1e-3));
         CHECK(r.law_p == doctest::Approx(1).epsilon(0.01));
         CHECK(r.law_c == doctest::Approx(1).epsilon(0.01));
         // pi - 1 times Lambert's value facing the light, at sigma = 0 and normal incidence.
-        CHECK(r.sigma0_vs_lambert_max == doctest::Approx(M_PI - 1).epsilon(1e-6));
+        CHECK(r.sigma0_vs_lambert_max == doctest::Approx(kPi - 1).epsilon(1e-6));
         CHECK_FALSE(check_passes(r, {ModelId::on_simple}, 1e-3));
         CHECK(r.faults.total() == 0);
     }
@@ -130,10 +131,10 @@ TEST_SUITE("check")
         CHECK(a[0].max == doctest::Approx(1).epsilon(1e-9)); // Lambert's, at every theta_i
         for (const AlbedoCheck& c : a) {
             const Albedo direct = directional_albedo(Model{ModelId::on_full},
-                                                     c.theta_i_deg * M_PI / 180, c.sigma, 1.0);
+                                                     c.theta_i_deg * kPi / 180, c.sigma, 1.0);
             CHECK(c.max == doctest::Approx(direct.value).epsilon(1e-12));
             for (double t : {0.0, 30.0, 60.0, 85.0}) // the largest is the largest
-                CHECK(directional_albedo(Model{ModelId::on_full}, t * M_PI / 180, c.sigma, 1.0)
+                CHECK(directional_albedo(Model{ModelId::on_full}, t * kPi / 180, c.sigma, 1.0)
                           .value <= c.max + 1e-12);
         }
     }
@@ -178,7 +179,7 @@ TEST_SUITE("check")
         std::set<double> furnace, seen;
         const ShaderBatch record = [&](const std::vector<EvalPoint>& points) {
             for (const EvalPoint& p : points)
-                if (p.v.z > 0 && p.v.z < std::cos(80 * M_PI / 180))
+                if (p.v.z > 0 && p.v.z < std::cos(80 * kPi / 180))
                     furnace.insert(p.v.z);
             return std::vector<double>(points.size(), 0.0);
         };
@@ -222,11 +223,11 @@ TEST_SUITE("check")
         const ShaderBatch shader = [](const std::vector<EvalPoint>& points) {
             std::vector<double> v;
             for (const EvalPoint& p : points)
-                v.push_back(p.l.z > 0 && p.v.z > 0 ? p.rho / M_PI * p.l.z * p.v.z * p.v.z : 0.0);
+                v.push_back(p.l.z > 0 && p.v.z > 0 ? p.rho / kPi * p.l.z * p.v.z * p.v.z : 0.0);
             return v;
         };
         const CheckReport r = measure_check(shader, "x");
-        const double s80 = std::sin(80 * M_PI / 180);
+        const double s80 = std::sin(80 * kPi / 180);
         CHECK(r.reciprocity_max == doctest::Approx(s80 * s80).epsilon(1e-9));
         // onlab's models are reciprocal (exactly, in double).
         CHECK(measure_check(stand_in(ModelId::on_full, 1, same), "x").reciprocity_max < 1e-12);
@@ -236,7 +237,7 @@ TEST_SUITE("check")
     {
         // pi times an albedo of ~1 (on-simple's, at least ~0.8 at every sigma of the sweep).
         const std::vector<AlbedoCheck> over =
-            furnace_albedo(stand_in(ModelId::on_simple, M_PI, same), {0.0, 0.3, M_PI / 2});
+            furnace_albedo(stand_in(ModelId::on_simple, kPi, same), {0.0, 0.3, kPi / 2});
         for (const AlbedoCheck& a : over) {
             CHECK(a.exceeds);
             CHECK(a.exceeds_at_deg ==

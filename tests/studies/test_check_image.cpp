@@ -11,6 +11,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/format.h"
+#include "base/numbers.h"
 #include "brdf/models.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
@@ -35,7 +37,7 @@ struct DiscPixel {
 std::vector<DiscPixel> disc_pixels(const GridScene& scene, const Frame& frame)
 {
     // 45 deg from the view axis, 135 deg about it: from the upper left.
-    const double t = M_PI / 4, p = 3 * M_PI / 4;
+    const double t = kPi / 4, p = 3 * kPi / 4;
     const glm::dvec3 l(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)),
         v(0, 0, 1);
     std::vector<DiscPixel> out;
@@ -73,13 +75,6 @@ const FittedLabel* label_of(const FittedLabels& f, LabelKind kind, const std::st
     return nullptr;
 }
 
-std::string g3(double v)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", v);
-    return text;
-}
-
 } // namespace
 
 TEST_SUITE("check")
@@ -111,13 +106,13 @@ TEST_SUITE("check")
             const DiscPixel& p = pixels[i];
             const float shown = pic.image.rgb[p.index * 3 + 1]; // green: rho's channel
             const double reference = evaluate(closest, p.n, p.l, p.v, p.point.sigma, 0.8);
-            if (p.row == 0 && std::abs(shown - M_PI * user[i]) > 1e-5 * (1 + M_PI * user[i]))
+            if (p.row == 0 && std::abs(shown - kPi * user[i]) > 1e-5 * (1 + kPi * user[i]))
                 ++user_off;
-            if (p.row == 1 && std::abs(shown - M_PI * reference) > 1e-4)
+            if (p.row == 1 && std::abs(shown - kPi * reference) > 1e-4)
                 ++closest_off;
             if (p.row == 2) {
                 // |shader - closest| in pi Lr/(rho E0), the user's GLSL against the reference.
-                const double e = M_PI * std::abs(user[i] - reference) / 0.8;
+                const double e = kPi * std::abs(user[i] - reference) / 0.8;
                 max = std::max(max, e);
                 sum_sq += e * e;
                 ++count;
@@ -153,8 +148,10 @@ TEST_SUITE("check")
         REQUIRE(pic.labels.bars.size() == 1);
         CHECK(pic.labels.bars[0].row == kCheckDifferenceRow);
         CHECK(pic.labels.bars[0].saturated);
-        CHECK(label_of(pic.labels, LabelKind::legend, "max " + g3(pic.difference.max)));
-        CHECK(label_of(pic.labels, LabelKind::legend, "RMS " + g3(pic.difference.rms)));
+        CHECK(label_of(pic.labels, LabelKind::legend,
+                       "max " + format_text("%.3g", pic.difference.max)));
+        CHECK(label_of(pic.labels, LabelKind::legend,
+                       "RMS " + format_text("%.3g", pic.difference.rms)));
         // Drawn: white ink inside the caption's box, on the grey background.
         float brightest = 0;
         for (int y = int(caption->box.y0); y < int(caption->box.y1); ++y)

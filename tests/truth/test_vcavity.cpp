@@ -15,6 +15,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/format.h"
+#include "base/numbers.h"
 #include "brdf/models.h"
 #include "support.h"
 #include "truth/vcavity.h"
@@ -27,8 +29,6 @@ using truth::SlopeDensity;
 
 namespace {
 
-const double pi = M_PI;
-
 // The numbers of one CSV line of onlab's output.
 std::vector<double> csv_values(const std::string& line)
 {
@@ -38,7 +38,7 @@ std::vector<double> csv_values(const std::string& line)
         values.push_back(std::stod(field));
     return values;
 }
-double deg(double d) { return d * pi / 180; }
+double deg(double d) { return d * kPi / 180; }
 
 Options options(std::uint64_t samples, std::uint64_t seed = 7)
 {
@@ -62,7 +62,7 @@ double cavity_closed_form(double theta_a, double phi_a, const glm::dvec3& l, con
 {
     const glm::dvec3 z(0, 0, 1);
     double sum = 0;
-    for (double az : {phi_a, phi_a + pi}) {
+    for (double az : {phi_a, phi_a + kPi}) {
         const glm::dvec3 n(std::sin(theta_a) * std::cos(az), std::sin(theta_a) * std::sin(az),
                            std::cos(theta_a));
         const double nl = glm::dot(n, l), nv = glm::dot(n, v), nz = glm::dot(n, z);
@@ -70,7 +70,7 @@ double cavity_closed_form(double theta_a, double phi_a, const glm::dvec3& l, con
             continue;
         const double g =
             std::min({1.0, 2 * nz * glm::dot(z, v) / nv, 2 * nz * glm::dot(z, l) / nl});
-        sum += rho / pi * nl * nv / (2 * nz * glm::dot(z, v)) * std::max(g, 0.0);
+        sum += rho / kPi * nl * nv / (2 * nz * glm::dot(z, v)) * std::max(g, 0.0);
     }
     return sum;
 }
@@ -96,12 +96,12 @@ TEST_SUITE("truth")
             o.density = d;
             const std::vector<Query> flat = {{deg(30), deg(50), 1.0, 0, 0.8},
                                              {deg(70), 0, 0, 0, 1},
-                                             {pi / 2, pi / 2, 0, 0, 1}, // grazing both ways
-                                             {0, pi / 2, 2.0, 0, 0.5}};
+                                             {kPi / 2, kPi / 2, 0, 0, 1}, // grazing both ways
+                                             {0, kPi / 2, 2.0, 0, 0.5}};
             const auto r = truth::simulate(flat, o);
             for (std::size_t i = 0; i < flat.size(); ++i) {
                 CAPTURE(i);
-                const double lambert = flat[i].rho / pi * std::cos(flat[i].theta_i);
+                const double lambert = flat[i].rho / kPi * std::cos(flat[i].theta_i);
                 // Every sample is the flat facet's rho/pi cos(theta_i): the mean is that value.
                 CHECK(r[i].truth_1bounce == lambert);
                 CHECK(r[i].truth_all == lambert);
@@ -112,7 +112,7 @@ TEST_SUITE("truth")
             o.samples = 200000;
             const Query q{deg(40), deg(65), 0.5, 1e-3, 0.9};
             const truth::Result s = truth::simulate(q, o);
-            const double lambert = q.rho / pi * std::cos(q.theta_i);
+            const double lambert = q.rho / kPi * std::cos(q.theta_i);
             CAPTURE(s.truth_1bounce);
             CAPTURE(s.stderr_1bounce);
             REQUIRE(s.stderr_1bounce > 0); // the facets do tilt
@@ -135,7 +135,7 @@ TEST_SUITE("truth")
         {
             const Query q{deg(20), deg(50), 0, 0, 1};
             const truth::Result r = truth::simulate_cavity(deg(30), 0, q, options(200000));
-            const double by_hand = 1 / pi * 0.931463;
+            const double by_hand = 1 / kPi * 0.931463;
             CAPTURE(r.truth_1bounce);
             CHECK(std::abs(r.truth_1bounce - by_hand) < kSigmas * r.stderr_1bounce + 2e-6);
         }
@@ -146,12 +146,12 @@ TEST_SUITE("truth")
         {
             const Query q{0, deg(60), 0, 0, 1};
             const truth::Result r = truth::simulate_cavity(deg(45), 0, q, options(200000));
-            CHECK(std::abs(r.truth_1bounce - 0.707107 / pi) < kSigmas * r.stderr_1bounce + 2e-6);
+            CHECK(std::abs(r.truth_1bounce - 0.707107 / kPi) < kSigmas * r.stderr_1bounce + 2e-6);
         }
         // Forward scattering through a 45 deg cavity: the lit facet is back-facing, the seen one
         // in shadow: no single bounce at all, but light does come out after two.
         {
-            const Query q{deg(60), deg(60), pi, 0, 1};
+            const Query q{deg(60), deg(60), kPi, 0, 1};
             const truth::Result r = truth::simulate_cavity(deg(45), 0, q, options(20000));
             CHECK(r.truth_1bounce == 0);
             CHECK(r.truth_all > 10 * r.stderr_all);
@@ -354,9 +354,9 @@ TEST_SUITE("truth")
         // Oren & Nayar 1994, fig. 4-5: in the plane of incidence, the rough surface brightens
         // towards the source and darkens away from it.
         const std::vector<Query> qs = {{deg(60), deg(60), 0, 0.5, 1},
-                                       {deg(60), deg(60), pi, 0.5, 1}};
+                                       {deg(60), deg(60), kPi, 0.5, 1}};
         const auto r = truth::simulate(qs, options(100000));
-        const double lambert = 1 / pi * std::cos(deg(60));
+        const double lambert = 1 / kPi * std::cos(deg(60));
         CHECK(r[0].truth_1bounce > lambert + 10 * r[0].stderr_1bounce);
         CHECK(r[1].truth_1bounce < lambert - 10 * r[1].stderr_1bounce);
     }
@@ -364,9 +364,9 @@ TEST_SUITE("truth")
     TEST_CASE("grazing, the normal and huge sigma give finite values")
     {
         const std::vector<Query> qs = {
-            {pi / 2, pi / 2, 0, 1.0, 1},   {pi / 2, 0, 0, 0.5, 1},
-            {0, pi / 2, 1.0, 0.5, 1},      {0, 0, 0, 1e6, 1},
-            {deg(45), deg(45), 0, 1e6, 1}, {pi / 2, pi / 2, pi, 1e6, 0.5}};
+            {kPi / 2, kPi / 2, 0, 1.0, 1}, {kPi / 2, 0, 0, 0.5, 1},
+            {0, kPi / 2, 1.0, 0.5, 1},     {0, 0, 0, 1e6, 1},
+            {deg(45), deg(45), 0, 1e6, 1}, {kPi / 2, kPi / 2, kPi, 1e6, 0.5}};
         for (SlopeDensity d : {SlopeDensity::solid_angle, SlopeDensity::angle}) {
             Options o = options(20000);
             o.density = d;
@@ -376,7 +376,7 @@ TEST_SUITE("truth")
                 CHECK(std::isfinite(r.stderr_all));
                 CHECK(r.truth_all >= r.truth_1bounce);
             }
-            const auto a = truth::albedo({{pi / 2, 1.0, 1}, {0, 1e6, 1}}, o);
+            const auto a = truth::albedo({{kPi / 2, 1.0, 1}, {0, 1e6, 1}}, o);
             CHECK(std::isfinite(a[0].albedo_all));
             CHECK(std::isfinite(a[1].albedo_all));
         }
@@ -386,7 +386,7 @@ TEST_SUITE("truth")
     {
         const Options o = options(100);
         CHECK_THROWS_AS(truth::simulate(Query{-0.1, 0, 0, 0.3, 1}, o), std::invalid_argument);
-        CHECK_THROWS_AS(truth::simulate(Query{0, pi / 2 + 1e-9, 0, 0.3, 1}, o),
+        CHECK_THROWS_AS(truth::simulate(Query{0, kPi / 2 + 1e-9, 0, 0.3, 1}, o),
                         std::invalid_argument);
         CHECK_THROWS_AS(truth::simulate(Query{0, 0, NAN, 0.3, 1}, o), std::invalid_argument);
         CHECK_THROWS_AS(truth::simulate(Query{0, 0, 0, -1, 1}, o), std::invalid_argument);
@@ -394,7 +394,7 @@ TEST_SUITE("truth")
         CHECK_THROWS_AS(truth::simulate(Query{0, 0, 0, 0.3, 1.01}, o), std::invalid_argument);
         CHECK_THROWS_AS(truth::simulate(Query{0, 0, 0, 0.3, NAN}, o), std::invalid_argument);
         CHECK_THROWS_AS(truth::simulate(Query{0, 0, 0, 0.3, 1}, options(1)), std::invalid_argument);
-        CHECK_THROWS_AS(truth::simulate_cavity(pi / 2, 0, Query{0, 0, 0, 0, 1}, o),
+        CHECK_THROWS_AS(truth::simulate_cavity(kPi / 2, 0, Query{0, 0, 0, 0, 1}, o),
                         std::invalid_argument);
         CHECK_THROWS_AS(truth::albedo({{0, 0.3, -0.5}}, o), std::invalid_argument);
     }
@@ -412,7 +412,7 @@ TEST_SUITE("truth")
                 };
                 const int steps = 4000; // even
                 std::vector<double> cdf(steps + 1, 0.0);
-                const double h = (pi / 2) / steps;
+                const double h = (kPi / 2) / steps;
                 for (int k = 2; k <= steps; k += 2) {
                     const double a = (k - 2) * h;
                     cdf[k] =
@@ -427,7 +427,7 @@ TEST_SUITE("truth")
                 double worst = 0;
                 for (std::size_t i = 0; i < n; ++i) {
                     REQUIRE(t[i] >= 0);
-                    REQUIRE(t[i] < pi / 2);
+                    REQUIRE(t[i] < kPi / 2);
                     const double x = t[i] / h;
                     const int k = std::min(int(x), steps - 1);
                     const double f = (cdf[k] + (x - k) * (cdf[k + 1] - cdf[k])) / total;
@@ -469,7 +469,7 @@ TEST_SUITE("truth")
             test::lines_of(lam.out)[1].substr(std::string("0.5,0.7,2,0,0.9,").size());
         CHECK(lines[1] == "0.5,0.7,2,0,0.9," + value + ",0," + value + ",0");
         // backscatter at sigma = 0.5 is brighter than Lambert (the paper's retro-reflection)
-        CHECK(csv_values(lines[2])[5] > 1 / pi * 0.5);
+        CHECK(csv_values(lines[2])[5] > 1 / kPi * 0.5);
         const test::RunResult with2 =
             test::run_onlab({"truth", "--samples", "2000", "--two-bounce"}, input);
         CHECK(test::lines_of(with2.out)[0].find(",truth_2bounce,stderr_2bounce") !=
@@ -490,11 +490,9 @@ TEST_SUITE("truth")
         std::vector<std::vector<double>> expected;
         for (size_t k = 1; k < stored.size(); k += 97) {
             expected.push_back(csv_values(stored[k]));
-            char row[160];
-            std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g,%.17g\n", expected.back()[0],
-                          expected.back()[1], expected.back()[2], expected.back()[3],
-                          expected.back()[4]);
-            input += row;
+            input += format_text("%.17g,%.17g,%.17g,%.17g,%.17g\n", expected.back()[0],
+                                 expected.back()[1], expected.back()[2], expected.back()[3],
+                                 expected.back()[4]);
         }
         const test::RunResult fresh =
             test::run_onlab({"truth", "--samples", "100000", "--seed", "99"}, input);
