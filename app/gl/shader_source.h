@@ -60,7 +60,8 @@ class ShaderLibrary {
     std::filesystem::path root_;
 };
 
-// The glsl directory beside the running executable (where the build copies it).
+// The glsl directory: an installed onlab's share/onlab/glsl, else the source tree's (the build
+// copies nothing; base/files.h's installed_or_source).
 std::filesystem::path default_glsl_dir();
 
 } // namespace onlab

@@ -30,7 +30,8 @@ std::filesystem::path find_scene(const std::filesystem::path& given);
 GridScene parse_scene(std::istream& in, const std::filesystem::path& file,
                       const std::vector<std::filesystem::path>& model_dirs = {});
 
-// The scenes directory beside the running executable (where the build copies it).
+// The scenes directory: an installed onlab's share/onlab/scenes, else the source tree's (the build
+// copies nothing; base/files.h's installed_or_source).
 std::filesystem::path default_scenes_dir();
 
 } // namespace onlab

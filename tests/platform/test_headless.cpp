@@ -35,7 +35,7 @@ TEST_SUITE("headless")
 
     TEST_CASE("without the routing, GLX's lookup gives GLEW nothing usable under OSMesa")
     {
-        // This is the premise of platform/glew_routing.cpp: if it ever stops holding (a GLEW
+        // This is the premise of gl/glew_routing.cpp: if it ever stops holding (a GLEW
         // built for OSMesa or EGL), the routing can go.
         platform::HeadlessContext context(platform::HeadlessPlatform::osmesa);
         using GetString = const GLubyte* (*)(GLenum);
