@@ -78,7 +78,7 @@ std::filesystem::path installed_or_source(const std::string& relative,
                                           const std::filesystem::path& source);
 
 // Whether `inner` is `folder` or below it (both canonical): the confinement of a user's shader
-// includes (gl/user_shader.cpp) and of a scene's file: models (scene/scene_file.cpp).
+// includes (user/user_shader.cpp) and of a scene's file: models (scene/scene_file.cpp).
 bool is_inside(const std::filesystem::path& inner, const std::filesystem::path& folder);
 
 // The first part of `relative` that is hidden (".git", ".env"; ".." is none), or "": a file there

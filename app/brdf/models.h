@@ -25,7 +25,7 @@ enum class ModelId : int {
     eon = 9,
     eon_approx = 10,
     // A shader file of the user's (file:PATH): no C++ reference and no case in the uniform-switch
-    // program, since user code is compiled only into programs of its own (gl/user_shader.h).
+    // program, since user code is compiled only into programs of its own (user/user_shader.h).
     user = 11,
 };
 
@@ -79,7 +79,7 @@ struct Model {
 // among them).
 const std::vector<Model>& all_models();
 // Throws UsageError naming the bad name and listing the good ones. "file:PATH" is a user model
-// (the file is read later, by gl/user_shader.h); an empty PATH is refused.
+// (the file is read later, by user/user_shader.h); an empty PATH is refused.
 Model parse_model(std::string_view name);
 std::vector<Model> parse_model_list(std::string_view comma_separated);
 std::string join_names(const std::vector<Model>& models);

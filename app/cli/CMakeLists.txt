@@ -8,5 +8,6 @@ add_library(onlab_cli STATIC bench_stability_lut.cpp check.cpp command_line.cpp 
 onlab_layer(onlab_cli cli)
 target_compile_definitions(onlab_cli PRIVATE ONLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(onlab_cli
-  PUBLIC onlab_ui onlab_studies onlab_truth onlab_scene onlab_platform onlab_brdf onlab_base
+  PUBLIC onlab_ui onlab_studies onlab_truth onlab_scene onlab_user onlab_platform onlab_brdf
+         onlab_base
   PRIVATE onlab_render onlab_gl onlab_lut CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "gl/user_shader.h"
 #include "studies/bench.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

@@ -14,11 +14,11 @@
 #include "cli/limit_options.h"
 #include "cli/shared_options.h"
 #include "cli/user_options.h"
-#include "gl/user_shader.h"
 #include "platform/headless.h"
 #include "render/image_output.h"
 #include "studies/check.h"
 #include "studies/check_image.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

@@ -10,7 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "brdf/models.h"
-#include "gl/user_shader.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

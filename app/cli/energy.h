@@ -7,8 +7,8 @@
 
 #include "brdf/models.h"
 #include "brdf/roughness_units.h"
-#include "gl/user_shader.h"
 #include "truth/vcavity.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

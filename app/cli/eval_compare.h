@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "brdf/models.h"
-#include "gl/user_shader.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

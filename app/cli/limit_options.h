@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "gl/user_shader.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "base/parse.h"
-#include "gl/user_shader.h"
 #include "scene/scene.h"
 #include "ui/demo.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

@@ -12,7 +12,7 @@
 
 #include "base/isolate.h"
 #include "brdf/models.h"
-#include "gl/user_shader.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

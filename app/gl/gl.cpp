@@ -7,7 +7,6 @@
 #include "base/parse.h"
 #include "base/watchdog.h"
 #include "gl/gl.h"
-#include "gl/user_shader.h"
 
 namespace onlab::gl {
 
@@ -47,7 +46,7 @@ std::string trimmed(const std::string& log, size_t max)
 }
 
 Object compile(const ShaderLibrary& library, GLenum stage, const std::string& path,
-               const std::vector<std::string>& defines, const UserShader* user)
+               const std::vector<std::string>& defines, const UserBrdf* user)
 {
     const ExpandedSource source = library.load(path, defines, user);
     Object shader(glCreateShader(stage), delete_shader);
@@ -107,7 +106,7 @@ Program::Program(const ShaderLibrary& library, const std::string& vertex,
 
 Program::Program(const ShaderLibrary& library, const std::string& vertex,
                  const std::string& fragment, const std::vector<std::string>& defines,
-                 const UserShader* user)
+                 const UserBrdf* user)
 {
     // A user's source through llvmpipe's compiler, which has no watchdog: bounded here, where
     // every user program is compiled, so that no caller can forget it.

@@ -66,7 +66,7 @@ class Program {
     // A user model's program: `user` compiled after onlab's text (ShaderLibrary::load); compile and
     // link errors in one line, naming PATH:LINE in the user's file.
     Program(const ShaderLibrary& library, const std::string& vertex, const std::string& fragment,
-            const std::vector<std::string>& defines, const UserShader* user);
+            const std::vector<std::string>& defines, const UserBrdf* user);
     GLuint get() const { return program_.get(); }
     GLint uniform(const char* name) const { return glGetUniformLocation(program_.get(), name); }
 

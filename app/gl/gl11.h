@@ -1,7 +1,7 @@
 // The OpenGL 1.0/1.1 entry points that GLEW does not load, loaded like the rest through the
 // current platform's GetProcAddress (OSMesa's, EGL's or GLX's), so that no call depends on which
 // libGL the dynamic linker bound: OSMesa's context is invisible to glvnd's libGL, and a GPU's EGL
-// context to OSMesa's. Included by render/gl.h after GL/glew.h: the macros below rename the calls.
+// context to OSMesa's. Included by gl/gl.h after GL/glew.h: the macros below rename the calls.
 #pragma once
 
 #include <GL/glew.h>

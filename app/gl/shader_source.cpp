@@ -9,7 +9,6 @@
 #include "base/errors.h"
 #include "base/files.h"
 #include "base/parse.h"
-#include "gl/user_shader.h"
 
 namespace fs = std::filesystem;
 
@@ -86,7 +85,7 @@ void splice_user(ExpandedSource& out, const ExpandedSource& user)
 struct Expander {
     const fs::path& root;
     ExpandedSource& out;
-    const UserShader* user;
+    const UserBrdf* user;
     bool user_brdf_declared = false;
 
     int file_id(const std::string& relative)
@@ -97,13 +96,13 @@ struct Expander {
         return -1;
     }
 
-    // "onlab:brdf" for a user program: user_brdf's prototype here, the user's file after the
+    // "onlab:brdf" for a user program: the user's declaration here, the user's file after the
     // last line of onlab's (load). The preprocessor and the compiler read in order, so nothing
     // the user writes (a macro, a declaration, a #line, a comment or line end read otherwise than
     // onlab's checks read it) can reach onlab's main, which is compiled before a byte of it.
     void declare_user_brdf(size_t resume_line, int id)
     {
-        out.text += std::string(kUserBrdfSignature) + ";\n";
+        out.text += user->declaration + "\n";
         out.text += line_directive(resume_line, id);
         user_brdf_declared = true;
     }
@@ -179,7 +178,7 @@ ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root))
 
 ExpandedSource ShaderLibrary::load(const std::string& relative_path,
                                    const std::vector<std::string>& defines,
-                                   const UserShader* user) const
+                                   const UserBrdf* user) const
 {
     ExpandedSource out;
     std::vector<std::string> lines = read_lines(root_ / relative_path);

@@ -1,6 +1,6 @@
 // GLSL loaded at run time from a directory: #include expanded with #line mapping, variant
 // #defines inserted after #version, and driver messages translated back to glsl/<file>:<line>
-// (or to PATH:LINE in a user's shader, compiled after onlab's own text: "onlab:brdf").
+// (or to PATH:LINE in a user's BRDF, compiled after onlab's own text: "onlab:brdf").
 #pragma once
 
 #include <cstddef>
@@ -9,8 +9,6 @@
 #include <vector>
 
 namespace onlab {
-
-struct UserShader;
 
 // Each file's lines are numbered from id * kLineStride in #line directives, and the id is also
 // given as the source-string number. Mesa 22 keeps the source number in syntax errors but drops
@@ -40,6 +38,17 @@ struct ExpandedSource {
     std::string translate_log(const std::string& driver_log) const;
 };
 
+// A user's BRDF as a program compiles it, already read and checked (user/user_shader.h makes it):
+// only `declaration` stands where onlab's text includes "onlab:brdf", and `source` follows the
+// last line of onlab's, so that nothing the user writes comes before onlab's code.
+struct UserBrdf {
+    std::string path;                    // as given: compile and link errors name it
+    ExpandedSource source;               // expanded, #line-mapped, every file from_user
+    std::string declaration;             // the prototype of the function onlab's text calls
+    std::vector<std::string> extensions; // "#extension NAME : BEHAVIOUR", put after #version
+    double compile_seconds = 0;          // the bound gl::Program keeps on its compile and link
+};
+
 class ShaderLibrary {
   public:
     // Throws UsageError if root is not a directory.
@@ -47,12 +56,12 @@ class ShaderLibrary {
 
     // Throws UsageError naming the file and line of a missing include or a cycle. The virtual
     // include "onlab:brdf" is brdf/dispatch.glsl; with `user`, ONLAB_USER_MODEL is defined,
-    // "onlab:brdf" is user_brdf's prototype, and the user's expanded file follows the last line
+    // "onlab:brdf" is the user's declaration, and the user's expanded file follows the last line
     // of onlab's: a user program holds no onlab BRDF code (docs/user-shaders.md), and no text of
     // the user's comes before a line of onlab's, whatever the text is.
     ExpandedSource load(const std::string& relative_path,
                         const std::vector<std::string>& defines = {},
-                        const UserShader* user = nullptr) const;
+                        const UserBrdf* user = nullptr) const;
 
     const std::filesystem::path& root() const { return root_; }
 
@@ -60,7 +69,8 @@ class ShaderLibrary {
     std::filesystem::path root_;
 };
 
-// The glsl directory beside the running executable (where the build copies it).
+// The installed share/onlab/glsl beside the running executable, else the source tree's glsl/
+// (a build tree's binary reads the repository's shaders; nothing copies them: base/files.h).
 std::filesystem::path default_glsl_dir();
 
 } // namespace onlab

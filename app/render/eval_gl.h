@@ -10,7 +10,7 @@
 #include "brdf/models.h"
 #include "gl/gl.h"
 #include "gl/shader_source.h"
-#include "gl/user_shader.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

@@ -15,10 +15,10 @@
 
 #include "gl/gl.h"
 #include "gl/shader_source.h"
-#include "gl/user_shader.h"
 #include "render/sphere_mesh.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

@@ -6,8 +6,8 @@ add_library(onlab_studies STATIC bench.cpp bench_report.cpp check.cpp check_fit.
 onlab_layer(onlab_studies studies)
 target_compile_definitions(onlab_studies PRIVATE
   ONLAB_SOURCE_ERROR_TABLE="${PROJECT_SOURCE_DIR}/docs/data/error-budget.json")
-target_link_libraries(onlab_studies PUBLIC onlab_render onlab_platform onlab_scene onlab_gl
-  onlab_lut onlab_brdf onlab_base PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(onlab_studies PUBLIC onlab_render onlab_platform onlab_scene onlab_user
+  onlab_gl onlab_lut onlab_brdf onlab_base PRIVATE nlohmann_json::nlohmann_json)
 # The 16x-supersampled CPU frame evaluates the double reference ~15 million times a model at
 # 1280x720: at the coverage build's -O0 (GLM uninlined) that alone took bench's tests minutes.
 # check's fit (check_fit.cpp) searches sigma over the reference's values the same way: 45 s a

@@ -5,7 +5,7 @@
 
 #include "brdf/models.h"
 #include "gl/shader_source.h"
-#include "gl/user_shader.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

@@ -10,10 +10,10 @@
 
 #include "base/errors.h"
 #include "brdf/models.h"
-#include "gl/user_shader.h"
 #include "scene/label_layout.h"
 #include "scene/scene_file.h"
 #include "ui/demo.h"
+#include "user/user_shader.h"
 
 namespace onlab::ui {
 

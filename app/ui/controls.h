@@ -8,7 +8,7 @@
 #include "scene/scene.h"
 
 namespace onlab {
-struct UserShader; // gl/user_shader.h
+struct UserShader; // user/user_shader.h
 }
 
 namespace onlab::ui {

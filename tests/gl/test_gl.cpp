@@ -1,5 +1,5 @@
-// gl/gl.h: a program whose link fails, onlab's or a user's, and a pending GL error, each named in
-// the message it throws.
+// gl/gl.h: a program whose link fails and a pending GL error, each named in the message it throws
+// (a user program's: tests/user/test_user_program.cpp).
 #include <doctest/doctest.h>
 
 #include <unistd.h>
@@ -9,7 +9,6 @@
 #include "base/errors.h"
 #include "gl/gl.h"
 #include "gl/glew_routing.h"
-#include "gl/user_shader.h"
 #include "platform/headless.h"
 #include "support.h"
 #include "usage_error.h"
@@ -56,28 +55,6 @@ TEST_SUITE("gl")
         CAPTURE(m);
         CHECK(m.rfind("glsl/a.vert + glsl/b.frag: link failed: ", 0) == 0);
         CHECK(contains(m, "shared_v")); // the driver's log, which names the variable
-    }
-
-    TEST_CASE("a user program whose link fails is named by its PATH, in one line")
-    {
-        const test::TempDir dir("gl_user_link");
-        // Compiles (a prototype is enough for the compiler), but the linker finds no definition.
-        test::write_file(dir / "u.glsl",
-                         "#version 330 core\nvec3 helper(vec3 r);\n"
-                         "vec3 user_brdf(vec3 n, vec3 l, vec3 v, float sigma, vec3 rho)\n"
-                         "{\n    return helper(rho);\n}\n");
-        const UserShader user = load_user_shader((dir / "u.glsl").string());
-        platform::HeadlessContext context;
-        const ShaderLibrary library(test::glsl_dir());
-        const std::string m = test::usage_error(
-            [&] { gl::Program(library, "fullscreen.vert", "eval.frag", {}, &user); });
-        CAPTURE(m);
-        CHECK(m.rfind((dir / "u.glsl").string() +
-                          ": link failed (glsl/fullscreen.vert + glsl/eval.frag): ",
-                      0) == 0);
-        CHECK(contains(m, "helper"));
-        CHECK(m.find('\n') == std::string::npos);
-        CHECK(m.substr(m.size() - 2) != "\\n"); // the driver's closing newline, not escaped
     }
 
     TEST_CASE("check_error names what failed and the pending GL error, and clears it")

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "brdf/models.h"
-#include "gl/user_shader.h"
 #include "scripted_panels.h"
 #include "support.h"
+#include "user/user_shader.h"
 
 using namespace onlab;
 using test::kPanel;

@@ -1,6 +1,6 @@
 // Token-level checks of a user's shader: no identifier of onlab's, user_brdf as documented, and
 // every uniform a float parameter with its range and default.
-#include "gl/user_shader_checks.h"
+#include "user/user_shader_checks.h"
 
 #include <algorithm>
 #include <cctype>

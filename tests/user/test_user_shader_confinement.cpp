@@ -1,4 +1,4 @@
-// gl/user_shader.h read as an attacker would write a shader: every include that leaves the
+// user/user_shader.h read as an attacker would write a shader: every include that leaves the
 // folder of the file given, or names something that is not a plain file, is refused in one line
 // that names the include and never quotes the target; the bounds hold without reading past them.
 // Each load runs in a forked child (with a deadline), so that a crash or a hang in the loader
@@ -15,8 +15,8 @@
 #include <string>
 
 #include "base/errors.h"
-#include "gl/user_shader.h"
 #include "support.h"
+#include "user/user_shader.h"
 
 namespace fs = std::filesystem;
 using namespace onlab;

@@ -1,6 +1,6 @@
 // Reading a user's shader: its includes confined to its folder, every read bounded, the text
 // expanded with #line mapping in the user's own names and line numbers.
-#include "gl/user_shader.h"
+#include "user/user_shader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -17,7 +17,7 @@
 #include "base/files.h"
 #include "base/parse.h"
 #include "gl/gl.h"
-#include "gl/user_shader_checks.h"
+#include "user/user_shader_checks.h"
 
 namespace fs = std::filesystem;
 
@@ -292,6 +292,7 @@ UserShader load_user_shader(const std::string& path, const UserLimits& limits)
 {
     UserShader shader;
     shader.path = path;
+    shader.declaration = std::string(kUserBrdfSignature) + ";";
     shader.compile_seconds = limits.compile_seconds;
     const std::string shown = printable(cut_text(path, 200));
     if (path.empty())

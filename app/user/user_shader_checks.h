@@ -1,11 +1,11 @@
 // The checks a user's expanded shader passes before a driver sees it: the reserved prefix,
-// user_brdf's signature and the annotated parameters (gl/user_shader.h says which and why).
+// user_brdf's signature and the annotated parameters (user/user_shader.h says which and why).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "gl/user_shader.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

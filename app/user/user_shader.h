@@ -3,10 +3,10 @@
 // before a driver sees it, and compiled after onlab's own text by ShaderLibrary::load.
 #pragma once
 
-#include <map>
 #include <string>
 #include <vector>
 
+#include "brdf/models.h"
 #include "gl/shader_source.h"
 
 namespace onlab {
@@ -14,10 +14,6 @@ namespace onlab {
 namespace gl {
 class Program;
 }
-
-// Parameter values by name: the same type as brdf/models.h's UserParams, spelt out here since gl
-// sits below brdf's model registry.
-using UserParams = std::map<std::string, double>;
 
 struct UserLimits {                    // every bound on a user shader, with its default
     size_t max_source_bytes = 1 << 20; // the user's source, includes counted
@@ -35,17 +31,11 @@ struct UserParam {
     std::string file; // the display name of the file that declares it
 };
 
-struct UserShader {
-    std::string path; // as given on the command line
-    ExpandedSource
-        source; // expanded, #line-mapped; translate_log names PATH:LINE in the user's file
+// What a program compiles (gl/shader_source.h's UserBrdf: the path as given, the source
+// expanded with translate_log naming PATH:LINE in the user's file, user_brdf's declaration, the
+// #extension lines, the compile bound of the limits it was loaded with), and its parameters.
+struct UserShader : UserBrdf {
     std::vector<UserParam> params;
-    // Its #extension lines, "#extension NAME : BEHAVIOUR": the driver takes them only before any
-    // code, so the program puts them after #version (ShaderLibrary::load).
-    std::vector<std::string> extensions;
-    // The bound its programs' compile and link keep (gl::Program), from the limits it was
-    // loaded with.
-    double compile_seconds = UserLimits{}.compile_seconds;
 };
 
 // The signature every user file defines (quoted in messages and docs).

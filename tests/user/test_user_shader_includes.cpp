@@ -1,4 +1,4 @@
-// gl/user_shader.h: the #include lines a user's file may write, the bounds on the files and lines
+// user/user_shader.h: the #include lines a user's file may write, the bounds on the files and lines
 // an expansion takes, links resolved both ways, and the --param and --report texts that no test
 // of test_user_shader.cpp reaches.
 #include <doctest/doctest.h>
@@ -10,9 +10,9 @@
 #include <cstring>
 
 #include "base/errors.h"
-#include "gl/user_shader.h"
 #include "support.h"
 #include "usage_error.h"
+#include "user/user_shader.h"
 
 using namespace onlab;
 namespace fs = std::filesystem;
