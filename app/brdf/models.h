@@ -30,6 +30,7 @@ enum class ModelId : int {
 };
 
 // The values of a user shader's @param uniforms, by name (the same name in every user model).
+// Here, below both layers that hold them: the scene (GridScene) and the user layer (--param).
 using UserParams = std::map<std::string, double>;
 
 // A model as a row of the grid or a column of eval: which function, and whether its sin*tan
