@@ -7,8 +7,8 @@
 #include "base/format.h"
 #include "base/isolate.h"
 #include "base/parse.h"
-#include "gl/user_shader.h"
 #include "studies/bench.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

@@ -8,7 +8,7 @@
 #include "base/isolate.h"
 #include "base/parse.h"
 #include "brdf/models.h"
-#include "gl/user_shader.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 

@@ -8,9 +8,9 @@
 
 #include "base/isolate.h"
 #include "base/parse.h"
-#include "gl/user_shader.h"
 #include "scene/scene.h"
 #include "ui/demo.h"
+#include "user/user_shader.h"
 
 namespace onlab {
 
