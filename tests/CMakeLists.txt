@@ -6,6 +6,10 @@ include(doctest)
 # What every test executable shares: the helpers (running onlab, temporary directories, image
 # comparison) and doctest's main.
 add_library(onlab_test_support STATIC support.cpp test_main.cpp)
+# The tests' own code is neither shipped nor measured: unoptimised in every build, where most of
+# the compile time was the test executables' (docs/testing.md, "Where the time goes"). The
+# libraries they test keep the build's flags.
+target_compile_options(onlab_test_support PUBLIC -O0)
 target_include_directories(onlab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(onlab_test_support PUBLIC doctest::doctest PkgConfig::OIIO)
 target_compile_definitions(onlab_test_support PUBLIC

@@ -8,11 +8,11 @@ target_compile_definitions(onlab_studies PRIVATE
   ONLAB_SOURCE_ERROR_TABLE="${PROJECT_SOURCE_DIR}/docs/data/error-budget.json")
 target_link_libraries(onlab_studies PUBLIC onlab_render onlab_platform onlab_scene onlab_gl
   onlab_lut onlab_brdf onlab_base PRIVATE nlohmann_json::nlohmann_json)
-# The 16x-supersampled CPU frame evaluates the double reference ~15 million times a model at
-# 1280x720: at the coverage build's -O0 (GLM uninlined) that alone took bench's tests minutes.
-# check's fit (check_fit.cpp) searches sigma over the reference's values the same way: 45 s a
-# documented check at -O0. Both optimised in that build too; their lines and branches are still
-# counted.
+# The 16x-supersampled CPU frame (supersample.cpp), check's fit of sigma over the reference's
+# values (check_fit.cpp) and its reciprocity probe, a map keyed by 5-tuples of doubles
+# (check.cpp): at the coverage build's -O0 they were most of its test time (docs/testing.md,
+# "Where the time goes"). Optimised in that build too; their lines and branches are still counted.
 if(ONLAB_COVERAGE)
-  set_source_files_properties(supersample.cpp check_fit.cpp PROPERTIES COMPILE_OPTIONS -O2)
+  set_source_files_properties(supersample.cpp check_fit.cpp check.cpp PROPERTIES
+                              COMPILE_OPTIONS -O2)
 endif()
