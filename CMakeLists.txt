@@ -101,6 +101,8 @@ include(GNUInstallDirs)
 install(TARGETS onlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY glsl scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/onlab)
 install(FILES docs/data/error-budget.json DESTINATION ${CMAKE_INSTALL_DATADIR}/onlab/data)
+# The LUT study's shader variants (app/studies/lut_study.h), read over the installed glsl/.
+install(DIRECTORY app/studies/lut_study/ DESTINATION ${CMAKE_INSTALL_DATADIR}/onlab/lut-study)
 
 enable_testing()
 add_subdirectory(tests)

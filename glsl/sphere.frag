@@ -143,9 +143,9 @@ void main()
 #ifdef ONLAB_IMPOSTOR
     vec2 d = gl_FragCoord.xy - center_radius_px.xy;
     float dist = length(d);
-    // No discard outside the circle: with one, llvmpipe ran 36.9 M instructions for the unlit
-    // bench frame, without 28.7 M (scripts/instructions, the shaders before as --glsl-dir). Such
-    // a pixel writes what is behind it instead (below).
+    // No discard outside the circle: llvmpipe runs more instructions a frame with one than without
+    // (counted as docs/tradeoff.md's "Instructions a frame" are). Such a pixel writes what is
+    // behind it instead (below).
     float coverage = onlab_coverage_at(dist, center_radius_px.z);
     vec3 n = onlab_impostor_normal(d, dist, center_radius_px.z, coverage);
     float sigma = material.x;
@@ -177,7 +177,7 @@ void main()
 #ifdef ONLAB_REFERENCE_MODEL
     vec3 r = onlab_brdf(ONLAB_REFERENCE_MODEL, false, n, light, onlab_view_dir, sigma,
                         rough, rho);
-    // The green channel (luminance's largest share), in the units of app/brdf/extremes.h's
+    // The green channel (luminance's largest share), in the units of app/brdf/error_units.h's
     // error_units: pi Lr/(rho E0), or pi Lr/E0 below rho = 1e-3.
     float e = abs(f.g - r.g) * PI / (rho.g >= 1e-3 ? rho.g : 1.0);
     vec3 color = onlab_heat(e / onlab_difference_scale);

@@ -1,8 +1,8 @@
 // The full model's lookup tables (Oren & Nayar 1994, eq. 30 L1 and eq. 39 L2): onlab's one 2D RGBA
 // table of the angle-dependent factors, indexed by the two cosines, which on-full+lut and
-// on-full-l1+lut sample (glsl/brdf/oren_nayar.glsl, on_full_lut_terms); and the chapter's proposal,
+// on-full-l1+lut sample (glsl/brdf/full_lut.glsl, on_full_lut_terms); and the chapter's proposal,
 // a 3D table over (cos_i, cos_r, cos phi), built only for the LUT study (onlab bench --lut-study).
-// Their upload as textures: gl/lut_texture.h.
+// Their upload as textures: render/lut_texture.h.
 #pragma once
 
 #include <string>

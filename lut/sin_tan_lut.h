@@ -1,5 +1,5 @@
 // The sin(alpha)*tan(beta) lookup tables of the simplified model's LUT mode: onlab's own and the
-// chapter's (their upload as textures: gl/lut_texture.h). Sampled by glsl/brdf/oren_nayar.glsl
+// chapter's (their upload as textures: render/lut_texture.h). Sampled by glsl/brdf/oren_nayar.glsl
 // (on_simple_lut) and glsl/brdf/chapter.glsl (chapter_simple_switch).
 #pragma once
 
@@ -23,8 +23,9 @@ struct SinTanLut {
 // the cosine of the texel next to it, which keeps it finite; callers multiply it by cos_i, 0 there.
 SinTanLut make_onlab_lut(int size);
 
-// The layouts of onlab's LUT study (onlab bench --lut-study). The GLSL samples layout k when
-// compiled with ONLAB_LUT_MAPPING k (glsl/brdf/oren_nayar.glsl, on_simple_lut); 0 is the default.
+// The layouts of onlab's LUT study (onlab bench --lut-study). The product's GLSL samples onlab's
+// (glsl/brdf/sin_tan_coords.glsl); the study's own files sample the others
+// (app/studies/lut_study/).
 enum class LutMapping {
     sqrt_centred = 0,    // onlab's: u = sqrt(1 - cos) on [0, 1], ends on texel centres
     cos_centred = 1,     // cos on [0, 1], ends on texel centres

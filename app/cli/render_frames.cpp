@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
-#include <map>
+#include <optional>
 #include <sstream>
 
 #include "base/errors.h"
@@ -17,28 +17,16 @@
 #include "render/labels.h"
 #include "render/renderer.h"
 #include "render/report.h"
-#include "scene/difference_stats.h"
+#include "scene/frame_plan.h"
 
 namespace onlab {
 
 namespace {
 
-// The difference rows' figures, as the window shows them: once per row, for the labels and the
-// metadata alike.
-std::map<int, DifferenceStats> difference_rows_stats(const GridScene& scene)
-{
-    std::map<int, DifferenceStats> stats;
-    for (int row : scene.difference_rows)
-        if (row < int(scene.rows.size()) && !stats.count(row))
-            stats.emplace(row, difference_stats(scene, row));
-    return stats;
-}
-
 // The difference rows' figures in the image's metadata, in row order.
-void add_difference_metadata(const GridScene& scene, const std::map<int, DifferenceStats>& stats,
-                             Metadata& metadata)
+void add_difference_metadata(const FramePlan& plan, Metadata& metadata)
 {
-    if (stats.empty())
+    if (plan.difference_rows.empty())
         return;
     const auto number = [](double v) {
         char text[32];
@@ -46,17 +34,16 @@ void add_difference_metadata(const GridScene& scene, const std::map<int, Differe
         return std::string(text);
     };
     const std::string unit = "pi Lr/(rho E0)";
-    metadata.push_back({"difference_scale", number(scene.difference_scale) + " (" + unit +
+    metadata.push_back({"difference_scale", number(plan.difference_scale) + " (" + unit +
                                                 ", the heat map's top: white)"});
-    for (const auto& [row, s] : stats) {
-        const std::string key = "difference_row" + std::to_string(row);
-        metadata.push_back({key, "|" + scene.rows[row].name() + " - " +
-                                     scene.difference_reference.name() + "| in " + unit +
+    for (const DifferenceRow& r : plan.difference_rows) {
+        const std::string key = "difference_row" + std::to_string(r.row);
+        metadata.push_back({key, r.name + " in " + unit +
                                      ", over the visible disc of every sphere of the row, on the "
                                      "double reference"});
-        metadata.push_back({key + "_max", number(s.max)});
-        metadata.push_back({key + "_rms", number(s.rms)});
-        metadata.push_back({key + "_saturated", s.max > scene.difference_scale
+        metadata.push_back({key + "_max", number(r.stats.max)});
+        metadata.push_back({key + "_rms", number(r.stats.rms)});
+        metadata.push_back({key + "_saturated", r.stats.max > plan.difference_scale
                                                     ? "yes (the max is beyond the heat map's top)"
                                                     : "no"});
     }
@@ -69,31 +56,38 @@ struct Rendered {
     RenderInfo info;
 };
 
+// The scene planned once (scene/frame_plan.h): the renderer draws the plan, and the labels, the
+// difference rows' figures and the metadata are read from it.
 Rendered render_image(Renderer& renderer, const GridScene& scene, const std::string& platform)
 {
-    Rendered out;
-    out.image = renderer.render(scene, &out.info);
-    const RenderInfo& info = out.info;
-    const std::map<int, DifferenceStats> stats = difference_rows_stats(scene);
+    std::optional<LabelFont> font;
     if (scene.labels)
-        draw_labels(out.image, render_labels(scene, out.image.width, out.image.height,
-                                             [&](int row) { return stats.at(row); }));
+        font = render_label_font(renderer.width(), renderer.height());
+    PlanOptions options;
+    options.with_why = true;
+    options.difference_stats = true;
+    options.font = font ? &*font : nullptr;
+    const FramePlan plan = plan_frame(scene, renderer.frame(), options);
+    Rendered out;
+    out.image = renderer.render(plan, &out.info);
+    if (plan.labels)
+        draw_labels(out.image, *plan.labels);
     std::ostringstream rho;
-    rho << scene.rho.y;
+    rho << plan.rho.y;
     std::string luts;
-    for (const std::string& lut : info.luts)
+    for (const std::string& lut : out.info.luts)
         luts += (luts.empty() ? "" : " + ") + lut;
-    out.metadata = {{"models", info.models},
-                    {"sigmas", info.sigmas + " (facet slope standard deviation, radians)"},
-                    {"light", info.light},
+    out.metadata = {{"models", plan.models_text},
+                    {"sigmas", plan.sigmas_text + " (facet slope standard deviation, radians)"},
+                    {"light", plan.light_text},
                     {"rho", rho.str()},
                     {"irradiance", "pi (a Lambert surface facing the light shows rho)"},
                     {"renderer", platform},
-                    {"sphere_segments", std::to_string(info.sphere_segments)},
+                    {"sphere_segments", std::to_string(out.info.sphere_segments)},
                     {"luts", luts.empty() ? "none" : luts}};
-    if (scene.roughness_unit == RoughnessUnit::r) {
+    if (plan.roughness_unit == RoughnessUnit::r) {
         std::string rs;
-        for (double sigma : scene.sigmas) {
+        for (double sigma : plan.sigmas) {
             char text[32];
             std::snprintf(text, sizeof text, "%s%.6g", rs.empty() ? "" : ",",
                           fon_r_of_sigma(sigma));
@@ -101,9 +95,9 @@ Rendered render_image(Renderer& renderer, const GridScene& scene, const std::str
         }
         out.metadata.push_back({"roughness_r", rs + " (r in [0, 1], docs/roughness.md)"});
     }
-    if (!scene.caption.empty())
-        out.metadata.push_back({"caption", scene.caption});
-    add_difference_metadata(scene, stats, out.metadata);
+    if (!plan.caption.empty())
+        out.metadata.push_back({"caption", plan.caption});
+    add_difference_metadata(plan, out.metadata);
     return out;
 }
 

@@ -84,7 +84,7 @@ void splice_user(ExpandedSource& out, const ExpandedSource& user)
 }
 
 struct Expander {
-    const fs::path& root;
+    const ShaderLibrary& library;
     ExpandedSource& out;
     const UserShader* user;
     bool user_brdf_declared = false;
@@ -151,10 +151,11 @@ struct Expander {
                 out.text += "\n";
                 continue;
             }
-            std::vector<std::string> child_lines = read_lines(root / child);
-            if (child_lines.empty() && !fs::is_regular_file(root / child))
+            const fs::path child_path = library.path_of(child);
+            std::vector<std::string> child_lines = read_lines(child_path);
+            if (child_lines.empty() && !fs::is_regular_file(child_path))
                 throw UsageError(where + ": cannot open #include \"" + target + "\" (" +
-                                 (root / child).string() + ")");
+                                 child_path.string() + ")");
             out.files.push_back(child);
             out.lines.push_back(std::move(child_lines));
             out.from_user.push_back(false);
@@ -171,10 +172,20 @@ struct Expander {
 
 } // namespace
 
-ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root))
+ShaderLibrary::ShaderLibrary(fs::path root, fs::path overlay)
+    : root_(std::move(root)), overlay_(std::move(overlay))
 {
     if (!fs::is_directory(root_))
         throw UsageError("glsl directory '" + root_.string() + "' does not exist");
+    if (!overlay_.empty() && !fs::is_directory(overlay_))
+        throw UsageError("shader overlay directory '" + overlay_.string() + "' does not exist");
+}
+
+fs::path ShaderLibrary::path_of(const std::string& relative) const
+{
+    if (!overlay_.empty() && fs::is_regular_file(overlay_ / relative))
+        return overlay_ / relative;
+    return root_ / relative;
 }
 
 ExpandedSource ShaderLibrary::load(const std::string& relative_path,
@@ -182,9 +193,9 @@ ExpandedSource ShaderLibrary::load(const std::string& relative_path,
                                    const UserShader* user) const
 {
     ExpandedSource out;
-    std::vector<std::string> lines = read_lines(root_ / relative_path);
+    std::vector<std::string> lines = read_lines(path_of(relative_path));
     if (lines.empty())
-        throw UsageError("cannot read shader '" + (root_ / relative_path).string() + "'");
+        throw UsageError("cannot read shader '" + path_of(relative_path).string() + "'");
     if (lines[0].rfind("#version", 0) != 0)
         throw UsageError(display_path(relative_path) + ":1: the first line must be #version");
     out.files.push_back(relative_path);
@@ -200,7 +211,7 @@ ExpandedSource ShaderLibrary::load(const std::string& relative_path,
             out.text += e + "\n";
     }
     out.text += line_directive(2, 0);
-    Expander expander{root_, out, user};
+    Expander expander{*this, out, user};
     expander.expand(relative_path, 0, 1, 0);
     if (expander.user_brdf_declared) // the user's text last, after every line of onlab's
         splice_user(out, user->source);

@@ -42,8 +42,10 @@ struct ExpandedSource {
 
 class ShaderLibrary {
   public:
-    // Throws UsageError if root is not a directory.
-    explicit ShaderLibrary(std::filesystem::path root);
+    // Throws UsageError if root (or a given overlay) is not a directory. A file under `overlay`
+    // is read in place of root's at the same relative path: how a study compiles its own
+    // variant of a file of glsl/ (app/studies/lut_study/) without a switch in the product's.
+    explicit ShaderLibrary(std::filesystem::path root, std::filesystem::path overlay = {});
 
     // Throws UsageError naming the file and line of a missing include or a cycle. The virtual
     // include "onlab:brdf" is brdf/dispatch.glsl; with `user`, ONLAB_USER_MODEL is defined,
@@ -55,9 +57,11 @@ class ShaderLibrary {
                         const UserShader* user = nullptr) const;
 
     const std::filesystem::path& root() const { return root_; }
+    // Where `relative` is read from: the overlay's file if it has one, else root's.
+    std::filesystem::path path_of(const std::string& relative) const;
 
   private:
-    std::filesystem::path root_;
+    std::filesystem::path root_, overlay_;
 };
 
 // The glsl directory beside the running executable (where the build copies it).

@@ -7,7 +7,7 @@
 
 #include "base/parse.h"
 #include "base/watchdog.h"
-#include "gl/lut_texture.h"
+#include "render/lut_texture.h"
 
 namespace onlab {
 
@@ -29,19 +29,16 @@ gl::Object float_texture(int width, int height, const std::vector<float>& rgba)
 // What never changes in an evaluator's program: its samplers' texture units and, in a user's, the
 // @param values. Set once, at construction.
 void set_constant_uniforms(const gl::Program& program, const UserShader* user,
-                           const UserParams& params)
+                           const UserParams& params, const std::vector<TableSpec>& tables)
 {
     glUseProgram(program.get());
     glUniform1i(program.uniform("onlab_light_sigma"), 0);
     glUniform1i(program.uniform("onlab_view_rho"), 1);
-    if (user) {
+    if (user)
         set_user_uniforms(program, *user, params);
-    } else {
-        glUniform1i(program.uniform("u_sin_tan_lut"), 2);
-        glUniform1i(program.uniform("u_chapter_lut"), 3);
-        glUniform1i(program.uniform("u_full_lut"), 4);
-        glUniform1i(program.uniform("u_full_lut_3d"), 5); // -1, ignored, without ONLAB_FULL_LUT_3D
-    }
+    else
+        for (size_t k = 0; k < tables.size(); ++k)
+            glUniform1i(program.uniform(tables[k].sampler.c_str()), GLint(2 + k));
     glUseProgram(0);
 }
 
@@ -67,29 +64,22 @@ GlEvaluator::GlEvaluator(const ShaderLibrary& library, const std::vector<Model>&
             continue;
         }
         // Under its compile limit (gl::Program's watchdog).
-        user_programs_.push_back(std::make_unique<gl::Program>(
-            library, "fullscreen.vert", "eval.frag", options.defines, user_shaders_[m].get()));
-        set_constant_uniforms(*user_programs_.back(), user_shaders_[m].get(), options.user_params);
+        user_programs_.push_back(
+            std::make_unique<gl::Program>(library, "fullscreen.vert", "eval.frag",
+                                          std::vector<std::string>{}, user_shaders_[m].get()));
+        set_constant_uniforms(*user_programs_.back(), user_shaders_[m].get(), options.user_params,
+                              {});
     }
-    const auto any = [&](auto pred) { return std::any_of(models.begin(), models.end(), pred); };
-    if (any([](const Model& m) { return !m.is_user(); })) {
-        program_ =
-            std::make_unique<gl::Program>(library, "fullscreen.vert", "eval.frag", options.defines);
-        set_constant_uniforms(*program_, nullptr, {});
+    const std::vector<TableSpec> tables =
+        options.tables.empty() ? product_tables(models, options.lut_size) : options.tables;
+    if (std::any_of(models.begin(), models.end(), [](const Model& m) { return !m.is_user(); })) {
+        program_ = std::make_unique<gl::Program>(library, "fullscreen.vert", "eval.frag");
+        set_constant_uniforms(*program_, nullptr, {}, tables);
         model_at_ = program_->uniform("onlab_model");
         use_lut_at_ = program_->uniform("onlab_use_lut");
     }
-    if (any([](const Model& m) { return m.uses_onlab_lut(); }))
-        onlab_lut_ = upload_lut_texture(options.onlab_lut ? *options.onlab_lut
-                                                          : make_onlab_lut(options.lut_size),
-                                        options.lut_format, options.lut_filter);
-    if (any([](const Model& m) { return m.uses_chapter_lut(); }))
-        chapter_lut_ = upload_lut_texture(make_chapter_lut());
-    if (any([](const Model& m) { return m.uses_full_lut(); }))
-        full_lut_ = upload_full_lut_texture(options.full_lut ? *options.full_lut : make_full_lut(),
-                                            options.full_lut_format);
-    if (options.volume_lut)
-        volume_lut_ = upload_volume_lut_texture(*options.volume_lut, options.volume_lut_format);
+    for (const TableSpec& spec : tables)
+        tables_.push_back(upload_table(spec));
 }
 
 const UserShader* GlEvaluator::user_shader(size_t m) const { return user_shaders_.at(m).get(); }
@@ -134,11 +124,13 @@ std::vector<std::vector<float>> GlEvaluator::evaluate(const std::vector<EvalPoin
         const gl::Object in_b = float_texture(width, height, view_rho);
         // Every unit is bound after every texture is created: creating one binds it to the
         // active unit, which would replace whatever that unit held.
-        const GLuint units[] = {in_a.get(),         in_b.get(),      onlab_lut_.get(),
-                                chapter_lut_.get(), full_lut_.get(), volume_lut_.get()};
-        for (int u = 0; u < 6; ++u) {
-            glActiveTexture(GL_TEXTURE0 + u);
-            glBindTexture(u == 5 ? GL_TEXTURE_3D : GL_TEXTURE_2D, units[u]);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, in_a.get());
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, in_b.get());
+        for (size_t k = 0; k < tables_.size(); ++k) {
+            glActiveTexture(GLenum(GL_TEXTURE2 + k));
+            glBindTexture(tables_[k].target, tables_[k].texture.get());
         }
         glActiveTexture(GL_TEXTURE0);
 

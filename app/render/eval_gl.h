@@ -11,6 +11,8 @@
 #include "gl/gl.h"
 #include "gl/shader_source.h"
 #include "gl/user_shader.h"
+#include "render/lut_texture.h"
+#include "scene/frame_plan.h"
 
 namespace onlab {
 
@@ -34,21 +36,11 @@ template <typename Row> std::vector<EvalPoint> eval_points(const std::vector<Row
     return points;
 }
 
-struct SinTanLut;
-struct FullLut;
-struct VolumeLut;
-
 struct EvalOptions {
-    int lut_size = 512;                   // onlab's table, built if a model needs it...
-    const SinTanLut* onlab_lut = nullptr; // ...unless this one is given (the LUT study's)
-    GLenum lut_format = GL_R32F, lut_filter = GL_LINEAR;
-    // The full model's table, built at kFullLutSize if a model needs it, unless given (the LUT
-    // study's, like the 3D table, which the GLSL samples when compiled with ONLAB_FULL_LUT_3D).
-    const FullLut* full_lut = nullptr;
-    GLenum full_lut_format = GL_RGBA32F;
-    const VolumeLut* volume_lut = nullptr;
-    GLenum volume_lut_format = GL_RG16F;
-    std::vector<std::string> defines; // variant defines for eval.frag
+    int lut_size = 512; // onlab's table, built if a model needs it
+    // The tables the models sample; empty: the product's for them (product_tables). A caller
+    // that measures other tables (the LUT study) names its own.
+    std::vector<TableSpec> tables;
     // User models (file:PATH): their @param values (the declared default where not given) and
     // the bounds their loading and running keep.
     UserParams user_params;
@@ -80,9 +72,7 @@ class GlEvaluator {
     GLint model_at_ = -1, use_lut_at_ = -1; // the built-in program's model switch
     double eval_seconds_ = 0;
     gl::Object vao_;
-    gl::Object onlab_lut_;
-    gl::Object chapter_lut_;
-    gl::Object full_lut_, volume_lut_;
+    std::vector<LutTexture> tables_; // on units 2, 3, ... in the order the options name them
 };
 
 } // namespace onlab

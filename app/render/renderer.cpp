@@ -5,77 +5,59 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <stdexcept>
 
 #include "base/parse.h"
 #include "base/watchdog.h"
 #include "brdf/oren_nayar.h"
-#include "gl/lut_texture.h"
+#include "render/lut_texture.h"
 
 namespace onlab {
 
-namespace {
-
-std::string join(const std::vector<double>& v)
-{
-    std::ostringstream s;
-    for (size_t i = 0; i < v.size(); ++i)
-        s << (i ? "," : "") << v[i];
-    return s.str();
-}
-
-RenderInfo::Texture texture_info(const std::string& description, int size, GLenum format)
-{
-    return RenderInfo::Texture{description, size, format_name(format),
-                               size_t(size) * size * texel_bytes(format)};
-}
-
-} // namespace
-
 void Renderer::draw(const GridScene& scene, RenderInfo* info)
 {
-    const std::vector<SphereDraw> draws =
-        scene_draws(scene, {width_, height_, left_inset_px_}, info != nullptr);
-    const LutUse luts = prepare_luts(scene, draws);
-    begin_frame(luts);
-    const glm::dvec3 light = grid_light_direction(scene);
+    draw(plan_frame(scene, frame(), {info != nullptr}), info);
+}
+
+void Renderer::draw(const FramePlan& plan, RenderInfo* info)
+{
+    load_users(plan);
+    prepare_tables(plan);
+    begin_frame(plan);
     FrameUse use;
-    const std::optional<GridCells> separate = separate_cells(scene, draws);
-    const bool tiles = separate && separate->cell_px <= options_.tile_cell_px;
-    std::unique_ptr<Watchdog> dog = user_frame_watchdog(scene, draws, tiles);
+    const bool tiles = options_.geometry == Geometry::impostor && plan.separate_cells &&
+                       plan.separate_cells->cell_px <= options_.tile_cell_px;
+    std::unique_ptr<Watchdog> dog = user_frame_watchdog(plan, tiles);
     if (options_.geometry == Geometry::impostor)
-        draw_impostors(scene, draws, separate, tiles, light, use);
+        draw_impostors(plan, tiles, use);
     else
-        draw_meshes(scene, draws, light, use);
+        draw_meshes(plan, use);
     if (dog)
         glFinish(); // the frame's end is where a user shader that never returns would hang
     dog.reset();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     gl::check_error("drawing the sphere grid");
     if (info)
-        fill_info(*info, scene, draws, luts, use);
+        fill_info(*info, plan, use);
 }
 
-std::unique_ptr<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
-                                                        const std::vector<SphereDraw>& draws,
-                                                        bool tiles)
+std::unique_ptr<Watchdog> Renderer::user_frame_watchdog(const FramePlan& plan, bool tiles)
 {
     // The frame's programs, each once: a frame of onlab's own models costs this scan and no more.
-    std::vector<int> keys;
-    for (const SphereDraw& d : draws) {
-        const int key =
-            program_key(d.model, d.difference ? &scene.difference_reference : nullptr, tiles);
+    std::vector<ProgramKey> keys;
+    for (const ShadingRun& run : plan.runs) {
+        const ProgramKey key = program_key(run, plan, tiles);
         if (std::find(keys.begin(), keys.end(), key) == keys.end())
             keys.push_back(key);
     }
-    if (std::none_of(keys.begin(), keys.end(), is_user_key))
+    if (std::none_of(keys.begin(), keys.end(), [](const ProgramKey& k) { return k.is_user(); }))
         return nullptr;
     // Every program compiled first (under its own compile limit), so that the frame's limit
     // bounds the drawing alone; the frame's user models are named, since it draws them all.
     std::string users;
-    for (int key : keys) {
+    for (const ProgramKey& key : keys) {
         program_for(key);
-        if (is_user_key(key))
+        if (key.is_user())
             users += (users.empty() ? "" : ", ") + program_name(key);
     }
     // Worded as eval_gl's (docs/check-safety.md), naming the option that sets the bound. llvmpipe
@@ -86,68 +68,47 @@ std::unique_ptr<Watchdog> Renderer::user_frame_watchdog(const GridScene& scene,
                                           " s (--eval-timeout)");
 }
 
-void Renderer::draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,
-                           const glm::dvec3& light, FrameUse& use)
+void Renderer::draw_meshes(const FramePlan& plan, FrameUse& use)
 {
     GLuint current = 0;
-    for (const SphereDraw& d : draws) {
-        const int key =
-            program_key(d.model, d.difference ? &scene.difference_reference : nullptr, false);
+    for (const ShadingRun& run : plan.runs) {
+        const ProgramKey key = program_key(run, plan, false);
         const SphereProgram& p = program_for(key);
         if (std::find(use.keys.begin(), use.keys.end(), key) == use.keys.end())
             use.keys.push_back(key);
         if (p.program.get() != current) { // per-frame uniforms, once per program switch
             current = p.program.get();
             glUseProgram(current);
-            set_frame_uniforms(p, key, scene, light);
+            set_frame_uniforms(p, key, plan);
         }
-        draw_sphere(p, d, use);
+        for (size_t i = run.first; i < run.first + run.count; ++i)
+            draw_sphere(p, plan.spheres[i], use);
     }
 }
 
-Renderer::LutUse Renderer::prepare_luts(const GridScene& scene,
-                                        const std::vector<SphereDraw>& draws)
+void Renderer::prepare_tables(const FramePlan& plan)
 {
-    const auto any = [&](auto pred) { return std::any_of(draws.begin(), draws.end(), pred); };
-    const LutUse use{any([](const SphereDraw& d) { return d.model.uses_onlab_lut(); }),
-                     any([](const SphereDraw& d) { return d.model.uses_chapter_lut(); }),
-                     any([](const SphereDraw& d) { return d.model.uses_full_lut(); })};
-    // Tables are built only for the spheres that use them, and kept for the next frame.
-    if (use.onlab && options_.onlab_lut && !onlab_lut_) {
-        onlab_lut_ =
-            upload_lut_texture(*options_.onlab_lut, options_.lut_format, options_.lut_filter);
-        onlab_lut_description_ = options_.onlab_lut->description;
-        onlab_lut_size_ = options_.onlab_lut->size;
-        onlab_lut_format_ = options_.lut_format;
-    } else if (use.onlab && !options_.onlab_lut && onlab_lut_size_ != scene.lut_size) {
-        const SinTanLut lut = make_onlab_lut(scene.lut_size);
-        onlab_lut_ = upload_lut_texture(lut);
-        onlab_lut_size_ = scene.lut_size;
-        onlab_lut_description_ = lut.description;
+    for (const TableSpec& spec : plan.tables) {
+        const auto same = [&](const Table& t) { return t.spec.sampler == spec.sampler; };
+        auto it = std::find_if(tables_.begin(), tables_.end(), same);
+        if (it == tables_.end())
+            it = tables_.insert(tables_.end(), Table{spec, upload_table(spec)});
+        else if (!(it->spec == spec))
+            *it = Table{spec, upload_table(spec)};
     }
-    if (use.chapter && !chapter_lut_) {
-        const SinTanLut lut = make_chapter_lut();
-        chapter_lut_ = upload_lut_texture(lut);
-        chapter_lut_description_ = lut.description;
-        chapter_lut_size_ = lut.size;
-    }
-    if (use.full && !full_lut_)
-        prepare_full_lut();
-    return use;
+    if (plan.tables.size() > size_t(kColumnSigmasUnit))
+        throw std::logic_error("a frame plan names more tables than the renderer has units for");
 }
 
-void Renderer::prepare_full_lut()
+const LutTexture& Renderer::table_for(const TableSpec& spec) const
 {
-    const FullLut built = options_.full_lut ? FullLut{} : make_full_lut();
-    const FullLut& lut = options_.full_lut ? *options_.full_lut : built;
-    full_lut_ = upload_full_lut_texture(lut, options_.full_lut_format);
-    full_lut_size_ = lut.size;
-    full_lut_description_ = lut.description;
-    if (options_.volume_lut)
-        volume_lut_ = upload_volume_lut_texture(*options_.volume_lut, options_.volume_lut_format);
+    for (const Table& t : tables_)
+        if (t.spec == spec)
+            return t.texture;
+    throw std::logic_error("the table for " + spec.sampler + " was not prepared");
 }
 
-void Renderer::begin_frame(const LutUse& luts)
+void Renderer::begin_frame(const FramePlan& plan)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.get());
     glViewport(0, 0, width_, height_);
@@ -170,36 +131,34 @@ void Renderer::begin_frame(const LutUse& luts)
         if (options_.with_inputs)
             glDisablei(GL_BLEND, 1);
     }
+    for (size_t unit = 0; unit < plan.tables.size(); ++unit) {
+        const LutTexture& t = table_for(plan.tables[unit]);
+        glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+        glBindTexture(t.target, t.texture.get());
+    }
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, luts.onlab ? onlab_lut_.get() : 0);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, luts.chapter ? chapter_lut_.get() : 0);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, luts.full ? full_lut_.get() : 0);
-    glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_3D, luts.full ? volume_lut_.get() : 0);
 }
 
-void Renderer::set_frame_uniforms(const SphereProgram& p, int key, const GridScene& scene,
-                                  const glm::dvec3& light) const
+void Renderer::set_frame_uniforms(const SphereProgram& p, const ProgramKey& key,
+                                  const FramePlan& plan) const
 {
     if (const UserShader* user = user_of(key)) // its @params: the scene's values, else defaults
-        set_user_uniforms(p.program, *user, scene.user_params);
+        set_user_uniforms(p.program, *user, plan.user_params);
+    for (size_t unit = 0; unit < plan.tables.size(); ++unit) // -1 (a sampler it lacks): ignored
+        glUniform1i(p.program.uniform(plan.tables[unit].sampler.c_str()), GLint(unit));
     glUniform2f(p.viewport_px, float(width_), float(height_));
-    glUniform3f(p.light_dir, float(light.x), float(light.y), float(light.z));
-    // -1, ignored, where sphere.frag has the view a constant (the orthographic camera's); set
-    // anyway for a glsl/ that keeps it a uniform (scripts/instructions.py's view_uniform).
-    glUniform3f(p.view_dir, 0.0f, 0.0f, 1.0f);
-    glUniform1f(p.difference_scale, float(scene.difference_scale));
+    glUniform3f(p.light_dir, float(plan.light.x), float(plan.light.y), float(plan.light.z));
+    glUniform1f(p.difference_scale, float(plan.difference_scale));
     glUniform1f(p.irradiance, float(M_PI));
 }
 
 void Renderer::set_material_switches(const SphereProgram& p, const Model& model) const
 {
-    if (options_.dispatch == Dispatch::uniform_switch)
-        glUniform1i(p.model, static_cast<int>(model.id));
-    // -1, ignored, where the program has the switch constant; set anyway, so that a glsl/ whose
-    // sphere.frag keeps it a uniform (scripts/instructions.py's lut_uniform) draws right.
+    // Only the chapter's one program takes them as uniforms; a per-model program has them
+    // constant (sphere.frag).
+    if (options_.dispatch != Dispatch::uniform_switch)
+        return;
+    glUniform1i(p.model, static_cast<int>(model.id));
     glUniform1i(p.use_lut, model.lut ? 1 : 0);
 }
 
@@ -224,50 +183,37 @@ void Renderer::draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse
     if (!mesh)
         mesh = std::make_unique<SphereMesh>(segments);
     mesh->draw();
-    auto& count = use.meshes[segments];
-    count.first = mesh->vertex_count();
-    ++count.second;
+    MeshCount& count = use.meshes[segments];
+    count.vertices = mesh->vertex_count();
+    ++count.spheres;
     use.vertices_drawn += size_t(mesh->vertex_count());
 }
 
-void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
-                         const std::vector<SphereDraw>& draws, const LutUse& luts,
-                         const FrameUse& use) const
+void Renderer::fill_info(RenderInfo& info, const FramePlan& plan, const FrameUse& use) const
 {
-    info.models = join_names(scene.rows);
-    info.sigmas = join(scene.sigmas);
-    std::ostringstream light_text;
-    light_text << "theta=" << scene.light_theta_deg << "deg phi=" << scene.light_phi_deg
-               << "deg from the view axis";
-    info.light = light_text.str();
+    info.models = plan.models_text;
+    info.sigmas = plan.sigmas_text;
+    info.light = plan.light_text;
     info.renderer = gl::renderer_string();
-    info.sphere_segments = draws.empty() ? 0 : sphere_segments_for_radius(draws.front().radius_px);
+    info.sphere_segments =
+        plan.spheres.empty() ? 0 : sphere_segments_for_radius(plan.spheres.front().radius_px);
     info.luts.clear();
     info.textures.clear();
-    if (luts.onlab) {
-        info.luts.push_back(onlab_lut_description_);
-        info.textures.push_back(
-            texture_info(onlab_lut_description_, onlab_lut_size_, onlab_lut_format_));
-    }
-    if (luts.chapter) {
-        info.luts.push_back(chapter_lut_description_);
-        info.textures.push_back(texture_info(chapter_lut_description_, chapter_lut_size_, GL_R32F));
-    }
-    if (luts.full) {
-        info.luts.push_back(full_lut_description_);
-        info.textures.push_back(
-            texture_info(full_lut_description_, full_lut_size_, options_.full_lut_format));
+    for (const TableSpec& spec : plan.tables) {
+        const std::string& description = table_for(spec).description;
+        info.luts.push_back(description);
+        info.textures.push_back({description, spec.size, format_name(spec.format), spec.bytes()});
     }
     if (use.tiles) // a texture buffer: its size in texels
         info.textures.push_back({"the grid's sigmas, a column a texel (the tiles')",
-                                 int(scene.sigmas.size()), "R32F", use.tile_table_bytes});
+                                 int(plan.sigmas.size()), "R32F", use.tile_table_bytes});
     info.programs.clear();
-    for (int key : use.keys)
+    for (const ProgramKey& key : use.keys)
         info.programs.push_back({program_name(key), defines_for(key)});
-    fill_user_info(info, scene, use.keys);
+    fill_user_info(info, plan, use.keys);
     info.meshes.clear();
     for (const auto& [segments, count] : use.meshes)
-        info.meshes.push_back({segments, count.first, count.second});
+        info.meshes.push_back({segments, count.vertices, count.spheres});
     info.vertices_drawn = use.vertices_drawn;
     info.draws.clear();
     for (const FrameUse::Draw& d : use.draws) // a per-model program's name says its LUT switch
@@ -290,7 +236,7 @@ void Renderer::fill_info(RenderInfo& info, const GridScene& scene,
                               (color_format() == GL_RGBA16F ? "RGBA16F" : "RGBA32F")
                         : "tessellated mesh, one draw per sphere, " +
                               std::to_string(options_.samples) + "x MSAA RGBA32F";
-    info.materials = draws;
+    info.materials = plan.spheres;
 }
 
 } // namespace onlab

@@ -16,7 +16,10 @@
 #include "gl/gl.h"
 #include "gl/shader_source.h"
 #include "gl/user_shader.h"
+#include "render/lut_texture.h"
+#include "render/program_key.h"
 #include "render/sphere_mesh.h"
+#include "scene/frame_plan.h"
 #include "scene/layout.h"
 #include "scene/scene.h"
 
@@ -74,10 +77,6 @@ struct RenderInfo {
     std::vector<UserProgram> user_programs;
 };
 
-struct SinTanLut;
-struct FullLut;
-struct VolumeLut;
-
 // How the sphere shader picks its model: one program per model and LUT switch, both compile-time
 // constants (only the code a draw runs is compiled), or the chapter's one program with the model
 // and the LUT switch uniforms.
@@ -94,15 +93,6 @@ struct RenderOptions {
                      // The impostor geometry is always single-sampled: its coverage is analytic.
     bool with_inputs = false; // a second float target with the normal and sigma each pixel was
                               // shaded with (the mesh needs samples = 1)
-    std::vector<std::string> defines;     // added to every sphere program (the LUT study's)
-    const SinTanLut* onlab_lut = nullptr; // replaces onlab's table (the LUT study's)
-    GLenum lut_format = GL_R32F, lut_filter = GL_LINEAR;
-    // The full model's table (else make_full_lut()) and the 3D one of ONLAB_FULL_LUT_3D: the
-    // LUT study's.
-    const FullLut* full_lut = nullptr;
-    GLenum full_lut_format = GL_RGBA32F;
-    const VolumeLut* volume_lut = nullptr;
-    GLenum volume_lut_format = GL_RG16F;
     Geometry geometry = Geometry::impostor;
     // The impostors' colour target. RGBA16F halves the frame's memory traffic and is enough for
     // 8-bit output (PNG, the window): its relative step, 2^-11, is at least 17x finer than an
@@ -134,7 +124,9 @@ class Renderer {
     // Throws UsageError if the size is 0 or beyond what this GL allows.
     Renderer(const ShaderLibrary& library, int width, int height, RenderOptions options = {});
 
-    // Draws into the framebuffer, reads nothing back (the benchmark times this with glFinish).
+    // Draws the plan into the framebuffer, reads nothing back (the benchmark times this with
+    // glFinish). The plan is made for frame(); the scene's form plans it first.
+    void draw(const FramePlan& plan, RenderInfo* info = nullptr);
     void draw(const GridScene& scene, RenderInfo* info = nullptr);
     Image read_color();
     // RGBA per pixel: the unit normal shaded with and sigma; alpha 0 where no sphere was drawn.
@@ -145,6 +137,13 @@ class Renderer {
         draw(scene, info);
         return read_color();
     }
+    Image render(const FramePlan& plan, RenderInfo* info = nullptr)
+    {
+        draw(plan, info);
+        return read_color();
+    }
+    // What a plan for this renderer is laid out in: its size and left inset.
+    Frame frame() const { return {width_, height_, left_inset_px_}; }
 
     // Draws the last image, sRGB-encoded, into the framebuffer bound now (a window's), at the
     // lower-left corner: how the window shows what the renderer drew.
@@ -183,41 +182,38 @@ class Renderer {
     // A sphere program with its uniforms' locations, looked up once at link time (not per draw).
     struct SphereProgram {
         gl::Program program;
-        GLint viewport_px, light_dir, view_dir, difference_scale, irradiance, model, use_lut, sigma,
-            r09, r13, r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background, points,
-            grid, grid_rho_columns;
+        GLint viewport_px, light_dir, difference_scale, irradiance, model, use_lut, sigma, r09, r13,
+            r33, r57, fon_r, fon_a, rho, center_px, radius_px, over_background, points, grid,
+            grid_rho_columns;
     };
-    const SphereProgram& program_for(int key); // compiled on first use
-    SphereProgram build_program(int key, const std::vector<UserShader>& users) const;
-    // Loads a user model's file on its first use. With `tiles`, the program that draws tiles.
-    int program_key(const Model& model, const Model* reference, bool tiles);
-    std::vector<std::string> defines_for(int key) const;
-    std::string program_name(int key) const;
-    // A user model's program key: kUserKey + its index in user_shaders_. Added to onlab's own
-    // keys, kLutKey marks a per-model program compiled with the LUT switch on.
-    // Added to either, kTileKey marks the program that draws tiles (ONLAB_TILES).
-    static constexpr int kUserKey = 1 << 20;
-    static constexpr int kLutKey = 10000;
-    static constexpr int kTileKey = 1 << 28;
-    static int untiled(int key) { return key & ~kTileKey; }
-    static bool is_user_key(int key) { return untiled(key) >= kUserKey; }
-    const UserShader* user_of(int key) const
+    // The texture unit of the tiles' table of sigmas: past the plan's tables, which take the
+    // units from 0 in their order.
+    static constexpr int kColumnSigmasUnit = 8;
+    const SphereProgram& program_for(const ProgramKey& key); // compiled on first use
+    SphereProgram build_program(const ProgramKey& key, const std::vector<UserShader>& users) const;
+    // The plan's user models loaded, each file on its first use, and the difference view's
+    // refusals thrown: the step before any key is made.
+    void load_users(const FramePlan& plan);
+    // The program that draws a run; with `tiles`, the one that draws tiles. Loads nothing.
+    ProgramKey program_key(const ShadingRun& run, const FramePlan& plan, bool tiles) const;
+    std::vector<std::string> defines_for(const ProgramKey& key) const;
+    std::string program_name(const ProgramKey& key) const;
+    const UserShader* user_of(const ProgramKey& key) const
     {
-        return is_user_key(key) ? &user_shaders_[size_t(untiled(key) - kUserKey)] : nullptr;
+        return key.is_user() ? &user_shaders_[size_t(key.user)] : nullptr;
     }
     void allocate();
 
-    // Which tables this frame's spheres sample.
-    struct LutUse {
-        bool onlab, chapter, full;
-    };
     // What one frame drew, for RenderInfo.
+    struct MeshCount {
+        int vertices = 0, spheres = 0;
+    };
     struct FrameUse {
-        std::vector<int> keys;                     // programs, in first-use order
-        std::map<int, std::pair<int, int>> meshes; // segments -> (vertices, spheres)
+        std::vector<ProgramKey> keys;    // programs, in first-use order
+        std::map<int, MeshCount> meshes; // by segment count
         size_t vertices_drawn = 0;
         struct Draw {
-            int key;
+            ProgramKey key;
             bool lut;
             int instances;
         };
@@ -227,48 +223,38 @@ class Renderer {
         size_t instance_bytes = 0;
         size_t tile_table_bytes = 0; // the tiles' table of sigmas
     };
-    LutUse prepare_luts(const GridScene& scene, const std::vector<SphereDraw>& draws);
-    void prepare_full_lut();
-    void begin_frame(const LutUse& luts);
-    void set_frame_uniforms(const SphereProgram& p, int key, const GridScene& scene,
-                            const glm::dvec3& light) const;
-    // With a user model among the draws: a Watchdog on the frame (options_.user_limits's
+    // The plan's tables uploaded where they are not yet, each kept for the next frame while its
+    // sampler reads the same table.
+    void prepare_tables(const FramePlan& plan);
+    const LutTexture& table_for(const TableSpec& spec) const;
+    void begin_frame(const FramePlan& plan);
+    void set_frame_uniforms(const SphereProgram& p, const ProgramKey& key,
+                            const FramePlan& plan) const;
+    // With a user model among the runs: a Watchdog on the frame (options_.user_limits's
     // eval_seconds), started once every program is compiled.
-    std::unique_ptr<Watchdog> user_frame_watchdog(const GridScene& scene,
-                                                  const std::vector<SphereDraw>& draws, bool tiles);
-    void fill_user_info(RenderInfo& info, const GridScene& scene,
-                        const std::vector<int>& keys) const;
-    void draw_meshes(const GridScene& scene, const std::vector<SphereDraw>& draws,
-                     const glm::dvec3& light, FrameUse& use);
+    std::unique_ptr<Watchdog> user_frame_watchdog(const FramePlan& plan, bool tiles);
+    void fill_user_info(RenderInfo& info, const FramePlan& plan,
+                        const std::vector<ProgramKey>& keys) const;
+    void draw_meshes(const FramePlan& plan, FrameUse& use);
     void draw_sphere(const SphereProgram& p, const SphereDraw& d, FrameUse& use);
-    // The grid's cells where the impostors' scene is the grid alone and each sphere's square
-    // lies within its cell (no two overlap), else none.
-    std::optional<GridCells> separate_cells(const GridScene& scene,
-                                            const std::vector<SphereDraw>& draws) const;
-    void draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
-                        const std::optional<GridCells>& separate, bool tiles,
-                        const glm::dvec3& light, FrameUse& use);
+    void draw_impostors(const FramePlan& plan, bool tiles, FrameUse& use);
     // Binds what the frame draws from, and returns its bytes: the tiles' table of the columns'
     // sigmas (sphere.frag's onlab_column_sigmas, a texture), or every sphere's instance
     // attributes.
-    size_t bind_tiles(const GridScene& scene);
+    size_t bind_tiles(const FramePlan& plan);
     size_t bind_instances(const std::vector<SphereDraw>& draws);
     // The spheres [first, first + count) of the grid's order, one program's, as tiles.
-    void draw_tiles(const SphereProgram& p, const GridScene& scene, const GridCells& cells,
+    void draw_tiles(const SphereProgram& p, const FramePlan& plan, const GridCells& cells,
                     size_t first, size_t count);
     void set_material_switches(const SphereProgram& p, const Model& model) const;
     size_t framebuffer_bytes() const;
-    void fill_info(RenderInfo& info, const GridScene& scene, const std::vector<SphereDraw>& draws,
-                   const LutUse& luts, const FrameUse& use) const;
+    void fill_info(RenderInfo& info, const FramePlan& plan, const FrameUse& use) const;
 
     ShaderLibrary library_;
     int width_, height_;
     double left_inset_px_ = 0;
     RenderOptions options_;
-    // By key: model id (or 99, the uniform-switch program), plus 100 * (reference id + 1) for the
-    // difference view's programs, plus kLutKey for a per-model program with the LUT switch on; a
-    // user model's, kUserKey + its index in user_shaders_; either plus kTileKey for tiles.
-    std::map<int, SphereProgram> programs_;
+    std::map<ProgramKey, SphereProgram> programs_;
     std::vector<UserShader> user_shaders_; // in first-use order; each file loaded once
     gl::Object draw_fbo_, draw_color_, inputs_color_, resolve_fbo_, resolve_texture_;
     std::unique_ptr<gl::Program> present_program_;
@@ -277,13 +263,11 @@ class Renderer {
     gl::Object impostor_vao_, instance_buffer_;         // the impostors' (made on first use)
     float largest_point_px_ = 1;                        // GL_POINT_SIZE_RANGE's top, with them
     gl::Object tile_vao_, tile_sigmas_, tile_texture_;  // the tiles' (made on first use)
-    gl::Object onlab_lut_, chapter_lut_;
-    int onlab_lut_size_ = 0, chapter_lut_size_ = 0;
-    GLenum onlab_lut_format_ = GL_R32F;
-    std::string onlab_lut_description_, chapter_lut_description_;
-    gl::Object full_lut_, volume_lut_; // the full model's, built on first use
-    int full_lut_size_ = 0;
-    std::string full_lut_description_;
+    struct Table {
+        TableSpec spec;
+        LutTexture texture;
+    };
+    std::vector<Table> tables_; // one per sampler a plan has named, the last table it read
 };
 
 } // namespace onlab

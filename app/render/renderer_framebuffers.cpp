@@ -9,7 +9,7 @@
 #include <string>
 
 #include "base/errors.h"
-#include "gl/lut_texture.h"
+#include "render/lut_texture.h"
 
 namespace onlab {
 

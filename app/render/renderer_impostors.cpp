@@ -32,14 +32,6 @@ Instance instance_of(const SphereDraw& d)
             {float(r.fon_r), float(r.fon_a)}};
 }
 
-// A run of consecutive spheres that one call draws: the same program and the same switches.
-// Consecutive only, so that overlapping spheres stack in the scene's order, as the mesh's do.
-struct Run {
-    int key;
-    Model model;
-    size_t first, count;
-};
-
 void point_attributes(size_t first)
 {
     const auto at = [&](GLuint location, GLint size, size_t offset) {
@@ -128,23 +120,10 @@ std::vector<std::array<int, 4>> run_rectangles(const GridCells& cells, size_t fi
 
 } // namespace
 
-std::optional<GridCells> Renderer::separate_cells(const GridScene& scene,
-                                                  const std::vector<SphereDraw>& draws) const
-{
-    if (options_.geometry != Geometry::impostor || !scene.grid || !scene.spheres.empty() ||
-        draws.empty())
-        return std::nullopt;
-    const GridCells cells = grid_cells(scene, {width_, height_, left_inset_px_});
-    // The draws are the cells, in their order: run_rectangles takes a draw's index for its cell's.
-    const bool apart = 2 * (cells.radius_px() + 0.5) <= cells.cell_px &&
-                       draws.size() == size_t(cells.rows) * size_t(cells.columns);
-    return apart ? std::optional<GridCells>(cells) : std::nullopt;
-}
-
-size_t Renderer::bind_tiles(const GridScene& scene)
+size_t Renderer::bind_tiles(const FramePlan& plan)
 {
     // The grid's spheres have their column's sigma and the grid's rho (scene_draws).
-    const std::vector<float> sigmas(scene.sigmas.begin(), scene.sigmas.end());
+    const std::vector<float> sigmas(plan.sigmas.begin(), plan.sigmas.end());
     if (!tile_vao_) {
         tile_vao_ = gl::make_vertex_array();
         tile_sigmas_ = gl::make_buffer();
@@ -155,7 +134,7 @@ size_t Renderer::bind_tiles(const GridScene& scene)
     const size_t bytes = sigmas.size() * sizeof(float);
     glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(bytes), sigmas.data(), GL_STREAM_DRAW);
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    glActiveTexture(GL_TEXTURE4);
+    glActiveTexture(GLenum(GL_TEXTURE0 + kColumnSigmasUnit));
     glBindTexture(GL_TEXTURE_BUFFER, tile_texture_.get());
     glTexBuffer(GL_TEXTURE_BUFFER, GL_R32F, tile_sigmas_.get());
     glActiveTexture(GL_TEXTURE0);
@@ -187,12 +166,12 @@ size_t Renderer::bind_instances(const std::vector<SphereDraw>& draws)
     return bytes;
 }
 
-void Renderer::draw_tiles(const SphereProgram& p, const GridScene& scene, const GridCells& cells,
+void Renderer::draw_tiles(const SphereProgram& p, const FramePlan& plan, const GridCells& cells,
                           size_t first, size_t count)
 {
     glUniform4f(p.grid, float(cells.origin_px.x), float(cells.origin_px.y), float(cells.cell_px),
                 float(cells.radius_px()));
-    glUniform4f(p.grid_rho_columns, float(scene.rho.x), float(scene.rho.y), float(scene.rho.z),
+    glUniform4f(p.grid_rho_columns, float(plan.rho.x), float(plan.rho.y), float(plan.rho.z),
                 float(cells.columns));
     glEnable(GL_SCISSOR_TEST); // on only here: nothing between throws
     for (const std::array<int, 4>& r : run_rectangles(cells, first, count)) {
@@ -202,29 +181,16 @@ void Renderer::draw_tiles(const SphereProgram& p, const GridScene& scene, const 
     glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDraw>& draws,
-                              const std::optional<GridCells>& separate, bool tiles,
-                              const glm::dvec3& light, FrameUse& use)
+void Renderer::draw_impostors(const FramePlan& plan, bool tiles, FrameUse& use)
 {
-    std::vector<Run> runs;
-    for (size_t i = 0; i < draws.size(); ++i) {
-        const SphereDraw& d = draws[i];
-        const int key =
-            program_key(d.model, d.difference ? &scene.difference_reference : nullptr, tiles);
-        const bool same = !runs.empty() && runs.back().key == key &&
-                          runs.back().model.id == d.model.id &&
-                          runs.back().model.lut == d.model.lut;
-        if (!same)
-            runs.push_back({key, d.model, i, 0});
-        ++runs.back().count;
-    }
+    const std::vector<SphereDraw>& draws = plan.spheres;
     // The tiles' table of sigmas, or the instances.
     if (tiles)
-        use.tile_table_bytes = bind_tiles(scene);
+        use.tile_table_bytes = bind_tiles(plan);
     else
         use.instance_bytes = bind_instances(draws);
     // The grid alone, its squares within their cells, needs no sweep.
-    const bool over_background = separate || !quads_overlap(draws);
+    const bool over_background = plan.separate_cells || !quads_overlap(draws);
     if (over_background)
         glDisable(GL_BLEND);
     use.tiles = tiles;
@@ -232,26 +198,27 @@ void Renderer::draw_impostors(const GridScene& scene, const std::vector<SphereDr
     if (use.points)
         glEnable(GL_PROGRAM_POINT_SIZE);
     GLuint current = 0;
-    for (const Run& run : runs) {
-        const SphereProgram& p = program_for(run.key);
-        if (std::find(use.keys.begin(), use.keys.end(), run.key) == use.keys.end())
-            use.keys.push_back(run.key);
+    for (const ShadingRun& run : plan.runs) {
+        const ProgramKey key = program_key(run, plan, tiles);
+        const SphereProgram& p = program_for(key);
+        if (std::find(use.keys.begin(), use.keys.end(), key) == use.keys.end())
+            use.keys.push_back(key);
         if (p.program.get() != current) { // per-frame uniforms, once per program switch
             current = p.program.get();
             glUseProgram(current);
-            set_frame_uniforms(p, run.key, scene, light);
+            set_frame_uniforms(p, key, plan);
             glUniform1i(p.over_background, over_background ? 1 : 0);
             glUniform1i(p.points, use.points ? 1 : 0);
         }
         set_material_switches(p, run.model);
         if (tiles) {
-            draw_tiles(p, scene, *separate, run.first, run.count);
+            draw_tiles(p, plan, *plan.separate_cells, run.first, run.count);
         } else {
             point_attributes(run.first);
             glDrawArraysInstanced(use.points ? GL_POINTS : GL_TRIANGLE_STRIP, 0, use.points ? 1 : 4,
                                   GLsizei(run.count));
         }
-        use.draws.push_back({run.key, run.model.lut, int(run.count)});
+        use.draws.push_back({key, run.model.lut, int(run.count)});
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);

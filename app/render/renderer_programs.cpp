@@ -4,6 +4,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "base/errors.h"
 #include "base/parse.h"
@@ -35,78 +36,83 @@ void check_user_difference(const GridScene& scene)
                              difference_refusal(scene.rows[size_t(row)], "in a difference row"));
 }
 
-int Renderer::program_key(const Model& model, const Model* reference, bool tiles)
+void Renderer::load_users(const FramePlan& plan)
 {
-    const int tile = tiles ? kTileKey : 0;
-    if (reference && model.is_user())
-        throw UsageError(difference_refusal(model, "in a difference row"));
-    if (reference && reference->is_user())
-        throw UsageError(difference_refusal(*reference, "as the reference"));
-    if (model.is_user()) { // its own program whatever the dispatch: no switch case holds user code
+    for (const ShadingRun& run : plan.runs) {
+        const Model& model = run.model;
+        if (run.difference && model.is_user())
+            throw UsageError(difference_refusal(model, "in a difference row"));
+        if (run.difference && plan.difference_reference.is_user())
+            throw UsageError(difference_refusal(plan.difference_reference, "as the reference"));
         const auto same = [&](const UserShader& u) { return u.path == model.user_file; };
-        auto it = std::find_if(user_shaders_.begin(), user_shaders_.end(), same);
-        if (it == user_shaders_.end()) {
+        if (model.is_user() && std::none_of(user_shaders_.begin(), user_shaders_.end(), same))
             user_shaders_.push_back(load_user_shader(model.user_file, options_.user_limits));
-            it = user_shaders_.end() - 1;
-        }
-        return kUserKey + int(it - user_shaders_.begin()) + tile;
     }
-    const bool per_model = options_.dispatch == Dispatch::per_model;
-    int key = per_model ? static_cast<int>(model.id) : 99;
-    if (reference)
-        key += 100 * (static_cast<int>(reference->id) + 1);
-    if (per_model && model.lut)
-        key += kLutKey;
-    return key + tile;
 }
 
-std::string Renderer::program_name(int tile_key) const
+ProgramKey Renderer::program_key(const ShadingRun& run, const FramePlan& plan, bool tiles) const
 {
-    if (const UserShader* user = user_of(tile_key))
+    ProgramKey key;
+    key.tiles = tiles;
+    if (run.model
+            .is_user()) { // its own program whatever the dispatch: no switch case holds user code
+        const auto same = [&](const UserShader& u) { return u.path == run.model.user_file; };
+        const auto it = std::find_if(user_shaders_.begin(), user_shaders_.end(), same);
+        if (it == user_shaders_.end())
+            throw std::logic_error("program_key: " + run.model.name() + " was not loaded");
+        key.user = int(it - user_shaders_.begin());
+        return key;
+    }
+    if (options_.dispatch == Dispatch::per_model) {
+        key.model = run.model.id;
+        key.lut = run.model.lut;
+    }
+    if (run.difference)
+        key.reference = plan.difference_reference.id;
+    return key;
+}
+
+std::string Renderer::program_name(const ProgramKey& key) const
+{
+    if (const UserShader* user = user_of(key))
         return "file:" + user->path;
-    const int key = untiled(tile_key);
-    const int model = key % 100, reference = (key % kLutKey) / 100 - 1;
-    std::string name =
-        model == 99 ? "uniform switch" : Model{ModelId(model), key >= kLutKey}.name();
-    if (reference >= 0)
-        name += " - " + Model{ModelId(reference)}.name();
+    std::string name = key.model ? Model{*key.model, key.lut}.name() : "uniform switch";
+    if (key.reference)
+        name += " - " + Model{*key.reference}.name();
     return name;
 }
 
-std::vector<std::string> Renderer::defines_for(int tile_key) const
+std::vector<std::string> Renderer::defines_for(const ProgramKey& key) const
 {
     // A user program takes no variant of onlab's library (it has none); ONLAB_USER_MODEL is the
     // loader's.
-    std::vector<std::string> defines =
-        is_user_key(tile_key) ? std::vector<std::string>{} : options_.defines;
+    std::vector<std::string> defines;
     if (options_.geometry == Geometry::impostor)
         defines.push_back("ONLAB_IMPOSTOR");
-    if (tile_key != untiled(tile_key))
+    if (key.tiles)
         defines.push_back("ONLAB_TILES");
-    if (is_user_key(tile_key))
+    if (key.is_user())
         return defines;
-    const int key = untiled(tile_key);
-    const int model = key % 100, reference = (key % kLutKey) / 100 - 1;
-    if (model != 99 && options_.dispatch == Dispatch::per_model) {
-        defines.push_back("ONLAB_MODEL " + std::to_string(model));
-        if (Model{ModelId(model)}.has_lut_mode()) // the switch a constant too: one side compiled
-            defines.push_back(std::string("ONLAB_USE_LUT ") + (key >= kLutKey ? "1" : "0"));
+    if (key.model) {
+        defines.push_back("ONLAB_MODEL " + std::to_string(int(*key.model)));
+        if (Model{*key.model}.has_lut_mode()) // the switch a constant too: one side compiled
+            defines.push_back(std::string("ONLAB_USE_LUT ") + (key.lut ? "1" : "0"));
     }
-    if (reference >= 0)
-        defines.push_back("ONLAB_REFERENCE_MODEL " + std::to_string(reference));
+    if (key.reference)
+        defines.push_back("ONLAB_REFERENCE_MODEL " + std::to_string(int(*key.reference)));
     return defines;
 }
 
-Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserShader>& users) const
+Renderer::SphereProgram Renderer::build_program(const ProgramKey& key,
+                                                const std::vector<UserShader>& users) const
 {
     const char* vertex = options_.geometry == Geometry::impostor ? "impostor.vert" : "sphere.vert";
-    const UserShader* user = is_user_key(key) ? &users[size_t(untiled(key) - kUserKey)] : nullptr;
+    const UserShader* user = key.is_user() ? &users[size_t(key.user)] : nullptr;
     // A user's program compiles under its limit (gl::Program's watchdog).
     SphereProgram s{gl::Program(library_, vertex, "sphere.frag", defines_for(key), user)};
     const auto at = [&](const char* name) { return s.program.uniform(name); };
     s.viewport_px = at("onlab_viewport_px");
     s.light_dir = at("onlab_light_dir");
-    s.view_dir = at("onlab_view_dir");
     s.difference_scale = at("onlab_difference_scale");
     s.irradiance = at("onlab_irradiance");
     s.model = at("onlab_model");
@@ -125,20 +131,17 @@ Renderer::SphereProgram Renderer::build_program(int key, const std::vector<UserS
     s.points = at("onlab_points");
     s.grid = at("onlab_grid");
     s.grid_rho_columns = at("onlab_grid_rho_columns");
-    // The samplers' texture units and the background never change: set once. -1 (absent: the
-    // mesh's programs, a user's, one without ONLAB_FULL_LUT_3D) is ignored by GL.
+    // The background and the tiles' table never change: set once (the tables' samplers are set
+    // per frame, to the units of the plan's tables). -1 (absent: the mesh's programs, a user's)
+    // is ignored by GL.
     glUseProgram(s.program.get());
     glUniform1f(at("onlab_background"), kBackground);
-    glUniform1i(at("u_sin_tan_lut"), 0);
-    glUniform1i(at("u_chapter_lut"), 1);
-    glUniform1i(at("u_full_lut"), 2);
-    glUniform1i(at("u_full_lut_3d"), 3);
-    glUniform1i(at("onlab_column_sigmas"), 4);
+    glUniform1i(at("onlab_column_sigmas"), kColumnSigmasUnit);
     glUseProgram(0);
     return s;
 }
 
-const Renderer::SphereProgram& Renderer::program_for(int key)
+const Renderer::SphereProgram& Renderer::program_for(const ProgramKey& key)
 {
     auto it = programs_.find(key);
     if (it == programs_.end())
@@ -151,7 +154,7 @@ void Renderer::reload_programs()
     std::vector<UserShader> users; // read anew: a user's file is hot-reloaded like glsl/
     for (const UserShader& u : user_shaders_)
         users.push_back(load_user_shader(u.path, options_.user_limits)); // throws: keep the old
-    std::map<int, SphereProgram> fresh;
+    std::map<ProgramKey, SphereProgram> fresh;
     for (const auto& entry : programs_)
         fresh.emplace(entry.first, build_program(entry.first, users)); // likewise
     if (present_program_)
@@ -171,11 +174,11 @@ std::vector<std::filesystem::path> Renderer::user_files() const
     return files;
 }
 
-void Renderer::fill_user_info(RenderInfo& info, const GridScene& scene,
-                              const std::vector<int>& keys) const
+void Renderer::fill_user_info(RenderInfo& info, const FramePlan& plan,
+                              const std::vector<ProgramKey>& keys) const
 {
     info.user_programs.clear();
-    for (int key : keys) {
+    for (const ProgramKey& key : keys) {
         const UserShader* user = user_of(key);
         if (!user)
             continue;
@@ -184,9 +187,9 @@ void Renderer::fill_user_info(RenderInfo& info, const GridScene& scene,
             if (user->source.is_user_file(id))
                 p.files.push_back(user->source.display_name(id));
         for (UserParam& param : p.params) {
-            const auto given = scene.user_params.find(param.name);
-            p.given.push_back(given != scene.user_params.end());
-            if (given != scene.user_params.end())
+            const auto given = plan.user_params.find(param.name);
+            p.given.push_back(given != plan.user_params.end());
+            if (given != plan.user_params.end())
                 param.value = given->second;
         }
         p.note = "a program of its own (ONLAB_USER_MODEL: the user's file in place of onlab's "

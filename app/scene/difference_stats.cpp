@@ -18,7 +18,7 @@ DifferenceStats difference_stats(const GridScene& scene, int row)
     ErrorAccumulator e;
     for (size_t column = 0; column < scene.sigmas.size(); ++column) {
         const auto cell = scene.cell_models.find({row, int(column)});
-        const Model model = cell != scene.cell_models.end() ? cell->second.first : scene.rows[row];
+        const Model model = cell != scene.cell_models.end() ? cell->second.model : scene.rows[row];
         const double sigma = scene.sigmas[column];
         for (const glm::dvec3& normal : normals) {
             const double a = evaluate(model, normal, light, view, sigma, rho);

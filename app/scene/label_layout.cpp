@@ -216,11 +216,16 @@ void fit_rows(Fitter& f, const GridScene& scene, const std::vector<SpherePlaceme
 FittedLabels fit_labels(const GridScene& scene, const Frame& frame, const LabelFont& font,
                         const StatsOfRow& stats)
 {
+    const bool has_grid = scene.grid && !scene.rows.empty() && !scene.sigmas.empty();
+    return fit_labels(scene, frame, font, stats,
+                      has_grid ? layout_grid(scene, frame) : std::vector<SpherePlacement>{});
+}
+
+FittedLabels fit_labels(const GridScene& scene, const Frame& frame, const LabelFont& font,
+                        const StatsOfRow& stats, const std::vector<SpherePlacement>& grid)
+{
     FittedLabels out;
     out.left = std::min(frame.left_inset_px, 0.6 * frame.width);
-    std::vector<SpherePlacement> grid;
-    if (scene.grid && !scene.rows.empty() && !scene.sigmas.empty())
-        grid = layout_grid(scene, frame);
     for (const SpherePlacement& s : grid)
         out.grid_spheres.push_back(sphere_box(s.center_px, s.radius_px, frame.height));
     for (const FreeSphere& s : scene.spheres)

@@ -77,6 +77,10 @@ using StatsOfRow = std::function<DifferenceStats(int row)>;
 // labels.
 FittedLabels fit_labels(const GridScene& scene, const Frame& frame, const LabelFont& font,
                         const StatsOfRow& stats);
+// The same around the grid's placements already laid out (none where the scene draws no grid):
+// scene/frame_plan.h's, which the frame's draws come from too.
+FittedLabels fit_labels(const GridScene& scene, const Frame& frame, const LabelFont& font,
+                        const StatsOfRow& stats, const std::vector<SpherePlacement>& grid);
 
 // What makes a layout illegible: a label or bar outside the free part of the image, two of them
 // meeting, a grid label on a sphere, or a free sphere's label on a free sphere or on a grid sphere

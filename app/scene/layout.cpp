@@ -14,26 +14,32 @@ glm::dvec2 label_bands(int width, int height)
 
 std::vector<SphereDraw> scene_draws(const GridScene& scene, const Frame& frame, bool with_why)
 {
+    const bool has_grid = scene.grid && !scene.rows.empty() && !scene.sigmas.empty();
+    return scene_draws(scene, frame,
+                       has_grid ? layout_grid(scene, frame) : std::vector<SpherePlacement>{},
+                       with_why);
+}
+
+std::vector<SphereDraw> scene_draws(const GridScene& scene, const Frame& frame,
+                                    const std::vector<SpherePlacement>& grid, bool with_why)
+{
     const int width = frame.width, height = frame.height;
     std::vector<SphereDraw> draws;
-    draws.reserve((scene.grid ? scene.rows.size() * scene.sigmas.size() : 0) +
-                  scene.spheres.size());
-    if (scene.grid && !scene.rows.empty() && !scene.sigmas.empty()) {
-        for (const SpherePlacement& s : layout_grid(scene, frame)) {
-            Model model = scene.rows[s.row];
-            std::string why;
-            const auto cell = scene.cell_models.find({s.row, s.column});
-            if (cell != scene.cell_models.end()) {
-                model = cell->second.first;
-                if (with_why)
-                    why = cell->second.second;
-            } else if (with_why) {
-                why = scene.rows_origin + " row " + std::to_string(s.row) + ", sigma column " +
-                      std::to_string(s.column);
-            }
-            draws.push_back({s.center_px, s.radius_px, model, scene.sigmas[s.column], scene.rho,
-                             scene.shows_difference(s.row), why});
+    draws.reserve(grid.size() + scene.spheres.size());
+    for (const SpherePlacement& s : grid) {
+        Model model = scene.rows[s.row];
+        std::string why;
+        const auto cell = scene.cell_models.find({s.row, s.column});
+        if (cell != scene.cell_models.end()) {
+            model = cell->second.model;
+            if (with_why)
+                why = cell->second.why;
+        } else if (with_why) {
+            why = scene.rows_origin + " row " + std::to_string(s.row) + ", sigma column " +
+                  std::to_string(s.column);
         }
+        draws.push_back({s.center_px, s.radius_px, model, scene.sigmas[s.column], scene.rho,
+                         scene.shows_difference(s.row), why});
     }
     for (const FreeSphere& f : scene.spheres)
         draws.push_back({{f.center.x * width, (1.0 - f.center.y) * height},
@@ -54,7 +60,8 @@ int inset_px(const Frame& frame)
     return static_cast<int>(std::min(frame.left_inset_px, 0.6 * frame.width));
 }
 
-// A sphere centred in each cell, row by row from the top.
+} // namespace
+
 std::vector<SpherePlacement> layout_cells(const GridCells& cells)
 {
     std::vector<SpherePlacement> out;
@@ -65,8 +72,6 @@ std::vector<SpherePlacement> layout_cells(const GridCells& cells)
                  cells.radius_px(), r, c});
     return out;
 }
-
-} // namespace
 
 GridCells grid_cells(const GridScene& scene, const Frame& frame)
 {

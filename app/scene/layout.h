@@ -29,16 +29,19 @@ struct SphereDraw {
     std::string why; // empty unless asked for
 };
 
-// The grid's cells, then the free spheres; `why` filled only `with_why` (reports: it is text built
-// per sphere, which the per-frame path does not need).
-std::vector<SphereDraw> scene_draws(const GridScene& scene, const Frame& frame,
-                                    bool with_why = false);
-
 struct SpherePlacement {
     glm::dvec2 center_px; // from the bottom-left corner of the image
     double radius_px;
     int row, column;
 };
+
+// The grid's cells, then the free spheres; `why` filled only `with_why` (reports: it is text built
+// per sphere, which the per-frame path does not need). The second form takes the grid's
+// placements already laid out (none where the scene draws no grid).
+std::vector<SphereDraw> scene_draws(const GridScene& scene, const Frame& frame,
+                                    bool with_why = false);
+std::vector<SphereDraw> scene_draws(const GridScene& scene, const Frame& frame,
+                                    const std::vector<SpherePlacement>& grid, bool with_why);
 
 // The grid's equal square cells, rows counted from the top: row r's cells lie in
 // [origin.y + (rows - 1 - r) cell, origin.y + (rows - r) cell), in pixels from the bottom-left
@@ -58,6 +61,8 @@ GridCells grid_cells(const GridScene& scene, const Frame& frame);
 std::vector<SpherePlacement> layout_grid(int rows, int columns, int width, int height,
                                          bool labels = false);
 std::vector<SpherePlacement> layout_grid(const GridScene& scene, const Frame& frame);
+// A sphere centred in each of the cells, row by row from the top.
+std::vector<SpherePlacement> layout_cells(const GridCells& cells);
 
 // The label bands: left band width and top band height in pixels.
 glm::dvec2 label_bands(int width, int height);

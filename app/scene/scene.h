@@ -4,7 +4,7 @@
 
 #include <map>
 #include <string>
-#include <utility>
+#include <tuple>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -24,6 +24,21 @@ struct FreeSphere {
     double sigma;
     glm::dvec3 rho;
     std::string why; // where its material came from, for --report
+};
+
+// A cell of the grid: row (a model, from the top) and column (a sigma).
+struct GridCell {
+    int row, column;
+    bool operator<(const GridCell& o) const
+    {
+        return std::tie(row, column) < std::tie(o.row, o.column);
+    }
+};
+
+// A cell's own model, in place of its row's, and why (for --report).
+struct CellModel {
+    Model model;
+    std::string why;
 };
 
 struct GridScene {
@@ -49,7 +64,7 @@ struct GridScene {
     std::vector<FreeSphere> spheres;              // drawn after the grid
     std::string rows_origin = "the default rows"; // for --report: where the rows came from
     // The error budget's choice per grid cell (row, column), replacing the row's model there.
-    std::map<std::pair<int, int>, std::pair<Model, std::string>> cell_models;
+    std::map<GridCell, CellModel> cell_models;
     // The user models' @param values (--param, the window's sliders); a parameter not here takes
     // the default its annotation declares.
     UserParams user_params;

@@ -5,7 +5,8 @@ add_library(onlab_studies STATIC bench.cpp bench_report.cpp check.cpp check_fit.
             lut_study_full.cpp scaling.cpp spirv.cpp stability.cpp supersample.cpp timing.cpp)
 onlab_layer(onlab_studies studies)
 target_compile_definitions(onlab_studies PRIVATE
-  ONLAB_SOURCE_ERROR_TABLE="${PROJECT_SOURCE_DIR}/docs/data/error-budget.json")
+  ONLAB_SOURCE_ERROR_TABLE="${PROJECT_SOURCE_DIR}/docs/data/error-budget.json"
+  ONLAB_SOURCE_LUT_STUDY_DIR="${PROJECT_SOURCE_DIR}/app/studies/lut_study")
 target_link_libraries(onlab_studies PUBLIC onlab_render onlab_platform onlab_scene onlab_gl
   onlab_lut onlab_brdf onlab_base PRIVATE nlohmann_json::nlohmann_json)
 # The 16x-supersampled CPU frame evaluates the double reference ~15 million times a model at

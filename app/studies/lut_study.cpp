@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/files.h"
 #include "base/stats.h"
 #include "brdf/angle_grid.h"
 #include "brdf/error_units.h"
@@ -18,6 +19,7 @@
 #include "platform/headless.h"
 #include "render/eval_gl.h"
 #include "render/renderer.h"
+#include "scene/frame_plan.h"
 #include "studies/lut_study_full.h"
 #include "studies/timing.h"
 
@@ -27,22 +29,14 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
+// One table: onlab's sin*tan sampler reading it, the layout's shader where it is not onlab's.
 struct Variant {
-    int size;
-    GLenum format;
-    LutMapping mapping;
-    GLenum filter;
-    SinTanLut table;
+    TableSpec table;
     ErrorAccumulator away, grazing; // see near_grazing
     std::vector<double> ms;
 
-    std::vector<std::string> defines() const
-    {
-        return {"ONLAB_LUT_MAPPING " + std::to_string(int(mapping))};
-    }
-    size_t bytes() const { return size_t(size) * size * (format == GL_R16F ? 2 : 4); }
-    const char* format_name() const { return format == GL_R16F ? "R16F" : "R32F"; }
-    const char* filter_name() const { return filter == GL_LINEAR ? "linear" : "nearest"; }
+    LutMapping mapping() const { return table.mapping; }
+    const char* filter_name() const { return table.nearest ? "nearest" : "linear"; }
 };
 
 std::vector<Variant> all_variants()
@@ -51,10 +45,22 @@ std::vector<Variant> all_variants()
     for (LutMapping mapping : {LutMapping::sqrt_centred, LutMapping::cos_centred,
                                LutMapping::chapter_offset, LutMapping::chapter_centred})
         for (int size : {64, 128, 256, 512, 1024})
-            for (GLenum format : {GL_R32F, GL_R16F})
-                for (GLenum filter : {GL_LINEAR, GL_NEAREST})
-                    variants.push_back({size, format, mapping, filter, make_lut(mapping, size)});
+            for (TexelFormat format : {TexelFormat::r32f, TexelFormat::r16f})
+                for (bool nearest : {false, true})
+                    variants.push_back({{TableSpec::Kind::sin_tan, mapping, size, format, nearest,
+                                         "u_sin_tan_lut"}});
     return variants;
+}
+
+// The shaders a layout is sampled with: glsl/ for onlab's own, else glsl/ with the layout's
+// sin_tan_coords.glsl from the study's folder in place of the product's.
+ShaderLibrary variant_library(const ShaderLibrary& library, LutMapping mapping)
+{
+    if (mapping == LutMapping::sqrt_centred)
+        return library;
+    return ShaderLibrary(
+        library.root(),
+        lut_study_shaders(mapping == LutMapping::cos_centred ? "cos_centred" : "cos_signed"));
 }
 
 // What the tables are measured against, in the same run: lambert's and the exact on-simple's
@@ -91,11 +97,9 @@ void measure_errors(const ShaderLibrary& library, const Model& lut_model,
     for (size_t i = 0; i < variants.size(); ++i) {
         Variant& v = variants[i];
         EvalOptions options;
-        options.onlab_lut = &v.table;
-        options.lut_format = v.format;
-        options.lut_filter = v.filter;
-        options.defines = v.defines();
-        const auto values = GlEvaluator(library, {lut_model}, options).evaluate(points);
+        options.tables = {v.table};
+        const auto values = GlEvaluator(variant_library(library, v.mapping()), {lut_model}, options)
+                                .evaluate(points);
         add_errors(values[0], reference, grid, v.away, v.grazing);
         if ((i + 1) % 10 == 0)
             std::fprintf(stderr, "bench --lut-study: error of %zu of %zu tables done\n", i + 1,
@@ -114,13 +118,10 @@ void time_variants(const ShaderLibrary& library, const Model& lut_model, int fra
     std::vector<std::unique_ptr<Renderer>> renderers;
     std::vector<TimedDraw> items = {{&exact_renderer, &exact}, {&exact_renderer, &lambert}};
     for (const Variant& v : variants) {
-        RenderOptions options{Dispatch::per_model, 1, false};
-        options.defines = v.defines();
-        options.onlab_lut = &v.table;
-        options.lut_format = v.format;
-        options.lut_filter = v.filter;
-        renderers.push_back(std::make_unique<Renderer>(library, 1280, 720, options));
-        items.push_back({renderers.back().get(), &scene});
+        renderers.push_back(
+            std::make_unique<Renderer>(variant_library(library, v.mapping()), 1280, 720,
+                                       RenderOptions{Dispatch::per_model, 1, false}));
+        items.push_back({renderers.back().get(), &scene, {v.table}});
     }
     const auto progress = [&](int done) {
         std::fprintf(stderr, "bench --lut-study: timing, %d of %d repetitions done\n", done,
@@ -154,16 +155,16 @@ std::pair<std::string, std::string> lut_report(const platform::HeadlessContext& 
     json rows = json::array();
     for (const Variant& v : variants) {
         const double ms = median(v.ms);
-        std::snprintf(buf, sizeof buf,
-                      "| %s | %d | %s | %s | %zu | %.3g | %.3g | %.3g | %.2f | %.2f |\n",
-                      mapping_name(v.mapping), v.size, v.format_name(), v.filter_name(), v.bytes(),
-                      v.away.max, v.away.rms(), v.grazing.max, ms, ms / exact_ms);
+        std::snprintf(
+            buf, sizeof buf, "| %s | %d | %s | %s | %zu | %.3g | %.3g | %.3g | %.2f | %.2f |\n",
+            mapping_name(v.mapping()), v.table.size, format_name(v.table.format), v.filter_name(),
+            v.table.bytes(), v.away.max, v.away.rms(), v.grazing.max, ms, ms / exact_ms);
         md << buf;
-        rows.push_back({{"mapping", mapping_name(v.mapping)},
-                        {"size", v.size},
-                        {"format", v.format_name()},
+        rows.push_back({{"mapping", mapping_name(v.mapping())},
+                        {"size", v.table.size},
+                        {"format", format_name(v.table.format)},
                         {"filter", v.filter_name()},
-                        {"bytes", v.bytes()},
+                        {"bytes", v.table.bytes()},
                         {"err_away_max", v.away.max},
                         {"err_away_rms", v.away.rms()},
                         {"err_grazing_max", v.grazing.max},
@@ -184,6 +185,12 @@ std::pair<std::string, std::string> lut_report(const platform::HeadlessContext& 
 }
 
 } // namespace
+
+std::filesystem::path lut_study_shaders(const std::string& name)
+{
+    return installed_or_source("lut-study/" + name,
+                               std::filesystem::path(ONLAB_SOURCE_LUT_STUDY_DIR) / name);
+}
 
 std::pair<std::string, std::string> run_lut_study(const platform::HeadlessContext& context,
                                                   const ShaderLibrary& library, int frames)

@@ -2,6 +2,7 @@
 // its error, memory and time, against the exact trig-free on-simple (onlab bench --lut-study).
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <utility>
 
@@ -9,6 +10,11 @@
 #include "platform/headless.h"
 
 namespace onlab {
+
+// The study's shader variant `name` (cos_centred, cos_signed, volume): a directory of files that
+// replace glsl/'s at the same paths (a ShaderLibrary overlay), from app/studies/lut_study/ in the
+// source tree or share/onlab/lut-study/ where installed.
+std::filesystem::path lut_study_shaders(const std::string& name);
 
 // Returns {markdown, json}. Progress on stderr.
 std::pair<std::string, std::string> run_lut_study(const platform::HeadlessContext& context,

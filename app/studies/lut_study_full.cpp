@@ -12,10 +12,11 @@
 #include "brdf/angle_grid.h"
 #include "brdf/error_units.h"
 #include "brdf/models.h"
-#include "gl/lut_texture.h"
 #include "lut/full_lut.h"
 #include "render/eval_gl.h"
 #include "render/renderer.h"
+#include "scene/frame_plan.h"
+#include "studies/lut_study.h"
 #include "studies/timing.h"
 
 namespace onlab {
@@ -28,9 +29,7 @@ using json = nlohmann::ordered_json;
 struct FullForm {
     enum Kind { arithmetic, table_2d, table_3d } kind;
     int size = 0;
-    GLenum format = 0;
-    std::unique_ptr<FullLut> lut_2d;
-    std::unique_ptr<VolumeLut> lut_3d;
+    TexelFormat format = TexelFormat::rgba32f;
     ErrorAccumulator away, grazing;
     std::vector<double> ms;
 
@@ -40,29 +39,27 @@ struct FullForm {
                : kind == table_2d ? "2D RGBA table (on-full+lut)"
                                   : "3D table (the chapter's proposal)";
     }
-    size_t bytes() const
-    {
-        const size_t n = size_t(size);
-        return kind == arithmetic ? 0
-                                  : (kind == table_2d ? n * n : n * n * n) * texel_bytes(format);
-    }
+    size_t bytes() const { return kind == arithmetic ? 0 : tables().back().bytes(); }
     Model model() const { return {ModelId::on_full, kind != arithmetic}; }
-    std::vector<std::string> defines() const
+    // What the form's frame samples: the 3D form's shader (the study's full_lut.glsl) reads its
+    // table alone, but is drawn, as before, beside the product's 2D one.
+    std::vector<TableSpec> tables() const
     {
-        return kind == table_3d ? std::vector<std::string>{"ONLAB_FULL_LUT_3D"}
-                                : std::vector<std::string>{};
+        using K = TableSpec::Kind;
+        const TableSpec product{K::full,      LutMapping::sqrt_centred,
+                                kFullLutSize, TexelFormat::rgba32f,
+                                false,        "u_full_lut"};
+        if (kind == arithmetic)
+            return {};
+        if (kind == table_2d)
+            return {{K::full, LutMapping::sqrt_centred, size, format, false, "u_full_lut"}};
+        return {product,
+                {K::volume, LutMapping::sqrt_centred, size, format, false, "u_full_lut_3d"}};
     }
-    template <typename Options> void set_tables(Options& o) const
+    ShaderLibrary library(const ShaderLibrary& product) const
     {
-        o.defines = defines();
-        if (lut_2d) {
-            o.full_lut = lut_2d.get();
-            o.full_lut_format = format;
-        }
-        if (lut_3d) {
-            o.volume_lut = lut_3d.get();
-            o.volume_lut_format = format;
-        }
+        return kind == table_3d ? ShaderLibrary(product.root(), lut_study_shaders("volume"))
+                                : product;
     }
 };
 
@@ -71,17 +68,11 @@ std::vector<FullForm> all_forms()
     std::vector<FullForm> forms;
     forms.push_back({FullForm::arithmetic});
     for (int size : {64, 128, 256, 512})
-        for (GLenum format : {GL_RGBA32F, GL_RGBA16F}) {
-            FullForm f{FullForm::table_2d, size, format};
-            f.lut_2d = std::make_unique<FullLut>(make_full_lut(size));
-            forms.push_back(std::move(f));
-        }
+        for (TexelFormat format : {TexelFormat::rgba32f, TexelFormat::rgba16f})
+            forms.push_back({FullForm::table_2d, size, format});
     for (int size : {32, 64, 128})
-        for (GLenum format : {GL_RG32F, GL_RG16F}) {
-            FullForm f{FullForm::table_3d, size, format};
-            f.lut_3d = std::make_unique<VolumeLut>(make_volume_lut(size));
-            forms.push_back(std::move(f));
-        }
+        for (TexelFormat format : {TexelFormat::rg32f, TexelFormat::rg16f})
+            forms.push_back({FullForm::table_3d, size, format});
     return forms;
 }
 
@@ -96,8 +87,9 @@ void measure_errors(const ShaderLibrary& library, std::vector<FullForm>& forms)
         reference.push_back(evaluate(Model{ModelId::on_full}, {0, 0, 1}, p.l, p.v, p.sigma, p.rho));
     for (FullForm& f : forms) {
         EvalOptions options;
-        f.set_tables(options);
-        const auto values = GlEvaluator(library, {f.model()}, options).evaluate(points)[0];
+        options.tables = f.tables();
+        const auto values =
+            GlEvaluator(f.library(library), {f.model()}, options).evaluate(points)[0];
         for (size_t k = 0; k < grid.size(); ++k) {
             const double e = std::isfinite(values[k])
                                  ? error_units(values[k], reference[k], grid[k].rho)
@@ -120,11 +112,10 @@ std::vector<double> time_forms(const ShaderLibrary& library, int frames,
     std::vector<std::unique_ptr<Renderer>> renderers;
     std::vector<TimedDraw> items = {{&lambert_renderer, &lambert}};
     for (const FullForm& f : forms) {
-        RenderOptions options{Dispatch::per_model, 1, false};
-        f.set_tables(options);
-        renderers.push_back(std::make_unique<Renderer>(library, 1280, 720, options));
-        items.push_back(
-            {renderers.back().get(), f.kind == FullForm::arithmetic ? &arithmetic : &table});
+        renderers.push_back(std::make_unique<Renderer>(
+            f.library(library), 1280, 720, RenderOptions{Dispatch::per_model, 1, false}));
+        items.push_back({renderers.back().get(),
+                         f.kind == FullForm::arithmetic ? &arithmetic : &table, f.tables()});
     }
     const auto progress = [&](int done) {
         std::fprintf(stderr, "bench --lut-study: full model, %d of %d repetitions done\n", done,
@@ -185,7 +176,8 @@ std::pair<std::string, json> full_report(const std::vector<FullForm>& forms, dou
           "chapter's proposal, a 3D table over (cos_i, cos_r, cos phi) holding L1's and L2's "
           "angle parts (two channels; L1 alone would need one, the chapter's \"4mb\" at 128^3 "
           "half), its cosines indexed as the 2D table's and cos phi linearly, both ends on "
-          "texel centres. Errors against the double `on-full` through the GLSL, as above; time: the same "
+          "texel centres. Errors against the double `on-full` through the GLSL, as above; time: "
+          "the same "
           "frame, `on-full` on every sphere, interleaved with `lambert` ("
        << lambert_text << "); \"shading\" is the median above it.\n\n"
        << verdict(forms, renderer) << "\n\n"

@@ -40,7 +40,7 @@ __attribute__((noinline)) double timed_frame(const TimedDraw& item)
 {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
-    item.renderer->draw(*item.scene);
+    draw_item(item);
     glFinish();
     const double ms = std::chrono::duration<double, std::milli>(clock::now() - start).count();
 #ifdef CALLGRIND_DUMP_STATS_AT
@@ -53,6 +53,15 @@ __attribute__((noinline)) double timed_frame(const TimedDraw& item)
 }
 
 } // namespace
+
+void draw_item(const TimedDraw& item)
+{
+    if (item.tables.empty())
+        return item.renderer->draw(*item.scene);
+    FramePlan plan = plan_frame(*item.scene, item.renderer->frame());
+    plan.tables = item.tables;
+    item.renderer->draw(plan);
+}
 
 GridScene bench_scene(const Model& model, int rows, int columns)
 {
@@ -74,7 +83,7 @@ std::vector<std::vector<double>> time_interleaved(const std::vector<TimedDraw>& 
     keep_freed_heap();
     for (const TimedDraw& item : items) {
         for (int w = 0; w < warmup; ++w)
-            item.renderer->draw(*item.scene);
+            draw_item(item);
         glFinish();
     }
     std::vector<std::vector<double>> ms(items.size());

@@ -7,6 +7,7 @@
 
 #include "brdf/models.h"
 #include "render/renderer.h"
+#include "scene/frame_plan.h"
 #include "scene/scene.h"
 
 namespace onlab {
@@ -19,11 +20,16 @@ GridScene bench_scene(const Model& model, int rows = 4, int columns = 6);
 // tables, and every study warms up alike, so that the same frame times the same in each.
 constexpr int kWarmupFrames = 3;
 
-// One thing to time: a renderer and the scene it draws (both outlive the timing).
+// One thing to time: a renderer and the scene it draws (both outlive the timing), and the tables
+// its frame samples where not the product's (a study's own: the frame's plan takes them).
 struct TimedDraw {
     Renderer* renderer;
     const GridScene* scene;
+    std::vector<TableSpec> tables = {};
 };
+
+// The item's frame: its scene planned and drawn, as Renderer::draw(scene) does, with its tables.
+void draw_item(const TimedDraw& item);
 
 // What the timed window cost besides the frames: the minor page faults of the whole process
 // (llvmpipe's threads included) per timed frame. A frame that faults in memory pays the kernel

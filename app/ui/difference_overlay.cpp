@@ -19,8 +19,8 @@ const DifferenceStats& DifferenceCache::get(const GridScene& scene, int row)
     for (const Model& m : scene.rows)
         now.insert(now.end(), {double(m.id), double(m.lut)});
     for (const auto& [cell, choice] : scene.cell_models) // the error budget's, which the row draws
-        now.insert(now.end(), {double(cell.first), double(cell.second), double(choice.first.id),
-                               double(choice.first.lut)});
+        now.insert(now.end(), {double(cell.row), double(cell.column), double(choice.model.id),
+                               double(choice.model.lut)});
     if (now != key_) {
         key_ = now;
         stats_.clear();

@@ -146,40 +146,9 @@ vec3 on_full_l1(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho)
     return l1;
 }
 
-#ifdef ONLAB_FULL_LUT_3D // LUT study only: the chapter's 3D table over (u_r, u_i, cos phi)
-uniform sampler3D u_full_lut_3d;
-#endif
-
-// The same model with every angle-dependent factor from onlab's one RGBA table (lut/full_lut.h):
-// r, g = cos(beta) tan(beta) times C2's two branches, b = cos_i tan((alpha+beta)/2) times C3's
-// angle factor, a = (2 beta/pi)^2; cos phi and the sigma factors are arithmetic, no trigonometry.
-// Indexed as on_simple_lut, by u = sqrt(1 - cos).
-void on_full_lut_terms(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, sampler2D full_lut,
-                       out vec3 l1, out vec3 l2)
-{
-    Geometry g = on_geometry(n, l, v);
-    if (!(g.cos_i > 0.0)) {
-        l1 = l2 = vec3(0.0);
-        return;
-    }
-    vec2 u = sqrt(1.0 - vec2(g.cos_r, g.cos_i)); // cos is clamped to [0, 1]
-#ifdef ONLAB_FULL_LUT_3D
-    // r: L1's angle part without sigma^2/(sigma^2 + 0.09); g: L2's without cos_i.
-    float size3 = float(textureSize(u_full_lut_3d, 0).x);
-    vec3 tc3 = (vec3(u, 0.5 * (g.cos_phi + 1.0)) * (size3 - 1.0) + 0.5) / size3;
-    vec2 t3 = texture(u_full_lut_3d, tc3).rg;
-    l1 = rho * ((1.0 / PI) * (g.cos_i * (1.0 - 0.5 * r.r33) + r.r09 * t3.r));
-    l2 = rho * rho * ((0.17 / PI) * g.cos_i * r.r13 * t3.g);
-#else
-    float size = float(textureSize(full_lut, 0).x);
-    vec4 t = texture(full_lut, (u * (size - 1.0) + 0.5) / size);
-    // The C2 factors hold cos(beta) tan(beta): cos_i / cos(beta) <= 1 makes it cos_i tan(beta).
-    float c2 = (g.cos_phi >= 0.0 ? t.r : t.g) * (g.cos_i / max(g.cos_i, g.cos_r));
-    l1 = rho * ((1.0 / PI) * (g.cos_i * (1.0 - 0.5 * r.r33) + 0.45 * r.r09 * g.cos_phi * c2 +
-                              0.125 * r.r09 * (1.0 - abs(g.cos_phi)) * t.b));
-    l2 = rho * rho * ((0.17 / PI) * g.cos_i * r.r13 * (1.0 - g.cos_phi * t.a));
-#endif
-}
+// The full model through onlab's RGBA table, on_full_lut_terms, in a file of its own: the LUT
+// study puts its 3D table's form in its place (app/studies/lut_study/).
+#include "full_lut.glsl"
 
 // Oren & Nayar 1994, eq. 47 (A with 0.33, or the footnote's 0.57), without trigonometry:
 // max(0, cos phi) sin(alpha) tan(beta) = max(0, s) / max(cos_i, cos_r), with s = L.V - (N.L)(N.V)
@@ -196,16 +165,17 @@ vec3 on_simple(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote)
     float b = 0.45 * r.r09;
     float cos_b = max(cos_i, cos_r);
     float k = cos_i > 0.0 ? cos_i * a + b * max(s, 0.0) * (cos_i / cos_b) : 0.0;
-    // Some forms of this line (rho * ((1.0 / PI) * k) among them) made the program shade several
-    // times slower in some processes on a 2-CPU EPYC: the same machine code, slow or not by where
-    // llvmpipe's code or data lands. This form was not, in six processes of `onlab bench
-    // --timing-only --dispatch per-model`.
+    // Keep this form: others (rho * ((1.0 / PI) * k) among them) shaded several times slower in
+    // some processes on llvmpipe, the same machine code slow or not by where it landed.
     return rho * (k * (1.0 / PI));
 }
 
-// The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.h): indexed
-// by u = sqrt(1 - cos) of (cos_r, cos_i), texel k holding u = k / (size - 1), so both ends sit on
-// texel centres; the singular corner is finite there.
+// Where onlab's table holds (cos_r, cos_i), in a file of its own: the LUT study puts its other
+// layouts in its place (app/studies/lut_study/).
+#include "sin_tan_coords.glsl"
+
+// The same model with sin(alpha) tan(beta) read from onlab's table (lut/sin_tan_lut.h), at
+// on_sin_tan_coords.
 vec3 on_simple_lut(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote,
                    sampler2D sin_tan_lut)
 {
@@ -215,14 +185,6 @@ vec3 on_simple_lut(vec3 n, vec3 l, vec3 v, Roughness r, vec3 rho, bool footnote,
     float a = 1.0 - 0.5 * (footnote ? r.r57 : r.r33);
     float b = 0.45 * r.r09;
     float size = float(textureSize(sin_tan_lut, 0).x);
-#if defined(ONLAB_LUT_MAPPING) && ONLAB_LUT_MAPPING == 1 // LUT study: cos on [0, 1], ends centred
-    vec2 tc = (vec2(g.cos_r, g.cos_i) * (size - 1.0) + 0.5) / size;
-#elif defined(ONLAB_LUT_MAPPING) && ONLAB_LUT_MAPPING >= 2 // LUT study: cos on [-1, 1]
-    vec2 tc = (vec2(g.cos_r, g.cos_i) + 1.0) / 2.0;
-#else
-    vec2 u = sqrt(1.0 - vec2(g.cos_r, g.cos_i)); // cos is clamped to [0, 1]
-    vec2 tc = (u * (size - 1.0) + 0.5) / size;
-#endif
-    float c = texture(sin_tan_lut, tc).r;
+    float c = texture(sin_tan_lut, on_sin_tan_coords(vec2(g.cos_r, g.cos_i), size)).r;
     return rho * ((1.0 / PI) * g.cos_i * (a + b * max(g.cos_phi, 0.0) * c));
 }

@@ -224,6 +224,6 @@ TEST_SUITE("render_window")
         CHECK(s.rows.size() == 2);
         CHECK(s.cell_models.size() == 4);
         for (const auto& [cell, choice] : s.cell_models)
-            CHECK(choice.first == parse_model("on-full")); // E = 0: the reference itself
+            CHECK(choice.model == parse_model("on-full")); // E = 0: the reference itself
     }
 }

@@ -4,9 +4,9 @@
 #include <fstream>
 
 #include "base/errors.h"
-#include "platform/headless.h"
 #include "gl/gl.h"
 #include "gl/shader_source.h"
+#include "platform/headless.h"
 #include "support.h"
 
 using namespace onlab;
@@ -37,7 +37,30 @@ TEST_SUITE("shader_source")
         CHECK(s.files == std::vector<std::string>{"top.frag", "lib/a.glsl", "lib/b.glsl"});
     }
 
-    TEST_CASE("an #include inside a comment is left alone, and a second #include of a file is skipped")
+    TEST_CASE("an overlay's file replaces the root's at the same path, the others stay the root's")
+    {
+        const test::TempDir dir("glsl_overlay");
+        test::write_file(dir / "root/top.frag",
+                         "#version 330 core\n#include \"lib/a.glsl\"\n#include \"lib/b.glsl\"\n");
+        test::write_file(dir / "root/lib/a.glsl", "float a() { return 1.0; }\n");
+        test::write_file(dir / "root/lib/b.glsl", "float b() { return 2.0; }\n");
+        test::write_file(dir / "variant/lib/a.glsl", "float a() { return 3.0; }\n");
+        const ExpandedSource s = ShaderLibrary(dir / "root", dir / "variant").load("top.frag");
+        CHECK(s.text.find("return 3.0") != std::string::npos);
+        CHECK(s.text.find("return 1.0") == std::string::npos);
+        CHECK(s.text.find("return 2.0") != std::string::npos);
+        CHECK(ShaderLibrary(dir / "root").load("top.frag").text.find("return 1.0") !=
+              std::string::npos);
+        CHECK(ShaderLibrary(dir / "root", dir / "variant").path_of("lib/b.glsl") ==
+              dir / "root/lib/b.glsl");
+        CHECK_THROWS_WITH_AS(
+            ShaderLibrary(dir / "root", dir / "none"),
+            ("shader overlay directory '" + (dir / "none").string() + "' does not exist").c_str(),
+            UsageError);
+    }
+
+    TEST_CASE(
+        "an #include inside a comment is left alone, and a second #include of a file is skipped")
     {
         const test::TempDir dir("glsl_comments");
         test::write_file(

@@ -131,32 +131,32 @@ TEST_SUITE("error budget")
             REQUIRE(scene.cell_models.size() == 4); // every cell of both rows
             for (int r = 0; r < 2; ++r)             // a cell's choice depends on its sigma only
                 for (int c = 0; c < 2; ++c)
-                    CHECK(scene.cell_models.at({r, c}).first == scene.cell_models.at({0, c}).first);
+                    CHECK(scene.cell_models.at({r, c}).model == scene.cell_models.at({0, c}).model);
             return scene;
         };
         // Light 45 deg: sigma 0.25 looks in lambert's block 0.05, sigma 0.75 in 0.60 (on-simple's:
         // 0.09 and 0.30).
         GridScene s = choice(0.1);
-        CHECK(s.cell_models.at({0, 0}).first.name() == "lambert");
-        CHECK(s.cell_models.at({0, 1}).first.name() == "on-full"); // 0.60 and 0.30 are over 0.1
-        CHECK(s.cell_models.at({0, 0}).second.find("measured max error 0.05 at sigma 0.25, light "
-                                                   "45 deg; 1.00 ms; t.json") != std::string::npos);
+        CHECK(s.cell_models.at({0, 0}).model.name() == "lambert");
+        CHECK(s.cell_models.at({0, 1}).model.name() == "on-full"); // 0.60 and 0.30 are over 0.1
+        CHECK(s.cell_models.at({0, 0}).why.find("measured max error 0.05 at sigma 0.25, light "
+                                                "45 deg; 1.00 ms; t.json") != std::string::npos);
         // on-full is the reference: error 0, though its row in the file says 0.5.
-        CHECK(s.cell_models.at({0, 1}).second.find("measured max error 0 at") != std::string::npos);
+        CHECK(s.cell_models.at({0, 1}).why.find("measured max error 0 at") != std::string::npos);
         CHECK(s.spheres[0].model.name() == "on-full");
 
         s = choice(0.3); // the budget is inclusive: on-simple's 0.30 fits
-        CHECK(s.cell_models.at({0, 0}).first.name() == "lambert");
-        CHECK(s.cell_models.at({0, 1}).first.name() == "on-simple");
+        CHECK(s.cell_models.at({0, 0}).model.name() == "lambert");
+        CHECK(s.cell_models.at({0, 1}).model.name() == "on-simple");
         CHECK(s.spheres[0].model.name() == "on-simple");
         CHECK(s.spheres[0].why.find("measured max error 0.3 at sigma 0.75") != std::string::npos);
 
         s = choice(0.6); // now lambert fits both, and it is the cheapest
-        CHECK(s.cell_models.at({0, 1}).first.name() == "lambert");
+        CHECK(s.cell_models.at({0, 1}).model.name() == "lambert");
         CHECK(s.spheres[0].model.name() == "lambert");
 
         s = choice(0.04); // below lambert's 0.05 and on-simple's 0.09: the reference everywhere
-        CHECK(s.cell_models.at({0, 0}).first.name() == "on-full");
+        CHECK(s.cell_models.at({0, 0}).model.name() == "on-full");
     }
 
     TEST_CASE("a budget no listed model meets: on-full, saying nothing cheaper qualifies")
@@ -169,12 +169,12 @@ TEST_SUITE("error budget")
         GridScene scene = two_column_scene();
         apply_error_budget(scene, t, 0.01, "t.json");
         for (int c = 0; c < 2; ++c) {
-            CHECK(scene.cell_models.at({0, c}).first.name() == "on-full");
-            CHECK(scene.cell_models.at({0, c}).second.find("nothing cheaper qualifies") !=
+            CHECK(scene.cell_models.at({0, c}).model.name() == "on-full");
+            CHECK(scene.cell_models.at({0, c}).why.find("nothing cheaper qualifies") !=
                   std::string::npos);
         }
         apply_error_budget(scene, t, 0.5, "t.json"); // exactly its error: lambert fits
-        CHECK(scene.cell_models.at({0, 1}).first.name() == "lambert");
+        CHECK(scene.cell_models.at({0, 1}).model.name() == "lambert");
     }
 
     TEST_CASE("bad tables are refused, naming the file")
