@@ -64,7 +64,7 @@ Rendered render_image(Renderer& renderer, const GridScene& scene, const std::str
     if (scene.labels)
         font = render_label_font(renderer.width(), renderer.height());
     PlanOptions options;
-    options.with_why = true;
+    options.with_texts = true;
     options.difference_stats = true;
     options.font = font ? &*font : nullptr;
     const FramePlan plan = plan_frame(scene, renderer.frame(), options);

@@ -135,7 +135,7 @@ FramePlan plan_frame(const GridScene& scene, const Frame& frame, const PlanOptio
     const GridCells cells = grid_cells(scene, frame);
     const std::vector<SpherePlacement> grid =
         has_grid ? layout_cells(cells) : std::vector<SpherePlacement>{};
-    plan.spheres = scene_draws(scene, frame, grid, options.with_why);
+    plan.spheres = scene_draws(scene, frame, grid, options.with_texts);
     plan.runs = shading_runs(plan.spheres);
     plan.separate_cells = separate_cells(scene, cells, plan.spheres);
     plan.light = grid_light_direction(scene);
@@ -145,12 +145,14 @@ FramePlan plan_frame(const GridScene& scene, const Frame& frame, const PlanOptio
     plan.sigmas = scene.sigmas;
     plan.rho = scene.rho;
     plan.user_params = scene.user_params;
-    plan.models_text = join_names(scene.rows);
-    plan.sigmas_text = join(scene.sigmas);
-    std::ostringstream light;
-    light << "theta=" << scene.light_theta_deg << "deg phi=" << scene.light_phi_deg
-          << "deg from the view axis";
-    plan.light_text = light.str();
+    if (options.with_texts) {
+        plan.models_text = join_names(scene.rows);
+        plan.sigmas_text = join(scene.sigmas);
+        std::ostringstream light;
+        light << "theta=" << scene.light_theta_deg << "deg phi=" << scene.light_phi_deg
+              << "deg from the view axis";
+        plan.light_text = light.str();
+    }
     plan.roughness_unit = scene.roughness_unit;
     plan.caption = scene.caption;
     const bool stats = options.difference_stats || options.font;

@@ -79,7 +79,7 @@ struct FramePlan {
     std::vector<double> sigmas;
     glm::dvec3 rho;
     UserParams user_params;
-    std::string models_text, sigmas_text, light_text; // as the metadata and --report give them
+    std::string models_text, sigmas_text, light_text; // with_texts: as the metadata gives them
     RoughnessUnit roughness_unit = RoughnessUnit::sigma_rad;
     std::string caption;
     std::vector<DifferenceRow> difference_rows; // in row order, each once
@@ -87,7 +87,9 @@ struct FramePlan {
 };
 
 struct PlanOptions {
-    bool with_why = false;           // SphereDraw::why (--report)
+    // The texts a report and the metadata read (SphereDraw::why, models_text, sigmas_text,
+    // light_text): built per sphere, which a timed frame does not need.
+    bool with_texts = false;
     bool difference_stats = false;   // the difference rows' figures, on the double reference
     const LabelFont* font = nullptr; // the labels fitted with this font (and the figures)
 };
