@@ -17,15 +17,6 @@ using namespace onlab;
 
 namespace {
 
-// Every text n px high and 0.55 n a character wide: a font without a font file.
-LabelFont fixed_font()
-{
-    return {[](const std::string& text, int size) {
-                return TextExtent{0.55 * size * text.size(), double(size)};
-            },
-            16, 8};
-}
-
 GridScene three_rows()
 {
     GridScene s;
@@ -129,7 +120,11 @@ TEST_SUITE("scene")
         GridScene scene = three_rows();
         scene.labels = true;
         const Frame frame{800, 450};
-        const LabelFont font = fixed_font();
+        // Every text n px high and half n a character wide: a font without a font file.
+        const MeasureText half = [](const std::string& t, int n) {
+            return TextExtent{0.5 * n * t.size(), double(n)};
+        };
+        const LabelFont font{half, 14, 8};
         PlanOptions options;
         options.font = &font;
         const FramePlan plan = plan_frame(scene, frame, options);
