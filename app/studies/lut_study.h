@@ -2,6 +2,7 @@
 // its error, memory and time, against the exact trig-free on-simple (onlab bench --lut-study).
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,11 @@
 #include "studies/timing.h"
 
 namespace onlab {
+
+// The study's shader variant `name` (cos_centred, cos_signed, volume): a directory of files that
+// replace glsl/'s at the same paths (a ShaderLibrary overlay), from app/studies/lut_study/ in the
+// source tree or share/onlab/lut-study/ where installed.
+std::filesystem::path lut_study_shaders(const std::string& name);
 
 // One table measured: its layout, its error over the dense grid against the double on-simple
 // (away from grazing and at it) and its frames.
