@@ -5,7 +5,7 @@
 #include "base/format.h"
 #include "scene/label_fitter.h"
 
-namespace onlab::label_fit {
+namespace onlab::detail {
 
 namespace {
 
@@ -51,4 +51,4 @@ void fit_caption(Fitter& f, const GridScene& scene)
     ++f.out.dropped;
 }
 
-} // namespace onlab::label_fit
+} // namespace onlab::detail

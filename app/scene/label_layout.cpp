@@ -17,7 +17,7 @@ bool boxes_meet(const Box& a, const Box& b, double gap)
     return a.x0 < b.x1 + gap && b.x0 < a.x1 + gap && a.y0 < b.y1 + gap && b.y0 < a.y1 + gap;
 }
 
-namespace label_fit {
+namespace detail {
 
 FittedLabel Fitter::text(const std::string& s, double x, double y, bool centred, int size,
                          LabelKind kind) const
@@ -87,11 +87,11 @@ void Fitter::place(const std::vector<FittedLabel>& labels, const std::vector<Col
     out.bars.insert(out.bars.end(), bars.begin(), bars.end());
 }
 
-} // namespace label_fit
+} // namespace detail
 
 namespace {
 
-using label_fit::Fitter;
+using detail::Fitter;
 
 // A box around a sphere placed with its centre from the bottom-left, in top-left pixels.
 Box sphere_box(const glm::dvec2& centre, double radius, int height)
@@ -228,9 +228,9 @@ FittedLabels fit_labels(const GridScene& scene, const Frame& frame, const LabelF
     fit_columns(f, scene, grid);
     fit_rows(f, scene, grid);
     if (!grid.empty())
-        label_fit::fit_caption(f, scene);
-    label_fit::fit_legends(f, scene, grid, stats);
-    label_fit::fit_free_spheres(f, scene);
+        detail::fit_caption(f, scene);
+    detail::fit_legends(f, scene, grid, stats);
+    detail::fit_free_spheres(f, scene);
     return out;
 }
 
@@ -254,8 +254,8 @@ std::vector<std::string> label_problems(const FittedLabels& fitted, const Frame&
     }
     std::vector<std::string> problems;
     for (size_t i = 0; i < items.size(); ++i) {
-        const std::string p = label_fit::problem_with(items[i].box, items[i].kind,
-                                                      items[i].backdrop, fitted, frame, 0);
+        const std::string p =
+            detail::problem_with(items[i].box, items[i].kind, items[i].backdrop, fitted, frame, 0);
         if (!p.empty())
             problems.push_back(items[i].name + ": " + p);
         for (size_t j = i + 1; j < items.size(); ++j)

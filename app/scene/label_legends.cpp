@@ -6,7 +6,7 @@
 #include "base/format.h"
 #include "scene/label_fitter.h"
 
-namespace onlab::label_fit {
+namespace onlab::detail {
 
 namespace {
 
@@ -180,4 +180,4 @@ void fit_free_spheres(Fitter& f, const GridScene& scene)
     }
 }
 
-} // namespace onlab::label_fit
+} // namespace onlab::detail
