@@ -203,7 +203,7 @@ int run_check(const CheckArgs& a)
 
 CLI::App* add_check(CLI::App& app, CheckArgs& a)
 {
-    using namespace command_line_parts;
+    using namespace detail;
     CLI::App* check = app.add_subcommand(
         "check", "measure a shader against the paper's models: error, scale, roughness mapping, "
                  "reciprocity, breakdowns, energy, cost (docs/check.md)");

@@ -19,7 +19,7 @@
 
 namespace onlab {
 
-using namespace command_line_parts;
+using namespace detail;
 
 namespace {
 

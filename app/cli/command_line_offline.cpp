@@ -5,7 +5,7 @@
 #include "cli/energy.h"
 #include "cli/user_options.h"
 
-namespace onlab::command_line_parts {
+namespace onlab::detail {
 
 std::string model_help()
 {
@@ -109,4 +109,4 @@ CLI::App* add_plot(CLI::App& app, PlotArgs& p)
     return plot;
 }
 
-} // namespace onlab::command_line_parts
+} // namespace onlab::detail

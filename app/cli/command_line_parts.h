@@ -9,7 +9,7 @@
 
 #include "cli/command_line.h"
 
-namespace onlab::command_line_parts {
+namespace onlab::detail {
 
 // Each option's value is named by its kind in --help (CLI11 says TEXT for every string).
 inline const char* const kNumber = "NUMBER"; // a real number
@@ -25,4 +25,4 @@ CLI::App* add_albedo(CLI::App& app, AlbedoArgs& a);
 CLI::App* add_truth(CLI::App& app, TruthArgs& t);
 CLI::App* add_plot(CLI::App& app, PlotArgs& p);
 
-} // namespace onlab::command_line_parts
+} // namespace onlab::detail

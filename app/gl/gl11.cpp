@@ -5,13 +5,13 @@
 
 #include "base/errors.h"
 
-namespace onlab::gl11 {
+namespace onlab::gl {
 
-Table table{};
+Gl11Table gl11_table{};
 
-void load(ProcLoader loader)
+void load_gl11(ProcLoader loader)
 {
-    Table t{};
+    Gl11Table t{};
     const auto get = [&](auto& entry, const char* name) {
         entry = reinterpret_cast<std::remove_reference_t<decltype(entry)>>(loader(name));
         if (entry == nullptr)
@@ -36,7 +36,7 @@ void load(ProcLoader loader)
     get(t.TexImage2D, "glTexImage2D");
     get(t.TexParameteri, "glTexParameteri");
     get(t.Viewport, "glViewport");
-    table = t;
+    gl11_table = t;
 }
 
-} // namespace onlab::gl11
+} // namespace onlab::gl

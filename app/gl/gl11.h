@@ -6,11 +6,11 @@
 
 #include <GL/glew.h>
 
-namespace onlab::gl11 {
+namespace onlab::gl {
 
 using ProcLoader = void (*(*)(const char*))();
 
-struct Table {
+struct Gl11Table {
     void(GLAPIENTRY* BindTexture)(GLenum, GLuint);
     void(GLAPIENTRY* CullFace)(GLenum);
     void(GLAPIENTRY* DeleteTextures)(GLsizei, const GLuint*);
@@ -34,29 +34,29 @@ struct Table {
 };
 
 // Process-wide like GLEW's own pointers, which it complements; set by each platform backend.
-extern Table table;
+extern Gl11Table gl11_table;
 
 // Loads every entry; throws EnvironmentError naming the first one the platform does not give.
-void load(ProcLoader loader);
+void load_gl11(ProcLoader loader);
 
-} // namespace onlab::gl11
+} // namespace onlab::gl
 
-#define glBindTexture onlab::gl11::table.BindTexture
-#define glCullFace onlab::gl11::table.CullFace
-#define glDeleteTextures onlab::gl11::table.DeleteTextures
-#define glDisable onlab::gl11::table.Disable
-#define glDrawArrays onlab::gl11::table.DrawArrays
-#define glDrawElements onlab::gl11::table.DrawElements
-#define glEnable onlab::gl11::table.Enable
-#define glFinish onlab::gl11::table.Finish
-#define glFrontFace onlab::gl11::table.FrontFace
-#define glGenTextures onlab::gl11::table.GenTextures
-#define glGetError onlab::gl11::table.GetError
-#define glGetIntegerv onlab::gl11::table.GetIntegerv
-#define glGetString onlab::gl11::table.GetString
-#define glPixelStorei onlab::gl11::table.PixelStorei
-#define glReadBuffer onlab::gl11::table.ReadBuffer
-#define glReadPixels onlab::gl11::table.ReadPixels
-#define glTexImage2D onlab::gl11::table.TexImage2D
-#define glTexParameteri onlab::gl11::table.TexParameteri
-#define glViewport onlab::gl11::table.Viewport
+#define glBindTexture onlab::gl::gl11_table.BindTexture
+#define glCullFace onlab::gl::gl11_table.CullFace
+#define glDeleteTextures onlab::gl::gl11_table.DeleteTextures
+#define glDisable onlab::gl::gl11_table.Disable
+#define glDrawArrays onlab::gl::gl11_table.DrawArrays
+#define glDrawElements onlab::gl::gl11_table.DrawElements
+#define glEnable onlab::gl::gl11_table.Enable
+#define glFinish onlab::gl::gl11_table.Finish
+#define glFrontFace onlab::gl::gl11_table.FrontFace
+#define glGenTextures onlab::gl::gl11_table.GenTextures
+#define glGetError onlab::gl::gl11_table.GetError
+#define glGetIntegerv onlab::gl::gl11_table.GetIntegerv
+#define glGetString onlab::gl::gl11_table.GetString
+#define glPixelStorei onlab::gl::gl11_table.PixelStorei
+#define glReadBuffer onlab::gl::gl11_table.ReadBuffer
+#define glReadPixels onlab::gl::gl11_table.ReadPixels
+#define glTexImage2D onlab::gl::gl11_table.TexImage2D
+#define glTexParameteri onlab::gl::gl11_table.TexParameteri
+#define glViewport onlab::gl::gl11_table.Viewport

@@ -47,7 +47,7 @@ void init_glew(ProcLoader loader)
     const GLenum status = glewInit();
     g_loader = nullptr; // GLEW resolved its pointers; later lookups are not ours to answer
     // The GL 1.1 entry points GLEW leaves to the linker, from the same platform.
-    gl11::load(loader ? loader : &glx_get_proc_address);
+    gl::load_gl11(loader ? loader : &glx_get_proc_address);
     // glewInit() is glewContextInit() (the GL entry points) then glxewInit() (GLX's own), and
     // Debian's libGLEW exports only the pair. Without an X display the second step returns
     // GLEW_ERROR_NO_GLX_DISPLAY after the first has succeeded: that is success for GL.
@@ -55,7 +55,7 @@ void init_glew(ProcLoader loader)
         throw EnvironmentError(std::string("glewInit failed: ") +
                                reinterpret_cast<const char*>(glewGetErrorString(status)));
     // glewInit can leave GL_INVALID_ENUM behind on core profiles (it asks for GL_EXTENSIONS).
-    while (gl11::table.GetError() != GL_NO_ERROR) {
+    while (gl::gl11_table.GetError() != GL_NO_ERROR) {
     }
 }
 

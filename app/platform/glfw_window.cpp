@@ -26,16 +26,16 @@ thread_local std::string g_last_glfw_error;
 
 void on_glfw_error(int, const char* description) { g_last_glfw_error = description; }
 
-constexpr size_t kKeys = size_t(Key::kCount);
+constexpr size_t kKeys = size_t(Key::count);
 
 // GLFW's codes for onlab's keys: the one place they meet.
 constexpr std::pair<int, Key> kGlfwKeys[] = {
-    {GLFW_KEY_ESCAPE, Key::kEscape}, {GLFW_KEY_F1, Key::kF1},     {GLFW_KEY_F12, Key::kF12},
-    {GLFW_KEY_1, Key::k1},           {GLFW_KEY_2, Key::k2},       {GLFW_KEY_3, Key::k3},
-    {GLFW_KEY_D, Key::kD},           {GLFW_KEY_H, Key::kH},       {GLFW_KEY_L, Key::kL},
-    {GLFW_KEY_R, Key::kR},           {GLFW_KEY_S, Key::kS},       {GLFW_KEY_U, Key::kU},
-    {GLFW_KEY_V, Key::kV},           {GLFW_KEY_LEFT, Key::kLeft}, {GLFW_KEY_RIGHT, Key::kRight},
-    {GLFW_KEY_UP, Key::kUp},         {GLFW_KEY_DOWN, Key::kDown},
+    {GLFW_KEY_ESCAPE, Key::escape}, {GLFW_KEY_F1, Key::f1},     {GLFW_KEY_F12, Key::f12},
+    {GLFW_KEY_1, Key::digit_1},     {GLFW_KEY_2, Key::digit_2}, {GLFW_KEY_3, Key::digit_3},
+    {GLFW_KEY_D, Key::d},           {GLFW_KEY_H, Key::h},       {GLFW_KEY_L, Key::l},
+    {GLFW_KEY_R, Key::r},           {GLFW_KEY_S, Key::s},       {GLFW_KEY_U, Key::u},
+    {GLFW_KEY_V, Key::v},           {GLFW_KEY_LEFT, Key::left}, {GLFW_KEY_RIGHT, Key::right},
+    {GLFW_KEY_UP, Key::up},         {GLFW_KEY_DOWN, Key::down},
 };
 
 // Every onlab key once, and no GLFW code twice: a key added to the enum without a row here, or a

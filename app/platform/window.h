@@ -11,24 +11,24 @@ namespace onlab::platform {
 // The keys the window's shortcuts use, numbered by onlab (not by any window system): each backend
 // translates its own codes, so that the ui never sees one (bgfx's entry::Key does the same).
 enum class Key : unsigned char {
-    kEscape,
-    kF1,
-    kF12,
-    k1,
-    k2,
-    k3,
-    kD,
-    kH,
-    kL,
-    kR,
-    kS,
-    kU,
-    kV,
-    kLeft,
-    kRight,
-    kUp,
-    kDown,
-    kCount // not a key: how many there are
+    escape,
+    f1,
+    f12,
+    digit_1,
+    digit_2,
+    digit_3,
+    d,
+    h,
+    l,
+    r,
+    s,
+    u,
+    v,
+    left,
+    right,
+    up,
+    down,
+    count // not a key: how many there are
 };
 
 class Window {

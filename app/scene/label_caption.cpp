@@ -4,7 +4,7 @@
 
 #include "scene/label_fitter.h"
 
-namespace onlab::label_fit {
+namespace onlab::detail {
 
 namespace {
 
@@ -50,4 +50,4 @@ void fit_caption(Fitter& f, const GridScene& scene)
     ++f.out.dropped;
 }
 
-} // namespace onlab::label_fit
+} // namespace onlab::detail

@@ -7,7 +7,7 @@
 
 #include "scene/label_layout.h"
 
-namespace onlab::label_fit {
+namespace onlab::detail {
 
 constexpr double kGap = 2; // px kept between two labels, and between a label and a sphere
 
@@ -46,4 +46,4 @@ void fit_legends(Fitter& f, const GridScene& scene, const std::vector<SpherePlac
 // sphere where it can be, else over the grid's spheres on a backdrop.
 void fit_free_spheres(Fitter& f, const GridScene& scene);
 
-} // namespace onlab::label_fit
+} // namespace onlab::detail

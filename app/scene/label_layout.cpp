@@ -17,7 +17,7 @@ bool boxes_meet(const Box& a, const Box& b, double gap)
     return a.x0 < b.x1 + gap && b.x0 < a.x1 + gap && a.y0 < b.y1 + gap && b.y0 < a.y1 + gap;
 }
 
-namespace label_fit {
+namespace detail {
 
 std::string format_number(const char* format, double value)
 {
@@ -94,11 +94,11 @@ void Fitter::place(const std::vector<FittedLabel>& labels, const std::vector<Col
     out.bars.insert(out.bars.end(), bars.begin(), bars.end());
 }
 
-} // namespace label_fit
+} // namespace detail
 
 namespace {
 
-using label_fit::Fitter;
+using detail::Fitter;
 
 // A box around a sphere placed with its centre from the bottom-left, in top-left pixels.
 Box sphere_box(const glm::dvec2& centre, double radius, int height)
@@ -142,8 +142,8 @@ void fit_columns(Fitter& f, const GridScene& scene, const std::vector<SpherePlac
         for (size_t i = 0; i < kept.size(); ++i) {
             const int c = kept[i];
             const FittedLabel l =
-                f.text(label_fit::format_number(form.format, in_unit(scene.sigmas[c], unit)), xs[c],
-                       y, true, size, LabelKind::column);
+                f.text(detail::format_number(form.format, in_unit(scene.sigmas[c], unit)), xs[c], y,
+                       true, size, LabelKind::column);
             double room = f.frame.width;
             if (i > 0)
                 room = std::min(room, xs[c] - xs[kept[i - 1]]);
@@ -231,9 +231,9 @@ FittedLabels fit_labels(const GridScene& scene, const Frame& frame, const LabelF
     fit_columns(f, scene, grid);
     fit_rows(f, scene, grid);
     if (!grid.empty())
-        label_fit::fit_caption(f, scene);
-    label_fit::fit_legends(f, scene, grid, stats);
-    label_fit::fit_free_spheres(f, scene);
+        detail::fit_caption(f, scene);
+    detail::fit_legends(f, scene, grid, stats);
+    detail::fit_free_spheres(f, scene);
     return out;
 }
 
@@ -257,8 +257,8 @@ std::vector<std::string> label_problems(const FittedLabels& fitted, const Frame&
     }
     std::vector<std::string> problems;
     for (size_t i = 0; i < items.size(); ++i) {
-        const std::string p = label_fit::problem_with(items[i].box, items[i].kind,
-                                                      items[i].backdrop, fitted, frame, 0);
+        const std::string p =
+            detail::problem_with(items[i].box, items[i].kind, items[i].backdrop, fitted, frame, 0);
         if (!p.empty())
             problems.push_back(items[i].name + ": " + p);
         for (size_t j = i + 1; j < items.size(); ++j)

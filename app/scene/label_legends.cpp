@@ -5,7 +5,7 @@
 
 #include "scene/label_fitter.h"
 
-namespace onlab::label_fit {
+namespace onlab::detail {
 
 namespace {
 
@@ -179,4 +179,4 @@ void fit_free_spheres(Fitter& f, const GridScene& scene)
     }
 }
 
-} // namespace onlab::label_fit
+} // namespace onlab::detail

@@ -100,7 +100,7 @@ void regions(CheckReport& r, const ShaderBatch& shader)
             (beyond ? c.beyond_faults : c.faults).add(v, at);
             if (!std::isfinite(v))
                 continue;
-            const bool away = zone_of(p) == kAway;
+            const bool away = zone_of(p) == Zone::away;
             for (size_t m = 0; m < r.against.size(); ++m) {
                 ModelError& e = r.against[m];
                 const double ref = evaluate(e.model, kNormal, p.l_ref, p.v_ref, p.sigma, p.rho);

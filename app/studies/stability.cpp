@@ -68,7 +68,7 @@ std::string where(const Probe& p)
 Zone zone_of(const Probe& p)
 {
     const double cos_limit = std::cos(kGrazingDeg * M_PI / 180) - 1e-12;
-    return std::min(p.l_ref.z, p.v_ref.z) < cos_limit ? kGrazing : kAway;
+    return std::min(p.l_ref.z, p.v_ref.z) < cos_limit ? Zone::grazing : Zone::away;
 }
 
 StabilityReport measure_stability(const platform::HeadlessContext& context,
@@ -117,7 +117,7 @@ StabilityReport measure_stability(const platform::HeadlessContext& context,
                     cpu[zone_of(probes[i])].add(cpu_values[i], references[i], probes[i].rho, i);
                 gpu[zone_of(probes[i])].add(gl_region[i], references[i], probes[i].rho, i);
             }
-            for (int z : {kAway, kGrazing}) {
+            for (int z : {Zone::away, Zone::grazing}) {
                 r.cpu_float[m][g].zone[z] = cell_of(cpu[z], probes, cpu_values, references);
                 r.gl[m][g].zone[z] = cell_of(gpu[z], probes, gl_region, references);
             }
@@ -176,7 +176,7 @@ std::string stability_markdown(const StabilityReport& r)
             "| non-finite (float/GLSL) | negative (float/GLSL) | GLSL worst at |\n"
             "|---|---|---|---|---|---|---|---|---|---|\n";
         for (size_t m = 0; m < r.models.size(); ++m) {
-            for (int z : {kAway, kGrazing}) {
+            for (int z : {Zone::away, Zone::grazing}) {
                 const StabilityCell& c = r.cpu_float[m][g].zone[z];
                 const StabilityCell& q = r.gl[m][g].zone[z];
                 if (q.count == 0)
@@ -192,7 +192,7 @@ std::string stability_markdown(const StabilityReport& r)
                 std::snprintf(
                     buf, sizeof buf,
                     "| %s | %s | %zu | %s | %s | %.3g | %.3g | %s / %zu | %s / %zu | %s |\n",
-                    r.models[m].name().c_str(), z == kAway ? "away" : "grazing", q.count,
+                    r.models[m].name().c_str(), z == Zone::away ? "away" : "grazing", q.count,
                     f("%.3g", c.max_abs).c_str(), f("%.3g", c.max_rel).c_str(), q.max_abs,
                     q.max_rel, f("%zu", c.non_finite).c_str(), q.non_finite,
                     f("%zu", c.negative).c_str(), q.negative, where(q.worst).c_str());
@@ -224,9 +224,9 @@ std::string stability_json(const StabilityReport& r)
     for (size_t g = 0; g < r.regions.size(); ++g) {
         json models = json::array();
         for (size_t m = 0; m < r.models.size(); ++m)
-            for (int z : {kAway, kGrazing})
+            for (int z : {Zone::away, Zone::grazing})
                 models.push_back({{"model", r.models[m].name()},
-                                  {"zone", z == kAway ? "away" : "grazing"},
+                                  {"zone", z == Zone::away ? "away" : "grazing"},
                                   {"cpu_float", cell(r.cpu_float[m][g].zone[z])},
                                   {"gl", cell(r.gl[m][g].zone[z])}});
         regions.push_back({{"region", r.regions[g].name},

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "brdf/models.h"
 #include "brdf/extreme_regions.h"
+#include "brdf/models.h"
 #include "gl/shader_source.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
@@ -24,7 +24,7 @@ struct StabilityCell {
 
 // A region's probes split by how far from the normal they reach: both directions within
 // kGrazingDeg of it ("away"), or either beyond ("grazing", where looser bounds are stated).
-enum Zone { kAway = 0, kGrazing = 1 };
+enum Zone { away = 0, grazing = 1 };
 
 struct StabilityCells {
     StabilityCell zone[2];

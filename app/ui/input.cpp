@@ -43,13 +43,13 @@ void toggle_difference_rows(GridScene& scene)
 void move_light(const platform::Window& window, GridScene& scene)
 {
     using platform::Key;
-    if (window.key_down(Key::kLeft))
+    if (window.key_down(Key::left))
         scene.light_phi_deg += 1;
-    if (window.key_down(Key::kRight))
+    if (window.key_down(Key::right))
         scene.light_phi_deg -= 1;
-    if (window.key_down(Key::kUp))
+    if (window.key_down(Key::up))
         scene.light_theta_deg = std::max(0.0, scene.light_theta_deg - 0.5);
-    if (window.key_down(Key::kDown))
+    if (window.key_down(Key::down))
         scene.light_theta_deg = std::min(180.0, scene.light_theta_deg + 0.5);
 }
 
@@ -62,31 +62,31 @@ Requests handle_keys(const platform::Window& window, GridScene& scene, Controls&
         return r;
     using platform::Key;
     const auto pressed = [&](Key k) { return window.key_pressed(k); };
-    if (pressed(Key::kH) || pressed(Key::kF1))
+    if (pressed(Key::h) || pressed(Key::f1))
         controls.help = !controls.help;
-    if (pressed(Key::kU))
+    if (pressed(Key::u))
         controls.hidden = !controls.hidden;
-    if (pressed(Key::k1))
+    if (pressed(Key::digit_1))
         r |= load_preset(scene, "default");
-    if (pressed(Key::k2))
+    if (pressed(Key::digit_2))
         r |= load_preset(scene, "moon");
-    if (pressed(Key::k3))
+    if (pressed(Key::digit_3))
         r |= load_preset(scene, "grazing");
-    if (pressed(Key::kL)) {
+    if (pressed(Key::l)) {
         controls.lut = !controls.lut;
         apply_lut_switch(scene, controls.lut);
     }
-    if (pressed(Key::kV)) {
+    if (pressed(Key::v)) {
         controls.vsync = !controls.vsync;
         r.vsync_changed = true;
     }
-    r.screenshot = pressed(Key::kS) || pressed(Key::kF12);
-    if (pressed(Key::kR))
+    r.screenshot = pressed(Key::s) || pressed(Key::f12);
+    if (pressed(Key::r))
         scene.camera_yaw_deg = scene.camera_pitch_deg = 0;
-    if (pressed(Key::kD))
+    if (pressed(Key::d))
         toggle_difference_rows(scene);
     move_light(window, scene);
-    r.quit = pressed(Key::kEscape);
+    r.quit = pressed(Key::escape);
     return r;
 }
 

@@ -220,9 +220,9 @@ class Demo {
 // busy loop (the frame's cost is the renderer's, and at rest nothing is drawn).
 bool Demo::should_draw()
 {
-    const bool held =
-        window_.key_down(platform::Key::kLeft) || window_.key_down(platform::Key::kRight) ||
-        window_.key_down(platform::Key::kUp) || window_.key_down(platform::Key::kDown);
+    const bool held = window_.key_down(platform::Key::left) ||
+                      window_.key_down(platform::Key::right) ||
+                      window_.key_down(platform::Key::up) || window_.key_down(platform::Key::down);
     const bool continuous = args_.frames > 0 || args_.exit_after_reload >= 0 || args_.move_light ||
                             settle_frames_ > 0 || held;
     const bool event = continuous ? window_.poll_events() : window_.wait_events(kRestWaitS);

@@ -13,7 +13,7 @@
 
 namespace {
 
-[[noreturn]] void bug(const std::string& what) { onlab::fuzz::bug("fuzz_csv", what); }
+[[noreturn]] void bug(const std::string& what) { onlab::test::bug("fuzz_csv", what); }
 
 } // namespace
 
@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         rows = onlab::read_eval_csv(in, "<fuzz>");
     } catch (const onlab::UsageError& e) {
         // Documented: one line, naming where the input went wrong.
-        onlab::fuzz::check_message("fuzz_csv", e.what());
+        onlab::test::check_message("fuzz_csv", e.what());
         return 0;
     }
     for (const onlab::EvalRow& r : rows) {

@@ -13,7 +13,7 @@
 
 namespace {
 
-[[noreturn]] void bug(const std::string& what) { onlab::fuzz::bug("fuzz_scene", what); }
+[[noreturn]] void bug(const std::string& what) { onlab::test::bug("fuzz_scene", what); }
 
 void check_range(double v, double lo, double hi, const char* what)
 {
@@ -37,7 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         s = onlab::parse_scene(in, "fuzz.json");
     } catch (const onlab::UsageError& e) {
         // Documented: bad JSON, an unknown key, a wrong type, a value out of range; one line.
-        onlab::fuzz::check_message("fuzz_scene", e.what());
+        onlab::test::check_message("fuzz_scene", e.what());
         return 0;
     }
     // The ranges scenes/README.md documents, and what the renderer relies on.

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-namespace onlab::fuzz {
+namespace onlab::test {
 
 [[noreturn]] inline void bug(const char* target, const std::string& what)
 {
@@ -25,4 +25,4 @@ inline void check_message(const char* target, const std::string& message)
     }
 }
 
-} // namespace onlab::fuzz
+} // namespace onlab::test

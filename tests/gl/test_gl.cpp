@@ -69,17 +69,17 @@ TEST_SUITE("gl")
         CHECK_THROWS_WITH_AS(gl::check_error("gen"), "gen: GL error 0x0501", std::runtime_error);
     }
 
-    TEST_CASE("gl11::load names the first entry the platform does not give, the table kept")
+    TEST_CASE("gl::load_gl11 names the first entry the platform does not give, the table kept")
     {
         platform::HeadlessContext context;
-        const gl11::Table before = gl11::table;
-        CHECK_THROWS_WITH_AS(gl11::load(&all_but_viewport), "the GL platform gives no glViewport",
-                             EnvironmentError);
-        CHECK_THROWS_WITH_AS(gl11::load(&nothing), "the GL platform gives no glBindTexture",
+        const gl::Gl11Table before = gl::gl11_table;
+        CHECK_THROWS_WITH_AS(gl::load_gl11(&all_but_viewport),
+                             "the GL platform gives no glViewport", EnvironmentError);
+        CHECK_THROWS_WITH_AS(gl::load_gl11(&nothing), "the GL platform gives no glBindTexture",
                              EnvironmentError);
         // Nothing half-loaded: the context's entries still answer.
-        CHECK((gl11::table.Viewport == before.Viewport));
-        CHECK((gl11::table.BindTexture == before.BindTexture));
+        CHECK((gl::gl11_table.Viewport == before.Viewport));
+        CHECK((gl::gl11_table.BindTexture == before.BindTexture));
         glViewport(0, 0, 1, 1);
         CHECK_NOTHROW(gl::check_error("after a failed load"));
     }

@@ -34,7 +34,7 @@ TEST_SUITE("scene")
 {
     TEST_CASE("the light's direction in words: the side it comes from, and the angles")
     {
-        using label_fit::light_descriptions;
+        using onlab::detail::light_descriptions;
         CHECK(light_descriptions(45, 135).front() ==
               "light 45 deg from the view axis, from the upper left (azimuth 135 deg)");
         CHECK(light_descriptions(80, 180).front() ==

@@ -7,9 +7,9 @@
 
 #include <OpenImageIO/imagebuf.h>
 
-#include "brdf/models.h"
 #include "brdf/angle_grid.h"
 #include "brdf/error_units.h"
+#include "brdf/models.h"
 #include "lut/lut_models.h"
 #include "platform/headless.h"
 #include "render/eval_gl.h"
@@ -26,7 +26,7 @@ double bound(const Model& m, Zone zone)
 {
     if (!m.lut)
         return 1e-5; // the exact forms: float rounding of the inputs and of atan/sqrt only
-    if (zone == kAway)
+    if (zone == Zone::away)
         return 2.5e-3; // bilinear filtering of the 512^2 sin*tan table or the 256^2 RGBA one
                        // (worst at the alpha/beta kink)
     // Near the singular corner (both cosines -> 0) the table holds ~1/cos, which bilinear
@@ -41,12 +41,13 @@ TEST_SUITE("stability")
     TEST_CASE("every model but the chapter's literal ports is finite, >= 0 and within its bound")
     {
         const std::vector<Model> models = all_models();
-        const StabilityReport r = measure_stability(platform::HeadlessContext(), ShaderLibrary(test::glsl_dir()), models);
+        const StabilityReport r =
+            measure_stability(platform::HeadlessContext(), ShaderLibrary(test::glsl_dir()), models);
         for (size_t m = 0; m < models.size(); ++m) {
             if (models[m].is_chapter_port())
                 continue; // measured, not bounded: their breakdowns are the report's lesson
             for (size_t g = 0; g < r.regions.size(); ++g) {
-                for (Zone z : {kAway, kGrazing}) {
+                for (Zone z : {Zone::away, Zone::grazing}) {
                     CAPTURE(models[m].name());
                     CAPTURE(r.regions[g].name);
                     CAPTURE(z);
@@ -66,12 +67,13 @@ TEST_SUITE("stability")
         // acos of a dot product a few ULP above 1 is NaN in C++ float (glibc acosf); llvmpipe's
         // acos returns 0 there instead, so the GLSL shows it as a wrong value, not a NaN.
         const StabilityReport r =
-            measure_stability(platform::HeadlessContext(), ShaderLibrary(test::glsl_dir()), {parse_model("chapter-full")});
+            measure_stability(platform::HeadlessContext(), ShaderLibrary(test::glsl_dir()),
+                              {parse_model("chapter-full")});
         size_t ulp = 0;
         while (r.regions[ulp].name.find("ULP") == std::string::npos)
             ++ulp;
-        CHECK(r.cpu_float[0][ulp].zone[kAway].non_finite > 0);
-        CHECK(r.gl[0][ulp].zone[kAway].max_abs > 0.1);
+        CHECK(r.cpu_float[0][ulp].zone[Zone::away].non_finite > 0);
+        CHECK(r.gl[0][ulp].zone[Zone::away].max_abs > 0.1);
     }
 
     TEST_CASE("sigma = 0 equals Lambert to the last bit, in C++ float and in the GLSL")
@@ -91,7 +93,8 @@ TEST_SUITE("stability")
         const FullLut full = make_full_lut();
         for (size_t m = 0; m < models.size(); ++m) {
             CAPTURE(models[m].name());
-            REQUIRE(models[0].id == ModelId::lambert); // gl[0] is the Lambert every model must equal
+            REQUIRE(models[0].id ==
+                    ModelId::lambert); // gl[0] is the Lambert every model must equal
             size_t cpu_diff = 0, gl_diff = 0;
             for (size_t k = 0; k < points.size(); ++k) {
                 const glm::vec3 n(0, 0, 1), l(points[k].l), v(points[k].v);
