@@ -11,6 +11,11 @@
 
 namespace onlab {
 
+namespace brdf {
+template Roughness<double> on_roughness(double);
+template Roughness<float> on_roughness(float);
+} // namespace brdf
+
 namespace {
 
 const char* base_name(ModelId id)

@@ -60,6 +60,11 @@ template <typename T> Roughness<T> on_roughness(T sigma)
     r.fon_a = fon_a(r.fon_r);
     return r;
 }
+// One copy of each, instantiated with the models in models.cpp: the renderer calls it too, and
+// the copy the linker keeps must be the one built with the models' flags, which the coverage
+// build optimises (app/brdf/CMakeLists.txt), not an unoptimised one from another layer.
+extern template Roughness<double> on_roughness(double);
+extern template Roughness<float> on_roughness(float);
 
 // The same for a model given Fujii's r directly (the EON tests sweep r over [0, 1]).
 template <typename T> Roughness<T> fon_roughness(T fon_r)

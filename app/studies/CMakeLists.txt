@@ -13,7 +13,16 @@ target_link_libraries(onlab_studies PUBLIC onlab_render onlab_platform onlab_sce
 # values (check_fit.cpp) and its reciprocity probe, a map keyed by 5-tuples of doubles
 # (check.cpp): at the coverage build's -O0 they were most of its test time (docs/testing.md,
 # "Where the time goes"). Optimised in that build too; their lines and branches are still counted.
+# check's two with plain counter updates, as brdf/'s models (app/brdf/CMakeLists.txt): one thread
+# runs a check's measurement.
 if(ONLAB_COVERAGE)
-  set_source_files_properties(supersample.cpp check_fit.cpp check.cpp PROPERTIES
-                              COMPILE_OPTIONS -O2)
+  set_source_files_properties(supersample.cpp PROPERTIES COMPILE_OPTIONS -O2)
+  set_source_files_properties(check_fit.cpp check.cpp PROPERTIES COMPILE_OPTIONS
+                              "-O2;-fprofile-update=single")
+endif()
+# Use-after-return checking off in check's fit alone, as in brdf/ (app/brdf/CMakeLists.txt says
+# why): its functions return values, never the address of a local.
+if(ONLAB_SANITIZE)
+  set_source_files_properties(check_fit.cpp PROPERTIES COMPILE_OPTIONS
+                              --param=asan-use-after-return=0)
 endif()

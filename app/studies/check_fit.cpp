@@ -66,6 +66,7 @@ double scaled_sse(const Model& m, const GridView& g, const std::vector<size_t>& 
                   const std::vector<double>& u, double sigma_m)
 {
     std::vector<std::pair<size_t, double>> values;
+    values.reserve(subset.size());
     double uu = 0, um = 0;
     for (size_t k : subset) {
         if (!std::isfinite(u[k]))
@@ -160,6 +161,7 @@ Corrected apply_mapping(const Model& model, const GridView& g, const std::vector
                         const std::vector<double>& mapped_sigmas)
 {
     std::vector<std::pair<size_t, double>> mapped; // (grid index, the model there)
+    mapped.reserve(u.size());
     double uu = 0, um = 0;
     for (size_t s = 0; s < g.away.size(); ++s)
         for (size_t k : g.away[s]) {
