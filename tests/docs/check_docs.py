@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The docs test: runs every command example marked runnable in README.md, scenes/README.md and
-docs/*.md, and checks every figure that names its command against that command's output.
+docs/*.md, checks every figure that names its command against that command's output, and checks
+that every relative link in them names a file or folder that exists.
 
 Markup (HTML comments, invisible on GitHub; docs/testing-docs.md describes it):
 
@@ -260,6 +261,20 @@ def check_cases(rows, root, rel):
     return errors
 
 
+LINK = re.compile(r"\]\(([^)#\s]+)(?:#[^)]*)?\)")
+
+
+def check_links(path, rel):
+    """Every relative Markdown link in a document names a file or folder that exists, relative to
+    the document's own folder (as GitHub resolves it)."""
+    errors = []
+    for n, line in enumerate(path.read_text().splitlines(), 1):
+        for target in LINK.findall(line):
+            if not re.match(r"[a-z]+:", target) and not (path.parent / target).exists():
+                errors.append(f"{rel}:{n}: the link ({target}) names nothing there")
+    return errors
+
+
 def scratch(root, build):
     d = Path(tempfile.mkdtemp(prefix="onlab-docs."))
     os.symlink(build, d / "build")
@@ -295,6 +310,8 @@ def main():
     try:
         for f in files:
             rel = os.path.relpath(f, a.root)
+            if not a.figures_citing:
+                failures += check_links(f, rel)
             for kind, line, payload in parse(f):
                 where = f"{rel}:{line}"
                 if a.figures_citing and (kind != "figure" or a.figures_citing not in payload[1]):
