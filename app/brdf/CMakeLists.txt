@@ -7,8 +7,8 @@ target_link_libraries(onlab_brdf PUBLIC onlab_base glm::glm)
 # The models' double reference and the albedo quadrature run millions of times in `onlab check`
 # and the C++ studies; GCC's -O0 (GLM and <algorithm> uninlined) made them the bulk of the
 # coverage stage (docs/testing.md, "Where the time goes"). Optimised in that build too, and with
-# plain counter updates rather than the build's atomic ones: only the thread that calls them runs
-# them (truth/'s threads run none of their functions). Their lines and branches are still counted.
+# plain counter updates rather than the build's atomic ones: no two threads run them at once
+# (truth/'s threads run none of their functions). Their lines and branches are still counted.
 if(ONLAB_COVERAGE)
   set_source_files_properties(models.cpp albedo.cpp PROPERTIES COMPILE_OPTIONS
                               "-O2;-fprofile-update=single")
@@ -16,7 +16,7 @@ endif()
 # Under ASan, use-after-return checking gives every call with an addressable local (each GLM
 # vector passed by reference) a frame on the runtime's fake stack. These two files' functions take
 # values and return values, so no address of a local outlives its call; the check is off in them
-# alone, where it cost `onlab check` most of its time (docs/testing.md, "Where the time goes").
+# alone, where it cost `onlab check` the most (docs/testing.md, "Where the time goes").
 if(ONLAB_SANITIZE)
   set_source_files_properties(models.cpp albedo.cpp PROPERTIES COMPILE_OPTIONS
                               --param=asan-use-after-return=0)
