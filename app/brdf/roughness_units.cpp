@@ -12,6 +12,12 @@ double fon_r_of_sigma(double sigma) { return brdf::on_roughness(sigma).fon_r; }
 
 double max_mapped_r() { return fon_r_of_sigma(kMaxSigma); }
 
+const char* unmapped_r_why()
+{
+    return "is not below 0.9: r(sigma) of docs/roughness.md tends to 0.9 as sigma grows, and no "
+           "sigma reaches it";
+}
+
 double sigma_of_fon_r(double r)
 {
     if (!(r >= 0 && r <= max_mapped_r())) {
@@ -33,10 +39,8 @@ double sigma_of_fon_r(double r)
 
 std::vector<double> parse_roughness(const std::string& option, const std::string& text)
 {
-    const std::string why = "is not below 0.9: r(sigma) of docs/roughness.md tends to 0.9 as "
-                            "sigma grows, and no sigma reaches it";
     std::vector<double> sigmas;
-    for (double r : parse_bounded_list(option, text, "r", max_mapped_r(), why))
+    for (double r : parse_bounded_list(option, text, "r", max_mapped_r(), unmapped_r_why()))
         sigmas.push_back(sigma_of_fon_r(r));
     return sigmas;
 }

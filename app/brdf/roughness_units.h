@@ -18,6 +18,8 @@ double fon_r_of_sigma(double sigma);
 // The largest r that a sigma onlab takes (at most kMaxSigma) reaches: the mapping tends to 0.9 as
 // sigma grows, so r at or above it has no sigma (the 1994 models cannot be that rough).
 double max_mapped_r();
+// Why an r above max_mapped_r() is refused, after "r VALUE " in every refusal that says so.
+const char* unmapped_r_why();
 
 // The sigma whose r(sigma) is r, for r in [0, max_mapped_r()]: bisection on the monotonic
 // mapping, to the last bit. Throws UsageError for r outside that range, saying why.

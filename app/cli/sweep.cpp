@@ -69,9 +69,14 @@ Sweep parse_sweep(const std::string& text)
     const double from = *given_from, to = *given_to, n = *given_n;
     for (int end : {1, 2}) {
         const double v = end == 1 ? from : to;
+        const std::string value = std::string(found->name) + " " + m.str(end);
+        // r's top is 0.9 less a little: said as --roughness says it, not as [0, 0.9] refusing 0.9.
+        if (found->param == SweepParam::r && !(v >= 0 && v <= found->max))
+            bad_sweep(text, value + (v > 0 ? std::string(" ") + unmapped_r_why()
+                                           : std::string(" is outside [0, 0.9)")));
         if (v < found->min || v > found->max) {
-            bad_sweep(text, format_text("%s %s is outside [%.6g, %.6g]%s", found->name,
-                                        m.str(end).c_str(), found->min, found->max, found->unit));
+            bad_sweep(text, format_text("%s is outside [%.6g, %.6g]%s", value.c_str(), found->min,
+                                        found->max, found->unit));
         }
     }
     if (n < 1 || n > kMaxFrames || n != std::floor(n))

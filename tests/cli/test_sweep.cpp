@@ -66,7 +66,13 @@ TEST_SUITE("sweep")
               "--sweep 'light-theta=0:181:2': light-theta 181 is outside [0, 180] deg");
         CHECK(usage_error([] { parse_sweep("sigma=0:1:2.5"); }) ==
               "--sweep 'sigma=0:1:2.5': N 2.5 is not a whole number of frames from 1 to 1000");
-        CHECK_THROWS_AS(parse_sweep("r=0:0.9:2"), UsageError);
+        // r's top is max_mapped_r(), 0.9 less a little: said as --roughness says it, not as an
+        // interval whose printed end is the value refused.
+        CHECK(usage_error([] { parse_sweep("r=0:0.9:2"); }) ==
+              "--sweep 'r=0:0.9:2': r 0.9 is not below 0.9: r(sigma) of docs/roughness.md tends "
+              "to 0.9 as sigma grows, and no sigma reaches it");
+        CHECK(usage_error([] { parse_sweep("r=-0.1:0.5:2"); }) ==
+              "--sweep 'r=-0.1:0.5:2': r -0.1 is outside [0, 0.9)");
         CHECK_THROWS_AS(parse_sweep("sigma=-1:1:2"), UsageError);
         CHECK_THROWS_AS(parse_sweep("sigma=0:1:1001"), UsageError);
     }
