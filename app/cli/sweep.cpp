@@ -22,6 +22,7 @@ struct ParamInfo {
     SweepParam param;
     double min, max;
     const char* unit;
+    const char* above = nullptr; // why a value above max is refused, where the interval is not it
 };
 
 std::vector<ParamInfo> params()
@@ -29,7 +30,7 @@ std::vector<ParamInfo> params()
     return {{"light-theta", SweepParam::light_theta, 0, 180, " deg"},
             {"light-phi", SweepParam::light_phi, -360, 360, " deg"},
             {"sigma", SweepParam::sigma, 0, kMaxSigma, " rad"},
-            {"r", SweepParam::r, 0, max_mapped_r(), ""}};
+            {"r", SweepParam::r, 0, max_mapped_r(), "", unmapped_r_why()}};
 }
 
 [[noreturn]] void bad_sweep(const std::string& text, const std::string& why)
@@ -70,10 +71,8 @@ Sweep parse_sweep(const std::string& text)
     for (int end : {1, 2}) {
         const double v = end == 1 ? from : to;
         const std::string value = std::string(found->name) + " " + m.str(end);
-        // r's top is 0.9 less a little: said as --roughness says it, not as [0, 0.9] refusing 0.9.
-        if (found->param == SweepParam::r && !(v >= 0 && v <= found->max))
-            bad_sweep(text, value + (v > 0 ? std::string(" ") + unmapped_r_why()
-                                           : std::string(" is outside [0, 0.9)")));
+        if (v > found->max && found->above)
+            bad_sweep(text, value + " " + found->above);
         if (v < found->min || v > found->max) {
             bad_sweep(text, format_text("%s is outside [%.6g, %.6g]%s", value.c_str(), found->min,
                                         found->max, found->unit));

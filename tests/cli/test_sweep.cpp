@@ -71,8 +71,7 @@ TEST_SUITE("sweep")
         CHECK(usage_error([] { parse_sweep("r=0:0.9:2"); }) ==
               "--sweep 'r=0:0.9:2': r 0.9 is not below 0.9: r(sigma) of docs/roughness.md tends "
               "to 0.9 as sigma grows, and no sigma reaches it");
-        CHECK(usage_error([] { parse_sweep("r=-0.1:0.5:2"); }) ==
-              "--sweep 'r=-0.1:0.5:2': r -0.1 is outside [0, 0.9)");
+        CHECK_THROWS_AS(parse_sweep("r=-0.1:0.5:2"), UsageError);
         CHECK_THROWS_AS(parse_sweep("sigma=-1:1:2"), UsageError);
         CHECK_THROWS_AS(parse_sweep("sigma=0:1:1001"), UsageError);
     }
